@@ -1,0 +1,35 @@
+# make demo: .venv, install, mesh models/tire.py -> tire.inp + tire.png
+# make test: .venv, install with the test extras, run the whole suite
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+BIN := $(VENV)/bin
+
+.PHONY: demo test bench docs clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+
+$(VENV)/.demo: pyproject.toml | $(BIN)/python
+	$(BIN)/pip install --quiet -e ".[cad,io,plot]"
+	touch $@
+
+$(VENV)/.test: pyproject.toml | $(BIN)/python
+	$(BIN)/pip install --quiet -e ".[test]"
+	touch $@ $(VENV)/.demo
+
+demo: $(VENV)/.demo
+	$(BIN)/quadlayer mesh models/tire.py --size 6 -o tire.inp --plot tire.png
+
+test: $(VENV)/.test
+	$(BIN)/python -m pytest -q
+
+bench: $(VENV)/.test
+	$(BIN)/python benchmarks/bench_scaling.py
+	$(BIN)/python benchmarks/compare_conventional.py
+
+docs: $(VENV)/.test
+	$(BIN)/python docs/make_figures.py
+
+clean:
+	rm -rf $(VENV) tire.inp tire.png

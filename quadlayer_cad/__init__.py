@@ -1,0 +1,50 @@
+"""quadlayer_cad: layered quadrilateral meshes of narrow CAD faces (the Quad-Layer method).
+
+    import build123d as bd, quadlayer_cad as ql
+    mesh = ql.mesh_face(face, size=1.5)
+    mesh.quality()["min_scaled_jacobian"]
+    mesh.write("part.inp"); mesh.plot("part.png")
+"""
+
+from .cad.face import face_edges, mesh_face
+from .core.bspline import BSplineCurve
+from .core.bubbles import BubbleSettings, Integrator
+from .core.conventional import uniform_node_mesh
+from .core.curve import Curve, CurveChain, PolylineCurve
+from .core.mesh import QuadMesh
+from .core.sizing import SizeField, Uniform
+from .core.strip import mesh_strip
+from .errors import (
+    GeometryError,
+    InvertedElementError,
+    MeshIOError,
+    ModelError,
+    NotNarrowError,
+    QuadLayerError,
+    SizeFieldError,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "mesh_face",
+    "mesh_strip",
+    "face_edges",
+    "QuadMesh",
+    "Curve",
+    "PolylineCurve",
+    "CurveChain",
+    "BSplineCurve",
+    "SizeField",
+    "Uniform",
+    "BubbleSettings",
+    "Integrator",
+    "uniform_node_mesh",
+    "QuadLayerError",
+    "GeometryError",
+    "NotNarrowError",
+    "SizeFieldError",
+    "InvertedElementError",
+    "ModelError",
+    "MeshIOError",
+]

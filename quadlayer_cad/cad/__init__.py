@@ -1,0 +1,1 @@
+"""Adapters from CAD objects (build123d, cadquery, OCP) to core Curves."""

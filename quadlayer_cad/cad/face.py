@@ -1,0 +1,119 @@
+"""mesh_face: a CAD face in, a single-layer Quad-Layer mesh out.
+
+Accepts a build123d Face / Sketch / closed Wire, a cadquery Face / Workplane /
+Sketch, or a raw OCP TopoDS shape. All of them become one ``TopoDS_Face`` and
+go through the same OCP path: outer wire -> exact edge curves -> ends found
+(or given) -> Γ1, Γ2 -> the core pipeline. Edge k of the mesh (``EDGE_k``, node
+set of the same name) is the k-th edge of the outer wire as :func:`face_edges`
+returns them.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+from ..core.mesh import QuadMesh
+from ..core.sides import sides_from_loop
+from ..core.sizing import SizeLike
+from ..core.strip import mesh_sides
+from ..errors import GeometryError
+from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges
+
+__all__ = ["mesh_face", "to_topods_face", "face_edges"]
+
+
+def _shape_of(obj):
+    module = type(obj).__module__.split(".")[0]
+    if module == "build123d":
+        from .build123d import to_shape
+
+        return to_shape(obj)
+    if module == "cadquery":
+        from .cadquery import to_shape
+
+        return to_shape(obj)
+    if module == "OCP":
+        return obj
+    wrapped = getattr(obj, "wrapped", None)
+    if wrapped is not None:
+        return wrapped
+    raise GeometryError(
+        f"cannot mesh an object of type {type(obj).__name__}; expected a build123d or cadquery Face, "
+        "Sketch, Workplane or closed Wire, or an OCP TopoDS_Face"
+    )
+
+
+def _sub_shapes(shape, kind) -> list:
+    from OCP.TopExp import TopExp_Explorer
+
+    found = []
+    explorer = TopExp_Explorer(shape, kind)
+    while explorer.More():
+        found.append(explorer.Current())
+        explorer.Next()
+    return found
+
+
+def to_topods_face(obj):
+    """The single TopoDS_Face of a CAD object (a closed wire becomes a planar face)."""
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE, TopAbs_WIRE
+    from OCP.TopoDS import TopoDS
+
+    shape = _shape_of(obj)
+    if shape is None or shape.IsNull():
+        raise GeometryError("the shape is empty; expected one planar face")
+    faces = _sub_shapes(shape, TopAbs_FACE)
+    if len(faces) == 1:
+        return TopoDS.Face_s(faces[0])
+    if len(faces) > 1:
+        raise GeometryError(f"the shape holds {len(faces)} faces; expected exactly one")
+    wires = _sub_shapes(shape, TopAbs_WIRE)
+    if len(wires) == 1:
+        return face_from_wire(TopoDS.Wire_s(wires[0]))
+    if not wires and _sub_shapes(shape, TopAbs_EDGE):
+        raise GeometryError("the shape holds loose edges and no wire; expected a face or a closed wire")
+    raise GeometryError(f"the shape holds no face and {len(wires)} wires; expected one face or one closed wire")
+
+
+def face_edges(face) -> list:
+    """The outer-wire edges (TopoDS_Edge) of a face, in the order the mesh numbers them."""
+    return outer_edges(to_topods_face(face))
+
+
+def _end_positions(edges: list, ends: Sequence) -> tuple[int, int]:
+    if len(ends) != 2:
+        raise GeometryError(f"ends must name two edges; got {len(ends)}")
+    positions = []
+    for end in ends:
+        if isinstance(end, int):
+            if not 0 <= end < len(edges):
+                raise GeometryError(f"end edge index {end} is out of range; the outer wire has {len(edges)} edges")
+            positions.append(end)
+            continue
+        target = _shape_of(end)
+        match = [k for k, e in enumerate(edges) if e.IsSame(target)]
+        if not match:
+            raise GeometryError("an end edge given in ends= is not an edge of the face's outer wire")
+        positions.append(match[0])
+    return positions[0], positions[1]
+
+
+def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str = "FACE", **options) -> QuadMesh:
+    """Single-layer Quad-Layer mesh of a planar, narrow, four-sided face.
+
+    ``size``: element length d(x) (number, SizeField or callable on (n, 2) points).
+    ``ends``: optionally the two short sides Π1, Π2, as edges or as indices into
+    :func:`face_edges`; by default they are found (see :mod:`quadlayer_cad.core.sides`).
+    ``name``: the face's element set name. Other options go to
+    :func:`quadlayer_cad.core.strip.mesh_sides`.
+    Raises NotNarrowError when the face is not a narrow strip, GeometryError for
+    non-planar faces, faces with holes, or faces not parallel to XY.
+    """
+    topods = to_topods_face(face)
+    check_planar_xy(topods)
+    edges = outer_edges(topods)
+    curves = edge_loop(edges)
+    names = tuple(f"EDGE_{k}" for k in range(len(edges)))
+    positions = _end_positions(edges, ends) if ends is not None else None
+    sides = sides_from_loop(curves, list(range(len(edges))), names, positions, face_name=name)
+    return mesh_sides(sides, size, **options)

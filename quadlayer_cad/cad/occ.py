@@ -1,0 +1,166 @@
+"""OpenCASCADE faces and edges -> core Curves (shared by the build123d and cadquery front ends).
+
+Each edge is converted once to its exact rational B-spline (``GeomConvert``);
+lines, arcs and splines convert without approximation, so every node the core
+places on the resulting :class:`BSplineCurve` lies on the CAD edge to rounding.
+Where the conversion changes the parametrisation (conics), the CAD parameter of
+a node is recovered by projecting it on the edge's own curve; see
+:class:`OccEdgeCurve`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core.bspline import BSplineCurve
+from ..core.curve import Curve
+from ..errors import GeometryError, NotNarrowError
+
+__all__ = ["OccEdgeCurve", "outer_edges", "check_planar_xy", "face_from_wire"]
+
+_PLANE_TOLERANCE = 1e-9
+
+
+class OccEdgeCurve(BSplineCurve):
+    """An OCP ``TopoDS_Edge`` as an exact B-spline in its own direction (orientation ignored).
+
+    ``native_parameter`` returns the edge's own curve parameter (BRep_Tool.Curve).
+    """
+
+    def __init__(self, edge):
+        from OCP.BRep import BRep_Tool
+        from OCP.BRepAdaptor import BRepAdaptor_Curve
+        from OCP.Geom import Geom_TrimmedCurve
+        from OCP.GeomConvert import GeomConvert
+
+        adaptor = BRepAdaptor_Curve(edge)
+        first, last = adaptor.FirstParameter(), adaptor.LastParameter()
+        curve = BRep_Tool.Curve_s(edge, first, last)
+        if curve is None:
+            raise GeometryError("an edge of the face has no 3D curve")
+        if not last - first > 0:
+            raise GeometryError(f"an edge of the face is degenerate: parameter range [{first}, {last}]")
+        self._geom, self._first, self._last = curve, first, last
+        spline = GeomConvert.CurveToBSplineCurve_s(Geom_TrimmedCurve(curve, first, last))
+        if spline.IsPeriodic():
+            spline.SetNotPeriodic()
+        n = spline.NbPoles()
+        poles = np.array([[spline.Pole(i).X(), spline.Pole(i).Y(), spline.Pole(i).Z()] for i in range(1, n + 1)])
+        weights = np.array([spline.Weight(i) for i in range(1, n + 1)])
+        sequence = spline.KnotSequence()
+        knots = np.array([sequence.Value(i) for i in range(sequence.Lower(), sequence.Upper() + 1)])
+        self.z = float(poles[:, 2].mean())
+        super().__init__(knots, poles[:, :2], spline.Degree(), weights, (spline.FirstParameter(), spline.LastParameter()))
+        if self.length <= 1e-12:
+            raise GeometryError(f"an edge of the face has zero length ({self.length:.3g})")
+        probe = np.linspace(first, last, 5)
+        own = np.array([[p.X(), p.Y()] for p in (curve.Value(t) for t in probe)])
+        self._same_parameter = bool(
+            np.allclose(self.u_range, (first, last), rtol=0, atol=1e-12 * max(1.0, abs(last)))
+            and np.allclose(self._point_u(probe), own, rtol=0, atol=1e-9 * self.length)
+        )
+
+    def native_parameter(self, s):
+        u = super().native_parameter(s)
+        if self._same_parameter:
+            return u
+        from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve
+        from OCP.gp import gp_Pnt
+
+        out = np.empty(len(u))
+        for i, (x, y) in enumerate(self._point_u(u)):
+            projector = GeomAPI_ProjectPointOnCurve(gp_Pnt(x, y, self.z), self._geom, self._first, self._last)
+            out[i] = projector.LowerDistanceParameter() if projector.NbPoints() else np.nan
+        return out
+
+
+def check_planar_xy(face) -> None:
+    """Raise GeometryError unless ``face`` (TopoDS_Face) is planar and parallel to the XY plane."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.GeomAbs import GeomAbs_Plane
+
+    surface = BRepAdaptor_Surface(face)
+    if surface.GetType() != GeomAbs_Plane:
+        raise GeometryError(f"the face is not planar (its surface is of type {surface.GetType().name}); expected a planar face")
+    d = surface.Plane().Axis().Direction()
+    if abs(abs(d.Z()) - 1.0) > _PLANE_TOLERANCE:
+        raise GeometryError(
+            f"the face lies in a plane with normal ({d.X():.3g}, {d.Y():.3g}, {d.Z():.3g}); "
+            "expected a face parallel to the XY plane (normal ±z): rotate it first"
+        )
+
+
+def face_from_wire(wire):
+    """A planar TopoDS_Face bounded by a closed TopoDS_Wire."""
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace
+    from OCP.TopExp import TopExp
+
+    if not BRep_Tool.IsClosed_s(wire):
+        from OCP.TopoDS import TopoDS_Vertex
+
+        first, last = TopoDS_Vertex(), TopoDS_Vertex()
+        TopExp.Vertices_s(wire, first, last)
+        a, b = BRep_Tool.Pnt_s(first), BRep_Tool.Pnt_s(last)
+        raise GeometryError(
+            f"the wire is open: its ends ({a.X():.6g}, {a.Y():.6g}) and ({b.X():.6g}, {b.Y():.6g}) are "
+            f"{a.Distance(b):.3g} apart; expected a closed profile"
+        )
+    maker = BRepBuilderAPI_MakeFace(wire, True)
+    if not maker.IsDone():
+        raise GeometryError("no planar face can be made from the wire; expected a closed planar profile")
+    return maker.Face()
+
+
+def outer_edges(face) -> list:
+    """Edges (TopoDS_Edge) of the face's single outer wire, in connected order."""
+    from OCP.BRepTools import BRepTools, BRepTools_WireExplorer
+    from OCP.TopAbs import TopAbs_WIRE
+    from OCP.TopExp import TopExp_Explorer
+
+    wires = 0
+    explorer = TopExp_Explorer(face, TopAbs_WIRE)
+    while explorer.More():
+        wires += 1
+        explorer.Next()
+    if wires == 0:
+        raise GeometryError("the face has no boundary wire")
+    if wires > 1:
+        raise NotNarrowError(
+            f"the face has {wires - 1} hole(s); expected a narrow four-sided strip without holes"
+        )
+    wire = BRepTools.OuterWire_s(face)
+    edges = []
+    walker = BRepTools_WireExplorer(wire, face)
+    while walker.More():
+        edges.append(walker.Current())
+        walker.Next()
+    return edges
+
+
+def edge_loop(edges) -> list[Curve]:
+    """Curves of the wire's edges, each running along the wire (reversed edges flipped)."""
+    from OCP.TopAbs import TopAbs_REVERSED
+
+    curves: list[Curve] = []
+    for k, edge in enumerate(edges):
+        try:
+            curve = OccEdgeCurve(edge)
+        except GeometryError as exc:
+            raise GeometryError(f"edge {k} of the outer wire: {exc}") from None
+        curves.append(curve.reversed() if edge.Orientation() == TopAbs_REVERSED else curve)
+    return curves
+
+
+def vertex_distance(edge, points: np.ndarray, z: float = 0.0) -> np.ndarray:
+    """Distances (n,) from points (n, 2) at height z to a TopoDS_Edge, computed by OCC itself."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
+    from OCP.BRepExtrema import BRepExtrema_DistShapeShape
+    from OCP.gp import gp_Pnt
+
+    out = np.empty(len(points))
+    for i, (x, y) in enumerate(np.asarray(points, dtype=float)):
+        vertex = BRepBuilderAPI_MakeVertex(gp_Pnt(x, y, z)).Vertex()
+        out[i] = BRepExtrema_DistShapeShape(vertex, edge).Value()
+    return out
+

@@ -1,0 +1,1 @@
+"""The geometry core: numpy, scipy and triangle only; never imports a CAD package."""

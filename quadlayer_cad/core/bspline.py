@@ -1,0 +1,109 @@
+"""Exact (rational) B-spline curves, evaluated with scipy, reparametrised by arc length.
+
+This is what a CAD edge becomes (lines, arcs and splines all convert exactly to
+rational B-splines), and what the smoothed chordal axis is. Evaluation is
+vectorised: one scipy call for any number of parameters.
+
+The arc-length map s -> u is a monotone cubic (PCHIP) through a table of
+Gauss-Legendre arc lengths, so ``point(s)`` lies exactly on the spline and
+``tangent(s) = C'(u(s)) du/ds`` is the exact derivative of that map.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.interpolate import BSpline, PchipInterpolator, make_interp_spline
+
+from ..errors import GeometryError
+from .curve import Curve, _as_parameters
+
+__all__ = ["BSplineCurve"]
+
+_PIECES_PER_SPAN = 16
+_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(5)
+
+
+class BSplineCurve(Curve):
+    """A planar (rational) B-spline, trimmed to native parameters [u0, u1].
+
+    knots (m + degree + 1,), control_points (m, 2), weights (m,) or None.
+    """
+
+    def __init__(
+        self,
+        knots: np.ndarray,
+        control_points: np.ndarray,
+        degree: int,
+        weights: np.ndarray | None = None,
+        u_range: tuple[float, float] | None = None,
+    ):
+        control_points = np.asarray(control_points, dtype=float)
+        knots = np.asarray(knots, dtype=float)
+        weights = np.ones(len(control_points)) if weights is None else np.asarray(weights, dtype=float)
+        if np.any(weights <= 0):
+            raise GeometryError("B-spline weights must be positive")
+        homogeneous = np.column_stack([control_points * weights[:, None], weights])
+        self._spline = BSpline(knots, homogeneous, degree, extrapolate=False)
+        self._derivative = self._spline.derivative()
+        u0, u1 = u_range if u_range is not None else (knots[degree], knots[-degree - 1])
+        self.u_range = (float(u0), float(u1))
+        inner = knots[(knots > u0) & (knots < u1)]
+        breaks = np.unique(np.concatenate([[u0], inner, [u1]]))
+        self._build_arc_length_table(breaks)
+
+    @classmethod
+    def interpolate(cls, points: np.ndarray, degree: int = 3) -> "BSplineCurve":
+        """An interpolating spline through ``points`` (n, 2), chord-length parametrised."""
+        points = np.asarray(points, dtype=float)
+        chord = np.linalg.norm(np.diff(points, axis=0), axis=1)
+        keep = np.concatenate([[True], chord > 1e-12 * chord.sum()])
+        points = points[keep]
+        u = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+        degree = min(degree, len(points) - 1)
+        if degree < 1:
+            raise GeometryError("an interpolating spline needs two distinct points at least")
+        spline = make_interp_spline(u / u[-1], points, k=degree)
+        return cls(spline.t, spline.c, degree)
+
+    def _build_arc_length_table(self, breaks: np.ndarray) -> None:
+        pieces = np.linspace(0.0, 1.0, _PIECES_PER_SPAN + 1)
+        u = np.unique((breaks[:-1, None] + np.diff(breaks)[:, None] * pieces[None, :]).ravel())
+        a, b = u[:-1], u[1:]
+        nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * _GAUSS_X[None, :]
+        speed = np.linalg.norm(self._derivative_u(nodes.ravel()), axis=1).reshape(nodes.shape)
+        piece_length = 0.5 * (b - a) * (speed @ _GAUSS_W)
+        arc = np.concatenate([[0.0], np.cumsum(piece_length)])
+        self.length = float(arc[-1])
+        if not self.length > 0:
+            raise GeometryError("a B-spline edge has zero length")
+        s_table = arc / self.length
+        keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
+        self._s_table = s_table[keep]
+        self._u_of_s = PchipInterpolator(self._s_table, u[keep])
+        self._du_ds = self._u_of_s.derivative()
+
+    def _point_u(self, u: np.ndarray) -> np.ndarray:
+        h = self._spline(u)
+        return h[:, :2] / h[:, 2:]
+
+    def _derivative_u(self, u: np.ndarray) -> np.ndarray:
+        h = self._spline(u)
+        dh = self._derivative(u)
+        c = h[:, :2] / h[:, 2:]
+        return (dh[:, :2] - c * dh[:, 2:]) / h[:, 2:]
+
+    def _clip_u(self, u: np.ndarray) -> np.ndarray:
+        return np.clip(u, *self.u_range)
+
+    def native_parameter(self, s):
+        return self._clip_u(self._u_of_s(np.clip(_as_parameters(s), 0.0, 1.0)))
+
+    def point(self, s):
+        return self._point_u(self.native_parameter(s))
+
+    def tangent(self, s):
+        s = np.clip(_as_parameters(s), 0.0, 1.0)
+        return self._derivative_u(self._clip_u(self._u_of_s(s))) * self._du_ds(s)[:, None]
+
+    def sample_parameters(self):
+        return self._s_table

@@ -1,0 +1,247 @@
+"""One-dimensional bubble packing on a curve (paper §5).
+
+Bubbles of diameter d(s) sit on a :class:`Curve` at parameters s_i. Neighbours
+i, i+1 at chord distance l push or pull with the cubic spring of the paper,
+
+    f(w) = k (1.25 w³ − 2.375 w² + 1.125),  0 <= w <= 1.5;  0 beyond,
+    w = l / l0,  l0 = (d_i + d_{i+1}) / 2,
+
+and every bubble obeys m ẍ + c ẋ = f. The motion is constrained to the curve
+as in paper §5.3: a Cartesian step Δx becomes Δs = (Δx · C') / |C'|².
+Displacements are measured in local diameters, so one time step and one damping
+suit a curve whose d(s) varies by orders of magnitude.
+
+Population control (paper §5.2) runs every few steps: the number of diameters
+that fit between the bubbles, Σ w, is compared with the number of gaps; bubbles
+are added in the most stretched gaps or removed where neighbours overlap most.
+In 1D a bubble meets only its two neighbours, so a step is O(n) numpy work.
+
+The initial guess equidistributes ∫ ds / d(s), so the simulation only settles.
+The end bubbles are pinned at s = 0 and s = 1; on a closed curve the packing is
+periodic with bubble 0 pinned at s = 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+from typing import Callable
+
+import numpy as np
+
+from ..errors import SizeFieldError
+from .curve import Curve
+
+__all__ = ["Integrator", "BubbleSettings", "BubblePacking", "pack_bubbles", "spring_force", "initial_guess"]
+
+DiameterFunction = Callable[[np.ndarray], np.ndarray]
+"""d(s): curve parameters (n,) -> bubble diameters (n,)."""
+
+
+class Integrator(Enum):
+    EULER = "euler"  #: semi-implicit Euler
+    RK4 = "rk4"  #: classical 4th-order Runge-Kutta
+
+
+@dataclass(frozen=True)
+class BubbleSettings:
+    """Constants of the bubble dynamics and of the stopping rule."""
+
+    spring: float = 1.0  #: k of the cubic spring
+    mass: float = 1.0  #: m
+    damping: float = 2.5  #: c
+    time_step: float = 0.25
+    integrator: Integrator = Integrator.EULER
+    max_iterations: int = 200
+    force_tolerance: float = 2e-3  #: stop when max |f| / k is below this ...
+    velocity_tolerance: float = 2e-3  #: ... and max |v| (diameters per time) too
+    population_every: int = 5  #: steps between population checks
+    max_bubbles: int = 5_000_000
+
+
+@dataclass(frozen=True)
+class BubblePacking:
+    """The settled bubbles: parameters s (n,) ascending, centres (n, 2), diameters (n,)."""
+
+    s: np.ndarray
+    points: np.ndarray
+    diameters: np.ndarray
+    iterations: int
+    converged: bool
+
+
+def spring_force(w: np.ndarray, k: float = 1.0) -> np.ndarray:
+    """The paper's cubic inter-bubble force for distance ratios w (n,) -> (n,); > 0 repels."""
+    f = k * (1.25 * w**3 - 2.375 * w**2 + 1.125)
+    return np.where((w >= 0.0) & (w <= 1.5), f, 0.0)
+
+
+def _checked_diameters(diameter: DiameterFunction, s: np.ndarray) -> np.ndarray:
+    d = np.asarray(diameter(s), dtype=float).reshape(-1)
+    if d.shape != s.shape:
+        raise SizeFieldError(f"the size field returned {d.shape[0]} values for {s.shape[0]} points")
+    bad = ~np.isfinite(d) | (d <= 0)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise SizeFieldError(
+            f"the element length must be positive and finite; got {d[i]!r} at curve parameter s={s[i]:.6g}"
+        )
+    return d
+
+
+def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5_000_000) -> np.ndarray:
+    """Parameters (n,) that equidistribute ∫ ds / d(s): the packing's starting point."""
+    grid = np.unique(np.concatenate([curve.sample_parameters(), np.linspace(0.0, 1.0, 257)]))
+    for _ in range(12):
+        count_density = curve.length / _checked_diameters(diameter, grid)
+        steps = 0.5 * (count_density[1:] + count_density[:-1]) * np.diff(grid)
+        coarse = steps > 0.25
+        if not coarse.any() or len(grid) > 4 * max_bubbles:
+            break
+        midpoints = 0.5 * (grid[1:] + grid[:-1])[coarse]
+        grid = np.sort(np.concatenate([grid, midpoints]))
+    cumulative = np.concatenate([[0.0], np.cumsum(steps)])
+    total = cumulative[-1]
+    if total > max_bubbles:
+        raise SizeFieldError(
+            f"the element length is so small that {total:.3g} bubbles would be needed on a curve of "
+            f"length {curve.length:.6g}; the cap is {max_bubbles}"
+        )
+    gaps = max(1, int(round(total)))
+    return np.interp(np.linspace(0.0, total, gaps + 1), cumulative, grid)
+
+
+class _Packer:
+    """State of one packing: parameters, tangential velocities, and the force evaluation."""
+
+    def __init__(self, curve: Curve, diameter: DiameterFunction, settings: BubbleSettings, periodic: bool):
+        self.curve, self.diameter, self.settings, self.periodic = curve, diameter, settings, periodic
+
+    def gaps(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Points (n, 2), diameters (n,), neighbour vectors (g, 2) and ratios w (g,)."""
+        x = self.curve.point(s)
+        d = _checked_diameters(self.diameter, s)
+        if self.periodic:
+            delta = np.roll(x, -1, axis=0) - x
+            l0 = 0.5 * (d + np.roll(d, -1))
+        else:
+            delta = np.diff(x, axis=0)
+            l0 = 0.5 * (d[1:] + d[:-1])
+        return x, d, delta, np.linalg.norm(delta, axis=1) / l0
+
+    def forces(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tangential force (n,) on each bubble (free ones only) and diameters (n,)."""
+        _, d, delta, w = self.gaps(s)
+        unit = delta / np.maximum(np.linalg.norm(delta, axis=1), 1e-300)[:, None]
+        pair = spring_force(w, self.settings.spring)[:, None] * unit  # force on the later bubble
+        total = np.zeros((len(s), 2))
+        if self.periodic:
+            total = np.roll(pair, 1, axis=0) - pair
+        else:
+            total[1:] += pair
+            total[:-1] -= pair
+        t = self.curve.tangent(s)
+        t_unit = t / np.maximum(np.linalg.norm(t, axis=1), 1e-300)[:, None]
+        f = np.einsum("ij,ij->i", total, t_unit)
+        f[0] = 0.0
+        if not self.periodic:
+            f[-1] = 0.0
+        return f, d
+
+    def advance(self, s: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """One time step: new (s, v) and the force before the step."""
+        st = self.settings
+        dt, m, c = st.time_step, st.mass, st.damping
+        speed = np.linalg.norm(self.curve.tangent(s), axis=1)
+
+        def rates(s_, v_):
+            f_, d_ = self.forces(s_)
+            return v_ * d_ / speed, (f_ - c * v_) / m, f_
+
+        if st.integrator is Integrator.RK4:
+            k1s, k1v, f = rates(s, v)
+            k2s, k2v, _ = rates(self._wrap(s + 0.5 * dt * k1s), v + 0.5 * dt * k1v)
+            k3s, k3v, _ = rates(self._wrap(s + 0.5 * dt * k2s), v + 0.5 * dt * k2v)
+            k4s, k4v, _ = rates(self._wrap(s + dt * k3s), v + dt * k3v)
+            v_new = v + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+            ds = dt / 6 * (k1s + 2 * k2s + 2 * k3s + k4s)
+        else:
+            f, d = self.forces(s)
+            v_new = v + dt * (f - c * v) / m
+            ds = dt * v_new * d / speed
+        v_new[0] = 0.0
+        ds[0] = 0.0
+        if not self.periodic:
+            v_new[-1] = 0.0
+            ds[-1] = 0.0
+        return self._order(s, ds, v_new) + (f,)
+
+    def _wrap(self, s: np.ndarray) -> np.ndarray:
+        return np.mod(s, 1.0) if self.periodic else np.clip(s, 0.0, 1.0)
+
+    def _order(self, s, ds, v):
+        """Apply a step without letting a bubble pass its neighbour (at most 40 % of a gap)."""
+        if self.periodic:
+            gap = np.diff(np.concatenate([s, [s[0] + 1.0]]))
+            back = np.roll(gap, 1)
+        else:
+            gap = np.concatenate([np.diff(s), [np.inf]])
+            back = np.concatenate([[np.inf], np.diff(s)])
+        ds = np.clip(ds, -0.4 * back, 0.4 * gap)
+        return self._wrap(s + ds), v
+
+    def control_population(self, s: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        """Add or remove bubbles so that the gap count matches Σ w; returns the change."""
+        _, _, _, w = self.gaps(s)
+        change = int(round(w.sum())) - len(w)
+        change = max(change, 1 - len(w))
+        if change > 0:
+            widest = np.argsort(w)[::-1][:change]
+            upper = s[(widest + 1) % len(s)] + (1.0 if self.periodic else 0.0) * ((widest + 1) >= len(s))
+            new = self._wrap(0.5 * (s[widest] + upper))
+            order = np.argsort(np.concatenate([s, new]), kind="stable")
+            return np.concatenate([s, new])[order], np.concatenate([v, np.zeros(change)])[order], change
+        if change < 0:
+            crowding = w + np.roll(w, 1) if self.periodic else np.concatenate([[np.inf], w[1:] + w[:-1], [np.inf]])
+            crowding[0] = np.inf
+            drop = np.argsort(crowding)[: -change]
+            keep = np.ones(len(s), bool)
+            keep[drop] = False
+            return s[keep], v[keep], change
+        return s, v, 0
+
+
+def pack_bubbles(
+    curve: Curve,
+    diameter: DiameterFunction,
+    settings: BubbleSettings = BubbleSettings(),
+    periodic: bool | None = None,
+) -> BubblePacking:
+    """Pack bubbles of diameters ``diameter(s)`` on ``curve`` and let them settle.
+
+    Returns the settled :class:`BubblePacking`; at least two bubbles (the ends)
+    on an open curve. Raises :class:`SizeFieldError` for d <= 0, NaN or inf, or
+    when more than ``settings.max_bubbles`` bubbles would be needed.
+    """
+    periodic = curve.closed if periodic is None else periodic
+    s = initial_guess(curve, diameter, settings.max_bubbles)
+    if periodic:
+        s = s[:-1]
+    packer = _Packer(curve, diameter, settings, periodic)
+    v = np.zeros_like(s)
+    tol_f = settings.force_tolerance * settings.spring
+    converged = False
+    iteration = 0
+    last_change = 0
+    while iteration < settings.max_iterations:
+        iteration += 1
+        s, v, f = packer.advance(s, v)
+        if iteration % settings.population_every == 0:
+            s, v, last_change = packer.control_population(s, v)
+            if len(s) > settings.max_bubbles:
+                raise SizeFieldError(f"bubble packing needs more than {settings.max_bubbles} bubbles")
+        if last_change == 0 and np.max(np.abs(f), initial=0.0) < tol_f and np.max(np.abs(v), initial=0.0) < settings.velocity_tolerance:
+            converged = True
+            break
+    points = curve.point(s)
+    return BubblePacking(s, points, _checked_diameters(diameter, s), iteration, converged)

@@ -1,0 +1,135 @@
+"""The discrete chordal axis of a narrow strip (paper §6).
+
+1. Bubbles are packed on Γ1 and Γ2 with diameters a fraction (1/10 to 1/3) of
+   the *local* width, so a strip that swells and thins is resolved everywhere.
+2. The boundary nodes are triangulated by constrained Delaunay (``triangle``,
+   PSLG, no Steiner points; a Steiner point means the boundary crosses itself).
+3. The chords are the triangle edges joining a Γ1 node to a Γ2 node. Sorted
+   along the strip, their midpoints form the chordal axis; Π1 and Π2 are chords
+   too, so the axis runs from the midpoint of Π1 to the midpoint of Π2 (the
+   paper's variation of Prasad's algorithm, Fig. 6).
+4. The midpoints are smoothed and interpolated by a cubic spline.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import GeometryError, NotNarrowError
+from .bspline import BSplineCurve
+from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
+from .curve import Curve
+from .width import local_width
+
+__all__ = ["ChordalAxis", "chordal_axis", "triangulate_strip", "MIN_SLENDERNESS"]
+
+MIN_SLENDERNESS = 2.0
+"""A strip is narrow when its axis is at least this many times its largest width."""
+
+_SMOOTHING_SWEEPS = 8
+
+
+@dataclass(frozen=True)
+class ChordalAxis:
+    """The axis and what it was made from.
+
+    curve: the smoothed axis, from the midpoint of Π1 to that of Π2.
+    boundary1, boundary2: stage-1 bubble packings on Γ1 and Γ2.
+    vertices (n1 + n2, 2), triangles (t, 3): the constrained Delaunay triangulation.
+    chords (c, 2): vertex index pairs (Γ1 node, Γ2 node), ordered along the strip.
+    midpoints (c, 2): the raw discrete chordal axis.
+    """
+
+    curve: Curve
+    boundary1: BubblePacking
+    boundary2: BubblePacking
+    vertices: np.ndarray
+    triangles: np.ndarray
+    chords: np.ndarray
+    midpoints: np.ndarray
+
+
+def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Constrained Delaunay triangulation of the polygon Γ1, Π2, Γ2 reversed, Π1.
+
+    p1 (n1, 2), p2 (n2, 2): nodes of Γ1 and Γ2, both from the Π1 end to the Π2 end.
+    Returns vertices (n1 + n2, 2) = [p1; p2] and triangles (t, 3).
+    """
+    import triangle
+
+    n1, n2 = len(p1), len(p2)
+    vertices = np.concatenate([p1, p2])
+    i1, i2 = np.arange(n1), n1 + np.arange(n2)
+    segments = np.concatenate(
+        [
+            np.column_stack([i1[:-1], i1[1:]]),
+            np.column_stack([i2[:-1], i2[1:]]),
+            [[i1[0], i2[0]], [i1[-1], i2[-1]]],
+        ]
+    )
+    result = triangle.triangulate({"vertices": vertices, "segments": segments}, "pQ")
+    out = result.get("vertices", np.empty((0, 2)))
+    if len(out) != len(vertices):
+        extra = out[len(vertices):] if len(out) > len(vertices) else out[:1]
+        x, y = extra[0] if len(extra) else (np.nan, np.nan)
+        raise GeometryError(
+            f"the profile intersects itself (or its two long sides touch) near ({x:.6g}, {y:.6g}); "
+            "expected a simple closed boundary"
+        )
+    return vertices, np.asarray(result["triangles"], dtype=np.int64)
+
+
+def _ordered_chords(triangles: np.ndarray, n1: int) -> np.ndarray:
+    """Edges (c, 2) joining Γ1 vertex i < n1 to Γ2 vertex j >= n1, sorted by (i, j)."""
+    edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+    edges = np.sort(edges, axis=1)
+    edges = np.unique(edges, axis=0)
+    chords = edges[(edges[:, 0] < n1) & (edges[:, 1] >= n1)]
+    return chords[np.lexsort((chords[:, 1], chords[:, 0]))]
+
+
+def _smooth(points: np.ndarray, sweeps: int) -> np.ndarray:
+    """Laplacian smoothing (1/4, 1/2, 1/4) with both ends fixed; points (n, 2)."""
+    p = points.copy()
+    for _ in range(sweeps):
+        p[1:-1] = 0.25 * p[:-2] + 0.5 * p[1:-1] + 0.25 * p[2:]
+    return p
+
+
+def chordal_axis(
+    gamma1: Curve,
+    gamma2: Curve,
+    fraction: float = 0.25,
+    settings: BubbleSettings = BubbleSettings(),
+) -> ChordalAxis:
+    """The smoothed discrete chordal axis of the strip between ``gamma1`` and ``gamma2``.
+
+    ``fraction`` (1/10 to 1/3) sets the stage-1 bubble diameter relative to the
+    local width. Raises :class:`NotNarrowError` when the strip is not narrow and
+    :class:`GeometryError` when its boundary crosses itself.
+    """
+    if not 0.1 - 1e-12 <= fraction <= 1 / 3 + 1e-12:
+        raise ValueError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
+    packings = []
+    for curve, other in ((gamma1, gamma2), (gamma2, gamma1)):
+        grid, width = local_width(curve, other)
+        packings.append(pack_bubbles(curve, lambda s, g=grid, w=width: fraction * np.interp(s, g, w), settings, periodic=False))
+    b1, b2 = packings
+    vertices, triangles = triangulate_strip(b1.points, b2.points)
+    chords = _ordered_chords(triangles, len(b1.points))
+    if np.any(np.diff(chords[:, 1]) < 0):
+        raise NotNarrowError("the chordal axis of the strip branches; expected one axis from Π1 to Π2")
+    midpoints = 0.5 * (vertices[chords[:, 0]] + vertices[chords[:, 1]])
+    smooth = _smooth(midpoints, _SMOOTHING_SWEEPS)
+    keep = np.unique(np.concatenate([np.arange(0, len(smooth), 2), [len(smooth) - 1]]))
+    axis = BSplineCurve.interpolate(smooth[keep])
+    chord_length = np.linalg.norm(vertices[chords[:, 0]] - vertices[chords[:, 1]], axis=1)
+    typical_width = float(np.median(chord_length))
+    if axis.length < MIN_SLENDERNESS * typical_width:
+        raise NotNarrowError(
+            f"the domain is not a narrow strip: its axis is {axis.length:.4g} long and the strip is typically "
+            f"{typical_width:.4g} wide; expected an axis at least {MIN_SLENDERNESS:g} times the width"
+        )
+    return ChordalAxis(axis, b1, b2, vertices, triangles, chords, midpoints)

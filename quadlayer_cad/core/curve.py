@@ -1,0 +1,251 @@
+"""Curves: the one geometric interface the core sees.
+
+A :class:`Curve` is parametrised by normalised arc length ``s`` in ``[0, 1]``
+and evaluates vectorised::
+
+    point(s)    (n,) -> (n, 2)   position
+    tangent(s)  (n,) -> (n, 2)   dC/ds, exact (|dC/ds| is about ``length``)
+    locate(p)   (n, 2) -> (n,)   parameter of the closest point
+    native_parameter(s)          parameter in the source geometry (the tie-back)
+
+Concrete curves here: :class:`PolylineCurve`, :class:`CurveChain` (curves end
+to end) and :class:`ReversedCurve`. Exact B-splines (what CAD edges become)
+live in :mod:`quadlayer_cad.core.bspline`.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from ..errors import GeometryError
+
+__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve"]
+
+_LOCATE_NEWTON_STEPS = 4
+
+
+def _as_parameters(s) -> np.ndarray:
+    return np.atleast_1d(np.asarray(s, dtype=float))
+
+
+class Curve(ABC):
+    """A planar curve parametrised by normalised arc length s in [0, 1]."""
+
+    length: float
+
+    @abstractmethod
+    def point(self, s: np.ndarray) -> np.ndarray:
+        """Positions at parameters ``s`` (n,) -> (n, 2)."""
+
+    @abstractmethod
+    def tangent(self, s: np.ndarray) -> np.ndarray:
+        """Exact derivative dC/ds at ``s`` (n,) -> (n, 2)."""
+
+    @abstractmethod
+    def sample_parameters(self) -> np.ndarray:
+        """Parameters (m,) that resolve the curve's shape (for searches)."""
+
+    @property
+    def closed(self) -> bool:
+        ends = self.point(np.array([0.0, 1.0]))
+        return bool(np.linalg.norm(ends[1] - ends[0]) <= 1e-9 * max(self.length, 1e-300))
+
+    def native_parameter(self, s: np.ndarray) -> np.ndarray:
+        """Parameter of the source geometry at ``s`` (n,) -> (n,); s itself by default."""
+        return _as_parameters(s)
+
+    def reversed(self) -> "Curve":
+        """The same curve run from its end to its start."""
+        return ReversedCurve(self)
+
+    def polyline(self) -> np.ndarray:
+        """Points (m, 2) at :meth:`sample_parameters`."""
+        return self.point(self.sample_parameters())
+
+    def locate(self, points: np.ndarray) -> np.ndarray:
+        """Parameter (n,) of the closest curve point to each of ``points`` (n, 2).
+
+        A nearest-sample search on the polyline of :meth:`sample_parameters`,
+        refined by Gauss-Newton steps on the exact curve.
+        """
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        grid = self.sample_parameters()
+        s = _project_on_polyline(self.point(grid), grid, points)
+        for _ in range(_LOCATE_NEWTON_STEPS):
+            d = self.tangent(s)
+            r = points - self.point(s)
+            s = np.clip(s + np.einsum("ij,ij->i", r, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
+        return s
+
+
+def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Parameter of the closest polyline point, interpolated on ``grid``.
+
+    vertices (m, 2) at parameters grid (m,); points (n, 2) -> (n,).
+    The closest point is searched on the segments next to the four nearest vertices.
+    """
+    m = len(vertices)
+    k = min(4, m)
+    _, near = cKDTree(vertices).query(points, k=k)
+    near = near.reshape(len(points), k)
+    best_s = np.zeros(len(points))
+    best_d = np.full(len(points), np.inf)
+    for start in np.concatenate([near - 1, near], axis=1).T:
+        i = np.clip(start, 0, m - 2)
+        a, b = vertices[i], vertices[i + 1]
+        ab = b - a
+        t = np.einsum("ij,ij->i", points - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+        t = np.clip(t, 0.0, 1.0)
+        dist = np.linalg.norm(a + t[:, None] * ab - points, axis=1)
+        better = dist < best_d
+        best_d[better] = dist[better]
+        best_s[better] = (grid[i] + t * (grid[i + 1] - grid[i]))[better]
+    return best_s
+
+
+class PolylineCurve(Curve):
+    """A polyline through ``points`` (n, 2), n >= 2, parametrised by arc length."""
+
+    def __init__(self, points: np.ndarray):
+        points = np.asarray(points, dtype=float)
+        if points.ndim != 2 or points.shape[1] != 2 or len(points) < 2:
+            raise GeometryError(f"a polyline needs an (n, 2) array with n >= 2; got shape {points.shape}")
+        if not np.all(np.isfinite(points)):
+            raise GeometryError("a polyline's points must be finite; got NaN or inf")
+        seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
+        keep = np.concatenate([[True], seg > 1e-14 * max(seg.sum(), 1e-300)])
+        points, seg = points[keep], seg[keep[1:]]
+        if len(points) < 2 or seg.sum() <= 0:
+            raise GeometryError("a polyline has zero length: all its points coincide")
+        self.points = points
+        cumulative = np.concatenate([[0.0], np.cumsum(seg)])
+        self.length = float(cumulative[-1])
+        self._s = cumulative / self.length
+
+    def sample_parameters(self) -> np.ndarray:
+        return self._s
+
+    def _segment(self, s: np.ndarray) -> np.ndarray:
+        return np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._s) - 2)
+
+    def point(self, s: np.ndarray) -> np.ndarray:
+        s = _as_parameters(s)
+        i = self._segment(s)
+        t = (s - self._s[i]) / (self._s[i + 1] - self._s[i])
+        return self.points[i] + t[:, None] * (self.points[i + 1] - self.points[i])
+
+    def tangent(self, s: np.ndarray) -> np.ndarray:
+        i = self._segment(_as_parameters(s))
+        return (self.points[i + 1] - self.points[i]) / (self._s[i + 1] - self._s[i])[:, None]
+
+    def locate(self, points: np.ndarray) -> np.ndarray:
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        return _project_on_polyline(self.points, self._s, points)
+
+
+class ReversedCurve(Curve):
+    """``curve`` run backwards: point(s) = curve.point(1 - s)."""
+
+    def __init__(self, curve: Curve):
+        self.curve = curve
+        self.length = curve.length
+
+    def point(self, s):
+        return self.curve.point(1.0 - _as_parameters(s))
+
+    def tangent(self, s):
+        return -self.curve.tangent(1.0 - _as_parameters(s))
+
+    def sample_parameters(self):
+        return (1.0 - self.curve.sample_parameters())[::-1]
+
+    def native_parameter(self, s):
+        return self.curve.native_parameter(1.0 - _as_parameters(s))
+
+    def locate(self, points):
+        return 1.0 - self.curve.locate(points)
+
+    def reversed(self) -> Curve:
+        return self.curve
+
+
+class CurveChain(Curve):
+    """Several curves joined end to end, as the sides of a filleted profile are.
+
+    The chain's arc length is the sum of its members'; :meth:`member` maps a
+    chain parameter to (member index, member parameter).
+    """
+
+    def __init__(self, curves: list[Curve], gap_tolerance: float = 1e-7):
+        if not curves:
+            raise GeometryError("a curve chain needs at least one curve; got none")
+        self.curves = list(curves)
+        lengths = np.array([c.length for c in self.curves])
+        self.length = float(lengths.sum())
+        self.bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / self.length
+        for k in range(len(self.curves) - 1):
+            end = self.curves[k].point(np.array([1.0]))[0]
+            start = self.curves[k + 1].point(np.array([0.0]))[0]
+            gap = float(np.linalg.norm(end - start))
+            if gap > gap_tolerance * self.length:
+                raise GeometryError(
+                    f"the chain is open between curves {k} and {k + 1}: their ends are {gap:.3g} apart; "
+                    "expected curves joined end to end"
+                )
+
+    def member(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Member index (n,) int64 and member parameter (n,) for chain parameters s (n,)."""
+        s = _as_parameters(s)
+        k = np.clip(np.searchsorted(self.bounds, s, side="right") - 1, 0, len(self.curves) - 1)
+        local = (s - self.bounds[k]) / (self.bounds[k + 1] - self.bounds[k])
+        return k.astype(np.int64), np.clip(local, 0.0, 1.0)
+
+    def _each_member(self, s, evaluate) -> np.ndarray:
+        k, local = self.member(s)
+        out = None
+        for j in np.unique(k):
+            mask = k == j
+            values = evaluate(j, local[mask])
+            if out is None:
+                out = np.empty((len(k),) + values.shape[1:])
+            out[mask] = values
+        return out
+
+    def point(self, s):
+        return self._each_member(s, lambda j, t: self.curves[j].point(t))
+
+    def tangent(self, s):
+        scale = 1.0 / np.diff(self.bounds)
+        return self._each_member(s, lambda j, t: self.curves[j].tangent(t) * scale[j])
+
+    def native_parameter(self, s):
+        return self._each_member(s, lambda j, t: self.curves[j].native_parameter(t))
+
+    def sample_parameters(self):
+        parts = [
+            self.bounds[j] + c.sample_parameters() * (self.bounds[j + 1] - self.bounds[j])
+            for j, c in enumerate(self.curves)
+        ]
+        return np.unique(np.concatenate(parts))
+
+    def locate(self, points):
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        best_s = np.zeros(len(points))
+        best_d = np.full(len(points), np.inf)
+        for j, c in enumerate(self.curves):
+            t = c.locate(points)
+            d = np.linalg.norm(c.point(t) - points, axis=1)
+            better = d < best_d
+            best_d[better] = d[better]
+            best_s[better] = (self.bounds[j] + t * (self.bounds[j + 1] - self.bounds[j]))[better]
+        return best_s
+
+
+def as_curve(curve) -> Curve:
+    """A Curve as it is, or a PolylineCurve from an (n, 2) array-like."""
+    if isinstance(curve, Curve):
+        return curve
+    return PolylineCurve(np.asarray(curve, dtype=float))

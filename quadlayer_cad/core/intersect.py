@@ -1,0 +1,72 @@
+"""Where straight lines meet a curve: the station lines of paper §7 against Γ1 and Γ2."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .curve import Curve
+
+__all__ = ["intersect_lines"]
+
+_NEWTON_STEPS = 12
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+
+
+def intersect_lines(
+    curve: Curve, origins: np.ndarray, directions: np.ndarray, guess: np.ndarray, tolerance: float = 1e-12
+) -> tuple[np.ndarray, np.ndarray]:
+    """Parameters u (n,) where the lines X + t D meet ``curve``, and a success mask (n,).
+
+    origins, directions: (n, 2); guess: (n,) starting parameters (the closest
+    curve point to X is a good one). Newton's method on g(u) = D × (C(u) − X)
+    from the guess; lines it does not settle are scanned along the curve's
+    sample polyline for the crossing nearest to X, then refined by bisection.
+    A line that does not meet the curve at all gets ok = False.
+    """
+    origins = np.asarray(origins, dtype=float)
+    directions = np.asarray(directions, dtype=float)
+    directions = directions / np.linalg.norm(directions, axis=1)[:, None]
+    scale = tolerance * max(curve.length, 1e-300)
+    u = np.clip(np.asarray(guess, dtype=float).copy(), 0.0, 1.0)
+    for _ in range(_NEWTON_STEPS):
+        g = _cross(directions, curve.point(u) - origins)
+        dg = _cross(directions, curve.tangent(u))
+        step = np.where(np.abs(dg) > 1e-300, g / np.where(dg == 0, 1.0, dg), 0.0)
+        u = np.clip(u - step, 0.0, 1.0)
+    g = _cross(directions, curve.point(u) - origins)
+    ok = np.abs(g) <= scale * 10
+    bad = np.flatnonzero(~ok)
+    if len(bad):
+        grid = curve.sample_parameters()
+        polyline = curve.point(grid)
+        for i in bad:
+            found = _scan(curve, grid, polyline, origins[i], directions[i], scale)
+            if found is not None:
+                u[i], ok[i] = found, True
+    return u, ok
+
+
+def _scan(curve: Curve, grid, polyline, origin, direction, scale) -> float | None:
+    """The crossing of one line with the curve nearest to ``origin``, or None."""
+    g = direction[0] * (polyline[:, 1] - origin[1]) - direction[1] * (polyline[:, 0] - origin[0])
+    change = np.flatnonzero(np.sign(g[:-1]) * np.sign(g[1:]) <= 0)
+    if len(change) == 0:
+        return None
+    along = np.abs((polyline[change] - origin) @ direction)
+    k = change[np.argmin(along)]
+    lo, hi = grid[k], grid[k + 1]
+    g_lo = g[k]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        p = curve.point(np.array([mid]))[0]
+        g_mid = direction[0] * (p[1] - origin[1]) - direction[1] * (p[0] - origin[0])
+        if abs(g_mid) <= scale or hi - lo < 1e-16:
+            return mid
+        if np.sign(g_mid) == np.sign(g_lo):
+            lo, g_lo = mid, g_mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)

@@ -1,0 +1,95 @@
+"""Single-layer quads from axis stations (paper §7).
+
+At each station x_j on the chordal axis, the line through x_j normal to the
+axis meets Γ1 at N1j and Γ2 at N2j. Quad j joins stations j and j+1 and is stored counter-clockwise::
+
+    Γ1 left of the axis (axis runs left to right)
+
+    N1j ------- N1j+1        quad j = (N1j, N2j, N2j+1, N1j+1)
+     |            |
+    N2j ------- N2j+1        with Γ1 on the right the order is mirrored:
+                             (N1j, N1j+1, N2j+1, N2j)
+
+Node 2j is N1j and node 2j+1 is N2j. The end stations are the four corners
+exactly. Near each end the station lines turn smoothly from the axis normal to
+the direction of Π itself, so an oblique end cut still gives straight columns.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .curve import Curve
+from .intersect import intersect_lines
+
+__all__ = ["Columns", "station_columns", "strip_quads", "axis_width"]
+
+
+@dataclass(frozen=True)
+class Columns:
+    """Node parameters on each side per station: u1 (n,) on Γ1, u2 (n,) on Γ2."""
+
+    u1: np.ndarray
+    u2: np.ndarray
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.maximum(np.linalg.norm(v, axis=1), 1e-300)[:, None]
+
+
+def axis_width(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray) -> np.ndarray:
+    """Local width (n,) at axis parameters s (n,): distance to Γ1 plus distance to Γ2."""
+    x = axis.point(s)
+    d1 = np.linalg.norm(gamma1.point(gamma1.locate(x)) - x, axis=1)
+    d2 = np.linalg.norm(gamma2.point(gamma2.locate(x)) - x, axis=1)
+    return d1 + d2
+
+
+def station_directions(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray) -> np.ndarray:
+    """Unit directions (n, 2) of the station lines: the axis normal, turned towards Π near the ends."""
+    normal = _unit(axis.tangent(s) @ np.array([[0.0, 1.0], [-1.0, 0.0]]))
+    ends = np.array([0.0, 1.0])
+    pi = _unit(gamma1.point(ends) - gamma2.point(ends))  # Π1, Π2 directions, Γ2 -> Γ1
+    pi_length = np.linalg.norm(gamma1.point(ends) - gamma2.point(ends), axis=1)
+    along = s * axis.length
+    for k, distance in enumerate((along, axis.length - along)):
+        e = pi[k] * np.sign(normal[-k] @ pi[k] or 1.0)
+        weight = np.clip(1.0 - distance / pi_length[k], 0.0, 1.0)[:, None]
+        normal = _unit((1.0 - weight) * normal + weight * e)
+    return normal
+
+
+def station_columns(axis: Curve, gamma1: Curve, gamma2: Curve, stations: np.ndarray) -> Columns:
+    """Parameters of N1j on Γ1 and N2j on Γ2 for axis stations (n,), ascending, ends 0 and 1."""
+    x = axis.point(stations)
+    direction = station_directions(axis, gamma1, gamma2, stations)
+    columns = []
+    for gamma in (gamma1, gamma2):
+        guess = gamma.locate(x)
+        u, ok = intersect_lines(gamma, x, direction, guess)
+        reach = np.linalg.norm(gamma.point(u) - x, axis=1)
+        near = np.linalg.norm(gamma.point(guess) - x, axis=1)
+        ok &= reach <= 3.0 * near + 1e-12 * gamma.length
+        u = np.where(ok, u, guess)
+        u[0], u[-1] = 0.0, 1.0
+        columns.append(u)
+    return Columns(*columns)
+
+
+def gamma1_is_left(gamma1: Curve, gamma2: Curve) -> bool:
+    """Whether Γ1 lies to the left of the direction Π1 -> Π2 (the polygon Γ1, Π2, Γ2⁻¹, Π1 is clockwise)."""
+    s = np.linspace(0.0, 1.0, 65)
+    ring = np.concatenate([gamma1.point(s), gamma2.point(s)[::-1]])
+    area = 0.5 * np.sum(ring[:, 0] * np.roll(ring[:, 1], -1) - np.roll(ring[:, 0], -1) * ring[:, 1])
+    return bool(area < 0)
+
+
+def strip_quads(stations: int, gamma1_left: bool) -> np.ndarray:
+    """Quads (stations - 1, 4) int64, counter-clockwise, for nodes 2j = N1j, 2j+1 = N2j."""
+    j = np.arange(stations - 1, dtype=np.int64)
+    n1, n2, n2next, n1next = 2 * j, 2 * j + 1, 2 * j + 3, 2 * j + 2
+    if gamma1_left:
+        return np.column_stack([n1, n2, n2next, n1next])
+    return np.column_stack([n1, n1next, n2next, n2])

@@ -1,0 +1,121 @@
+"""Verdict quadrilateral quality metrics, vectorised over elements.
+
+Definitions follow the Verdict library (Sandia), for planar quads with corners
+P0..P3 counter-clockwise and edges e_i = P_{i+1} - P_i:
+
+- scaled Jacobian: min over corners of (e_{i-1} × e_i) / (|e_{i-1}| |e_i|);
+  1 for a rectangle, sin 60° = 0.866 for a 60° rhombus, < 0 when inverted;
+  0 for a degenerate (zero-length edge) quad.
+- aspect ratio: ½ h_max (|e0|+|e1|+|e2|+|e3|) / (|e0 × e1| + |e2 × e3|); 1 for a square.
+- skew: |X̂1 · X̂2| with principal axes X1 = P1+P2−P0−P3, X2 = P2+P3−P0−P1.
+- minimum / maximum interior angle in degrees (the maximum becomes 360 − max
+  when a corner's signed area is negative, as Verdict does).
+
+All functions take nodes (N, 2) and quads (M, 4) and return (M,) arrays.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "scaled_jacobian",
+    "aspect_ratio",
+    "skew",
+    "angles",
+    "quality_summary",
+    "signed_area",
+]
+
+_TINY = np.finfo(float).tiny
+
+
+def _edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Corner points (M, 4, 2) and edges e_i = P_{i+1} - P_i (M, 4, 2)."""
+    p = np.asarray(nodes, dtype=float)[np.asarray(quads)]
+    return p, np.roll(p, -1, axis=1) - p
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Scaled corner Jacobians (M, 4): (e_{i-1} × e_i) / (|e_{i-1}| |e_i|)."""
+    _, e = _edges(nodes, quads)
+    before = np.roll(e, 1, axis=1)
+    length = np.linalg.norm(e, axis=2)
+    denominator = np.roll(length, 1, axis=1) * length
+    with np.errstate(invalid="ignore", divide="ignore"):
+        j = _cross(before, e) / denominator
+    return np.where(denominator > _TINY, j, 0.0)
+
+
+def scaled_jacobian(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Verdict scaled Jacobian (M,), in [-1, 1]."""
+    return np.clip(corner_jacobians(nodes, quads).min(axis=1), -1.0, 1.0)
+
+
+def signed_area(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Signed area (M,) by the shoelace formula; > 0 for counter-clockwise quads."""
+    p, _ = _edges(nodes, quads)
+    return 0.5 * _cross(p, np.roll(p, -1, axis=1)).sum(axis=1)
+
+
+def aspect_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Verdict aspect ratio (M,); 1 for a square, large for slivers, inf if degenerate."""
+    _, e = _edges(nodes, quads)
+    length = np.linalg.norm(e, axis=2)
+    denominator = np.abs(_cross(e[:, 0], e[:, 1])) + np.abs(_cross(e[:, 2], e[:, 3]))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = 0.5 * length.max(axis=1) * length.sum(axis=1) / denominator
+    return np.where(denominator > _TINY, ratio, np.inf)
+
+
+def skew(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Verdict skew (M,): 0 for a rectangle, towards 1 as the quad shears."""
+    p, _ = _edges(nodes, quads)
+    x1 = p[:, 1] + p[:, 2] - p[:, 0] - p[:, 3]
+    x2 = p[:, 2] + p[:, 3] - p[:, 0] - p[:, 1]
+    n1, n2 = np.linalg.norm(x1, axis=1), np.linalg.norm(x2, axis=1)
+    ok = (n1 > _TINY) & (n2 > _TINY)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        value = np.abs(np.einsum("ij,ij->i", x1, x2)) / (n1 * n2)
+    return np.where(ok, value, 0.0)
+
+
+def angles(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Minimum and maximum interior angle in degrees, each (M,)."""
+    _, e = _edges(nodes, quads)
+    length = np.linalg.norm(e, axis=2)
+    nxt = np.roll(e, -1, axis=1)
+    denominator = length * np.roll(length, -1, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cosine = -np.einsum("mij,mij->mi", e, nxt) / denominator
+    corner = np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0)))
+    degenerate = (denominator <= _TINY).any(axis=1)
+    smallest = np.where(degenerate, 360.0, corner.min(axis=1))
+    largest = corner.max(axis=1)
+    folded = (_cross(e, nxt) < 0).any(axis=1)
+    largest = np.where(folded, 360.0 - largest, largest)
+    return smallest, np.where(degenerate, 0.0, largest)
+
+
+def quality_summary(nodes: np.ndarray, quads: np.ndarray) -> dict[str, float]:
+    """Summary statistics of all metrics, as plain floats."""
+    sj = scaled_jacobian(nodes, quads)
+    ar = aspect_ratio(nodes, quads)
+    sk = skew(nodes, quads)
+    lo, hi = angles(nodes, quads)
+    return {
+        "elements": int(len(quads)),
+        "min_scaled_jacobian": float(sj.min()),
+        "mean_scaled_jacobian": float(sj.mean()),
+        "inverted": int((sj <= 0).sum()),
+        "below_0.5": int((sj < 0.5).sum()),
+        "max_aspect_ratio": float(ar.max()),
+        "mean_aspect_ratio": float(ar.mean()),
+        "max_skew": float(sk.max()),
+        "min_angle": float(lo.min()),
+        "max_angle": float(hi.max()),
+    }

@@ -1,0 +1,151 @@
+"""Smoothing with boundary nodes sliding on their curves.
+
+Each movable boundary node has a curve and a parameter u on it. A sweep visits
+the nodes colour by colour (nodes of one colour share no element, so they move
+at once, vectorised). A node tries a few positions along its curve: fractions
+of the gaps to its neighbours on that curve and the midpoint between them
+(Laplacian smoothing in parameter space). It takes the candidate that most
+raises the smallest scaled Jacobian of the elements around it, and stays put if
+none raises it. Quality therefore never drops, inverted elements are pulled out
+first (they have the lowest Jacobian), and every node stays exactly on its
+curve because its position is always ``curve.point(u)``.
+
+:func:`untangle` first restores the order of the nodes along each curve:
+station lines that cross before reaching a tightly curved side put nodes out of
+order (paper Fig. 8).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .curve import Curve
+from .quality import scaled_jacobian
+
+__all__ = ["untangle", "slide_boundary_nodes", "node_elements"]
+
+_STEPS = np.array([-0.4, -0.2, -0.08, 0.08, 0.2, 0.4])
+
+
+def untangle(u: np.ndarray) -> np.ndarray:
+    """Parameters (n,) in ascending order with no two equal; ends kept.
+
+    Sorting swaps back nodes whose station lines crossed; runs of equal values
+    are spread evenly towards the next distinct value.
+    """
+    u = np.sort(np.asarray(u, dtype=float))
+    if np.all(np.diff(u) > 0):
+        return u
+    n = len(u)
+    index = np.arange(n)
+    start = np.concatenate([[True], np.diff(u) > 0])
+    run_start = np.maximum.accumulate(np.where(start, index, 0))
+    nxt = np.concatenate([np.flatnonzero(start)[1:], [n - 1]])
+    run_end = nxt[np.cumsum(start) - 1]
+    span = np.maximum(run_end - run_start, 1)
+    value = u[run_start] + (u[run_end] - u[run_start]) * (index - run_start) / span
+    value[-1] = u[-1]
+    return value
+
+
+def node_elements(quads: np.ndarray, n_nodes: int) -> np.ndarray:
+    """Elements around each node, padded with -1: (n_nodes, max valence) int64."""
+    flat = quads.ravel()
+    element = np.repeat(np.arange(len(quads)), quads.shape[1])
+    order = np.argsort(flat, kind="stable")
+    flat, element = flat[order], element[order]
+    counts = np.bincount(flat, minlength=n_nodes)
+    width = max(int(counts.max(initial=1)), 1)
+    slot = np.arange(len(flat)) - np.repeat(np.cumsum(counts) - counts, counts)
+    table = np.full((n_nodes, width), -1, dtype=np.int64)
+    table[flat, slot] = element
+    return table
+
+
+def _neighbour_gaps(node_curve: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Parameter gaps (N,) to the previous and next node on the same curve (0 at the ends)."""
+    order = np.lexsort((u, node_curve))
+    same = node_curve[order][1:] == node_curve[order][:-1]
+    gap = np.where(same, np.diff(u[order]), 0.0)
+    back = np.empty_like(u)
+    ahead = np.empty_like(u)
+    back[order] = np.concatenate([[0.0], gap])
+    ahead[order] = np.concatenate([gap, [0.0]])
+    return back, ahead
+
+
+def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
+    """Smallest scaled Jacobian of the elements around nodes ``ids`` placed at ``positions``."""
+    elements = around[ids]
+    valid = elements >= 0
+    quad = quads[np.where(valid, elements, 0)]  # (k, v, 4)
+    corner = nodes[quad]
+    moved = quad == ids[:, None, None]
+    corner = np.where(moved[..., None], positions[:, None, None, :], corner)
+    k, v = elements.shape
+    flat = corner.reshape(k * v * 4, 2)
+    sj = scaled_jacobian(flat, np.arange(k * v * 4).reshape(k * v, 4)).reshape(k, v)
+    return np.where(valid, sj, np.inf).min(axis=1)
+
+
+def slide_boundary_nodes(
+    nodes: np.ndarray,
+    quads: np.ndarray,
+    curves: list[Curve],
+    node_curve: np.ndarray,
+    node_parameter: np.ndarray,
+    movable: np.ndarray,
+    colours: np.ndarray,
+    sweeps: int = 30,
+    target: float = 0.95,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Improve the mesh by sliding boundary nodes along their curves.
+
+    nodes (N, 2), quads (M, 4), node_curve (N,) index into ``curves``,
+    node_parameter (N,), movable (N,) bool, colours (N,) int: nodes of one colour
+    must share no element. Nodes whose surrounding elements all reach ``target``
+    are left alone. Returns the new nodes (N, 2) and parameters (N,).
+    """
+    nodes = np.array(nodes, dtype=float)
+    u = np.array(node_parameter, dtype=float)
+    around = node_elements(quads, len(nodes))
+    for _ in range(sweeps):
+        moved_any = False
+        for colour in np.unique(colours[movable]):
+            ids = np.flatnonzero(movable & (colours == colour))
+            current = _local_quality(nodes, quads, around, ids, nodes[ids])
+            ids, current = ids[current < target], current[current < target]
+            if len(ids) == 0:
+                continue
+            back, ahead = _neighbour_gaps(node_curve, u)
+            candidates = np.concatenate(
+                [
+                    u[ids, None] + np.where(_STEPS < 0, back[ids, None], ahead[ids, None]) * _STEPS[None, :],
+                    (u[ids] + 0.5 * (ahead[ids] - back[ids]))[:, None],
+                ],
+                axis=1,
+            )
+            best_u, best_q = u[ids].copy(), current.copy()
+            for c in range(candidates.shape[1]):
+                trial_u = np.clip(candidates[:, c], 0.0, 1.0)
+                trial_x = _positions(curves, node_curve[ids], trial_u)
+                q = _local_quality(nodes, quads, around, ids, trial_x)
+                better = q > best_q + 1e-12
+                best_u[better], best_q[better] = trial_u[better], q[better]
+            changed = best_u != u[ids]
+            if changed.any():
+                moved_any = True
+                ids, best_u = ids[changed], best_u[changed]
+                u[ids] = best_u
+                nodes[ids] = _positions(curves, node_curve[ids], best_u)
+        if not moved_any:
+            break
+    return nodes, u
+
+
+def _positions(curves: list[Curve], node_curve: np.ndarray, u: np.ndarray) -> np.ndarray:
+    out = np.empty((len(u), 2))
+    for k in np.unique(node_curve):
+        mask = node_curve == k
+        out[mask] = curves[k].point(u[mask])
+    return out

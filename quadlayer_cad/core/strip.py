@@ -1,0 +1,179 @@
+"""The single-layer Quad-Layer pipeline on two side curves (paper §4, steps 1–5 and smoothing).
+
+:func:`mesh_strip` takes Γ1 and Γ2 (arrays or Curves, both running from the Π1
+end to the Π2 end). :func:`mesh_sides` takes a :class:`StripSides`, which also
+says which boundary edge each piece of Γ1 and Γ2 is — the CAD adapter builds one
+from a face so that every node is tied back to its CAD edge.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import GeometryError, InvertedElementError, SizeFieldError
+from .bubbles import BubbleSettings, initial_guess, pack_bubbles
+from .chordal import chordal_axis
+from .curve import Curve, CurveChain, as_curve
+from .mesh import QuadMesh
+from .quads import axis_width, gamma1_is_left, station_columns, strip_quads
+from .quality import scaled_jacobian
+from .sizing import SizeLike, as_size_field
+from .smoothing import slide_boundary_nodes, untangle
+
+__all__ = ["StripSides", "mesh_strip", "mesh_sides", "DEFAULT_MAX_ELEMENTS"]
+
+DEFAULT_MAX_ELEMENTS = 2_000_000
+"""Element cap: a size field asking for more raises SizeFieldError instead of running for hours."""
+
+
+@dataclass(frozen=True)
+class StripSides:
+    """Γ1 and Γ2 (both from Π1 to Π2) and the boundary edges they are made of.
+
+    gamma1_edges[k] is the edge index of member k of Γ1 (a CurveChain), or of Γ1
+    itself; likewise gamma2_edges. pi1_edge, pi2_edge: edge indices of the ends.
+    edge_names[i] names edge i.
+    """
+
+    gamma1: Curve
+    gamma2: Curve
+    gamma1_edges: tuple[int, ...]
+    gamma2_edges: tuple[int, ...]
+    pi1_edge: int
+    pi2_edge: int
+    edge_names: tuple[str, ...]
+    face_name: str = "FACE"
+
+    @classmethod
+    def from_curves(cls, gamma1, gamma2, face_name: str = "FACE") -> "StripSides":
+        """Sides with edges named GAMMA1_k, GAMMA2_k (one per chain member), PI1, PI2."""
+        g1, g2 = as_curve(gamma1), as_curve(gamma2)
+        m1 = len(g1.curves) if isinstance(g1, CurveChain) else 1
+        m2 = len(g2.curves) if isinstance(g2, CurveChain) else 1
+        names = tuple(f"GAMMA1_{k}" for k in range(m1)) + tuple(f"GAMMA2_{k}" for k in range(m2)) + ("PI1", "PI2")
+        return cls(g1, g2, tuple(range(m1)), tuple(range(m1, m1 + m2)), m1 + m2, m1 + m2 + 1, names, face_name)
+
+
+def _edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
+    """Edge index (n,), native parameter (n,) and, per member, a mask (n,) of the nodes on it."""
+    if isinstance(gamma, CurveChain):
+        member, _ = gamma.member(s)
+        tol = 1e-12
+        masks = [(s >= gamma.bounds[k] - tol) & (s <= gamma.bounds[k + 1] + tol) for k in range(len(gamma.curves))]
+        return np.asarray(edges)[member], gamma.native_parameter(s), masks
+    return np.full(len(s), edges[0]), gamma.native_parameter(s), [np.ones(len(s), bool)]
+
+
+def _check_sides(sides: StripSides) -> None:
+    ends = np.array([0.0, 1.0])
+    p1, p2 = sides.gamma1.point(ends), sides.gamma2.point(ends)
+    scale = max(sides.gamma1.length, sides.gamma2.length)
+    for k, name in enumerate(("Π1", "Π2")):
+        if np.linalg.norm(p1[k] - p2[k]) <= 1e-9 * scale:
+            raise GeometryError(
+                f"the end {name} has zero length: Γ1 and Γ2 meet at ({p1[k][0]:.6g}, {p1[k][1]:.6g}); "
+                "expected two long sides joined by two short ends"
+            )
+
+
+def mesh_sides(
+    sides: StripSides,
+    size: SizeLike,
+    *,
+    fraction: float = 0.25,
+    max_elements: int = DEFAULT_MAX_ELEMENTS,
+    smooth: bool = True,
+    settings: BubbleSettings = BubbleSettings(),
+) -> QuadMesh:
+    """Single-layer Quad-Layer mesh of the strip described by ``sides``."""
+    field = as_size_field(size)
+    _check_sides(sides)
+    g1, g2 = sides.gamma1, sides.gamma2
+    chordal = chordal_axis(g1, g2, fraction, settings)
+    axis = chordal.curve
+    grid = np.unique(np.concatenate([axis.sample_parameters(), np.linspace(0.0, 1.0, 513)]))
+    width = axis_width(axis, g1, g2, grid)
+
+    def diameter(s: np.ndarray) -> np.ndarray:
+        return field.checked_lengths(axis.point(s), np.interp(s, grid, width))
+
+    try:
+        initial_guess(axis, diameter, max_bubbles=max_elements + 1)
+    except SizeFieldError as exc:
+        if "cap" not in str(exc):
+            raise
+        raise SizeFieldError(
+            f"the size field asks for more than max_elements={max_elements} elements along an axis of length "
+            f"{axis.length:.6g}; use a larger size or raise max_elements"
+        ) from None
+    stations = pack_bubbles(axis, diameter, settings, periodic=False)
+    columns = station_columns(axis, g1, g2, stations.s)
+    u1, u2 = untangle(columns.u1), untangle(columns.u2)
+    n = len(u1)
+    left = gamma1_is_left(g1, g2)
+    quads = strip_quads(n, left)
+    nodes = np.empty((2 * n, 2))
+    nodes[0::2], nodes[1::2] = g1.point(u1), g2.point(u2)
+    node_curve = np.tile([0, 1], n)
+    u = np.empty(2 * n)
+    u[0::2], u[1::2] = u1, u2
+    if smooth:
+        movable = np.ones(2 * n, bool)
+        movable[[0, 1, -2, -1]] = False
+        colours = node_curve * 2 + (np.arange(2 * n) // 2) % 2
+        nodes, u = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
+    sj = scaled_jacobian(nodes, quads)
+    if np.any(sj <= 0):
+        m = int(np.argmin(sj))
+        centre = nodes[quads[m]].mean(axis=0)
+        raise InvertedElementError(
+            f"{int((sj <= 0).sum())} element(s) stay inverted after smoothing, the worst near "
+            f"({centre[0]:.6g}, {centre[1]:.6g}) with scaled Jacobian {sj[m]:.3g}; the requested element length "
+            "is too short for the curvature there: use a larger size"
+        )
+    return _tagged_mesh(sides, nodes, quads, u, chordal, stations.points)
+
+
+def _tagged_mesh(sides: StripSides, nodes, quads, u, chordal, stations) -> QuadMesh:
+    n = len(nodes) // 2
+    node_edge = np.empty(2 * n, np.int64)
+    node_parameter = np.empty(2 * n)
+    node_sets: dict[str, np.ndarray] = {}
+    rows = {"GAMMA1": np.arange(0, 2 * n, 2), "GAMMA2": np.arange(1, 2 * n, 2)}
+    for (side, ids), gamma, edges in zip(rows.items(), (sides.gamma1, sides.gamma2), (sides.gamma1_edges, sides.gamma2_edges)):
+        e, p, masks = _edge_tags(gamma, edges, u[ids])
+        node_edge[ids], node_parameter[ids] = e, p
+        node_sets[side] = ids
+        for edge, mask in zip(edges, masks):
+            node_sets[sides.edge_names[edge]] = ids[mask]
+    node_sets["PI1"] = np.array([0, 1])
+    node_sets["PI2"] = np.array([2 * n - 2, 2 * n - 1])
+    node_sets[sides.edge_names[sides.pi1_edge]] = node_sets["PI1"]
+    node_sets[sides.edge_names[sides.pi2_edge]] = node_sets["PI2"]
+    return QuadMesh(
+        nodes=nodes,
+        quads=quads,
+        node_edge=node_edge,
+        node_parameter=node_parameter,
+        element_face=np.zeros(len(quads), np.int64),
+        edge_names=sides.edge_names,
+        face_names=(sides.face_name,),
+        node_sets=node_sets,
+        axis=chordal.curve.polyline(),
+        stations=stations,
+        boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
+    )
+
+
+def mesh_strip(gamma1, gamma2, size: SizeLike, **options) -> QuadMesh:
+    """Single-layer mesh of the strip between two side curves.
+
+    gamma1, gamma2: (n, 2) polylines or :class:`Curve` objects, both running
+    from the Π1 end to the Π2 end; Π1 and Π2 are the straight segments joining
+    their starts and their ends. ``size`` is the element length d(x): a number,
+    a :class:`~quadlayer_cad.core.sizing.SizeField` or a callable on (n, 2) points.
+    Options: see :func:`mesh_sides`.
+    """
+    return mesh_sides(StripSides.from_curves(gamma1, gamma2), size, **options)
