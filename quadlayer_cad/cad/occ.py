@@ -61,7 +61,7 @@ class OccEdgeCurve(BSplineCurve):
         )
 
     def native_parameter(self, s):
-        u = super().native_parameter(s)
+        u = self.spline_parameter(s)
         if self._same_parameter:
             return u
         from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve

@@ -95,11 +95,15 @@ class BSplineCurve(Curve):
     def _clip_u(self, u: np.ndarray) -> np.ndarray:
         return np.clip(u, *self.u_range)
 
-    def native_parameter(self, s):
+    def spline_parameter(self, s: np.ndarray) -> np.ndarray:
+        """The B-spline's own parameter u (n,) at arc-length parameters s (n,)."""
         return self._clip_u(self._u_of_s(np.clip(_as_parameters(s), 0.0, 1.0)))
 
+    def native_parameter(self, s):
+        return self.spline_parameter(s)
+
     def point(self, s):
-        return self._point_u(self.native_parameter(s))
+        return self._point_u(self.spline_parameter(s))
 
     def tangent(self, s):
         s = np.clip(_as_parameters(s), 0.0, 1.0)

@@ -93,11 +93,14 @@ class QuadMesh:
         """Summary: min/mean scaled Jacobian, inverted count, max aspect ratio, skew, angles."""
         return quality_summary(self.nodes, self.quads)
 
-    def write(self, path: str | PathLike, file_format: str | None = None) -> None:
-        """Write the mesh (.inp, .msh, .vtu, ... by extension) atomically; needs the ``io`` extra."""
+    def write(self, path: str | PathLike, file_format: str | None = None, element_type: str | None = None) -> None:
+        """Write the mesh (.inp, .msh, .vtu by extension) atomically; needs the ``io`` extra.
+
+        ``element_type`` names the Abaqus element (default CPS4; CPE4, CAX4, ...).
+        """
         from ..io.export import write_mesh
 
-        write_mesh(self, path, file_format)
+        write_mesh(self, path, file_format, element_type)
 
     def plot(self, path: str | PathLike, *, axis: bool = True, bubbles: bool = False, colour_by_quality: bool = True) -> None:
         """Draw the mesh to a PNG (optionally the chordal axis and bubbles); needs the ``plot`` extra."""

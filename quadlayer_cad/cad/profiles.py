@@ -1,0 +1,98 @@
+"""build123d helpers that make narrow profile faces: the shapes of models/.
+
+- :func:`offset_strip`: a strip of varying thickness around a smooth centerline
+  (tire sections, seals, coatings); the long sides are exact B-spline edges.
+- :func:`bent_strip`: a sheet of constant thickness bent along a polyline with
+  filleted bends (roll-formed and press-braked profiles, hems); the long sides
+  are lines and concentric arcs, so the inner and outer sides of every bend
+  have different lengths, as in a real part.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from ..errors import GeometryError
+
+__all__ = ["offset_strip", "bent_strip"]
+
+
+def _bd():
+    import build123d
+
+    return build123d
+
+
+def offset_strip(centerline: np.ndarray, thickness: Callable[[np.ndarray], np.ndarray], samples: int = 80):
+    """A build123d Face around ``centerline`` (n, 2) with thickness ``thickness(t)``, t in [0, 1].
+
+    The centerline is interpolated by a cubic spline; each side is a build123d
+    Spline through ``samples`` points offset by ±thickness/2 along the normal.
+    """
+    from scipy.interpolate import make_interp_spline
+
+    bd = _bd()
+    centerline = np.asarray(centerline, dtype=float)
+    chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(centerline, axis=0), axis=1))])
+    spline = make_interp_spline(chord / chord[-1], centerline, k=3)
+    t = np.linspace(0.0, 1.0, samples)
+    c, d = spline(t), spline.derivative()(t)
+    normal = np.column_stack([-d[:, 1], d[:, 0]]) / np.linalg.norm(d, axis=1)[:, None]
+    h = np.asarray(thickness(t), dtype=float) / 2
+    left, right = c + h[:, None] * normal, c - h[:, None] * normal
+    side1 = bd.Spline(*[tuple(p) for p in left])
+    side2 = bd.Spline(*[tuple(p) for p in right])
+    end1 = bd.Line(tuple(right[0]), tuple(left[0]))
+    end2 = bd.Line(tuple(left[-1]), tuple(right[-1]))
+    return bd.Face(bd.Wire([end1, side1, end2, side2]))
+
+
+def _bent_side(points: np.ndarray, radius: float, offset: float) -> list:
+    """Edges of the curve at signed distance ``offset`` (left > 0) from a filleted polyline."""
+    bd = _bd()
+    edges = []
+    start = points[0] + offset * _left(points[1] - points[0])
+    for k in range(1, len(points) - 1):
+        a = _unit(points[k] - points[k - 1])
+        b = _unit(points[k + 1] - points[k])
+        turn = np.arctan2(a[0] * b[1] - a[1] * b[0], a @ b)
+        sign = np.sign(turn)
+        cut = radius * np.tan(abs(turn) / 2)
+        into, out = points[k] - a * cut, points[k] + b * cut
+        centre = into + sign * radius * _left(a)
+        r = radius - sign * offset
+        if r <= 0:
+            raise GeometryError(f"bend {k} is tighter than the sheet: radius {radius} with offset {offset}")
+        p_in, p_out = into + offset * _left(a), out + offset * _left(b)
+        mid = centre + r * _unit(points[k] - centre)
+        edges.append(bd.Line(tuple(start), tuple(p_in)))
+        edges.append(bd.ThreePointArc(tuple(p_in), tuple(mid), tuple(p_out)))
+        start = p_out
+    edges.append(bd.Line(tuple(start), tuple(points[-1] + offset * _left(points[-1] - points[-2]))))
+    return edges
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v)
+
+
+def _left(v: np.ndarray) -> np.ndarray:
+    u = _unit(v)
+    return np.array([-u[1], u[0]])
+
+
+def bent_strip(points: np.ndarray, bend_radius: float, thickness: float):
+    """A build123d Face: a sheet of ``thickness`` bent along polyline ``points`` (n, 2).
+
+    ``bend_radius`` is the radius of the centerline at every bend; the inner
+    radius is bend_radius - thickness / 2.
+    """
+    bd = _bd()
+    points = np.asarray(points, dtype=float)
+    side1 = _bent_side(points, bend_radius, thickness / 2)
+    side2 = _bent_side(points, bend_radius, -thickness / 2)
+    end1 = bd.Line(side2[0] @ 0, side1[0] @ 0)
+    end2 = bd.Line(side1[-1] @ 1, side2[-1] @ 1)
+    return bd.Face(bd.Wire([end1, *side1, end2, *reversed(side2)]))

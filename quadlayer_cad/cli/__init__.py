@@ -1,0 +1,1 @@
+"""The ``quadlayer`` command line: one module per subcommand."""

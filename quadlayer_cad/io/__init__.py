@@ -1,0 +1,1 @@
+"""Mesh export (meshio) and pictures (matplotlib)."""
