@@ -50,7 +50,7 @@ class BubbleSettings:
     spring: float = 1.0  #: k of the cubic spring
     mass: float = 1.0  #: m
     damping: float = 2.5  #: c
-    time_step: float = 0.25
+    time_step: float = 0.5
     integrator: Integrator = Integrator.EULER
     max_iterations: int = 200
     force_tolerance: float = 2e-3  #: stop when max |f| / k is below this ...
@@ -191,24 +191,39 @@ class _Packer:
         return self._wrap(s + ds), v
 
     def control_population(self, s: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
-        """Add or remove bubbles so that the gap count matches Σ w; returns the change."""
+        """Add or remove bubbles so that the gap count matches Σ w.
+
+        Returns the new (s, v) and how many bubbles were added or removed.
+        """
         _, _, _, w = self.gaps(s)
         change = int(round(w.sum())) - len(w)
         change = max(change, 1 - len(w))
+        if change == 0 and len(s) > 2 and w.max() > 1.5 and w.min() < 1.0:
+            # a gap beyond the force's reach beside crowded bubbles: move one bubble into it
+            s, v = self._insert(s, v, w, 1)
+            return self._remove(s, v, self.gaps(s)[3], 1) + (2,)
         if change > 0:
-            widest = np.argsort(w)[::-1][:change]
-            upper = s[(widest + 1) % len(s)] + (1.0 if self.periodic else 0.0) * ((widest + 1) >= len(s))
-            new = self._wrap(0.5 * (s[widest] + upper))
-            order = np.argsort(np.concatenate([s, new]), kind="stable")
-            return np.concatenate([s, new])[order], np.concatenate([v, np.zeros(change)])[order], change
+            return self._insert(s, v, w, change) + (change,)
         if change < 0:
-            crowding = w + np.roll(w, 1) if self.periodic else np.concatenate([[np.inf], w[1:] + w[:-1], [np.inf]])
-            crowding[0] = np.inf
-            drop = np.argsort(crowding)[: -change]
-            keep = np.ones(len(s), bool)
-            keep[drop] = False
-            return s[keep], v[keep], change
+            return self._remove(s, v, w, -change) + (-change,)
         return s, v, 0
+
+    def _insert(self, s, v, w, count):
+        """Add ``count`` bubbles in the middle of the widest gaps."""
+        widest = np.argsort(w)[::-1][:count]
+        upper = s[(widest + 1) % len(s)] + (1.0 if self.periodic else 0.0) * ((widest + 1) >= len(s))
+        new = self._wrap(0.5 * (s[widest] + upper))
+        order = np.argsort(np.concatenate([s, new]), kind="stable")
+        return np.concatenate([s, new])[order], np.concatenate([v, np.zeros(len(new))])[order]
+
+    def _remove(self, s, v, w, count):
+        """Remove ``count`` free bubbles where neighbours overlap most."""
+        crowding = w + np.roll(w, 1) if self.periodic else np.concatenate([[np.inf], w[1:] + w[:-1], [np.inf]])
+        crowding[0] = np.inf
+        drop = np.argsort(crowding)[:count]
+        keep = np.ones(len(s), bool)
+        keep[drop] = False
+        return s[keep], v[keep]
 
 
 def pack_bubbles(
@@ -216,32 +231,39 @@ def pack_bubbles(
     diameter: DiameterFunction,
     settings: BubbleSettings = BubbleSettings(),
     periodic: bool | None = None,
+    initial: np.ndarray | None = None,
 ) -> BubblePacking:
     """Pack bubbles of diameters ``diameter(s)`` on ``curve`` and let them settle.
 
-    Returns the settled :class:`BubblePacking`; at least two bubbles (the ends)
+    ``initial`` (n,) ascending parameters replace the equidistributed start
+    (population control then fixes a wrong count). Returns the settled :class:`BubblePacking`; at least two bubbles (the ends)
     on an open curve. Raises :class:`SizeFieldError` for d <= 0, NaN or inf, or
     when more than ``settings.max_bubbles`` bubbles would be needed.
     """
     periodic = curve.closed if periodic is None else periodic
-    s = initial_guess(curve, diameter, settings.max_bubbles)
-    if periodic:
+    if initial is None:
+        s = initial_guess(curve, diameter, settings.max_bubbles)
+    else:
+        s = np.unique(np.clip(np.asarray(initial, dtype=float), 0.0, 1.0))
+        if not periodic:
+            s = np.unique(np.concatenate([[0.0], s, [1.0]]))
+    if periodic and s[-1] >= 1.0:
         s = s[:-1]
     packer = _Packer(curve, diameter, settings, periodic)
     v = np.zeros_like(s)
     tol_f = settings.force_tolerance * settings.spring
     converged = False
     iteration = 0
-    last_change = 0
     while iteration < settings.max_iterations:
         iteration += 1
         s, v, f = packer.advance(s, v)
-        if iteration % settings.population_every == 0:
-            s, v, last_change = packer.control_population(s, v)
+        settled = np.max(np.abs(f), initial=0.0) < tol_f and np.max(np.abs(v), initial=0.0) < settings.velocity_tolerance
+        if settled or iteration % settings.population_every == 0:
+            s, v, change = packer.control_population(s, v)
             if len(s) > settings.max_bubbles:
                 raise SizeFieldError(f"bubble packing needs more than {settings.max_bubbles} bubbles")
-        if last_change == 0 and np.max(np.abs(f), initial=0.0) < tol_f and np.max(np.abs(v), initial=0.0) < settings.velocity_tolerance:
-            converged = True
-            break
+            if settled and change == 0:
+                converged = True
+                break
     points = curve.point(s)
     return BubblePacking(s, points, _checked_diameters(diameter, s), iteration, converged)

@@ -112,6 +112,7 @@ def chordal_axis(
     """
     if not 0.1 - 1e-12 <= fraction <= 1 / 3 + 1e-12:
         raise ValueError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
+    triangulate_strip(gamma1.polyline(), gamma2.polyline())  # raises if the boundary crosses itself
     packings = []
     for curve, other in ((gamma1, gamma2), (gamma2, gamma1)):
         grid, width = local_width(curve, other)

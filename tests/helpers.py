@@ -1,0 +1,147 @@
+"""Checks shared by the tests: conformity, nodes on CAD edges, element lengths, model loading."""
+
+from __future__ import annotations
+
+import runpy
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+MODEL_NAMES = ("tire", "hat", "wavy")
+
+
+@lru_cache(maxsize=None)
+def load_model(name: str) -> dict:
+    """The namespace of models/<name>.py (face, MIN_WIDTH, SIZE, model)."""
+    return runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="model_under_test")
+
+
+def edge_use(quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unique undirected edges (E, 2) of quads (M, 4) and how many quads use each (E,)."""
+    edges = np.concatenate([quads[:, [i, (i + 1) % 4]] for i in range(4)])
+    unique, counts = np.unique(np.sort(edges, axis=1), axis=0, return_counts=True)
+    return unique, counts
+
+
+def assert_conforming(mesh) -> None:
+    """Each interior edge in exactly two quads; boundary edges form one closed loop of boundary nodes."""
+    edges, counts = edge_use(mesh.quads)
+    assert counts.max() <= 2, "an edge is shared by more than two quads"
+    boundary = edges[counts == 1]
+    assert np.all(mesh.node_edge[boundary] >= 0), "a boundary edge has a node that is not on the boundary"
+    degree = np.bincount(boundary.ravel(), minlength=len(mesh.nodes))
+    on_loop = degree > 0
+    assert np.all(degree[on_loop] == 2), "the boundary edges do not form a simple loop"
+    used = np.unique(mesh.quads)
+    assert len(used) == len(mesh.nodes), "some nodes belong to no quad"
+    rounded = np.round(mesh.nodes / (np.ptp(mesh.nodes) + 1e-300), 12)
+    assert len(np.unique(rounded, axis=0)) == len(mesh.nodes), "two nodes coincide"
+
+
+def assert_counter_clockwise(mesh) -> None:
+    from quadlayer_cad.core.quality import signed_area
+
+    assert np.all(signed_area(mesh.nodes, mesh.quads) > 0)
+
+
+def widthwise_edge_midpoints(mesh) -> tuple[np.ndarray, np.ndarray]:
+    """For each quad, the midpoints (M, 2) of its two edges that join Γ1 to Γ2."""
+    side = np.full(len(mesh.nodes), -1)
+    side[mesh.node_sets["GAMMA1"]] = 1
+    side[mesh.node_sets["GAMMA2"]] = 2
+    mids = []
+    for i in range(4):
+        a, b = mesh.quads[:, i], mesh.quads[:, (i + 1) % 4]
+        cross = side[a] != side[b]
+        mids.append((cross, 0.5 * (mesh.nodes[a] + mesh.nodes[b])))
+    first = np.zeros((len(mesh.quads), 2))
+    second = np.zeros((len(mesh.quads), 2))
+    found = np.zeros(len(mesh.quads), int)
+    for cross, mid in mids:
+        take_first = cross & (found == 0)
+        take_second = cross & (found == 1)
+        first[take_first] = mid[take_first]
+        second[take_second] = mid[take_second]
+        found += cross
+    assert np.all(found == 2), "every single-layer quad has exactly two widthwise edges"
+    return first, second
+
+
+def element_lengths(mesh) -> np.ndarray:
+    """Element length along the axis (M,): distance between the midpoints of the widthwise edges."""
+    a, b = widthwise_edge_midpoints(mesh)
+    return np.linalg.norm(b - a, axis=1)
+
+
+def cad_edge_distances(mesh, face) -> np.ndarray:
+    """Distance (N,) from every boundary node to the CAD edge it is tagged with, by OCC."""
+    import quadlayer_cad as ql
+    from quadlayer_cad.cad.occ import vertex_distance
+
+    edges = ql.face_edges(face)
+    out = np.full(len(mesh.nodes), np.nan)
+    for k, edge in enumerate(edges):
+        ids = np.flatnonzero(mesh.node_edge == k)
+        if len(ids):
+            out[ids] = vertex_distance(edge, mesh.nodes[ids], _face_z(face))
+    for k, edge in enumerate(edges):  # corners: also on the end edges
+        name = mesh.edge_names[k]
+        ids = mesh.node_sets[name]
+        d = vertex_distance(edge, mesh.nodes[ids], _face_z(face))
+        out[ids] = np.fmax(np.nan_to_num(out[ids], nan=0.0), d)
+    return out
+
+
+def _face_z(face) -> float:
+    from quadlayer_cad.cad.face import to_topods_face
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+
+    return BRepAdaptor_Surface(to_topods_face(face)).Plane().Location().Z()
+
+
+def model_size(face) -> float:
+    """The diagonal of the face's bounding box."""
+    from quadlayer_cad.cad.face import to_topods_face
+    from OCP.Bnd import Bnd_Box
+    from OCP.BRepBndLib import BRepBndLib
+
+    box = Bnd_Box()
+    BRepBndLib.Add_s(to_topods_face(face), box)
+    x0, y0, z0, x1, y1, z1 = box.Get()
+    return float(np.hypot(x1 - x0, y1 - y0))
+
+
+def exact_face_area(face) -> float:
+    """Face area by BRepGProp with a precision target (build123d's Face.area can be off on B-splines)."""
+    from quadlayer_cad.cad.face import to_topods_face
+    from OCP.BRepGProp import BRepGProp
+    from OCP.GProp import GProp_GProps
+
+    props = GProp_GProps()
+    BRepGProp.SurfaceProperties_s(to_topods_face(face), props, 1e-9)
+    return props.Mass()
+
+
+def mesh_area(mesh) -> float:
+    from quadlayer_cad.core.quality import signed_area
+
+    return float(signed_area(mesh.nodes, mesh.quads).sum())
+
+
+def straight_strip(length: float = 20.0, width: float = 1.0, n: int = 50) -> tuple[np.ndarray, np.ndarray]:
+    """Γ1 (top) and Γ2 (bottom) of a straight strip as polylines (n, 2)."""
+    x = np.linspace(0.0, length, n)
+    return np.column_stack([x, np.full(n, width)]), np.column_stack([x, np.zeros(n)])
+
+
+def sine_strip(length: float = 40.0, width: float = 1.0, amplitude: float = 3.0, wavelength: float = 20.0, n: int = 400):
+    """Γ1 and Γ2 offset ±width/2 from a sine centerline, as B-spline curves."""
+    from quadlayer_cad.core.bspline import BSplineCurve
+
+    x = np.linspace(0.0, length, n)
+    c = np.column_stack([x, amplitude * np.sin(2 * np.pi * x / wavelength)])
+    d = np.column_stack([np.ones(n), amplitude * 2 * np.pi / wavelength * np.cos(2 * np.pi * x / wavelength)])
+    normal = np.column_stack([-d[:, 1], d[:, 0]]) / np.linalg.norm(d, axis=1)[:, None]
+    return BSplineCurve.interpolate(c + width / 2 * normal), BSplineCurve.interpolate(c - width / 2 * normal)

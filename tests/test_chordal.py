@@ -1,0 +1,59 @@
+import numpy as np
+import pytest
+
+from quadlayer_cad import BSplineCurve, GeometryError, NotNarrowError, PolylineCurve
+from quadlayer_cad.core.chordal import chordal_axis, triangulate_strip
+from helpers import straight_strip
+
+
+def test_axis_of_a_straight_strip_is_its_midline():
+    g1, g2 = straight_strip(20.0, 1.0)
+    axis = chordal_axis(PolylineCurve(g1), PolylineCurve(g2))
+    p = axis.curve.point(np.linspace(0, 1, 50))
+    np.testing.assert_allclose(p[:, 1], 0.5, atol=1e-9)
+    np.testing.assert_allclose(axis.curve.point(np.array([0.0, 1.0])), [[0, 0.5], [20, 0.5]], atol=1e-9)
+
+
+def test_axis_includes_the_end_pieces_and_chords_are_ordered():
+    g1, g2 = straight_strip(10.0, 1.0)
+    axis = chordal_axis(PolylineCurve(g1), PolylineCurve(g2))
+    n1 = len(axis.boundary1.s)
+    first, last = axis.chords[0], axis.chords[-1]
+    assert list(first) == [0, n1] and list(last) == [n1 - 1, len(axis.vertices) - 1]
+    assert np.all(np.diff(axis.chords[:, 0]) >= 0) and np.all(np.diff(axis.chords[:, 1]) >= 0)
+
+
+def test_triangulation_adds_no_steiner_points():
+    g1, g2 = straight_strip(10.0, 1.0, n=30)
+    vertices, triangles = triangulate_strip(g1, g2)
+    assert len(vertices) == 60 and triangles.max() < 60
+    assert len(triangles) == 58  # a polygon of n vertices has n - 2 triangles
+
+
+def test_stage_one_bubbles_follow_the_local_width():
+    x = np.linspace(0, 40, 100)
+    width = 1.0 + 3.0 * x / 40  # 1 -> 4
+    g1 = PolylineCurve(np.column_stack([x, width / 2]))
+    g2 = PolylineCurve(np.column_stack([x, -width / 2]))
+    axis = chordal_axis(g1, g2, fraction=0.25)
+    gaps = np.diff(axis.boundary1.points[:, 0])
+    assert gaps[:3].mean() == pytest.approx(0.25, rel=0.15)
+    assert gaps[-3:].mean() == pytest.approx(1.0, rel=0.15)
+
+
+def test_self_intersecting_profile_is_a_geometry_error():
+    g1 = np.array([[0, 0.5], [5, 0.5], [10, -2.0], [15, 0.5]])
+    g2 = np.array([[0, 0.0], [15, 0.0]])
+    with pytest.raises(GeometryError, match="intersects itself"):
+        chordal_axis(PolylineCurve(g1), PolylineCurve(g2))
+
+
+def test_square_is_not_narrow():
+    with pytest.raises(NotNarrowError, match="not a narrow strip"):
+        chordal_axis(PolylineCurve([[0, 1], [1, 1]]), PolylineCurve([[0, 0], [1, 0]]))
+
+
+def test_fraction_outside_the_papers_range_is_refused():
+    g1, g2 = straight_strip()
+    with pytest.raises(ValueError, match="1/10 and 1/3"):
+        chordal_axis(PolylineCurve(g1), PolylineCurve(g2), fraction=0.5)

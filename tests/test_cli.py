@@ -1,0 +1,81 @@
+import subprocess
+import sys
+
+import pytest
+
+from quadlayer_cad.cli.main import EXIT_INTERNAL_ERROR, EXIT_OK, EXIT_USER_ERROR, main
+from helpers import ROOT, load_model
+
+
+def test_mesh_a_model_script(tmp_path, capsys):
+    out, png = tmp_path / "tire.inp", tmp_path / "tire.png"
+    code = main(["mesh", str(ROOT / "models" / "tire.py"), "--size", "6", "-o", str(out), "--plot", str(png)])
+    assert code == EXIT_OK
+    assert out.stat().st_size > 1000 and png.stat().st_size > 1000
+    assert "min scaled Jacobian" in capsys.readouterr().out
+
+
+def test_mesh_a_step_and_a_brep_file(tmp_path):
+    import build123d as bd
+
+    face = load_model("hat")["face"]
+    bd.export_step(face, str(tmp_path / "hat.step"))
+    bd.export_brep(face, str(tmp_path / "hat.brep"))
+    for name in ("hat.step", "hat.brep"):
+        assert main(["mesh", str(tmp_path / name), "--size", "1.5", "-o", str(tmp_path / f"{name}.inp")]) == EXIT_OK
+
+
+@pytest.mark.parametrize(
+    "script, message",
+    [
+        ("raise RuntimeError('boom')\n", "raised RuntimeError: boom"),
+        ("x = 1\n", "defines neither `face` nor `model()`"),
+    ],
+)
+def test_bad_scripts_are_user_errors(tmp_path, capsys, script, message):
+    path = tmp_path / "bad.py"
+    path.write_text(script)
+    assert main(["mesh", str(path), "--size", "1"]) == EXIT_USER_ERROR
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("content", ["", "not a step file\n"])
+def test_unreadable_step_is_a_user_error(tmp_path, capsys, content):
+    path = tmp_path / "broken.step"
+    path.write_text(content)
+    assert main(["mesh", str(path), "--size", "1"]) == EXIT_USER_ERROR
+    assert "STEP" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("size", ["0", "-2", "nan", "abc"])
+def test_bad_size_is_a_user_error(capsys, size):
+    assert main(["mesh", str(ROOT / "models" / "tire.py"), "--size", size]) == EXIT_USER_ERROR
+    assert "--size" in capsys.readouterr().err
+
+
+def test_missing_model_and_not_narrow_face(tmp_path, capsys):
+    assert main(["mesh", str(tmp_path / "nothere.py"), "--size", "1"]) == EXIT_USER_ERROR
+    square = tmp_path / "square.py"
+    square.write_text("import build123d as bd\nface = bd.Face(bd.Wire.make_polygon([(0,0),(5,0),(5,5),(0,5)]))\n")
+    assert main(["mesh", str(square), "--size", "1"]) == EXIT_USER_ERROR
+    assert "not a narrow strip" in capsys.readouterr().err
+
+
+def test_internal_error_exit_code(monkeypatch, capsys):
+    from quadlayer_cad.cli import mesh as mesh_command
+
+    def crash(*args, **kwargs):
+        raise ZeroDivisionError("bug")
+
+    monkeypatch.setattr(mesh_command, "mesh_face", crash)
+    assert main(["mesh", str(ROOT / "models" / "tire.py"), "--size", "6"]) == EXIT_INTERNAL_ERROR
+    assert "internal error" in capsys.readouterr().err
+
+
+def test_console_script_runs(tmp_path):
+    exe = ROOT / ".venv" / "bin" / "quadlayer"
+    command = [str(exe)] if exe.exists() else [sys.executable, "-m", "quadlayer_cad.cli.main"]
+    result = subprocess.run(command + ["mesh", str(ROOT / "models" / "wavy.py")], capture_output=True, text=True, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "quads" in result.stdout

@@ -1,0 +1,87 @@
+import numpy as np
+import pytest
+
+from quadlayer_cad import BSplineCurve, CurveChain, GeometryError, PolylineCurve
+
+
+def circle_arc(radius=2.0, n=200):
+    t = np.linspace(0.0, np.pi / 2, n)
+    return np.column_stack([radius * np.cos(t), radius * np.sin(t)])
+
+
+def test_polyline_arc_length_and_points():
+    c = PolylineCurve([[0, 0], [3, 0], [3, 4]])
+    assert c.length == pytest.approx(7.0)
+    np.testing.assert_allclose(c.point(np.array([0.0, 3 / 7, 1.0])), [[0, 0], [3, 0], [3, 4]], atol=1e-12)
+    np.testing.assert_allclose(c.tangent(np.array([0.2, 0.9])), [[7, 0], [0, 7]], atol=1e-12)
+
+
+def test_polyline_locate_is_closest_point():
+    c = PolylineCurve([[0, 0], [3, 0], [3, 4]])
+    s = c.locate(np.array([[1.0, 0.5], [3.5, 2.0]]))
+    np.testing.assert_allclose(c.point(s), [[1.0, 0.0], [3.0, 2.0]], atol=1e-12)
+
+
+def test_bspline_circle_length_and_exact_tangent():
+    c = BSplineCurve.interpolate(circle_arc())
+    assert c.length == pytest.approx(np.pi, rel=1e-6)
+    s = np.linspace(0.05, 0.95, 11)
+    h = 1e-6
+    finite = (c.point(s + h) - c.point(s - h)) / (2 * h)
+    np.testing.assert_allclose(c.tangent(s), finite, rtol=1e-4, atol=1e-6)
+    np.testing.assert_allclose(np.linalg.norm(c.tangent(s), axis=1), c.length, rtol=1e-4)
+
+
+def test_rational_bspline_is_an_exact_circle():
+    # quarter circle as a rational quadratic: weights 1, sqrt(2)/2, 1
+    w = np.sqrt(0.5)
+    c = BSplineCurve([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], 2, [1, w, 1])
+    r = np.linalg.norm(c.point(np.linspace(0, 1, 101)), axis=1)
+    np.testing.assert_allclose(r, 1.0, atol=1e-14)
+    assert c.length == pytest.approx(np.pi / 2, rel=1e-10)
+
+
+def test_bspline_locate_refines_onto_the_curve():
+    c = BSplineCurve.interpolate(circle_arc())
+    s = np.array([0.1, 0.5, 0.8])
+    p = c.point(s) * 1.2
+    np.testing.assert_allclose(c.locate(p), s, atol=1e-8)
+
+
+def test_chain_is_continuous_in_arc_length():
+    a = PolylineCurve([[0, 0], [2, 0]])
+    b = BSplineCurve.interpolate(np.column_stack([2 + np.sin(np.linspace(0, np.pi, 50)), 1 - np.cos(np.linspace(0, np.pi, 50))]))
+    chain = CurveChain([a, b])
+    assert chain.length == pytest.approx(2 + np.pi, rel=1e-6)
+    k, local = chain.member(np.array([0.1, 0.9]))
+    assert list(k) == [0, 1]
+    s = np.linspace(0, 1, 300)
+    steps = np.linalg.norm(np.diff(chain.point(s), axis=0), axis=1)
+    assert steps.max() < 1.01 * chain.length / 299
+    t = chain.tangent(np.array([0.2, 0.8]))
+    np.testing.assert_allclose(np.linalg.norm(t, axis=1), chain.length, rtol=1e-3)
+
+
+def test_chain_with_a_gap_is_an_error():
+    with pytest.raises(GeometryError, match="open between curves 0 and 1"):
+        CurveChain([PolylineCurve([[0, 0], [1, 0]]), PolylineCurve([[1.5, 0], [2, 0]])])
+
+
+def test_reversed_curve_runs_backwards():
+    c = PolylineCurve([[0, 0], [1, 0], [1, 1]])
+    r = c.reversed()
+    np.testing.assert_allclose(r.point(np.array([0.0, 1.0])), [[1, 1], [0, 0]])
+    np.testing.assert_allclose(r.tangent(np.array([0.25])), -c.tangent(np.array([0.75])))
+    assert r.reversed() is c
+
+
+def test_closed_curve_is_detected():
+    t = np.linspace(0, 2 * np.pi, 100)
+    assert PolylineCurve(np.column_stack([np.cos(t), np.sin(t)])).closed
+    assert not PolylineCurve(circle_arc()).closed
+
+
+@pytest.mark.parametrize("bad", [np.zeros((1, 2)), np.zeros((5, 2)), np.array([[0, 0], [np.nan, 1]])])
+def test_bad_polylines_are_geometry_errors(bad):
+    with pytest.raises(GeometryError):
+        PolylineCurve(bad)

@@ -1,0 +1,74 @@
+import meshio
+import numpy as np
+import pytest
+
+import quadlayer_cad as ql
+from quadlayer_cad import MeshIOError
+from quadlayer_cad.io import export
+from helpers import load_model, straight_strip
+
+
+@pytest.fixture(scope="module")
+def hat_mesh():
+    return ql.mesh_face(load_model("hat")["face"], size=1.5)
+
+
+def test_abaqus_round_trip_keeps_sets(tmp_path, hat_mesh):
+    path = tmp_path / "hat.inp"
+    hat_mesh.write(path)
+    back = meshio.read(path)
+    np.testing.assert_allclose(back.points[:, :2], hat_mesh.nodes)
+    np.testing.assert_array_equal(back.cells[0].data, hat_mesh.quads)
+    for k, name in enumerate(hat_mesh.edge_names):
+        np.testing.assert_array_equal(np.sort(back.point_sets[name]), np.sort(hat_mesh.node_sets[name]))
+    assert set(back.cell_sets) == {"FACE"}
+    assert "TYPE=CPS4" in path.read_text()
+
+
+def test_abaqus_element_type_can_be_chosen(tmp_path, hat_mesh):
+    hat_mesh.write(tmp_path / "hat.inp", element_type="CAX4")
+    assert "TYPE=CAX4" in (tmp_path / "hat.inp").read_text()
+
+
+@pytest.mark.parametrize("suffix", [".msh", ".vtu"])
+def test_gmsh_and_vtu_round_trip(tmp_path, hat_mesh, suffix):
+    path = tmp_path / f"hat{suffix}"
+    hat_mesh.write(path)
+    back = meshio.read(path)
+    np.testing.assert_allclose(back.points[:, :2], hat_mesh.nodes)
+    np.testing.assert_array_equal(back.cells_dict["quad"], hat_mesh.quads)
+
+
+def test_unknown_format_is_a_mesh_io_error(tmp_path, hat_mesh):
+    with pytest.raises(MeshIOError, match="unknown mesh format '.xyz'"):
+        hat_mesh.write(tmp_path / "hat.xyz")
+
+
+def test_failed_write_keeps_the_earlier_file_and_leaves_no_part(tmp_path, hat_mesh, monkeypatch):
+    path = tmp_path / "hat.inp"
+    path.write_text("earlier result")
+
+    def broken(mesh, target, element_type="CPS4"):
+        target.write_text("half a mesh")
+        raise RuntimeError("disk full")
+
+    monkeypatch.setitem(export.FORMATS, ".inp", broken)
+    with pytest.raises(RuntimeError, match="disk full"):
+        hat_mesh.write(path)
+    assert path.read_text() == "earlier result"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["hat.inp"]
+
+
+def test_plot_writes_a_png(tmp_path, hat_mesh):
+    path = tmp_path / "hat.png"
+    hat_mesh.plot(path, bubbles=True)
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
+
+
+def test_strip_mesh_sets_name_the_sides(tmp_path):
+    g1, g2 = straight_strip()
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    mesh.write(tmp_path / "s.inp")
+    back = meshio.read(tmp_path / "s.inp")
+    assert {"GAMMA1", "GAMMA2", "PI1", "PI2"} <= set(back.point_sets)

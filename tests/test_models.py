@@ -1,0 +1,95 @@
+"""The acceptance criteria of the single-layer pipeline, on every model in models/."""
+
+import numpy as np
+import pytest
+
+import quadlayer_cad as ql
+from quadlayer_cad.core.conventional import uniform_node_mesh
+from quadlayer_cad.core.quality import quality_summary
+from helpers import (
+    MODEL_NAMES,
+    assert_conforming,
+    assert_counter_clockwise,
+    cad_edge_distances,
+    element_lengths,
+    exact_face_area,
+    load_model,
+    mesh_area,
+    model_size,
+)
+
+
+@pytest.fixture(scope="module", params=MODEL_NAMES)
+def meshed(request):
+    model = load_model(request.param)
+    face, d = model["face"], model["MIN_WIDTH"]
+    return request.param, face, d, ql.mesh_face(face, size=d)
+
+
+def test_no_inverted_element_and_good_jacobian(meshed):
+    name, _, _, mesh = meshed
+    q = mesh.quality()
+    assert q["inverted"] == 0
+    assert q["min_scaled_jacobian"] >= 0.6, name
+
+
+def test_boundary_nodes_lie_on_their_cad_edges(meshed):
+    _, face, _, mesh = meshed
+    distance = cad_edge_distances(mesh, face)
+    assert np.all(np.isfinite(distance))
+    assert distance.max() <= 1e-9 * model_size(face)
+
+
+def test_mesh_conforms_and_is_counter_clockwise(meshed):
+    _, _, _, mesh = meshed
+    assert_conforming(mesh)
+    assert_counter_clockwise(mesh)
+
+
+def test_element_lengths_follow_d(meshed):
+    name, _, d, mesh = meshed
+    lengths = element_lengths(mesh)
+    share = np.mean(np.abs(lengths / d - 1) <= 0.10)
+    assert share >= 0.95, f"{name}: only {share:.0%} of elements within ±10 % of d"
+
+
+def test_mesh_area_matches_the_face(meshed):
+    _, face, d, mesh = meshed
+    # straight element edges cut the sag of curved sides: about 1 % on the wavy strip at d = width
+    assert mesh_area(mesh) == pytest.approx(exact_face_area(face), rel=0.02)
+
+
+def test_node_parameters_are_cad_edge_parameters(meshed):
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+
+    _, face, _, mesh = meshed
+    edges = ql.face_edges(face)
+    for k, edge in enumerate(edges):
+        ids = np.flatnonzero(mesh.node_edge == k)
+        adaptor = BRepAdaptor_Curve(edge)
+        for i in ids[:: max(1, len(ids) // 7)]:
+            p = adaptor.Value(mesh.node_parameter[i])
+            assert np.hypot(p.X() - mesh.nodes[i, 0], p.Y() - mesh.nodes[i, 1]) < 1e-7 * model_size(face)
+
+
+@pytest.mark.parametrize("name", ["hat", "wavy"])
+def test_better_than_uniform_nodes_where_curvature_changes(name):
+    model = load_model(name)
+    sides_mesh = ql.mesh_face(model["face"], size=model["MIN_WIDTH"])
+    from quadlayer_cad.cad.face import to_topods_face
+    from quadlayer_cad.cad.occ import edge_loop, outer_edges
+    from quadlayer_cad.core.sides import sides_from_loop
+
+    edges = outer_edges(to_topods_face(model["face"]))
+    sides = sides_from_loop(edge_loop(edges), list(range(len(edges))), tuple(f"E{k}" for k in range(len(edges))))
+    nodes, quads = uniform_node_mesh(sides.gamma1, sides.gamma2, len(sides_mesh.quads))
+    ours, theirs = sides_mesh.quality(), quality_summary(nodes, quads)
+    assert ours["min_scaled_jacobian"] > theirs["min_scaled_jacobian"] + 0.05
+    assert ours["max_skew"] < theirs["max_skew"]
+
+
+def test_hat_has_twenty_edges_and_long_chains():
+    face = load_model("hat")["face"]
+    mesh = ql.mesh_face(face, size=1.5)
+    assert len(mesh.edge_names) == 20
+    assert len(mesh.node_sets["PI1"]) == 2 and len(mesh.node_sets["PI2"]) == 2

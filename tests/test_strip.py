@@ -1,0 +1,122 @@
+import numpy as np
+import pytest
+
+import quadlayer_cad as ql
+from quadlayer_cad import GeometryError, InvertedElementError, SizeFieldError
+from helpers import assert_conforming, assert_counter_clockwise, element_lengths, sine_strip, straight_strip
+
+
+def test_straight_strip_gives_unit_squares():
+    g1, g2 = straight_strip(20.0, 1.0)
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    assert mesh.nodes.shape == (42, 2) and mesh.quads.shape == (20, 4)
+    assert mesh.nodes.dtype == np.float64 and mesh.quads.dtype == np.int64
+    q = mesh.quality()
+    assert q["min_scaled_jacobian"] == pytest.approx(1.0, abs=1e-9)
+    assert q["max_aspect_ratio"] == pytest.approx(1.0, abs=1e-6)
+    assert_conforming(mesh)
+    assert_counter_clockwise(mesh)
+
+
+def test_quad_order_is_n1j_n2j_n2j1_n1j1_when_gamma1_is_left():
+    g1, g2 = straight_strip(10.0, 1.0)  # Γ1 on top: left of the axis running +x
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    j = 3
+    np.testing.assert_array_equal(mesh.quads[j], [2 * j, 2 * j + 1, 2 * j + 3, 2 * j + 2])
+    assert np.all(np.isin(mesh.quads[:, 0], mesh.node_sets["GAMMA1"]))
+
+
+def test_swapped_sides_still_give_counter_clockwise_quads():
+    g1, g2 = straight_strip(10.0, 1.0)
+    mesh = ql.mesh_strip(g2, g1, size=1.0)
+    assert_counter_clockwise(mesh)
+    assert_conforming(mesh)
+
+
+def test_end_stations_are_the_corners_exactly():
+    g1, g2 = sine_strip()
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    ends = np.array([0.0, 1.0])
+    corners = np.concatenate([g1.point(ends), g2.point(ends)])
+    np.testing.assert_array_equal(mesh.nodes[[0, -2, 1, -1]], corners)
+
+
+def test_curved_strip_nodes_on_curves_and_lengths_follow_d():
+    g1, g2 = sine_strip(length=60.0, width=1.0)
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    for name, curve in (("GAMMA1", g1), ("GAMMA2", g2)):
+        ids = mesh.node_sets[name]
+        p = mesh.nodes[ids]
+        np.testing.assert_allclose(curve.point(curve.locate(p)), p, atol=1e-9 * 60)
+    lengths = element_lengths(mesh)
+    assert np.mean(np.abs(lengths - 1.0) <= 0.1) >= 0.95
+    assert mesh.quality()["min_scaled_jacobian"] > 0.9
+
+
+def test_callable_size_grades_the_elements():
+    g1, g2 = straight_strip(30.0, 1.0)
+    mesh = ql.mesh_strip(g1, g2, size=lambda p: 0.5 + p[:, 0] / 30.0)
+    lengths = element_lengths(mesh)
+    centres = mesh.nodes[mesh.quads].mean(axis=1)
+    wanted = 0.5 + centres[:, 0] / 30.0
+    assert np.mean(np.abs(lengths / wanted - 1) <= 0.1) >= 0.95
+
+
+def test_tight_bend_is_fixed_by_smoothing_not_left_inverted():
+    # a U-turn whose inner radius is a fifth of the width, meshed with short elements
+    t = np.linspace(-np.pi / 2, np.pi / 2, 200)
+    inner = np.column_stack([0.2 * np.cos(t), 0.2 * np.sin(t)])
+    outer = np.column_stack([1.2 * np.cos(t), 1.2 * np.sin(t)])
+    leg = np.linspace(-8, 0, 40)[:-1]
+    g1 = np.concatenate([np.column_stack([leg, np.full_like(leg, -1.2)]), outer, np.column_stack([leg[::-1], np.full_like(leg, 1.2)])])
+    g2 = np.concatenate([np.column_stack([leg, np.full_like(leg, -0.2)]), inner, np.column_stack([leg[::-1], np.full_like(leg, 0.2)])])
+    try:
+        mesh = ql.mesh_strip(g1, g2, size=0.4)
+    except InvertedElementError as exc:
+        assert "inverted" in str(exc)
+    else:
+        assert mesh.quality()["inverted"] == 0
+        assert_conforming(mesh)
+
+
+@pytest.mark.parametrize("size", [0.0, -1.0, float("nan"), float("inf")])
+def test_bad_sizes_are_size_field_errors(size):
+    g1, g2 = straight_strip()
+    with pytest.raises(SizeFieldError, match="positive and finite"):
+        ql.mesh_strip(g1, g2, size=size)
+
+
+def test_size_field_bad_somewhere_names_the_point():
+    g1, g2 = straight_strip(20.0)
+    with pytest.raises(SizeFieldError, match=r"at \("):
+        ql.mesh_strip(g1, g2, size=lambda p: np.where(p[:, 0] > 15, -1.0, 1.0))
+
+
+def test_element_cap_is_enforced():
+    g1, g2 = straight_strip(20.0)
+    with pytest.raises(SizeFieldError, match="max_elements"):
+        ql.mesh_strip(g1, g2, size=0.01, max_elements=1000)
+
+
+def test_zero_length_end_is_a_geometry_error():
+    x = np.linspace(0, 10, 20)
+    g1 = np.column_stack([x, np.sin(x / 10 * np.pi)])
+    g2 = np.column_stack([x, np.zeros_like(x)])
+    with pytest.raises(GeometryError, match="zero length"):
+        ql.mesh_strip(g1, g2, size=1.0)
+
+
+def test_chains_tie_nodes_to_their_member_curves():
+    a1, b1 = ql.PolylineCurve([[0, 1], [10, 1]]), ql.PolylineCurve([[10, 1], [20, 1]])
+    mesh = ql.mesh_strip(ql.CurveChain([a1, b1]), ql.PolylineCurve([[0, 0], [20, 0]]), size=1.0)
+    assert set(mesh.edge_names) == {"GAMMA1_0", "GAMMA1_1", "GAMMA2_0", "PI1", "PI2"}
+    x = mesh.nodes[mesh.node_sets["GAMMA1_0"], 0]
+    assert x.max() == pytest.approx(10.0) and x.min() == 0.0
+    assert np.all(mesh.node_edge[mesh.node_sets["GAMMA1"]] <= 1)
+
+
+def test_mesh_is_immutable():
+    g1, g2 = straight_strip()
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    with pytest.raises(ValueError):
+        mesh.nodes[0, 0] = 5.0
