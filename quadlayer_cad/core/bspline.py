@@ -19,7 +19,8 @@ from .curve import Curve, _as_parameters
 
 __all__ = ["BSplineCurve"]
 
-_PIECES_PER_SPAN = 16
+_PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
+_TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 2 a span)
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(5)
 
 
@@ -66,7 +67,8 @@ class BSplineCurve(Curve):
         return cls(spline.t, spline.c, degree)
 
     def _build_arc_length_table(self, breaks: np.ndarray) -> None:
-        pieces = np.linspace(0.0, 1.0, _PIECES_PER_SPAN + 1)
+        per_span = int(np.clip(_TABLE_PIECES // max(len(breaks) - 1, 1), 2, _PIECES_PER_SPAN))
+        pieces = np.linspace(0.0, 1.0, per_span + 1)
         u = np.unique((breaks[:-1, None] + np.diff(breaks)[:, None] * pieces[None, :]).ravel())
         a, b = u[:-1], u[1:]
         nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * _GAUSS_X[None, :]
@@ -79,6 +81,7 @@ class BSplineCurve(Curve):
         s_table = arc / self.length
         keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
         self._s_table = s_table[keep]
+        self._u_table = u[keep]
         self._u_of_s = PchipInterpolator(self._s_table, u[keep])
         self._du_ds = self._u_of_s.derivative()
 
@@ -94,6 +97,10 @@ class BSplineCurve(Curve):
 
     def _clip_u(self, u: np.ndarray) -> np.ndarray:
         return np.clip(u, *self.u_range)
+
+    def spline_parameter_to_s(self, u: np.ndarray) -> np.ndarray:
+        """Arc-length parameters s (n,) of spline parameters u (n,) (by the arc-length table)."""
+        return np.interp(u, self._u_table, self._s_table)
 
     def spline_parameter(self, s: np.ndarray) -> np.ndarray:
         """The B-spline's own parameter u (n,) at arc-length parameters s (n,)."""

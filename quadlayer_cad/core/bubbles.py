@@ -92,14 +92,18 @@ def _checked_diameters(diameter: DiameterFunction, s: np.ndarray) -> np.ndarray:
 def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5_000_000) -> np.ndarray:
     """Parameters (n,) that equidistribute ∫ ds / d(s): the packing's starting point."""
     grid = np.unique(np.concatenate([curve.sample_parameters(), np.linspace(0.0, 1.0, 257)]))
+
+    def counts(grid):
+        density = curve.length / _checked_diameters(diameter, grid)
+        return 0.5 * (density[1:] + density[:-1]) * np.diff(grid)
+
+    steps = counts(grid)
     for _ in range(12):
-        count_density = curve.length / _checked_diameters(diameter, grid)
-        steps = 0.5 * (count_density[1:] + count_density[:-1]) * np.diff(grid)
         coarse = steps > 0.25
         if not coarse.any() or len(grid) > 4 * max_bubbles:
             break
-        midpoints = 0.5 * (grid[1:] + grid[:-1])[coarse]
-        grid = np.sort(np.concatenate([grid, midpoints]))
+        grid = np.sort(np.concatenate([grid, 0.5 * (grid[1:] + grid[:-1])[coarse]]))
+        steps = counts(grid)
     cumulative = np.concatenate([[0.0], np.cumsum(steps)])
     total = cumulative[-1]
     if total > max_bubbles:
@@ -191,39 +195,31 @@ class _Packer:
         return self._wrap(s + ds), v
 
     def control_population(self, s: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
-        """Add or remove bubbles so that the gap count matches Σ w.
+        """Match the number of gaps to the number of diameters that fit, Σ w.
 
-        Returns the new (s, v) and how many bubbles were added or removed.
+        When Σ w and the gap count differ by more than 0.75 (the hysteresis keeps
+        a packing whose ideal count is a half-integer from flickering), or a gap
+        is wider than the force's reach (w > 1.5), the bubbles are re-spaced so
+        that every gap gets an equal share of Σ w: bubbles are thereby added in
+        under-populated and removed from over-populated regions at once, and the
+        dynamics only have to settle what is left. Returns (s, v, bubbles added
+        or removed, or 1 for a re-spacing).
         """
         _, _, _, w = self.gaps(s)
-        change = int(round(w.sum())) - len(w)
-        change = max(change, 1 - len(w))
-        if change == 0 and len(s) > 2 and w.max() > 1.5 and w.min() < 1.0:
-            # a gap beyond the force's reach beside crowded bubbles: move one bubble into it
-            s, v = self._insert(s, v, w, 1)
-            return self._remove(s, v, self.gaps(s)[3], 1) + (2,)
-        if change > 0:
-            return self._insert(s, v, w, change) + (change,)
-        if change < 0:
-            return self._remove(s, v, w, -change) + (-change,)
-        return s, v, 0
-
-    def _insert(self, s, v, w, count):
-        """Add ``count`` bubbles in the middle of the widest gaps."""
-        widest = np.argsort(w)[::-1][:count]
-        upper = s[(widest + 1) % len(s)] + (1.0 if self.periodic else 0.0) * ((widest + 1) >= len(s))
-        new = self._wrap(0.5 * (s[widest] + upper))
-        order = np.argsort(np.concatenate([s, new]), kind="stable")
-        return np.concatenate([s, new])[order], np.concatenate([v, np.zeros(len(new))])[order]
-
-    def _remove(self, s, v, w, count):
-        """Remove ``count`` free bubbles where neighbours overlap most."""
-        crowding = w + np.roll(w, 1) if self.periodic else np.concatenate([[np.inf], w[1:] + w[:-1], [np.inf]])
-        crowding[0] = np.inf
-        drop = np.argsort(crowding)[:count]
-        keep = np.ones(len(s), bool)
-        keep[drop] = False
-        return s[keep], v[keep]
+        total = float(w.sum())
+        excess = total - len(w)
+        if abs(excess) <= 0.75 and w.max() <= 1.5:
+            return s, v, 0
+        gaps = max(1, len(w) + int(np.round(excess))) if abs(excess) > 0.75 else len(w)
+        measure = np.concatenate([[0.0], np.cumsum(w)])
+        knots = np.concatenate([s, [s[0] + 1.0]]) if self.periodic else s
+        levels = np.linspace(0.0, total, gaps + 1)
+        new = np.interp(levels, measure, knots)
+        new = new[:-1] if self.periodic else new
+        new[0] = s[0]
+        if not self.periodic:
+            new[-1] = s[-1]
+        return self._wrap(new), np.zeros(len(new)), max(abs(len(new) - len(s)), 1)
 
 
 def pack_bubbles(

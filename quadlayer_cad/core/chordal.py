@@ -29,6 +29,7 @@ MIN_SLENDERNESS = 2.0
 """A strip is narrow when its axis is at least this many times its largest width."""
 
 _SMOOTHING_SWEEPS = 8
+_AXIS_STRIDE = 3  #: the axis spline goes through every third smoothed chord midpoint
 
 
 @dataclass(frozen=True)
@@ -40,6 +41,9 @@ class ChordalAxis:
     vertices (n1 + n2, 2), triangles (t, 3): the constrained Delaunay triangulation.
     chords (c, 2): vertex index pairs (Γ1 node, Γ2 node), ordered along the strip.
     midpoints (c, 2): the raw discrete chordal axis.
+    chord_s (c,): axis parameter of each chord's (smoothed) midpoint; with the
+    Γ1 and Γ2 parameters of the chord's ends it maps axis stations to good first
+    guesses on the sides.
     """
 
     curve: Curve
@@ -49,6 +53,14 @@ class ChordalAxis:
     triangles: np.ndarray
     chords: np.ndarray
     midpoints: np.ndarray
+    chord_s: np.ndarray
+
+    def side_guess(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """First guesses (n,), (n,) of the Γ1 and Γ2 parameters facing axis parameters s (n,)."""
+        n1 = len(self.boundary1.s)
+        u1 = self.boundary1.s[self.chords[:, 0]]
+        u2 = self.boundary2.s[self.chords[:, 1] - n1]
+        return np.interp(s, self.chord_s, u1), np.interp(s, self.chord_s, u2)
 
 
 def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -81,13 +93,25 @@ def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.nd
     return vertices, np.asarray(result["triangles"], dtype=np.int64)
 
 
+def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
+    """Raise GeometryError if the sides' sample polylines (at most ``most`` points each) cross."""
+    sides = []
+    for curve in (gamma1, gamma2):
+        grid = curve.sample_parameters()
+        if len(grid) > most:
+            grid = grid[np.unique(np.linspace(0, len(grid) - 1, most).astype(int))]
+        sides.append(curve.point(grid))
+    triangulate_strip(*sides)
+
+
 def _ordered_chords(triangles: np.ndarray, n1: int) -> np.ndarray:
     """Edges (c, 2) joining Γ1 vertex i < n1 to Γ2 vertex j >= n1, sorted by (i, j)."""
     edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
     edges = np.sort(edges, axis=1)
-    edges = np.unique(edges, axis=0)
-    chords = edges[(edges[:, 0] < n1) & (edges[:, 1] >= n1)]
-    return chords[np.lexsort((chords[:, 1], chords[:, 0]))]
+    edges = edges[(edges[:, 0] < n1) & (edges[:, 1] >= n1)]
+    key = np.unique(edges[:, 0] * (int(edges.max(initial=0)) + 1) + edges[:, 1])  # sorted by (i, j)
+    stride = int(edges.max(initial=0)) + 1
+    return np.column_stack([key // stride, key % stride])
 
 
 def _smooth(points: np.ndarray, sweeps: int) -> np.ndarray:
@@ -101,7 +125,7 @@ def _smooth(points: np.ndarray, sweeps: int) -> np.ndarray:
 def chordal_axis(
     gamma1: Curve,
     gamma2: Curve,
-    fraction: float = 0.25,
+    fraction: float = 1 / 3,
     settings: BubbleSettings = BubbleSettings(),
 ) -> ChordalAxis:
     """The smoothed discrete chordal axis of the strip between ``gamma1`` and ``gamma2``.
@@ -112,7 +136,7 @@ def chordal_axis(
     """
     if not 0.1 - 1e-12 <= fraction <= 1 / 3 + 1e-12:
         raise ValueError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
-    triangulate_strip(gamma1.polyline(), gamma2.polyline())  # raises if the boundary crosses itself
+    _check_simple(gamma1, gamma2)
     packings = []
     for curve, other in ((gamma1, gamma2), (gamma2, gamma1)):
         grid, width = local_width(curve, other)
@@ -124,8 +148,10 @@ def chordal_axis(
         raise NotNarrowError("the chordal axis of the strip branches; expected one axis from Π1 to Π2")
     midpoints = 0.5 * (vertices[chords[:, 0]] + vertices[chords[:, 1]])
     smooth = _smooth(midpoints, _SMOOTHING_SWEEPS)
-    keep = np.unique(np.concatenate([np.arange(0, len(smooth), 2), [len(smooth) - 1]]))
+    keep = np.unique(np.concatenate([np.arange(0, len(smooth), _AXIS_STRIDE), [len(smooth) - 1]]))
     axis = BSplineCurve.interpolate(smooth[keep])
+    chord_u = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(smooth, axis=0), axis=1))])
+    chord_s = np.maximum.accumulate(axis.spline_parameter_to_s(chord_u / chord_u[-1]))
     chord_length = np.linalg.norm(vertices[chords[:, 0]] - vertices[chords[:, 1]], axis=1)
     typical_width = float(np.median(chord_length))
     if axis.length < MIN_SLENDERNESS * typical_width:
@@ -133,4 +159,4 @@ def chordal_axis(
             f"the domain is not a narrow strip: its axis is {axis.length:.4g} long and the strip is typically "
             f"{typical_width:.4g} wide; expected an axis at least {MIN_SLENDERNESS:g} times the width"
         )
-    return ChordalAxis(axis, b1, b2, vertices, triangles, chords, midpoints)
+    return ChordalAxis(axis, b1, b2, vertices, triangles, chords, midpoints, chord_s)

@@ -62,19 +62,23 @@ class Curve(ABC):
         return ReversedCurve(self)
 
     def polyline(self) -> np.ndarray:
-        """Points (m, 2) at :meth:`sample_parameters`."""
-        return self.point(self.sample_parameters())
+        """Points (m, 2) at :meth:`sample_parameters` (computed once)."""
+        cached = self.__dict__.get("_polyline")
+        if cached is None:
+            cached = self.point(self.sample_parameters())
+            self.__dict__["_polyline"] = cached
+        return cached
 
-    def locate(self, points: np.ndarray) -> np.ndarray:
+    def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         """Parameter (n,) of the closest curve point to each of ``points`` (n, 2).
 
         A nearest-sample search on the polyline of :meth:`sample_parameters`,
-        refined by Gauss-Newton steps on the exact curve.
+        refined by Gauss-Newton steps on the exact curve unless ``refine`` is False.
         """
         points = np.atleast_2d(np.asarray(points, dtype=float))
         grid = self.sample_parameters()
-        s = _project_on_polyline(self.point(grid), grid, points)
-        for _ in range(_LOCATE_NEWTON_STEPS):
+        s = _project_on_polyline(self.polyline(), grid, points)
+        for _ in range(_LOCATE_NEWTON_STEPS if refine else 0):
             d = self.tangent(s)
             r = points - self.point(s)
             s = np.clip(s + np.einsum("ij,ij->i", r, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
@@ -85,10 +89,10 @@ def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndar
     """Parameter of the closest polyline point, interpolated on ``grid``.
 
     vertices (m, 2) at parameters grid (m,); points (n, 2) -> (n,).
-    The closest point is searched on the segments next to the four nearest vertices.
+    The closest point is searched on the segments next to the three nearest vertices.
     """
     m = len(vertices)
-    k = min(4, m)
+    k = min(3, m)
     _, near = cKDTree(vertices).query(points, k=k)
     near = near.reshape(len(points), k)
     best_s = np.zeros(len(points))
@@ -141,7 +145,7 @@ class PolylineCurve(Curve):
         i = self._segment(_as_parameters(s))
         return (self.points[i + 1] - self.points[i]) / (self._s[i + 1] - self._s[i])[:, None]
 
-    def locate(self, points: np.ndarray) -> np.ndarray:
+    def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))
         return _project_on_polyline(self.points, self._s, points)
 
@@ -165,8 +169,8 @@ class ReversedCurve(Curve):
     def native_parameter(self, s):
         return self.curve.native_parameter(1.0 - _as_parameters(s))
 
-    def locate(self, points):
-        return 1.0 - self.curve.locate(points)
+    def locate(self, points, refine: bool = True):
+        return 1.0 - self.curve.locate(points, refine)
 
     def reversed(self) -> Curve:
         return self.curve
@@ -231,12 +235,12 @@ class CurveChain(Curve):
         ]
         return np.unique(np.concatenate(parts))
 
-    def locate(self, points):
+    def locate(self, points, refine: bool = True):
         points = np.atleast_2d(np.asarray(points, dtype=float))
         best_s = np.zeros(len(points))
         best_d = np.full(len(points), np.inf)
         for j, c in enumerate(self.curves):
-            t = c.locate(points)
+            t = c.locate(points, refine)
             d = np.linalg.norm(c.point(t) - points, axis=1)
             better = d < best_d
             best_d[better] = d[better]

@@ -31,11 +31,15 @@ def intersect_lines(
     directions = directions / np.linalg.norm(directions, axis=1)[:, None]
     scale = tolerance * max(curve.length, 1e-300)
     u = np.clip(np.asarray(guess, dtype=float).copy(), 0.0, 1.0)
+    active = np.arange(len(u))
     for _ in range(_NEWTON_STEPS):
-        g = _cross(directions, curve.point(u) - origins)
-        dg = _cross(directions, curve.tangent(u))
+        g = _cross(directions[active], curve.point(u[active]) - origins[active])
+        dg = _cross(directions[active], curve.tangent(u[active]))
         step = np.where(np.abs(dg) > 1e-300, g / np.where(dg == 0, 1.0, dg), 0.0)
-        u = np.clip(u - step, 0.0, 1.0)
+        u[active] = np.clip(u[active] - step, 0.0, 1.0)
+        active = active[np.abs(step) > 1e-15]
+        if len(active) == 0:
+            break
     g = _cross(directions, curve.point(u) - origins)
     ok = np.abs(g) <= scale * 10
     bad = np.flatnonzero(~ok)

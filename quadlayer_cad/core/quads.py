@@ -24,7 +24,7 @@ import numpy as np
 from .curve import Curve
 from .intersect import intersect_lines
 
-__all__ = ["Columns", "station_columns", "strip_quads", "axis_width"]
+__all__ = ["Columns", "station_columns", "column_widths", "station_directions", "gamma1_is_left", "strip_quads"]
 
 
 @dataclass(frozen=True)
@@ -37,14 +37,6 @@ class Columns:
 
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.maximum(np.linalg.norm(v, axis=1), 1e-300)[:, None]
-
-
-def axis_width(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray) -> np.ndarray:
-    """Local width (n,) at axis parameters s (n,): distance to Γ1 plus distance to Γ2."""
-    x = axis.point(s)
-    d1 = np.linalg.norm(gamma1.point(gamma1.locate(x)) - x, axis=1)
-    d2 = np.linalg.norm(gamma2.point(gamma2.locate(x)) - x, axis=1)
-    return d1 + d2
 
 
 def station_directions(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray) -> np.ndarray:
@@ -61,21 +53,31 @@ def station_directions(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray)
     return normal
 
 
-def station_columns(axis: Curve, gamma1: Curve, gamma2: Curve, stations: np.ndarray) -> Columns:
-    """Parameters of N1j on Γ1 and N2j on Γ2 for axis stations (n,), ascending, ends 0 and 1."""
+def station_columns(
+    axis: Curve, gamma1: Curve, gamma2: Curve, stations: np.ndarray, guess1: np.ndarray, guess2: np.ndarray
+) -> Columns:
+    """Parameters of N1j on Γ1 and N2j on Γ2 for axis stations (n,), ascending.
+
+    guess1, guess2 (n,): nearby parameters on Γ1, Γ2 (from the chords) to start
+    Newton's method from. Stations at s = 0 and s = 1 get the corners exactly.
+    """
     x = axis.point(stations)
     direction = station_directions(axis, gamma1, gamma2, stations)
     columns = []
-    for gamma in (gamma1, gamma2):
-        guess = gamma.locate(x)
+    for gamma, guess in ((gamma1, guess1), (gamma2, guess2)):
         u, ok = intersect_lines(gamma, x, direction, guess)
         reach = np.linalg.norm(gamma.point(u) - x, axis=1)
         near = np.linalg.norm(gamma.point(guess) - x, axis=1)
         ok &= reach <= 3.0 * near + 1e-12 * gamma.length
         u = np.where(ok, u, guess)
-        u[0], u[-1] = 0.0, 1.0
+        u[stations <= 0.0], u[stations >= 1.0] = 0.0, 1.0
         columns.append(u)
     return Columns(*columns)
+
+
+def column_widths(gamma1: Curve, gamma2: Curve, columns: Columns) -> np.ndarray:
+    """Length (n,) of each column's widthwise line N1j N2j: the local width of the strip."""
+    return np.linalg.norm(gamma1.point(columns.u1) - gamma2.point(columns.u2), axis=1)
 
 
 def gamma1_is_left(gamma1: Curve, gamma2: Curve) -> bool:

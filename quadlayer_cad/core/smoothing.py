@@ -97,7 +97,7 @@ def slide_boundary_nodes(
     movable: np.ndarray,
     colours: np.ndarray,
     sweeps: int = 30,
-    target: float = 0.95,
+    target: float = 0.75,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Improve the mesh by sliding boundary nodes along their curves.
 

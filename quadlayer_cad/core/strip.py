@@ -17,7 +17,7 @@ from .bubbles import BubbleSettings, initial_guess, pack_bubbles
 from .chordal import chordal_axis
 from .curve import Curve, CurveChain, as_curve
 from .mesh import QuadMesh
-from .quads import axis_width, gamma1_is_left, station_columns, strip_quads
+from .quads import column_widths, gamma1_is_left, station_columns, strip_quads
 from .quality import scaled_jacobian
 from .sizing import SizeLike, as_size_field
 from .smoothing import slide_boundary_nodes, untangle
@@ -82,7 +82,7 @@ def mesh_sides(
     sides: StripSides,
     size: SizeLike,
     *,
-    fraction: float = 0.25,
+    fraction: float = 1 / 3,
     max_elements: int = DEFAULT_MAX_ELEMENTS,
     smooth: bool = True,
     settings: BubbleSettings = BubbleSettings(),
@@ -93,8 +93,8 @@ def mesh_sides(
     g1, g2 = sides.gamma1, sides.gamma2
     chordal = chordal_axis(g1, g2, fraction, settings)
     axis = chordal.curve
-    grid = np.unique(np.concatenate([axis.sample_parameters(), np.linspace(0.0, 1.0, 513)]))
-    width = axis_width(axis, g1, g2, grid)
+    grid = np.unique(np.concatenate([chordal.chord_s[::3], np.linspace(0.0, 1.0, 513)]))
+    width = column_widths(g1, g2, station_columns(axis, g1, g2, grid, *chordal.side_guess(grid)))
 
     def diameter(s: np.ndarray) -> np.ndarray:
         return field.checked_lengths(axis.point(s), np.interp(s, grid, width))
@@ -109,7 +109,7 @@ def mesh_sides(
             f"{axis.length:.6g}; use a larger size or raise max_elements"
         ) from None
     stations = pack_bubbles(axis, diameter, settings, periodic=False)
-    columns = station_columns(axis, g1, g2, stations.s)
+    columns = station_columns(axis, g1, g2, stations.s, *chordal.side_guess(stations.s))
     u1, u2 = untangle(columns.u1), untangle(columns.u2)
     n = len(u1)
     left = gamma1_is_left(g1, g2)

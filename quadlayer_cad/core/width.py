@@ -12,10 +12,10 @@ __all__ = ["local_width"]
 
 def _distances(curve: Curve, other: Curve, grid: np.ndarray) -> np.ndarray:
     points = curve.point(grid)
-    return np.linalg.norm(other.point(other.locate(points)) - points, axis=1)
+    return np.linalg.norm(other.point(other.locate(points, refine=False)) - points, axis=1)
 
 
-def local_width(curve: Curve, other: Curve, samples_per_width: float = 4.0, max_samples: int = 4_000_000) -> tuple[np.ndarray, np.ndarray]:
+def local_width(curve: Curve, other: Curve, samples_per_width: float = 1.0, max_samples: int = 4_000_000) -> tuple[np.ndarray, np.ndarray]:
     """Parameters (m,) on ``curve`` and the distance (m,) from each to ``other``.
 
     The grid is refined until consecutive samples are at most
