@@ -25,7 +25,7 @@ def test_axis_includes_the_end_pieces_and_chords_are_ordered():
 
 def test_triangulation_adds_no_steiner_points():
     g1, g2 = straight_strip(10.0, 1.0, n=30)
-    vertices, triangles = triangulate_strip(g1, g2)
+    vertices, triangles, edges = triangulate_strip(g1, g2)
     assert len(vertices) == 60 and triangles.max() < 60
     assert len(triangles) == 58  # a polygon of n vertices has n - 2 triangles
 

@@ -4,15 +4,16 @@ This is what a CAD edge becomes (lines, arcs and splines all convert exactly to
 rational B-splines), and what the smoothed chordal axis is. Evaluation is
 vectorised: one scipy call for any number of parameters.
 
-The arc-length map s -> u is a monotone cubic (PCHIP) through a table of
-Gauss-Legendre arc lengths, so ``point(s)`` lies exactly on the spline and
-``tangent(s) = C'(u(s)) du/ds`` is the exact derivative of that map.
+The arc-length map s -> u interpolates a table of Gauss-Legendre arc lengths
+linearly (a few pieces per knot span), so ``point(s)`` lies exactly on the
+spline and ``tangent(s) = C'(u(s)) du/ds`` is the exact derivative of that map
+(|tangent| equals the length to about 1e-4 or better).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import BSpline, PchipInterpolator, make_interp_spline
+from scipy.interpolate import BSpline, make_interp_spline
 
 from ..errors import GeometryError
 from .curve import Curve, _as_parameters
@@ -21,7 +22,7 @@ __all__ = ["BSplineCurve"]
 
 _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
 _TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 2 a span)
-_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(5)
+_GAUSS = {n: np.polynomial.legendre.leggauss(n) for n in (3, 5)}
 
 
 class BSplineCurve(Curve):
@@ -71,9 +72,10 @@ class BSplineCurve(Curve):
         pieces = np.linspace(0.0, 1.0, per_span + 1)
         u = np.unique((breaks[:-1, None] + np.diff(breaks)[:, None] * pieces[None, :]).ravel())
         a, b = u[:-1], u[1:]
-        nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * _GAUSS_X[None, :]
+        gauss_x, gauss_w = _GAUSS[5 if len(a) <= _TABLE_PIECES else 3]
+        nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * gauss_x[None, :]
         speed = np.linalg.norm(self._derivative_u(nodes.ravel()), axis=1).reshape(nodes.shape)
-        piece_length = 0.5 * (b - a) * (speed @ _GAUSS_W)
+        piece_length = 0.5 * (b - a) * (speed @ gauss_w)
         arc = np.concatenate([[0.0], np.cumsum(piece_length)])
         self.length = float(arc[-1])
         if not self.length > 0:
@@ -82,8 +84,7 @@ class BSplineCurve(Curve):
         keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
         self._s_table = s_table[keep]
         self._u_table = u[keep]
-        self._u_of_s = PchipInterpolator(self._s_table, u[keep])
-        self._du_ds = self._u_of_s.derivative()
+        self._slope = np.diff(self._u_table) / np.diff(self._s_table)
 
     def _point_u(self, u: np.ndarray) -> np.ndarray:
         h = self._spline(u)
@@ -104,7 +105,7 @@ class BSplineCurve(Curve):
 
     def spline_parameter(self, s: np.ndarray) -> np.ndarray:
         """The B-spline's own parameter u (n,) at arc-length parameters s (n,)."""
-        return self._clip_u(self._u_of_s(np.clip(_as_parameters(s), 0.0, 1.0)))
+        return self._clip_u(np.interp(_as_parameters(s), self._s_table, self._u_table))
 
     def native_parameter(self, s):
         return self.spline_parameter(s)
@@ -114,7 +115,10 @@ class BSplineCurve(Curve):
 
     def tangent(self, s):
         s = np.clip(_as_parameters(s), 0.0, 1.0)
-        return self._derivative_u(self._clip_u(self._u_of_s(s))) * self._du_ds(s)[:, None]
+        k = np.clip(np.searchsorted(self._s_table, s, side="right") - 1, 0, len(self._slope) - 1)
+        slope = self._slope[k]
+        u = self._clip_u(self._u_table[k] + slope * (s - self._s_table[k]))
+        return self._derivative_u(u) * slope[:, None]
 
     def sample_parameters(self):
         return self._s_table

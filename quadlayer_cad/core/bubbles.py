@@ -30,7 +30,7 @@ from typing import Callable
 import numpy as np
 
 from ..errors import SizeFieldError
-from .curve import Curve
+from .curve import Curve, merged_parameters
 
 __all__ = ["Integrator", "BubbleSettings", "BubblePacking", "pack_bubbles", "spring_force", "initial_guess"]
 
@@ -91,7 +91,7 @@ def _checked_diameters(diameter: DiameterFunction, s: np.ndarray) -> np.ndarray:
 
 def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5_000_000) -> np.ndarray:
     """Parameters (n,) that equidistribute ∫ ds / d(s): the packing's starting point."""
-    grid = np.unique(np.concatenate([curve.sample_parameters(), np.linspace(0.0, 1.0, 257)]))
+    grid = merged_parameters(curve.sample_parameters(), np.linspace(0.0, 1.0, 257))
 
     def counts(grid):
         density = curve.length / _checked_diameters(diameter, grid)

@@ -63,11 +63,11 @@ class ChordalAxis:
         return np.interp(s, self.chord_s, u1), np.interp(s, self.chord_s, u2)
 
 
-def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Constrained Delaunay triangulation of the polygon Γ1, Π2, Γ2 reversed, Π1.
 
     p1 (n1, 2), p2 (n2, 2): nodes of Γ1 and Γ2, both from the Π1 end to the Π2 end.
-    Returns vertices (n1 + n2, 2) = [p1; p2] and triangles (t, 3).
+    Returns vertices (n1 + n2, 2) = [p1; p2], triangles (t, 3) and edges (e, 2).
     """
     import triangle
 
@@ -81,7 +81,7 @@ def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.nd
             [[i1[0], i2[0]], [i1[-1], i2[-1]]],
         ]
     )
-    result = triangle.triangulate({"vertices": vertices, "segments": segments}, "pQ")
+    result = triangle.triangulate({"vertices": vertices, "segments": segments}, "pQe")
     out = result.get("vertices", np.empty((0, 2)))
     if len(out) != len(vertices):
         extra = out[len(vertices):] if len(out) > len(vertices) else out[:1]
@@ -90,7 +90,7 @@ def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.nd
             f"the profile intersects itself (or its two long sides touch) near ({x:.6g}, {y:.6g}); "
             "expected a simple closed boundary"
         )
-    return vertices, np.asarray(result["triangles"], dtype=np.int64)
+    return vertices, np.asarray(result["triangles"], dtype=np.int64), np.asarray(result["edges"], dtype=np.int64)
 
 
 def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
@@ -104,13 +104,12 @@ def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     triangulate_strip(*sides)
 
 
-def _ordered_chords(triangles: np.ndarray, n1: int) -> np.ndarray:
+def _ordered_chords(edges: np.ndarray, n1: int) -> np.ndarray:
     """Edges (c, 2) joining Γ1 vertex i < n1 to Γ2 vertex j >= n1, sorted by (i, j)."""
-    edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
     edges = np.sort(edges, axis=1)
     edges = edges[(edges[:, 0] < n1) & (edges[:, 1] >= n1)]
-    key = np.unique(edges[:, 0] * (int(edges.max(initial=0)) + 1) + edges[:, 1])  # sorted by (i, j)
     stride = int(edges.max(initial=0)) + 1
+    key = np.sort(edges[:, 0] * stride + edges[:, 1])
     return np.column_stack([key // stride, key % stride])
 
 
@@ -142,8 +141,8 @@ def chordal_axis(
         grid, width = local_width(curve, other)
         packings.append(pack_bubbles(curve, lambda s, g=grid, w=width: fraction * np.interp(s, g, w), settings, periodic=False))
     b1, b2 = packings
-    vertices, triangles = triangulate_strip(b1.points, b2.points)
-    chords = _ordered_chords(triangles, len(b1.points))
+    vertices, triangles, edges = triangulate_strip(b1.points, b2.points)
+    chords = _ordered_chords(edges, len(b1.points))
     if np.any(np.diff(chords[:, 1]) < 0):
         raise NotNarrowError("the chordal axis of the strip branches; expected one axis from Π1 to Π2")
     midpoints = 0.5 * (vertices[chords[:, 0]] + vertices[chords[:, 1]])

@@ -22,13 +22,19 @@ from scipy.spatial import cKDTree
 
 from ..errors import GeometryError
 
-__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve"]
+__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters"]
 
 _LOCATE_NEWTON_STEPS = 4
 
 
 def _as_parameters(s) -> np.ndarray:
     return np.atleast_1d(np.asarray(s, dtype=float))
+
+
+def merged_parameters(*parts: np.ndarray) -> np.ndarray:
+    """Sorted union (m,) of parameter arrays (one sort; faster than np.unique on floats)."""
+    merged = np.sort(np.concatenate(parts))
+    return merged[np.concatenate([[True], np.diff(merged) > 0])]
 
 
 class Curve(ABC):
@@ -77,7 +83,7 @@ class Curve(ABC):
         """
         points = np.atleast_2d(np.asarray(points, dtype=float))
         grid = self.sample_parameters()
-        s = _project_on_polyline(self.polyline(), grid, points)
+        s = _project_on_polyline(self.polyline(), grid, points, 3 if refine else 1)
         for _ in range(_LOCATE_NEWTON_STEPS if refine else 0):
             d = self.tangent(s)
             r = points - self.point(s)
@@ -85,14 +91,14 @@ class Curve(ABC):
         return s
 
 
-def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
+def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray, neighbours: int = 3) -> np.ndarray:
     """Parameter of the closest polyline point, interpolated on ``grid``.
 
     vertices (m, 2) at parameters grid (m,); points (n, 2) -> (n,).
-    The closest point is searched on the segments next to the three nearest vertices.
+    The closest point is searched on the segments next to the ``neighbours`` nearest vertices.
     """
     m = len(vertices)
-    k = min(3, m)
+    k = min(neighbours, m)
     _, near = cKDTree(vertices).query(points, k=k)
     near = near.reshape(len(points), k)
     best_s = np.zeros(len(points))
@@ -147,7 +153,7 @@ class PolylineCurve(Curve):
 
     def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))
-        return _project_on_polyline(self.points, self._s, points)
+        return _project_on_polyline(self.points, self._s, points, 3 if refine else 1)
 
 
 class ReversedCurve(Curve):
@@ -233,7 +239,7 @@ class CurveChain(Curve):
             self.bounds[j] + c.sample_parameters() * (self.bounds[j + 1] - self.bounds[j])
             for j, c in enumerate(self.curves)
         ]
-        return np.unique(np.concatenate(parts))
+        return merged_parameters(*parts)
 
     def locate(self, points, refine: bool = True):
         points = np.atleast_2d(np.asarray(points, dtype=float))

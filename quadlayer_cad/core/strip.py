@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import GeometryError, InvertedElementError, SizeFieldError
 from .bubbles import BubbleSettings, initial_guess, pack_bubbles
 from .chordal import chordal_axis
-from .curve import Curve, CurveChain, as_curve
+from .curve import Curve, CurveChain, as_curve, merged_parameters
 from .mesh import QuadMesh
 from .quads import column_widths, gamma1_is_left, station_columns, strip_quads
 from .quality import scaled_jacobian
@@ -93,7 +93,7 @@ def mesh_sides(
     g1, g2 = sides.gamma1, sides.gamma2
     chordal = chordal_axis(g1, g2, fraction, settings)
     axis = chordal.curve
-    grid = np.unique(np.concatenate([chordal.chord_s[::3], np.linspace(0.0, 1.0, 513)]))
+    grid = merged_parameters(chordal.chord_s[::6], np.linspace(0.0, 1.0, 513))
     width = column_widths(g1, g2, station_columns(axis, g1, g2, grid, *chordal.side_guess(grid)))
 
     def diameter(s: np.ndarray) -> np.ndarray:

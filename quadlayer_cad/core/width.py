@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import GeometryError
-from .curve import Curve
+from .curve import Curve, merged_parameters
 
 __all__ = ["local_width"]
 
@@ -23,7 +23,7 @@ def local_width(curve: Curve, other: Curve, samples_per_width: float = 1.0, max_
     the strip however its width varies along it. Raises GeometryError where the
     two curves touch.
     """
-    grid = np.unique(np.concatenate([curve.sample_parameters(), np.linspace(0.0, 1.0, 257)]))
+    grid = merged_parameters(curve.sample_parameters(), np.linspace(0.0, 1.0, 257))
     width = _distances(curve, other, grid)
     for _ in range(16):
         if width.min() <= 1e-12 * curve.length:
