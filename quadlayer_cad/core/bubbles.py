@@ -91,7 +91,8 @@ def _checked_diameters(diameter: DiameterFunction, s: np.ndarray) -> np.ndarray:
 
 def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5_000_000) -> np.ndarray:
     """Parameters (n,) that equidistribute ∫ ds / d(s): the packing's starting point."""
-    grid = merged_parameters(curve.sample_parameters(), np.linspace(0.0, 1.0, 257))
+    features = curve.sample_parameters()
+    grid = merged_parameters(features[:: max(1, len(features) // 4096)], np.linspace(0.0, 1.0, 257))
 
     def counts(grid):
         density = curve.length / _checked_diameters(diameter, grid)
@@ -133,8 +134,8 @@ class _Packer:
             l0 = 0.5 * (d[1:] + d[:-1])
         return x, d, delta, np.linalg.norm(delta, axis=1) / l0
 
-    def forces(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Tangential force (n,) on each bubble (free ones only) and diameters (n,)."""
+    def forces(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Tangential force (n,) on each bubble (free ones only), diameters (n,) and speeds |C'| (n,)."""
         _, d, delta, w = self.gaps(s)
         unit = delta / np.maximum(np.linalg.norm(delta, axis=1), 1e-300)[:, None]
         pair = spring_force(w, self.settings.spring)[:, None] * unit  # force on the later bubble
@@ -145,22 +146,21 @@ class _Packer:
             total[1:] += pair
             total[:-1] -= pair
         t = self.curve.tangent(s)
-        t_unit = t / np.maximum(np.linalg.norm(t, axis=1), 1e-300)[:, None]
-        f = np.einsum("ij,ij->i", total, t_unit)
+        speed = np.maximum(np.linalg.norm(t, axis=1), 1e-300)
+        f = np.einsum("ij,ij->i", total, t) / speed
         f[0] = 0.0
         if not self.periodic:
             f[-1] = 0.0
-        return f, d
+        return f, d, speed
 
     def advance(self, s: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """One time step: new (s, v) and the force before the step."""
         st = self.settings
         dt, m, c = st.time_step, st.mass, st.damping
-        speed = np.linalg.norm(self.curve.tangent(s), axis=1)
 
         def rates(s_, v_):
-            f_, d_ = self.forces(s_)
-            return v_ * d_ / speed, (f_ - c * v_) / m, f_
+            f_, d_, speed_ = self.forces(s_)
+            return v_ * d_ / speed_, (f_ - c * v_) / m, f_
 
         if st.integrator is Integrator.RK4:
             k1s, k1v, f = rates(s, v)
@@ -170,7 +170,7 @@ class _Packer:
             v_new = v + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
             ds = dt / 6 * (k1s + 2 * k2s + 2 * k3s + k4s)
         else:
-            f, d = self.forces(s)
+            f, d, speed = self.forces(s)
             v_new = v + dt * (f - c * v) / m
             ds = dt * v_new * d / speed
         v_new[0] = 0.0

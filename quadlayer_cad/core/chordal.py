@@ -29,7 +29,7 @@ MIN_SLENDERNESS = 2.0
 """A strip is narrow when its axis is at least this many times its largest width."""
 
 _SMOOTHING_SWEEPS = 8
-_AXIS_STRIDE = 3  #: the axis spline goes through every third smoothed chord midpoint
+_AXIS_STRIDE = 4  #: the axis spline goes through every fourth smoothed chord midpoint (about w / 1.5 apart)
 
 
 @dataclass(frozen=True)
