@@ -1,0 +1,82 @@
+"""Shared test strips and timing helpers for the benchmark scripts."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+
+def curvy_strip(elements: int, width: float = 1.0, amplitude: float = 3.0, wavelength: float = 20.0):
+    """Γ1, Γ2 (BSplineCurves) of a sine strip long enough for about ``elements`` square elements."""
+    from quadlayer_cad import BSplineCurve
+
+    length = elements * width / 1.19  # the sine's arc length is about 1.19 times its run
+    n = max(400, int(2 * length / width))
+    x = np.linspace(0.0, length, n)
+    k = 2 * np.pi / wavelength
+    centre = np.column_stack([x, amplitude * np.sin(k * x)])
+    d = np.column_stack([np.ones(n), amplitude * k * np.cos(k * x)])
+    normal = np.column_stack([-d[:, 1], d[:, 0]]) / np.linalg.norm(d, axis=1)[:, None]
+    return BSplineCurve.interpolate(centre + width / 2 * normal), BSplineCurve.interpolate(centre - width / 2 * normal)
+
+
+def best_time(function, repeat: int = 3):
+    """(best wall time in seconds, last result) of ``repeat`` calls."""
+    best, result = np.inf, None
+    for _ in range(repeat):
+        started = time.perf_counter()
+        result = function()
+        best = min(best, time.perf_counter() - started)
+    return best, result
+
+
+def counter_clockwise(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Quads (M, 4) with each clockwise one reversed (gmsh orients by its surface normal)."""
+    from quadlayer_cad.core.quality import signed_area
+
+    flip = signed_area(nodes, quads) < 0
+    out = quads.copy()
+    out[flip] = out[flip][:, ::-1]
+    return out
+
+
+def gmsh_transfinite(gamma1, gamma2, elements: int, samples: int = 2000):
+    """gmsh's transfinite + recombine single-layer mesh of the same strip: (nodes (N, 2), quads (M, 4)).
+
+    The sides enter gmsh as interpolating splines through ``samples`` points each
+    (gmsh's own OCC kernel); both long sides get ``elements`` + 1 nodes spread
+    uniformly by length, which is what a user does by hand for a thin strip.
+    """
+    import gmsh
+
+    gmsh.initialize()
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        occ = gmsh.model.occ
+        s = np.linspace(0.0, 1.0, samples)
+        curves = []
+        for curve in (gamma1, gamma2):
+            points = [occ.addPoint(x, y, 0.0) for x, y in curve.point(s)]
+            curves.append((occ.addSpline(points), points[0], points[-1]))
+        (c1, a1, b1), (c2, a2, b2) = curves
+        end1, end2 = occ.addLine(a2, a1), occ.addLine(b1, b2)
+        loop = occ.addCurveLoop([c1, end2, -c2, end1])
+        surface = occ.addPlaneSurface([loop])
+        occ.synchronize()
+        for c in (c1, c2):
+            gmsh.model.mesh.setTransfiniteCurve(c, elements + 1)
+        for c in (end1, end2):
+            gmsh.model.mesh.setTransfiniteCurve(c, 2)
+        gmsh.model.mesh.setTransfiniteSurface(surface)
+        gmsh.model.mesh.setRecombine(2, surface)
+        gmsh.model.mesh.generate(2)
+        tags, coords, _ = gmsh.model.mesh.getNodes()
+        types, _, connectivity = gmsh.model.mesh.getElements(2)
+        quads = np.asarray(connectivity[list(types).index(3)], dtype=np.int64).reshape(-1, 4)
+        index = np.empty(int(tags.max()) + 1, dtype=np.int64)
+        index[tags.astype(np.int64)] = np.arange(len(tags))
+        nodes, quads = np.asarray(coords).reshape(-1, 3)[:, :2], index[quads]
+        return nodes, counter_clockwise(nodes, quads)
+    finally:
+        gmsh.finalize()

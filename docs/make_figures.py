@@ -1,0 +1,48 @@
+"""Regenerate the pictures of docs/ (``make docs``): every picture is made by the code itself.
+
+    python docs/make_figures.py [OUTPUT_FOLDER]
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+
+
+def demo_strip():
+    """The strip of docs/pipeline.md: a short S-bend whose width swells from 1 to 1.6."""
+    from quadlayer_cad import BSplineCurve
+
+    t = np.linspace(0.0, 1.0, 200)
+    centre = np.column_stack([12 * t, 2.2 * np.sin(2 * np.pi * t)])
+    d = np.gradient(centre, axis=0)
+    normal = np.column_stack([-d[:, 1], d[:, 0]]) / np.linalg.norm(d, axis=1)[:, None]
+    half = 0.5 * (1.0 + 0.6 * np.sin(np.pi * t) ** 2)
+    return BSplineCurve.interpolate(centre + half[:, None] * normal), BSplineCurve.interpolate(centre - half[:, None] * normal)
+
+
+def main(folder: Path) -> list[Path]:
+    import runpy
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.io.stages import plot_stages
+
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = plot_stages(*demo_strip(), size=1.0, folder=folder)
+    models = HERE.parent / "models"
+    for name in ("tire", "hat", "wavy"):
+        model = runpy.run_path(str(models / f"{name}.py"), run_name="docs")
+        path = folder / f"model_{name}.png"
+        ql.mesh_face(model["face"], size=model["SIZE"]).plot(path)
+        paths.append(path)
+    return paths
+
+
+if __name__ == "__main__":
+    out = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "img"
+    for p in main(out):
+        print(p)

@@ -1,0 +1,54 @@
+"""The runnable things users and developers read: model scripts, docs figures, benchmarks."""
+
+import runpy
+import sys
+
+import pytest
+
+from helpers import MODEL_NAMES, ROOT
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_model_script_runs_as_a_program(tmp_path, monkeypatch, capsys, name):
+    monkeypatch.chdir(tmp_path)
+    runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="__main__")
+    assert (tmp_path / f"{name}_model.png").stat().st_size > 10_000
+    assert "min scaled Jacobian" in capsys.readouterr().out
+
+
+def test_docs_figures_are_made_by_the_code(tmp_path):
+    sys.path.insert(0, str(ROOT / "docs"))
+    try:
+        from make_figures import main
+    finally:
+        sys.path.pop(0)
+    paths = main(tmp_path)
+    names = {p.name for p in paths}
+    for stage in ("boundary_bubbles", "triangulation", "chordal_axis", "axis_bubbles", "quads"):
+        assert f"stage_{stage}.png" in names
+    assert all(p.stat().st_size > 10_000 for p in paths)
+    text = (ROOT / "docs" / "pipeline.md").read_text()
+    for p in paths:
+        assert f"img/{p.name}" in text, f"docs/pipeline.md does not show {p.name}"
+
+
+def _benchmark(name):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        return runpy.run_path(str(ROOT / "benchmarks" / f"{name}.py"), run_name="benchmark_under_test")
+    finally:
+        sys.path.pop(0)
+
+
+def test_scaling_benchmark_runs_small(capsys):
+    rows = _benchmark("bench_scaling")["main"](["--max-elements", "1000", "--repeat", "1"])
+    assert [r["target"] for r in rows] == [100, 1000]
+    assert all(r["min_sj"] > r["naive_min_sj"] for r in rows)
+    assert "fitted exponent" in capsys.readouterr().out
+
+
+def test_conventional_comparison_shows_quad_layer_ahead():
+    rows = _benchmark("compare_conventional")["main"]()
+    by = {(r["model"], r["method"]): r for r in rows}
+    for model in ("hat", "wavy"):
+        assert by[(model, "quad-layer")]["min_scaled_jacobian"] > by[(model, "uniform nodes")]["min_scaled_jacobian"]
