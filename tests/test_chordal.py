@@ -2,7 +2,8 @@ import numpy as np
 import pytest
 
 from quadlayer_cad import BSplineCurve, GeometryError, NotNarrowError, PolylineCurve
-from quadlayer_cad.core.chordal import chordal_axis, triangulate_strip
+from quadlayer_cad.core.cdt import triangulate_strip
+from quadlayer_cad.core.chordal import chordal_axis
 from helpers import straight_strip
 
 
@@ -57,3 +58,16 @@ def test_fraction_outside_the_papers_range_is_refused():
     g1, g2 = straight_strip()
     with pytest.raises(ValueError, match="1/10 and 1/3"):
         chordal_axis(PolylineCurve(g1), PolylineCurve(g2), fraction=0.5)
+
+
+def test_chunked_triangulation_equals_the_global_one():
+    from helpers import sine_strip
+
+    g1, g2 = sine_strip(length=400.0, width=1.0)
+    p1, p2 = g1.point(np.linspace(0, 1, 3000)), g2.point(np.linspace(0, 1, 2900))
+    _, t_all, e_all = triangulate_strip(p1, p2, chunk=10**9)
+    _, t_chunks, e_chunks = triangulate_strip(p1, p2, chunk=500)
+    as_set = lambda rows: {tuple(r) for r in np.sort(rows, axis=1)}
+    assert as_set(e_chunks) == as_set(e_all)
+    assert as_set(t_chunks) == as_set(t_all)
+    assert len(e_chunks) == len(e_all) and len(t_chunks) == len(t_all)

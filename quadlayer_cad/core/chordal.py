@@ -20,10 +20,11 @@ import numpy as np
 from ..errors import GeometryError, NotNarrowError
 from .bspline import BSplineCurve
 from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
+from .cdt import triangulate_strip
 from .curve import Curve
 from .width import local_width
 
-__all__ = ["ChordalAxis", "chordal_axis", "triangulate_strip", "MIN_SLENDERNESS"]
+__all__ = ["ChordalAxis", "chordal_axis", "MIN_SLENDERNESS"]
 
 MIN_SLENDERNESS = 2.0
 """A strip is narrow when its axis is at least this many times its largest width."""
@@ -61,36 +62,6 @@ class ChordalAxis:
         u1 = self.boundary1.s[self.chords[:, 0]]
         u2 = self.boundary2.s[self.chords[:, 1] - n1]
         return np.interp(s, self.chord_s, u1), np.interp(s, self.chord_s, u2)
-
-
-def triangulate_strip(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Constrained Delaunay triangulation of the polygon Γ1, Π2, Γ2 reversed, Π1.
-
-    p1 (n1, 2), p2 (n2, 2): nodes of Γ1 and Γ2, both from the Π1 end to the Π2 end.
-    Returns vertices (n1 + n2, 2) = [p1; p2], triangles (t, 3) and edges (e, 2).
-    """
-    import triangle
-
-    n1, n2 = len(p1), len(p2)
-    vertices = np.concatenate([p1, p2])
-    i1, i2 = np.arange(n1), n1 + np.arange(n2)
-    segments = np.concatenate(
-        [
-            np.column_stack([i1[:-1], i1[1:]]),
-            np.column_stack([i2[:-1], i2[1:]]),
-            [[i1[0], i2[0]], [i1[-1], i2[-1]]],
-        ]
-    )
-    result = triangle.triangulate({"vertices": vertices, "segments": segments}, "pQe")
-    out = result.get("vertices", np.empty((0, 2)))
-    if len(out) != len(vertices):
-        extra = out[len(vertices):] if len(out) > len(vertices) else out[:1]
-        x, y = extra[0] if len(extra) else (np.nan, np.nan)
-        raise GeometryError(
-            f"the profile intersects itself (or its two long sides touch) near ({x:.6g}, {y:.6g}); "
-            "expected a simple closed boundary"
-        )
-    return vertices, np.asarray(result["triangles"], dtype=np.int64), np.asarray(result["edges"], dtype=np.int64)
 
 
 def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:

@@ -112,8 +112,9 @@ def slide_boundary_nodes(
     for _ in range(sweeps):
         moved_any = False
         for colour in np.unique(colours[movable]):
+            element_sj = np.concatenate([scaled_jacobian(nodes, quads), [np.inf]])  # index -1: no element
             ids = np.flatnonzero(movable & (colours == colour))
-            current = _local_quality(nodes, quads, around, ids, nodes[ids])
+            current = element_sj[around[ids]].min(axis=1)
             ids, current = ids[current < target], current[current < target]
             if len(ids) == 0:
                 continue

@@ -93,7 +93,7 @@ def mesh_sides(
     g1, g2 = sides.gamma1, sides.gamma2
     chordal = chordal_axis(g1, g2, fraction, settings)
     axis = chordal.curve
-    grid = merged_parameters(chordal.chord_s[::6], np.linspace(0.0, 1.0, 513))
+    grid = merged_parameters(chordal.chord_s[::12], np.linspace(0.0, 1.0, 513))
     width = column_widths(g1, g2, station_columns(axis, g1, g2, grid, *chordal.side_guess(grid)))
 
     def diameter(s: np.ndarray) -> np.ndarray:

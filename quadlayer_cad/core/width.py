@@ -13,7 +13,7 @@ __all__ = ["local_width"]
 def local_width(curve: Curve, other: Curve, max_samples: int = 4_000_000) -> tuple[np.ndarray, np.ndarray]:
     """Parameters (m,) on ``curve`` and the distance (m,) from each to ``other``.
 
-    Both curves are sampled uniformly in arc length, and the sampling is doubled
+    Both curves are sampled uniformly in arc length, and the sampling is refined
     until the samples are no farther apart than the narrowest width they see,
     so the result resolves the strip however its width varies along it. The
     distance is measured to the other curve's sample polyline, which is enough
@@ -31,7 +31,7 @@ def local_width(curve: Curve, other: Curve, max_samples: int = 4_000_000) -> tup
         if width.min() <= 1e-12 * curve.length:
             x, y = points[int(np.argmin(width))]
             raise GeometryError(f"the two long sides touch at ({x:.6g}, {y:.6g}); expected a strip of positive width")
-        spacing = max(curve.length, other.length) / (count - 1)
-        if spacing <= width.min() or count > max_samples:
+        longest = max(curve.length, other.length)
+        if longest / (count - 1) <= width.min() or count > max_samples:
             return grid, width
-        count = 2 * count - 1
+        count = int(min(max(2 * count - 1, 1.25 * longest / width.min() + 1), max_samples + 1))
