@@ -21,7 +21,7 @@ from .curve import Curve, _as_parameters
 __all__ = ["BSplineCurve"]
 
 _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
-_TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 2 a span)
+_TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 1 a span)
 _GAUSS = {n: np.polynomial.legendre.leggauss(n) for n in (3, 5)}
 
 
@@ -68,7 +68,7 @@ class BSplineCurve(Curve):
         return cls(spline.t, spline.c, degree)
 
     def _build_arc_length_table(self, breaks: np.ndarray) -> None:
-        per_span = int(np.clip(_TABLE_PIECES // max(len(breaks) - 1, 1), 2, _PIECES_PER_SPAN))
+        per_span = int(np.clip(_TABLE_PIECES // max(len(breaks) - 1, 1), 1, _PIECES_PER_SPAN))
         pieces = np.linspace(0.0, 1.0, per_span + 1)
         u = np.unique((breaks[:-1, None] + np.diff(breaks)[:, None] * pieces[None, :]).ravel())
         a, b = u[:-1], u[1:]

@@ -100,7 +100,7 @@ def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5
 
     steps = counts(grid)
     for _ in range(12):
-        coarse = steps > 0.25
+        coarse = steps > 0.5
         if not coarse.any() or len(grid) > 4 * max_bubbles:
             break
         grid = np.sort(np.concatenate([grid, 0.5 * (grid[1:] + grid[:-1])[coarse]]))
