@@ -23,7 +23,7 @@ from quadlayer_cad.cad.occ import edge_loop, outer_edges  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 from quadlayer_cad.core.sides import sides_from_loop  # noqa: E402
 
-MODELS = ("tire", "hat", "wavy")
+MODELS = ("tire", "hat", "wavy", "hem")
 
 
 def sides_of(face):

@@ -34,7 +34,7 @@ def main(folder: Path) -> list[Path]:
     folder.mkdir(parents=True, exist_ok=True)
     paths = plot_stages(*demo_strip(), size=1.0, folder=folder)
     models = HERE.parent / "models"
-    for name in ("tire", "hat", "wavy"):
+    for name in ("tire", "hat", "wavy", "hem"):
         model = runpy.run_path(str(models / f"{name}.py"), run_name="docs")
         path = folder / f"model_{name}.png"
         ql.mesh_face(model["face"], size=model["SIZE"]).plot(path)

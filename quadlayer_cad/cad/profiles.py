@@ -67,11 +67,22 @@ def _bent_side(points: np.ndarray, radius: float, offset: float) -> list:
             raise GeometryError(f"bend {k} is tighter than the sheet: radius {radius} with offset {offset}")
         p_in, p_out = into + offset * _left(a), out + offset * _left(b)
         mid = centre + r * _unit(points[k] - centre)
-        edges.append(bd.Line(tuple(start), tuple(p_in)))
+        _add_line(edges, start, p_in, k)
         edges.append(bd.ThreePointArc(tuple(p_in), tuple(mid), tuple(p_out)))
         start = p_out
-    edges.append(bd.Line(tuple(start), tuple(points[-1] + offset * _left(points[-1] - points[-2]))))
+    _add_line(edges, start, points[-1] + offset * _left(points[-1] - points[-2]), len(points) - 1)
     return edges
+
+
+def _add_line(edges: list, start: np.ndarray, end: np.ndarray, k: int) -> None:
+    """Append the straight piece before point k, unless two bends meet there tangentially."""
+    bd = _bd()
+    gap = end - start
+    if np.linalg.norm(gap) <= 1e-9 * max(1.0, float(np.abs(end).max())):
+        return
+    if edges and hasattr(edges[-1], "tangent_at") and np.dot(gap, tuple(edges[-1].tangent_at(1))[:2]) < 0:
+        raise GeometryError(f"the bends next to point {k} overlap: the straight piece between them is too short")
+    edges.append(bd.Line(tuple(start), tuple(end)))
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
