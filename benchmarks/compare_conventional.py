@@ -18,17 +18,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from strips import best_time  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
-from quadlayer_cad.cad.face import to_topods_face  # noqa: E402
-from quadlayer_cad.cad.occ import edge_loop, outer_edges  # noqa: E402
+from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
-from quadlayer_cad.core.sides import sides_from_loop  # noqa: E402
 
 MODELS = ("tire", "hat", "wavy", "hem")
-
-
-def sides_of(face):
-    edges = outer_edges(to_topods_face(face))
-    return sides_from_loop(edge_loop(edges), list(range(len(edges))), tuple(f"EDGE_{k}" for k in range(len(edges))))
 
 
 def main() -> list[dict]:
@@ -38,7 +31,7 @@ def main() -> list[dict]:
         model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
         face, d = model["face"], model["MIN_WIDTH"]
         seconds, mesh = best_time(lambda: ql.mesh_face(face, size=d))
-        sides = sides_of(face)
+        sides = face_sides(face)
         naive_seconds, (nodes, quads) = best_time(lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, len(mesh.quads)))
         for method, q, t in (("quad-layer", mesh.quality(), seconds), ("uniform nodes", quality_summary(nodes, quads), naive_seconds)):
             print(f"{name:<6} {method:<13} {q['elements']:>6} {q['min_scaled_jacobian']:>7.3f} {q['mean_scaled_jacobian']:>8.3f} "

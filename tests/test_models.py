@@ -72,18 +72,15 @@ def test_node_parameters_are_cad_edge_parameters(meshed):
             assert np.hypot(p.X() - mesh.nodes[i, 0], p.Y() - mesh.nodes[i, 1]) < 1e-7 * model_size(face)
 
 
-@pytest.mark.parametrize("name", ["hat", "wavy"])
+@pytest.mark.parametrize("name", ["hat", "wavy", "hem"])
 def test_better_than_uniform_nodes_where_curvature_changes(name):
-    model = load_model(name)
-    sides_mesh = ql.mesh_face(model["face"], size=model["MIN_WIDTH"])
-    from quadlayer_cad.cad.face import to_topods_face
-    from quadlayer_cad.cad.occ import edge_loop, outer_edges
-    from quadlayer_cad.core.sides import sides_from_loop
+    from quadlayer_cad.cad.face import face_sides
 
-    edges = outer_edges(to_topods_face(model["face"]))
-    sides = sides_from_loop(edge_loop(edges), list(range(len(edges))), tuple(f"E{k}" for k in range(len(edges))))
-    nodes, quads = uniform_node_mesh(sides.gamma1, sides.gamma2, len(sides_mesh.quads))
-    ours, theirs = sides_mesh.quality(), quality_summary(nodes, quads)
+    model = load_model(name)
+    mesh = ql.mesh_face(model["face"], size=model["MIN_WIDTH"])
+    sides = face_sides(model["face"])
+    nodes, quads = uniform_node_mesh(sides.gamma1, sides.gamma2, len(mesh.quads))
+    ours, theirs = mesh.quality(), quality_summary(nodes, quads)
     assert ours["min_scaled_jacobian"] > theirs["min_scaled_jacobian"] + 0.05
     assert ours["max_skew"] < theirs["max_skew"]
 

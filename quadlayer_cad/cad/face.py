@@ -15,11 +15,11 @@ from typing import Sequence
 from ..core.mesh import QuadMesh
 from ..core.sides import sides_from_loop
 from ..core.sizing import SizeLike
-from ..core.strip import mesh_sides
+from ..core.strip import StripSides, mesh_sides
 from ..errors import GeometryError
 from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges
 
-__all__ = ["mesh_face", "to_topods_face", "face_edges"]
+__all__ = ["mesh_face", "face_sides", "to_topods_face", "face_edges"]
 
 
 def _shape_of(obj):
@@ -109,11 +109,14 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     Raises NotNarrowError when the face is not a narrow strip, GeometryError for
     non-planar faces, faces with holes, or faces not parallel to XY.
     """
+    return mesh_sides(face_sides(face, ends, name), size, **options)
+
+
+def face_sides(face, ends: Sequence | None = None, name: str = "FACE") -> StripSides:
+    """Γ1, Γ2 and the edge tags of a narrow face, as :func:`mesh_face` sees them."""
     topods = to_topods_face(face)
     check_planar_xy(topods)
     edges = outer_edges(topods)
-    curves = edge_loop(edges)
     names = tuple(f"EDGE_{k}" for k in range(len(edges)))
     positions = _end_positions(edges, ends) if ends is not None else None
-    sides = sides_from_loop(curves, list(range(len(edges))), names, positions, face_name=name)
-    return mesh_sides(sides, size, **options)
+    return sides_from_loop(edge_loop(edges), list(range(len(edges))), names, positions, face_name=name)
