@@ -17,7 +17,7 @@ from ..core.sides import sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import StripSides, mesh_sides
 from ..errors import GeometryError
-from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges
+from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges, sub_shapes
 
 __all__ = ["mesh_face", "face_sides", "to_topods_face", "face_edges"]
 
@@ -43,17 +43,6 @@ def _shape_of(obj):
     )
 
 
-def _sub_shapes(shape, kind) -> list:
-    from OCP.TopExp import TopExp_Explorer
-
-    found = []
-    explorer = TopExp_Explorer(shape, kind)
-    while explorer.More():
-        found.append(explorer.Current())
-        explorer.Next()
-    return found
-
-
 def to_topods_face(obj):
     """The single TopoDS_Face of a CAD object (a closed wire becomes a planar face)."""
     from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE, TopAbs_WIRE
@@ -62,15 +51,15 @@ def to_topods_face(obj):
     shape = _shape_of(obj)
     if shape is None or shape.IsNull():
         raise GeometryError("the shape is empty; expected one planar face")
-    faces = _sub_shapes(shape, TopAbs_FACE)
+    faces = sub_shapes(shape, TopAbs_FACE)
     if len(faces) == 1:
         return TopoDS.Face_s(faces[0])
     if len(faces) > 1:
         raise GeometryError(f"the shape holds {len(faces)} faces; expected exactly one")
-    wires = _sub_shapes(shape, TopAbs_WIRE)
+    wires = sub_shapes(shape, TopAbs_WIRE)
     if len(wires) == 1:
         return face_from_wire(TopoDS.Wire_s(wires[0]))
-    if not wires and _sub_shapes(shape, TopAbs_EDGE):
+    if not wires and sub_shapes(shape, TopAbs_EDGE):
         raise GeometryError("the shape holds loose edges and no wire; expected a face or a closed wire")
     raise GeometryError(f"the shape holds no face and {len(wires)} wires; expected one face or one closed wire")
 

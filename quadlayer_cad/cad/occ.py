@@ -16,7 +16,7 @@ from ..core.bspline import BSplineCurve
 from ..core.curve import Curve
 from ..errors import GeometryError, NotNarrowError
 
-__all__ = ["OccEdgeCurve", "outer_edges", "check_planar_xy", "face_from_wire"]
+__all__ = ["OccEdgeCurve", "outer_edges", "sub_shapes", "edge_loop", "check_planar_xy", "face_from_wire", "vertex_distance"]
 
 _PLANE_TOLERANCE = 1e-9
 
@@ -112,17 +112,24 @@ def face_from_wire(wire):
     return maker.Face()
 
 
+def sub_shapes(shape, kind) -> list:
+    """The sub-shapes of ``shape`` of TopAbs type ``kind``, in exploration order."""
+    from OCP.TopExp import TopExp_Explorer
+
+    found = []
+    explorer = TopExp_Explorer(shape, kind)
+    while explorer.More():
+        found.append(explorer.Current())
+        explorer.Next()
+    return found
+
+
 def outer_edges(face) -> list:
     """Edges (TopoDS_Edge) of the face's single outer wire, in connected order."""
     from OCP.BRepTools import BRepTools, BRepTools_WireExplorer
     from OCP.TopAbs import TopAbs_WIRE
-    from OCP.TopExp import TopExp_Explorer
 
-    wires = 0
-    explorer = TopExp_Explorer(face, TopAbs_WIRE)
-    while explorer.More():
-        wires += 1
-        explorer.Next()
+    wires = len(sub_shapes(face, TopAbs_WIRE))
     if wires == 0:
         raise GeometryError("the face has no boundary wire")
     if wires > 1:
