@@ -121,9 +121,20 @@ class _Packer:
 
     def __init__(self, curve: Curve, diameter: DiameterFunction, settings: BubbleSettings, periodic: bool):
         self.curve, self.diameter, self.settings, self.periodic = curve, diameter, settings, periodic
+        self._last = (None, None)
 
     def gaps(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Points (n, 2), diameters (n,), neighbour vectors (g, 2) and ratios w (g,)."""
+        """Points (n, 2), diameters (n,), neighbour vectors (g, 2) and ratios w (g,).
+
+        The last result is kept: asking again for the same array ``s`` costs nothing.
+        """
+        if self._last[0] is s:
+            return self._last[1]
+        result = self._gaps(s)
+        self._last = (s, result)
+        return result
+
+    def _gaps(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         x = self.curve.point(s)
         d = _checked_diameters(self.diameter, s)
         if self.periodic:
@@ -261,5 +272,5 @@ def pack_bubbles(
             if settled and change == 0:
                 converged = True
                 break
-    points = curve.point(s)
-    return BubblePacking(s, points, _checked_diameters(diameter, s), iteration, converged)
+    points, diameters, _, _ = packer.gaps(s)
+    return BubblePacking(s, points, diameters, iteration, converged)

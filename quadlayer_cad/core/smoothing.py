@@ -109,10 +109,10 @@ def slide_boundary_nodes(
     nodes = np.array(nodes, dtype=float)
     u = np.array(node_parameter, dtype=float)
     around = node_elements(quads, len(nodes))
+    element_sj = np.concatenate([scaled_jacobian(nodes, quads), [np.inf]])  # index -1: no element
     for _ in range(sweeps):
         moved_any = False
         for colour in np.unique(colours[movable]):
-            element_sj = np.concatenate([scaled_jacobian(nodes, quads), [np.inf]])  # index -1: no element
             ids = np.flatnonzero(movable & (colours == colour))
             current = element_sj[around[ids]].min(axis=1)
             ids, current = ids[current < target], current[current < target]
@@ -139,6 +139,8 @@ def slide_boundary_nodes(
                 ids, best_u = ids[changed], best_u[changed]
                 u[ids] = best_u
                 nodes[ids] = _positions(curves, node_curve[ids], best_u)
+                touched = np.unique(around[ids][around[ids] >= 0])
+                element_sj[touched] = scaled_jacobian(nodes, quads[touched])
         if not moved_any:
             break
     return nodes, u
