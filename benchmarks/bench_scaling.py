@@ -56,7 +56,7 @@ def main(argv=None) -> list[dict]:
         line = (f"{target:>8} {n:>9} {seconds:>8.3f} {row['min_sj']:>7.3f} "
                 f"{naive_seconds:>8.4f} {row['naive_min_sj']:>8.3f}")
         if have_gmsh:
-            gmsh_seconds, (nodes, quads) = best_time(lambda: gmsh_transfinite(g1, g2, n), args.repeat)
+            gmsh_seconds, (nodes, quads) = best_time(lambda: gmsh_transfinite(g1, g2, n, samples=max(2000, target // 5)), args.repeat)
             row["gmsh_seconds"] = gmsh_seconds
             row["gmsh_min_sj"] = quality_summary(nodes, quads)["min_scaled_jacobian"]
             line += f" {gmsh_seconds:>8.3f} {row['gmsh_min_sj']:>8.3f}"

@@ -84,7 +84,7 @@ def _checked_diameters(diameter: DiameterFunction, s: np.ndarray) -> np.ndarray:
     if bad.any():
         i = int(np.argmax(bad))
         raise SizeFieldError(
-            f"the element length must be positive and finite; got {d[i]!r} at curve parameter s={s[i]:.6g}"
+            f"the element length must be positive and finite; got {float(d[i])!r} at curve parameter s={s[i]:.6g}"
         )
     return d
 

@@ -38,7 +38,7 @@ class SizeField:
             i = int(np.argmax(bad))
             x, y = points[i]
             raise SizeFieldError(
-                f"the element length must be positive and finite; the size field gives {d[i]!r} "
+                f"the element length must be positive and finite; the size field gives {float(d[i])!r} "
                 f"at ({x:.6g}, {y:.6g})"
             )
         return d

@@ -1,0 +1,135 @@
+"""The catalogue of bad input: each case gets its exact error class and a message naming the problem."""
+
+import build123d as bd
+import numpy as np
+import pytest
+
+import quadlayer_cad as ql
+from quadlayer_cad import GeometryError, ModelError, NotNarrowError, SizeFieldError
+from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
+from helpers import straight_strip
+
+STRIP = bd.Face(bd.Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 1)]))
+
+
+def test_open_wire():
+    wire = bd.Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 1)], close=False)
+    with pytest.raises(GeometryError, match="the wire is open"):
+        ql.mesh_face(wire, size=1.0)
+
+
+def test_self_intersecting_strip():
+    g1 = np.array([[0, 0.5], [5, 0.5], [10, -2.0], [15, 0.5]])
+    g2 = np.array([[0, 0.0], [15, 0.0]])
+    with pytest.raises(GeometryError, match="intersects itself|touch"):
+        ql.mesh_strip(g1, g2, size=1.0)
+
+
+def test_self_intersecting_face():
+    bowtie = bd.Wire.make_polygon([(0, 0), (20, 1), (20, 0), (0, 1)])
+    with pytest.raises(GeometryError, match="intersects itself|touch|no planar face"):
+        ql.mesh_face(bowtie, size=1.0)
+
+
+def test_degenerate_side():
+    with pytest.raises(GeometryError, match="zero length"):
+        ql.mesh_strip(np.zeros((5, 2)), np.array([[0, 1.0], [10, 1.0]]), size=1.0)
+
+
+def test_zero_length_end():
+    x = np.linspace(0, 10, 20)
+    with pytest.raises(GeometryError, match="end Π1 has zero length"):
+        ql.mesh_strip(np.column_stack([x, np.sin(x / 10 * np.pi)]), np.column_stack([x, 0 * x]), size=1.0)
+
+
+def test_square_is_not_narrow():
+    with pytest.raises(NotNarrowError, match="not a narrow strip"):
+        ql.mesh_face(bd.Face(bd.Wire.make_polygon([(0, 0), (5, 0), (5, 5), (0, 5)])), size=1.0)
+
+
+def test_disc_is_not_narrow():
+    with pytest.raises(NotNarrowError, match="has 1 edge"):
+        ql.mesh_face(bd.Face(bd.Wire([bd.CenterArc((0, 0), 5, 0, 360)])), size=1.0)
+
+
+def test_face_with_a_hole():
+    face = bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 3), (0, 3)])) - bd.Pos(15, 1.5) * bd.Face(bd.Wire([bd.CenterArc((0, 0), 0.5, 0, 360)]))
+    with pytest.raises(NotNarrowError, match="1 hole"):
+        ql.mesh_face(face, size=1.0)
+
+
+def test_non_planar_face():
+    face = bd.Cylinder(5, 20).faces().filter_by(bd.GeomType.CYLINDER)[0]
+    with pytest.raises(GeometryError, match="not planar"):
+        ql.mesh_face(face, size=1.0)
+
+
+def test_ends_that_do_not_join_the_long_sides():
+    with pytest.raises(GeometryError, match="ends must be two edges that do not touch"):
+        ql.mesh_face(STRIP, size=1.0, ends=(0, 1))
+    with pytest.raises(GeometryError, match="ends must be two edges that do not touch"):
+        ql.mesh_face(STRIP, size=1.0, ends=(2, 2))
+    with pytest.raises(GeometryError, match="out of range"):
+        ql.mesh_face(STRIP, size=1.0, ends=(0, 7))
+
+
+@pytest.mark.parametrize("size", [0.0, -1.0, float("nan"), float("inf"), -float("inf")])
+def test_bad_element_length(size):
+    with pytest.raises(SizeFieldError, match="positive and finite"):
+        ql.mesh_face(STRIP, size=size)
+
+
+def test_size_field_bad_somewhere():
+    with pytest.raises(SizeFieldError, match=r"gives nan at \("):
+        ql.mesh_face(STRIP, size=lambda p: np.where(p[:, 0] > 10, np.nan, 1.0))
+
+
+def test_size_that_is_not_a_number():
+    with pytest.raises(SizeFieldError, match="size must be a number"):
+        ql.mesh_face(STRIP, size="big")
+
+
+def test_size_beyond_the_element_cap():
+    g1, g2 = straight_strip(20.0)
+    with pytest.raises(SizeFieldError, match="max_elements=1000"):
+        ql.mesh_strip(g1, g2, size=1e-3, max_elements=1000)
+
+
+@pytest.mark.parametrize("content", ["", "ISO-10303-21;\nnot really\n"])
+def test_unreadable_or_empty_step(tmp_path, content):
+    from quadlayer_cad.cad.load import load_model
+
+    path = tmp_path / "part.step"
+    path.write_text(content)
+    with pytest.raises(ModelError, match="STEP"):
+        load_model(path)
+
+
+def test_model_script_that_raises(tmp_path):
+    from quadlayer_cad.cad.load import load_model
+
+    path = tmp_path / "m.py"
+    path.write_text("raise ValueError('thickness must be positive')\n")
+    with pytest.raises(ModelError, match="raised ValueError: thickness must be positive"):
+        load_model(path)
+
+
+def test_model_script_without_a_face(tmp_path):
+    from quadlayer_cad.cad.load import load_model
+
+    path = tmp_path / "m.py"
+    path.write_text("thickness = 2\n")
+    with pytest.raises(ModelError, match="defines neither `face` nor `model\\(\\)`"):
+        load_model(path)
+
+
+def test_not_a_cad_object():
+    with pytest.raises(GeometryError, match="type str"):
+        ql.mesh_face("tire.step", size=1.0)
+
+
+def test_every_catalogue_error_is_a_user_error_on_the_command_line(tmp_path, capsys):
+    path = tmp_path / "square.py"
+    path.write_text("import build123d as bd\nface = bd.Face(bd.Wire.make_polygon([(0,0),(5,0),(5,5),(0,5)]))\n")
+    assert main(["mesh", str(path), "--size", "1"]) == EXIT_USER_ERROR
+    assert "not a narrow strip" in capsys.readouterr().err

@@ -1,0 +1,33 @@
+"""Random narrow strips: a valid mesh or a QuadLayerError, never anything else."""
+
+import os
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+
+import quadlayer_cad as ql
+from helpers import assert_conforming
+from strategies import narrow_strips
+
+EXAMPLES = int(os.environ.get("QUADLAYER_EXAMPLES", "200"))
+OUTCOMES = {"meshed": 0, "refused": 0}
+
+
+@settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@given(narrow_strips())
+def test_random_strip_meshes_validly_or_raises_a_quadlayer_error(strip):
+    gamma1, gamma2, size, _ = strip
+    try:
+        mesh = ql.mesh_strip(gamma1, gamma2, size=size)
+    except ql.QuadLayerError:
+        OUTCOMES["refused"] += 1
+        return
+    OUTCOMES["meshed"] += 1
+    assert mesh.quality()["inverted"] == 0
+    assert_conforming(mesh)
+    scale = np.ptp(np.concatenate([gamma1, gamma2]), axis=0).max()
+    for name, side in (("GAMMA1", gamma1), ("GAMMA2", gamma2)):
+        curve = ql.PolylineCurve(side)
+        p = mesh.nodes[mesh.node_sets[name]]
+        assert np.abs(curve.point(curve.locate(p)) - p).max() <= 1e-9 * scale
+
