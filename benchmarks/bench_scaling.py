@@ -28,6 +28,8 @@ def main(argv=None) -> list[dict]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-elements", type=int, default=100_000)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--gmsh-max-elements", type=int, default=10_000,
+                        help="largest count also meshed with gmsh (gmsh's spline import takes minutes at 1e5)")
     args = parser.parse_args(argv)
     try:
         import gmsh  # noqa: F401
@@ -55,11 +57,13 @@ def main(argv=None) -> list[dict]:
         }
         line = (f"{target:>8} {n:>9} {seconds:>8.3f} {row['min_sj']:>7.3f} "
                 f"{naive_seconds:>8.4f} {row['naive_min_sj']:>8.3f}")
-        if have_gmsh:
+        if have_gmsh and target <= args.gmsh_max_elements:
             gmsh_seconds, (nodes, quads) = best_time(lambda: gmsh_transfinite(g1, g2, n, samples=max(2000, target // 5)), args.repeat)
             row["gmsh_seconds"] = gmsh_seconds
             row["gmsh_min_sj"] = quality_summary(nodes, quads)["min_scaled_jacobian"]
             line += f" {gmsh_seconds:>8.3f} {row['gmsh_min_sj']:>8.3f}"
+        elif have_gmsh:
+            line += f" {'skipped':>8} {'':>8}"
         print(line, flush=True)
         rows.append(row)
     if len(rows) >= 2:
