@@ -20,6 +20,7 @@ from .errors import (
     MeshIOError,
     ModelError,
     NotNarrowError,
+    OptionError,
     QuadLayerError,
     SizeFieldError,
 )
@@ -47,4 +48,5 @@ __all__ = [
     "InvertedElementError",
     "ModelError",
     "MeshIOError",
+    "OptionError",
 ]

@@ -15,6 +15,7 @@ __all__ = [
     "InvertedElementError",
     "ModelError",
     "MeshIOError",
+    "OptionError",
 ]
 
 
@@ -44,3 +45,7 @@ class ModelError(QuadLayerError):
 
 class MeshIOError(QuadLayerError):
     """A mesh could not be written (unknown format, missing optional package, ...)."""
+
+
+class OptionError(QuadLayerError):
+    """A meshing option is out of range (layers < 1, ...)."""

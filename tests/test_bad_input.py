@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import quadlayer_cad as ql
-from quadlayer_cad import GeometryError, ModelError, NotNarrowError, SizeFieldError
+from quadlayer_cad import GeometryError, ModelError, NotNarrowError, OptionError, SizeFieldError
 from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
 from helpers import straight_strip
 
@@ -93,6 +93,19 @@ def test_size_beyond_the_element_cap():
     g1, g2 = straight_strip(20.0)
     with pytest.raises(SizeFieldError, match="max_elements=1000"):
         ql.mesh_strip(g1, g2, size=1e-3, max_elements=1000)
+
+
+@pytest.mark.parametrize("layers", [0, -3])
+def test_layers_below_one(layers):
+    with pytest.raises(OptionError, match=f"layers must be a whole number >= 1; got {layers}"):
+        ql.mesh_face(STRIP, size=1.0, layers=layers)
+
+
+def test_layers_below_one_on_the_command_line(capsys):
+    from helpers import ROOT
+
+    assert main(["mesh", str(ROOT / "models" / "tire.py"), "--size", "6", "--layers", "0"]) == EXIT_USER_ERROR
+    assert "layers must be a whole number" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("content", ["", "ISO-10303-21;\nnot really\n"])

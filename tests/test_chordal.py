@@ -71,3 +71,11 @@ def test_chunked_triangulation_equals_the_global_one():
     assert as_set(e_chunks) == as_set(e_all)
     assert as_set(t_chunks) == as_set(t_all)
     assert len(e_chunks) == len(e_all) and len(t_chunks) == len(t_all)
+
+
+def test_crossing_check_finds_the_crossing_point():
+    from quadlayer_cad.core.crossing import first_crossing
+
+    bowtie = np.array([[0, 0], [20, 1], [20, 0], [0, 1]], float)
+    np.testing.assert_allclose(first_crossing(bowtie), [10, 0.5])
+    assert first_crossing(np.array([[0, 0], [20, 0], [20, 1], [0, 1]], float)) is None

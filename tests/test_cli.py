@@ -15,6 +15,11 @@ def test_mesh_a_model_script(tmp_path, capsys):
     assert "min scaled Jacobian" in capsys.readouterr().out
 
 
+def test_layers_option(tmp_path, capsys):
+    assert main(["mesh", str(ROOT / "models" / "tire.py"), "--size", "6", "--layers", "3"]) == EXIT_OK
+    assert "198 quads" in capsys.readouterr().out  # 3 x the 66 single-layer quads
+
+
 def test_mesh_a_step_and_a_brep_file(tmp_path):
     import build123d as bd
 

@@ -1,4 +1,4 @@
-"""``quadlayer mesh MODEL --size D [-o FILE] [--plot PNG]``."""
+"""``quadlayer mesh MODEL --size D [--layers K] [-o FILE] [--plot PNG]``."""
 
 from __future__ import annotations
 
@@ -28,6 +28,7 @@ def add_parser(commands) -> None:
     p = commands.add_parser("mesh", help="mesh one face of a model script or STEP/BREP file")
     p.add_argument("model", help="a build123d/cadquery script defining `face` or `model()`, or a .step/.brep file")
     p.add_argument("--size", type=_positive_size, help="element length d; default: the script's SIZE")
+    p.add_argument("--layers", type=int, default=1, help="elements across the strip (default 1)")
     p.add_argument("-o", "--output", help="mesh file to write: .inp (Abaqus), .msh (Gmsh 2.2), .vtu")
     p.add_argument("--plot", help="PNG picture of the mesh to write")
     p.add_argument("--element-type", default=None, help="Abaqus element type for .inp (default CPS4)")
@@ -40,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     size = args.size if args.size is not None else namespace.get("SIZE")
     if size is None:
         raise SizeFieldError(f"no element length: give --size (the model {args.model} defines no SIZE)")
-    mesh = mesh_face(face, size)
+    mesh = mesh_face(face, size, layers=args.layers)
     if args.output:
         mesh.write(args.output, element_type=args.element_type)
     if args.plot:

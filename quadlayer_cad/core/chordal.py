@@ -21,6 +21,7 @@ from ..errors import GeometryError, NotNarrowError
 from .bspline import BSplineCurve
 from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
 from .cdt import triangulate_strip
+from .crossing import first_crossing
 from .curve import Curve
 from .width import local_width
 
@@ -65,14 +66,25 @@ class ChordalAxis:
 
 
 def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
-    """Raise GeometryError if the sides' sample polylines (at most ``most`` points each) cross."""
-    sides = []
-    for curve in (gamma1, gamma2):
-        grid = curve.sample_parameters()
-        if len(grid) > most:
-            grid = grid[np.unique(np.linspace(0, len(grid) - 1, most).astype(int))]
-        sides.append(curve.point(grid))
-    triangulate_strip(*sides)
+    """Raise GeometryError if the boundary Γ1, Π2, Γ2 reversed, Π1 crosses itself.
+
+    Both sides are sampled evenly in arc length (at most ``most`` points each)
+    and the ends are cut to the same spacing, so the crossing test is O(n).
+    """
+    spacing = (gamma1.length + gamma2.length) / (2 * most)
+    sides = [curve.point(np.linspace(0.0, 1.0, int(np.clip(curve.length / spacing, 16, most)))) for curve in (gamma1, gamma2)]
+    p1, p2 = sides
+    ends = []
+    for a, b in ((p1[-1], p2[-1]), (p2[0], p1[0])):
+        pieces = int(np.clip(np.linalg.norm(b - a) / spacing, 1, most))
+        ends.append(a + np.linspace(0.0, 1.0, pieces + 1)[1:-1, None] * (b - a))
+    ring = np.concatenate([p1, ends[0], p2[::-1], ends[1]])
+    crossing = first_crossing(ring)
+    if crossing is not None:
+        raise GeometryError(
+            f"the profile intersects itself (or its two long sides touch) near ({crossing[0]:.6g}, {crossing[1]:.6g}); "
+            "expected a simple closed boundary"
+        )
 
 
 def _ordered_chords(edges: np.ndarray, n1: int) -> np.ndarray:

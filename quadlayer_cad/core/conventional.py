@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import as_curve
-from .quads import gamma1_is_left, strip_quads
+from .layers import layered_quads
+from .quads import gamma1_is_left
 
 __all__ = ["uniform_node_mesh"]
 
@@ -22,4 +23,4 @@ def uniform_node_mesh(gamma1, gamma2, elements: int) -> tuple[np.ndarray, np.nda
     s = np.linspace(0.0, 1.0, int(elements) + 1)
     nodes = np.empty((2 * len(s), 2))
     nodes[0::2], nodes[1::2] = g1.point(s), g2.point(s)
-    return nodes, strip_quads(len(s), gamma1_is_left(g1, g2))
+    return nodes, layered_quads(len(s), 1, gamma1_is_left(g1, g2))

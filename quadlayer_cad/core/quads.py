@@ -24,7 +24,7 @@ import numpy as np
 from .curve import Curve
 from .intersect import intersect_lines
 
-__all__ = ["Columns", "station_columns", "column_widths", "station_directions", "gamma1_is_left", "strip_quads"]
+__all__ = ["Columns", "station_columns", "column_widths", "station_directions", "gamma1_is_left"]
 
 
 @dataclass(frozen=True)
@@ -87,11 +87,3 @@ def gamma1_is_left(gamma1: Curve, gamma2: Curve) -> bool:
     area = 0.5 * np.sum(ring[:, 0] * np.roll(ring[:, 1], -1) - np.roll(ring[:, 0], -1) * ring[:, 1])
     return bool(area < 0)
 
-
-def strip_quads(stations: int, gamma1_left: bool) -> np.ndarray:
-    """Quads (stations - 1, 4) int64, counter-clockwise, for nodes 2j = N1j, 2j+1 = N2j."""
-    j = np.arange(stations - 1, dtype=np.int64)
-    n1, n2, n2next, n1next = 2 * j, 2 * j + 1, 2 * j + 3, 2 * j + 2
-    if gamma1_left:
-        return np.column_stack([n1, n2, n2next, n1next])
-    return np.column_stack([n1, n1next, n2next, n2])

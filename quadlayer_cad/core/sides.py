@@ -115,4 +115,6 @@ def sides_from_loop(
         pi2_edge=edge_ids[b],
         edge_names=edge_names,
         face_name=face_name,
+        pi1=curves[a],
+        pi2=curves[b],
     )

@@ -17,7 +17,8 @@ from .bubbles import BubbleSettings, initial_guess, pack_bubbles
 from .chordal import chordal_axis
 from .curve import Curve, CurveChain, as_curve, merged_parameters
 from .mesh import QuadMesh
-from .quads import column_widths, gamma1_is_left, station_columns, strip_quads
+from .layers import check_layers, column_nodes, layered_quads
+from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sizing import SizeLike, as_size_field
 from .smoothing import slide_boundary_nodes, untangle
@@ -33,7 +34,8 @@ class StripSides:
     """Γ1 and Γ2 (both from Π1 to Π2) and the boundary edges they are made of.
 
     gamma1_edges[k] is the edge index of member k of Γ1 (a CurveChain), or of Γ1
-    itself; likewise gamma2_edges. pi1_edge, pi2_edge: edge indices of the ends.
+    itself; likewise gamma2_edges. pi1_edge, pi2_edge: edge indices of the ends,
+    pi1, pi2 their curves (None: the straight segment between the corners).
     edge_names[i] names edge i.
     """
 
@@ -45,6 +47,8 @@ class StripSides:
     pi2_edge: int
     edge_names: tuple[str, ...]
     face_name: str = "FACE"
+    pi1: Curve | None = None
+    pi2: Curve | None = None
 
     @classmethod
     def from_curves(cls, gamma1, gamma2, face_name: str = "FACE") -> "StripSides":
@@ -82,17 +86,30 @@ def mesh_sides(
     sides: StripSides,
     size: SizeLike,
     *,
+    layers: int = 1,
     fraction: float = 1 / 3,
     max_elements: int = DEFAULT_MAX_ELEMENTS,
     smooth: bool = True,
     settings: BubbleSettings = BubbleSettings(),
 ) -> QuadMesh:
-    """Single-layer Quad-Layer mesh of the strip described by ``sides``."""
+    """Quad-Layer mesh of the strip described by ``sides``: ``layers`` elements across every column.
+
+    ``size``: element length d(x) along the axis; ``fraction``: stage-1 bubble
+    diameter / local width (1/10 to 1/3); ``max_elements``: the cap on the
+    number of columns; ``smooth``: slide boundary nodes to fix and improve elements.
+    """
+    layers = check_layers(layers)
     field = as_size_field(size)
     _check_sides(sides)
-    g1, g2 = sides.gamma1, sides.gamma2
-    chordal = chordal_axis(g1, g2, fraction, settings)
-    axis = chordal.curve
+    chordal = chordal_axis(sides.gamma1, sides.gamma2, fraction, settings)
+    stations = _axis_stations(sides, chordal, field, max_elements, settings)
+    u1, u2 = _single_layer(sides, chordal, stations.s, smooth)
+    return _layered_mesh(sides, u1, u2, layers, chordal, stations.points)
+
+
+def _axis_stations(sides: StripSides, chordal, field, max_elements: int, settings: BubbleSettings):
+    """Bubble packing on the axis with diameters d(x) (the size field sees the local width too)."""
+    axis, g1, g2 = chordal.curve, sides.gamma1, sides.gamma2
     grid = merged_parameters(chordal.chord_s[::12], np.linspace(0.0, 1.0, 513))
     width = column_widths(g1, g2, station_columns(axis, g1, g2, grid, *chordal.side_guess(grid)))
 
@@ -108,18 +125,22 @@ def mesh_sides(
             f"the size field asks for more than max_elements={max_elements} elements along an axis of length "
             f"{axis.length:.6g}; use a larger size or raise max_elements"
         ) from None
-    stations = pack_bubbles(axis, diameter, settings, periodic=False)
-    columns = station_columns(axis, g1, g2, stations.s, *chordal.side_guess(stations.s))
+    return pack_bubbles(axis, diameter, settings, periodic=False)
+
+
+def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Parameters u1 (n,) on Γ1 and u2 (n,) on Γ2 of the single-layer columns, smoothed and checked."""
+    g1, g2 = sides.gamma1, sides.gamma2
+    columns = station_columns(chordal.curve, g1, g2, stations, *chordal.side_guess(stations))
     u1, u2 = untangle(columns.u1), untangle(columns.u2)
     n = len(u1)
-    left = gamma1_is_left(g1, g2)
-    quads = strip_quads(n, left)
+    quads = layered_quads(n, 1, gamma1_is_left(g1, g2))
     nodes = np.empty((2 * n, 2))
     nodes[0::2], nodes[1::2] = g1.point(u1), g2.point(u2)
-    node_curve = np.tile([0, 1], n)
     u = np.empty(2 * n)
     u[0::2], u[1::2] = u1, u2
     if smooth:
+        node_curve = np.tile([0, 1], n)
         movable = np.ones(2 * n, bool)
         movable[[0, 1, -2, -1]] = False
         colours = node_curve * 2 + (np.arange(2 * n) // 2) % 2
@@ -133,25 +154,36 @@ def mesh_sides(
             f"({centre[0]:.6g}, {centre[1]:.6g}) with scaled Jacobian {sj[m]:.3g}; the requested element length "
             "is too short for the curvature there: use a larger size"
         )
-    return _tagged_mesh(sides, nodes, quads, u, chordal, stations.points)
+    return u[0::2], u[1::2]
 
 
-def _tagged_mesh(sides: StripSides, nodes, quads, u, chordal, stations) -> QuadMesh:
-    n = len(nodes) // 2
-    node_edge = np.empty(2 * n, np.int64)
-    node_parameter = np.empty(2 * n)
+def _layered_mesh(sides: StripSides, u1, u2, layers: int, chordal, stations) -> QuadMesh:
+    """The QuadMesh of columns (u1, u2) split into ``layers``, with every boundary node tagged."""
+    n, k = len(u1), layers
+    nodes = column_nodes(sides.gamma1.point(u1), sides.gamma2.point(u2), k)
+    node_edge = np.full(len(nodes), -1, np.int64)
+    node_parameter = np.full(len(nodes), np.nan)
     node_sets: dict[str, np.ndarray] = {}
-    rows = {"GAMMA1": np.arange(0, 2 * n, 2), "GAMMA2": np.arange(1, 2 * n, 2)}
-    for (side, ids), gamma, edges in zip(rows.items(), (sides.gamma1, sides.gamma2), (sides.gamma1_edges, sides.gamma2_edges)):
-        e, p, masks = _edge_tags(gamma, edges, u[ids])
+    rows = {"GAMMA1": np.arange(n) * (k + 1), "GAMMA2": np.arange(n) * (k + 1) + k}
+    for (side, ids), gamma, edges, u in zip(rows.items(), (sides.gamma1, sides.gamma2), (sides.gamma1_edges, sides.gamma2_edges), (u1, u2)):
+        e, p, masks = _edge_tags(gamma, edges, u)
         node_edge[ids], node_parameter[ids] = e, p
         node_sets[side] = ids
         for edge, mask in zip(edges, masks):
             node_sets[sides.edge_names[edge]] = ids[mask]
-    node_sets["PI1"] = np.array([0, 1])
-    node_sets["PI2"] = np.array([2 * n - 2, 2 * n - 1])
-    node_sets[sides.edge_names[sides.pi1_edge]] = node_sets["PI1"]
-    node_sets[sides.edge_names[sides.pi2_edge]] = node_sets["PI2"]
+    for name, column, edge, curve in (("PI1", 0, sides.pi1_edge, sides.pi1), ("PI2", n - 1, sides.pi2_edge, sides.pi2)):
+        ids = column * (k + 1) + np.arange(k + 1)
+        inner = ids[1:-1]
+        if curve is not None and len(inner):
+            t = curve.locate(nodes[inner])
+            nodes[inner] = curve.point(t)
+            node_parameter[inner] = curve.native_parameter(t)
+        elif len(inner):
+            node_parameter[inner] = np.linspace(0.0, 1.0, k + 1)[1:-1]
+        node_edge[inner] = edge
+        node_sets[name] = ids
+        node_sets[sides.edge_names[edge]] = ids
+    quads = layered_quads(n, k, gamma1_is_left(sides.gamma1, sides.gamma2))
     return QuadMesh(
         nodes=nodes,
         quads=quads,
@@ -168,7 +200,7 @@ def _tagged_mesh(sides: StripSides, nodes, quads, u, chordal, stations) -> QuadM
 
 
 def mesh_strip(gamma1, gamma2, size: SizeLike, **options) -> QuadMesh:
-    """Single-layer mesh of the strip between two side curves.
+    """Quad-Layer mesh of the strip between two side curves (one layer unless ``layers=k``).
 
     gamma1, gamma2: (n, 2) polylines or :class:`Curve` objects, both running
     from the Π1 end to the Π2 end; Π1 and Π2 are the straight segments joining
