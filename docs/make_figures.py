@@ -39,6 +39,10 @@ def main(folder: Path) -> list[Path]:
         path = folder / f"model_{name}.png"
         ql.mesh_face(model["face"], size=model["SIZE"]).plot(path)
         paths.append(path)
+    tire = runpy.run_path(str(models / "tire.py"), run_name="docs")
+    path = folder / "model_tire_layers4.png"
+    ql.mesh_face(tire["face"], size=tire["SIZE"], layers=4).plot(path, axis=False)
+    paths.append(path)
     return paths
 
 
