@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from quadlayer_cad import BSplineCurve, GeometryError, NotNarrowError, PolylineCurve
+from quadlayer_cad import GeometryError, NotNarrowError, PolylineCurve
 from quadlayer_cad.core.cdt import triangulate_strip
 from quadlayer_cad.core.chordal import chordal_axis
 from helpers import straight_strip

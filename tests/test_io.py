@@ -19,7 +19,7 @@ def test_abaqus_round_trip_keeps_sets(tmp_path, hat_mesh):
     back = meshio.read(path)
     np.testing.assert_allclose(back.points[:, :2], hat_mesh.nodes)
     np.testing.assert_array_equal(back.cells[0].data, hat_mesh.quads)
-    for k, name in enumerate(hat_mesh.edge_names):
+    for name in hat_mesh.edge_names:
         np.testing.assert_array_equal(np.sort(back.point_sets[name]), np.sort(hat_mesh.node_sets[name]))
     assert set(back.cell_sets) == {"FACE"}
     assert "TYPE=CPS4" in path.read_text()
