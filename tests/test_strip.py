@@ -120,3 +120,13 @@ def test_mesh_is_immutable():
     mesh = ql.mesh_strip(g1, g2, size=1.0)
     with pytest.raises(ValueError):
         mesh.nodes[0, 0] = 5.0
+
+
+def test_oblique_end_cut_turns_the_columns_gradually():
+    g1 = np.array([[1.0, 1.0], [21.0, 1.0]])  # both ends cut at 45 degrees
+    g2 = np.array([[0.0, 0.0], [20.0, 0.0]])
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    sj = mesh.element_quality()["scaled_jacobian"]
+    assert sj[0] == pytest.approx(np.sqrt(0.5), abs=1e-6) and sj[-1] == pytest.approx(np.sqrt(0.5), abs=1e-6)
+    assert np.all(sj[2:-2] > 0.999)
+    assert np.all(np.diff(sj[:3]) > 0)

@@ -1,7 +1,9 @@
-"""Single-layer quads from axis stations (paper §7).
+"""Columns from axis stations (paper §7): where the line normal to the axis meets Γ1 and Γ2.
 
 At each station x_j on the chordal axis, the line through x_j normal to the
-axis meets Γ1 at N1j and Γ2 at N2j. Quad j joins stations j and j+1 and is stored counter-clockwise::
+axis meets Γ1 at N1j and Γ2 at N2j. Quad j joins stations j and j+1 and is
+stored counter-clockwise (the quads themselves are numbered in
+:mod:`quadlayer_cad.core.layers`)::
 
     Γ1 left of the axis (axis runs left to right)
 
@@ -10,8 +12,7 @@ axis meets Γ1 at N1j and Γ2 at N2j. Quad j joins stations j and j+1 and is sto
     N2j ------- N2j+1        with Γ1 on the right the order is mirrored:
                              (N1j, N1j+1, N2j+1, N2j)
 
-Node 2j is N1j and node 2j+1 is N2j. The end stations are the four corners
-exactly. Near each end the station lines turn smoothly from the axis normal to
+The end stations are the four corners exactly. Near each end the station lines turn smoothly from the axis normal to
 the direction of Π itself, so an oblique end cut still gives straight columns.
 """
 
@@ -41,13 +42,15 @@ def _unit(v: np.ndarray) -> np.ndarray:
 
 def station_directions(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray) -> np.ndarray:
     """Unit directions (n, 2) of the station lines: the axis normal, turned towards Π near the ends."""
-    normal = _unit(axis.tangent(s) @ np.array([[0.0, 1.0], [-1.0, 0.0]]))
+    rotate = np.array([[0.0, 1.0], [-1.0, 0.0]])
+    normal = _unit(axis.tangent(s) @ rotate)
     ends = np.array([0.0, 1.0])
+    end_normal = _unit(axis.tangent(ends) @ rotate)
     pi = _unit(gamma1.point(ends) - gamma2.point(ends))  # Π1, Π2 directions, Γ2 -> Γ1
     pi_length = np.linalg.norm(gamma1.point(ends) - gamma2.point(ends), axis=1)
     along = s * axis.length
     for k, distance in enumerate((along, axis.length - along)):
-        e = pi[k] * np.sign(normal[-k] @ pi[k] or 1.0)
+        e = pi[k] * (1.0 if end_normal[k] @ pi[k] >= 0 else -1.0)
         weight = np.clip(1.0 - distance / pi_length[k], 0.0, 1.0)[:, None]
         normal = _unit((1.0 - weight) * normal + weight * e)
     return normal
