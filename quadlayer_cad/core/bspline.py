@@ -120,5 +120,19 @@ class BSplineCurve(Curve):
         u = self._clip_u(self._u_table[k] + slope * (s - self._s_table[k]))
         return self._derivative_u(u) * slope[:, None]
 
+    def curvature(self, s):
+        """Exact signed curvature (n,) of the (rational) spline, from its first two derivatives."""
+        u = self.spline_parameter(s)
+        h, dh = self._spline(u), self._derivative(u)
+        w, dw = h[:, 2:], dh[:, 2:]
+        c = h[:, :2] / w
+        d1 = (dh[:, :2] - c * dw) / w
+        if self._spline.k < 2:
+            return np.zeros(len(u))
+        d2h = self._spline(u, nu=2)
+        d2 = (d2h[:, :2] - 2 * d1 * dw - c * d2h[:, 2:]) / w
+        speed = np.maximum(np.linalg.norm(d1, axis=1), 1e-300)
+        return (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / speed**3
+
     def sample_parameters(self):
         return self._s_table

@@ -5,6 +5,7 @@ and evaluates vectorised::
 
     point(s)    (n,) -> (n, 2)   position
     tangent(s)  (n,) -> (n, 2)   dC/ds, exact (|dC/ds| is about ``length``)
+    curvature(s) (n,) -> (n,)    signed curvature (> 0 turning left)
     locate(p)   (n, 2) -> (n,)   parameter of the closest point
     native_parameter(s)          parameter in the source geometry (the tie-back)
 
@@ -53,6 +54,16 @@ class Curve(ABC):
     @abstractmethod
     def sample_parameters(self) -> np.ndarray:
         """Parameters (m,) that resolve the curve's shape (for searches)."""
+
+    def curvature(self, s: np.ndarray) -> np.ndarray:
+        """Signed curvature (n,) at ``s`` (n,); by default from differences of the exact tangent."""
+        s = _as_parameters(s)
+        h = 1e-6
+        lo, hi = np.clip(s - h, 0.0, 1.0), np.clip(s + h, 0.0, 1.0)
+        t = self.tangent(s)
+        dt = (self.tangent(hi) - self.tangent(lo)) / np.maximum(hi - lo, 1e-300)[:, None]
+        speed = np.maximum(np.linalg.norm(t, axis=1), 1e-300)
+        return (t[:, 0] * dt[:, 1] - t[:, 1] * dt[:, 0]) / speed**3
 
     @property
     def closed(self) -> bool:
@@ -155,6 +166,16 @@ class PolylineCurve(Curve):
         points = np.atleast_2d(np.asarray(points, dtype=float))
         return _project_on_polyline(self.points, self._s, points, 3 if refine else 1)
 
+    def curvature(self, s: np.ndarray) -> np.ndarray:
+        """Discrete curvature: turning angle at each vertex over the mean of its two segments, interpolated."""
+        d = np.diff(self.points, axis=0)
+        heading = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+        lengths = np.diff(self._s) * self.length
+        at_vertices = np.concatenate([[0.0], np.diff(heading) / (0.5 * (lengths[1:] + lengths[:-1])), [0.0]])
+        if len(at_vertices) > 2:
+            at_vertices[0], at_vertices[-1] = at_vertices[1], at_vertices[-2]
+        return np.interp(_as_parameters(s), self._s, at_vertices)
+
 
 class ReversedCurve(Curve):
     """``curve`` run backwards: point(s) = curve.point(1 - s)."""
@@ -174,6 +195,9 @@ class ReversedCurve(Curve):
 
     def native_parameter(self, s):
         return self.curve.native_parameter(1.0 - _as_parameters(s))
+
+    def curvature(self, s):
+        return -self.curve.curvature(1.0 - _as_parameters(s))
 
     def locate(self, points, refine: bool = True):
         return 1.0 - self.curve.locate(points, refine)
@@ -233,6 +257,9 @@ class CurveChain(Curve):
 
     def native_parameter(self, s):
         return self._each_member(s, lambda j, t: self.curves[j].native_parameter(t))
+
+    def curvature(self, s):
+        return self._each_member(s, lambda j, t: self.curves[j].curvature(t))
 
     def sample_parameters(self):
         parts = [

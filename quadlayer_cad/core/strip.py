@@ -20,7 +20,7 @@ from .mesh import QuadMesh
 from .layers import check_layers, column_nodes, layered_quads
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
-from .sizing import SizeLike, as_size_field
+from .sizing import DEFAULT_GRADING, SizeField, SizeLike, Stations, as_size_field, check_grading, graded
 from .smoothing import slide_boundary_nodes, untangle
 
 __all__ = ["StripSides", "mesh_strip", "mesh_sides", "DEFAULT_MAX_ELEMENTS"]
@@ -87,6 +87,7 @@ def mesh_sides(
     size: SizeLike,
     *,
     layers: int = 1,
+    grading: float = DEFAULT_GRADING,
     fraction: float = 1 / 3,
     max_elements: int = DEFAULT_MAX_ELEMENTS,
     smooth: bool = True,
@@ -94,38 +95,68 @@ def mesh_sides(
 ) -> QuadMesh:
     """Quad-Layer mesh of the strip described by ``sides``: ``layers`` elements across every column.
 
-    ``size``: element length d(x) along the axis; ``fraction``: stage-1 bubble
+    ``size``: element length d(x) along the axis (number, SizeField, callable);
+    ``grading``: neighbouring elements differ by at most this ratio; ``fraction``: stage-1 bubble
     diameter / local width (1/10 to 1/3); ``max_elements``: the cap on the
     number of columns; ``smooth``: slide boundary nodes to fix and improve elements.
     """
     layers = check_layers(layers)
+    grading = check_grading(grading)
     field = as_size_field(size)
     _check_sides(sides)
     chordal = chordal_axis(sides.gamma1, sides.gamma2, fraction, settings)
-    stations = _axis_stations(sides, chordal, field, max_elements, settings)
+    stations = _axis_stations(sides, chordal, field, grading, max_elements, settings)
     u1, u2 = _single_layer(sides, chordal, stations.s, smooth)
     return _layered_mesh(sides, u1, u2, layers, chordal, stations.points)
 
 
-def _axis_stations(sides: StripSides, chordal, field, max_elements: int, settings: BubbleSettings):
-    """Bubble packing on the axis with diameters d(x) (the size field sees the local width too)."""
+def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float, max_elements: int, settings: BubbleSettings):
+    """Bubble packing on the axis with diameters d(x), graded.
+
+    The size field is evaluated on a grid along the axis (refined until the grid
+    is finer than half the lengths it asks for), told the local width and the
+    sides' curvature there, limited by :func:`graded`, and interpolated for the bubbles.
+    """
     axis, g1, g2 = chordal.curve, sides.gamma1, sides.gamma2
-    grid = merged_parameters(chordal.chord_s[::12], np.linspace(0.0, 1.0, 513))
-    width = column_widths(g1, g2, station_columns(axis, g1, g2, grid, *chordal.side_guess(grid)))
+    geometry = merged_parameters(chordal.chord_s[::12], np.linspace(0.0, 1.0, 513))
+    columns = station_columns(axis, g1, g2, geometry, *chordal.side_guess(geometry))
+    width = column_widths(g1, g2, columns)
+    bend = np.maximum(np.abs(g1.curvature(columns.u1)), np.abs(g2.curvature(columns.u2)))
+
+    def ask(s: np.ndarray) -> np.ndarray:
+        at = Stations(axis.point(s), np.interp(s, geometry, width), np.interp(s, geometry, bend))
+        return field.checked_lengths(at)
+
+    grid, lengths = geometry, ask(geometry)
+    for _ in range(20):
+        spacing = np.diff(grid) * axis.length
+        coarse = spacing > 0.5 * np.minimum(lengths[1:], lengths[:-1])
+        if not coarse.any():
+            break
+        if len(grid) > 8 * (max_elements + 1):
+            _too_many(max_elements, axis.length)
+        extra = 0.5 * (grid[1:] + grid[:-1])[coarse]
+        grid = merged_parameters(grid, extra)
+        lengths = ask(grid)
+    lengths = graded(grid * axis.length, lengths, grading)
 
     def diameter(s: np.ndarray) -> np.ndarray:
-        return field.checked_lengths(axis.point(s), np.interp(s, grid, width))
+        return np.interp(s, grid, lengths)
 
     try:
         initial_guess(axis, diameter, max_bubbles=max_elements + 1)
     except SizeFieldError as exc:
         if "cap" not in str(exc):
             raise
-        raise SizeFieldError(
-            f"the size field asks for more than max_elements={max_elements} elements along an axis of length "
-            f"{axis.length:.6g}; use a larger size or raise max_elements"
-        ) from None
+        _too_many(max_elements, axis.length)
     return pack_bubbles(axis, diameter, settings, periodic=False)
+
+
+def _too_many(max_elements: int, length: float):
+    raise SizeFieldError(
+        f"the size field asks for more than max_elements={max_elements} elements along an axis of length "
+        f"{length:.6g}; use a larger size or raise max_elements"
+    ) from None
 
 
 def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool) -> tuple[np.ndarray, np.ndarray]:
