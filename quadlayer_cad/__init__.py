@@ -12,7 +12,7 @@ from .core.bubbles import BubbleSettings, Integrator
 from .core.conventional import uniform_node_mesh
 from .core.curve import Curve, CurveChain, PolylineCurve
 from .core.mesh import QuadMesh
-from .core.sizing import SizeField, Uniform
+from .core.sizing import CurvatureBased, FromField, FromPoints, SizeField, Stations, Uniform, UniformAspect
 from .core.strip import mesh_strip
 from .errors import (
     GeometryError,
@@ -37,7 +37,12 @@ __all__ = [
     "CurveChain",
     "BSplineCurve",
     "SizeField",
+    "Stations",
     "Uniform",
+    "UniformAspect",
+    "CurvatureBased",
+    "FromField",
+    "FromPoints",
     "BubbleSettings",
     "Integrator",
     "uniform_node_mesh",

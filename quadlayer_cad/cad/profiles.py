@@ -49,12 +49,16 @@ def offset_strip(centerline: np.ndarray, thickness: Callable[[np.ndarray], np.nd
     return bd.Face(bd.Wire([end1, side1, end2, side2]))
 
 
-def _bent_side(points: np.ndarray, radius: float, offset: float) -> list:
-    """Edges of the curve at signed distance ``offset`` (left > 0) from a filleted polyline."""
+def _bent_side(points: np.ndarray, radii: np.ndarray, offset: float) -> list:
+    """Edges of the curve at signed distance ``offset`` (left > 0) from a filleted polyline.
+
+    radii[k - 1] is the centerline radius of the bend at points[k].
+    """
     bd = _bd()
     edges = []
     start = points[0] + offset * _left(points[1] - points[0])
     for k in range(1, len(points) - 1):
+        radius = radii[k - 1]
         a = _unit(points[k] - points[k - 1])
         b = _unit(points[k + 1] - points[k])
         turn = np.arctan2(a[0] * b[1] - a[1] * b[0], a @ b)
@@ -94,16 +98,18 @@ def _left(v: np.ndarray) -> np.ndarray:
     return np.array([-u[1], u[0]])
 
 
-def bent_strip(points: np.ndarray, bend_radius: float, thickness: float):
+def bent_strip(points: np.ndarray, bend_radius, thickness: float):
     """A build123d Face: a sheet of ``thickness`` bent along polyline ``points`` (n, 2).
 
-    ``bend_radius`` is the radius of the centerline at every bend; the inner
-    radius is bend_radius - thickness / 2.
+    ``bend_radius`` is the radius of the centerline at every bend (one number,
+    or one per bend); the inner radius is bend_radius - thickness / 2. Two
+    bends may meet tangentially (a U-turn from two 90° bends).
     """
     bd = _bd()
     points = np.asarray(points, dtype=float)
-    side1 = _bent_side(points, bend_radius, thickness / 2)
-    side2 = _bent_side(points, bend_radius, -thickness / 2)
+    radii = np.broadcast_to(np.asarray(bend_radius, dtype=float), (len(points) - 2,))
+    side1 = _bent_side(points, radii, thickness / 2)
+    side2 = _bent_side(points, radii, -thickness / 2)
     end1 = bd.Line(side2[0] @ 0, side1[0] @ 0)
     end2 = bd.Line(side1[-1] @ 1, side2[-1] @ 1)
     return bd.Face(bd.Wire([end1, *side1, end2, *reversed(side2)]))
