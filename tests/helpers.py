@@ -48,31 +48,12 @@ def assert_counter_clockwise(mesh) -> None:
 
 def widthwise_edge_midpoints(mesh) -> tuple[np.ndarray, np.ndarray]:
     """For each quad, the midpoints (M, 2) of its two edges that join Γ1 to Γ2."""
-    side = np.full(len(mesh.nodes), -1)
-    side[mesh.node_sets["GAMMA1"]] = 1
-    side[mesh.node_sets["GAMMA2"]] = 2
-    mids = []
-    for i in range(4):
-        a, b = mesh.quads[:, i], mesh.quads[:, (i + 1) % 4]
-        cross = side[a] != side[b]
-        mids.append((cross, 0.5 * (mesh.nodes[a] + mesh.nodes[b])))
-    first = np.zeros((len(mesh.quads), 2))
-    second = np.zeros((len(mesh.quads), 2))
-    found = np.zeros(len(mesh.quads), int)
-    for cross, mid in mids:
-        take_first = cross & (found == 0)
-        take_second = cross & (found == 1)
-        first[take_first] = mid[take_first]
-        second[take_second] = mid[take_second]
-        found += cross
-    assert np.all(found == 2), "every single-layer quad has exactly two widthwise edges"
-    return first, second
+    return mesh.widthwise_midpoints()
 
 
 def element_lengths(mesh) -> np.ndarray:
     """Element length along the axis (M,): distance between the midpoints of the widthwise edges."""
-    a, b = widthwise_edge_midpoints(mesh)
-    return np.linalg.norm(b - a, axis=1)
+    return mesh.element_lengths()
 
 
 def cad_edge_distances(mesh, face) -> np.ndarray:

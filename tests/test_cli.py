@@ -84,3 +84,27 @@ def test_console_script_runs(tmp_path):
     result = subprocess.run(command + ["mesh", str(ROOT / "models" / "wavy.py")], capture_output=True, text=True, cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert "quads" in result.stdout
+
+
+@pytest.mark.parametrize("size", ["aspect:1.0", "curvature:0.25:1.5", "1.0"])
+def test_size_kinds_on_the_command_line(capsys, size):
+    assert main(["mesh", str(ROOT / "models" / "letter_m.py"), "--size", size]) == EXIT_OK
+    assert "quads" in capsys.readouterr().out
+
+
+def test_size_points_csv(tmp_path, capsys):
+    csv = tmp_path / "sizes.csv"
+    csv.write_text("x,y,length\n0,0,0.5\n90,0,3\n")
+    out = tmp_path / "hat.inp"
+    assert main(["mesh", str(ROOT / "models" / "hat.py"), "--size-points", str(csv), "-o", str(out)]) == EXIT_OK
+    assert out.exists()
+    bad = tmp_path / "bad.csv"
+    bad.write_text("x,y\n1,2\n")
+    assert main(["mesh", str(ROOT / "models" / "hat.py"), "--size-points", str(bad)]) == EXIT_USER_ERROR
+    assert "x, y, length" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("size", ["aspect:-1", "curvature:2:1", "curvature:1", "round:3"])
+def test_bad_size_kinds_are_user_errors(capsys, size):
+    assert main(["mesh", str(ROOT / "models" / "hat.py"), "--size", size]) == EXIT_USER_ERROR
+    assert "--size" in capsys.readouterr().err

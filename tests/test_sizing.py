@@ -152,3 +152,36 @@ def test_bad_grading(grading):
     g1, g2 = straight_strip()
     with pytest.raises(SizeFieldError, match="grading must be a number >= 1"):
         ql.mesh_strip(g1, g2, size=1.0, grading=grading)
+
+
+def _strain_field():
+    """An 'earlier analysis': 400 scattered points over the wavy strip, a value rising along x."""
+    points = np.random.default_rng(2).uniform([-5, -8], [65, 8], (400, 2))
+    return ql.FromField(points, points[:, 0] / 60.0, min_length=1.0, max_length=2.5)
+
+
+def test_from_field_with_collinear_points_falls_back_to_nearest():
+    size = ql.FromField([[0, 0], [1, 0], [2, 0]], [1.0, 2.0, 3.0], to_length=lambda v: v)
+    at = Stations(np.array([[0.1, 1.0], [1.9, -1.0]]), np.ones(2), np.zeros(2))
+    np.testing.assert_allclose(size.lengths(at), [1.0, 3.0])
+
+
+KINDS_ON_MODELS = [
+    ("hat", lambda: ql.Uniform(1.2)),
+    ("tire", lambda: ql.UniformAspect(1.5)),
+    ("hat", lambda: ql.FromPoints({(0.0, 0.0): 0.8, (90.0, 0.0): 2.5})),
+    ("wavy", lambda: _strain_field()),
+    ("tire", lambda: (lambda p: 4.0 + 4.0 * (p[:, 1] / 120.0))),
+]
+
+
+@pytest.mark.parametrize("name, make", KINDS_ON_MODELS, ids=["uniform", "aspect", "points", "field", "callable"])
+def test_each_kind_on_a_model_matches_d_at_element_centres(name, make):
+    size = make()
+    mesh = ql.mesh_face(load_model(name)["face"], size=size)
+    field = ql.core.sizing.as_size_field(size)
+    c = centres(mesh)
+    wanted = field.lengths(Stations(c, widths(mesh), np.zeros(len(c))))
+    assert share_within(element_lengths(mesh), wanted) >= 0.95
+    assert mesh.quality()["min_scaled_jacobian"] >= 0.6
+    assert mesh.quality()["inverted"] == 0

@@ -130,3 +130,13 @@ def test_oblique_end_cut_turns_the_columns_gradually():
     assert sj[0] == pytest.approx(np.sqrt(0.5), abs=1e-6) and sj[-1] == pytest.approx(np.sqrt(0.5), abs=1e-6)
     assert np.all(sj[2:-2] > 0.999)
     assert np.all(np.diff(sj[:3]) > 0)
+
+
+def test_element_lengths_of_a_straight_strip():
+    g1, g2 = straight_strip(10.0, 1.0)
+    mesh = ql.mesh_strip(g1, g2, size=1.0)
+    np.testing.assert_allclose(mesh.element_lengths(), 1.0)
+    a, b = mesh.widthwise_midpoints()
+    np.testing.assert_allclose(a[:, 1], 0.5)
+    np.testing.assert_allclose(np.abs(b[:, 0] - a[:, 0]), 1.0)
+    np.testing.assert_allclose(ql.mesh_strip(g1, g2, size=1.0, layers=3).element_lengths(), 1.0)

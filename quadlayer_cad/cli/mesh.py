@@ -1,4 +1,4 @@
-"""``quadlayer mesh MODEL --size D [--layers K] [-o FILE] [--plot PNG]``."""
+"""``quadlayer mesh MODEL --size D|aspect:R|curvature:MIN:MAX [--size-points CSV] [--layers K] [-o FILE] [--plot PNG]``."""
 
 from __future__ import annotations
 
@@ -14,20 +14,56 @@ from ..errors import SizeFieldError
 __all__ = ["add_parser", "run"]
 
 
-def _positive_size(text: str) -> float:
+def parse_size(text: str):
+    """``--size`` text -> a size: ``2.0``, ``aspect:RATIO``, ``curvature:MIN:MAX[:DEGREES]``."""
+    from ..core.sizing import CurvatureBased, UniformAspect
+
+    kind, _, rest = text.partition(":")
     try:
-        value = float(text)
+        numbers = [float(v) for v in rest.split(":")] if rest else []
+        if not rest:
+            value = float(text)
+            if not math.isfinite(value) or value <= 0:
+                raise argparse.ArgumentTypeError(f"--size must be positive and finite; got {text}")
+            return value
+        if kind == "aspect" and len(numbers) == 1:
+            return UniformAspect(numbers[0])
+        if kind == "curvature" and len(numbers) in (2, 3):
+            angle = math.radians(numbers[2]) if len(numbers) == 3 else math.radians(15.0)
+            return CurvatureBased(numbers[0], numbers[1], angle)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--size must be a number; got {text!r}") from None
-    if not math.isfinite(value) or value <= 0:
-        raise argparse.ArgumentTypeError(f"--size must be positive and finite; got {text}")
-    return value
+        pass
+    except SizeFieldError as exc:
+        raise argparse.ArgumentTypeError(f"--size {text}: {exc}") from None
+    raise argparse.ArgumentTypeError(
+        f"--size must be a number, aspect:RATIO or curvature:MIN:MAX[:DEGREES]; got {text!r}"
+    )
+
+
+def read_size_points(path: str):
+    """A FromPoints size from a CSV file of x, y, length rows (a header line is allowed)."""
+    import numpy as np
+
+    from ..core.sizing import FromPoints
+
+    try:
+        rows = np.genfromtxt(path, delimiter=",", dtype=float, invalid_raise=True)
+    except (OSError, ValueError) as exc:
+        raise SizeFieldError(f"cannot read --size-points {path}: {exc}") from None
+    rows = np.atleast_2d(rows)
+    rows = rows[np.all(np.isfinite(rows), axis=1)] if rows.size else rows
+    if rows.ndim != 2 or rows.shape[1] != 3 or len(rows) == 0:
+        raise SizeFieldError(f"--size-points {path} must hold rows of x, y, length; found none")
+    return FromPoints({(x, y): d for x, y, d in rows})
 
 
 def add_parser(commands) -> None:
     p = commands.add_parser("mesh", help="mesh one face of a model script or STEP/BREP file")
     p.add_argument("model", help="a build123d/cadquery script defining `face` or `model()`, or a .step/.brep file")
-    p.add_argument("--size", type=_positive_size, help="element length d; default: the script's SIZE")
+    p.add_argument("--size", type=parse_size,
+                   help="element length: a number, aspect:RATIO or curvature:MIN:MAX[:DEGREES]; default: the script's SIZE")
+    p.add_argument("--size-points", metavar="CSV", help="element lengths at points: rows of x, y, length (interpolated)")
+    p.add_argument("--grading", type=float, default=1.3, help="largest ratio of neighbouring element lengths (default 1.3)")
     p.add_argument("--layers", type=int, default=1, help="elements across the strip (default 1)")
     p.add_argument("-o", "--output", help="mesh file to write: .inp (Abaqus), .msh (Gmsh 2.2), .vtu")
     p.add_argument("--plot", help="PNG picture of the mesh to write")
@@ -38,10 +74,13 @@ def add_parser(commands) -> None:
 def run(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     face, namespace = load_model(args.model)
-    size = args.size if args.size is not None else namespace.get("SIZE")
+    if args.size_points:
+        size = read_size_points(args.size_points)
+    else:
+        size = args.size if args.size is not None else namespace.get("SIZE")
     if size is None:
         raise SizeFieldError(f"no element length: give --size (the model {args.model} defines no SIZE)")
-    mesh = mesh_face(face, size, layers=args.layers)
+    mesh = mesh_face(face, size, layers=args.layers, grading=args.grading)
     if args.output:
         mesh.write(args.output, element_type=args.element_type)
     if args.plot:

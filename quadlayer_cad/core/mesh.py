@@ -41,7 +41,8 @@ class QuadMesh:
     node_edge (N,) int64; node_parameter (N,) float64 (NaN for interior nodes);
     element_face (M,) int64; edge_names[k] names edge k; face_names[f] names face f;
     node_sets: name -> node indices; axis (K, 2): the chordal axis polyline;
-    stations (S, 2): the axis bubble centres; boundary_bubbles (B, 2): stage-1 nodes.
+    stations (S, 2): the axis bubble centres; boundary_bubbles (B, 2): stage-1 nodes;
+    layers: elements across each column (nodes are numbered column by column).
     """
 
     nodes: np.ndarray
@@ -55,6 +56,7 @@ class QuadMesh:
     axis: np.ndarray | None = None
     stations: np.ndarray | None = None
     boundary_bubbles: np.ndarray | None = None
+    layers: int = 1
 
     def __post_init__(self) -> None:
         setter = object.__setattr__
@@ -88,6 +90,29 @@ class QuadMesh:
             "min_angle": lo,
             "max_angle": hi,
         }
+
+    def widthwise_midpoints(self) -> tuple[np.ndarray, np.ndarray]:
+        """Midpoints (M, 2), (M, 2) of each quad's two widthwise edges (the ones along a column).
+
+        Nodes are numbered column by column, ``layers + 1`` to a column (see
+        :mod:`quadlayer_cad.core.layers`), so an edge is widthwise when both its
+        nodes are in the same column.
+        """
+        column = self.quads // (self.layers + 1)
+        along = column == np.roll(column, -1, axis=1)  # (M, 4): edge i joins corner i to i + 1
+        if not np.all(along.sum(axis=1) == 2):
+            raise ValueError("this mesh's quads do not all have two widthwise edges")
+        corners = self.nodes[self.quads]
+        mid = 0.5 * (corners + np.roll(corners, -1, axis=1))
+        first = np.argmax(along, axis=1)
+        second = 3 - np.argmax(along[:, ::-1], axis=1)
+        rows = np.arange(len(self.quads))
+        return mid[rows, first], mid[rows, second]
+
+    def element_lengths(self) -> np.ndarray:
+        """Length (M,) of each element along the strip: the distance between its widthwise edge midpoints."""
+        a, b = self.widthwise_midpoints()
+        return np.linalg.norm(b - a, axis=1)
 
     def quality(self) -> dict[str, float]:
         """Summary: min/mean scaled Jacobian, inverted count, max aspect ratio, skew, angles."""

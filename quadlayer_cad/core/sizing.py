@@ -163,7 +163,8 @@ def _scattered(points, values, what: str) -> tuple[np.ndarray, np.ndarray]:
 class FromField(SizeField):
     """Lengths from an earlier analysis: ``values`` (m,) at scattered ``points`` (m, 2).
 
-    Values are interpolated linearly (nearest value outside their convex hull)
+    Values are interpolated linearly (nearest value outside their convex hull,
+    and everywhere when the points are collinear)
     and mapped to lengths by ``to_length(values) -> lengths``; by default the
     value range maps linearly onto [max_length, min_length], so the largest
     value (an error indicator, a strain) gets the shortest elements.
@@ -183,7 +184,10 @@ class FromField(SizeField):
             to_length = lambda v: hi + (lo - hi) * (v - v0) / span  # noqa: E731
         self.to_length = to_length
         self._nearest = NearestNDInterpolator(self.points, self.values)
-        self._linear = LinearNDInterpolator(self.points, self.values) if len(self.points) >= 3 else None
+        try:
+            self._linear = LinearNDInterpolator(self.points, self.values) if len(self.points) >= 3 else None
+        except Exception:  # collinear or coincident points: qhull cannot triangulate them
+            self._linear = None
 
     def values_at(self, points: np.ndarray) -> np.ndarray:
         """Interpolated field values (n,) at points (n, 2)."""

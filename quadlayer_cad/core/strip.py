@@ -227,6 +227,7 @@ def _layered_mesh(sides: StripSides, u1, u2, layers: int, chordal, stations) -> 
         axis=chordal.curve.polyline(),
         stations=stations,
         boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
+        layers=k,
     )
 
 
