@@ -43,7 +43,33 @@ def main(folder: Path) -> list[Path]:
     path = folder / "model_tire_layers4.png"
     ql.mesh_face(tire["face"], size=tire["SIZE"], layers=4).plot(path, axis=False)
     paths.append(path)
+    paths += size_figures(folder, models)
     return paths
+
+
+def size_figures(folder: Path, models: Path) -> list[Path]:
+    """One picture per kind of element length distribution (docs/sizing.md)."""
+    import runpy
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.io.sizes import plot_element_lengths
+
+    def face(name):
+        return runpy.run_path(str(models / f"{name}.py"), run_name="docs")["face"]
+
+    rng = np.random.default_rng(2)
+    scattered = rng.uniform([-5, -8], [65, 8], (400, 2))
+    kinds = [
+        ("uniform", "tire", ql.Uniform(6.0), "Uniform(6)"),
+        ("aspect", "tire", ql.UniformAspect(1.0), "UniformAspect(1.0)"),
+        ("curvature", "letter_m", ql.CurvatureBased(0.25, 1.5), "CurvatureBased(0.25, 1.5, 15°)"),
+        ("field", "wavy", ql.FromField(scattered, np.exp(-((scattered[:, 0] - 30) / 8) ** 2), min_length=0.6, max_length=2.5),
+         "FromField: a hot spot at x = 30"),
+        ("points", "hat", ql.FromPoints({(0.0, 0.0): 0.75, (90.0, 0.0): 3.0}), "FromPoints({(0, 0): 0.75, (90, 0): 3})"),
+        ("callable", "hat", lambda p: 0.75 + 2.25 * np.clip(p[:, 1] / 25.0, 0, 1), "callable: 0.75 at the flanges, 3 on top"),
+    ]
+    return [plot_element_lengths(ql.mesh_face(face(model), size=size), folder / f"size_{name}.png", title)
+            for name, model, size, title in kinds]
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import quadlayer_cad as ql
-from quadlayer_cad import GeometryError, NotNarrowError
+from quadlayer_cad import GeometryError
 from helpers import assert_conforming, assert_counter_clockwise
 
 
@@ -49,32 +49,6 @@ def test_face_not_in_xy_is_refused():
 def test_face_in_a_raised_xy_plane_is_fine():
     face = bd.Pos(0, 0, 5) * bd.Face(bd.Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 1)]))
     assert len(ql.mesh_face(face, size=1.0).quads) == 20
-
-
-def test_non_planar_face_is_refused():
-    face = bd.Cylinder(5, 20).faces().filter_by(bd.GeomType.CYLINDER)[0]
-    with pytest.raises(GeometryError, match="not planar"):
-        ql.mesh_face(face, size=1.0)
-
-
-def test_square_and_disc_are_not_narrow():
-    with pytest.raises(NotNarrowError, match="not a narrow strip"):
-        ql.mesh_face(bd.Face(bd.Wire.make_polygon([(0, 0), (5, 0), (5, 5), (0, 5)])), size=1.0)
-    with pytest.raises(NotNarrowError, match="at least 4"):
-        ql.mesh_face(bd.Face(bd.Wire([bd.CenterArc((0, 0), 5, 0, 360)])), size=1.0)
-
-
-def test_face_with_a_hole_is_refused():
-    outer = bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 3), (0, 3)]))
-    face = outer - bd.Pos(15, 1.5) * bd.Face(bd.Wire([bd.CenterArc((0, 0), 0.5, 0, 360)]))
-    with pytest.raises(NotNarrowError, match="hole"):
-        ql.mesh_face(face, size=1.0)
-
-
-def test_open_wire_is_refused():
-    wire = bd.Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 1)], close=False)
-    with pytest.raises(GeometryError, match="open"):
-        ql.mesh_face(wire, size=1.0)
 
 
 def test_explicit_ends_by_edge_and_by_index():

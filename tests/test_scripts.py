@@ -27,9 +27,11 @@ def test_docs_figures_are_made_by_the_code(tmp_path):
     for stage in ("boundary_bubbles", "triangulation", "chordal_axis", "axis_bubbles", "quads"):
         assert f"stage_{stage}.png" in names
     assert all(p.stat().st_size > 10_000 for p in paths)
-    text = (ROOT / "docs" / "pipeline.md").read_text()
+    text = (ROOT / "docs" / "pipeline.md").read_text() + (ROOT / "docs" / "sizing.md").read_text()
     for p in paths:
-        assert f"img/{p.name}" in text, f"docs/pipeline.md does not show {p.name}"
+        assert f"img/{p.name}" in text, f"no page in docs/ shows {p.name}"
+    for kind in ("uniform", "aspect", "curvature", "field", "points", "callable"):
+        assert f"size_{kind}.png" in names
 
 
 def _benchmark(name):

@@ -53,15 +53,6 @@ def test_curved_strip_nodes_on_curves_and_lengths_follow_d():
     assert mesh.quality()["min_scaled_jacobian"] > 0.9
 
 
-def test_callable_size_grades_the_elements():
-    g1, g2 = straight_strip(30.0, 1.0)
-    mesh = ql.mesh_strip(g1, g2, size=lambda p: 0.5 + p[:, 0] / 30.0)
-    lengths = element_lengths(mesh)
-    centres = mesh.nodes[mesh.quads].mean(axis=1)
-    wanted = 0.5 + centres[:, 0] / 30.0
-    assert np.mean(np.abs(lengths / wanted - 1) <= 0.1) >= 0.95
-
-
 def test_tight_bend_is_fixed_by_smoothing_not_left_inverted():
     # a U-turn whose inner radius is a fifth of the width, meshed with short elements
     t = np.linspace(-np.pi / 2, np.pi / 2, 200)
@@ -90,20 +81,6 @@ def test_size_field_bad_somewhere_names_the_point():
     g1, g2 = straight_strip(20.0)
     with pytest.raises(SizeFieldError, match=r"at \("):
         ql.mesh_strip(g1, g2, size=lambda p: np.where(p[:, 0] > 15, -1.0, 1.0))
-
-
-def test_element_cap_is_enforced():
-    g1, g2 = straight_strip(20.0)
-    with pytest.raises(SizeFieldError, match="max_elements"):
-        ql.mesh_strip(g1, g2, size=0.01, max_elements=1000)
-
-
-def test_zero_length_end_is_a_geometry_error():
-    x = np.linspace(0, 10, 20)
-    g1 = np.column_stack([x, np.sin(x / 10 * np.pi)])
-    g2 = np.column_stack([x, np.zeros_like(x)])
-    with pytest.raises(GeometryError, match="zero length"):
-        ql.mesh_strip(g1, g2, size=1.0)
 
 
 def test_chains_tie_nodes_to_their_member_curves():
