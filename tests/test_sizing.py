@@ -185,3 +185,21 @@ def test_each_kind_on_a_model_matches_d_at_element_centres(name, make):
     assert share_within(element_lengths(mesh), wanted) >= 0.95
     assert mesh.quality()["min_scaled_jacobian"] >= 0.6
     assert mesh.quality()["inverted"] == 0
+
+
+def test_curvature_based_on_the_m_matches_its_rule_away_from_grading():
+    from quadlayer_cad.cad.face import face_sides
+
+    model = load_model("letter_m")
+    size = ql.CurvatureBased(min_length=0.25, max_length=1.5)
+    mesh = ql.mesh_face(model["face"], size=size)
+    sides = face_sides(model["face"])
+    a, b = mesh.widthwise_midpoints()
+    c = 0.5 * (a + b)
+    kappa = np.maximum(np.abs(sides.gamma1.curvature(sides.gamma1.locate(c))), np.abs(sides.gamma2.curvature(sides.gamma2.locate(c))))
+    wanted = size.lengths(Stations(c, widths(mesh), kappa))
+    lengths = element_lengths(mesh)
+    arc = np.cumsum(lengths) - 0.5 * lengths
+    free = np.abs(graded(arc, wanted, 1.3) / wanted - 1) < 0.01  # where gradation did not bind
+    assert free.sum() >= 0.5 * len(lengths)
+    assert share_within(lengths[free], wanted[free]) >= 0.95
