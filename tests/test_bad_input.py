@@ -108,6 +108,11 @@ def test_layers_below_one_on_the_command_line(capsys):
     assert "layers must be a whole number" in capsys.readouterr().err
 
 
+def test_negative_width_threshold():
+    with pytest.raises(OptionError, match="width_threshold must be a positive length; got -2.0"):
+        ql.mesh_face(STRIP, size=1.0, width_threshold=-2.0)
+
+
 @pytest.mark.parametrize("content", ["", "ISO-10303-21;\nnot really\n"])
 def test_unreadable_or_empty_step(tmp_path, content):
     from quadlayer_cad.cad.load import load_model

@@ -108,3 +108,10 @@ def test_size_points_csv(tmp_path, capsys):
 def test_bad_size_kinds_are_user_errors(capsys, size):
     assert main(["mesh", str(ROOT / "models" / "hat.py"), "--size", size]) == EXIT_USER_ERROR
     assert "--size" in capsys.readouterr().err
+
+
+def test_width_threshold_options(capsys):
+    args = ["mesh", str(ROOT / "models" / "widening.py"), "--size", "1", "--width-threshold", "1.2", "--max-layers", "6"]
+    assert main(args) == EXIT_OK
+    assert main(args[:-4] + ["--width-threshold", "-2"]) == EXIT_USER_ERROR
+    assert "width_threshold must be a positive length" in capsys.readouterr().err

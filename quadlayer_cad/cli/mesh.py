@@ -65,6 +65,9 @@ def add_parser(commands) -> None:
     p.add_argument("--size-points", metavar="CSV", help="element lengths at points: rows of x, y, length (interpolated)")
     p.add_argument("--grading", type=float, default=1.3, help="largest ratio of neighbouring element lengths (default 1.3)")
     p.add_argument("--layers", type=int, default=1, help="elements across the strip (default 1)")
+    p.add_argument("--width-threshold", type=float, default=None,
+                   help="columns wider than this get more layers, with transition templates (paper §7)")
+    p.add_argument("--max-layers", type=int, default=2, help="most layers a column gets with --width-threshold (default 2)")
     p.add_argument("-o", "--output", help="mesh file to write: .inp (Abaqus), .msh (Gmsh 2.2), .vtu")
     p.add_argument("--plot", help="PNG picture of the mesh to write")
     p.add_argument("--element-type", default=None, help="Abaqus element type for .inp (default CPS4)")
@@ -80,7 +83,8 @@ def run(args: argparse.Namespace) -> int:
         size = args.size if args.size is not None else namespace.get("SIZE")
     if size is None:
         raise SizeFieldError(f"no element length: give --size (the model {args.model} defines no SIZE)")
-    mesh = mesh_face(face, size, layers=args.layers, grading=args.grading)
+    mesh = mesh_face(face, size, layers=args.layers, width_threshold=args.width_threshold,
+                     max_layers=args.max_layers, grading=args.grading)
     if args.output:
         mesh.write(args.output, element_type=args.element_type)
     if args.plot:

@@ -1,22 +1,39 @@
-"""Uniform multi-layer meshes: every column N1j N2j split into k layers (paper §7, mesh A of §9).
+"""Columns split into layers: uniform (``layers=k``) and varying (``width_threshold=w``) (paper §7).
 
-Nodes are numbered column by column: node j (k + 1) + l is layer line l of
-column j, l = 0 on Γ1 ... l = k on Γ2 (for k = 1 this is 2j = N1j, 2j+1 = N2j)::
+Column j (the line N1j N2j) is split evenly into c_j layers. Nodes are numbered
+column by column: node offset_j + l is layer line l of column j, l = 0 on Γ1
+... l = c_j on Γ2 (with every c_j = 1 this is 2j = N1j, 2j+1 = N2j).
 
-    Γ1  N1j ---------- N1j+1        quad (j, l), Γ1 left of the axis:
-         |    (j, 0)     |            (a, a + 1, a + k + 2, a + k + 1),
-        ... ---------- ...            a = j (k + 1) + l
-         |   (j, k-1)    |          Γ1 right: the same four, mirrored
-    Γ2  N2j ---------- N2j+1
+Between columns with equal counts the bands pair up one to one. Neighbouring
+counts differ by at most one (:func:`layer_counts` sees to it); between k and
+k + 1 layers the k - 1 bands next to Γ1 pair up and the band at Γ2 gets the
+transition template below. Parity forbids doing it with quads alone inside the
+element (its boundary has an odd number of edges: 2k + 3), so the template adds
+one node E on Γ2 itself, halfway between the columns, and one interior node P::
+
+        small side              big side
+    A = S(k-1) ------------------ D = B(k-1)
+        |  \\                       |
+        |    \\        (A, P, M, D) |
+        |      P ---------------- M = B(k)
+        |  (A, Bp, E, P) |          |
+        |                | (P, E, C, M)
+    Bp = S(k) --------- E --------- C = B(k+1)        (Γ2)
+
+Every quad is stored counter-clockwise; interior nodes are then smoothed with
+a guard (see :func:`quadlayer_cad.core.smoothing.smooth_interior`).
 """
 
 from __future__ import annotations
+
+import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import OptionError
 
-__all__ = ["check_layers", "column_nodes", "layered_quads"]
+__all__ = ["check_layers", "check_width_threshold", "layer_counts", "LayeredColumns", "build_layers"]
 
 
 def check_layers(layers) -> int:
@@ -26,17 +43,104 @@ def check_layers(layers) -> int:
     return int(layers)
 
 
-def column_nodes(row1: np.ndarray, row2: np.ndarray, layers: int) -> np.ndarray:
-    """Nodes (n (k + 1), 2): each column from row1[j] (Γ1) to row2[j] (Γ2) split evenly into k layers."""
-    t = np.linspace(0.0, 1.0, layers + 1)[None, :, None]
-    return ((1.0 - t) * row1[:, None, :] + t * row2[:, None, :]).reshape(-1, 2)
+def check_width_threshold(width_threshold) -> float | None:
+    """``width_threshold`` as a positive float (None: no threshold), or OptionError."""
+    if width_threshold is None:
+        return None
+    try:
+        value = float(width_threshold)
+    except (TypeError, ValueError):
+        raise OptionError(f"width_threshold must be a positive length; got {width_threshold!r}") from None
+    if not math.isfinite(value) or value <= 0:
+        raise OptionError(f"width_threshold must be a positive length; got {width_threshold!r}")
+    return value
 
 
-def layered_quads(columns: int, layers: int, gamma1_left: bool) -> np.ndarray:
-    """Quads ((columns - 1) k, 4) int64, counter-clockwise, for the column-by-column numbering."""
-    j, l = np.meshgrid(np.arange(columns - 1, dtype=np.int64), np.arange(layers, dtype=np.int64), indexing="ij")
-    a = (j * (layers + 1) + l).ravel()
-    b, c, d = a + 1, a + layers + 2, a + layers + 1
-    if gamma1_left:
-        return np.column_stack([a, b, c, d])
-    return np.column_stack([a, d, c, b])
+def layer_counts(widths: np.ndarray, threshold: float | None, minimum: int, maximum: int) -> np.ndarray:
+    """Layers per column (n,): ceil(width / threshold) in [minimum, maximum], neighbours differing by <= 1.
+
+    Where neighbouring columns would differ by more, the thinner side gets more
+    layers (never fewer than the width asks for).
+    """
+    n = len(widths)
+    if threshold is None:
+        return np.full(n, minimum, dtype=np.int64)
+    counts = np.clip(np.ceil(widths / threshold - 1e-9), minimum, maximum).astype(np.int64)
+    index = np.arange(n)
+    forward = np.maximum.accumulate(counts + index) - index  # max over j' <= j of counts[j'] - (j - j')
+    backward = np.maximum.accumulate((counts - index)[::-1])[::-1] + index  # ... over j' >= j
+    return np.clip(np.maximum(counts, np.maximum(forward, backward)), minimum, maximum)
+
+
+@dataclass(frozen=True)
+class LayeredColumns:
+    """nodes (N, 2); quads (M, 4) counter-clockwise; column (N,) column of each node, -1 for template nodes;
+    layer (N,) layer line of each column node (-1 for template nodes);
+    e_nodes (T,) the template nodes on Γ2 and e_elements (T,) the element (column gap) each sits in;
+    templates (3T,) the indices of the template quads."""
+
+    nodes: np.ndarray
+    quads: np.ndarray
+    column: np.ndarray
+    layer: np.ndarray
+    e_nodes: np.ndarray
+    e_elements: np.ndarray
+    templates: np.ndarray
+
+
+def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray, gamma1_left: bool) -> LayeredColumns:
+    """Nodes and quads of columns row1[j] (Γ1) -> row2[j] (Γ2) split into counts[j] layers.
+
+    row1, row2 (n, 2); counts (n,) with |counts[j+1] - counts[j]| <= 1;
+    gamma2_mid (n - 1, 2): the point of Γ2 halfway between columns j and j+1
+    (used only where a transition template needs its node E); gamma1_left:
+    whether Γ1 lies left of the direction of increasing j. The orientation
+    comes from that, never from each quad's own area, so a quad that the
+    geometry turns inside out stays visibly inverted.
+    """
+    n = len(counts)
+    per_column = counts + 1
+    offset = np.concatenate([[0], np.cumsum(per_column)[:-1]])
+    total = int(per_column.sum())
+    column = np.repeat(np.arange(n), per_column)
+    layer = np.arange(total) - offset[column]
+    t = layer / counts[column]
+    nodes = (1.0 - t)[:, None] * row1[column] + t[:, None] * row2[column]  # exact at both ends
+
+    left, right = counts[:-1], counts[1:]
+    same = left == right
+    bands = np.where(same, left, np.minimum(left, right) - 1)
+    element = np.repeat(np.arange(n - 1), bands)
+    l = np.arange(int(bands.sum())) - np.repeat(np.cumsum(bands) - bands, bands)
+    a, b = offset[element] + l, offset[element + 1] + l
+    regular = np.column_stack([a, a + 1, b + 1, b])
+
+    transition = np.flatnonzero(~same)
+    k = np.minimum(left, right)[transition]
+    small_is_left = left[transition] < right[transition]
+    s_off = np.where(small_is_left, offset[transition], offset[transition + 1])
+    b_off = np.where(small_is_left, offset[transition + 1], offset[transition])
+    A, Bp = s_off + k - 1, s_off + k
+    D, M, C = b_off + k - 1, b_off + k, b_off + k + 1
+    T = len(transition)
+    E = total + np.arange(T)
+    P = total + T + np.arange(T)
+    e_points = gamma2_mid[transition]
+    p_points = (nodes[A] + nodes[Bp] + nodes[C] + nodes[M] + nodes[D] + e_points) / 6.0
+    templates = np.concatenate(
+        [np.column_stack([A, Bp, E, P]), np.column_stack([P, E, C, M]), np.column_stack([A, P, M, D])]
+    )
+    nodes = np.concatenate([nodes, e_points, p_points])
+    quads = np.concatenate([regular, templates]).astype(np.int64)
+    # drawn above for Γ1 left and the small side left; each mirror reverses the order
+    mirrored = np.concatenate([np.zeros(len(regular), bool), np.tile(~small_is_left, 3)]) ^ (not gamma1_left)
+    quads[mirrored] = quads[mirrored][:, [0, 3, 2, 1]]
+    return LayeredColumns(
+        nodes=nodes,
+        quads=quads,
+        column=np.concatenate([column, np.full(2 * T, -1)]),
+        layer=np.concatenate([layer, np.full(2 * T, -1)]),
+        e_nodes=E,
+        e_elements=transition,
+        templates=len(regular) + np.arange(3 * T),
+    )

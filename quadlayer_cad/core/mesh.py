@@ -42,7 +42,9 @@ class QuadMesh:
     element_face (M,) int64; edge_names[k] names edge k; face_names[f] names face f;
     node_sets: name -> node indices; axis (K, 2): the chordal axis polyline;
     stations (S, 2): the axis bubble centres; boundary_bubbles (B, 2): stage-1 nodes;
-    layers: elements across each column (nodes are numbered column by column).
+    layers: elements across each column (nodes are numbered column by column),
+    0 when the count varies; transition_elements: indices of the quads of
+    transition templates (see :mod:`quadlayer_cad.core.layers`).
     """
 
     nodes: np.ndarray
@@ -57,6 +59,7 @@ class QuadMesh:
     stations: np.ndarray | None = None
     boundary_bubbles: np.ndarray | None = None
     layers: int = 1
+    transition_elements: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
 
     def __post_init__(self) -> None:
         setter = object.__setattr__
@@ -65,6 +68,7 @@ class QuadMesh:
         setter(self, "node_edge", _frozen(self.node_edge, np.int64))
         setter(self, "node_parameter", _frozen(self.node_parameter, np.float64))
         setter(self, "element_face", _frozen(self.element_face, np.int64))
+        setter(self, "transition_elements", _frozen(self.transition_elements, np.int64))
         setter(self, "node_sets", {k: _frozen(v, np.int64) for k, v in self.node_sets.items()})
         for name in ("axis", "stations", "boundary_bubbles"):
             value = getattr(self, name)

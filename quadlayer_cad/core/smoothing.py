@@ -152,3 +152,38 @@ def _positions(curves: list[Curve], node_curve: np.ndarray, u: np.ndarray) -> np
         mask = node_curve == k
         out[mask] = curves[k].point(u[mask])
     return out
+
+
+def smooth_interior(nodes: np.ndarray, quads: np.ndarray, movable: np.ndarray, sweeps: int = 8) -> np.ndarray:
+    """Laplacian smoothing of the ``movable`` (interior) nodes, guarded: quality never drops.
+
+    nodes (N, 2), quads (M, 4), movable (N,) bool. Each sweep moves every movable
+    node to the mean of its edge neighbours, then puts back each node around
+    which the smallest scaled Jacobian fell; a sweep that still lowers the
+    mesh's smallest scaled Jacobian is undone. Returns the new nodes (N, 2).
+    """
+    from scipy.sparse import coo_matrix
+
+    nodes = np.array(nodes, dtype=float)
+    ids = np.flatnonzero(movable)
+    if len(ids) == 0:
+        return nodes
+    edges = np.concatenate([quads[:, [i, (i + 1) % 4]] for i in range(4)])
+    n = len(nodes)
+    adjacency = coo_matrix((np.ones(2 * len(edges)), (np.concatenate([edges[:, 0], edges[:, 1]]), np.concatenate([edges[:, 1], edges[:, 0]]))), shape=(n, n)).tocsr()
+    adjacency.data[:] = 1.0  # an edge shared by two quads counts once
+    degree = np.asarray(adjacency.sum(axis=1)).ravel()
+    around = node_elements(quads, n)
+    sj = np.concatenate([scaled_jacobian(nodes, quads), [np.inf]])
+    for _ in range(sweeps):
+        before_node = sj[around[ids]].min(axis=1)
+        trial = nodes.copy()
+        trial[ids] = (adjacency @ nodes)[ids] / degree[ids, None]
+        trial_sj = np.concatenate([scaled_jacobian(trial, quads), [np.inf]])
+        worse = trial_sj[around[ids]].min(axis=1) < before_node - 1e-12
+        trial[ids[worse]] = nodes[ids[worse]]
+        trial_sj = np.concatenate([scaled_jacobian(trial, quads), [np.inf]])
+        if trial_sj.min() < sj.min() - 1e-12 or np.allclose(trial[ids], nodes[ids], rtol=0, atol=1e-15):
+            break
+        nodes, sj = trial, trial_sj
+    return nodes

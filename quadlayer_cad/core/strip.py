@@ -17,11 +17,11 @@ from .bubbles import BubbleSettings, initial_guess, pack_bubbles
 from .chordal import chordal_axis
 from .curve import Curve, CurveChain, as_curve, merged_parameters
 from .mesh import QuadMesh
-from .layers import check_layers, column_nodes, layered_quads
+from .layers import build_layers, check_layers, check_width_threshold, layer_counts
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sizing import DEFAULT_GRADING, SizeField, SizeLike, Stations, as_size_field, check_grading, graded
-from .smoothing import slide_boundary_nodes, untangle
+from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
 __all__ = ["StripSides", "mesh_strip", "mesh_sides", "DEFAULT_MAX_ELEMENTS"]
 
@@ -87,13 +87,20 @@ def mesh_sides(
     size: SizeLike,
     *,
     layers: int = 1,
+    width_threshold: float | None = None,
+    max_layers: int = 2,
     grading: float = DEFAULT_GRADING,
     fraction: float = 1 / 3,
     max_elements: int = DEFAULT_MAX_ELEMENTS,
     smooth: bool = True,
     settings: BubbleSettings = BubbleSettings(),
 ) -> QuadMesh:
-    """Quad-Layer mesh of the strip described by ``sides``: ``layers`` elements across every column.
+    """Quad-Layer mesh of the strip described by ``sides``.
+
+    ``layers``: elements across every column; with ``width_threshold`` a column
+    of width w gets ceil(w / width_threshold) layers, at least ``layers`` and
+    at most ``max_layers`` (2 by default, as in the paper), with transition
+    templates where the count changes (see :mod:`quadlayer_cad.core.layers`).
 
     ``size``: element length d(x) along the axis (number, SizeField, callable);
     ``grading``: neighbouring elements differ by at most this ratio; ``fraction``: stage-1 bubble
@@ -101,13 +108,17 @@ def mesh_sides(
     number of columns; ``smooth``: slide boundary nodes to fix and improve elements.
     """
     layers = check_layers(layers)
+    threshold = check_width_threshold(width_threshold)
+    max_layers = max(check_layers(max_layers), layers)
     grading = check_grading(grading)
     field = as_size_field(size)
     _check_sides(sides)
     chordal = chordal_axis(sides.gamma1, sides.gamma2, fraction, settings)
     stations = _axis_stations(sides, chordal, field, grading, max_elements, settings)
     u1, u2 = _single_layer(sides, chordal, stations.s, smooth)
-    return _layered_mesh(sides, u1, u2, layers, chordal, stations.points)
+    widths = np.linalg.norm(sides.gamma1.point(u1) - sides.gamma2.point(u2), axis=1)
+    counts = layer_counts(widths, threshold, layers, max_layers)
+    return _layered_mesh(sides, u1, u2, counts, chordal, stations.points)
 
 
 def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float, max_elements: int, settings: BubbleSettings):
@@ -165,9 +176,8 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
     columns = station_columns(chordal.curve, g1, g2, stations, *chordal.side_guess(stations))
     u1, u2 = untangle(columns.u1), untangle(columns.u2)
     n = len(u1)
-    quads = layered_quads(n, 1, gamma1_is_left(g1, g2))
-    nodes = np.empty((2 * n, 2))
-    nodes[0::2], nodes[1::2] = g1.point(u1), g2.point(u2)
+    single = build_layers(g1.point(u1), g2.point(u2), np.ones(n, np.int64), np.zeros((n - 1, 2)), gamma1_is_left(g1, g2))
+    nodes, quads = single.nodes, single.quads  # node 2j = N1j, 2j + 1 = N2j
     u = np.empty(2 * n)
     u[0::2], u[1::2] = u1, u2
     if smooth:
@@ -188,46 +198,57 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
     return u[0::2], u[1::2]
 
 
-def _layered_mesh(sides: StripSides, u1, u2, layers: int, chordal, stations) -> QuadMesh:
-    """The QuadMesh of columns (u1, u2) split into ``layers``, with every boundary node tagged."""
-    n, k = len(u1), layers
-    nodes = column_nodes(sides.gamma1.point(u1), sides.gamma2.point(u2), k)
+def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations) -> QuadMesh:
+    """The QuadMesh of columns (u1, u2) split into counts[j] layers, with every boundary node tagged."""
+    g1, g2 = sides.gamma1, sides.gamma2
+    u_mid = 0.5 * (u2[:-1] + u2[1:])
+    built = build_layers(g1.point(u1), g2.point(u2), counts, g2.point(u_mid), gamma1_is_left(g1, g2))
+    nodes = built.nodes
     node_edge = np.full(len(nodes), -1, np.int64)
     node_parameter = np.full(len(nodes), np.nan)
     node_sets: dict[str, np.ndarray] = {}
-    rows = {"GAMMA1": np.arange(n) * (k + 1), "GAMMA2": np.arange(n) * (k + 1) + k}
-    for (side, ids), gamma, edges, u in zip(rows.items(), (sides.gamma1, sides.gamma2), (sides.gamma1_edges, sides.gamma2_edges), (u1, u2)):
+    on_columns = built.column >= 0
+    ids1 = np.flatnonzero(on_columns & (built.layer == 0))
+    last = np.flatnonzero(on_columns & (built.layer == counts[np.maximum(built.column, 0)]))
+    ids2 = np.concatenate([last, built.e_nodes])
+    params2 = np.concatenate([u2, u_mid[built.e_elements]])
+    order = np.argsort(params2, kind="stable")
+    ids2, params2 = ids2[order], params2[order]
+    for side, ids, u, gamma, edges in (("GAMMA1", ids1, u1, g1, sides.gamma1_edges), ("GAMMA2", ids2, params2, g2, sides.gamma2_edges)):
         e, p, masks = _edge_tags(gamma, edges, u)
         node_edge[ids], node_parameter[ids] = e, p
         node_sets[side] = ids
         for edge, mask in zip(edges, masks):
             node_sets[sides.edge_names[edge]] = ids[mask]
+    n = len(u1)
     for name, column, edge, curve in (("PI1", 0, sides.pi1_edge, sides.pi1), ("PI2", n - 1, sides.pi2_edge, sides.pi2)):
-        ids = column * (k + 1) + np.arange(k + 1)
+        ids = np.flatnonzero(built.column == column)
         inner = ids[1:-1]
         if curve is not None and len(inner):
             t = curve.locate(nodes[inner])
             nodes[inner] = curve.point(t)
             node_parameter[inner] = curve.native_parameter(t)
         elif len(inner):
-            node_parameter[inner] = np.linspace(0.0, 1.0, k + 1)[1:-1]
+            node_parameter[inner] = np.linspace(0.0, 1.0, len(ids))[1:-1]
         node_edge[inner] = edge
         node_sets[name] = ids
         node_sets[sides.edge_names[edge]] = ids
-    quads = layered_quads(n, k, gamma1_is_left(sides.gamma1, sides.gamma2))
+    nodes = smooth_interior(nodes, built.quads, node_edge < 0)
+    uniform = len(built.e_nodes) == 0 and np.all(counts == counts[0])
     return QuadMesh(
         nodes=nodes,
-        quads=quads,
+        quads=built.quads,
         node_edge=node_edge,
         node_parameter=node_parameter,
-        element_face=np.zeros(len(quads), np.int64),
+        element_face=np.zeros(len(built.quads), np.int64),
         edge_names=sides.edge_names,
         face_names=(sides.face_name,),
         node_sets=node_sets,
         axis=chordal.curve.polyline(),
         stations=stations,
         boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
-        layers=k,
+        layers=int(counts[0]) if uniform else 0,
+        transition_elements=built.templates,
     )
 
 

@@ -1,0 +1,88 @@
+"""Partially multi-layered meshes: width_threshold, transition templates, max_layers (paper §7, Figs. 9-10)."""
+
+import numpy as np
+import pytest
+
+import quadlayer_cad as ql
+from quadlayer_cad import OptionError
+from quadlayer_cad.cad.face import face_sides
+from helpers import assert_conforming, cad_edge_distances, load_model, model_size
+
+
+@pytest.fixture(scope="module")
+def widening():
+    return load_model("widening")["face"]
+
+
+def local_width(face, points):
+    sides = face_sides(face)
+    d1 = np.linalg.norm(sides.gamma1.point(sides.gamma1.locate(points)) - points, axis=1)
+    d2 = np.linalg.norm(sides.gamma2.point(sides.gamma2.locate(points)) - points, axis=1)
+    return d1 + d2
+
+
+def check_valid(mesh, face):
+    q = mesh.element_quality()["scaled_jacobian"]
+    transition = np.zeros(len(q), bool)
+    transition[mesh.transition_elements] = True
+    assert mesh.quality()["inverted"] == 0
+    assert_conforming(mesh)
+    boundary = mesh.node_edge >= 0
+    assert cad_edge_distances(mesh, face)[boundary].max() <= 1e-9 * model_size(face)
+    return q, transition
+
+
+def test_two_layers_where_wide_one_where_narrow(widening):
+    mesh = ql.mesh_face(widening, size=1.0, width_threshold=2.0)
+    q, transition = check_valid(mesh, widening)
+    assert transition.any()
+    assert q[transition].min() >= 0.3 and q[~transition].min() >= 0.5
+    centre = mesh.nodes[mesh.quads].mean(axis=1)
+    width = local_width(widening, centre)
+    on1 = np.isin(mesh.quads, mesh.node_sets["GAMMA1"]).any(axis=1)
+    on2 = np.isin(mesh.quads, mesh.node_sets["GAMMA2"]).any(axis=1)
+    regular = ~transition
+    assert np.all((on1 & on2)[regular & (width < 1.8)])  # one layer: every quad spans the strip
+    assert not np.any((on1 & on2)[regular & (width > 2.2)])  # two layers: none does
+    assert len(mesh.transition_elements) % 3 == 0
+
+
+def test_many_layers_keep_elements_near_square(widening):
+    mesh = ql.mesh_face(widening, size=1.0, width_threshold=1.2, max_layers=6)
+    q, transition = check_valid(mesh, widening)
+    assert q[transition].min() >= 0.3 and q[~transition].min() >= 0.5
+    assert mesh.element_quality()["aspect_ratio"][~transition].max() < 2.0
+    plain = ql.mesh_face(widening, size=1.0)
+    assert plain.element_quality()["aspect_ratio"].max() > 3.0  # a single layer: 1 x 6 elements, Verdict 3.5
+
+
+def test_threshold_wider_than_the_strip_gives_one_layer(widening):
+    a = ql.mesh_face(widening, size=1.0, width_threshold=100.0)
+    b = ql.mesh_face(widening, size=1.0)
+    np.testing.assert_array_equal(a.quads, b.quads)
+    assert len(a.transition_elements) == 0 and a.layers == 1
+
+
+def test_layer_counts_change_by_one_at_a_time():
+    from quadlayer_cad.core.layers import layer_counts
+
+    counts = layer_counts(np.array([1, 1, 9, 9, 1, 1.0]), 1.0, 1, 9)
+    assert np.all(np.abs(np.diff(counts)) <= 1) and np.all(counts >= [1, 1, 9, 9, 1, 1])
+
+
+@pytest.mark.parametrize("threshold", [0.0, float("nan"), "wide"])
+def test_bad_width_threshold(widening, threshold):
+    with pytest.raises(OptionError, match="width_threshold must be a positive length"):
+        ql.mesh_face(widening, size=1.0, width_threshold=threshold)
+
+
+def test_bad_max_layers(widening):
+    with pytest.raises(OptionError, match="layers must be a whole number"):
+        ql.mesh_face(widening, size=1.0, width_threshold=2.0, max_layers=0)
+
+
+def test_tire_partially_double_layered():
+    face = load_model("tire")["face"]
+    mesh = ql.mesh_face(face, size=6.0, width_threshold=10.0)
+    q, transition = check_valid(mesh, face)
+    assert transition.any() and q[~transition].min() >= 0.5 and q[transition].min() >= 0.3
