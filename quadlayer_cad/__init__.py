@@ -11,6 +11,7 @@ from .core.bspline import BSplineCurve
 from .core.bubbles import BubbleSettings, Integrator
 from .core.conventional import uniform_node_mesh
 from .core.curve import Curve, CurveChain, PolylineCurve
+from .core.layers import Toward
 from .core.mesh import QuadMesh
 from .core.sizing import CurvatureBased, FromField, FromPoints, SizeField, Stations, Uniform, UniformAspect
 from .core.strip import mesh_strip
@@ -32,6 +33,7 @@ __all__ = [
     "mesh_strip",
     "face_edges",
     "QuadMesh",
+    "Toward",
     "Curve",
     "PolylineCurve",
     "CurveChain",

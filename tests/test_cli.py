@@ -115,3 +115,10 @@ def test_width_threshold_options(capsys):
     assert main(args) == EXIT_OK
     assert main(args[:-4] + ["--width-threshold", "-2"]) == EXIT_USER_ERROR
     assert "width_threshold must be a positive length" in capsys.readouterr().err
+
+
+def test_bias_option(capsys):
+    model = str(ROOT / "models" / "tire.py")
+    assert main(["mesh", model, "--size", "6", "--layers", "4", "--bias", "1.5:both"]) == EXIT_OK
+    assert main(["mesh", model, "--size", "6", "--layers", "4", "--bias", "0.2"]) == EXIT_USER_ERROR
+    assert "bias must be a growth ratio" in capsys.readouterr().err

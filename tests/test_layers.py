@@ -49,3 +49,26 @@ def test_layers_below_one_or_not_whole_is_an_option_error(layers):
     g1, g2 = straight_strip()
     with pytest.raises(OptionError, match="layers must be a whole number >= 1"):
         ql.mesh_strip(g1, g2, size=1.0, layers=layers)
+
+
+@pytest.mark.parametrize("toward", [ql.Toward.GAMMA1, ql.Toward.GAMMA2, ql.Toward.BOTH, "gamma2"])
+def test_biased_layers_are_thinnest_at_the_chosen_side(toward):
+    g1, g2 = straight_strip(10.0, 1.0)  # Γ1 at y = 1, Γ2 at y = 0
+    mesh = ql.mesh_strip(g1, g2, size=1.0, layers=4, bias=2.0, toward=toward)
+    ys = np.sort(np.unique(np.round(mesh.nodes[:, 1], 12)))[::-1]  # from Γ1 down to Γ2
+    thickness = -np.diff(ys)
+    side = ql.Toward(toward) if isinstance(toward, str) else toward
+    if side is ql.Toward.GAMMA1:
+        np.testing.assert_allclose(thickness, np.array([1, 2, 4, 8]) / 15)
+    elif side is ql.Toward.GAMMA2:
+        np.testing.assert_allclose(thickness, np.array([8, 4, 2, 1]) / 15)
+    else:
+        assert thickness[0] == pytest.approx(thickness[-1]) and thickness[1] > thickness[0]
+    assert_conforming(mesh)
+
+
+@pytest.mark.parametrize("bias, toward, message", [(0.5, "gamma1", "growth ratio >= 1"), (2.0, "middle", "toward must be one of")])
+def test_bad_bias(bias, toward, message):
+    g1, g2 = straight_strip()
+    with pytest.raises(OptionError, match=message):
+        ql.mesh_strip(g1, g2, size=1.0, layers=3, bias=bias, toward=toward)

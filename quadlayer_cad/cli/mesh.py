@@ -68,6 +68,8 @@ def add_parser(commands) -> None:
     p.add_argument("--width-threshold", type=float, default=None,
                    help="columns wider than this get more layers, with transition templates (paper §7)")
     p.add_argument("--max-layers", type=int, default=2, help="most layers a column gets with --width-threshold (default 2)")
+    p.add_argument("--bias", default="1", metavar="RATIO[:gamma1|gamma2|both]",
+                   help="grow layer thickness by RATIO away from the named side (default: even layers)")
     p.add_argument("-o", "--output", help="mesh file to write: .inp (Abaqus), .msh (Gmsh 2.2), .vtu")
     p.add_argument("--plot", help="PNG picture of the mesh to write")
     p.add_argument("--element-type", default=None, help="Abaqus element type for .inp (default CPS4)")
@@ -83,8 +85,9 @@ def run(args: argparse.Namespace) -> int:
         size = args.size if args.size is not None else namespace.get("SIZE")
     if size is None:
         raise SizeFieldError(f"no element length: give --size (the model {args.model} defines no SIZE)")
+    ratio, _, toward = args.bias.partition(":")
     mesh = mesh_face(face, size, layers=args.layers, width_threshold=args.width_threshold,
-                     max_layers=args.max_layers, grading=args.grading)
+                     max_layers=args.max_layers, bias=ratio, toward=toward or "gamma1", grading=args.grading)
     if args.output:
         mesh.write(args.output, element_type=args.element_type)
     if args.plot:

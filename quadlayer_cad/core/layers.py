@@ -28,12 +28,22 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import Enum
 
 import numpy as np
 
 from ..errors import OptionError
 
-__all__ = ["check_layers", "check_width_threshold", "layer_counts", "LayeredColumns", "build_layers"]
+__all__ = ["Toward", "check_layers", "check_width_threshold", "check_bias", "layer_counts", "layer_fractions",
+           "LayeredColumns", "build_layers"]
+
+
+class Toward(Enum):
+    """Which side gets the thinnest layers when layers are biased."""
+
+    GAMMA1 = "gamma1"
+    GAMMA2 = "gamma2"
+    BOTH = "both"
 
 
 def check_layers(layers) -> int:
@@ -54,6 +64,36 @@ def check_width_threshold(width_threshold) -> float | None:
     if not math.isfinite(value) or value <= 0:
         raise OptionError(f"width_threshold must be a positive length; got {width_threshold!r}")
     return value
+
+
+def check_bias(bias, toward) -> tuple[float, Toward]:
+    """``bias`` (growth ratio of neighbouring layer thicknesses, >= 1) and ``toward`` checked."""
+    try:
+        ratio = float(bias)
+    except (TypeError, ValueError):
+        raise OptionError(f"bias must be a growth ratio >= 1; got {bias!r}") from None
+    if not math.isfinite(ratio) or ratio < 1.0:
+        raise OptionError(f"bias must be a growth ratio >= 1 (1: even layers); got {bias!r}")
+    try:
+        side = toward if isinstance(toward, Toward) else Toward(str(toward).lower())
+    except ValueError:
+        raise OptionError(f"toward must be one of gamma1, gamma2, both; got {toward!r}") from None
+    return ratio, side
+
+
+def layer_fractions(layers: int, ratio: float = 1.0, toward: Toward = Toward.GAMMA1) -> np.ndarray:
+    """Positions (layers + 1,) of the layer lines across a column, 0 at Γ1 and 1 at Γ2.
+
+    Each layer is ``ratio`` times as thick as its neighbour nearer the ``toward`` side.
+    """
+    if toward is Toward.BOTH:
+        half = np.arange(layers) - (layers - 1) / 2.0
+        thickness = ratio ** (np.abs(half).max() - np.abs(half))
+    else:
+        thickness = ratio ** np.arange(layers, dtype=float)
+        if toward is Toward.GAMMA2:
+            thickness = thickness[::-1]
+    return np.concatenate([[0.0], np.cumsum(thickness) / thickness.sum()])
 
 
 def layer_counts(widths: np.ndarray, threshold: float | None, minimum: int, maximum: int) -> np.ndarray:
@@ -88,7 +128,8 @@ class LayeredColumns:
     templates: np.ndarray
 
 
-def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray, gamma1_left: bool) -> LayeredColumns:
+def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray, gamma1_left: bool,
+                 ratio: float = 1.0, toward: Toward = Toward.GAMMA1) -> LayeredColumns:
     """Nodes and quads of columns row1[j] (Γ1) -> row2[j] (Γ2) split into counts[j] layers.
 
     row1, row2 (n, 2); counts (n,) with |counts[j+1] - counts[j]| <= 1;
@@ -96,7 +137,8 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     (used only where a transition template needs its node E); gamma1_left:
     whether Γ1 lies left of the direction of increasing j. The orientation
     comes from that, never from each quad's own area, so a quad that the
-    geometry turns inside out stays visibly inverted.
+    geometry turns inside out stays visibly inverted. ``ratio`` and ``toward``
+    grade the layer thicknesses (:func:`layer_fractions`).
     """
     n = len(counts)
     per_column = counts + 1
@@ -104,7 +146,11 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     total = int(per_column.sum())
     column = np.repeat(np.arange(n), per_column)
     layer = np.arange(total) - offset[column]
-    t = layer / counts[column]
+    top = int(counts.max())
+    table = np.zeros((top + 1, top + 1))
+    for c in np.unique(counts):  # a handful of distinct counts
+        table[c, : c + 1] = layer_fractions(int(c), ratio, toward)
+    t = table[counts[column], layer]
     nodes = (1.0 - t)[:, None] * row1[column] + t[:, None] * row2[column]  # exact at both ends
 
     left, right = counts[:-1], counts[1:]

@@ -17,7 +17,7 @@ from .bubbles import BubbleSettings, initial_guess, pack_bubbles
 from .chordal import chordal_axis
 from .curve import Curve, CurveChain, as_curve, merged_parameters
 from .mesh import QuadMesh
-from .layers import build_layers, check_layers, check_width_threshold, layer_counts
+from .layers import Toward, build_layers, check_bias, check_layers, check_width_threshold, layer_counts
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sizing import DEFAULT_GRADING, SizeField, SizeLike, Stations, as_size_field, check_grading, graded
@@ -89,6 +89,8 @@ def mesh_sides(
     layers: int = 1,
     width_threshold: float | None = None,
     max_layers: int = 2,
+    bias: float = 1.0,
+    toward: Toward | str = Toward.GAMMA1,
     grading: float = DEFAULT_GRADING,
     fraction: float = 1 / 3,
     max_elements: int = DEFAULT_MAX_ELEMENTS,
@@ -101,6 +103,8 @@ def mesh_sides(
     of width w gets ceil(w / width_threshold) layers, at least ``layers`` and
     at most ``max_layers`` (2 by default, as in the paper), with transition
     templates where the count changes (see :mod:`quadlayer_cad.core.layers`).
+    ``bias``: each layer is this many times as thick as its neighbour nearer
+    ``toward`` (``Toward.GAMMA1``, ``GAMMA2`` or ``BOTH``), as for contact surfaces.
 
     ``size``: element length d(x) along the axis (number, SizeField, callable);
     ``grading``: neighbouring elements differ by at most this ratio; ``fraction``: stage-1 bubble
@@ -110,6 +114,7 @@ def mesh_sides(
     layers = check_layers(layers)
     threshold = check_width_threshold(width_threshold)
     max_layers = max(check_layers(max_layers), layers)
+    ratio, side = check_bias(bias, toward)
     grading = check_grading(grading)
     field = as_size_field(size)
     _check_sides(sides)
@@ -118,7 +123,7 @@ def mesh_sides(
     u1, u2 = _single_layer(sides, chordal, stations.s, smooth)
     widths = np.linalg.norm(sides.gamma1.point(u1) - sides.gamma2.point(u2), axis=1)
     counts = layer_counts(widths, threshold, layers, max_layers)
-    return _layered_mesh(sides, u1, u2, counts, chordal, stations.points)
+    return _layered_mesh(sides, u1, u2, counts, chordal, stations.points, ratio, side)
 
 
 def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float, max_elements: int, settings: BubbleSettings):
@@ -198,11 +203,11 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
     return u[0::2], u[1::2]
 
 
-def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations) -> QuadMesh:
+def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations, ratio: float, toward: Toward) -> QuadMesh:
     """The QuadMesh of columns (u1, u2) split into counts[j] layers, with every boundary node tagged."""
     g1, g2 = sides.gamma1, sides.gamma2
     u_mid = 0.5 * (u2[:-1] + u2[1:])
-    built = build_layers(g1.point(u1), g2.point(u2), counts, g2.point(u_mid), gamma1_is_left(g1, g2))
+    built = build_layers(g1.point(u1), g2.point(u2), counts, g2.point(u_mid), gamma1_is_left(g1, g2), ratio, toward)
     nodes = built.nodes
     node_edge = np.full(len(nodes), -1, np.int64)
     node_parameter = np.full(len(nodes), np.nan)
@@ -233,7 +238,8 @@ def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations) -> QuadM
         node_edge[inner] = edge
         node_sets[name] = ids
         node_sets[sides.edge_names[edge]] = ids
-    nodes = smooth_interior(nodes, built.quads, node_edge < 0)
+    if ratio == 1.0:  # smoothing would undo a deliberate bias
+        nodes = smooth_interior(nodes, built.quads, node_edge < 0)
     uniform = len(built.e_nodes) == 0 and np.all(counts == counts[0])
     return QuadMesh(
         nodes=nodes,
