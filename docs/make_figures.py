@@ -48,6 +48,10 @@ def main(folder: Path) -> list[Path]:
         path = folder / f"model_widening_{name}.png"
         ql.mesh_face(widening["face"], size=1.0, **options).plot(path, axis=False)
         paths.append(path)
+    laminate = runpy.run_path(str(models / "laminate.py"), run_name="docs")
+    path = folder / "model_laminate.png"
+    ql.mesh_faces(laminate["faces"], size=2.0, layers=2, names=["INNER", "CORE", "OUTER"]).plot(path, axis=False)
+    paths.append(path)
     paths += size_figures(folder, models)
     return paths
 

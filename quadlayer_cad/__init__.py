@@ -6,7 +6,7 @@
     mesh.write("part.inp"); mesh.plot("part.png")
 """
 
-from .cad.face import face_edges, mesh_face
+from .cad.face import face_edges, mesh_face, mesh_faces
 from .core.bspline import BSplineCurve
 from .core.bubbles import BubbleSettings, Integrator
 from .core.conventional import uniform_node_mesh
@@ -30,6 +30,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "mesh_face",
+    "mesh_faces",
     "mesh_strip",
     "face_edges",
     "QuadMesh",

@@ -15,11 +15,12 @@ from typing import Sequence
 from ..core.mesh import QuadMesh
 from ..core.sides import sides_from_loop
 from ..core.sizing import SizeLike
+from ..core.laminate import mesh_stack
 from ..core.strip import StripSides, mesh_sides
 from ..errors import GeometryError
 from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges, sub_shapes
 
-__all__ = ["mesh_face", "face_sides", "to_topods_face", "face_edges"]
+__all__ = ["mesh_face", "mesh_faces", "face_sides", "to_topods_face", "face_edges"]
 
 
 def _shape_of(obj):
@@ -109,3 +110,35 @@ def face_sides(face, ends: Sequence | None = None, name: str = "FACE") -> StripS
     names = tuple(f"EDGE_{k}" for k in range(len(edges)))
     positions = _end_positions(edges, ends) if ends is not None else None
     return sides_from_loop(edge_loop(edges), list(range(len(edges))), names, positions, face_name=name)
+
+
+def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None = None, **options) -> QuadMesh:
+    """One conforming mesh of a stack of narrow faces sharing long sides (tire plies, a coating).
+
+    ``names``: element set name per face (default FACE_0, FACE_1, ...); edge k
+    of face i is named ``<name>_EDGE_k``, so a shared edge has a node set under
+    both faces' names, holding the same (shared) nodes. ``layers`` applies to
+    each ply. Other options as for :func:`mesh_face`.
+    """
+    from dataclasses import replace
+
+    faces = list(faces)
+    if len(faces) < 2:
+        raise GeometryError(f"mesh_faces needs a stack of at least two faces; got {len(faces)} (use mesh_face for one)")
+    names = list(names) if names is not None else [f"FACE_{i}" for i in range(len(faces))]
+    if len(names) != len(faces):
+        raise GeometryError(f"got {len(names)} names for {len(faces)} faces")
+    plies, edge_names = [], []
+    for face, name in zip(faces, names):
+        sides = face_sides(face, name=name)
+        shift = len(edge_names)
+        edge_names += [f"{name}_{edge}" for edge in sides.edge_names]
+        plies.append(replace(
+            sides,
+            gamma1_edges=tuple(e + shift for e in sides.gamma1_edges),
+            gamma2_edges=tuple(e + shift for e in sides.gamma2_edges),
+            pi1_edge=sides.pi1_edge + shift,
+            pi2_edge=sides.pi2_edge + shift,
+        ))
+    plies = [replace(ply, edge_names=tuple(edge_names)) for ply in plies]
+    return mesh_stack(plies, size, **options)

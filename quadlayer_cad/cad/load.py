@@ -48,8 +48,9 @@ def _run_script(path: Path) -> dict:
 def load_model(path: str | Path, **parameters) -> tuple[object, dict]:
     """The face of a model file and the script's namespace (empty for CAD files).
 
-    A script must define ``face`` or a function ``model(**parameters)``; with
-    ``parameters`` given, ``model`` is called with them.
+    A script must define ``faces`` (a stack of plies, returned as a list),
+    ``face``, or a function ``model(**parameters)``; with ``parameters``
+    given, ``model`` is called with them.
     """
     path = Path(path)
     if not path.is_file():
@@ -69,6 +70,8 @@ def load_model(path: str | Path, **parameters) -> tuple[object, dict]:
             raise ModelError(f"model() in {path} does not take these parameters: {exc}") from None
         except Exception as exc:
             raise ModelError(f"model() in {path} raised {type(exc).__name__}: {exc}") from exc
+    elif "faces" in namespace:
+        face = list(namespace["faces"])
     elif "face" in namespace:
         face = namespace["face"]
     else:

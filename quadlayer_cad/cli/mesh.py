@@ -7,7 +7,7 @@ import math
 import sys
 import time
 
-from ..cad.face import mesh_face
+from ..cad.face import mesh_face, mesh_faces
 from ..cad.load import load_model
 from ..errors import SizeFieldError
 
@@ -85,9 +85,12 @@ def run(args: argparse.Namespace) -> int:
         size = args.size if args.size is not None else namespace.get("SIZE")
     if size is None:
         raise SizeFieldError(f"no element length: give --size (the model {args.model} defines no SIZE)")
-    ratio, _, toward = args.bias.partition(":")
-    mesh = mesh_face(face, size, layers=args.layers, width_threshold=args.width_threshold,
-                     max_layers=args.max_layers, bias=ratio, toward=toward or "gamma1", grading=args.grading)
+    if isinstance(face, list):  # a stack of plies
+        mesh = mesh_faces(face, size, layers=args.layers, grading=args.grading)
+    else:
+        ratio, _, toward = args.bias.partition(":")
+        mesh = mesh_face(face, size, layers=args.layers, width_threshold=args.width_threshold,
+                         max_layers=args.max_layers, bias=ratio, toward=toward or "gamma1", grading=args.grading)
     if args.output:
         mesh.write(args.output, element_type=args.element_type)
     if args.plot:

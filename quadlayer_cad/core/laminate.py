@@ -1,0 +1,183 @@
+"""Laminates: one conforming mesh of a stack of narrow faces that share their long sides (paper §1).
+
+Tire plies, a coating on a substrate: ply p's Γ2 is ply p+1's Γ1. The axis is
+that of the whole stack (outer Γ1 of the first ply, outer Γ2 of the last); each
+station line N1j N2j is intersected with every interface, so the columns run
+straight through all plies, the element layers follow the material interfaces,
+and interface nodes are shared by the plies on either side.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from ..errors import GeometryError
+from .bubbles import BubbleSettings
+from .chordal import chordal_axis
+from .curve import Curve, CurveChain
+from .intersect import intersect_lines
+from .layers import build_layers, check_layers
+from .mesh import QuadMesh
+from .quads import gamma1_is_left
+from .sizing import DEFAULT_GRADING, SizeLike, as_size_field, check_grading
+from .strip import DEFAULT_MAX_ELEMENTS, StripSides, _axis_stations, _check_sides, _edge_tags, _single_layer
+
+__all__ = ["flipped", "stack_plies", "mesh_stack"]
+
+
+def _reversed_side(curve: Curve, edges: tuple[int, ...]) -> tuple[Curve, tuple[int, ...]]:
+    if isinstance(curve, CurveChain):
+        return CurveChain([c.reversed() for c in curve.curves[::-1]]), tuple(edges[::-1])
+    return curve.reversed(), tuple(edges)
+
+
+def flipped(sides: StripSides) -> StripSides:
+    """The same strip described from its other end: Π1 and Π2 swap, and so do Γ1 and Γ2 (reversed)."""
+    g1, e1 = _reversed_side(sides.gamma2, sides.gamma2_edges)
+    g2, e2 = _reversed_side(sides.gamma1, sides.gamma1_edges)
+    return replace(sides, gamma1=g1, gamma2=g2, gamma1_edges=e1, gamma2_edges=e2,
+                   pi1_edge=sides.pi2_edge, pi2_edge=sides.pi1_edge, pi1=sides.pi2, pi2=sides.pi1)
+
+
+def _end_midpoints(sides: StripSides) -> np.ndarray:
+    ends = np.array([0.0, 1.0])
+    return 0.5 * (sides.gamma1.point(ends) + sides.gamma2.point(ends))
+
+
+def _coincide(a: Curve, b: Curve, tolerance: float) -> bool:
+    s = np.linspace(0.0, 1.0, 17)
+    p = a.point(s)
+    return bool(np.linalg.norm(b.point(b.locate(p)) - p, axis=1).max() <= tolerance)
+
+
+def stack_plies(plies: list[StripSides]) -> list[StripSides]:
+    """The plies ordered from the one whose Γ1 is free to the one whose Γ2 is free, all from the same end."""
+    reference = _end_midpoints(plies[0])
+    oriented = []
+    for ply in plies:
+        ends = _end_midpoints(ply)
+        straight = np.linalg.norm(ends - reference, axis=1).sum()
+        crossed = np.linalg.norm(ends[::-1] - reference, axis=1).sum()
+        oriented.append(ply if straight <= crossed else flipped(ply))
+    scale = max(p.gamma1.length for p in oriented)
+    tolerance = 1e-7 * scale
+    after = {}
+    for i, a in enumerate(oriented):
+        for j, b in enumerate(oriented):
+            if i != j and _coincide(a.gamma2, b.gamma1, tolerance):
+                after[i] = j
+    first = [i for i in range(len(oriented)) if i not in after.values()]
+    if len(first) != 1:
+        raise GeometryError(
+            "the faces do not form one stack: each face must share a long side with the next "
+            f"(found {len(after)} shared sides among {len(oriented)} faces)"
+        )
+    order = [first[0]]
+    while order[-1] in after:
+        order.append(after[order[-1]])
+    if len(order) != len(oriented):
+        raise GeometryError(f"the faces do not form one stack: only {len(order)} of {len(oriented)} are joined in a row")
+    return [oriented[i] for i in order]
+
+
+def mesh_stack(
+    plies: list[StripSides],
+    size: SizeLike,
+    *,
+    layers: int = 1,
+    grading: float = DEFAULT_GRADING,
+    fraction: float = 1 / 3,
+    max_elements: int = DEFAULT_MAX_ELEMENTS,
+    smooth: bool = True,
+    settings: BubbleSettings = BubbleSettings(),
+) -> QuadMesh:
+    """One conforming mesh of the stacked plies (see :func:`stack_plies`); ``layers`` per ply.
+
+    The plies' edge indices must already be global (distinct across plies, the
+    shared edges under both plies' names); element set f is ply f.
+    """
+    k = check_layers(layers)
+    grading = check_grading(grading)
+    field = as_size_field(size)
+    plies = stack_plies(plies)
+    outer = replace(plies[0], gamma2=plies[-1].gamma2, gamma2_edges=plies[-1].gamma2_edges)
+    _check_sides(outer)
+    chordal = chordal_axis(outer.gamma1, outer.gamma2, fraction, settings)
+    stations = _axis_stations(outer, chordal, field, grading, max_elements, settings)
+    u_top, u_bottom = _single_layer(outer, chordal, stations.s, smooth)
+    top, bottom = outer.gamma1.point(u_top), outer.gamma2.point(u_bottom)
+    rows, params = [top], [u_top]
+    for p, ply in enumerate(plies[:-1]):
+        interface = ply.gamma2
+        guess = interface.locate(top + (p + 1) / len(plies) * (bottom - top))
+        u, ok = intersect_lines(interface, top, bottom - top, guess)
+        u = np.where(ok, u, guess)
+        u[0], u[-1] = 0.0, 1.0
+        if np.any(np.diff(u) <= 0):
+            raise GeometryError(f"the columns cross the interface between plies {p} and {p + 1} out of order")
+        rows.append(interface.point(u))
+        params.append(u)
+    rows.append(bottom)
+    params.append(u_bottom)
+    n, P = len(u_top), len(plies)
+    per_column = P * k
+    built = build_layers(top, bottom, np.full(n, per_column), np.zeros((n - 1, 2)), gamma1_is_left(outer.gamma1, outer.gamma2))
+    g = built.layer
+    ply_of = np.minimum(g // k, P - 1)
+    t = (g - ply_of * k) / k
+    stacked = np.stack(rows)  # (P + 1, n, 2)
+    nodes = (1.0 - t)[:, None] * stacked[ply_of, built.column] + t[:, None] * stacked[ply_of + 1, built.column]
+    return _tag_stack(plies, nodes, built, params, k, chordal, stations.points)
+
+
+def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
+    P = len(plies)
+    n = len(params[0])
+    node_edge = np.full(len(nodes), -1, np.int64)
+    node_parameter = np.full(len(nodes), np.nan)
+    node_sets: dict[str, np.ndarray] = {}
+    names = plies[0].edge_names
+    for r in range(P + 1):  # rows: Γ1 of ply 0, the interfaces, Γ2 of the last ply
+        ids = np.flatnonzero(built.layer == r * k)
+        sides = ([(plies[r - 1].gamma2, plies[r - 1].gamma2_edges)] if r > 0 else []) + (
+            [(plies[r].gamma1, plies[r].gamma1_edges)] if r < P else []
+        )
+        for curve, edges in sides:
+            u = curve.locate(nodes[ids]) if len(sides) > 1 and curve is not sides[0][0] else params[r]
+            e, p, masks = _edge_tags(curve, edges, u)
+            if node_edge[ids[0]] < 0:
+                node_edge[ids], node_parameter[ids] = e, p
+            for edge, mask in zip(edges, masks):
+                node_sets[names[edge]] = ids[mask]
+    node_sets["GAMMA1"] = np.flatnonzero(built.layer == 0)
+    node_sets["GAMMA2"] = np.flatnonzero(built.layer == P * k)
+    for p, ply in enumerate(plies):
+        for end, column, edge, curve in (("PI1", 0, ply.pi1_edge, ply.pi1), ("PI2", n - 1, ply.pi2_edge, ply.pi2)):
+            ids = np.flatnonzero((built.column == column) & (built.layer >= p * k) & (built.layer <= (p + 1) * k))
+            inner = ids[1:-1]
+            if len(inner):
+                if curve is not None:
+                    s = curve.locate(nodes[inner])
+                    nodes[inner] = curve.point(s)
+                    node_parameter[inner] = curve.native_parameter(s)
+                node_edge[inner] = edge
+            node_sets[names[edge]] = ids
+    node_sets["PI1"] = np.flatnonzero(built.column == 0)
+    node_sets["PI2"] = np.flatnonzero(built.column == n - 1)
+    element_face = (np.arange(len(built.quads)) % (P * k)) // k
+    return QuadMesh(
+        nodes=nodes,
+        quads=built.quads,
+        node_edge=node_edge,
+        node_parameter=node_parameter,
+        element_face=element_face,
+        edge_names=names,
+        face_names=tuple(ply.face_name for ply in plies),
+        node_sets=node_sets,
+        axis=chordal.curve.polyline(),
+        stations=stations,
+        boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
+        layers=P * k,
+    )
