@@ -4,6 +4,7 @@ import os
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import quadlayer_cad as ql
 from helpers import assert_conforming
@@ -31,3 +32,16 @@ def test_random_strip_meshes_validly_or_raises_a_quadlayer_error(strip):
         p = mesh.nodes[mesh.node_sets[name]]
         assert np.abs(curve.point(curve.locate(p)) - p).max() <= 1e-9 * scale
 
+
+
+@settings(max_examples=max(EXAMPLES // 4, 25), deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@given(narrow_strips(), st.floats(0.3, 1.5), st.integers(2, 5))
+def test_random_strip_with_a_width_threshold(strip, threshold_factor, max_layers):
+    gamma1, gamma2, size, _ = strip
+    width = np.linalg.norm(gamma1[0] - gamma2[0])
+    try:
+        mesh = ql.mesh_strip(gamma1, gamma2, size=size, width_threshold=threshold_factor * width, max_layers=max_layers)
+    except ql.QuadLayerError:
+        return
+    assert mesh.quality()["inverted"] == 0
+    assert_conforming(mesh)
