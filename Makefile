@@ -25,8 +25,7 @@ test: $(VENV)/.test
 	$(BIN)/python -m pytest -q
 
 bench: $(VENV)/.test
-	$(BIN)/python benchmarks/bench_scaling.py
-	$(BIN)/python benchmarks/compare_conventional.py
+	$(BIN)/python benchmarks/make_report.py
 
 docs: $(VENV)/.test
 	$(BIN)/python docs/make_figures.py

@@ -54,3 +54,11 @@ def test_conventional_comparison_shows_quad_layer_ahead():
     by = {(r["model"], r["method"]): r for r in rows}
     for model in ("hat", "wavy"):
         assert by[(model, "quad-layer")]["min_scaled_jacobian"] > by[(model, "uniform nodes")]["min_scaled_jacobian"]
+
+
+def test_benchmark_report_is_generated(tmp_path):
+    page = _benchmark("make_report")["main"](["--out", str(tmp_path), "--repeat", "1", "--max-elements", "1000", "--models", "hat"])
+    text = page.read_text()
+    assert "| hat | quad-layer, 1 layer |" in text and "gmsh transfinite, 4 across" in text
+    assert "## Where we are not ahead" in text
+    assert (tmp_path / "img" / "bench_hat.png").stat().st_size > 10_000

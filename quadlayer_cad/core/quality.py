@@ -25,6 +25,7 @@ __all__ = [
     "angles",
     "quality_summary",
     "signed_area",
+    "corner_jacobian_ratio",
 ]
 
 _TINY = np.finfo(float).tiny
@@ -49,6 +50,14 @@ def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     with np.errstate(invalid="ignore", divide="ignore"):
         j = _cross(before, e) / denominator
     return np.where(denominator > _TINY, j, 0.0)
+
+
+def corner_jacobian_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """min / mean of the (unscaled) corner Jacobians (M,): what gmsh's getElementQualities(..., "minSJ")
+    returns for linear quads. Not Verdict's scaled Jacobian: a 60° rhombus scores 1 here, 0.866 there."""
+    _, e = _edges(nodes, quads)
+    j = _cross(np.roll(e, 1, axis=1), e)
+    return j.min(axis=1) / j.mean(axis=1)
 
 
 def scaled_jacobian(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:

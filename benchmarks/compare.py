@@ -1,0 +1,99 @@
+"""quadlayer_cad against gmsh and the conventional method, on every model, in one run.
+
+    python benchmarks/compare.py [--repeat 3] [--markdown FILE]
+
+For each model at element length = its minimum width: Quad-Layer with 1 and 4
+layers; gmsh transfinite + recombine with 1 and 4 across (both long sides
+divided into the same number of elements by length); gmsh unstructured quads
+(Mesh.Algorithm 8, blossom recombination, and the full-quad variant); and the
+uniform-node mesh of paper Fig. 2. gmsh gets each face the way users give it
+one: export_brep, then occ.importShapes (inside the timing). Every mesh is
+rated by the same function (quadlayer_cad.core.quality). Time: best of
+``--repeat`` in this process; "vs gmsh" divides by gmsh transfinite with the
+same number of elements across.
+"""
+
+from __future__ import annotations
+
+import argparse
+import runpy
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
+from strips import best_time  # noqa: E402
+
+import quadlayer_cad as ql  # noqa: E402
+from quadlayer_cad.cad.face import face_sides  # noqa: E402
+from quadlayer_cad.core.quality import quality_summary  # noqa: E402
+
+MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening")
+COLUMNS = ("model", "method", "quads", "tris", "min SJ", "mean SJ", "<0.5", "max AR", "max skew", "time s", "vs gmsh")
+
+
+def rows_for(name: str, repeat: int) -> list[dict]:
+    model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
+    face, d = model["face"], float(model["MIN_WIDTH"])
+    sides = face_sides(face)
+    runs = []
+    t1, single = best_time(lambda: ql.mesh_face(face, size=d), repeat)
+    runs.append(("quad-layer, 1 layer", single.nodes, single.quads, 0, t1, 1))
+    t4, four = best_time(lambda: ql.mesh_face(face, size=d, layers=4), repeat)
+    runs.append(("quad-layer, 4 layers", four.nodes, four.quads, 0, t4, 4))
+    n = len(single.quads)
+    for across in (1, 4):
+        t, (nodes, quads, tris) = best_time(lambda: gmsh_face_transfinite(face, sides, n, across), repeat)
+        runs.append((f"gmsh transfinite, {across} across", nodes, quads, tris, t, across))
+    for full, label in ((False, "gmsh quads (blossom)"), (True, "gmsh quads (full-quad)")):
+        t, (nodes, quads, tris) = best_time(lambda: gmsh_face_unstructured(face, d, full), repeat)
+        runs.append((label, nodes, quads, tris, t, None))
+    t, (nodes, quads) = best_time(lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, n), repeat)
+    runs.append(("uniform nodes (Fig. 2)", nodes, quads, 0, t, None))
+    transfinite = {r[5]: r[4] for r in runs if r[0].startswith("gmsh transfinite")}
+    rows = []
+    for method, nodes, quads, tris, seconds, across in runs:
+        q = quality_summary(nodes, quads)
+        ratio = seconds / transfinite[across] if method.startswith("quad-layer") else None
+        rows.append({"model": name, "method": method, "quads": q["elements"], "tris": tris,
+                     "min SJ": q["min_scaled_jacobian"], "mean SJ": q["mean_scaled_jacobian"], "<0.5": q["below_0.5"],
+                     "max AR": q["max_aspect_ratio"], "max skew": q["max_skew"], "time s": seconds, "vs gmsh": ratio})
+    return rows
+
+
+def _cell(value) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return f"{value:.3f}" if abs(value) < 100 else f"{value:.0f}"
+    return str(value)
+
+
+def table(rows: list[dict], markdown: bool = False) -> str:
+    cells = [[_cell(r[c]) for c in COLUMNS] for r in rows]
+    if markdown:
+        lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
+        return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in cells])
+    widths = [max(len(c), *(len(row[i]) for row in cells)) for i, c in enumerate(COLUMNS)]
+    fmt = "  ".join(f"{{:<{w}}}" if i < 2 else f"{{:>{w}}}" for i, w in enumerate(widths))
+    return "\n".join([fmt.format(*COLUMNS)] + [fmt.format(*row) for row in cells])
+
+
+def main(argv=None) -> list[dict]:
+    parser = argparse.ArgumentParser(description="quadlayer_cad against gmsh and the conventional method")
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--models", nargs="*", default=list(MODELS))
+    parser.add_argument("--markdown", help="also write the table as Markdown to this file")
+    args = parser.parse_args(argv)
+    rows = []
+    for name in args.models:
+        rows += rows_for(name, args.repeat)
+        print(table([r for r in rows if r["model"] == name]), "\n", flush=True)
+    if args.markdown:
+        Path(args.markdown).write_text(table(rows, markdown=True) + "\n")
+    return rows
+
+
+if __name__ == "__main__":
+    main()

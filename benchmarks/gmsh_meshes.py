@@ -1,0 +1,140 @@
+"""gmsh meshes of a CAD face, made the way a build123d user would: export_brep, then occ.importShapes.
+
+- :func:`gmsh_face_transfinite`: transfinite + recombine, ``across`` elements across, both long
+  sides divided into the same number of elements spread over their edges by length;
+- :func:`gmsh_face_unstructured`: Mesh.Algorithm = 8 with blossom recombination (``full_quad``
+  for the full-quad variant).
+
+Both return (nodes (N, 2), quads (M, 4) counter-clockwise, triangles left over (int)).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+
+import numpy as np
+
+from strips import counter_clockwise
+
+
+def _import_face(face):
+    """Start gmsh and import ``face`` through a BREP file; returns the surface tag."""
+    import build123d as bd
+    import gmsh
+
+    handle, path = tempfile.mkstemp(suffix=".brep")
+    os.close(handle)
+    try:
+        bd.export_brep(face, path)
+        gmsh.initialize()
+        gmsh.option.setNumber("General.Terminal", 0)
+        entities = gmsh.model.occ.importShapes(path)
+        gmsh.model.occ.synchronize()
+    finally:
+        os.unlink(path)
+    surfaces = [tag for dim, tag in entities if dim == 2]
+    return surfaces[0]
+
+
+def _mesh_arrays():
+    import gmsh
+
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    types, _, connectivity = gmsh.model.mesh.getElements(2)
+    index = np.empty(int(tags.max()) + 1, dtype=np.int64)
+    index[tags.astype(np.int64)] = np.arange(len(tags))
+    nodes = np.asarray(coords).reshape(-1, 3)[:, :2]
+    quads = np.zeros((0, 4), np.int64)
+    triangles = 0
+    for kind, nodes_of in zip(types, connectivity):
+        if kind == 3:
+            quads = index[np.asarray(nodes_of, dtype=np.int64).reshape(-1, 4)]
+        elif kind == 2:
+            triangles += len(nodes_of) // 3
+    return nodes, counter_clockwise(nodes, quads), triangles
+
+
+def _curve_sides(sides, curve_tags):
+    """Which of Γ1, Γ2, Π1, Π2 (0..3) each gmsh curve lies on, by its midpoint."""
+    import gmsh
+
+    curves = [sides.gamma1, sides.gamma2, sides.pi1, sides.pi2]
+    where = {}
+    for tag in curve_tags:
+        lo, hi = gmsh.model.getParametrizationBounds(1, tag)
+        x, y, _ = gmsh.model.getValue(1, tag, [0.5 * (lo[0] + hi[0])])
+        p = np.array([[x, y]])
+        distance = [np.linalg.norm(c.point(c.locate(p)) - p) for c in curves]
+        where[tag] = int(np.argmin(distance))
+    return where
+
+
+def gmsh_face_transfinite(face, sides, elements: int, across: int = 1):
+    """gmsh transfinite + recombine of ``face`` (whose Γ1, Γ2 are ``sides``) with ``elements`` along."""
+    import gmsh
+
+    surface = _import_face(face)
+    try:
+        curve_tags = [tag for _, tag in gmsh.model.getBoundary([(2, surface)], oriented=False)]
+        where = _curve_sides(sides, curve_tags)
+        for side in (0, 1):
+            tags = [t for t in curve_tags if where[t] == side]
+            lengths = np.array([gmsh.model.occ.getMass(1, t) for t in tags])
+            share = np.maximum(1, np.round(elements * lengths / lengths.sum()).astype(int))
+            share[np.argmax(share)] += elements - share.sum()  # the same total on both sides
+            for tag, count in zip(tags, share):
+                gmsh.model.mesh.setTransfiniteCurve(tag, int(count) + 1)
+        for tag in curve_tags:
+            if where[tag] >= 2:
+                gmsh.model.mesh.setTransfiniteCurve(tag, across + 1)
+        corners = []
+        for tag in curve_tags:
+            if where[tag] >= 2:
+                corners += [abs(t) for _, t in gmsh.model.getBoundary([(1, tag)], oriented=False)]
+        gmsh.model.mesh.setTransfiniteSurface(surface, "Left", sorted(set(corners)))
+        gmsh.model.mesh.setRecombine(2, surface)
+        gmsh.model.mesh.generate(2)
+        return _mesh_arrays()
+    finally:
+        gmsh.finalize()
+
+
+def gmsh_face_unstructured(face, size: float, full_quad: bool = False):
+    """gmsh Frontal-Delaunay for quads (Mesh.Algorithm = 8) with blossom recombination."""
+    import gmsh
+
+    _import_face(face)
+    try:
+        gmsh.option.setNumber("Mesh.Algorithm", 8)
+        gmsh.option.setNumber("Mesh.RecombineAll", 1)
+        gmsh.option.setNumber("Mesh.RecombinationAlgorithm", 3 if full_quad else 1)
+        gmsh.option.setNumber("Mesh.MeshSizeMin", size)
+        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+        gmsh.model.mesh.generate(2)
+        return _mesh_arrays()
+    finally:
+        gmsh.finalize()
+
+
+def gmsh_min_sj(face, size: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """gmsh's own "minSJ" quality of its unstructured quad mesh, with the nodes and quads it rates."""
+    import gmsh
+
+    _import_face(face)
+    try:
+        gmsh.option.setNumber("Mesh.Algorithm", 8)
+        gmsh.option.setNumber("Mesh.RecombineAll", 1)
+        gmsh.option.setNumber("Mesh.RecombinationAlgorithm", 3)
+        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+        gmsh.model.mesh.generate(2)
+        tags, coords, _ = gmsh.model.mesh.getNodes()
+        element_tags, nodes_of = gmsh.model.mesh.getElementsByType(3)
+        quality = np.asarray(gmsh.model.mesh.getElementQualities(element_tags, "minSJ"))
+        index = np.empty(int(tags.max()) + 1, dtype=np.int64)
+        index[tags.astype(np.int64)] = np.arange(len(tags))
+        nodes = np.asarray(coords).reshape(-1, 3)[:, :2]
+        quads = index[np.asarray(nodes_of, dtype=np.int64).reshape(-1, 4)]
+        return nodes, counter_clockwise(nodes, quads), quality
+    finally:
+        gmsh.finalize()

@@ -1,0 +1,115 @@
+"""Regenerate docs/benchmarks.md from one run of the benchmarks (``make bench``).
+
+    python benchmarks/make_report.py [--out docs] [--repeat 3] [--max-elements 100000] [--models ...]
+
+Runs compare.py (every model: Quad-Layer, gmsh transfinite, gmsh unstructured,
+uniform nodes) and bench_scaling.py, draws each model's meshes side by side
+coloured by scaled Jacobian, and writes the page with the measured numbers,
+saying plainly where quadlayer_cad is not ahead.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import runpy
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+import bench_scaling  # noqa: E402
+import compare  # noqa: E402
+from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
+
+import quadlayer_cad as ql  # noqa: E402
+from quadlayer_cad.cad.face import face_sides  # noqa: E402
+from quadlayer_cad.core.quality import scaled_jacobian  # noqa: E402
+from quadlayer_cad.io.plot import _pyplot, draw_quads, save_figure  # noqa: E402
+
+
+def picture(name: str, path: Path) -> Path:
+    model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
+    face, d = model["face"], float(model["MIN_WIDTH"])
+    ours = ql.mesh_face(face, size=d)
+    meshes = [
+        ("quadlayer_cad", ours.nodes, ours.quads),
+        ("gmsh transfinite", *gmsh_face_transfinite(face, face_sides(face), len(ours.quads))[:2]),
+        ("gmsh quads (full-quad)", *gmsh_face_unstructured(face, d, True)[:2]),
+    ]
+    plt = _pyplot()
+    fig, axes = plt.subplots(3, 1, figsize=(10, 9), dpi=100)
+    for ax, (title, nodes, quads) in zip(axes, meshes):
+        sj = scaled_jacobian(nodes, quads)
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        ax.set_title(f"{title}: {len(quads)} quads, min scaled Jacobian {sj.min():.3f}")
+        draw_quads(ax, nodes, quads, sj)
+    save_figure(fig, path)
+    return path
+
+
+def verdicts(rows: list[dict]) -> list[str]:
+    lines = []
+    for model in dict.fromkeys(r["model"] for r in rows):
+        ours = next(r for r in rows if r["model"] == model and r["method"] == "quad-layer, 1 layer")
+        for r in rows:
+            if r["model"] == model and r["method"].startswith("gmsh") and r["min SJ"] >= ours["min SJ"]:
+                lines.append(f"- **{model}**: {r['method']} reaches min scaled Jacobian {r['min SJ']:.3f} "
+                             f"(ours {ours['min SJ']:.3f}) with {r['quads']} quads.")
+            if r["model"] == model and r["method"].startswith("quad-layer") and r["vs gmsh"] and r["vs gmsh"] > 2:
+                lines.append(f"- **{model}**: {r['method']} takes {r['vs gmsh']:.1f}x the time of gmsh transfinite "
+                             f"({r['time s'] * 1000:.0f} ms); the goal is within 2x.")
+    return lines or ["- On every model our minimum scaled Jacobian is above every gmsh mesh's, within 2x of gmsh's time."]
+
+
+def main(argv=None) -> Path:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=str(ROOT / "docs"))
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--max-elements", type=int, default=100_000)
+    parser.add_argument("--models", nargs="*", default=list(compare.MODELS))
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    (out / "img").mkdir(parents=True, exist_ok=True)
+    rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
+    scaling = bench_scaling.main(["--repeat", str(args.repeat), "--max-elements", str(args.max_elements)])
+    pictures = [picture(name, out / "img" / f"bench_{name}.png") for name in args.models]
+    scale_lines = ["| elements | ours s | min SJ | uniform nodes s | gmsh transfinite s |", "|---|---|---|---|---|"]
+    for r in scaling:
+        gmsh = f"{r['gmsh_seconds']:.3f}" if "gmsh_seconds" in r else "not run"
+        scale_lines.append(f"| {r['elements']} | {r['seconds']:.3f} | {r['min_sj']:.3f} | {r['naive_seconds']:.4f} | {gmsh} |")
+    text = [
+        "# Benchmarks",
+        "",
+        "Made by `make bench` (`benchmarks/make_report.py`) in one run on this machine "
+        f"({platform.machine()}, Python {platform.python_version()}); every number below is what that run measured. "
+        "All meshes are rated by the same function (`quadlayer_cad.core.quality`, Verdict definitions). "
+        "gmsh gets each face through `export_brep` and `occ.importShapes`, inside its timing; times are the best of "
+        f"{args.repeat} in one process; *vs gmsh* divides our time by gmsh transfinite's with as many elements across.",
+        "",
+        "## Quality and speed on the models (element length = the model's minimum width)",
+        "",
+        compare.table(rows, markdown=True),
+        "",
+        "## Where we are not ahead",
+        "",
+        *verdicts(rows),
+        "",
+        "## Scaling on a long curvy strip (`benchmarks/bench_scaling.py`)",
+        "",
+        *scale_lines,
+        "",
+        "## Pictures (coloured by scaled Jacobian)",
+        "",
+        *[f"![{p.stem}](img/{p.name})" for p in pictures],
+        "",
+    ]
+    page = out / "benchmarks.md"
+    page.write_text("\n".join(text))
+    return page
+
+
+if __name__ == "__main__":
+    print(main())
