@@ -43,6 +43,10 @@ def main(folder: Path) -> list[Path]:
     path = folder / "model_tire_layers4.png"
     ql.mesh_face(tire["face"], size=tire["SIZE"], layers=4).plot(path, axis=False)
     paths.append(path)
+    path = folder / "model_hat_bias.png"
+    hat = runpy.run_path(str(models / "hat.py"), run_name="docs")
+    ql.mesh_face(hat["face"], size=1.5, layers=5, bias=1.6, toward=ql.Toward.BOTH).plot(path, axis=False)
+    paths.append(path)
     widening = runpy.run_path(str(models / "widening.py"), run_name="docs")
     for name, options in (("two_layers", dict(width_threshold=2.0)), ("many_layers", dict(width_threshold=1.2, max_layers=6))):
         path = folder / f"model_widening_{name}.png"

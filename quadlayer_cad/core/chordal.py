@@ -68,10 +68,13 @@ class ChordalAxis:
 def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     """Raise GeometryError if the boundary Γ1, Π2, Γ2 reversed, Π1 crosses itself.
 
-    Both sides are sampled evenly in arc length (at most ``most`` points each)
-    and the ends are cut to the same spacing, so the crossing test is O(n).
+    Both sides are sampled evenly in arc length, an eighth of the shorter end
+    apart (finer than the stage-1 bubbles, at most ``most`` points a side), and
+    the ends are cut to the same spacing, so the crossing test is O(n).
     """
-    spacing = (gamma1.length + gamma2.length) / (2 * most)
+    ends = np.array([0.0, 1.0])
+    shortest_end = float(np.linalg.norm(gamma1.point(ends) - gamma2.point(ends), axis=1).min())
+    spacing = max((gamma1.length + gamma2.length) / (2 * most), shortest_end / 8)
     sides = [curve.point(np.linspace(0.0, 1.0, int(np.clip(curve.length / spacing, 16, most)))) for curve in (gamma1, gamma2)]
     p1, p2 = sides
     ends = []
