@@ -22,7 +22,7 @@ from .layers import build_layers, check_layers
 from .mesh import QuadMesh
 from .quads import gamma1_is_left
 from .sizing import DEFAULT_GRADING, SizeLike, as_size_field, check_grading
-from .strip import DEFAULT_MAX_ELEMENTS, StripSides, _axis_stations, _check_sides, _edge_tags, _single_layer
+from .strip import DEFAULT_MAX_ELEMENTS, StripSides, _axis_stations, _check_sides, _edge_tags, _single_layer, check_not_inverted
 
 __all__ = ["flipped", "stack_plies", "mesh_stack"]
 
@@ -129,7 +129,9 @@ def mesh_stack(
     t = (g - ply_of * k) / k
     stacked = np.stack(rows)  # (P + 1, n, 2)
     nodes = (1.0 - t)[:, None] * stacked[ply_of, built.column] + t[:, None] * stacked[ply_of + 1, built.column]
-    return _tag_stack(plies, nodes, built, params, k, chordal, stations.points)
+    mesh = _tag_stack(plies, nodes, built, params, k, chordal, stations.points)
+    check_not_inverted(mesh.nodes, mesh.quads, "a ply is too thin for the element length there: use a larger size")
+    return mesh
 
 
 def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:

@@ -23,7 +23,7 @@ from .quality import scaled_jacobian
 from .sizing import DEFAULT_GRADING, SizeField, SizeLike, Stations, as_size_field, check_grading, graded
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
-__all__ = ["StripSides", "mesh_strip", "mesh_sides", "DEFAULT_MAX_ELEMENTS"]
+__all__ = ["StripSides", "mesh_strip", "mesh_sides", "check_not_inverted", "DEFAULT_MAX_ELEMENTS"]
 
 DEFAULT_MAX_ELEMENTS = 2_000_000
 """Element cap: a size field asking for more raises SizeFieldError instead of running for hours."""
@@ -191,16 +191,20 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
         movable[[0, 1, -2, -1]] = False
         colours = node_curve * 2 + (np.arange(2 * n) // 2) % 2
         nodes, u = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
+    check_not_inverted(nodes, quads, "the requested element length is too short for the curvature there: use a larger size")
+    return u[0::2], u[1::2]
+
+
+def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> None:
+    """Raise InvertedElementError, saying where and ``advice``, if any quad is inverted or degenerate."""
     sj = scaled_jacobian(nodes, quads)
     if np.any(sj <= 0):
         m = int(np.argmin(sj))
         centre = nodes[quads[m]].mean(axis=0)
         raise InvertedElementError(
             f"{int((sj <= 0).sum())} element(s) stay inverted after smoothing, the worst near "
-            f"({centre[0]:.6g}, {centre[1]:.6g}) with scaled Jacobian {sj[m]:.3g}; the requested element length "
-            "is too short for the curvature there: use a larger size"
+            f"({centre[0]:.6g}, {centre[1]:.6g}) with scaled Jacobian {sj[m]:.3g}; {advice}"
         )
-    return u[0::2], u[1::2]
 
 
 def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations, ratio: float, toward: Toward) -> QuadMesh:
@@ -240,6 +244,7 @@ def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations, ratio: f
         node_sets[sides.edge_names[edge]] = ids
     if ratio == 1.0:  # smoothing would undo a deliberate bias
         nodes = smooth_interior(nodes, built.quads, node_edge < 0)
+    check_not_inverted(nodes, built.quads, "the layers do not fit there: use fewer layers, a larger width_threshold or a larger size")
     uniform = len(built.e_nodes) == 0 and np.all(counts == counts[0])
     return QuadMesh(
         nodes=nodes,
