@@ -74,12 +74,19 @@ def main(argv=None) -> Path:
     out = Path(args.out)
     (out / "img").mkdir(parents=True, exist_ok=True)
     rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
-    scaling = bench_scaling.main(["--repeat", str(args.repeat), "--max-elements", str(args.max_elements)])
+    scaling = bench_scaling.main(["--repeat", str(args.repeat), "--max-elements", str(args.max_elements), "--memory"])
     pictures = [picture(name, out / "img" / f"bench_{name}.png") for name in args.models]
-    scale_lines = ["| elements | ours s | min SJ | uniform nodes s | gmsh transfinite s |", "|---|---|---|---|---|"]
+    scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s | gmsh transfinite s | gmsh min SJ | gmsh peak MB |",
+                   "|---|---|---|---|---|---|---|---|"]
     for r in scaling:
-        gmsh = f"{r['gmsh_seconds']:.3f}" if "gmsh_seconds" in r else "not run"
-        scale_lines.append(f"| {r['elements']} | {r['seconds']:.3f} | {r['min_sj']:.3f} | {r['naive_seconds']:.4f} | {gmsh} |")
+        gmsh = (f"{r['gmsh_seconds']:.3f} | {r['gmsh_min_sj']:.3f} | {r.get('gmsh_memory_mb', float('nan')):.0f}"
+                if "gmsh_seconds" in r else "not run | | ")
+        scale_lines.append(f"| {r['elements']} | {r['seconds']:.3f} | {r['min_sj']:.3f} | {r['memory_mb']:.0f} | "
+                           f"{r['naive_seconds']:.4f} | {gmsh} |")
+    scale_lines += ["", "Peak memory is the growth of the peak resident size of a fresh process while it meshes "
+                    "(below a few MB it is lost in what the imports already took). gmsh runs only up to 1e4 elements "
+                    "here: its OCC spline import of the 1e5 strip (20,000 points a side) ran for over 7 minutes "
+                    "before we stopped it."]
     text = [
         "# Benchmarks",
         "",

@@ -80,3 +80,43 @@ def gmsh_transfinite(gamma1, gamma2, elements: int, samples: int = 2000):
         return nodes, counter_clockwise(nodes, quads)
     finally:
         gmsh.finalize()
+
+
+def _child(queue, function, args):
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    function(*args)
+    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    queue.put((after - before) / 1024.0)
+
+
+def peak_memory_mb(function, *args) -> float:
+    """Growth of the peak resident memory (MB) while ``function(*args)`` runs in a fresh process.
+
+    A child process (spawned, so nothing is shared) measures its own high-water
+    mark before and after the call: this sees numpy's and gmsh's C++ allocations alike.
+    """
+    import multiprocessing as mp
+
+    context = mp.get_context("spawn")
+    queue = context.Queue()
+    process = context.Process(target=_child, args=(queue, function, args))
+    process.start()
+    result = queue.get(timeout=3600)
+    process.join()
+    return result
+
+
+def quadlayer_strip(elements: int) -> None:
+    """Make the curvy strip and mesh it with quadlayer_cad (for peak_memory_mb)."""
+    import quadlayer_cad as ql
+
+    g1, g2 = curvy_strip(elements)
+    ql.mesh_strip(g1, g2, size=1.0)
+
+
+def gmsh_strip(elements: int) -> None:
+    """Make the curvy strip and mesh it with gmsh transfinite (for peak_memory_mb)."""
+    g1, g2 = curvy_strip(elements)
+    gmsh_transfinite(g1, g2, elements, samples=max(2000, elements // 5))
