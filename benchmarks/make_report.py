@@ -84,7 +84,7 @@ def main(argv=None) -> Path:
         scale_lines.append(f"| {r['elements']} | {r['seconds']:.3f} | {r['min_sj']:.3f} | {r['memory_mb']:.0f} | "
                            f"{r['naive_seconds']:.4f} | {gmsh} |")
     scale_lines += ["", "Peak memory is the growth of the peak resident size of a fresh process while it meshes "
-                    "(below a few MB it is lost in what the imports already took). gmsh runs only up to 1e4 elements "
+                    "(VmHWM, after its imports). gmsh runs only up to 1e4 elements "
                     "here: its OCC spline import of the 1e5 strip (20,000 points a side) ran for over 7 minutes "
                     "before we stopped it."]
     text = [

@@ -82,19 +82,26 @@ def gmsh_transfinite(gamma1, gamma2, elements: int, samples: int = 2000):
         gmsh.finalize()
 
 
-def _child(queue, function, args):
-    import resource
+def _high_water_mb() -> float:
+    """This process's peak resident size (VmHWM, MB). Unlike getrusage's ru_maxrss it does not start
+    from the parent's size at fork."""
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmHWM:"):
+                return float(line.split()[1]) / 1024.0
+    raise RuntimeError("no VmHWM in /proc/self/status")
 
-    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+def _child(queue, function, args):
+    before = _high_water_mb()
     function(*args)
-    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    queue.put((after - before) / 1024.0)
+    queue.put(_high_water_mb() - before)
 
 
 def peak_memory_mb(function, *args) -> float:
     """Growth of the peak resident memory (MB) while ``function(*args)`` runs in a fresh process.
 
-    A child process (spawned, so nothing is shared) measures its own high-water
+    A child process (spawned, so nothing is shared) reads its own high-water
     mark before and after the call: this sees numpy's and gmsh's C++ allocations alike.
     """
     import multiprocessing as mp
