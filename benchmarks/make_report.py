@@ -61,6 +61,10 @@ def verdicts(rows: list[dict]) -> list[str]:
             if r["model"] == model and r["method"].startswith("quad-layer") and r["vs gmsh"] and r["vs gmsh"] > 2:
                 lines.append(f"- **{model}**: {r['method']} takes {r['vs gmsh']:.1f}x the time of gmsh transfinite "
                              f"({r['time s'] * 1000:.0f} ms); the goal is within 2x.")
+        unstructured = min(r["time s"] for r in rows if r["model"] == model and r["method"].startswith("gmsh quads"))
+        if ours["time s"] > unstructured:
+            lines.append(f"- **{model}**: speed: our single layer takes {ours['time s'] * 1000:.0f} ms, gmsh's unstructured "
+                         f"quads {unstructured * 1000:.0f} ms (the goal is to be ahead of them).")
     return lines or ["- On every model our minimum scaled Jacobian is above every gmsh mesh's, within 2x of gmsh's time."]
 
 
