@@ -62,3 +62,13 @@ def test_benchmark_report_is_generated(tmp_path):
     assert "| hat | quad-layer, 1 layer |" in text and "gmsh transfinite, 4 across" in text
     assert "## Where we are not ahead" in text
     assert (tmp_path / "img" / "bench_hat.png").stat().st_size > 10_000
+
+
+def test_readme_example_runs(tmp_path, monkeypatch):
+    text = (ROOT / "README.md").read_text()
+    block = text.split("```python\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(tmp_path)
+    namespace = {}
+    exec(compile(block, "README.md", "exec"), namespace)
+    assert (tmp_path / "part.inp").exists() and (tmp_path / "part.png").exists()
+    assert namespace["mesh"].quality()["inverted"] == 0
