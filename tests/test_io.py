@@ -72,3 +72,17 @@ def test_strip_mesh_sets_name_the_sides(tmp_path):
     mesh.write(tmp_path / "s.inp")
     back = meshio.read(tmp_path / "s.inp")
     assert {"GAMMA1", "GAMMA2", "PI1", "PI2"} <= set(back.point_sets)
+
+
+def test_written_files_get_ordinary_permissions(tmp_path, hat_mesh):
+    import os
+    import stat
+
+    path = tmp_path / "hat.inp"
+    hat_mesh.write(path)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o666 & ~umask
+    os.chmod(path, 0o640)
+    hat_mesh.write(path)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o640

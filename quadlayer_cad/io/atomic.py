@@ -11,6 +11,15 @@ from typing import Iterator
 __all__ = ["atomic_path"]
 
 
+def _mode_for(target: Path) -> int:
+    """The permissions a new file would get (0o666 less the umask), or those of the file it replaces."""
+    if target.exists():
+        return target.stat().st_mode & 0o777
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
 @contextmanager
 def atomic_path(target: str | os.PathLike) -> Iterator[Path]:
     """Yield a temporary path beside ``target`` (same suffix); rename it onto ``target`` on success.
@@ -25,6 +34,7 @@ def atomic_path(target: str | os.PathLike) -> Iterator[Path]:
     temporary = Path(name)
     try:
         yield temporary
+        os.chmod(temporary, _mode_for(target))
         os.replace(temporary, target)
     finally:
         if temporary.exists():
