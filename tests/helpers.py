@@ -31,6 +31,12 @@ def assert_conforming(mesh) -> None:
     assert counts.max() <= 2, "an edge is shared by more than two quads"
     boundary = edges[counts == 1]
     assert np.all(mesh.node_edge[boundary] >= 0), "a boundary edge has a node that is not on the boundary"
+    common = np.zeros(len(boundary), bool)  # both ends of a boundary edge lie on one side of the face
+    for name in ("GAMMA1", "GAMMA2", "PI1", "PI2"):
+        members = np.zeros(len(mesh.nodes), bool)
+        members[mesh.node_sets[name]] = True
+        common |= members[boundary[:, 0]] & members[boundary[:, 1]]
+    assert np.all(common), "a boundary edge of the mesh does not run along one side of the face"
     degree = np.bincount(boundary.ravel(), minlength=len(mesh.nodes))
     on_loop = degree > 0
     assert np.all(degree[on_loop] == 2), "the boundary edges do not form a simple loop"
