@@ -17,7 +17,7 @@ SIZE = 2.0
 def model(thicknesses=PLY_THICKNESSES, radius: float = 30.0, angle: float = 120.0):
     """The plies as a list of build123d Faces: arcs of a ring, each ply one face."""
     radii = radius + np.concatenate([[0.0], np.cumsum(thicknesses)])
-    start, end = 90 - angle / 2, 90 + angle / 2
+    start = 90 - angle / 2
     arcs = [bd.CenterArc((0, 0), r, start, angle) for r in radii]
     faces = []
     for inner, outer in zip(arcs[:-1], arcs[1:]):

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 import quadlayer_cad as ql
-from quadlayer_cad import GeometryError, InvertedElementError, SizeFieldError
+from quadlayer_cad import InvertedElementError, SizeFieldError
 from helpers import assert_conforming, assert_counter_clockwise, element_lengths, sine_strip, straight_strip
 
 
