@@ -5,7 +5,6 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-
 from ..core.mesh import QuadMesh
 from .plot import draw_quads, new_figure, save_figure
 
