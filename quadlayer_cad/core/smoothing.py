@@ -112,13 +112,13 @@ def slide_boundary_nodes(
     element_sj = np.concatenate([scaled_jacobian(nodes, quads), [np.inf]])  # index -1: no element
     for _ in range(sweeps):
         moved_any = False
+        back, ahead = _neighbour_gaps(node_curve, u)  # once a sweep: only step sizes, every move is checked
         for colour in np.unique(colours[movable]):
             ids = np.flatnonzero(movable & (colours == colour))
             current = element_sj[around[ids]].min(axis=1)
             ids, current = ids[current < target], current[current < target]
             if len(ids) == 0:
                 continue
-            back, ahead = _neighbour_gaps(node_curve, u)
             candidates = np.concatenate(
                 [
                     u[ids, None] + np.where(_STEPS < 0, back[ids, None], ahead[ids, None]) * _STEPS[None, :],
