@@ -43,9 +43,26 @@ def test_dynamics_settle_a_perturbed_packing():
     rng = np.random.default_rng(1)
     start = np.linspace(0, 1, 21)
     start[1:-1] += rng.uniform(-0.015, 0.015, 19)
-    packing = pack_bubbles(curve, lambda s: np.full_like(s, 0.5), BubbleSettings(max_iterations=3000), initial=start)
+    dynamics_only = BubbleSettings(max_iterations=3000, equalise_sweeps=0)
+    packing = pack_bubbles(curve, lambda s: np.full_like(s, 0.5), dynamics_only, initial=start)
     assert packing.converged and packing.iterations > 5
     assert np.all(np.abs(spacing_ratio(packing) - 1) < 0.01)
+
+
+def test_equalising_first_reaches_the_same_equilibrium_in_fewer_steps():
+    t = np.linspace(0.0, 3 * np.pi, 300)
+    curve = PolylineCurve(np.column_stack([t, np.sin(t)]))
+
+    def diameter(s):
+        return 0.1 + 0.2 * s
+
+    start = np.linspace(0.0, 1.0, 61) ** 1.3  # too dense at the start, too sparse at the end
+    paper = pack_bubbles(curve, diameter, BubbleSettings(equalise_sweeps=0), initial=start)
+    fast = pack_bubbles(curve, diameter, initial=start)
+    assert paper.converged and fast.converged
+    assert len(fast.s) == len(paper.s)
+    assert fast.iterations < paper.iterations / 3
+    assert np.abs(fast.points - paper.points).max() < 0.02 * 0.1  # 2 % of the smallest diameter
 
 
 def test_periodic_packing_on_a_closed_curve():

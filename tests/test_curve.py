@@ -85,3 +85,14 @@ def test_closed_curve_is_detected():
 def test_bad_polylines_are_geometry_errors(bad):
     with pytest.raises(GeometryError):
         PolylineCurve(bad)
+
+
+def test_polyline_locate_is_exact_where_the_polyline_comes_back_on_itself():
+    # a hairpin: the way back runs 0.01 from the way out, with vertices much closer together
+    out = np.column_stack([np.linspace(0, 10, 11), np.zeros(11)])
+    back = np.column_stack([np.linspace(10, 0, 2001), np.full(2001, 0.01)])
+    c = PolylineCurve(np.concatenate([out, back]))
+    rng = np.random.default_rng(3)
+    on_the_way_out = np.column_stack([rng.uniform(0.2, 9.8, 200), np.zeros(200)])
+    s = c.locate(on_the_way_out)
+    np.testing.assert_allclose(c.point(s), on_the_way_out, atol=1e-12)

@@ -36,3 +36,12 @@ def test_summary_counts_inverted_elements():
     summary = quality_summary(nodes, np.array([[0, 1, 2, 3], [4, 5, 6, 7]]))
     assert summary["inverted"] == 1 and summary["elements"] == 2
     assert signed_area(SQUARE, ONE)[0] == pytest.approx(1.0)
+
+
+def test_a_quad_collapsed_to_a_triangle_scores_zero():
+    from quadlayer_cad.core.quality import edge_ratio
+
+    nodes = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0 - 1e-12, 1.0]])
+    quad = np.array([[0, 1, 2, 3]])
+    assert scaled_jacobian(nodes, quad)[0] == 0.0
+    assert edge_ratio(nodes, quad)[0] < 1e-11

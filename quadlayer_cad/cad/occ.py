@@ -53,12 +53,12 @@ class OccEdgeCurve(BSplineCurve):
         super().__init__(knots, poles[:, :2], spline.Degree(), weights, (spline.FirstParameter(), spline.LastParameter()))
         if self.length <= 1e-12:
             raise GeometryError(f"an edge of the face has zero length ({self.length:.3g})")
-        probe = np.linspace(first, last, 5)
-        own = np.array([[p.X(), p.Y()] for p in (curve.Value(t) for t in probe)])
-        self._same_parameter = bool(
-            np.allclose(self.u_range, (first, last), rtol=0, atol=1e-12 * max(1.0, abs(last)))
-            and np.allclose(self._point_u(probe), own, rtol=0, atol=1e-9 * self.length)
-        )
+        same_range = max(abs(self.u_range[0] - first), abs(self.u_range[1] - last)) <= 1e-12 * max(1.0, abs(last))
+        if same_range:
+            probe = np.linspace(first, last, 5)
+            own = np.array([[p.X(), p.Y()] for p in (curve.Value(t) for t in probe)])
+            same_range = float(np.abs(self._point_u(probe) - own).max()) <= 1e-9 * self.length
+        self._same_parameter = same_range
 
     def native_parameter(self, s):
         u = self.spline_parameter(s)

@@ -56,6 +56,7 @@ class BubbleSettings:
     force_tolerance: float = 2e-3  #: stop when max |f| / k is below this ...
     velocity_tolerance: float = 2e-3  #: ... and max |v| (diameters per time) too
     population_every: int = 5  #: steps between population checks
+    equalise_sweeps: int = 4  #: re-spacings by Σ w before the dynamics start (0: none, as in the paper)
     max_bubbles: int = 5_000_000
 
 
@@ -217,20 +218,38 @@ class _Packer:
         or removed, or 1 for a re-spacing).
         """
         _, _, _, w = self.gaps(s)
-        total = float(w.sum())
-        excess = total - len(w)
+        excess = float(w.sum()) - len(w)
         if abs(excess) <= 0.75 and w.max() <= 1.5:
             return s, v, 0
         gaps = max(1, len(w) + int(np.round(excess))) if abs(excess) > 0.75 else len(w)
+        new = self.respaced(s, w, gaps)
+        return new, np.zeros(len(new)), max(abs(len(new) - len(s)), 1)
+
+    def respaced(self, s: np.ndarray, w: np.ndarray, gaps: int) -> np.ndarray:
+        """Parameters with ``gaps`` gaps, each an equal share of Σ w (ends kept)."""
+        total = float(w.sum())
         measure = np.concatenate([[0.0], np.cumsum(w)])
         knots = np.concatenate([s, [s[0] + 1.0]]) if self.periodic else s
-        levels = np.linspace(0.0, total, gaps + 1)
-        new = np.interp(levels, measure, knots)
+        new = np.interp(np.linspace(0.0, total, gaps + 1), measure, knots)
         new = new[:-1] if self.periodic else new
         new[0] = s[0]
         if not self.periodic:
             new[-1] = s[-1]
-        return self._wrap(new), np.zeros(len(new)), max(abs(len(new) - len(s)), 1)
+        return self._wrap(new)
+
+    def equalised(self, s: np.ndarray, sweeps: int) -> np.ndarray:
+        """Re-space (keeping the count) until the ratios w are equal to the force tolerance.
+
+        Equal w is the dynamics' equilibrium (each bubble's two springs balance), and
+        re-spacing by Σ w reaches it in a few sweeps where damped motion takes tens of
+        steps; the dynamics then only confirm it.
+        """
+        for _ in range(sweeps):
+            w = self.gaps(s)[3]
+            if len(w) == 0 or np.ptp(w) < self.settings.force_tolerance:
+                break
+            s = self.respaced(s, w, len(w))
+        return s
 
 
 def pack_bubbles(
@@ -257,6 +276,7 @@ def pack_bubbles(
     if periodic and s[-1] >= 1.0:
         s = s[:-1]
     packer = _Packer(curve, diameter, settings, periodic)
+    s = packer.equalised(s, settings.equalise_sweeps)
     v = np.zeros_like(s)
     tol_f = settings.force_tolerance * settings.spring
     converged = False

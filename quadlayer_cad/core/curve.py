@@ -17,11 +17,13 @@ live in :mod:`quadlayer_cad.core.bspline`.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from itertools import chain
 
 import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import GeometryError
+from .spline_path import SplinePath
 
 __all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters"]
 
@@ -42,6 +44,8 @@ class Curve(ABC):
     """A planar curve parametrised by normalised arc length s in [0, 1]."""
 
     length: float
+    path: "SplinePath | None" = None
+    """The curve as one numpy-evaluated spline path, where it is (piecewise) a B-spline; else None."""
 
     @abstractmethod
     def point(self, s: np.ndarray) -> np.ndarray:
@@ -94,7 +98,8 @@ class Curve(ABC):
         """
         points = np.atleast_2d(np.asarray(points, dtype=float))
         grid = self.sample_parameters()
-        s = _project_on_polyline(self.polyline(), grid, points, 3 if refine else 1)
+        polyline = self.polyline()
+        s = _closest_on_polyline(polyline, grid, points) if refine else _project_on_polyline(polyline, grid, points, 1)
         for _ in range(_LOCATE_NEWTON_STEPS if refine else 0):
             d = self.tangent(s)
             r = points - self.point(s)
@@ -102,11 +107,32 @@ class Curve(ABC):
         return s
 
 
+def _evenly_split(vertices: np.ndarray, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The polyline with its long segments split so that none is over twice the median length.
+
+    A point on a long segment can be nearer to vertices of short segments elsewhere
+    than to that segment's own ends; after the split a nearest-vertex search finds it.
+    """
+    length = np.hypot(*np.diff(vertices, axis=0).T)
+    if len(length) == 0:
+        return vertices, grid
+    pieces = np.ceil(length / max(2.0 * float(np.median(length)), 1e-300)).astype(np.int64)
+    if pieces.max() <= 1:
+        return vertices, grid
+    segment = np.repeat(np.arange(len(length)), pieces)
+    t = (np.arange(len(segment)) - np.repeat(np.cumsum(pieces) - pieces, pieces)) / pieces[segment]
+    split_vertices = np.concatenate([vertices[segment] + t[:, None] * (vertices[segment + 1] - vertices[segment]), vertices[-1:]])
+    split_grid = np.concatenate([grid[segment] + t * (grid[segment + 1] - grid[segment]), grid[-1:]])
+    return split_vertices, split_grid
+
+
 def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray, neighbours: int = 3) -> np.ndarray:
     """Parameter of the closest polyline point, interpolated on ``grid``.
 
     vertices (m, 2) at parameters grid (m,); points (n, 2) -> (n,).
-    The closest point is searched on the segments next to the ``neighbours`` nearest vertices.
+    The closest point is searched on the segments next to the ``neighbours`` nearest
+    vertices: fast, but where the polyline comes back close to itself the true closest
+    segment can be missed; :func:`_closest_on_polyline` is exact.
     """
     m = len(vertices)
     k = min(neighbours, m)
@@ -125,6 +151,29 @@ def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndar
         best_d[better] = dist[better]
         best_s[better] = (grid[i] + t * (grid[i + 1] - grid[i]))[better]
     return best_s
+
+
+def _closest_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Parameter (n,) of the closest polyline point to each of ``points`` (n, 2), exactly.
+
+    vertices (m, 2) at parameters grid (m,). The nearest vertex, at distance r,
+    bounds the answer; every segment that could hold a closer point has its
+    midpoint within r + (longest segment) / 2, and all of those are checked.
+    """
+    vertices, grid = _evenly_split(vertices, grid)
+    a, b = vertices[:-1], vertices[1:]
+    reach = cKDTree(vertices).query(points, k=1)[0] + 0.5 * float(np.hypot(*(b - a).T).max()) * (1 + 1e-9)
+    candidates = cKDTree(0.5 * (a + b)).query_ball_point(points, reach)
+    counts = np.fromiter(map(len, candidates), np.int64, len(points))
+    segment = np.fromiter(chain.from_iterable(candidates), np.int64, int(counts.sum()))
+    owner = np.repeat(np.arange(len(points)), counts)
+    ab = b[segment] - a[segment]
+    offset = points[owner] - a[segment]
+    t = np.clip(np.einsum("ij,ij->i", offset, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
+    distance = np.hypot(*(offset - t[:, None] * ab).T)
+    order = np.lexsort((distance, owner))
+    first = order[np.concatenate([[0], np.cumsum(counts)[:-1]])]
+    return grid[segment[first]] + t[first] * (grid[segment[first] + 1] - grid[segment[first]])
 
 
 class PolylineCurve(Curve):
@@ -164,7 +213,7 @@ class PolylineCurve(Curve):
 
     def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))
-        return _project_on_polyline(self.points, self._s, points, 3 if refine else 1)
+        return _closest_on_polyline(self.points, self._s, points) if refine else _project_on_polyline(self.points, self._s, points, 1)
 
     def curvature(self, s: np.ndarray) -> np.ndarray:
         """Discrete curvature: turning angle at each vertex over the mean of its two segments, interpolated."""
@@ -183,6 +232,14 @@ class ReversedCurve(Curve):
     def __init__(self, curve: Curve):
         self.curve = curve
         self.length = curve.length
+        self._path: SplinePath | None = None
+
+    @property
+    def path(self) -> SplinePath | None:
+        """The reversed path of ``curve`` (made when first asked for)."""
+        if self._path is None and self.curve.path is not None:
+            self._path = self.curve.path.reversed()
+        return self._path
 
     def point(self, s):
         return self.curve.point(1.0 - _as_parameters(s))
@@ -229,6 +286,8 @@ class CurveChain(Curve):
                     f"the chain is open between curves {k} and {k + 1}: their ends are {gap:.3g} apart; "
                     "expected curves joined end to end"
                 )
+        if all(c.path is not None for c in self.curves):
+            self.path = SplinePath.join([c.path for c in self.curves])
 
     def member(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Member index (n,) int64 and member parameter (n,) for chain parameters s (n,)."""
@@ -249,9 +308,13 @@ class CurveChain(Curve):
         return out
 
     def point(self, s):
+        if self.path is not None:
+            return self.path.point(s)
         return self._each_member(s, lambda j, t: self.curves[j].point(t))
 
     def tangent(self, s):
+        if self.path is not None:
+            return self.path.tangent(s)
         scale = 1.0 / np.diff(self.bounds)
         return self._each_member(s, lambda j, t: self.curves[j].tangent(t) * scale[j])
 
@@ -259,6 +322,8 @@ class CurveChain(Curve):
         return self._each_member(s, lambda j, t: self.curves[j].native_parameter(t))
 
     def curvature(self, s):
+        if self.path is not None:
+            return self.path.curvature(s)
         return self._each_member(s, lambda j, t: self.curves[j].curvature(t))
 
     def sample_parameters(self):

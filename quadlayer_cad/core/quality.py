@@ -20,6 +20,7 @@ import numpy as np
 
 __all__ = [
     "scaled_jacobian",
+    "edge_ratio",
     "aspect_ratio",
     "skew",
     "angles",
@@ -28,6 +29,7 @@ __all__ = [
     "corner_jacobian_ratio",
 ]
 
+_COLLAPSED = 1e-9  #: an edge this much shorter than its quad's longest has collapsed
 _TINY = np.finfo(float).tiny
 
 
@@ -42,14 +44,20 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
-    """Scaled corner Jacobians (M, 4): (e_{i-1} × e_i) / (|e_{i-1}| |e_i|)."""
+    """Scaled corner Jacobians (M, 4): (e_{i-1} × e_i) / (|e_{i-1}| |e_i|).
+
+    A corner with an edge shorter than 1e-9 of its quad's longest edge is
+    degenerate (the quad has collapsed to a triangle there) and scores 0.
+    """
     _, e = _edges(nodes, quads)
     before = np.roll(e, 1, axis=1)
     length = np.linalg.norm(e, axis=2)
+    shortest = np.minimum(np.roll(length, 1, axis=1), length)
     denominator = np.roll(length, 1, axis=1) * length
     with np.errstate(invalid="ignore", divide="ignore"):
         j = _cross(before, e) / denominator
-    return np.where(denominator > _TINY, j, 0.0)
+    degenerate = (denominator <= _TINY) | (shortest <= _COLLAPSED * length.max(axis=1, keepdims=True))
+    return np.where(degenerate, 0.0, j)
 
 
 def corner_jacobian_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
@@ -69,6 +77,13 @@ def signed_area(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Signed area (M,) by the shoelace formula; > 0 for counter-clockwise quads."""
     p, _ = _edges(nodes, quads)
     return 0.5 * _cross(p, np.roll(p, -1, axis=1)).sum(axis=1)
+
+
+def edge_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Shortest over longest edge length (M,): 1 for a square, 0 for a collapsed edge."""
+    _, e = _edges(nodes, quads)
+    length = np.linalg.norm(e, axis=2)
+    return length.min(axis=1) / np.maximum(length.max(axis=1), _TINY)
 
 
 def aspect_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:

@@ -21,19 +21,12 @@ __all__ = ["find_ends", "sides_from_loop", "loop_is_counter_clockwise"]
 _CORNER_DEGREES = 30.0
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / max(float(np.linalg.norm(v)), 1e-300)
-
-
 def _turning_degrees(curves: list[Curve]) -> np.ndarray:
     """Turning angle (m,) at the start vertex of each curve of the loop."""
-    m = len(curves)
-    angles = np.empty(m)
-    for k in range(m):
-        out = _unit(curves[k].tangent(np.array([0.0]))[0])
-        into = _unit(curves[k - 1].tangent(np.array([1.0]))[0])
-        angles[k] = np.degrees(np.arccos(np.clip(out @ into, -1.0, 1.0)))
-    return angles
+    ends = np.array([c.tangent(np.array([0.0, 1.0])) for c in curves])  # (m, 2, 2)
+    ends /= np.maximum(np.linalg.norm(ends, axis=2, keepdims=True), 1e-300)
+    out, into = ends[:, 0], np.roll(ends[:, 1], 1, axis=0)
+    return np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", out, into), -1.0, 1.0)))
 
 
 def loop_is_counter_clockwise(curves: list[Curve]) -> bool:

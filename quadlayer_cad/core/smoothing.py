@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .quality import scaled_jacobian
+from .quality import edge_ratio, scaled_jacobian
 
 __all__ = ["untangle", "slide_boundary_nodes", "node_elements"]
 
@@ -74,8 +74,20 @@ def _neighbour_gaps(node_curve: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, 
     return back, ahead
 
 
+_SHORT_EDGE = 0.1
+"""Below this shortest / longest edge ratio a quad counts as collapsing: the scaled Jacobian alone
+is blind to an edge shrinking to nothing (the corner angles stay right), so smoothing would
+happily make a triangle of a quad."""
+
+
+def smoothing_quality(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """What smoothing maximises (M,): the scaled Jacobian, lowered for quads whose shortest edge is
+    under _SHORT_EDGE of their longest (min(SJ, ratio / _SHORT_EDGE))."""
+    return np.minimum(scaled_jacobian(nodes, quads), edge_ratio(nodes, quads) / _SHORT_EDGE)
+
+
 def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
-    """Smallest scaled Jacobian of the elements around nodes ``ids`` placed at ``positions``."""
+    """Smallest smoothing quality of the elements around nodes ``ids`` placed at ``positions``."""
     elements = around[ids]
     valid = elements >= 0
     quad = quads[np.where(valid, elements, 0)]  # (k, v, 4)
@@ -84,7 +96,7 @@ def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
     corner = np.where(moved[..., None], positions[:, None, None, :], corner)
     k, v = elements.shape
     flat = corner.reshape(k * v * 4, 2)
-    sj = scaled_jacobian(flat, np.arange(k * v * 4).reshape(k * v, 4)).reshape(k, v)
+    sj = smoothing_quality(flat, np.arange(k * v * 4).reshape(k * v, 4)).reshape(k, v)
     return np.where(valid, sj, np.inf).min(axis=1)
 
 
@@ -109,7 +121,7 @@ def slide_boundary_nodes(
     nodes = np.array(nodes, dtype=float)
     u = np.array(node_parameter, dtype=float)
     around = node_elements(quads, len(nodes))
-    element_sj = np.concatenate([scaled_jacobian(nodes, quads), [np.inf]])  # index -1: no element
+    element_sj = np.concatenate([smoothing_quality(nodes, quads), [np.inf]])  # index -1: no element
     for _ in range(sweeps):
         moved_any = False
         back, ahead = _neighbour_gaps(node_curve, u)  # once a sweep: only step sizes, every move is checked
@@ -140,7 +152,7 @@ def slide_boundary_nodes(
                 u[ids] = best_u
                 nodes[ids] = _positions(curves, node_curve[ids], best_u)
                 touched = np.unique(around[ids][around[ids] >= 0])
-                element_sj[touched] = scaled_jacobian(nodes, quads[touched])
+                element_sj[touched] = smoothing_quality(nodes, quads[touched])
         if not moved_any:
             break
     return nodes, u

@@ -1,0 +1,240 @@
+"""SplinePath: a rational piecewise polynomial with a linear arc-length map, evaluated in numpy.
+
+This is the evaluator behind :class:`~quadlayer_cad.core.bspline.BSplineCurve`
+and behind a :class:`~quadlayer_cad.core.curve.CurveChain` of them. Each knot
+span of a (rational) B-spline is stored as a polynomial in the local power
+basis of its homogeneous coordinates (wX, wY, w), so that
+
+- a whole chain of edges (lines, arcs, splines of any degrees, some reversed)
+  joins into one path: one ``searchsorted`` and one Horner loop per call,
+  however many edges the side has;
+- point, first and second derivatives come out of the same Horner pass.
+
+The arc-length map s -> v interpolates a table of Gauss-Legendre arc lengths
+linearly, so ``point(s)`` lies exactly on the spline and ``tangent(s) =
+C'(v(s)) dv/ds`` is the exact derivative of that map.
+"""
+
+from __future__ import annotations
+
+from math import comb, factorial
+
+import numpy as np
+from scipy.interpolate import BSpline, PPoly
+
+from ..errors import GeometryError
+
+__all__ = ["SplinePath"]
+
+_PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
+_TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 1 a span)
+_GAUSS = {n: np.polynomial.legendre.leggauss(n) for n in (3, 5)}
+
+
+def _clamp(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    return np.minimum(np.maximum(x, lo), hi)
+
+
+_POWER_FROM_BEZIER: dict[int, np.ndarray] = {}
+
+
+def _power_from_bezier(degree: int) -> np.ndarray:
+    """Matrix (k + 1, k + 1): Bézier control points -> power coefficients in t in [0, 1], highest first."""
+    matrix = _POWER_FROM_BEZIER.get(degree)
+    if matrix is None:
+        k = degree
+        matrix = np.zeros((k + 1, k + 1))
+        for j in range(k + 1):  # coefficient of t^j: C(k, j) times the j-th forward difference
+            for i in range(j + 1):
+                matrix[k - j, i] = comb(k, j) * comb(j, i) * (-1) ** (j - i)
+        _POWER_FROM_BEZIER[degree] = matrix
+    return matrix
+
+
+def _bezier_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray | None:
+    """Power coefficients (k + 1, m, 3) of a B-spline in Bézier form (ends clamped, every inner
+    knot of multiplicity k, trimmed at its knots): control points k i ... k i + k form span i.
+    None when the spline is not of that form."""
+    k = degree
+    m = len(breaks) - 1
+    if len(knots) != 2 * (k + 1) + k * (m - 1) or len(homogeneous) != k * m + 1:
+        return None
+    expected = np.concatenate([np.repeat(breaks[:1], k + 1), np.repeat(breaks[1:-1], k), np.repeat(breaks[-1:], k + 1)])
+    if not np.array_equal(knots, expected):
+        return None
+    segments = homogeneous[np.arange(m)[:, None] * k + np.arange(k + 1)[None, :]]  # (m, k + 1, 3)
+    scale = np.diff(breaks)[None, :, None] ** -np.arange(k, -1, -1)[:, None, None].astype(float)
+    return np.einsum("pi,mic->pmc", _power_from_bezier(k), segments) * scale
+
+
+def _span_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray:
+    """Power coefficients (k + 1, m, 3) of any B-spline: its derivatives at the span starts."""
+    spline = BSpline(knots, homogeneous, degree, extrapolate=False)
+    coefficients = np.empty((degree + 1, len(breaks) - 1, 3))
+    for order in range(degree + 1):
+        coefficients[degree - order] = spline(breaks[:-1], nu=order) / factorial(order)
+    return coefficients
+
+
+class SplinePath:
+    """Piecewise rational curve C(v) = (X, Y) / W over breaks, with its arc-length table.
+
+    breaks (m + 1,) ascending; coefficients (k + 1, m, 3): the polynomial of
+    (wX, wY, w) on span i in powers of (v - breaks[i]), highest power first;
+    s_table (p,) from 0 to 1 and v_table (p,) from breaks[0] to breaks[-1]: the
+    arc-length map; length: the arc length.
+    """
+
+    def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, s_table: np.ndarray, v_table: np.ndarray, length: float):
+        self.breaks = breaks
+        self.coefficients = coefficients
+        self.s_table = s_table
+        self.v_table = v_table
+        self.length = length
+        self._slope = np.diff(v_table) / np.diff(s_table)
+        self._polynomials = [PPoly(coefficients, breaks)]  # (wX, wY, w) and its derivatives, made when asked for
+
+    @property
+    def degree(self) -> int:
+        return self.coefficients.shape[0] - 1
+
+    @classmethod
+    def from_bspline(cls, knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tuple[float, float]) -> "SplinePath":
+        """The path of the B-spline (knots, homogeneous control points (n, 3), degree) on v_range."""
+        v0, v1 = v_range
+        inner = knots[(knots > v0) & (knots < v1)]
+        breaks = np.concatenate([[v0], inner, [v1]])
+        breaks = breaks[np.concatenate([[True], np.diff(breaks) > 0])]
+        coefficients = _bezier_coefficients(knots, homogeneous, degree, breaks)
+        if coefficients is None:
+            coefficients = _span_coefficients(knots, homogeneous, degree, breaks)
+        if not np.all(np.isfinite(coefficients)):
+            raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
+        path = cls(breaks, coefficients, np.array([0.0, 1.0]), np.array([v0, v1]), 1.0)
+        path._measure(linear=degree == 1 and np.ptp(homogeneous[:, 2]) == 0)
+        return path
+
+    def _measure(self, linear: bool = False) -> None:
+        """Build the arc-length table: exact at the breaks of a polyline (``linear``), else a few
+        Gauss-Legendre pieces per span."""
+        breaks = self.breaks
+        if linear:
+            v = breaks
+            corners = self.derivatives_at(breaks, 0)[0]
+            arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(corners, axis=0).T))])
+        else:
+            per_span = int(np.clip(_TABLE_PIECES // max(len(breaks) - 1, 1), 1, _PIECES_PER_SPAN))
+            pieces = np.linspace(0.0, 1.0, per_span + 1)[:-1]
+            v = np.concatenate([(breaks[:-1, None] + np.diff(breaks)[:, None] * pieces[None, :]).ravel(), breaks[-1:]])
+            a, b = v[:-1], v[1:]
+            gauss_x, gauss_w = _GAUSS[5 if len(a) <= _TABLE_PIECES else 3]
+            nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * gauss_x[None, :]
+            d1 = self.derivatives_at(nodes.ravel(), 1)[1]
+            speed = np.hypot(d1[:, 0], d1[:, 1]).reshape(nodes.shape)
+            arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (speed @ gauss_w))])
+        length = float(arc[-1])
+        if not length > 0:
+            raise GeometryError("a B-spline edge has zero length")
+        s_table = arc / length
+        keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
+        self.__init__(self.breaks, self.coefficients, s_table[keep], v[keep], length)
+
+    def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
+        """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
+        while len(self._polynomials) <= order:
+            self._polynomials.append(self._polynomials[-1].derivative())
+        return [self._polynomials[j](v) for j in range(order + 1)]
+
+    def _right_ends(self) -> list[np.ndarray]:
+        """(wX, wY, w) and all its derivatives at the right end of each span, from that span's
+        polynomial (its left limit): a list of k + 1 arrays (m, 3)."""
+        c = self.coefficients
+        h = np.diff(self.breaks)[:, None]
+        values = [c[0]] + [np.zeros_like(c[0]) for _ in range(self.degree)]
+        for row in c[1:]:  # Horner with all derivatives
+            for j in range(self.degree, 0, -1):
+                values[j] = values[j] * h + values[j - 1]
+            values[0] = values[0] * h + row
+        return [values[j] * factorial(j) for j in range(self.degree + 1)]
+
+    def derivatives_at(self, v: np.ndarray, order: int) -> list[np.ndarray]:
+        """C(v) and its derivatives dC/dv, d²C/dv² up to ``order`` (≤ 2): a list of (n, 2) arrays."""
+        h = self._homogeneous(v, order)
+        w = h[0][:, 2:]
+        c = h[0][:, :2] / w
+        out = [c]
+        if order >= 1:
+            d1 = (h[1][:, :2] - c * h[1][:, 2:]) / w
+            out.append(d1)
+        if order >= 2:
+            out.append((h[2][:, :2] - 2 * d1 * h[1][:, 2:] - c * h[2][:, 2:]) / w)
+        return out
+
+    def _locate(self, s) -> tuple[np.ndarray, np.ndarray]:
+        """Own parameter v (n,) and dv/ds (n,) at arc-length parameters s (n,)."""
+        s = _clamp(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, 1.0)
+        k = np.minimum(np.searchsorted(self.s_table, s, side="right") - 1, len(self._slope) - 1)
+        slope = self._slope[k]
+        v = _clamp(self.v_table[k] + slope * (s - self.s_table[k]), self.breaks[0], self.breaks[-1])
+        return v, slope
+
+    def parameter(self, s) -> np.ndarray:
+        """The path's own parameter v (n,) at arc-length parameters s (n,)."""
+        return self._locate(s)[0]
+
+    def arc_parameter(self, v: np.ndarray) -> np.ndarray:
+        """Arc-length parameters s (n,) of own parameters v (n,)."""
+        return np.interp(v, self.v_table, self.s_table)
+
+    def point(self, s) -> np.ndarray:
+        """Positions (n, 2) at s (n,)."""
+        return self.derivatives_at(self._locate(s)[0], 0)[0]
+
+    def tangent(self, s) -> np.ndarray:
+        """dC/ds (n, 2) at s (n,)."""
+        v, slope = self._locate(s)
+        return self.derivatives_at(v, 1)[1] * slope[:, None]
+
+    def curvature(self, s) -> np.ndarray:
+        """Signed curvature (n,) at s (n,), from the exact first and second derivatives."""
+        v, _ = self._locate(s)
+        if self.degree < 2:
+            return np.zeros(len(v))
+        _, d1, d2 = self.derivatives_at(v, 2)
+        speed = np.maximum(np.hypot(d1[:, 0], d1[:, 1]), 1e-300)
+        return (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / speed**3
+
+    def reversed(self) -> "SplinePath":
+        """The same curve run backwards, in the parameter v' = -v."""
+        k = self.degree
+        sign = (-1.0) ** np.arange(k, -1, -1)  # powers k..0 of (v' - b') = -(v - b) about the old span ends
+        values = self._right_ends()
+        coefficients = np.empty_like(self.coefficients)
+        for order in range(k + 1):
+            coefficients[k - order] = values[order] / factorial(order)
+        coefficients = (coefficients * sign[:, None, None])[:, ::-1, :]
+        return SplinePath(-self.breaks[::-1], coefficients, 1.0 - self.s_table[::-1], -self.v_table[::-1], self.length)
+
+    @staticmethod
+    def join(paths: list["SplinePath"]) -> "SplinePath":
+        """Paths end to end as one, arc length shared out by their lengths; v runs on without gaps."""
+        degree = max(p.degree for p in paths)
+        lengths = np.array([p.length for p in paths])
+        bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / lengths.sum()
+        breaks, coefficients, s_table, v_table = [], [], [], []
+        offset = 0.0
+        for j, p in enumerate(paths):
+            shift = offset - p.breaks[0]
+            breaks.append(p.breaks[(1 if j else 0):] + shift)
+            padded = np.zeros((degree + 1,) + p.coefficients.shape[1:])
+            padded[degree - p.degree:] = p.coefficients
+            coefficients.append(padded)
+            s_table.append((bounds[j] + p.s_table * (bounds[j + 1] - bounds[j]))[(1 if j else 0):])
+            v_table.append(p.v_table[(1 if j else 0):] + shift)
+            offset += p.breaks[-1] - p.breaks[0]
+        s = np.concatenate(s_table)
+        v = np.concatenate(v_table)
+        keep = np.concatenate([[True], np.diff(s) > 0])
+        s, v = s[keep], v[keep]
+        s[-1] = 1.0
+        return SplinePath(np.concatenate(breaks), np.concatenate(coefficients, axis=1), s, v, float(lengths.sum()))

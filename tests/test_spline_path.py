@@ -1,0 +1,69 @@
+"""SplinePath: B-spline spans in power form, joined chains and reversed paths agree with scipy and
+with member-by-member evaluation."""
+
+import numpy as np
+import pytest
+from scipy.interpolate import BSpline
+
+from quadlayer_cad import BSplineCurve, CurveChain
+from quadlayer_cad.core.spline_path import SplinePath, _bezier_coefficients, _span_coefficients
+
+
+def bezier_form_spline(degree, spans, rng):
+    """Knots, homogeneous control points (n, 3) and breaks of a random rational spline in Bézier form."""
+    breaks = np.sort(rng.uniform(0.0, 3.0, spans + 1))
+    knots = np.concatenate([np.repeat(breaks[:1], degree + 1), np.repeat(breaks[1:-1], degree), np.repeat(breaks[-1:], degree + 1)])
+    weights = rng.uniform(0.5, 1.5, degree * spans + 1)
+    points = rng.uniform(-1.0, 1.0, (degree * spans + 1, 2))
+    return knots, np.column_stack([points * weights[:, None], weights]), breaks
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 5])
+def test_bezier_shortcut_matches_the_general_conversion_and_scipy(degree):
+    rng = np.random.default_rng(degree)
+    knots, homogeneous, breaks = bezier_form_spline(degree, 4, rng)
+    fast = _bezier_coefficients(knots, homogeneous, degree, breaks)
+    general = _span_coefficients(knots, homogeneous, degree, breaks)
+    np.testing.assert_allclose(fast, general, rtol=1e-9, atol=1e-9 * np.abs(general).max())
+    path = SplinePath.from_bspline(knots, homogeneous, degree, (breaks[0], breaks[-1]))
+    v = np.linspace(breaks[0], breaks[-1], 333)
+    h = BSpline(knots, homogeneous, degree)(v)
+    np.testing.assert_allclose(path.derivatives_at(v, 0)[0], h[:, :2] / h[:, 2:], atol=1e-12)
+
+
+def test_a_spline_not_in_bezier_form_takes_the_general_route():
+    knots = np.array([0, 0, 0, 0, 0.3, 0.7, 1, 1, 1, 1.0])
+    assert _bezier_coefficients(knots, np.ones((6, 3)), 3, np.array([0, 0.3, 0.7, 1.0])) is None
+
+
+def test_reversed_path_runs_backwards_with_opposite_tangent_and_curvature():
+    rng = np.random.default_rng(7)
+    knots, homogeneous, breaks = bezier_form_spline(3, 5, rng)
+    knots[4:7] = knots[4]  # a C0 knot: left and right derivatives differ there
+    path = SplinePath.from_bspline(knots, homogeneous, 3, (breaks[0], breaks[-1]))
+    back = path.reversed()
+    s = np.linspace(0.0, 1.0, 101)
+    np.testing.assert_allclose(back.point(1 - s), path.point(s), atol=1e-12)
+    np.testing.assert_allclose(back.tangent(1 - s), -path.tangent(s), rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(back.curvature(1 - s), -path.curvature(s), rtol=1e-7, atol=1e-7)
+    assert back.length == path.length
+
+
+def test_a_chain_of_reversed_splines_of_mixed_degrees_evaluates_as_its_members():
+    line = BSplineCurve([0, 0, 1, 1], [[0, 0], [2, 0]], 1)
+    w = np.sqrt(0.5)
+    arc = BSplineCurve([0, 0, 0, 1, 1, 1], [[2, 0], [3, 0], [3, 1]], 2, [1, w, 1])
+    wiggle = BSplineCurve.interpolate(np.column_stack([3 + np.sin(np.linspace(0, 3, 40)), np.linspace(1, 5, 40)]))
+
+    members = [wiggle.reversed(), arc.reversed(), line.reversed()]
+    chain = CurveChain(members)
+    assert chain.path is not None and chain.path.degree == 3
+    s = np.linspace(0.0, 1.0, 501)
+    k, local = chain.member(s)
+    one_by_one = np.array([members[j].point(np.array([t]))[0] for j, t in zip(k, local)])
+    np.testing.assert_allclose(chain.point(s), one_by_one, atol=1e-12)
+    scale = 1.0 / np.diff(chain.bounds)
+    tangents = np.array([members[j].tangent(np.array([t]))[0] * scale[j] for j, t in zip(k, local)])
+    inner = (local > 1e-9) & (local < 1 - 1e-9)  # at a member's end either side's tangent is right
+    np.testing.assert_allclose(chain.tangent(s)[inner], tangents[inner], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(chain.curvature(s)[inner], [members[j].curvature(np.array([t]))[0] for j, t in zip(k[inner], local[inner])], rtol=1e-7, atol=1e-9)
