@@ -82,17 +82,28 @@ class SplinePath:
     breaks (m + 1,) ascending; coefficients (k + 1, m, 3): the polynomial of
     (wX, wY, w) on span i in powers of (v - breaks[i]), highest power first;
     s_table (p,) from 0 to 1 and v_table (p,) from breaks[0] to breaks[-1]: the
-    arc-length map; length: the arc length.
+    arc-length map; length: the arc length. Without a table, it is measured
+    (exact at the breaks when ``linear``: a polyline's table).
     """
 
-    def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, s_table: np.ndarray, v_table: np.ndarray, length: float):
+    def __init__(
+        self,
+        breaks: np.ndarray,
+        coefficients: np.ndarray,
+        s_table: np.ndarray | None = None,
+        v_table: np.ndarray | None = None,
+        length: float | None = None,
+        linear: bool = False,
+    ):
         self.breaks = breaks
         self.coefficients = coefficients
+        self._polynomials: list[PPoly] = []  # (wX, wY, w) and its derivatives, made when first asked for
+        if s_table is None:
+            s_table, v_table, length = self._arc_length_table(linear)
         self.s_table = s_table
         self.v_table = v_table
         self.length = length
         self._slope = np.diff(v_table) / np.diff(s_table)
-        self._polynomials = [PPoly(coefficients, breaks)]  # (wX, wY, w) and its derivatives, made when asked for
 
     @property
     def degree(self) -> int:
@@ -110,13 +121,11 @@ class SplinePath:
             coefficients = _span_coefficients(knots, homogeneous, degree, breaks)
         if not np.all(np.isfinite(coefficients)):
             raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
-        path = cls(breaks, coefficients, np.array([0.0, 1.0]), np.array([v0, v1]), 1.0)
-        path._measure(linear=degree == 1 and np.ptp(homogeneous[:, 2]) == 0)
-        return path
+        return cls(breaks, coefficients, linear=degree == 1 and np.ptp(homogeneous[:, 2]) == 0)
 
-    def _measure(self, linear: bool = False) -> None:
-        """Build the arc-length table: exact at the breaks of a polyline (``linear``), else a few
-        Gauss-Legendre pieces per span."""
+    def _arc_length_table(self, linear: bool) -> tuple[np.ndarray, np.ndarray, float]:
+        """(s_table, v_table, length): exact at the breaks of a polyline (``linear``), else from a
+        few Gauss-Legendre pieces per span."""
         breaks = self.breaks
         if linear:
             v = breaks
@@ -137,10 +146,12 @@ class SplinePath:
             raise GeometryError("a B-spline edge has zero length")
         s_table = arc / length
         keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
-        self.__init__(self.breaks, self.coefficients, s_table[keep], v[keep], length)
+        return s_table[keep], v[keep], length
 
     def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
+        if not self._polynomials:
+            self._polynomials.append(PPoly(self.coefficients, self.breaks))
         while len(self._polynomials) <= order:
             self._polynomials.append(self._polynomials[-1].derivative())
         return [self._polynomials[j](v) for j in range(order + 1)]
