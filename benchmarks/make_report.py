@@ -16,6 +16,8 @@ import runpy
 import sys
 from pathlib import Path
 
+import numpy as np
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
@@ -68,6 +70,18 @@ def verdicts(rows: list[dict]) -> list[str]:
     return lines or ["- On every model our minimum scaled Jacobian is above every gmsh mesh's, within 2x of gmsh's time."]
 
 
+def fitted_exponents(scaling: list[dict]) -> list[str]:
+    """One line per mesher: the exponent of time against element count fitted from 1e3 elements up."""
+    lines = []
+    for key, label in (("seconds", "quadlayer_cad"), ("gmsh_geo_seconds", "gmsh geo"), ("gmsh_occ_seconds", "gmsh occ")):
+        timed = [r for r in scaling if key in r and r["elements"] >= 900]
+        if len(timed) >= 2:
+            exponent = np.polyfit(np.log([r["elements"] for r in timed]), np.log([r[key] for r in timed]), 1)[0]
+            lines.append(f"- {label}: time grows as (elements)^{exponent:.2f} from {timed[0]['elements']} to "
+                         f"{timed[-1]['elements']} elements" + (" (goal: exponent <= 1.1)." if key == "seconds" else "."))
+    return lines
+
+
 def main(argv=None) -> Path:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "docs"))
@@ -80,17 +94,24 @@ def main(argv=None) -> Path:
     rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
     scaling = bench_scaling.main(["--repeat", str(args.repeat), "--max-elements", str(args.max_elements), "--memory"])
     pictures = [picture(name, out / "img" / f"bench_{name}.png") for name in args.models]
-    scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s | gmsh transfinite s | gmsh min SJ | gmsh peak MB |",
-                   "|---|---|---|---|---|---|---|---|"]
+    scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
+                   "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",
+                   "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in scaling:
-        gmsh = (f"{r['gmsh_seconds']:.3f} | {r['gmsh_min_sj']:.3f} | {r.get('gmsh_memory_mb', float('nan')):.0f}"
-                if "gmsh_seconds" in r else "not run | | ")
-        scale_lines.append(f"| {r['elements']} | {r['seconds']:.3f} | {r['min_sj']:.3f} | {r['memory_mb']:.0f} | "
-                           f"{r['naive_seconds']:.4f} | {gmsh} |")
+        cells = [str(r["elements"]), f"{r['seconds']:.3f}", f"{r['min_sj']:.3f}", f"{r['memory_mb']:.0f}", f"{r['naive_seconds']:.4f}"]
+        for kernel in ("geo", "occ"):
+            if f"gmsh_{kernel}_seconds" in r:
+                cells += [f"{r[f'gmsh_{kernel}_seconds']:.3f}", f"{r[f'gmsh_{kernel}_min_sj']:.3f}",
+                          f"{r.get(f'gmsh_{kernel}_memory_mb', float('nan')):.0f}"]
+            else:
+                cells += ["not run", "", ""]
+        scale_lines.append("| " + " | ".join(cells) + " |")
     scale_lines += ["", "Peak memory is the growth of the peak resident size of a fresh process while it meshes "
-                    "(VmHWM, after its imports). gmsh runs only up to 1e4 elements "
-                    "here: its OCC spline import of the 1e5 strip (20,000 points a side) ran for over 7 minutes "
-                    "before we stopped it."]
+                    "(VmHWM, after its imports). gmsh gets each side as a spline through one point every 5 elements: "
+                    "*geo* is gmsh's built-in kernel (a Catmull-Rom spline), *occ* its OpenCASCADE kernel (a B-spline, "
+                    "what a CAD import gives it). The OCC route runs only up to 1e4 elements: on the 1e5 strip "
+                    "(20,000 points a side) it ran for over 7 minutes before we stopped it.",
+                    "", *fitted_exponents(scaling)]
     text = [
         "# Benchmarks",
         "",

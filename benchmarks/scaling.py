@@ -1,6 +1,6 @@
 """Time and peak memory against element count, ours and gmsh transfinite: bench_scaling.py --memory.
 
-    python benchmarks/scaling.py [--max-elements N] [--repeat R] [--gmsh-max-elements N]
+    python benchmarks/scaling.py [--max-elements N] [--repeat R] [--gmsh-occ-max-elements N]
 """
 
 import sys

@@ -41,29 +41,31 @@ def counter_clockwise(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     return out
 
 
-def gmsh_transfinite(gamma1, gamma2, elements: int, samples: int = 2000):
+def gmsh_transfinite(gamma1, gamma2, elements: int, samples: int = 2000, kernel: str = "occ"):
     """gmsh's transfinite + recombine single-layer mesh of the same strip: (nodes (N, 2), quads (M, 4)).
 
-    The sides enter gmsh as interpolating splines through ``samples`` points each
-    (gmsh's own OCC kernel); both long sides get ``elements`` + 1 nodes spread
-    uniformly by length, which is what a user does by hand for a thin strip.
+    The sides enter gmsh as interpolating splines through ``samples`` points each,
+    in gmsh's OCC kernel (``kernel="occ"``, a B-spline as from a CAD import) or in
+    its built-in kernel (``"geo"``, a Catmull-Rom spline: much faster to mesh on long
+    strips); both long sides get ``elements`` + 1 nodes spread uniformly by length,
+    which is what a user does by hand for a thin strip. Only nodes of quads are returned.
     """
     import gmsh
 
     gmsh.initialize()
     try:
         gmsh.option.setNumber("General.Terminal", 0)
-        occ = gmsh.model.occ
+        factory = {"occ": gmsh.model.occ, "geo": gmsh.model.geo}[kernel]
         s = np.linspace(0.0, 1.0, samples)
         curves = []
         for curve in (gamma1, gamma2):
-            points = [occ.addPoint(x, y, 0.0) for x, y in curve.point(s)]
-            curves.append((occ.addSpline(points), points[0], points[-1]))
+            points = [factory.addPoint(x, y, 0.0) for x, y in curve.point(s)]
+            curves.append((factory.addSpline(points), points[0], points[-1]))
         (c1, a1, b1), (c2, a2, b2) = curves
-        end1, end2 = occ.addLine(a2, a1), occ.addLine(b1, b2)
-        loop = occ.addCurveLoop([c1, end2, -c2, end1])
-        surface = occ.addPlaneSurface([loop])
-        occ.synchronize()
+        end1, end2 = factory.addLine(a2, a1), factory.addLine(b1, b2)
+        loop = factory.addCurveLoop([c1, end2, -c2, end1])
+        surface = factory.addPlaneSurface([loop])
+        factory.synchronize()
         for c in (c1, c2):
             gmsh.model.mesh.setTransfiniteCurve(c, elements + 1)
         for c in (end1, end2):
@@ -77,6 +79,8 @@ def gmsh_transfinite(gamma1, gamma2, elements: int, samples: int = 2000):
         index = np.empty(int(tags.max()) + 1, dtype=np.int64)
         index[tags.astype(np.int64)] = np.arange(len(tags))
         nodes, quads = np.asarray(coords).reshape(-1, 3)[:, :2], index[quads]
+        used, quads = np.unique(quads, return_inverse=True)  # the geo kernel also meshes every spline point
+        nodes, quads = nodes[used], quads.reshape(-1, 4)
         return nodes, counter_clockwise(nodes, quads)
     finally:
         gmsh.finalize()
@@ -123,7 +127,12 @@ def quadlayer_strip(elements: int) -> None:
     ql.mesh_strip(g1, g2, size=1.0)
 
 
-def gmsh_strip(elements: int) -> None:
+def gmsh_samples(elements: int) -> int:
+    """Points per side given to gmsh's spline: one every 5 elements, at least 2000."""
+    return max(2000, elements // 5)
+
+
+def gmsh_strip(elements: int, kernel: str = "occ") -> None:
     """Make the curvy strip and mesh it with gmsh transfinite (for peak_memory_mb)."""
     g1, g2 = curvy_strip(elements)
-    gmsh_transfinite(g1, g2, elements, samples=max(2000, elements // 5))
+    gmsh_transfinite(g1, g2, elements, gmsh_samples(elements), kernel)

@@ -47,6 +47,7 @@ def test_scaling_benchmark_runs_small(capsys):
     assert [r["target"] for r in rows] == [100, 1000]
     assert all(r["min_sj"] > r["naive_min_sj"] for r in rows)
     assert "fitted exponent" in capsys.readouterr().out
+    assert all(r["gmsh_geo_seconds"] > 0 and r["gmsh_occ_min_sj"] > 0 for r in rows)
 
 
 def test_conventional_comparison_shows_quad_layer_ahead():
@@ -61,6 +62,7 @@ def test_benchmark_report_is_generated(tmp_path):
     text = page.read_text()
     assert "| hat | quad-layer, 1 layer |" in text and "gmsh transfinite, 4 across" in text
     assert "## Where we are not ahead" in text
+    assert "| gmsh geo s |" in text and "time grows as (elements)^" in text
     assert (tmp_path / "img" / "bench_hat.png").stat().st_size > 10_000
 
 

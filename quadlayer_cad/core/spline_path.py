@@ -95,8 +95,8 @@ class SplinePath:
         length: float | None = None,
         linear: bool = False,
     ):
-        self.breaks = breaks
-        self.coefficients = coefficients
+        self.breaks = np.ascontiguousarray(breaks, dtype=float)
+        self.coefficients = np.ascontiguousarray(coefficients, dtype=float)  # else PPoly copies it every call
         self._polynomials: list[PPoly] = []  # (wX, wY, w) and its derivatives, made when first asked for
         if s_table is None:
             s_table, v_table, length = self._arc_length_table(linear)
