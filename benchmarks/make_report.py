@@ -71,10 +71,13 @@ def verdicts(rows: list[dict]) -> list[str]:
 
 
 def fitted_exponents(scaling: list[dict]) -> list[str]:
-    """One line per mesher: the exponent of time against element count fitted from 1e3 elements up."""
+    """One line per mesher: the exponent of time against element count, fitted from 1e3 elements up
+    (from the smallest count when fewer than two runs reach 1e3)."""
     lines = []
     for key, label in (("seconds", "quadlayer_cad"), ("gmsh_geo_seconds", "gmsh geo"), ("gmsh_occ_seconds", "gmsh occ")):
-        timed = [r for r in scaling if key in r and r["elements"] >= 900]
+        timed = [r for r in scaling if key in r]
+        large = [r for r in timed if r["elements"] >= 900]
+        timed = large if len(large) >= 2 else timed
         if len(timed) >= 2:
             exponent = np.polyfit(np.log([r["elements"] for r in timed]), np.log([r[key] for r in timed]), 1)[0]
             lines.append(f"- {label}: time grows as (elements)^{exponent:.2f} from {timed[0]['elements']} to "
