@@ -203,3 +203,21 @@ def test_curvature_based_on_the_m_matches_its_rule_away_from_grading():
     free = np.abs(graded(arc, wanted, 1.3) / wanted - 1) < 0.01  # where gradation did not bind
     assert free.sum() >= 0.5 * len(lengths)
     assert share_within(lengths[free], wanted[free]) >= 0.95
+
+
+def test_width_and_curvature_are_measured_only_for_fields_that_use_them():
+    class Recording(ql.SizeField):
+        def __init__(self, uses_geometry):
+            self.uses_geometry, self.seen = uses_geometry, []
+
+        def lengths(self, at):
+            self.seen.append(at)
+            return np.full(len(at.points), 0.5)
+
+    face = load_model("wavy")["face"]
+    measuring, skipping = Recording(True), Recording(False)
+    a, b = ql.mesh_face(face, size=measuring), ql.mesh_face(face, size=skipping)
+    assert np.all(np.isfinite(measuring.seen[0].width)) and np.all(measuring.seen[0].width > 0)
+    assert np.all(np.isnan(skipping.seen[0].width)) and np.all(np.isnan(skipping.seen[0].curvature))
+    np.testing.assert_array_equal(a.nodes, b.nodes)  # the same lengths give the same mesh either way
+    assert not ql.Uniform(1.0).uses_geometry and ql.UniformAspect(1.0).uses_geometry and ql.CurvatureBased(0.1, 1).uses_geometry

@@ -74,6 +74,10 @@ def _positive(name: str, value) -> float:
 class SizeField:
     """Base class: ``lengths(at: Stations) -> (n,)``."""
 
+    uses_geometry: bool = True
+    """Whether :meth:`lengths` reads ``at.width`` or ``at.curvature``. Fields that do not
+    say False, and the pipeline then skips measuring them (they arrive as NaN)."""
+
     def lengths(self, at: Stations) -> np.ndarray:
         raise NotImplementedError
 
@@ -102,6 +106,8 @@ class SizeField:
 
 class Uniform(SizeField):
     """Every element has the same length."""
+
+    uses_geometry = False
 
     def __init__(self, length: float):
         self.length = _positive("size", length)
@@ -170,6 +176,8 @@ class FromField(SizeField):
     value (an error indicator, a strain) gets the shortest elements.
     """
 
+    uses_geometry = False
+
     def __init__(self, points, values, to_length: Callable[[np.ndarray], np.ndarray] | None = None,
                  min_length: float | None = None, max_length: float | None = None):
         from scipy.interpolate import LinearNDInterpolator, NearestNDInterpolator
@@ -206,6 +214,8 @@ class FromField(SizeField):
 class FromPoints(SizeField):
     """Lengths chosen at a few points, ``{(x, y): length}``, interpolated by inverse distance squared."""
 
+    uses_geometry = False
+
     def __init__(self, lengths: Mapping[tuple[float, float], float]):
         if not lengths:
             raise SizeFieldError("FromPoints needs at least one (x, y): length pair")
@@ -228,6 +238,8 @@ class FromPoints(SizeField):
 
 class CallableSize(SizeField):
     """A user function ``f(points (n, 2)) -> lengths (n,)``."""
+
+    uses_geometry = False
 
     def __init__(self, function: Callable[[np.ndarray], np.ndarray]):
         self.function = function

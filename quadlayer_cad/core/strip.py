@@ -131,13 +131,17 @@ def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float,
 
     The size field is evaluated on a grid along the axis (refined until the grid
     is finer than half the lengths it asks for), told the local width and the
-    sides' curvature there, limited by :func:`graded`, and interpolated for the bubbles.
+    sides' curvature there (measured only if the field uses them), limited by
+    :func:`graded`, and interpolated for the bubbles.
     """
     axis, g1, g2 = chordal.curve, sides.gamma1, sides.gamma2
     geometry = merged_parameters(chordal.chord_s[::12], np.linspace(0.0, 1.0, 513))
-    columns = station_columns(axis, g1, g2, geometry, *chordal.side_guess(geometry))
-    width = column_widths(g1, g2, columns)
-    bend = np.maximum(np.abs(g1.curvature(columns.u1)), np.abs(g2.curvature(columns.u2)))
+    if field.uses_geometry:
+        columns = station_columns(axis, g1, g2, geometry, *chordal.side_guess(geometry))
+        width = column_widths(g1, g2, columns)
+        bend = np.maximum(np.abs(g1.curvature(columns.u1)), np.abs(g2.curvature(columns.u2)))
+    else:
+        width = bend = np.full(len(geometry), np.nan)
 
     def ask(s: np.ndarray) -> np.ndarray:
         at = Stations(axis.point(s), np.interp(s, geometry, width), np.interp(s, geometry, bend))
