@@ -13,52 +13,69 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.bspline import BSplineCurve
+from ..core.spline_path import SplinePath
 from ..core.curve import Curve
 from ..errors import GeometryError, NotNarrowError
 
-__all__ = ["OccEdgeCurve", "outer_edges", "sub_shapes", "edge_loop", "check_planar_xy", "face_from_wire", "vertex_distance"]
+__all__ = ["OccEdgeCurve", "edge_curves", "outer_edges", "sub_shapes", "edge_loop", "check_planar_xy", "face_from_wire", "vertex_distance"]
 
 _PLANE_TOLERANCE = 1e-9
+
+
+def _edge_spline(edge) -> tuple:
+    """The exact rational B-spline of a TopoDS_Edge: (knots, poles (n, 3), weights (n,), degree,
+    spline range, the edge's own curve, its first and last parameter)."""
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.Geom import Geom_TrimmedCurve
+    from OCP.GeomConvert import GeomConvert
+
+    adaptor = BRepAdaptor_Curve(edge)
+    first, last = adaptor.FirstParameter(), adaptor.LastParameter()
+    curve = BRep_Tool.Curve_s(edge, first, last)
+    if curve is None:
+        raise GeometryError("an edge of the face has no 3D curve")
+    if not last - first > 0:
+        raise GeometryError(f"an edge of the face is degenerate: parameter range [{first}, {last}]")
+    spline = GeomConvert.CurveToBSplineCurve_s(Geom_TrimmedCurve(curve, first, last))
+    if spline.IsPeriodic():
+        spline.SetNotPeriodic()
+    n = spline.NbPoles()
+    poles = np.array([[spline.Pole(i).X(), spline.Pole(i).Y(), spline.Pole(i).Z()] for i in range(1, n + 1)])
+    weights = np.array([spline.Weight(i) for i in range(1, n + 1)])
+    sequence = spline.KnotSequence()
+    knots = np.array([sequence.Value(i) for i in range(sequence.Lower(), sequence.Upper() + 1)])
+    return knots, poles, weights, spline.Degree(), (spline.FirstParameter(), spline.LastParameter()), curve, first, last
 
 
 class OccEdgeCurve(BSplineCurve):
     """An OCP ``TopoDS_Edge`` as an exact B-spline in its own direction (orientation ignored).
 
     ``native_parameter`` returns the edge's own curve parameter (BRep_Tool.Curve).
+    Use :func:`edge_curves` to convert the edges of a face together (faster).
     """
 
-    def __init__(self, edge):
-        from OCP.BRep import BRep_Tool
-        from OCP.BRepAdaptor import BRepAdaptor_Curve
-        from OCP.Geom import Geom_TrimmedCurve
-        from OCP.GeomConvert import GeomConvert
-
-        adaptor = BRepAdaptor_Curve(edge)
-        first, last = adaptor.FirstParameter(), adaptor.LastParameter()
-        curve = BRep_Tool.Curve_s(edge, first, last)
-        if curve is None:
-            raise GeometryError("an edge of the face has no 3D curve")
-        if not last - first > 0:
-            raise GeometryError(f"an edge of the face is degenerate: parameter range [{first}, {last}]")
+    def __init__(self, edge, _converted: tuple | None = None):
+        knots, poles, weights, degree, u_range, curve, first, last, path = _converted or _converted_edges([edge])[0]
         self._geom, self._first, self._last = curve, first, last
-        spline = GeomConvert.CurveToBSplineCurve_s(Geom_TrimmedCurve(curve, first, last))
-        if spline.IsPeriodic():
-            spline.SetNotPeriodic()
-        n = spline.NbPoles()
-        poles = np.array([[spline.Pole(i).X(), spline.Pole(i).Y(), spline.Pole(i).Z()] for i in range(1, n + 1)])
-        weights = np.array([spline.Weight(i) for i in range(1, n + 1)])
-        sequence = spline.KnotSequence()
-        knots = np.array([sequence.Value(i) for i in range(sequence.Lower(), sequence.Upper() + 1)])
         self.z = float(poles[:, 2].mean())
-        super().__init__(knots, poles[:, :2], spline.Degree(), weights, (spline.FirstParameter(), spline.LastParameter()))
+        super().__init__(knots, poles[:, :2], degree, weights, u_range, path=path)
         if self.length <= 1e-12:
             raise GeometryError(f"an edge of the face has zero length ({self.length:.3g})")
-        same_range = max(abs(self.u_range[0] - first), abs(self.u_range[1] - last)) <= 1e-12 * max(1.0, abs(last))
-        if same_range:
-            probe = np.linspace(first, last, 5)
-            own = np.array([[p.X(), p.Y()] for p in (curve.Value(t) for t in probe)])
-            same_range = float(np.abs(self._point_u(probe) - own).max()) <= 1e-9 * self.length
-        self._same_parameter = same_range
+        self._same = None
+
+    @property
+    def _same_parameter(self) -> bool:
+        """Whether the B-spline's parameter is the edge's own (checked at 5 points when first asked)."""
+        if self._same is None:
+            first, last = self._first, self._last
+            same = max(abs(self.u_range[0] - first), abs(self.u_range[1] - last)) <= 1e-12 * max(1.0, abs(last))
+            if same:
+                probe = np.linspace(first, last, 5)
+                own = np.array([[p.X(), p.Y()] for p in (self._geom.Value(t) for t in probe)])
+                same = float(np.abs(self._point_u(probe) - own).max()) <= 1e-9 * self.length
+            self._same = same
+        return self._same
 
     def native_parameter(self, s):
         u = self.spline_parameter(s)
@@ -145,18 +162,42 @@ def outer_edges(face) -> list:
     return edges
 
 
+def _converted_edges(edges) -> list[tuple]:
+    """:func:`_edge_spline` of each edge with its SplinePath appended, all measured in one go."""
+    converted = []
+    for k, edge in enumerate(edges):
+        try:
+            converted.append(_edge_spline(edge))
+        except GeometryError as exc:
+            raise GeometryError(f"edge {k} of the outer wire: {exc}") from None
+    for k, (_, poles, weights, _, _, _, _, _) in enumerate(converted):
+        if np.any(weights <= 0):
+            raise GeometryError(f"edge {k} of the outer wire: B-spline weights must be positive")
+    splines = [(knots, np.column_stack([poles[:, :2] * weights[:, None], weights]), degree, u_range)
+               for knots, poles, weights, degree, u_range, _, _, _ in converted]
+    try:
+        paths = SplinePath.from_bsplines(splines)
+    except GeometryError as exc:
+        raise GeometryError(f"an edge of the outer wire: {exc}") from None
+    return [c + (path,) for c, path in zip(converted, paths)]
+
+
+def edge_curves(edges) -> list[OccEdgeCurve]:
+    """The OccEdgeCurve of each TopoDS_Edge, converted and measured together."""
+    curves = []
+    for k, converted in enumerate(_converted_edges(edges)):
+        try:
+            curves.append(OccEdgeCurve(edges[k], converted))
+        except GeometryError as exc:
+            raise GeometryError(f"edge {k} of the outer wire: {exc}") from None
+    return curves
+
+
 def edge_loop(edges) -> list[Curve]:
     """Curves of the wire's edges, each running along the wire (reversed edges flipped)."""
     from OCP.TopAbs import TopAbs_REVERSED
 
-    curves: list[Curve] = []
-    for k, edge in enumerate(edges):
-        try:
-            curve = OccEdgeCurve(edge)
-        except GeometryError as exc:
-            raise GeometryError(f"edge {k} of the outer wire: {exc}") from None
-        curves.append(curve.reversed() if edge.Orientation() == TopAbs_REVERSED else curve)
-    return curves
+    return [c.reversed() if e.Orientation() == TopAbs_REVERSED else c for c, e in zip(edge_curves(edges), edges)]
 
 
 def vertex_distance(edge, points: np.ndarray, z: float = 0.0) -> np.ndarray:

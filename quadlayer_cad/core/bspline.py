@@ -23,7 +23,8 @@ __all__ = ["BSplineCurve"]
 class BSplineCurve(Curve):
     """A planar (rational) B-spline, trimmed to native parameters [u0, u1].
 
-    knots (m + degree + 1,), control_points (m, 2), weights (m,) or None.
+    knots (m + degree + 1,), control_points (m, 2), weights (m,) or None;
+    ``path``: its SplinePath when already made (by :meth:`SplinePath.from_bsplines`).
     """
 
     def __init__(
@@ -33,17 +34,19 @@ class BSplineCurve(Curve):
         degree: int,
         weights: np.ndarray | None = None,
         u_range: tuple[float, float] | None = None,
+        path: SplinePath | None = None,
     ):
-        control_points = np.asarray(control_points, dtype=float)
-        knots = np.asarray(knots, dtype=float)
-        weights = np.ones(len(control_points)) if weights is None else np.asarray(weights, dtype=float)
-        if np.any(weights <= 0):
-            raise GeometryError("B-spline weights must be positive")
-        homogeneous = np.column_stack([control_points * weights[:, None], weights])
         u0, u1 = u_range if u_range is not None else (knots[degree], knots[-degree - 1])
         self.u_range = (float(u0), float(u1))
-        self.path = SplinePath.from_bspline(knots, homogeneous, degree, self.u_range)
-        self.length = self.path.length
+        if path is None:
+            control_points = np.asarray(control_points, dtype=float)
+            weights = np.ones(len(control_points)) if weights is None else np.asarray(weights, dtype=float)
+            if np.any(weights <= 0):
+                raise GeometryError("B-spline weights must be positive")
+            homogeneous = np.column_stack([control_points * weights[:, None], weights])
+            path = SplinePath.from_bspline(np.asarray(knots, dtype=float), homogeneous, degree, self.u_range)
+        self.path = path
+        self.length = path.length
 
     @classmethod
     def interpolate(cls, points: np.ndarray, degree: int = 3) -> "BSplineCurve":

@@ -69,9 +69,16 @@ class Curve(ABC):
         speed = np.maximum(np.linalg.norm(t, axis=1), 1e-300)
         return (t[:, 0] * dt[:, 1] - t[:, 1] * dt[:, 0]) / speed**3
 
+    def ends(self) -> tuple[np.ndarray, np.ndarray]:
+        """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1."""
+        if self.path is not None:
+            return self.path.ends()
+        s = np.array([0.0, 1.0])
+        return self.point(s), self.tangent(s)
+
     @property
     def closed(self) -> bool:
-        ends = self.point(np.array([0.0, 1.0]))
+        ends = self.ends()[0]
         return bool(np.linalg.norm(ends[1] - ends[0]) <= 1e-9 * max(self.length, 1e-300))
 
     def native_parameter(self, s: np.ndarray) -> np.ndarray:
@@ -241,6 +248,10 @@ class ReversedCurve(Curve):
             self._path = self.curve.path.reversed()
         return self._path
 
+    def ends(self):
+        points, tangents = self.curve.ends()
+        return points[::-1], -tangents[::-1]
+
     def point(self, s):
         return self.curve.point(1.0 - _as_parameters(s))
 
@@ -278,8 +289,7 @@ class CurveChain(Curve):
         self.length = float(lengths.sum())
         self.bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / self.length
         for k in range(len(self.curves) - 1):
-            end = self.curves[k].point(np.array([1.0]))[0]
-            start = self.curves[k + 1].point(np.array([0.0]))[0]
+            end, start = self.curves[k].ends()[0][1], self.curves[k + 1].ends()[0][0]
             gap = float(np.linalg.norm(end - start))
             if gap > gap_tolerance * self.length:
                 raise GeometryError(

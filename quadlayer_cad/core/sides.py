@@ -23,7 +23,7 @@ _CORNER_DEGREES = 30.0
 
 def _turning_degrees(curves: list[Curve]) -> np.ndarray:
     """Turning angle (m,) at the start vertex of each curve of the loop."""
-    ends = np.array([c.tangent(np.array([0.0, 1.0])) for c in curves])  # (m, 2, 2)
+    ends = np.array([c.ends()[1] for c in curves])  # (m, 2, 2): tangents at each curve's start and end
     ends /= np.maximum(np.linalg.norm(ends, axis=2, keepdims=True), 1e-300)
     out, into = ends[:, 0], np.roll(ends[:, 1], 1, axis=0)
     return np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", out, into), -1.0, 1.0)))
@@ -46,20 +46,18 @@ def find_ends(curves: list[Curve]) -> tuple[int, int]:
             "two long sides and two short ends"
         )
     length = np.array([c.length for c in curves])
-    turning = _turning_degrees(curves)
-    corner = turning >= _CORNER_DEGREES
-    best, best_key = None, None
-    for a in range(m):
-        for b in range(a + 2, m):
-            if (a - b) % m < 2:
-                continue
-            chain1 = length[a + 1 : b].sum()
-            chain2 = length.sum() - chain1 - length[a] - length[b]
-            slenderness = min(chain1, chain2) / max(length[a], length[b])
-            sharp = bool(corner[a] and corner[(a + 1) % m] and corner[b] and corner[(b + 1) % m])
-            key = (sharp, slenderness)
-            if best_key is None or key > best_key:
-                best, best_key = (a, b), key
+    corner = _turning_degrees(curves) >= _CORNER_DEGREES
+    a, b = np.triu_indices(m, 2)  # every pair a < b of edges that do not touch
+    keep = (a - b) % m >= 2
+    a, b = a[keep], b[keep]
+    cumulative = np.concatenate([[0.0], np.cumsum(length)])
+    chain1 = cumulative[b] - cumulative[a + 1]
+    chain2 = cumulative[-1] - chain1 - length[a] - length[b]
+    slenderness = np.minimum(chain1, chain2) / np.maximum(length[a], length[b])
+    sharp = corner[a] & corner[(a + 1) % m] & corner[b] & corner[(b + 1) % m]
+    pick = int(np.lexsort((slenderness, sharp))[-1])  # sharp corners first, then the most slender
+    first = int(np.flatnonzero((sharp == sharp[pick]) & (slenderness == slenderness[pick]))[0])
+    best, best_key = (int(a[first]), int(b[first])), (bool(sharp[first]), float(slenderness[first]))
     if best_key[1] < MIN_SLENDERNESS:
         raise NotNarrowError(
             f"the face is not a narrow strip: with the best choice of ends (edges {best[0]} and {best[1]}) its "

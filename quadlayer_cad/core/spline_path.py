@@ -82,24 +82,13 @@ class SplinePath:
     breaks (m + 1,) ascending; coefficients (k + 1, m, 3): the polynomial of
     (wX, wY, w) on span i in powers of (v - breaks[i]), highest power first;
     s_table (p,) from 0 to 1 and v_table (p,) from breaks[0] to breaks[-1]: the
-    arc-length map; length: the arc length. Without a table, it is measured
-    (exact at the breaks when ``linear``: a polyline's table).
+    arc-length map; length: the arc length.
     """
 
-    def __init__(
-        self,
-        breaks: np.ndarray,
-        coefficients: np.ndarray,
-        s_table: np.ndarray | None = None,
-        v_table: np.ndarray | None = None,
-        length: float | None = None,
-        linear: bool = False,
-    ):
+    def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, s_table: np.ndarray, v_table: np.ndarray, length: float):
         self.breaks = np.ascontiguousarray(breaks, dtype=float)
         self.coefficients = np.ascontiguousarray(coefficients, dtype=float)  # else PPoly copies it every call
         self._polynomials: list[PPoly] = []  # (wX, wY, w) and its derivatives, made when first asked for
-        if s_table is None:
-            s_table, v_table, length = self._arc_length_table(linear)
         self.s_table = s_table
         self.v_table = v_table
         self.length = length
@@ -112,41 +101,15 @@ class SplinePath:
     @classmethod
     def from_bspline(cls, knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tuple[float, float]) -> "SplinePath":
         """The path of the B-spline (knots, homogeneous control points (n, 3), degree) on v_range."""
-        v0, v1 = v_range
-        inner = knots[(knots > v0) & (knots < v1)]
-        breaks = np.concatenate([[v0], inner, [v1]])
-        breaks = breaks[np.concatenate([[True], np.diff(breaks) > 0])]
-        coefficients = _bezier_coefficients(knots, homogeneous, degree, breaks)
-        if coefficients is None:
-            coefficients = _span_coefficients(knots, homogeneous, degree, breaks)
-        if not np.all(np.isfinite(coefficients)):
-            raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
-        return cls(breaks, coefficients, linear=degree == 1 and np.ptp(homogeneous[:, 2]) == 0)
+        return cls.from_bsplines([(knots, homogeneous, degree, v_range)])[0]
 
-    def _arc_length_table(self, linear: bool) -> tuple[np.ndarray, np.ndarray, float]:
-        """(s_table, v_table, length): exact at the breaks of a polyline (``linear``), else from a
-        few Gauss-Legendre pieces per span."""
-        breaks = self.breaks
-        if linear:
-            v = breaks
-            corners = self.derivatives_at(breaks, 0)[0]
-            arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(corners, axis=0).T))])
-        else:
-            per_span = int(np.clip(_TABLE_PIECES // max(len(breaks) - 1, 1), 1, _PIECES_PER_SPAN))
-            pieces = np.linspace(0.0, 1.0, per_span + 1)[:-1]
-            v = np.concatenate([(breaks[:-1, None] + np.diff(breaks)[:, None] * pieces[None, :]).ravel(), breaks[-1:]])
-            a, b = v[:-1], v[1:]
-            gauss_x, gauss_w = _GAUSS[5 if len(a) <= _TABLE_PIECES else 3]
-            nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * gauss_x[None, :]
-            d1 = self.derivatives_at(nodes.ravel(), 1)[1]
-            speed = np.hypot(d1[:, 0], d1[:, 1]).reshape(nodes.shape)
-            arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (speed @ gauss_w))])
-        length = float(arc[-1])
-        if not length > 0:
-            raise GeometryError("a B-spline edge has zero length")
-        s_table = arc / length
-        keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
-        return s_table[keep], v[keep], length
+    @classmethod
+    def from_bsplines(cls, splines: list[tuple]) -> list["SplinePath"]:
+        """Paths of several B-splines (knots, homogeneous (n, 3), degree, v_range), measured together:
+        one arc-length integration for all of them (the edges of a face)."""
+        pieces = [_spans(*spline) for spline in splines]
+        linear = [spline[2] == 1 and np.ptp(spline[1][:, 2]) == 0 for spline in splines]
+        return [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, _arc_length_tables(pieces, linear))]
 
     def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
@@ -167,6 +130,26 @@ class SplinePath:
                 values[j] = values[j] * h + values[j - 1]
             values[0] = values[0] * h + row
         return [values[j] * factorial(j) for j in range(self.degree + 1)]
+
+    def ends(self) -> tuple[np.ndarray, np.ndarray]:
+        """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1, from the end spans'
+        coefficients alone (no evaluator is made); computed once."""
+        cached = self.__dict__.get("_ends")
+        if cached is None:
+            c = self.coefficients
+            h = np.array([self.breaks[-1] - self.breaks[-2]])
+            last = [row[-1:] for row in c]
+            value, slope = last[0], np.zeros_like(last[0])
+            for row in last[1:]:  # Horner with the first derivative, on the last span
+                slope = slope * h + value
+                value = value * h + row
+            homogeneous = np.concatenate([c[-1, :1], value])  # (2, 3): start, end
+            derivative = np.concatenate([c[-2, :1] if self.degree >= 1 else np.zeros((1, 3)), slope])
+            w = homogeneous[:, 2:]
+            points = homogeneous[:, :2] / w
+            tangents = (derivative[:, :2] - points * derivative[:, 2:]) / w * self._slope[[0, -1], None]
+            cached = self.__dict__["_ends"] = (points, tangents)
+        return cached
 
     def derivatives_at(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """C(v) and its derivatives dC/dv, d²C/dv² up to ``order`` (≤ 2): a list of (n, 2) arrays."""
@@ -229,23 +212,82 @@ class SplinePath:
     @staticmethod
     def join(paths: list["SplinePath"]) -> "SplinePath":
         """Paths end to end as one, arc length shared out by their lengths; v runs on without gaps."""
-        degree = max(p.degree for p in paths)
         lengths = np.array([p.length for p in paths])
         bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / lengths.sum()
-        breaks, coefficients, s_table, v_table = [], [], [], []
-        offset = 0.0
-        for j, p in enumerate(paths):
-            shift = offset - p.breaks[0]
-            breaks.append(p.breaks[(1 if j else 0):] + shift)
-            padded = np.zeros((degree + 1,) + p.coefficients.shape[1:])
-            padded[degree - p.degree:] = p.coefficients
-            coefficients.append(padded)
-            s_table.append((bounds[j] + p.s_table * (bounds[j + 1] - bounds[j]))[(1 if j else 0):])
-            v_table.append(p.v_table[(1 if j else 0):] + shift)
-            offset += p.breaks[-1] - p.breaks[0]
+        breaks, coefficients, shifts = _end_to_end([(p.breaks, p.coefficients) for p in paths])
+        s_table, v_table = [], []
+        for j, (p, shift) in enumerate(zip(paths, shifts)):
+            first = 1 if j else 0  # a junction is already the last entry of the path before
+            s_table.append((bounds[j] + p.s_table * (bounds[j + 1] - bounds[j]))[first:])
+            v_table.append(p.v_table[first:] + shift)
         s = np.concatenate(s_table)
         v = np.concatenate(v_table)
         keep = np.concatenate([[True], np.diff(s) > 0])
         s, v = s[keep], v[keep]
         s[-1] = 1.0
-        return SplinePath(np.concatenate(breaks), np.concatenate(coefficients, axis=1), s, v, float(lengths.sum()))
+        return SplinePath(breaks, coefficients, s, v, float(lengths.sum()))
+
+
+def _spans(knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """Breaks (m + 1,) and power coefficients (k + 1, m, 3) of a B-spline on v_range."""
+    v0, v1 = v_range
+    inner = knots[(knots > v0) & (knots < v1)]
+    breaks = np.concatenate([[v0], inner, [v1]])
+    breaks = breaks[np.concatenate([[True], np.diff(breaks) > 0])]
+    coefficients = _bezier_coefficients(knots, homogeneous, degree, breaks)
+    if coefficients is None:
+        coefficients = _span_coefficients(knots, homogeneous, degree, breaks)
+    if not np.all(np.isfinite(coefficients)):
+        raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
+    return breaks, coefficients
+
+
+def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Several (breaks, coefficients) as one piecewise polynomial whose parameter runs on from one
+    to the next: its breaks, its coefficients (padded to the highest degree) and the shift (p,)
+    added to each one's own parameter."""
+    degree = max(c.shape[0] for _, c in pieces) - 1
+    spans = np.array([len(b) - 1 for b, _ in pieces])
+    starts = np.array([b[0] for b, _ in pieces])
+    widths = np.array([b[-1] for b, _ in pieces]) - starts
+    shifts = np.concatenate([[0.0], np.cumsum(widths)[:-1]]) - starts
+    breaks = np.concatenate([[0.0]] + [b[1:] + shift for (b, _), shift in zip(pieces, shifts)])
+    coefficients = np.zeros((degree + 1, int(spans.sum()), 3))
+    first = np.concatenate([[0], np.cumsum(spans)])
+    for j, (_, c) in enumerate(pieces):
+        coefficients[degree + 1 - c.shape[0]:, first[j]:first[j + 1]] = c
+    return breaks, coefficients, shifts
+
+
+def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list[bool]) -> list[tuple]:
+    """(s_table, v_table, length) of each of several (breaks, coefficients), integrated in one go.
+
+    A polyline (``linear``) gets the exact table at its breaks; any other curve a few
+    Gauss-Legendre pieces per span: 16 a span, fewer for a curve of over 512 spans
+    (about 8192 pieces for it then, at least one a span).
+    """
+    breaks, coefficients, shifts = _end_to_end(pieces)
+    spans = np.array([len(b) - 1 for b, _ in pieces])
+    per_span = np.where(linear, 1, np.clip(_TABLE_PIECES // np.maximum(spans, 1), 1, _PIECES_PER_SPAN))
+    count = np.repeat(per_span, spans)  # pieces in each span, all spans end to end
+    span = np.repeat(np.arange(len(count)), count)
+    fraction = (np.arange(len(span)) - np.repeat(np.cumsum(count) - count, count)) / count[span]
+    a = breaks[span] + fraction * np.diff(breaks)[span]  # piece starts
+    b = np.concatenate([a[1:], breaks[-1:]])
+    gauss_x, gauss_w = _GAUSS[5 if len(a) <= len(pieces) * _TABLE_PIECES else 3]
+    nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * gauss_x[None, :]
+    joined = SplinePath(breaks, coefficients, np.array([0.0, 1.0]), breaks[[0, -1]], 1.0)
+    d1 = joined.derivatives_at(nodes.ravel(), 1)[1]
+    arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (np.hypot(d1[:, 0], d1[:, 1]).reshape(nodes.shape) @ gauss_w))])
+    first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve
+    tables = []
+    for j, (own_breaks, _) in enumerate(pieces):
+        v = np.append(a[first[j]:first[j + 1]] - shifts[j], own_breaks[-1])
+        along = arc[first[j]:first[j + 1] + 1] - arc[first[j]]
+        length = float(along[-1])
+        if not length > 0:
+            raise GeometryError("a B-spline edge has zero length")
+        s_table = along / length
+        keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
+        tables.append((s_table[keep], v[keep], length))
+    return tables
