@@ -81,14 +81,36 @@ class OccEdgeCurve(BSplineCurve):
         u = self.spline_parameter(s)
         if self._same_parameter:
             return u
+        points = self._point_u(u)
+        circle = self._circle()
+        if circle is not None:  # the angle about the centre, exactly, in [first, last]
+            centre, x_axis, y_axis = circle
+            d = points - centre
+            angle = np.arctan2(d @ y_axis, d @ x_axis)
+            slack = 1e-9 * (self._last - self._first)
+            return self._first + np.mod(angle - self._first + slack, 2 * np.pi) - slack
         from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve
         from OCP.gp import gp_Pnt
 
         out = np.empty(len(u))
-        for i, (x, y) in enumerate(self._point_u(u)):
+        for i, (x, y) in enumerate(points):
             projector = GeomAPI_ProjectPointOnCurve(gp_Pnt(x, y, self.z), self._geom, self._first, self._last)
             out[i] = projector.LowerDistanceParameter() if projector.NbPoints() else np.nan
         return out
+
+    def _circle(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """Centre (2,) and in-plane axes (2,), (2,) when the edge is a circle arc in the XY plane."""
+        from OCP.GeomAbs import GeomAbs_Circle
+        from OCP.GeomAdaptor import GeomAdaptor_Curve
+
+        adaptor = GeomAdaptor_Curve(self._geom)
+        if adaptor.GetType() != GeomAbs_Circle:
+            return None
+        position = adaptor.Circle().Position()
+        x, y, c = position.XDirection(), position.YDirection(), position.Location()
+        if abs(x.Z()) > 1e-12 or abs(y.Z()) > 1e-12:
+            return None
+        return np.array([c.X(), c.Y()]), np.array([x.X(), x.Y()]), np.array([y.X(), y.Y()])
 
 
 def check_planar_xy(face) -> None:
