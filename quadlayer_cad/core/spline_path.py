@@ -28,6 +28,7 @@ __all__ = ["SplinePath"]
 
 _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
 _TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 1 a span)
+_CHUNK = 65536  #: Gauss points evaluated at a time when measuring
 _GAUSS = {n: np.polynomial.legendre.leggauss(n) for n in (3, 5)}
 
 
@@ -88,7 +89,7 @@ class SplinePath:
     def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, s_table: np.ndarray, v_table: np.ndarray, length: float):
         self.breaks = np.ascontiguousarray(breaks, dtype=float)
         self.coefficients = np.ascontiguousarray(coefficients, dtype=float)  # else PPoly copies it every call
-        self._polynomials: list[PPoly] = []  # (wX, wY, w) and its derivatives, made when first asked for
+        self._polynomial: PPoly | None = None  # the evaluator of (wX, wY, w), made when first asked for
         self.s_table = s_table
         self.v_table = v_table
         self.length = length
@@ -113,11 +114,9 @@ class SplinePath:
 
     def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
-        if not self._polynomials:
-            self._polynomials.append(PPoly(self.coefficients, self.breaks))
-        while len(self._polynomials) <= order:
-            self._polynomials.append(self._polynomials[-1].derivative())
-        return [self._polynomials[j](v) for j in range(order + 1)]
+        if self._polynomial is None:
+            self._polynomial = PPoly(self.coefficients, self.breaks)
+        return [self._polynomial(v, nu=j) for j in range(order + 1)]
 
     def _right_ends(self) -> list[np.ndarray]:
         """(wX, wY, w) and all its derivatives at the right end of each span, from that span's
@@ -277,8 +276,12 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list
     gauss_x, gauss_w = _GAUSS[5 if len(a) <= len(pieces) * _TABLE_PIECES else 3]
     nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * gauss_x[None, :]
     joined = SplinePath(breaks, coefficients, np.array([0.0, 1.0]), breaks[[0, -1]], 1.0)
-    d1 = joined.derivatives_at(nodes.ravel(), 1)[1]
-    arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (np.hypot(d1[:, 0], d1[:, 1]).reshape(nodes.shape) @ gauss_w))])
+    speed = np.empty(nodes.size)
+    flat = nodes.ravel()
+    for start in range(0, len(flat), _CHUNK):  # in chunks: the temporaries of a long spline stay small
+        d1 = joined.derivatives_at(flat[start:start + _CHUNK], 1)[1]
+        speed[start:start + _CHUNK] = np.hypot(d1[:, 0], d1[:, 1])
+    arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (speed.reshape(nodes.shape) @ gauss_w))])
     first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve
     tables = []
     for j, (own_breaks, _) in enumerate(pieces):
