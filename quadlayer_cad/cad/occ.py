@@ -62,29 +62,41 @@ class OccEdgeCurve(BSplineCurve):
         super().__init__(knots, poles[:, :2], degree, weights, u_range, path=path)
         if self.length <= 1e-12:
             raise GeometryError(f"an edge of the face has zero length ({self.length:.3g})")
-        self._same = None
+        self._tie_back = None
 
-    @property
-    def _same_parameter(self) -> bool:
-        """Whether the B-spline's parameter is the edge's own (checked at 5 points when first asked)."""
-        if self._same is None:
+    def _tie(self):
+        """How to get the edge's own parameter, found when first asked: ("same",) when the
+        B-spline's parameter is the edge's (lines: GeomConvert keeps it; anything else is
+        checked at 5 points), ("circle", centre, x axis, y axis) for a circle arc in the XY
+        plane, else ("project",): one OCC projection per point."""
+        if self._tie_back is None:
+            from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
+            from OCP.GeomAdaptor import GeomAdaptor_Curve
+
             first, last = self._first, self._last
             same = max(abs(self.u_range[0] - first), abs(self.u_range[1] - last)) <= 1e-12 * max(1.0, abs(last))
-            if same:
-                probe = np.linspace(first, last, 5)
-                own = np.array([[p.X(), p.Y()] for p in (self._geom.Value(t) for t in probe)])
-                same = float(np.abs(self._point_u(probe) - own).max()) <= 1e-9 * self.length
-            self._same = same
-        return self._same
+            kind = GeomAdaptor_Curve(self._geom).GetType()
+            if kind == GeomAbs_Circle and _circle_in_xy(self._geom) is not None:
+                self._tie_back = ("circle",) + _circle_in_xy(self._geom)
+            elif same and (kind == GeomAbs_Line or self._agrees_at_5_points()):
+                self._tie_back = ("same",)
+            else:
+                self._tie_back = ("project",)
+        return self._tie_back
+
+    def _agrees_at_5_points(self) -> bool:
+        probe = np.linspace(self._first, self._last, 5)
+        own = np.array([[p.X(), p.Y()] for p in (self._geom.Value(t) for t in probe)])
+        return float(np.abs(self._point_u(probe) - own).max()) <= 1e-9 * self.length
 
     def native_parameter(self, s):
         u = self.spline_parameter(s)
-        if self._same_parameter:
+        tie = self._tie()
+        if tie[0] == "same":
             return u
         points = self._point_u(u)
-        circle = self._circle()
-        if circle is not None:  # the angle about the centre, exactly, in [first, last]
-            centre, x_axis, y_axis = circle
+        if tie[0] == "circle":  # the angle about the centre, exactly, in [first, last]
+            _, centre, x_axis, y_axis = tie
             d = points - centre
             angle = np.arctan2(d @ y_axis, d @ x_axis)
             slack = 1e-9 * (self._last - self._first)
@@ -98,19 +110,16 @@ class OccEdgeCurve(BSplineCurve):
             out[i] = projector.LowerDistanceParameter() if projector.NbPoints() else np.nan
         return out
 
-    def _circle(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-        """Centre (2,) and in-plane axes (2,), (2,) when the edge is a circle arc in the XY plane."""
-        from OCP.GeomAbs import GeomAbs_Circle
-        from OCP.GeomAdaptor import GeomAdaptor_Curve
 
-        adaptor = GeomAdaptor_Curve(self._geom)
-        if adaptor.GetType() != GeomAbs_Circle:
-            return None
-        position = adaptor.Circle().Position()
-        x, y, c = position.XDirection(), position.YDirection(), position.Location()
-        if abs(x.Z()) > 1e-12 or abs(y.Z()) > 1e-12:
-            return None
-        return np.array([c.X(), c.Y()]), np.array([x.X(), x.Y()]), np.array([y.X(), y.Y()])
+def _circle_in_xy(geom) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Centre (2,) and in-plane axes (2,), (2,) of a Geom circle lying in a plane parallel to XY."""
+    from OCP.GeomAdaptor import GeomAdaptor_Curve
+
+    position = GeomAdaptor_Curve(geom).Circle().Position()
+    x, y, c = position.XDirection(), position.YDirection(), position.Location()
+    if abs(x.Z()) > 1e-12 or abs(y.Z()) > 1e-12:
+        return None
+    return np.array([c.X(), c.Y()]), np.array([x.X(), x.Y()]), np.array([y.X(), y.Y()])
 
 
 def check_planar_xy(face) -> None:
