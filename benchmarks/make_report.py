@@ -70,6 +70,18 @@ def verdicts(rows: list[dict]) -> list[str]:
     return lines or ["- On every model our minimum scaled Jacobian is above every gmsh mesh's, within 2x of gmsh's time."]
 
 
+def scaling_verdicts(scaling: list[dict]) -> list[str]:
+    """Where gmsh transfinite is faster than us on the long strip, and by how much."""
+    lines = []
+    for r in scaling:
+        for kernel in ("geo", "occ"):
+            theirs = r.get(f"gmsh_{kernel}_seconds")
+            if theirs is not None and theirs < r["seconds"]:
+                lines.append(f"- **long strip, {r['elements']} elements**: gmsh transfinite ({kernel} kernel) takes "
+                             f"{theirs:.3f} s, we take {r['seconds']:.3f} s ({r['seconds'] / theirs:.1f}x).")
+    return lines
+
+
 def fitted_exponents(scaling: list[dict]) -> list[str]:
     """One line per mesher: the exponent of time against element count, fitted from 1e3 elements up
     (from the smallest count when fewer than two runs reach 1e3)."""
@@ -88,14 +100,15 @@ def fitted_exponents(scaling: list[dict]) -> list[str]:
 def main(argv=None) -> Path:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "docs"))
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=7, help="best of this many runs on each model")
+    parser.add_argument("--scaling-repeat", type=int, default=3, help="best of this many runs on the long strip")
     parser.add_argument("--max-elements", type=int, default=100_000)
     parser.add_argument("--models", nargs="*", default=list(compare.MODELS))
     args = parser.parse_args(argv)
     out = Path(args.out)
     (out / "img").mkdir(parents=True, exist_ok=True)
     rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
-    scaling = bench_scaling.main(["--repeat", str(args.repeat), "--max-elements", str(args.max_elements), "--memory"])
+    scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
     pictures = [picture(name, out / "img" / f"bench_{name}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",
@@ -122,7 +135,7 @@ def main(argv=None) -> Path:
         f"({platform.machine()}, Python {platform.python_version()}); every number below is what that run measured. "
         "All meshes are rated by the same function (`quadlayer_cad.core.quality`, Verdict definitions). "
         "gmsh gets each face through `export_brep` and `occ.importShapes`, inside its timing; times are the best of "
-        f"{args.repeat} in one process; *vs gmsh* divides our time by gmsh transfinite's with as many elements across.",
+        f"{args.repeat} in one process ({args.scaling_repeat} on the long strip); *vs gmsh* divides our time by gmsh transfinite's with as many elements across.",
         "",
         "## Quality and speed on the models (element length = the model's minimum width)",
         "",
@@ -131,6 +144,7 @@ def main(argv=None) -> Path:
         "## Where we are not ahead",
         "",
         *verdicts(rows),
+        *scaling_verdicts(scaling),
         "",
         "## Scaling on a long curvy strip (`benchmarks/bench_scaling.py`)",
         "",

@@ -58,7 +58,7 @@ def test_conventional_comparison_shows_quad_layer_ahead():
 
 
 def test_benchmark_report_is_generated(tmp_path):
-    page = _benchmark("make_report")["main"](["--out", str(tmp_path), "--repeat", "1", "--max-elements", "1000", "--models", "hat"])
+    page = _benchmark("make_report")["main"](["--out", str(tmp_path), "--repeat", "1", "--scaling-repeat", "1", "--max-elements", "1000", "--models", "hat"])
     text = page.read_text()
     assert "| hat | quad-layer, 1 layer |" in text and "gmsh transfinite, 4 across" in text
     assert "## Where we are not ahead" in text
