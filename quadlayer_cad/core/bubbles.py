@@ -31,6 +31,7 @@ import numpy as np
 
 from ..errors import SizeFieldError
 from .curve import Curve, merged_parameters
+from .planar import norms, units
 
 __all__ = ["Integrator", "BubbleSettings", "BubblePacking", "pack_bubbles", "spring_force", "initial_guess"]
 
@@ -144,12 +145,12 @@ class _Packer:
         else:
             delta = np.diff(x, axis=0)
             l0 = 0.5 * (d[1:] + d[:-1])
-        return x, d, delta, np.linalg.norm(delta, axis=1) / l0
+        return x, d, delta, norms(delta) / l0
 
     def forces(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Tangential force (n,) on each bubble (free ones only), diameters (n,) and speeds |C'| (n,)."""
         _, d, delta, w = self.gaps(s)
-        unit = delta / np.maximum(np.linalg.norm(delta, axis=1), 1e-300)[:, None]
+        unit = units(delta)
         pair = spring_force(w, self.settings.spring)[:, None] * unit  # force on the later bubble
         total = np.zeros((len(s), 2))
         if self.periodic:
@@ -158,7 +159,7 @@ class _Packer:
             total[1:] += pair
             total[:-1] -= pair
         t = self.curve.tangent(s)
-        speed = np.maximum(np.linalg.norm(t, axis=1), 1e-300)
+        speed = np.maximum(norms(t), 1e-300)
         f = np.einsum("ij,ij->i", total, t) / speed
         f[0] = 0.0
         if not self.periodic:

@@ -23,6 +23,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import GeometryError
+from .planar import norms
 from .spline_path import SplinePath
 
 __all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters"]
@@ -153,7 +154,7 @@ def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndar
         ab = b - a
         t = np.einsum("ij,ij->i", points - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
         t = np.clip(t, 0.0, 1.0)
-        dist = np.linalg.norm(a + t[:, None] * ab - points, axis=1)
+        dist = norms(a + t[:, None] * ab - points)
         better = dist < best_d
         best_d[better] = dist[better]
         best_s[better] = (grid[i] + t * (grid[i + 1] - grid[i]))[better]
@@ -349,7 +350,7 @@ class CurveChain(Curve):
         best_d = np.full(len(points), np.inf)
         for j, c in enumerate(self.curves):
             t = c.locate(points, refine)
-            d = np.linalg.norm(c.point(t) - points, axis=1)
+            d = norms(c.point(t) - points)
             better = d < best_d
             best_d[better] = d[better]
             best_s[better] = (self.bounds[j] + t * (self.bounds[j + 1] - self.bounds[j]))[better]

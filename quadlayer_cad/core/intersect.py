@@ -5,14 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
+from .planar import cross, units
 
 __all__ = ["intersect_lines"]
 
 _NEWTON_STEPS = 12
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
 
 
 def intersect_lines(
@@ -28,19 +25,19 @@ def intersect_lines(
     """
     origins = np.asarray(origins, dtype=float)
     directions = np.asarray(directions, dtype=float)
-    directions = directions / np.linalg.norm(directions, axis=1)[:, None]
+    directions = units(directions)
     scale = tolerance * max(curve.length, 1e-300)
     u = np.clip(np.asarray(guess, dtype=float).copy(), 0.0, 1.0)
     active = np.arange(len(u))
     for _ in range(_NEWTON_STEPS):
-        g = _cross(directions[active], curve.point(u[active]) - origins[active])
-        dg = _cross(directions[active], curve.tangent(u[active]))
+        g = cross(directions[active], curve.point(u[active]) - origins[active])
+        dg = cross(directions[active], curve.tangent(u[active]))
         step = np.where(np.abs(dg) > 1e-300, g / np.where(dg == 0, 1.0, dg), 0.0)
         u[active] = np.clip(u[active] - step, 0.0, 1.0)
         active = active[np.abs(step) > 1e-15]
         if len(active) == 0:
             break
-    g = _cross(directions, curve.point(u) - origins)
+    g = cross(directions, curve.point(u) - origins)
     ok = np.abs(g) <= scale * 10
     bad = np.flatnonzero(~ok)
     if len(bad):

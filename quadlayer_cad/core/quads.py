@@ -24,6 +24,7 @@ import numpy as np
 
 from .curve import Curve
 from .intersect import intersect_lines
+from .planar import norms, units
 
 __all__ = ["Columns", "station_columns", "column_widths", "station_directions", "gamma1_is_left"]
 
@@ -36,23 +37,19 @@ class Columns:
     u2: np.ndarray
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=1), 1e-300)[:, None]
-
-
 def station_directions(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray) -> np.ndarray:
     """Unit directions (n, 2) of the station lines: the axis normal, turned towards Π near the ends."""
     rotate = np.array([[0.0, 1.0], [-1.0, 0.0]])
-    normal = _unit(axis.tangent(s) @ rotate)
+    normal = units(axis.tangent(s) @ rotate)
     ends = np.array([0.0, 1.0])
-    end_normal = _unit(axis.tangent(ends) @ rotate)
-    pi = _unit(gamma1.point(ends) - gamma2.point(ends))  # Π1, Π2 directions, Γ2 -> Γ1
-    pi_length = np.linalg.norm(gamma1.point(ends) - gamma2.point(ends), axis=1)
+    end_normal = units(axis.tangent(ends) @ rotate)
+    pi = units(gamma1.point(ends) - gamma2.point(ends))  # Π1, Π2 directions, Γ2 -> Γ1
+    pi_length = norms(gamma1.point(ends) - gamma2.point(ends))
     along = s * axis.length
     for k, distance in enumerate((along, axis.length - along)):
         e = pi[k] * (1.0 if end_normal[k] @ pi[k] >= 0 else -1.0)
         weight = np.clip(1.0 - distance / pi_length[k], 0.0, 1.0)[:, None]
-        normal = _unit((1.0 - weight) * normal + weight * e)
+        normal = units((1.0 - weight) * normal + weight * e)
     return normal
 
 
@@ -69,8 +66,8 @@ def station_columns(
     columns = []
     for gamma, guess in ((gamma1, guess1), (gamma2, guess2)):
         u, ok = intersect_lines(gamma, x, direction, guess)
-        reach = np.linalg.norm(gamma.point(u) - x, axis=1)
-        near = np.linalg.norm(gamma.point(guess) - x, axis=1)
+        reach = norms(gamma.point(u) - x)
+        near = norms(gamma.point(guess) - x)
         ok &= reach <= 3.0 * near + 1e-12 * gamma.length
         u = np.where(ok, u, guess)
         u[stations <= 0.0], u[stations >= 1.0] = 0.0, 1.0
@@ -80,7 +77,7 @@ def station_columns(
 
 def column_widths(gamma1: Curve, gamma2: Curve, columns: Columns) -> np.ndarray:
     """Length (n,) of each column's widthwise line N1j N2j: the local width of the strip."""
-    return np.linalg.norm(gamma1.point(columns.u1) - gamma2.point(columns.u2), axis=1)
+    return norms(gamma1.point(columns.u1) - gamma2.point(columns.u2))
 
 
 def gamma1_is_left(gamma1: Curve, gamma2: Curve) -> bool:

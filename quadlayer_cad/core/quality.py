@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .planar import cross, norms
+
 __all__ = [
     "scaled_jacobian",
     "edge_ratio",
@@ -39,10 +41,6 @@ def _edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return p, np.roll(p, -1, axis=1) - p
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-
-
 def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Scaled corner Jacobians (M, 4): (e_{i-1} × e_i) / (|e_{i-1}| |e_i|).
 
@@ -51,11 +49,11 @@ def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """
     _, e = _edges(nodes, quads)
     before = np.roll(e, 1, axis=1)
-    length = np.linalg.norm(e, axis=2)
+    length = norms(e)
     shortest = np.minimum(np.roll(length, 1, axis=1), length)
     denominator = np.roll(length, 1, axis=1) * length
     with np.errstate(invalid="ignore", divide="ignore"):
-        j = _cross(before, e) / denominator
+        j = cross(before, e) / denominator
     degenerate = (denominator <= _TINY) | (shortest <= _COLLAPSED * length.max(axis=1, keepdims=True))
     return np.where(degenerate, 0.0, j)
 
@@ -64,7 +62,7 @@ def corner_jacobian_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """min / mean of the (unscaled) corner Jacobians (M,): what gmsh's getElementQualities(..., "minSJ")
     returns for linear quads. Not Verdict's scaled Jacobian: a 60° rhombus scores 1 here, 0.866 there."""
     _, e = _edges(nodes, quads)
-    j = _cross(np.roll(e, 1, axis=1), e)
+    j = cross(np.roll(e, 1, axis=1), e)
     return j.min(axis=1) / j.mean(axis=1)
 
 
@@ -76,21 +74,21 @@ def scaled_jacobian(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
 def signed_area(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Signed area (M,) by the shoelace formula; > 0 for counter-clockwise quads."""
     p, _ = _edges(nodes, quads)
-    return 0.5 * _cross(p, np.roll(p, -1, axis=1)).sum(axis=1)
+    return 0.5 * cross(p, np.roll(p, -1, axis=1)).sum(axis=1)
 
 
 def edge_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Shortest over longest edge length (M,): 1 for a square, 0 for a collapsed edge."""
     _, e = _edges(nodes, quads)
-    length = np.linalg.norm(e, axis=2)
+    length = norms(e)
     return length.min(axis=1) / np.maximum(length.max(axis=1), _TINY)
 
 
 def aspect_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Verdict aspect ratio (M,); 1 for a square, large for slivers, inf if degenerate."""
     _, e = _edges(nodes, quads)
-    length = np.linalg.norm(e, axis=2)
-    denominator = np.abs(_cross(e[:, 0], e[:, 1])) + np.abs(_cross(e[:, 2], e[:, 3]))
+    length = norms(e)
+    denominator = np.abs(cross(e[:, 0], e[:, 1])) + np.abs(cross(e[:, 2], e[:, 3]))
     with np.errstate(invalid="ignore", divide="ignore"):
         ratio = 0.5 * length.max(axis=1) * length.sum(axis=1) / denominator
     return np.where(denominator > _TINY, ratio, np.inf)
@@ -101,7 +99,7 @@ def skew(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     p, _ = _edges(nodes, quads)
     x1 = p[:, 1] + p[:, 2] - p[:, 0] - p[:, 3]
     x2 = p[:, 2] + p[:, 3] - p[:, 0] - p[:, 1]
-    n1, n2 = np.linalg.norm(x1, axis=1), np.linalg.norm(x2, axis=1)
+    n1, n2 = norms(x1), norms(x2)
     ok = (n1 > _TINY) & (n2 > _TINY)
     with np.errstate(invalid="ignore", divide="ignore"):
         value = np.abs(np.einsum("ij,ij->i", x1, x2)) / (n1 * n2)
@@ -111,7 +109,7 @@ def skew(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
 def angles(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Minimum and maximum interior angle in degrees, each (M,)."""
     _, e = _edges(nodes, quads)
-    length = np.linalg.norm(e, axis=2)
+    length = norms(e)
     nxt = np.roll(e, -1, axis=1)
     denominator = length * np.roll(length, -1, axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -120,7 +118,7 @@ def angles(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray
     degenerate = (denominator <= _TINY).any(axis=1)
     smallest = np.where(degenerate, 360.0, corner.min(axis=1))
     largest = corner.max(axis=1)
-    folded = (_cross(e, nxt) < 0).any(axis=1)
+    folded = (cross(e, nxt) < 0).any(axis=1)
     largest = np.where(folded, 360.0 - largest, largest)
     return smallest, np.where(degenerate, 0.0, largest)
 

@@ -23,6 +23,7 @@ import numpy as np
 from scipy.interpolate import BSpline, PPoly
 
 from ..errors import GeometryError
+from .planar import norms
 
 __all__ = ["SplinePath"]
 
@@ -194,7 +195,7 @@ class SplinePath:
         if self.degree < 2:
             return np.zeros(len(v))
         _, d1, d2 = self.derivatives_at(v, 2)
-        speed = np.maximum(np.hypot(d1[:, 0], d1[:, 1]), 1e-300)
+        speed = np.maximum(norms(d1), 1e-300)
         return (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / speed**3
 
     def reversed(self) -> "SplinePath":
@@ -280,7 +281,7 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list
     flat = nodes.ravel()
     for start in range(0, len(flat), _CHUNK):  # in chunks: the temporaries of a long spline stay small
         d1 = joined.derivatives_at(flat[start:start + _CHUNK], 1)[1]
-        speed[start:start + _CHUNK] = np.hypot(d1[:, 0], d1[:, 1])
+        speed[start:start + _CHUNK] = norms(d1)
     arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (speed.reshape(nodes.shape) @ gauss_w))])
     first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve
     tables = []

@@ -17,6 +17,7 @@ from .bubbles import BubbleSettings, initial_guess, pack_bubbles
 from .chordal import chordal_axis
 from .curve import Curve, CurveChain, as_curve, merged_parameters
 from .mesh import QuadMesh
+from .planar import norms
 from .layers import Toward, build_layers, check_bias, check_layers, check_width_threshold, layer_counts
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
@@ -121,7 +122,7 @@ def mesh_sides(
     chordal = chordal_axis(sides.gamma1, sides.gamma2, fraction, settings)
     stations = _axis_stations(sides, chordal, field, grading, max_elements, settings)
     u1, u2 = _single_layer(sides, chordal, stations.s, smooth)
-    widths = np.linalg.norm(sides.gamma1.point(u1) - sides.gamma2.point(u2), axis=1)
+    widths = norms(sides.gamma1.point(u1) - sides.gamma2.point(u2))
     counts = layer_counts(widths, threshold, layers, max_layers)
     return _layered_mesh(sides, u1, u2, counts, chordal, stations.points, ratio, side)
 

@@ -6,6 +6,7 @@ import numpy as np
 
 from ..errors import GeometryError
 from .curve import Curve, _project_on_polyline
+from .planar import norms
 
 __all__ = ["local_width"]
 
@@ -27,7 +28,7 @@ def local_width(curve: Curve, other: Curve, max_samples: int = 4_000_000) -> tup
         other_grid = np.linspace(0.0, 1.0, max(count, 257))
         other_points = other.point(other_grid)
         nearest = _project_on_polyline(other_points, other_grid, points, neighbours=1)
-        width = np.linalg.norm(other.point(nearest) - points, axis=1)
+        width = norms(other.point(nearest) - points)
         if width.min() <= 1e-12 * curve.length:
             x, y = points[int(np.argmin(width))]
             raise GeometryError(f"the two long sides touch at ({x:.6g}, {y:.6g}); expected a strip of positive width")
