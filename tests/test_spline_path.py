@@ -67,3 +67,18 @@ def test_a_chain_of_reversed_splines_of_mixed_degrees_evaluates_as_its_members()
     inner = (local > 1e-9) & (local < 1 - 1e-9)  # at a member's end either side's tangent is right
     np.testing.assert_allclose(chain.tangent(s)[inner], tangents[inner], rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(chain.curvature(s)[inner], [members[j].curvature(np.array([t]))[0] for j, t in zip(k[inner], local[inner])], rtol=1e-7, atol=1e-9)
+
+
+def test_the_fast_evaluator_gives_what_ppoly_gives():
+    from scipy.interpolate import PPoly
+
+    from quadlayer_cad.core import spline_path
+
+    assert spline_path._evaluate is not None, "scipy's PPoly kernel moved: the fast path is off"
+    curve = BSplineCurve.interpolate(np.column_stack([np.linspace(0, 5, 30), np.cos(np.linspace(0, 5, 30))]))
+    path = curve.path
+    v = np.linspace(path.breaks[0], path.breaks[-1], 77)
+    fast = path._homogeneous(v, 2)
+    reference = PPoly(path.coefficients, path.breaks)
+    for nu in range(3):
+        np.testing.assert_array_equal(fast[nu], reference(v, nu=nu))

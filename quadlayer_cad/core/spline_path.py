@@ -25,6 +25,11 @@ from scipy.interpolate import BSpline, PPoly
 from ..errors import GeometryError
 from .planar import norms
 
+try:  # PPoly's own C kernel: the same numbers as PPoly(c, x)(v, nu) without its ~4 µs of checks a call
+    from scipy.interpolate._ppoly import evaluate as _evaluate
+except ImportError:  # pragma: no cover - a scipy that moved it
+    _evaluate = None
+
 __all__ = ["SplinePath"]
 
 _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
@@ -115,9 +120,17 @@ class SplinePath:
 
     def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
-        if self._polynomial is None:
-            self._polynomial = PPoly(self.coefficients, self.breaks)
-        return [self._polynomial(v, nu=j) for j in range(order + 1)]
+        v = np.ascontiguousarray(v, dtype=float)
+        if _evaluate is None:  # the public route, for a scipy without PPoly's kernel at the usual place
+            if self._polynomial is None:
+                self._polynomial = PPoly(self.coefficients, self.breaks)
+            return [self._polynomial(v, nu=j) for j in range(order + 1)]
+        out = []
+        for j in range(order + 1):
+            values = np.empty((len(v), 3))
+            _evaluate(self.coefficients, self.breaks, v, j, True, values)
+            out.append(values)
+        return out
 
     def _right_ends(self) -> list[np.ndarray]:
         """(wX, wY, w) and all its derivatives at the right end of each span, from that span's
