@@ -182,8 +182,7 @@ class SplinePath:
         s = _clamp(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, 1.0)
         k = np.minimum(np.searchsorted(self.s_table, s, side="right") - 1, len(self._slope) - 1)
         slope = self._slope[k]
-        v = _clamp(self.v_table[k] + slope * (s - self.s_table[k]), self.breaks[0], self.breaks[-1])
-        return v, slope
+        return self.v_table[k] + slope * (s - self.s_table[k]), slope  # within the ends to rounding
 
     def parameter(self, s) -> np.ndarray:
         """The path's own parameter v (n,) at arc-length parameters s (n,)."""
