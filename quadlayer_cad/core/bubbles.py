@@ -143,7 +143,7 @@ class _Packer:
             delta = np.roll(x, -1, axis=0) - x
             l0 = 0.5 * (d + np.roll(d, -1))
         else:
-            delta = np.diff(x, axis=0)
+            delta = x[1:] - x[:-1]
             l0 = 0.5 * (d[1:] + d[:-1])
         return x, d, delta, norms(delta) / l0
 
@@ -194,7 +194,7 @@ class _Packer:
         return self._order(s, ds, v_new) + (f,)
 
     def _wrap(self, s: np.ndarray) -> np.ndarray:
-        return np.mod(s, 1.0) if self.periodic else np.clip(s, 0.0, 1.0)
+        return np.mod(s, 1.0) if self.periodic else np.minimum(np.maximum(s, 0.0), 1.0)
 
     def _order(self, s, ds, v):
         """Apply a step without letting a bubble pass its neighbour (at most 40 % of a gap)."""
@@ -202,9 +202,10 @@ class _Packer:
             gap = np.diff(np.concatenate([s, [s[0] + 1.0]]))
             back = np.roll(gap, 1)
         else:
-            gap = np.concatenate([np.diff(s), [np.inf]])
-            back = np.concatenate([[np.inf], np.diff(s)])
-        ds = np.clip(ds, -0.4 * back, 0.4 * gap)
+            step = s[1:] - s[:-1]
+            gap = np.append(step, np.inf)
+            back = np.concatenate([[np.inf], step])
+        ds = np.minimum(np.maximum(ds, -0.4 * back), 0.4 * gap)
         return self._wrap(s + ds), v
 
     def control_population(self, s: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:

@@ -38,7 +38,7 @@ def _as_parameters(s) -> np.ndarray:
 def merged_parameters(*parts: np.ndarray) -> np.ndarray:
     """Sorted union (m,) of parameter arrays (one sort; faster than np.unique on floats)."""
     merged = np.sort(np.concatenate(parts))
-    return merged[np.concatenate([[True], np.diff(merged) > 0])]
+    return merged[np.concatenate([[True], merged[1:] > merged[:-1]])]
 
 
 class Curve(ABC):

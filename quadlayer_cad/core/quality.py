@@ -33,12 +33,14 @@ __all__ = [
 
 _COLLAPSED = 1e-9  #: an edge this much shorter than its quad's longest has collapsed
 _TINY = np.finfo(float).tiny
+_NEXT = np.array([1, 2, 3, 0])  #: index of corner i + 1 (an np.roll along the corners, without its overhead)
+_PREV = np.array([3, 0, 1, 2])  #: index of corner i - 1
 
 
 def _edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Corner points (M, 4, 2) and edges e_i = P_{i+1} - P_i (M, 4, 2)."""
     p = np.asarray(nodes, dtype=float)[np.asarray(quads)]
-    return p, np.roll(p, -1, axis=1) - p
+    return p, p[:, _NEXT] - p
 
 
 def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
@@ -48,10 +50,10 @@ def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     degenerate (the quad has collapsed to a triangle there) and scores 0.
     """
     _, e = _edges(nodes, quads)
-    before = np.roll(e, 1, axis=1)
+    before = e[:, _PREV]
     length = norms(e)
-    shortest = np.minimum(np.roll(length, 1, axis=1), length)
-    denominator = np.roll(length, 1, axis=1) * length
+    shortest = np.minimum(length[:, _PREV], length)
+    denominator = length[:, _PREV] * length
     with np.errstate(invalid="ignore", divide="ignore"):
         j = cross(before, e) / denominator
     degenerate = (denominator <= _TINY) | (shortest <= _COLLAPSED * length.max(axis=1, keepdims=True))
@@ -62,7 +64,7 @@ def corner_jacobian_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """min / mean of the (unscaled) corner Jacobians (M,): what gmsh's getElementQualities(..., "minSJ")
     returns for linear quads. Not Verdict's scaled Jacobian: a 60° rhombus scores 1 here, 0.866 there."""
     _, e = _edges(nodes, quads)
-    j = cross(np.roll(e, 1, axis=1), e)
+    j = cross(e[:, _PREV], e)
     return j.min(axis=1) / j.mean(axis=1)
 
 
@@ -74,7 +76,7 @@ def scaled_jacobian(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
 def signed_area(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Signed area (M,) by the shoelace formula; > 0 for counter-clockwise quads."""
     p, _ = _edges(nodes, quads)
-    return 0.5 * cross(p, np.roll(p, -1, axis=1)).sum(axis=1)
+    return 0.5 * cross(p, p[:, _NEXT]).sum(axis=1)
 
 
 def edge_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
@@ -110,8 +112,8 @@ def angles(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray
     """Minimum and maximum interior angle in degrees, each (M,)."""
     _, e = _edges(nodes, quads)
     length = norms(e)
-    nxt = np.roll(e, -1, axis=1)
-    denominator = length * np.roll(length, -1, axis=1)
+    nxt = e[:, _NEXT]
+    denominator = length * length[:, _NEXT]
     with np.errstate(invalid="ignore", divide="ignore"):
         cosine = -np.einsum("mij,mij->mi", e, nxt) / denominator
     corner = np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0)))

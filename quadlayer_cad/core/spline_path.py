@@ -99,7 +99,7 @@ class SplinePath:
         self.s_table = s_table
         self.v_table = v_table
         self.length = length
-        self._slope = np.diff(v_table) / np.diff(s_table)
+        self._slope = (v_table[1:] - v_table[:-1]) / (s_table[1:] - s_table[:-1])
 
     @property
     def degree(self) -> int:
