@@ -23,7 +23,7 @@ from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
 from .cdt import triangulate_strip
 from .crossing import first_crossing
 from .curve import Curve
-from .width import local_width
+from .width import local_widths
 
 __all__ = ["ChordalAxis", "chordal_axis", "MIN_SLENDERNESS"]
 
@@ -123,8 +123,7 @@ def chordal_axis(
         raise ValueError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
     _check_simple(gamma1, gamma2)
     packings = []
-    for curve, other in ((gamma1, gamma2), (gamma2, gamma1)):
-        grid, width = local_width(curve, other)
+    for curve, (grid, width) in zip((gamma1, gamma2), local_widths(gamma1, gamma2)):
         packings.append(pack_bubbles(curve, lambda s, g=grid, w=width: fraction * np.interp(s, g, w), settings, periodic=False))
     b1, b2 = packings
     vertices, triangles, edges = triangulate_strip(b1.points, b2.points)

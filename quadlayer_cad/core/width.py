@@ -8,31 +8,34 @@ from ..errors import GeometryError
 from .curve import Curve, _project_on_polyline
 from .planar import norms
 
-__all__ = ["local_width"]
+__all__ = ["local_widths"]
 
 
-def local_width(curve: Curve, other: Curve, max_samples: int = 4_000_000) -> tuple[np.ndarray, np.ndarray]:
-    """Parameters (m,) on ``curve`` and the distance (m,) from each to ``other``.
+def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> list[tuple[np.ndarray, np.ndarray]]:
+    """For Γ1 and for Γ2: parameters (m,) on it and the distance (m,) from each to the other side.
 
-    Both curves are sampled uniformly in arc length, and the sampling is refined
-    until the samples are no farther apart than the narrowest width they see,
-    so the result resolves the strip however its width varies along it. The
-    distance is measured to the other curve's sample polyline, which is enough
-    for what it is used for (stage-1 bubble sizes). Raises GeometryError where
-    the two curves touch.
+    Both curves are sampled uniformly in arc length, the same number of samples
+    each, and the sampling is refined until the samples are no farther apart than
+    the narrowest width they see, so the result resolves the strip however its
+    width varies along it. The distance is measured to the other curve's sample
+    polyline, which is enough for what it is used for (stage-1 bubble sizes).
+    Raises GeometryError where the two curves touch.
     """
     count = 257
+    longest = max(gamma1.length, gamma2.length)
     while True:
         grid = np.linspace(0.0, 1.0, count)
-        points = curve.point(grid)
-        other_grid = np.linspace(0.0, 1.0, max(count, 257))
-        other_points = other.point(other_grid)
-        nearest = _project_on_polyline(other_points, other_grid, points, neighbours=1)
-        width = norms(other.point(nearest) - points)
-        if width.min() <= 1e-12 * curve.length:
-            x, y = points[int(np.argmin(width))]
-            raise GeometryError(f"the two long sides touch at ({x:.6g}, {y:.6g}); expected a strip of positive width")
-        longest = max(curve.length, other.length)
-        if longest / (count - 1) <= width.min() or count > max_samples:
-            return grid, width
-        count = int(min(max(2 * count - 1, 1.25 * longest / width.min() + 1), max_samples + 1))
+        samples = [gamma1.point(grid), gamma2.point(grid)]
+        widths = []
+        for curve, points, other, other_points in ((gamma1, samples[0], gamma2, samples[1]), (gamma2, samples[1], gamma1, samples[0])):
+            nearest = _project_on_polyline(other_points, grid, points, neighbours=1)
+            width = norms(other.point(nearest) - points)
+            if width.min() <= 1e-12 * curve.length:
+                x, y = points[int(np.argmin(width))]
+                raise GeometryError(f"the two long sides touch at ({x:.6g}, {y:.6g}); expected a strip of positive width")
+            widths.append(width)
+        narrowest = min(w.min() for w in widths)
+        if longest / (count - 1) <= narrowest or count > max_samples:
+            return [(grid, widths[0]), (grid, widths[1])]
+        count = int(min(max(2 * count - 1, 1.25 * longest / narrowest + 1), max_samples + 1))
+
