@@ -96,3 +96,13 @@ def test_polyline_locate_is_exact_where_the_polyline_comes_back_on_itself():
     on_the_way_out = np.column_stack([rng.uniform(0.2, 9.8, 200), np.zeros(200)])
     s = c.locate(on_the_way_out)
     np.testing.assert_allclose(c.point(s), on_the_way_out, atol=1e-12)
+
+
+def test_arc_length_map_of_a_wide_rational_arc_is_close_to_arc_length():
+    half = np.radians(67.5)  # a 135° arc in one rational quadratic span: its speed varies most
+    w = np.cos(half)
+    ends = np.array([[np.cos(-half), np.sin(-half)], [np.cos(half), np.sin(half)]])
+    c = BSplineCurve([0, 0, 0, 1, 1, 1], [ends[0], [1 / w, 0.0], ends[1]], 2, [1, w, 1])
+    assert c.length == pytest.approx(2 * half, rel=1e-12)
+    speed = np.linalg.norm(c.tangent(np.linspace(0, 1, 2001)), axis=1)
+    assert np.abs(speed / c.length - 1).max() < 0.006

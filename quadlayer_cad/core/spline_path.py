@@ -33,6 +33,7 @@ except ImportError:  # pragma: no cover - a scipy that moved it
 __all__ = ["SplinePath"]
 
 _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
+_RATIONAL_PIECES_PER_SPAN = 64  #: ... and for rational ones (a wide arc in one span: speed varies by 3x)
 _TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 1 a span)
 _CHUNK = 65536  #: Gauss points evaluated at a time when measuring
 _GAUSS = {n: np.polynomial.legendre.leggauss(n) for n in (3, 5)}
@@ -115,8 +116,10 @@ class SplinePath:
         """Paths of several B-splines (knots, homogeneous (n, 3), degree, v_range), measured together:
         one arc-length integration for all of them (the edges of a face)."""
         pieces = [_spans(*spline) for spline in splines]
-        linear = [spline[2] == 1 and np.ptp(spline[1][:, 2]) == 0 for spline in splines]
-        return [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, _arc_length_tables(pieces, linear))]
+        rational = [bool(np.ptp(spline[1][:, 2]) > 0) for spline in splines]
+        linear = [spline[2] == 1 and not r for spline, r in zip(splines, rational)]
+        tables = _arc_length_tables(pieces, linear, rational)
+        return [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, tables)]
 
     def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
@@ -271,16 +274,17 @@ def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray
     return breaks, coefficients, shifts
 
 
-def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list[bool]) -> list[tuple]:
+def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list[bool], rational: list[bool]) -> list[tuple]:
     """(s_table, v_table, length) of each of several (breaks, coefficients), integrated in one go.
 
     A polyline (``linear``) gets the exact table at its breaks; any other curve a few
-    Gauss-Legendre pieces per span: 16 a span, fewer for a curve of over 512 spans
-    (about 8192 pieces for it then, at least one a span).
+    Gauss-Legendre pieces per span: 16 a span (64 for a ``rational`` one), fewer for a
+    curve of over 512 spans (about 8192 pieces for it then, at least one a span).
     """
     breaks, coefficients, shifts = _end_to_end(pieces)
     spans = np.array([len(b) - 1 for b, _ in pieces])
-    per_span = np.where(linear, 1, np.clip(_TABLE_PIECES // np.maximum(spans, 1), 1, _PIECES_PER_SPAN))
+    most = np.where(rational, _RATIONAL_PIECES_PER_SPAN, _PIECES_PER_SPAN)
+    per_span = np.where(linear, 1, np.clip(_TABLE_PIECES // np.maximum(spans, 1), 1, most))
     count = np.repeat(per_span, spans)  # pieces in each span, all spans end to end
     span = np.repeat(np.arange(len(count)), count)
     fraction = (np.arange(len(span)) - np.repeat(np.cumsum(count) - count, count)) / count[span]
