@@ -6,9 +6,9 @@ vectorised numpy on the spline's :class:`~quadlayer_cad.core.spline_path.SplineP
 (its spans in power form with a linear arc-length table), so ``point(s)`` lies
 exactly on the spline and ``tangent(s) = C'(u(s)) du/ds`` is the exact
 derivative of that map. The map is piecewise linear, so |tangent| is the length only
-to first order in the table's spacing: to about 1e-4 on polynomial spans, to about 0.5 % at the
-ends of a wide rational arc in one span (a 135° fillet), where the speed of the rational
-parametrisation varies most (measured on the models' sides).
+to first order in the table's spacing: to about 1e-4 on polynomial spans, to about 1 % at the
+ends of a 135° arc in one rational span, where the speed of the rational parametrisation
+varies most (0.5 % on the models' fillets as OCC converts them).
 """
 
 from __future__ import annotations
