@@ -247,9 +247,10 @@ def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations, ratio: f
         node_edge[inner] = edge
         node_sets[name] = ids
         node_sets[sides.edge_names[edge]] = ids
-    if ratio == 1.0:  # smoothing would undo a deliberate bias
-        nodes = smooth_interior(nodes, built.quads, node_edge < 0)
-    check_not_inverted(nodes, built.quads, "the layers do not fit there: use fewer layers, a larger width_threshold or a larger size")
+    if counts.max() > 1:  # one layer: these are the quads _single_layer smoothed and checked
+        if ratio == 1.0:  # smoothing would undo a deliberate bias
+            nodes = smooth_interior(nodes, built.quads, node_edge < 0)
+        check_not_inverted(nodes, built.quads, "the layers do not fit there: use fewer layers, a larger width_threshold or a larger size")
     uniform = len(built.e_nodes) == 0 and np.all(counts == counts[0])
     return QuadMesh(
         nodes=nodes,
