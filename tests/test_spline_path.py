@@ -82,3 +82,14 @@ def test_the_fast_evaluator_gives_what_ppoly_gives():
     reference = PPoly(path.coefficients, path.breaks)
     for nu in range(3):
         np.testing.assert_array_equal(fast[nu], reference(v, nu=nu))
+
+
+def test_ends_come_from_the_end_spans_and_match_evaluation():
+    rng = np.random.default_rng(11)
+    knots, homogeneous, breaks = bezier_form_spline(3, 4, rng)
+    path = SplinePath.from_bspline(knots, homogeneous, 3, (breaks[0], breaks[-1]))
+    for p in (path, path.reversed()):
+        points, tangents = p.ends()
+        s = np.array([0.0, 1.0])
+        np.testing.assert_allclose(points, p.point(s), atol=1e-12)
+        np.testing.assert_allclose(tangents, p.tangent(s), rtol=1e-9, atol=1e-9)

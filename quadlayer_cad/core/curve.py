@@ -116,12 +116,10 @@ class Curve(ABC):
 
 
 def _evenly_split(vertices: np.ndarray, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The polyline with its long segments split so that none is over twice the median length.
-
-    A point on a long segment can be nearer to vertices of short segments elsewhere
-    than to that segment's own ends; after the split a nearest-vertex search finds it.
-    """
-    length = np.hypot(*np.diff(vertices, axis=0).T)
+    """The polyline with its long segments split so that none is over twice the median length
+    (so that the search radius of :func:`_closest_on_polyline`, which grows with the longest
+    segment, stays small)."""
+    length = norms(vertices[1:] - vertices[:-1])
     if len(length) == 0:
         return vertices, grid
     pieces = np.ceil(length / max(2.0 * float(np.median(length)), 1e-300)).astype(np.int64)
@@ -170,7 +168,7 @@ def _closest_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndar
     """
     vertices, grid = _evenly_split(vertices, grid)
     a, b = vertices[:-1], vertices[1:]
-    reach = cKDTree(vertices).query(points, k=1)[0] + 0.5 * float(np.hypot(*(b - a).T).max()) * (1 + 1e-9)
+    reach = cKDTree(vertices).query(points, k=1)[0] + 0.5 * float(norms(b - a).max()) * (1 + 1e-9)
     candidates = cKDTree(0.5 * (a + b)).query_ball_point(points, reach)
     counts = np.fromiter(map(len, candidates), np.int64, len(points))
     segment = np.fromiter(chain.from_iterable(candidates), np.int64, int(counts.sum()))
@@ -178,7 +176,7 @@ def _closest_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndar
     ab = b[segment] - a[segment]
     offset = points[owner] - a[segment]
     t = np.clip(np.einsum("ij,ij->i", offset, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
-    distance = np.hypot(*(offset - t[:, None] * ab).T)
+    distance = norms(offset - t[:, None] * ab)
     order = np.lexsort((distance, owner))
     first = order[np.concatenate([[0], np.cumsum(counts)[:-1]])]
     return grid[segment[first]] + t[first] * (grid[segment[first] + 1] - grid[segment[first]])

@@ -135,11 +135,11 @@ class SplinePath:
             out.append(values)
         return out
 
-    def _right_ends(self) -> list[np.ndarray]:
-        """(wX, wY, w) and all its derivatives at the right end of each span, from that span's
-        polynomial (its left limit): a list of k + 1 arrays (m, 3)."""
-        c = self.coefficients
-        h = np.diff(self.breaks)[:, None]
+    def _right_ends(self, spans: slice = slice(None)) -> list[np.ndarray]:
+        """(wX, wY, w) and all its derivatives at the right end of each span (of ``spans``), from
+        that span's polynomial (its left limit): a list of k + 1 arrays (m, 3)."""
+        c = self.coefficients[:, spans]
+        h = np.diff(self.breaks)[spans, None]
         values = [c[0]] + [np.zeros_like(c[0]) for _ in range(self.degree)]
         for row in c[1:]:  # Horner with all derivatives
             for j in range(self.degree, 0, -1):
@@ -153,14 +153,9 @@ class SplinePath:
         cached = self.__dict__.get("_ends")
         if cached is None:
             c = self.coefficients
-            h = np.array([self.breaks[-1] - self.breaks[-2]])
-            last = [row[-1:] for row in c]
-            value, slope = last[0], np.zeros_like(last[0])
-            for row in last[1:]:  # Horner with the first derivative, on the last span
-                slope = slope * h + value
-                value = value * h + row
-            homogeneous = np.concatenate([c[-1, :1], value])  # (2, 3): start, end
-            derivative = np.concatenate([c[-2, :1] if self.degree >= 1 else np.zeros((1, 3)), slope])
+            end = self._right_ends(slice(-1, None))
+            homogeneous = np.concatenate([c[-1, :1], end[0]])  # (2, 3): at the start, at the end
+            derivative = np.concatenate([c[-2, :1], end[1]])
             w = homogeneous[:, 2:]
             points = homogeneous[:, :2] / w
             tangents = (derivative[:, :2] - points * derivative[:, 2:]) / w * self._slope[[0, -1], None]
