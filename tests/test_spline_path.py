@@ -93,3 +93,10 @@ def test_ends_come_from_the_end_spans_and_match_evaluation():
         s = np.array([0.0, 1.0])
         np.testing.assert_allclose(points, p.point(s), atol=1e-12)
         np.testing.assert_allclose(tangents, p.tangent(s), rtol=1e-9, atol=1e-9)
+
+
+def test_non_positive_weights_are_refused():
+    from quadlayer_cad import GeometryError
+
+    with pytest.raises(GeometryError, match="weights must be positive"):
+        BSplineCurve([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], 2, [1, -0.5, 1])

@@ -76,8 +76,9 @@ class OccEdgeCurve(BSplineCurve):
             first, last = self._first, self._last
             same = max(abs(self.u_range[0] - first), abs(self.u_range[1] - last)) <= 1e-12 * max(1.0, abs(last))
             kind = GeomAdaptor_Curve(self._geom).GetType()
-            if kind == GeomAbs_Circle and _circle_in_xy(self._geom) is not None:
-                self._tie_back = ("circle",) + _circle_in_xy(self._geom)
+            circle = _circle_in_xy(self._geom) if kind == GeomAbs_Circle else None
+            if circle is not None:
+                self._tie_back = ("circle",) + circle
             elif same and (kind == GeomAbs_Line or self._agrees_at_5_points()):
                 self._tie_back = ("same",)
             else:
@@ -201,9 +202,6 @@ def _converted_edges(edges) -> list[tuple]:
             converted.append(_edge_spline(edge))
         except GeometryError as exc:
             raise GeometryError(f"edge {k} of the outer wire: {exc}") from None
-    for k, (_, poles, weights, _, _, _, _, _) in enumerate(converted):
-        if np.any(weights <= 0):
-            raise GeometryError(f"edge {k} of the outer wire: B-spline weights must be positive")
     splines = [(knots, np.column_stack([poles[:, :2] * weights[:, None], weights]), degree, u_range)
                for knots, poles, weights, degree, u_range, _, _, _ in converted]
     try:

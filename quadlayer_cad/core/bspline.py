@@ -44,8 +44,6 @@ class BSplineCurve(Curve):
         if path is None:
             control_points = np.asarray(control_points, dtype=float)
             weights = np.ones(len(control_points)) if weights is None else np.asarray(weights, dtype=float)
-            if np.any(weights <= 0):
-                raise GeometryError("B-spline weights must be positive")
             homogeneous = np.column_stack([control_points * weights[:, None], weights])
             path = SplinePath.from_bspline(np.asarray(knots, dtype=float), homogeneous, degree, self.u_range)
         self.path = path

@@ -240,6 +240,8 @@ class SplinePath:
 
 def _spans(knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
     """Breaks (m + 1,) and power coefficients (k + 1, m, 3) of a B-spline on v_range."""
+    if np.any(homogeneous[:, 2] <= 0):
+        raise GeometryError("B-spline weights must be positive")
     v0, v1 = v_range
     inner = knots[(knots > v0) & (knots < v1)]
     breaks = np.concatenate([[v0], inner, [v1]])
