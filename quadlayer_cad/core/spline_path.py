@@ -36,7 +36,7 @@ _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of f
 _RATIONAL_PIECES_PER_SPAN = 64  #: ... and for rational ones (a wide arc in one span: speed varies by 3x)
 _TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 1 a span)
 _CHUNK = 65536  #: Gauss points evaluated at a time when measuring
-_GAUSS = {n: np.polynomial.legendre.leggauss(n) for n in (3, 5)}
+_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)  #: exact to degree 5; the pieces are 1/16 of a span or less
 
 
 def _clamp(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
@@ -287,15 +287,14 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list
     fraction = (np.arange(len(span)) - np.repeat(np.cumsum(count) - count, count)) / count[span]
     a = breaks[span] + fraction * np.diff(breaks)[span]  # piece starts
     b = np.concatenate([a[1:], breaks[-1:]])
-    gauss_x, gauss_w = _GAUSS[5 if len(a) <= len(pieces) * _TABLE_PIECES else 3]
-    nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * gauss_x[None, :]
+    nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * _GAUSS_X[None, :]
     joined = SplinePath(breaks, coefficients, np.array([0.0, 1.0]), breaks[[0, -1]], 1.0)
     speed = np.empty(nodes.size)
     flat = nodes.ravel()
     for start in range(0, len(flat), _CHUNK):  # in chunks: the temporaries of a long spline stay small
         d1 = joined.derivatives_at(flat[start:start + _CHUNK], 1)[1]
         speed[start:start + _CHUNK] = norms(d1)
-    arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (speed.reshape(nodes.shape) @ gauss_w))])
+    arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (speed.reshape(nodes.shape) @ _GAUSS_W))])
     first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve
     tables = []
     for j, (own_breaks, _) in enumerate(pieces):
