@@ -36,7 +36,7 @@ _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of f
 _RATIONAL_PIECES_PER_SPAN = 64  #: ... and for rational ones (a wide arc in one span: speed varies by 3x)
 _TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 1 a span)
 _CHUNK = 65536  #: Gauss points evaluated at a time when measuring
-_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)  #: exact to degree 5; the pieces are 1/16 of a span or less
+_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)  #: exact to degree 5 on each piece
 
 
 def _clamp(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
