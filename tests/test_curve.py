@@ -106,3 +106,13 @@ def test_arc_length_map_of_a_wide_rational_arc_is_close_to_arc_length():
     assert c.length == pytest.approx(2 * half, rel=1e-12)
     speed = np.linalg.norm(c.tangent(np.linspace(0, 1, 2001)), axis=1)
     assert np.abs(speed / c.length - 1).max() < 0.012  # 64 pieces; 16 gave 3.8 %
+
+
+def test_point_and_tangent_in_one_pass_match_the_separate_calls():
+    arc = BSplineCurve.interpolate(circle_arc())
+    line = PolylineCurve([[0, 2], [-1, 2]])
+    s = np.linspace(0, 1, 37)
+    for c in (arc, arc.reversed(), CurveChain([arc, line]), line):
+        p, t = c.point_and_tangent(s)
+        np.testing.assert_allclose(p, c.point(s), atol=1e-12)
+        np.testing.assert_allclose(t, c.tangent(s), rtol=1e-12, atol=1e-12)

@@ -70,6 +70,12 @@ class Curve(ABC):
         speed = np.maximum(np.linalg.norm(t, axis=1), 1e-300)
         return (t[:, 0] * dt[:, 1] - t[:, 1] * dt[:, 0]) / speed**3
 
+    def point_and_tangent(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`point` and :meth:`tangent` at ``s`` (n,): two (n, 2) arrays, in one pass where it can."""
+        if self.path is not None:
+            return self.path.point_and_tangent(s)
+        return self.point(s), self.tangent(s)
+
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
         """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1."""
         if self.path is not None:
@@ -250,6 +256,10 @@ class ReversedCurve(Curve):
     def ends(self):
         points, tangents = self.curve.ends()
         return points[::-1], -tangents[::-1]
+
+    def point_and_tangent(self, s):
+        points, tangents = self.curve.point_and_tangent(1.0 - _as_parameters(s))
+        return points, -tangents
 
     def point(self, s):
         return self.curve.point(1.0 - _as_parameters(s))

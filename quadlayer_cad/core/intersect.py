@@ -30,8 +30,9 @@ def intersect_lines(
     u = np.clip(np.asarray(guess, dtype=float).copy(), 0.0, 1.0)
     active = np.arange(len(u))
     for _ in range(_NEWTON_STEPS):
-        g = cross(directions[active], curve.point(u[active]) - origins[active])
-        dg = cross(directions[active], curve.tangent(u[active]))
+        points, tangents = curve.point_and_tangent(u[active])
+        g = cross(directions[active], points - origins[active])
+        dg = cross(directions[active], tangents)
         step = np.where(np.abs(dg) > 1e-300, g / np.where(dg == 0, 1.0, dg), 0.0)
         u[active] = np.clip(u[active] - step, 0.0, 1.0)
         active = active[np.abs(step) > 1e-15]

@@ -199,6 +199,12 @@ class SplinePath:
         v, slope = self._locate(s)
         return self.derivatives_at(v, 1)[1] * slope[:, None]
 
+    def point_and_tangent(self, s) -> tuple[np.ndarray, np.ndarray]:
+        """Positions (n, 2) and dC/ds (n, 2) at s (n,), in one pass."""
+        v, slope = self._locate(s)
+        c, d1 = self.derivatives_at(v, 1)
+        return c, d1 * slope[:, None]
+
     def curvature(self, s) -> np.ndarray:
         """Signed curvature (n,) at s (n,), from the exact first and second derivatives."""
         v, _ = self._locate(s)
