@@ -23,6 +23,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 import bench_scaling  # noqa: E402
 import compare  # noqa: E402
+import stage_times  # noqa: E402
 from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
@@ -109,6 +110,7 @@ def main(argv=None) -> Path:
     (out / "img").mkdir(parents=True, exist_ok=True)
     rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
     scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
+    stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *args.models])
     pictures = [picture(name, out / "img" / f"bench_{name}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",
@@ -145,6 +147,13 @@ def main(argv=None) -> Path:
         "",
         *verdicts(rows),
         *scaling_verdicts(scaling),
+        "",
+        "## Where our time goes (`benchmarks/stage_times.py`)",
+        "",
+        "Wall time in ms of each stage of our single-layer mesh (the fastest of "
+        f"{args.repeat * 2} runs; the chordal-axis column includes the four before it).",
+        "",
+        stage_times.table(stages),
         "",
         "## Scaling on a long curvy strip (`benchmarks/bench_scaling.py`)",
         "",

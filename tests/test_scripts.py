@@ -50,6 +50,14 @@ def test_scaling_benchmark_runs_small(capsys):
     assert all(r["gmsh_geo_seconds"] > 0 and r["gmsh_occ_min_sj"] > 0 for r in rows)
 
 
+def test_stage_times_add_up_to_less_than_the_total():
+    rows = _benchmark("stage_times")["main"](["--repeat", "2", "--models", "hem"])
+    hem = rows["hem"]
+    parts = hem["CAD face -> sides"] + hem["chordal axis (all)"] + hem["axis sizing + bubbles"]
+    assert 0 < parts + hem["columns + smoothing"] + hem["layers + tie-back"] <= hem["total"]
+    assert hem["stage-1 bubbles"] < hem["chordal axis (all)"]
+
+
 def test_conventional_comparison_shows_quad_layer_ahead():
     rows = _benchmark("compare_conventional")["main"]()
     by = {(r["model"], r["method"]): r for r in rows}
@@ -63,6 +71,7 @@ def test_benchmark_report_is_generated(tmp_path):
     assert "| hat | quad-layer, 1 layer |" in text and "gmsh transfinite, 4 across" in text
     assert "## Where we are not ahead" in text
     assert "| gmsh geo s |" in text and "time grows as (elements)^" in text
+    assert "| hat | " in text.split("## Where our time goes")[1]
     assert (tmp_path / "img" / "bench_hat.png").stat().st_size > 10_000
 
 
