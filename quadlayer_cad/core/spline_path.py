@@ -62,17 +62,25 @@ def _power_from_bezier(degree: int) -> np.ndarray:
 def _bezier_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray | None:
     """Power coefficients (k + 1, m, 3) of a B-spline in Bézier form (ends clamped, every inner
     knot of multiplicity k, trimmed at its knots): control points k i ... k i + k form span i.
-    None when the spline is not of that form."""
+    None when the spline is not of that form.
+
+    ``breaks`` are the distinct knots in the range, so with the knot count right and the ends
+    clamped at the range, every inner knot has multiplicity k (scalar checks only: this runs
+    once per CAD edge).
+    """
     k = degree
     m = len(breaks) - 1
     if len(knots) != 2 * (k + 1) + k * (m - 1) or len(homogeneous) != k * m + 1:
         return None
-    expected = np.concatenate([np.repeat(breaks[:1], k + 1), np.repeat(breaks[1:-1], k), np.repeat(breaks[-1:], k + 1)])
-    if not np.array_equal(knots, expected):
+    if not (knots[0] == knots[k] == breaks[0] and knots[-1] == knots[-k - 1] == breaks[-1]):
         return None
-    segments = homogeneous[np.arange(m)[:, None] * k + np.arange(k + 1)[None, :]]  # (m, k + 1, 3)
-    scale = np.diff(breaks)[None, :, None] ** -np.arange(k, -1, -1)[:, None, None].astype(float)
-    return np.einsum("pi,mic->pmc", _power_from_bezier(k), segments) * scale
+    if m == 1:  # one span (a line, an arc as OCC converts it): no gathering
+        segments = homogeneous[None]
+    else:
+        segments = homogeneous[np.arange(m)[:, None] * k + np.arange(k + 1)[None, :]]  # (m, k + 1, 3)
+    power = np.matmul(_power_from_bezier(k), segments)  # (m, k + 1, 3), highest power first
+    scale = (breaks[1:] - breaks[:-1])[:, None] ** -np.arange(k, -1, -1.0)[None, :]  # (m, k + 1)
+    return (power * scale[:, :, None]).transpose(1, 0, 2)
 
 
 def _span_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray:
@@ -251,7 +259,8 @@ def _spans(knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tup
     v0, v1 = v_range
     inner = knots[(knots > v0) & (knots < v1)]
     breaks = np.concatenate([[v0], inner, [v1]])
-    breaks = breaks[np.concatenate([[True], np.diff(breaks) > 0])]
+    if len(breaks) > 2:
+        breaks = breaks[np.concatenate([[True], breaks[1:] > breaks[:-1]])]
     coefficients = _bezier_coefficients(knots, homogeneous, degree, breaks)
     if coefficients is None:
         coefficients = _span_coefficients(knots, homogeneous, degree, breaks)
