@@ -58,6 +58,12 @@ def test_stage_times_add_up_to_less_than_the_total():
     assert hem["stage-1 bubbles"] < hem["chordal axis (all)"]
 
 
+def test_ab_runs_each_checkout_in_its_own_process():
+    rows = _benchmark("ab")["main"]([str(ROOT), str(ROOT), "--models", "hem", "--rounds", "1", "--repeat", "1"])
+    before, after = rows["hem"]
+    assert before > 0 and after > 0
+
+
 def test_conventional_comparison_shows_quad_layer_ahead():
     rows = _benchmark("compare_conventional")["main"]()
     by = {(r["model"], r["method"]): r for r in rows}
