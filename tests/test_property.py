@@ -7,6 +7,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import quadlayer_cad as ql
+from quadlayer_cad.core.quality import opposite_edge_ratio
 from helpers import assert_conforming
 from strategies import narrow_strips
 
@@ -25,6 +26,7 @@ def test_random_strip_meshes_validly_or_raises_a_quadlayer_error(strip):
         return
     OUTCOMES["meshed"] += 1
     assert mesh.quality()["inverted"] == 0
+    assert opposite_edge_ratio(mesh.nodes, mesh.quads).min() > 1e-3, "a quad has tapered into a triangle"
     assert_conforming(mesh)
     scale = np.ptp(np.concatenate([gamma1, gamma2]), axis=0).max()
     for name, side in (("GAMMA1", gamma1), ("GAMMA2", gamma2)):

@@ -39,9 +39,11 @@ def test_summary_counts_inverted_elements():
 
 
 def test_a_quad_collapsed_to_a_triangle_scores_zero():
-    from quadlayer_cad.core.quality import edge_ratio
+    from quadlayer_cad.core.quality import opposite_edge_ratio
 
     nodes = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0 - 1e-12, 1.0]])
     quad = np.array([[0, 1, 2, 3]])
     assert scaled_jacobian(nodes, quad)[0] == 0.0
-    assert edge_ratio(nodes, quad)[0] < 1e-11
+    assert opposite_edge_ratio(nodes, quad)[0] < 1e-11
+    thin = np.array([[0.0, 0.0], [20.0, 0.0], [20.0, 1.0], [0.0, 1.0]])  # thin but even: not tapering
+    assert opposite_edge_ratio(thin, quad)[0] == 1.0

@@ -22,7 +22,7 @@ from .planar import cross, norms
 
 __all__ = [
     "scaled_jacobian",
-    "edge_ratio",
+    "opposite_edge_ratio",
     "aspect_ratio",
     "skew",
     "angles",
@@ -79,11 +79,15 @@ def signed_area(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     return 0.5 * cross(p, p[:, _NEXT]).sum(axis=1)
 
 
-def edge_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
-    """Shortest over longest edge length (M,): 1 for a square, 0 for a collapsed edge."""
+def opposite_edge_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """The smaller of the two opposite-edge length ratios (M,), each taken <= 1: 1 for a
+    parallelogram, however thin; towards 0 as a quad tapers into a triangle."""
     _, e = _edges(nodes, quads)
     length = norms(e)
-    return length.min(axis=1) / np.maximum(length.max(axis=1), _TINY)
+    opposite = length[:, [2, 3]]
+    near = length[:, [0, 1]]
+    ratio = np.minimum(near, opposite) / np.maximum(np.maximum(near, opposite), _TINY)
+    return ratio.min(axis=1)
 
 
 def aspect_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:

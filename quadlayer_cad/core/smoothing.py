@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .quality import edge_ratio, scaled_jacobian
+from .quality import opposite_edge_ratio, scaled_jacobian
 
 __all__ = ["untangle", "slide_boundary_nodes", "node_elements"]
 
@@ -74,16 +74,16 @@ def _neighbour_gaps(node_curve: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, 
     return back, ahead
 
 
-_SHORT_EDGE = 0.1
-"""Below this shortest / longest edge ratio a quad counts as collapsing: the scaled Jacobian alone
+_TAPER = 0.1
+"""Below this ratio of opposite edge lengths a quad counts as collapsing: the scaled Jacobian alone
 is blind to an edge shrinking to nothing (the corner angles stay right), so smoothing would
-happily make a triangle of a quad."""
+happily fold a quad into a triangle on a tight inner bend."""
 
 
 def smoothing_quality(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
-    """What smoothing maximises (M,): the scaled Jacobian, lowered for quads whose shortest edge is
-    under _SHORT_EDGE of their longest (min(SJ, ratio / _SHORT_EDGE))."""
-    return np.minimum(scaled_jacobian(nodes, quads), edge_ratio(nodes, quads) / _SHORT_EDGE)
+    """What smoothing maximises (M,): the scaled Jacobian, lowered for quads tapering into triangles
+    (min(SJ, opposite-edge ratio / _TAPER)); thin but even quads are not penalised."""
+    return np.minimum(scaled_jacobian(nodes, quads), opposite_edge_ratio(nodes, quads) / _TAPER)
 
 
 def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
