@@ -6,9 +6,10 @@ span of a (rational) B-spline is stored as a polynomial in the local power
 basis of its homogeneous coordinates (wX, wY, w), so that
 
 - a whole chain of edges (lines, arcs, splines of any degrees, some reversed)
-  joins into one path: one ``searchsorted`` and one Horner loop per call,
+  joins into one path: one call of PPoly's C kernel per derivative order,
   however many edges the side has;
-- point, first and second derivatives come out of the same Horner pass.
+- the lines and arcs of CAD edges (B-splines in Bézier form) convert with one
+  small matrix product, and all the edges of a face are measured together.
 
 The arc-length map s -> v interpolates a table of Gauss-Legendre arc lengths
 linearly, so ``point(s)`` lies exactly on the spline and ``tangent(s) =
@@ -144,16 +145,17 @@ class SplinePath:
         return out
 
     def _right_ends(self, spans: slice = slice(None)) -> list[np.ndarray]:
-        """(wX, wY, w) and all its derivatives at the right end of each span (of ``spans``), from
-        that span's polynomial (its left limit): a list of k + 1 arrays (m, 3)."""
+        """Taylor coefficients of (wX, wY, w) about the right end of each span (of ``spans``), from
+        that span's own polynomial (its left limit there): a list of k + 1 arrays (m, 3), the j-th
+        derivative over j! for j = 0 .. k."""
         c = self.coefficients[:, spans]
         h = np.diff(self.breaks)[spans, None]
         values = [c[0]] + [np.zeros_like(c[0]) for _ in range(self.degree)]
-        for row in c[1:]:  # Horner with all derivatives
+        for row in c[1:]:  # Horner with all derivatives (the j-th comes out divided by j!)
             for j in range(self.degree, 0, -1):
                 values[j] = values[j] * h + values[j - 1]
             values[0] = values[0] * h + row
-        return [values[j] * factorial(j) for j in range(self.degree + 1)]
+        return values
 
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
         """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1, from the end spans'
@@ -225,12 +227,8 @@ class SplinePath:
     def reversed(self) -> "SplinePath":
         """The same curve run backwards, in the parameter v' = -v."""
         k = self.degree
-        sign = (-1.0) ** np.arange(k, -1, -1)  # powers k..0 of (v' - b') = -(v - b) about the old span ends
-        values = self._right_ends()
-        coefficients = np.empty_like(self.coefficients)
-        for order in range(k + 1):
-            coefficients[k - order] = values[order] / factorial(order)
-        coefficients = (coefficients * sign[:, None, None])[:, ::-1, :]
+        taylor = self._right_ends()  # in powers of (v - right end) = -(v' - new left end)
+        coefficients = np.stack([taylor[j] * (-1.0) ** j for j in range(k, -1, -1)])[:, ::-1, :]
         return SplinePath(-self.breaks[::-1], coefficients, 1.0 - self.s_table[::-1], -self.v_table[::-1], self.length)
 
     @staticmethod
