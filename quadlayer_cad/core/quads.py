@@ -41,10 +41,9 @@ def station_directions(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray)
     """Unit directions (n, 2) of the station lines: the axis normal, turned towards Π near the ends."""
     rotate = np.array([[0.0, 1.0], [-1.0, 0.0]])
     normal = units(axis.tangent(s) @ rotate)
-    ends = np.array([0.0, 1.0])
-    end_normal = units(axis.tangent(ends) @ rotate)
-    pi = units(gamma1.point(ends) - gamma2.point(ends))  # Π1, Π2 directions, Γ2 -> Γ1
-    pi_length = norms(gamma1.point(ends) - gamma2.point(ends))
+    end_normal = units(axis.ends()[1] @ rotate)
+    across = gamma1.ends()[0] - gamma2.ends()[0]  # Π1, Π2 from Γ2 to Γ1
+    pi, pi_length = units(across), norms(across)
     along = s * axis.length
     for k, distance in enumerate((along, axis.length - along)):
         e = pi[k] * (1.0 if end_normal[k] @ pi[k] >= 0 else -1.0)
