@@ -32,6 +32,18 @@ KERNELS = (("geo", "gmsh geo"), ("occ", "gmsh occ"))
 """gmsh transfinite with the sides as splines of its built-in kernel, and of its OCC kernel."""
 
 
+def fitted_exponent(rows: list[dict], key: str) -> tuple[float, dict, dict] | None:
+    """(exponent of rows[key] against element count, first row, last row), fitted from 1e3 elements up
+    (from the smallest count when fewer than two runs reach 1e3); None with fewer than two runs."""
+    timed = [r for r in rows if key in r]
+    large = [r for r in timed if r["elements"] >= 900]
+    timed = large if len(large) >= 2 else timed
+    if len(timed) < 2:
+        return None
+    exponent = np.polyfit(np.log([r["elements"] for r in timed]), np.log([r[key] for r in timed]), 1)[0]
+    return float(exponent), timed[0], timed[-1]
+
+
 def main(argv=None) -> list[dict]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-elements", type=int, default=100_000)
@@ -93,15 +105,13 @@ def main(argv=None) -> list[dict]:
     if len(rows) >= 2:
         print()
         for key, label in (("seconds", "ours"), *((f"gmsh_{k}_seconds", label) for k, label in kernels)):
-            timed = [r for r in rows if key in r]
-            if len(timed) < 2:
+            fit = fitted_exponent(rows, key)
+            if fit is None:
                 continue
-            growth = timed[-1]["elements"] / timed[0]["elements"]
-            cost = timed[-1][key] / timed[0][key]
-            large = [r for r in timed if r["elements"] >= 900]
-            exponent = np.polyfit(np.log([r["elements"] for r in large]), np.log([r[key] for r in large]), 1)[0] if len(large) >= 2 else np.nan
-            print(f"{label:>9}: {growth:.0f}x the elements took {cost:.0f}x the time; "
-                  f"fitted exponent from 1e3 elements up: {exponent:.2f}" + (" (goal <= 1.1)" if label == "ours" else ""))
+            exponent, first, last = fit
+            print(f"{label:>9}: {last['elements'] / first['elements']:.0f}x the elements took "
+                  f"{last[key] / first[key]:.0f}x the time; fitted exponent from {first['elements']} elements up: "
+                  f"{exponent:.2f}" + (" (goal <= 1.1)" if label == "ours" else ""))
     return rows
 
 

@@ -16,8 +16,6 @@ import runpy
 import sys
 from pathlib import Path
 
-import numpy as np
-
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
@@ -88,13 +86,11 @@ def fitted_exponents(scaling: list[dict]) -> list[str]:
     (from the smallest count when fewer than two runs reach 1e3)."""
     lines = []
     for key, label in (("seconds", "quadlayer_cad"), ("gmsh_geo_seconds", "gmsh geo"), ("gmsh_occ_seconds", "gmsh occ")):
-        timed = [r for r in scaling if key in r]
-        large = [r for r in timed if r["elements"] >= 900]
-        timed = large if len(large) >= 2 else timed
-        if len(timed) >= 2:
-            exponent = np.polyfit(np.log([r["elements"] for r in timed]), np.log([r[key] for r in timed]), 1)[0]
-            lines.append(f"- {label}: time grows as (elements)^{exponent:.2f} from {timed[0]['elements']} to "
-                         f"{timed[-1]['elements']} elements" + (" (goal: exponent <= 1.1)." if key == "seconds" else "."))
+        fit = bench_scaling.fitted_exponent(scaling, key)
+        if fit is not None:
+            exponent, first, last = fit
+            lines.append(f"- {label}: time grows as (elements)^{exponent:.2f} from {first['elements']} to "
+                         f"{last['elements']} elements" + (" (goal: exponent <= 1.1)." if key == "seconds" else "."))
     return lines
 
 
