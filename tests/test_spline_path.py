@@ -100,3 +100,42 @@ def test_non_positive_weights_are_refused():
 
     with pytest.raises(GeometryError, match="weights must be positive"):
         BSplineCurve([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], 2, [1, -0.5, 1])
+
+
+def test_splines_converted_together_match_each_converted_alone():
+    """The batch (one-span Bézier edges per degree, one integration, all ends at once) changes nothing."""
+    rng = np.random.default_rng(5)
+    splines = []
+    for degree, spans in ((1, 1), (2, 1), (3, 6), (2, 1), (1, 3), (5, 1)):
+        knots, homogeneous, breaks = bezier_form_spline(degree, spans, rng)
+        splines.append((knots, homogeneous, degree, (breaks[0], breaks[-1])))
+    together = SplinePath.from_bsplines(splines)
+    for spline, path in zip(splines, together):
+        alone = SplinePath.from_bsplines([spline])[0]
+        np.testing.assert_allclose(path.coefficients, alone.coefficients, rtol=1e-12, atol=1e-12)
+        np.testing.assert_array_equal(path.breaks, alone.breaks)
+        np.testing.assert_allclose(path.s_table, alone.s_table, rtol=1e-12, atol=1e-14)
+        np.testing.assert_allclose(path.v_table, alone.v_table, rtol=1e-12, atol=1e-14)
+        assert path.v_table[-1] == spline[3][1] and path.v_table[0] == spline[3][0]
+        assert abs(path.length - alone.length) <= 1e-12 * alone.length
+        s = np.array([0.0, 1.0])
+        points, tangents = path.ends()
+        np.testing.assert_allclose(points, path.point(s), atol=1e-12)
+        np.testing.assert_allclose(tangents, path.tangent(s), rtol=1e-9, atol=1e-9)
+
+
+def test_swept_area_of_a_circle_of_arcs_is_its_area_and_changes_sign_backwards():
+    """½∮(x dy − y dx) on four rational quarter arcs about (3, -2): π r², whatever the origin; a
+    chain of the arcs reversed (joined as flipped spans) gives −π r²."""
+    r, centre, w = 1.5, np.array([3.0, -2.0]), np.sqrt(0.5)
+    arcs = []
+    for quarter in range(4):
+        a = quarter * np.pi / 2
+        corners = np.array([[np.cos(a), np.sin(a)], [np.cos(a) - np.sin(a), np.sin(a) + np.cos(a)],
+                            [np.cos(a + np.pi / 2), np.sin(a + np.pi / 2)]])
+        arcs.append(BSplineCurve([0, 0, 0, 1, 1, 1], centre + r * corners, 2, [1, w, 1]))
+    assert sum(a.swept_area() for a in arcs) == pytest.approx(np.pi * r**2, rel=1e-9)
+    backwards = CurveChain([a.reversed() for a in arcs[::-1]])
+    assert backwards.path.swept_area == pytest.approx(-np.pi * r**2, rel=1e-9)
+    assert backwards.swept_area() == pytest.approx(-np.pi * r**2, rel=1e-9)
+    assert backwards.path.reversed().swept_area == pytest.approx(np.pi * r**2, rel=1e-9)

@@ -41,8 +41,8 @@ def _edge_spline(edge) -> tuple:
     if spline.IsPeriodic():
         spline.SetNotPeriodic()
     n = spline.NbPoles()
-    poles = np.array([[spline.Pole(i).X(), spline.Pole(i).Y(), spline.Pole(i).Z()] for i in range(1, n + 1)])
-    weights = np.array([spline.Weight(i) for i in range(1, n + 1)])
+    poles = np.array([spline.Pole(i).Coord() for i in range(1, n + 1)])
+    weights = np.array([spline.Weight(i) for i in range(1, n + 1)]) if spline.IsRational() else np.ones(n)
     sequence = spline.KnotSequence()
     knots = np.array([sequence.Value(i) for i in range(sequence.Lower(), sequence.Upper() + 1)])
     return knots, poles, weights, spline.Degree(), (spline.FirstParameter(), spline.LastParameter()), curve, first, last

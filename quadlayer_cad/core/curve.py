@@ -83,6 +83,15 @@ class Curve(ABC):
         s = np.array([0.0, 1.0])
         return self.point(s), self.tangent(s)
 
+    def swept_area(self) -> float:
+        """½∫(x dy − y dx) along the curve: a closed loop of curves encloses the sum of theirs
+        (> 0 when it runs counter-clockwise). Exact on the path where there is one, else the
+        polyline's."""
+        if self.path is not None:
+            return self.path.swept_area
+        p = self.polyline()
+        return 0.5 * float(np.sum(p[:-1, 0] * p[1:, 1] - p[1:, 0] * p[:-1, 1]))
+
     @property
     def closed(self) -> bool:
         ends = self.ends()[0]
@@ -257,6 +266,9 @@ class ReversedCurve(Curve):
         points, tangents = self.curve.ends()
         return points[::-1], -tangents[::-1]
 
+    def swept_area(self) -> float:
+        return -self.curve.swept_area()
+
     def point_and_tangent(self, s):
         points, tangents = self.curve.point_and_tangent(1.0 - _as_parameters(s))
         return points, -tangents
@@ -305,8 +317,10 @@ class CurveChain(Curve):
                     f"the chain is open between curves {k} and {k + 1}: their ends are {gap:.3g} apart; "
                     "expected curves joined end to end"
                 )
-        if all(c.path is not None for c in self.curves):
-            self.path = SplinePath.join([c.path for c in self.curves])
+        # a reversed member joins as its curve's path flipped: no reversed path is made for it
+        own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
+        if all(c.path is not None for c, _ in own):
+            self.path = SplinePath.join([c.path for c, _ in own], [flipped for _, flipped in own])
 
     def member(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Member index (n,) int64 and member parameter (n,) for chain parameters s (n,)."""
@@ -339,6 +353,9 @@ class CurveChain(Curve):
 
     def native_parameter(self, s):
         return self._each_member(s, lambda j, t: self.curves[j].native_parameter(t))
+
+    def swept_area(self) -> float:
+        return float(sum(c.swept_area() for c in self.curves))
 
     def curvature(self, s):
         if self.path is not None:

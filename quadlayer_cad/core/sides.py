@@ -30,11 +30,8 @@ def _turning_degrees(curves: list[Curve]) -> np.ndarray:
 
 
 def loop_is_counter_clockwise(curves: list[Curve]) -> bool:
-    """Whether the closed loop of curves (in order) runs counter-clockwise."""
-    s = np.linspace(0.0, 1.0, 33)
-    ring = np.concatenate([c.point(s)[:-1] for c in curves])
-    area = 0.5 * np.sum(ring[:, 0] * np.roll(ring[:, 1], -1) - np.roll(ring[:, 0], -1) * ring[:, 1])
-    return bool(area > 0)
+    """Whether the closed loop of curves (in order) runs counter-clockwise (encloses a positive area)."""
+    return sum(c.swept_area() for c in curves) > 0
 
 
 def find_ends(curves: list[Curve]) -> tuple[int, int]:

@@ -60,6 +60,15 @@ def _power_from_bezier(degree: int) -> np.ndarray:
     return matrix
 
 
+def _bezier_power(segments: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    """Power coefficients (k + 1, m, 3), highest power first, in powers of (v - span start), of m
+    Bézier spans: control points segments (m, k + 1, 3) over parameter widths (m,)."""
+    k = segments.shape[1] - 1
+    power = np.matmul(_power_from_bezier(k), segments)  # (m, k + 1, 3), in t in [0, 1]
+    scale = widths[:, None] ** -np.arange(k, -1, -1.0)[None, :]  # (m, k + 1)
+    return (power * scale[:, :, None]).transpose(1, 0, 2)
+
+
 def _bezier_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray | None:
     """Power coefficients (k + 1, m, 3) of a B-spline in Bézier form (ends clamped, every inner
     knot of multiplicity k, trimmed at its knots): control points k i ... k i + k form span i.
@@ -75,13 +84,15 @@ def _bezier_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) ->
         return None
     if not (knots[0] == knots[k] == breaks[0] and knots[-1] == knots[-k - 1] == breaks[-1]):
         return None
-    if m == 1:  # one span (a line, an arc as OCC converts it): no gathering
-        segments = homogeneous[None]
-    else:
-        segments = homogeneous[np.arange(m)[:, None] * k + np.arange(k + 1)[None, :]]  # (m, k + 1, 3)
-    power = np.matmul(_power_from_bezier(k), segments)  # (m, k + 1, 3), highest power first
-    scale = (breaks[1:] - breaks[:-1])[:, None] ** -np.arange(k, -1, -1.0)[None, :]  # (m, k + 1)
-    return (power * scale[:, :, None]).transpose(1, 0, 2)
+    segments = homogeneous[np.arange(m)[:, None] * k + np.arange(k + 1)[None, :]]  # (m, k + 1, 3)
+    return _bezier_power(segments, breaks[1:] - breaks[:-1])
+
+
+def _is_one_bezier_span(knots, homogeneous, degree: int, v_range: tuple[float, float]) -> bool:
+    """Whether a B-spline is one Bézier span on exactly v_range (a line or an arc as OCC converts it)."""
+    k = degree
+    return (len(knots) == 2 * k + 2 and len(homogeneous) == k + 1
+            and knots[0] == knots[k] == v_range[0] < v_range[1] == knots[k + 1] == knots[-1])
 
 
 def _span_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray:
@@ -99,16 +110,20 @@ class SplinePath:
     breaks (m + 1,) ascending; coefficients (k + 1, m, 3): the polynomial of
     (wX, wY, w) on span i in powers of (v - breaks[i]), highest power first;
     s_table (p,) from 0 to 1 and v_table (p,) from breaks[0] to breaks[-1]: the
-    arc-length map; length: the arc length.
+    arc-length map; length: the arc length; swept_area: ½∫(x dy − y dx) along
+    the path (a closed loop of paths encloses the sum of theirs, > 0 counter-clockwise).
     """
 
-    def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, s_table: np.ndarray, v_table: np.ndarray, length: float):
+    def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, s_table: np.ndarray, v_table: np.ndarray,
+                 length: float, swept_area: float):
         self.breaks = np.ascontiguousarray(breaks, dtype=float)
         self.coefficients = np.ascontiguousarray(coefficients, dtype=float)  # else PPoly copies it every call
         self._polynomial: PPoly | None = None  # the evaluator of (wX, wY, w), made when first asked for
         self.s_table = s_table
         self.v_table = v_table
         self.length = length
+        self.swept_area = swept_area
+        self._ends: tuple[np.ndarray, np.ndarray] | None = None
         self._slope = (v_table[1:] - v_table[:-1]) / (s_table[1:] - s_table[:-1])
 
     @property
@@ -122,13 +137,21 @@ class SplinePath:
 
     @classmethod
     def from_bsplines(cls, splines: list[tuple]) -> list["SplinePath"]:
-        """Paths of several B-splines (knots, homogeneous (n, 3), degree, v_range), measured together:
-        one arc-length integration for all of them (the edges of a face)."""
-        pieces = [_spans(*spline) for spline in splines]
-        rational = [bool(np.ptp(spline[1][:, 2]) > 0) for spline in splines]
-        linear = [spline[2] == 1 and not r for spline, r in zip(splines, rational)]
+        """Paths of several B-splines (knots, homogeneous (n, 3), degree, v_range), converted and
+        measured together (the edges of a face): one-span Bézier edges of a degree in one matrix
+        product, one arc-length integration for all, all their ends at once."""
+        pieces = _all_spans(splines)
+        weights = [spline[1][:, 2] for spline in splines]
+        starts = np.cumsum([0] + [len(w) for w in weights[:-1]])
+        joined = np.concatenate(weights)
+        rational = np.maximum.reduceat(joined, starts) > np.minimum.reduceat(joined, starts)
+        linear = (np.array([spline[2] for spline in splines]) == 1) & ~rational
         tables = _arc_length_tables(pieces, linear, rational)
-        return [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, tables)]
+        paths = [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, tables)]
+        points, tangents = _ends(pieces, [p._slope[[0, -1]] for p in paths])
+        for p, point, tangent in zip(paths, points, tangents):
+            p._ends = (point, tangent)
+        return paths
 
     def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
@@ -144,33 +167,13 @@ class SplinePath:
             out.append(values)
         return out
 
-    def _right_ends(self, spans: slice = slice(None)) -> list[np.ndarray]:
-        """Taylor coefficients of (wX, wY, w) about the right end of each span (of ``spans``), from
-        that span's own polynomial (its left limit there): a list of k + 1 arrays (m, 3), the j-th
-        derivative over j! for j = 0 .. k."""
-        c = self.coefficients[:, spans]
-        h = np.diff(self.breaks)[spans, None]
-        values = [c[0]] + [np.zeros_like(c[0]) for _ in range(self.degree)]
-        for row in c[1:]:  # Horner with all derivatives (the j-th comes out divided by j!)
-            for j in range(self.degree, 0, -1):
-                values[j] = values[j] * h + values[j - 1]
-            values[0] = values[0] * h + row
-        return values
-
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
         """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1, from the end spans'
         coefficients alone (no evaluator is made); computed once."""
-        cached = self.__dict__.get("_ends")
-        if cached is None:
-            c = self.coefficients
-            end = self._right_ends(slice(-1, None))
-            homogeneous = np.concatenate([c[-1, :1], end[0]])  # (2, 3): at the start, at the end
-            derivative = np.concatenate([c[-2, :1], end[1]])
-            w = homogeneous[:, 2:]
-            points = homogeneous[:, :2] / w
-            tangents = (derivative[:, :2] - points * derivative[:, 2:]) / w * self._slope[[0, -1], None]
-            cached = self.__dict__["_ends"] = (points, tangents)
-        return cached
+        if self._ends is None:
+            points, tangents = _ends([(self.breaks, self.coefficients)], [self._slope[[0, -1]]])
+            self._ends = (points[0], tangents[0])
+        return self._ends
 
     def derivatives_at(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """C(v) and its derivatives dC/dv, d²C/dv² up to ``order`` (≤ 2): a list of (n, 2) arrays."""
@@ -226,34 +229,106 @@ class SplinePath:
 
     def reversed(self) -> "SplinePath":
         """The same curve run backwards, in the parameter v' = -v."""
-        k = self.degree
-        taylor = self._right_ends()  # in powers of (v - right end) = -(v' - new left end)
-        coefficients = np.stack([taylor[j] * (-1.0) ** j for j in range(k, -1, -1)])[:, ::-1, :]
-        return SplinePath(-self.breaks[::-1], coefficients, 1.0 - self.s_table[::-1], -self.v_table[::-1], self.length)
+        return SplinePath.join([self], [True])
 
     @staticmethod
-    def join(paths: list["SplinePath"]) -> "SplinePath":
-        """Paths end to end as one, arc length shared out by their lengths; v runs on without gaps."""
+    def join(paths: list["SplinePath"], flipped: list[bool] | None = None) -> "SplinePath":
+        """Paths end to end as one, arc length shared out by their lengths; v runs on without gaps.
+        ``flipped[j]``: path j runs backwards in the join (all flipped spans turned in one go)."""
+        flipped = [False] * len(paths) if flipped is None else list(flipped)
+        pieces = [(p.breaks, p.coefficients) for p in paths]
+        tables = [(p.s_table, p.v_table) for p in paths]
+        turned = [j for j, f in enumerate(flipped) if f]
+        if turned:
+            breaks, coefficients, _ = _end_to_end([pieces[j] for j in turned])
+            backwards = _backwards_spans(coefficients, np.diff(breaks))
+            first = np.concatenate([[0], np.cumsum([len(paths[j].breaks) - 1 for j in turned])])
+            for n, j in enumerate(turned):
+                pieces[j] = (-paths[j].breaks[::-1], backwards[:, first[n]:first[n + 1]][:, ::-1])
+                tables[j] = (1.0 - paths[j].s_table[::-1], -paths[j].v_table[::-1])
+        if len(paths) == 1:
+            (breaks, coefficients), (s, v) = pieces[0], tables[0]
+            return SplinePath(breaks, coefficients, s, v, paths[0].length, -paths[0].swept_area if flipped[0] else paths[0].swept_area)
         lengths = np.array([p.length for p in paths])
         bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / lengths.sum()
-        breaks, coefficients, shifts = _end_to_end([(p.breaks, p.coefficients) for p in paths])
+        breaks, coefficients, shifts = _end_to_end(pieces)
         s_table, v_table = [], []
-        for j, (p, shift) in enumerate(zip(paths, shifts)):
+        for j, ((s, v), shift) in enumerate(zip(tables, shifts)):
             first = 1 if j else 0  # a junction is already the last entry of the path before
-            s_table.append((bounds[j] + p.s_table * (bounds[j + 1] - bounds[j]))[first:])
-            v_table.append(p.v_table[first:] + shift)
+            s_table.append((bounds[j] + s * (bounds[j + 1] - bounds[j]))[first:])
+            v_table.append(v[first:] + shift)
         s = np.concatenate(s_table)
         v = np.concatenate(v_table)
         keep = np.concatenate([[True], np.diff(s) > 0])
         s, v = s[keep], v[keep]
         s[-1] = 1.0
-        return SplinePath(breaks, coefficients, s, v, float(lengths.sum()))
+        area = sum(-p.swept_area if f else p.swept_area for p, f in zip(paths, flipped))
+        return SplinePath(breaks, coefficients, s, v, float(lengths.sum()), float(area))
+
+
+def _taylor_at_right_ends(coefficients: np.ndarray, widths: np.ndarray) -> list[np.ndarray]:
+    """Taylor coefficients of (wX, wY, w) about the right end of each span, from that span's own
+    polynomial (its left limit there): coefficients (k + 1, m, 3), span widths (m,) -> a list of
+    k + 1 arrays (m, 3), the j-th derivative over j! for j = 0 .. k."""
+    degree = coefficients.shape[0] - 1
+    h = widths[:, None]
+    values = [coefficients[0]] + [np.zeros_like(coefficients[0]) for _ in range(degree)]
+    for row in coefficients[1:]:  # Horner with all derivatives (the j-th comes out divided by j!)
+        for j in range(degree, 0, -1):
+            values[j] = values[j] * h + values[j - 1]
+        values[0] = values[0] * h + row
+    return values
+
+
+def _backwards_spans(coefficients: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    """Coefficients (k + 1, m, 3) of each span run backwards in v' = -v, in powers of (v' - its new
+    start, -right end), spans in their original order."""
+    taylor = _taylor_at_right_ends(coefficients, widths)  # powers of (v - right end) = -(v' - new start)
+    degree = coefficients.shape[0] - 1
+    return np.stack([taylor[j] * (-1.0) ** j for j in range(degree, -1, -1)])
+
+
+def _ends(pieces: list[tuple[np.ndarray, np.ndarray]], slopes: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Points (p, 2, 2) and tangents dC/ds (p, 2, 2) at both ends of p paths (breaks, coefficients),
+    from their end spans alone; slopes[j] (2,): dv/ds of path j at s = 0 and s = 1."""
+    breaks, coefficients, _ = _end_to_end(pieces)
+    spans = np.cumsum([len(b) - 1 for b, _ in pieces])
+    last = spans - 1
+    start = np.concatenate([[0], spans[:-1]])
+    end = _taylor_at_right_ends(coefficients[:, last], (breaks[last + 1] - breaks[last]))
+    homogeneous = np.stack([coefficients[-1, start], end[0]], axis=1)  # (p, 2, 3): at the start, at the end
+    derivative = np.stack([coefficients[-2, start], end[1]], axis=1)  # degree >= 1
+    w = homogeneous[:, :, 2:]
+    points = homogeneous[:, :, :2] / w
+    tangents = (derivative[:, :, :2] - points * derivative[:, :, 2:]) / w * np.array(slopes)[:, :, None]
+    return points, tangents
+
+
+def _all_spans(splines: list[tuple]) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Breaks (m + 1,) and power coefficients (k + 1, m, 3) of each B-spline (knots, homogeneous
+    (n, 3), degree, v_range): the one-span Bézier ones of each degree in one matrix product."""
+    if any(np.any(spline[1][:, 2] <= 0) for spline in splines):
+        raise GeometryError("B-spline weights must be positive")
+    out: list = [None] * len(splines)
+    one_span: dict[int, list[int]] = {}
+    for j, spline in enumerate(splines):
+        if _is_one_bezier_span(*spline):
+            one_span.setdefault(spline[2], []).append(j)
+        else:
+            out[j] = _spans(*spline)
+    for indices in one_span.values():
+        segments = np.stack([splines[j][1] for j in indices])  # (e, k + 1, 3)
+        ranges = np.array([splines[j][3] for j in indices], dtype=float)  # (e, 2)
+        coefficients = _bezier_power(segments, ranges[:, 1] - ranges[:, 0])  # (k + 1, e, 3)
+        for n, j in enumerate(indices):
+            out[j] = (ranges[n], coefficients[:, n:n + 1])
+    if not all(np.all(np.isfinite(c)) for _, c in out):
+        raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
+    return out
 
 
 def _spans(knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
     """Breaks (m + 1,) and power coefficients (k + 1, m, 3) of a B-spline on v_range."""
-    if np.any(homogeneous[:, 2] <= 0):
-        raise GeometryError("B-spline weights must be positive")
     v0, v1 = v_range
     inner = knots[(knots > v0) & (knots < v1)]
     breaks = np.concatenate([[v0], inner, [v1]])
@@ -262,8 +337,6 @@ def _spans(knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tup
     coefficients = _bezier_coefficients(knots, homogeneous, degree, breaks)
     if coefficients is None:
         coefficients = _span_coefficients(knots, homogeneous, degree, breaks)
-    if not np.all(np.isfinite(coefficients)):
-        raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
     return breaks, coefficients
 
 
@@ -285,7 +358,8 @@ def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray
 
 
 def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list[bool], rational: list[bool]) -> list[tuple]:
-    """(s_table, v_table, length) of each of several (breaks, coefficients), integrated in one go.
+    """(s_table, v_table, length, swept_area) of each of several (breaks, coefficients), integrated
+    in one go.
 
     A polyline (``linear``) gets the exact table at its breaks; any other curve a few
     Gauss-Legendre pieces per span: 16 a span (64 for a ``rational`` one), fewer for a
@@ -298,25 +372,35 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list
     count = np.repeat(per_span, spans)  # pieces in each span, all spans end to end
     span = np.repeat(np.arange(len(count)), count)
     fraction = (np.arange(len(span)) - np.repeat(np.cumsum(count) - count, count)) / count[span]
-    a = breaks[span] + fraction * np.diff(breaks)[span]  # piece starts
+    own_starts = np.concatenate([own[:-1] for own, _ in pieces])  # span starts in each curve's own parameter
+    own_widths = np.concatenate([own[1:] - own[:-1] for own, _ in pieces])
+    first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve; (c + 1,)
+    a_own = own_starts[span] + fraction * own_widths[span]  # piece starts, own parameter (exact at span starts)
+    a = a_own + shifts[np.repeat(np.arange(len(pieces)), np.diff(first))]  # ... and in the joined one
     b = np.concatenate([a[1:], breaks[-1:]])
     nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * _GAUSS_X[None, :]
-    joined = SplinePath(breaks, coefficients, np.array([0.0, 1.0]), breaks[[0, -1]], 1.0)
+    joined = SplinePath(breaks, coefficients, np.array([0.0, 1.0]), breaks[[0, -1]], 1.0, 0.0)  # for evaluation only
     speed = np.empty(nodes.size)
+    sweep = np.empty(nodes.size)  # x dy/dv - y dx/dv
     flat = nodes.ravel()
     for start in range(0, len(flat), _CHUNK):  # in chunks: the temporaries of a long spline stay small
-        d1 = joined.derivatives_at(flat[start:start + _CHUNK], 1)[1]
+        c, d1 = joined.derivatives_at(flat[start:start + _CHUNK], 1)
         speed[start:start + _CHUNK] = norms(d1)
-    arc = np.concatenate([[0.0], np.cumsum(0.5 * (b - a) * (speed.reshape(nodes.shape) @ _GAUSS_W))])
-    first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve
-    tables = []
-    for j, (own_breaks, _) in enumerate(pieces):
-        v = np.append(a[first[j]:first[j + 1]] - shifts[j], own_breaks[-1])
-        along = arc[first[j]:first[j + 1] + 1] - arc[first[j]]
-        length = float(along[-1])
-        if not length > 0:
-            raise GeometryError("a B-spline edge has zero length")
-        s_table = along / length
-        keep = np.concatenate([[True], np.diff(s_table) > 1e-15])
-        tables.append((s_table[keep], v[keep], length))
-    return tables
+        sweep[start:start + _CHUNK] = c[:, 0] * d1[:, 1] - c[:, 1] * d1[:, 0]
+    half_width = 0.5 * (b - a)
+    arc = np.concatenate([[0.0], np.cumsum(half_width * (speed.reshape(nodes.shape) @ _GAUSS_W))])
+    swept = np.concatenate([[0.0], np.cumsum(0.5 * half_width * (sweep.reshape(nodes.shape) @ _GAUSS_W))])
+    lengths = arc[first[1:]] - arc[first[:-1]]
+    if not np.all(lengths > 0):
+        raise GeometryError("a B-spline edge has zero length")
+    # each curve's table: its piece starts, then its end (the next curve's first piece starts there too)
+    owner = np.repeat(np.arange(len(pieces)), np.diff(first) + 1)
+    own_ends = np.array([own[-1] for own, _ in pieces])
+    v = np.insert(a_own, first[1:], own_ends)
+    along = np.insert(arc[:-1], first[1:], arc[first[1:]]) - arc[first[:-1]][owner]
+    s = along / lengths[owner]
+    keep = np.concatenate([[True], (np.diff(s) > 1e-15) | (owner[1:] != owner[:-1])])
+    cuts = np.cumsum(np.bincount(owner[keep], minlength=len(pieces)))[:-1]
+    areas = swept[first[1:]] - swept[first[:-1]]
+    return [(s_j, v_j, float(length), float(area))
+            for s_j, v_j, length, area in zip(np.split(s[keep], cuts), np.split(v[keep], cuts), lengths, areas)]
