@@ -80,9 +80,10 @@ def column_widths(gamma1: Curve, gamma2: Curve, columns: Columns) -> np.ndarray:
 
 
 def gamma1_is_left(gamma1: Curve, gamma2: Curve) -> bool:
-    """Whether Γ1 lies to the left of the direction Π1 -> Π2 (the polygon Γ1, Π2, Γ2⁻¹, Π1 is clockwise)."""
-    s = np.linspace(0.0, 1.0, 65)
-    ring = np.concatenate([gamma1.point(s), gamma2.point(s)[::-1]])
-    area = 0.5 * np.sum(ring[:, 0] * np.roll(ring[:, 1], -1) - np.roll(ring[:, 0], -1) * ring[:, 1])
-    return bool(area < 0)
+    """Whether Γ1 lies to the left of the direction Π1 -> Π2 (the loop Γ1, Π2, Γ2⁻¹, Π1 is clockwise).
 
+    The loop's area is the sum of its pieces' swept areas ½∫(x dy − y dx), Π1 and Π2 taken as
+    the straight segments between the corners."""
+    (a1, b1), (a2, b2) = gamma1.ends()[0], gamma2.ends()[0]
+    segments = 0.5 * ((b1[0] * b2[1] - b2[0] * b1[1]) + (a2[0] * a1[1] - a1[0] * a2[1]))  # Π2: b1 -> b2, Π1: a2 -> a1
+    return bool(gamma1.swept_area() - gamma2.swept_area() + segments < 0)

@@ -36,7 +36,6 @@ __all__ = ["SplinePath"]
 _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
 _RATIONAL_PIECES_PER_SPAN = 64  #: ... and for rational ones (a wide arc in one span: speed varies by 3x)
 _TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of many spans (at least 1 a span)
-_CHUNK = 65536  #: Gauss points evaluated at a time when measuring
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)  #: exact to degree 5 on each piece
 
 
@@ -125,6 +124,8 @@ class SplinePath:
         self.swept_area = swept_area
         self._ends: tuple[np.ndarray, np.ndarray] | None = None
         self._slope = (v_table[1:] - v_table[:-1]) / (s_table[1:] - s_table[:-1])
+        self._intercept = v_table[:-1] - self._slope * s_table[:-1]  # piece i: v = intercept + slope s
+        self._inner_s = s_table[1:-1]
 
     @property
     def degree(self) -> int:
@@ -190,10 +191,10 @@ class SplinePath:
 
     def _locate(self, s) -> tuple[np.ndarray, np.ndarray]:
         """Own parameter v (n,) and dv/ds (n,) at arc-length parameters s (n,)."""
-        s = _clamp(np.atleast_1d(np.asarray(s, dtype=float)), 0.0, 1.0)
-        k = np.minimum(np.searchsorted(self.s_table, s, side="right") - 1, len(self._slope) - 1)
+        s = _clamp(np.asarray(s, dtype=float).reshape(-1), 0.0, 1.0)
+        k = np.searchsorted(self._inner_s, s, side="right")  # the table piece, 0 .. p - 2
         slope = self._slope[k]
-        return self.v_table[k] + slope * (s - self.s_table[k]), slope  # within the ends to rounding
+        return self._intercept[k] + slope * s, slope  # within the ends to rounding
 
     def parameter(self, s) -> np.ndarray:
         """The path's own parameter v (n,) at arc-length parameters s (n,)."""
@@ -365,31 +366,20 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list
     Gauss-Legendre pieces per span: 16 a span (64 for a ``rational`` one), fewer for a
     curve of over 512 spans (about 8192 pieces for it then, at least one a span).
     """
-    breaks, coefficients, shifts = _end_to_end(pieces)
+    _, coefficients, _ = _end_to_end(pieces)
     spans = np.array([len(b) - 1 for b, _ in pieces])
     most = np.where(rational, _RATIONAL_PIECES_PER_SPAN, _PIECES_PER_SPAN)
     per_span = np.where(linear, 1, np.clip(_TABLE_PIECES // np.maximum(spans, 1), 1, most))
-    count = np.repeat(per_span, spans)  # pieces in each span, all spans end to end
+    count = np.repeat(per_span, spans)  # pieces in each span, all spans end to end (s,)
     span = np.repeat(np.arange(len(count)), count)
     fraction = (np.arange(len(span)) - np.repeat(np.cumsum(count) - count, count)) / count[span]
     own_starts = np.concatenate([own[:-1] for own, _ in pieces])  # span starts in each curve's own parameter
     own_widths = np.concatenate([own[1:] - own[:-1] for own, _ in pieces])
     first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve; (c + 1,)
     a_own = own_starts[span] + fraction * own_widths[span]  # piece starts, own parameter (exact at span starts)
-    a = a_own + shifts[np.repeat(np.arange(len(pieces)), np.diff(first))]  # ... and in the joined one
-    b = np.concatenate([a[1:], breaks[-1:]])
-    nodes = 0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * _GAUSS_X[None, :]
-    joined = SplinePath(breaks, coefficients, np.array([0.0, 1.0]), breaks[[0, -1]], 1.0, 0.0)  # for evaluation only
-    speed = np.empty(nodes.size)
-    sweep = np.empty(nodes.size)  # x dy/dv - y dx/dv
-    flat = nodes.ravel()
-    for start in range(0, len(flat), _CHUNK):  # in chunks: the temporaries of a long spline stay small
-        c, d1 = joined.derivatives_at(flat[start:start + _CHUNK], 1)
-        speed[start:start + _CHUNK] = norms(d1)
-        sweep[start:start + _CHUNK] = c[:, 0] * d1[:, 1] - c[:, 1] * d1[:, 0]
-    half_width = 0.5 * (b - a)
-    arc = np.concatenate([[0.0], np.cumsum(half_width * (speed.reshape(nodes.shape) @ _GAUSS_W))])
-    swept = np.concatenate([[0.0], np.cumsum(0.5 * half_width * (sweep.reshape(nodes.shape) @ _GAUSS_W))])
+    piece_length, piece_area = _piece_integrals(coefficients, own_widths, count)
+    arc = np.concatenate([[0.0], np.cumsum(piece_length)])
+    swept = np.concatenate([[0.0], np.cumsum(piece_area)])
     lengths = arc[first[1:]] - arc[first[:-1]]
     if not np.all(lengths > 0):
         raise GeometryError("a B-spline edge has zero length")
@@ -404,3 +394,33 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list
     areas = swept[first[1:]] - swept[first[:-1]]
     return [(s_j, v_j, float(length), float(area))
             for s_j, v_j, length, area in zip(np.split(s[keep], cuts), np.split(v[keep], cuts), lengths, areas)]
+
+
+def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Arc length (P,) and swept area ½∫(x dy − y dx) (P,) of every piece, when span i (of
+    coefficients (k + 1, s, 3), widths (s,)) is cut into count[i] equal pieces, in span order.
+
+    Three Gauss-Legendre points a piece. They sit at the same fractions of every span with the
+    same count, so (wX, wY, w) and its derivative there are one matrix product per count.
+    """
+    k = coefficients.shape[0] - 1
+    powers = np.arange(k, -1, -1.0)  # of row j, in powers of the fraction of the span
+    first = np.concatenate([[0], np.cumsum(count)])
+    length, area = np.empty(first[-1]), np.empty(first[-1])
+    for q in np.unique(count):
+        spans = np.flatnonzero(count == q)
+        h = widths[spans]
+        fraction = ((np.arange(q)[:, None] + 0.5 * (1.0 + _GAUSS_X)[None, :]) / q).ravel()  # (3q,), inside (0, 1)
+        value_basis = fraction[:, None] ** powers  # (3q, k + 1)
+        slope_basis = powers * fraction[:, None] ** np.maximum(powers - 1.0, 0.0)
+        scaled = (coefficients[:, spans] * (h[:, None] ** powers).T[:, :, None]).reshape(k + 1, -1)
+        values = (value_basis @ scaled).reshape(3 * q, len(spans), 3)
+        slopes = (slope_basis @ scaled).reshape(3 * q, len(spans), 3) / h[:, None]
+        w = values[:, :, 2]
+        x, y = values[:, :, 0] / w, values[:, :, 1] / w
+        dx, dy = (slopes[:, :, 0] - x * slopes[:, :, 2]) / w, (slopes[:, :, 1] - y * slopes[:, :, 2]) / w
+        half = 0.5 * h / q  # (g,): half a piece
+        at = first[spans] + np.arange(q)[:, None]  # (q, g): where the pieces go
+        length[at] = half * np.einsum("pns,n->ps", np.sqrt(dx * dx + dy * dy).reshape(q, 3, -1), _GAUSS_W)
+        area[at] = 0.5 * half * np.einsum("pns,n->ps", (x * dy - y * dx).reshape(q, 3, -1), _GAUSS_W)
+    return length, area
