@@ -141,15 +141,22 @@ class SplinePath:
         """Paths of several B-splines (knots, homogeneous (n, 3), degree, v_range), converted and
         measured together (the edges of a face): one-span Bézier edges of a degree in one matrix
         product, one arc-length integration for all, all their ends at once."""
-        pieces = _all_spans(splines)
-        weights = [spline[1][:, 2] for spline in splines]
-        starts = np.cumsum([0] + [len(w) for w in weights[:-1]])
-        joined = np.concatenate(weights)
-        rational = np.maximum.reduceat(joined, starts) > np.minimum.reduceat(joined, starts)
+        weights = np.concatenate([spline[1][:, 2] for spline in splines])
+        if np.any(weights <= 0):
+            raise GeometryError("B-spline weights must be positive")
+        starts = np.cumsum([0] + [len(spline[1]) for spline in splines[:-1]])
+        rational = np.maximum.reduceat(weights, starts) > np.minimum.reduceat(weights, starts)
         linear = (np.array([spline[2] for spline in splines]) == 1) & ~rational
-        tables = _arc_length_tables(pieces, linear, rational)
+        pieces = _all_spans(splines)
+        stacked = _stacked([c for _, c in pieces])  # (k + 1, all spans, 3)
+        if not np.all(np.isfinite(stacked)):
+            raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
+        spans = np.array([len(b) - 1 for b, _ in pieces])
+        widths = np.concatenate([b[1:] - b[:-1] for b, _ in pieces])
+        tables = _arc_length_tables(pieces, stacked, widths, spans, linear, rational)
         paths = [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, tables)]
-        points, tangents = _ends(pieces, [p._slope[[0, -1]] for p in paths])
+        last = np.cumsum(spans) - 1
+        points, tangents = _ends(stacked, widths, last - spans + 1, last, np.array([p._slope[[0, -1]] for p in paths]))
         for p, point, tangent in zip(paths, points, tangents):
             p._ends = (point, tangent)
         return paths
@@ -172,7 +179,9 @@ class SplinePath:
         """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1, from the end spans'
         coefficients alone (no evaluator is made); computed once."""
         if self._ends is None:
-            points, tangents = _ends([(self.breaks, self.coefficients)], [self._slope[[0, -1]]])
+            spans = len(self.breaks) - 1
+            points, tangents = _ends(self.coefficients, np.diff(self.breaks), np.array([0]), np.array([spans - 1]),
+                                     self._slope[[0, -1]][None])
             self._ends = (points[0], tangents[0])
         return self._ends
 
@@ -241,8 +250,8 @@ class SplinePath:
         tables = [(p.s_table, p.v_table) for p in paths]
         turned = [j for j, f in enumerate(flipped) if f]
         if turned:
-            breaks, coefficients, _ = _end_to_end([pieces[j] for j in turned])
-            backwards = _backwards_spans(coefficients, np.diff(breaks))
+            widths = np.concatenate([np.diff(paths[j].breaks) for j in turned])
+            backwards = _backwards_spans(_stacked([paths[j].coefficients for j in turned]), widths)
             first = np.concatenate([[0], np.cumsum([len(paths[j].breaks) - 1 for j in turned])])
             for n, j in enumerate(turned):
                 pieces[j] = (-paths[j].breaks[::-1], backwards[:, first[n]:first[n + 1]][:, ::-1])
@@ -289,27 +298,32 @@ def _backwards_spans(coefficients: np.ndarray, widths: np.ndarray) -> np.ndarray
     return np.stack([taylor[j] * (-1.0) ** j for j in range(degree, -1, -1)])
 
 
-def _ends(pieces: list[tuple[np.ndarray, np.ndarray]], slopes: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """Points (p, 2, 2) and tangents dC/ds (p, 2, 2) at both ends of p paths (breaks, coefficients),
-    from their end spans alone; slopes[j] (2,): dv/ds of path j at s = 0 and s = 1."""
-    breaks, coefficients, _ = _end_to_end(pieces)
-    spans = np.cumsum([len(b) - 1 for b, _ in pieces])
-    last = spans - 1
-    start = np.concatenate([[0], spans[:-1]])
-    end = _taylor_at_right_ends(coefficients[:, last], (breaks[last + 1] - breaks[last]))
-    homogeneous = np.stack([coefficients[-1, start], end[0]], axis=1)  # (p, 2, 3): at the start, at the end
-    derivative = np.stack([coefficients[-2, start], end[1]], axis=1)  # degree >= 1
+def _ends(coefficients: np.ndarray, widths: np.ndarray, first: np.ndarray, last: np.ndarray,
+          slopes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points (p, 2, 2) and tangents dC/ds (p, 2, 2) at both ends of p paths, path j being spans
+    first[j] .. last[j] of coefficients (k + 1, s, 3) with widths (s,); slopes (p, 2): dv/ds of
+    each at s = 0 and s = 1. From the end spans alone."""
+    end = _taylor_at_right_ends(coefficients[:, last], widths[last])
+    homogeneous = np.stack([coefficients[-1, first], end[0]], axis=1)  # (p, 2, 3): at the start, at the end
+    derivative = np.stack([coefficients[-2, first], end[1]], axis=1)  # degree >= 1
     w = homogeneous[:, :, 2:]
     points = homogeneous[:, :, :2] / w
-    tangents = (derivative[:, :, :2] - points * derivative[:, :, 2:]) / w * np.array(slopes)[:, :, None]
+    tangents = (derivative[:, :, :2] - points * derivative[:, :, 2:]) / w * slopes[:, :, None]
     return points, tangents
+
+
+def _stacked(coefficients: list[np.ndarray]) -> np.ndarray:
+    """Span coefficients (k_j + 1, m_j, 3) of several paths side by side, (k + 1, Σ m_j, 3), the lower
+    degrees padded with leading zeros (a polynomial of degree k_j is one of degree k)."""
+    degree = max(c.shape[0] for c in coefficients) - 1
+    if all(c.shape[0] == degree + 1 for c in coefficients):
+        return np.concatenate(coefficients, axis=1)
+    return np.concatenate([np.concatenate([np.zeros((degree + 1 - c.shape[0],) + c.shape[1:]), c]) for c in coefficients], axis=1)
 
 
 def _all_spans(splines: list[tuple]) -> list[tuple[np.ndarray, np.ndarray]]:
     """Breaks (m + 1,) and power coefficients (k + 1, m, 3) of each B-spline (knots, homogeneous
     (n, 3), degree, v_range): the one-span Bézier ones of each degree in one matrix product."""
-    if any(np.any(spline[1][:, 2] <= 0) for spline in splines):
-        raise GeometryError("B-spline weights must be positive")
     out: list = [None] * len(splines)
     one_span: dict[int, list[int]] = {}
     for j, spline in enumerate(splines):
@@ -323,8 +337,6 @@ def _all_spans(splines: list[tuple]) -> list[tuple[np.ndarray, np.ndarray]]:
         coefficients = _bezier_power(segments, ranges[:, 1] - ranges[:, 0])  # (k + 1, e, 3)
         for n, j in enumerate(indices):
             out[j] = (ranges[n], coefficients[:, n:n + 1])
-    if not all(np.all(np.isfinite(c)) for _, c in out):
-        raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
     return out
 
 
@@ -345,39 +357,32 @@ def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray
     """Several (breaks, coefficients) as one piecewise polynomial whose parameter runs on from one
     to the next: its breaks, its coefficients (padded to the highest degree) and the shift (p,)
     added to each one's own parameter."""
-    degree = max(c.shape[0] for _, c in pieces) - 1
-    spans = np.array([len(b) - 1 for b, _ in pieces])
     starts = np.array([b[0] for b, _ in pieces])
     widths = np.array([b[-1] for b, _ in pieces]) - starts
     shifts = np.concatenate([[0.0], np.cumsum(widths)[:-1]]) - starts
     breaks = np.concatenate([[0.0]] + [b[1:] + shift for (b, _), shift in zip(pieces, shifts)])
-    coefficients = np.zeros((degree + 1, int(spans.sum()), 3))
-    first = np.concatenate([[0], np.cumsum(spans)])
-    for j, (_, c) in enumerate(pieces):
-        coefficients[degree + 1 - c.shape[0]:, first[j]:first[j + 1]] = c
-    return breaks, coefficients, shifts
+    return breaks, _stacked([c for _, c in pieces]), shifts
 
 
-def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], linear: list[bool], rational: list[bool]) -> list[tuple]:
+def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients: np.ndarray, widths: np.ndarray,
+                       spans: np.ndarray, linear: np.ndarray, rational: np.ndarray) -> list[tuple]:
     """(s_table, v_table, length, swept_area) of each of several (breaks, coefficients), integrated
-    in one go.
+    in one go; coefficients (k + 1, s, 3) and widths (s,) of all their spans side by side
+    (:func:`_stacked`), spans (c,): how many each has.
 
     A polyline (``linear``) gets the exact table at its breaks; any other curve a few
     Gauss-Legendre pieces per span: 16 a span (64 for a ``rational`` one), fewer for a
     curve of over 512 spans (about 8192 pieces for it then, at least one a span).
     """
-    _, coefficients, _ = _end_to_end(pieces)
-    spans = np.array([len(b) - 1 for b, _ in pieces])
     most = np.where(rational, _RATIONAL_PIECES_PER_SPAN, _PIECES_PER_SPAN)
     per_span = np.where(linear, 1, np.clip(_TABLE_PIECES // np.maximum(spans, 1), 1, most))
     count = np.repeat(per_span, spans)  # pieces in each span, all spans end to end (s,)
     span = np.repeat(np.arange(len(count)), count)
     fraction = (np.arange(len(span)) - np.repeat(np.cumsum(count) - count, count)) / count[span]
     own_starts = np.concatenate([own[:-1] for own, _ in pieces])  # span starts in each curve's own parameter
-    own_widths = np.concatenate([own[1:] - own[:-1] for own, _ in pieces])
     first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve; (c + 1,)
-    a_own = own_starts[span] + fraction * own_widths[span]  # piece starts, own parameter (exact at span starts)
-    piece_length, piece_area = _piece_integrals(coefficients, own_widths, count)
+    a_own = own_starts[span] + fraction * widths[span]  # piece starts, own parameter (exact at span starts)
+    piece_length, piece_area = _piece_integrals(coefficients, widths, count)
     arc = np.concatenate([[0.0], np.cumsum(piece_length)])
     swept = np.concatenate([[0.0], np.cumsum(piece_area)])
     lengths = arc[first[1:]] - arc[first[:-1]]
