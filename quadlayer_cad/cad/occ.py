@@ -24,19 +24,28 @@ _PLANE_TOLERANCE = 1e-9
 
 def _edge_spline(edge) -> tuple:
     """The exact rational B-spline of a TopoDS_Edge: (knots, poles (n, 3), weights (n,), degree,
-    spline range, the edge's own curve, its first and last parameter)."""
+    spline range, the edge's own curve, its first and last parameter, its tie-back or None).
+
+    A line is read off its two ends (what GeomConvert would give: degree 1, the edge's own
+    parameter, tie-back ("same",)); a circle arc in a plane parallel to XY gets the tie-back
+    ("circle", centre, x axis, y axis); anything else None (found when first needed)."""
     from OCP.BRep import BRep_Tool
     from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
     from OCP.Geom import Geom_TrimmedCurve
     from OCP.GeomConvert import GeomConvert
 
     adaptor = BRepAdaptor_Curve(edge)
     first, last = adaptor.FirstParameter(), adaptor.LastParameter()
+    if not last - first > 0:
+        raise GeometryError(f"an edge of the face is degenerate: parameter range [{first}, {last}]")
+    kind = adaptor.GetType()
+    if kind == GeomAbs_Line:
+        poles = np.array([adaptor.Value(first).Coord(), adaptor.Value(last).Coord()])
+        return np.array([first, first, last, last]), poles, np.ones(2), 1, (first, last), None, first, last, ("same",)
     curve = BRep_Tool.Curve_s(edge, first, last)
     if curve is None:
         raise GeometryError("an edge of the face has no 3D curve")
-    if not last - first > 0:
-        raise GeometryError(f"an edge of the face is degenerate: parameter range [{first}, {last}]")
     spline = GeomConvert.CurveToBSplineCurve_s(Geom_TrimmedCurve(curve, first, last))
     if spline.IsPeriodic():
         spline.SetNotPeriodic()
@@ -45,7 +54,9 @@ def _edge_spline(edge) -> tuple:
     weights = np.array([spline.Weight(i) for i in range(1, n + 1)]) if spline.IsRational() else np.ones(n)
     sequence = spline.KnotSequence()
     knots = np.array([sequence.Value(i) for i in range(sequence.Lower(), sequence.Upper() + 1)])
-    return knots, poles, weights, spline.Degree(), (spline.FirstParameter(), spline.LastParameter()), curve, first, last
+    circle = _circle_in_xy(adaptor.Circle()) if kind == GeomAbs_Circle else None
+    tie = ("circle",) + circle if circle is not None else None
+    return knots, poles, weights, spline.Degree(), (spline.FirstParameter(), spline.LastParameter()), curve, first, last, tie
 
 
 class OccEdgeCurve(BSplineCurve):
@@ -56,33 +67,23 @@ class OccEdgeCurve(BSplineCurve):
     """
 
     def __init__(self, edge, _converted: tuple | None = None):
-        knots, poles, weights, degree, u_range, curve, first, last, path = _converted or _converted_edges([edge])[0]
+        knots, poles, weights, degree, u_range, curve, first, last, tie, path = _converted or _converted_edges([edge])[0]
         self._geom, self._first, self._last = curve, first, last
         self.z = float(poles[:, 2].mean())
         super().__init__(knots, poles[:, :2], degree, weights, u_range, path=path)
         if self.length <= 1e-12:
             raise GeometryError(f"an edge of the face has zero length ({self.length:.3g})")
-        self._tie_back = None
+        self._tie_back = tie
 
     def _tie(self):
-        """How to get the edge's own parameter, found when first asked: ("same",) when the
-        B-spline's parameter is the edge's (lines: GeomConvert keeps it; anything else is
-        checked at 5 points), ("circle", centre, x axis, y axis) for a circle arc in the XY
-        plane, else ("project",): one OCC projection per point."""
+        """How to get the edge's own parameter: ("same",) when the B-spline's parameter is the
+        edge's (lines; anything else not a circle is checked at 5 points when first asked),
+        ("circle", centre, x axis, y axis) for a circle arc in the XY plane, else ("project",):
+        one OCC projection per point."""
         if self._tie_back is None:
-            from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
-            from OCP.GeomAdaptor import GeomAdaptor_Curve
-
             first, last = self._first, self._last
             same = max(abs(self.u_range[0] - first), abs(self.u_range[1] - last)) <= 1e-12 * max(1.0, abs(last))
-            kind = GeomAdaptor_Curve(self._geom).GetType()
-            circle = _circle_in_xy(self._geom) if kind == GeomAbs_Circle else None
-            if circle is not None:
-                self._tie_back = ("circle",) + circle
-            elif same and (kind == GeomAbs_Line or self._agrees_at_5_points()):
-                self._tie_back = ("same",)
-            else:
-                self._tie_back = ("project",)
+            self._tie_back = ("same",) if same and self._agrees_at_5_points() else ("project",)
         return self._tie_back
 
     def _agrees_at_5_points(self) -> bool:
@@ -112,11 +113,9 @@ class OccEdgeCurve(BSplineCurve):
         return out
 
 
-def _circle_in_xy(geom) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """Centre (2,) and in-plane axes (2,), (2,) of a Geom circle lying in a plane parallel to XY."""
-    from OCP.GeomAdaptor import GeomAdaptor_Curve
-
-    position = GeomAdaptor_Curve(geom).Circle().Position()
+def _circle_in_xy(circle) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Centre (2,) and in-plane axes (2,), (2,) of a gp_Circ lying in a plane parallel to XY, else None."""
+    position = circle.Position()
     x, y, c = position.XDirection(), position.YDirection(), position.Location()
     if abs(x.Z()) > 1e-12 or abs(y.Z()) > 1e-12:
         return None
@@ -203,7 +202,7 @@ def _converted_edges(edges) -> list[tuple]:
         except GeometryError as exc:
             raise GeometryError(f"edge {k} of the outer wire: {exc}") from None
     splines = [(knots, np.column_stack([poles[:, :2] * weights[:, None], weights]), degree, u_range)
-               for knots, poles, weights, degree, u_range, _, _, _ in converted]
+               for knots, poles, weights, degree, u_range, *_ in converted]
     try:
         paths = SplinePath.from_bsplines(splines)
     except GeometryError as exc:
