@@ -39,10 +39,6 @@ _TABLE_PIECES = 8192  #: ... and about this many pieces in all for curves of man
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)  #: exact to degree 5 on each piece
 
 
-def _clamp(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    return np.minimum(np.maximum(x, lo), hi)
-
-
 _POWER_FROM_BEZIER: dict[int, np.ndarray] = {}
 
 
@@ -161,18 +157,16 @@ class SplinePath:
             p._ends = (point, tangent)
         return paths
 
-    def _homogeneous(self, v: np.ndarray, order: int) -> list[np.ndarray]:
-        """(wX, wY, w) at v (n,) and its derivatives up to ``order``: a list of (n, 3) arrays."""
+    def _homogeneous(self, v: np.ndarray, order: int) -> np.ndarray:
+        """(wX, wY, w) at v (n,) and its derivatives up to ``order``: (order + 1, n, 3)."""
         v = np.ascontiguousarray(v, dtype=float)
         if _evaluate is None:  # the public route, for a scipy without PPoly's kernel at the usual place
             if self._polynomial is None:
                 self._polynomial = PPoly(self.coefficients, self.breaks)
-            return [self._polynomial(v, nu=j) for j in range(order + 1)]
-        out = []
+            return np.stack([self._polynomial(v, nu=j) for j in range(order + 1)])
+        out = np.empty((order + 1, len(v), 3))
         for j in range(order + 1):
-            values = np.empty((len(v), 3))
-            _evaluate(self.coefficients, self.breaks, v, j, True, values)
-            out.append(values)
+            _evaluate(self.coefficients, self.breaks, v, j, True, out[j])
         return out
 
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
@@ -200,7 +194,7 @@ class SplinePath:
 
     def _locate(self, s) -> tuple[np.ndarray, np.ndarray]:
         """Own parameter v (n,) and dv/ds (n,) at arc-length parameters s (n,)."""
-        s = _clamp(np.asarray(s, dtype=float).reshape(-1), 0.0, 1.0)
+        s = np.minimum(np.maximum(np.asarray(s, dtype=float).reshape(-1), 0.0), 1.0)
         k = np.searchsorted(self._inner_s, s, side="right")  # the table piece, 0 .. p - 2
         slope = self._slope[k]
         return self._intercept[k] + slope * s, slope  # within the ends to rounding
