@@ -383,16 +383,19 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients
     if not np.all(lengths > 0):
         raise GeometryError("a B-spline edge has zero length")
     # each curve's table: its piece starts, then its end (the next curve's first piece starts there too)
-    owner = np.repeat(np.arange(len(pieces)), np.diff(first) + 1)
-    own_ends = np.array([own[-1] for own, _ in pieces])
-    v = np.insert(a_own, first[1:], own_ends)
-    along = np.insert(arc[:-1], first[1:], arc[first[1:]]) - arc[first[:-1]][owner]
-    s = along / lengths[owner]
-    keep = np.concatenate([[True], (np.diff(s) > 1e-15) | (owner[1:] != owner[:-1])])
-    cuts = np.cumsum(np.bincount(owner[keep], minlength=len(pieces)))[:-1]
+    curves = len(pieces)
+    owner = np.repeat(np.arange(curves), np.diff(first) + 1)  # (P + c,)
+    ends = first[1:] + np.arange(curves)  # where each curve's end entry goes
+    starts = np.arange(first[-1]) + np.repeat(np.arange(curves), np.diff(first))  # ... and each piece's start
+    v, along = np.empty(len(owner)), np.empty(len(owner))
+    v[starts], v[ends] = a_own, [own[-1] for own, _ in pieces]
+    along[starts], along[ends] = arc[:-1], arc[first[1:]]
+    s = (along - arc[first[:-1]][owner]) / lengths[owner]
+    keep = np.concatenate([[True], (s[1:] - s[:-1] > 1e-15) | (owner[1:] != owner[:-1])])
+    bounds = np.concatenate([[0], np.cumsum(np.bincount(owner[keep], minlength=curves))])
+    s, v = s[keep], v[keep]
     areas = swept[first[1:]] - swept[first[:-1]]
-    return [(s_j, v_j, float(length), float(area))
-            for s_j, v_j, length, area in zip(np.split(s[keep], cuts), np.split(v[keep], cuts), lengths, areas)]
+    return [(s[bounds[j]:bounds[j + 1]], v[bounds[j]:bounds[j + 1]], float(lengths[j]), float(areas[j])) for j in range(curves)]
 
 
 def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
