@@ -79,3 +79,30 @@ def test_crossing_check_finds_the_crossing_point():
     bowtie = np.array([[0, 0], [20, 1], [20, 0], [0, 1]], float)
     np.testing.assert_allclose(first_crossing(bowtie), [10, 0.5])
     assert first_crossing(np.array([[0, 0], [20, 0], [20, 1], [0, 1]], float)) is None
+
+
+def test_local_widths_of_a_ring_sector_are_its_radial_width():
+    """Concentric arcs of radii 10 and 11 (half a ring): every sample of either side is 1 from the other."""
+    from quadlayer_cad import BSplineCurve, CurveChain
+    from quadlayer_cad.core.width import local_widths
+
+    def half_ring(r):
+        w = np.sqrt(0.5)
+        quarter = lambda a: BSplineCurve([0, 0, 0, 1, 1, 1], r * np.array([[np.cos(a), np.sin(a)], [np.cos(a) - np.sin(a), np.sin(a) + np.cos(a)], [np.cos(a + np.pi / 2), np.sin(a + np.pi / 2)]]), 2, [1, w, 1])
+        return CurveChain([quarter(0.0), quarter(np.pi / 2)])
+
+    for (grid, width) in local_widths(half_ring(11.0), half_ring(10.0)):
+        assert np.all(np.abs(width - 1.0) < 2e-3), float(np.abs(width - 1.0).max())
+        assert grid[0] == 0.0 and grid[-1] == 1.0
+
+
+def test_local_widths_sample_finer_than_the_narrowest_width():
+    """A strip 40 long that necks down to 0.02: the samples end up closer together than the neck."""
+    from quadlayer_cad.core.width import _FIRST_SAMPLES, local_widths
+
+    x = np.linspace(0.0, 40.0, 801)
+    neck = 0.02 + 0.98 * np.minimum(np.abs(x - 20.0) / 2.0, 1.0)
+    (grid, width), _ = local_widths(PolylineCurve(np.column_stack([x, neck])), PolylineCurve(np.column_stack([x, 0 * x])))
+    assert len(grid) > _FIRST_SAMPLES
+    assert np.diff(grid).max() * 40.0 <= width.min() * (1 + 1e-9)
+    assert width.min() == pytest.approx(0.02, rel=0.05)

@@ -10,6 +10,8 @@ from .planar import norms
 
 __all__ = ["local_widths"]
 
+_FIRST_SAMPLES = 129  #: samples a side to start with (refined where the strip is narrower than their spacing)
+
 
 def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> list[tuple[np.ndarray, np.ndarray]]:
     """For Γ1 and for Γ2: parameters (m,) on it and the distance (m,) from each to the other side.
@@ -21,7 +23,7 @@ def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> 
     polyline, which is enough for what it is used for (stage-1 bubble sizes).
     Raises GeometryError where the two curves touch.
     """
-    count = 257
+    count = _FIRST_SAMPLES
     longest = max(gamma1.length, gamma2.length)
     while True:
         grid = np.linspace(0.0, 1.0, count)
