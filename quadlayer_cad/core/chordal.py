@@ -23,6 +23,7 @@ from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
 from .cdt import triangulate_strip
 from .crossing import first_crossing
 from .curve import Curve
+from .planar import norms
 from .width import local_widths
 
 __all__ = ["ChordalAxis", "chordal_axis", "MIN_SLENDERNESS"]
@@ -72,8 +73,7 @@ def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     apart (finer than the stage-1 bubbles, at most ``most`` points a side), and
     the ends are cut to the same spacing, so the crossing test is O(n).
     """
-    ends = np.array([0.0, 1.0])
-    shortest_end = float(np.linalg.norm(gamma1.point(ends) - gamma2.point(ends), axis=1).min())
+    shortest_end = float(norms(gamma1.ends()[0] - gamma2.ends()[0]).min())
     spacing = max((gamma1.length + gamma2.length) / (2 * most), shortest_end / 8)
     sides = [curve.point(np.linspace(0.0, 1.0, int(np.clip(curve.length / spacing, 16, most)))) for curve in (gamma1, gamma2)]
     p1, p2 = sides

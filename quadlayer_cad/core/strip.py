@@ -72,8 +72,7 @@ def _edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.
 
 
 def _check_sides(sides: StripSides) -> None:
-    ends = np.array([0.0, 1.0])
-    p1, p2 = sides.gamma1.point(ends), sides.gamma2.point(ends)
+    p1, p2 = sides.gamma1.ends()[0], sides.gamma2.ends()[0]
     scale = max(sides.gamma1.length, sides.gamma2.length)
     for k, name in enumerate(("Π1", "Π2")):
         if np.linalg.norm(p1[k] - p2[k]) <= 1e-9 * scale:
