@@ -162,6 +162,31 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     regular = np.column_stack([a, a + 1, b + 1, b])
 
     transition = np.flatnonzero(~same)
+    T = len(transition)
+    # quads are drawn for Γ1 left and the small side left; each mirror reverses the order
+    if T:
+        templates, e_points, p_points, small_is_left = _transition_templates(nodes, offset, left, right, transition, gamma2_mid, total)
+        nodes = np.concatenate([nodes, e_points, p_points])
+        quads = np.concatenate([regular, templates])
+        mirrored = np.concatenate([np.zeros(len(regular), bool), np.tile(~small_is_left, 3)]) ^ (not gamma1_left)
+        quads[mirrored] = quads[mirrored][:, [0, 3, 2, 1]]
+    else:  # regular quads only
+        quads = regular if gamma1_left else regular[:, [0, 3, 2, 1]]
+    return LayeredColumns(
+        nodes=nodes,
+        quads=quads,
+        column=np.concatenate([column, np.full(2 * T, -1)]),
+        layer=np.concatenate([layer, np.full(2 * T, -1)]),
+        e_nodes=total + np.arange(T),
+        e_elements=transition,
+        templates=len(regular) + np.arange(3 * T),
+    )
+
+
+def _transition_templates(nodes, offset, left, right, transition, gamma2_mid, total):
+    """The three quads of each transition template (3T, 4) (drawn for Γ1 left and the small side
+    left), its nodes E (T, 2) on Γ2 and P (T, 2) inside, numbered total + [0, T) and total + [T, 2T),
+    and whether the small side is on the left (T,)."""
     k = np.minimum(left, right)[transition]
     small_is_left = left[transition] < right[transition]
     s_off = np.where(small_is_left, offset[transition], offset[transition + 1])
@@ -176,17 +201,4 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     templates = np.concatenate(
         [np.column_stack([A, Bp, E, P]), np.column_stack([P, E, C, M]), np.column_stack([A, P, M, D])]
     )
-    nodes = np.concatenate([nodes, e_points, p_points])
-    quads = np.concatenate([regular, templates]).astype(np.int64)
-    # drawn above for Γ1 left and the small side left; each mirror reverses the order
-    mirrored = np.concatenate([np.zeros(len(regular), bool), np.tile(~small_is_left, 3)]) ^ (not gamma1_left)
-    quads[mirrored] = quads[mirrored][:, [0, 3, 2, 1]]
-    return LayeredColumns(
-        nodes=nodes,
-        quads=quads,
-        column=np.concatenate([column, np.full(2 * T, -1)]),
-        layer=np.concatenate([layer, np.full(2 * T, -1)]),
-        e_nodes=E,
-        e_elements=transition,
-        templates=len(regular) + np.arange(3 * T),
-    )
+    return templates, e_points, p_points, small_is_left
