@@ -116,3 +116,17 @@ def test_point_and_tangent_in_one_pass_match_the_separate_calls():
         p, t = c.point_and_tangent(s)
         np.testing.assert_allclose(p, c.point(s), atol=1e-12)
         np.testing.assert_allclose(t, c.tangent(s), rtol=1e-12, atol=1e-12)
+
+
+def test_swept_areas_of_a_loop_of_polylines_add_up_to_its_signed_area():
+    """A 3 x 2 rectangle as four polylines (one of them reversed twice): +6 counter-clockwise, -6 the other way."""
+    from quadlayer_cad.core.sides import loop_is_counter_clockwise
+
+    bottom = PolylineCurve([[0, 0], [1.5, 0], [3, 0]])
+    right = PolylineCurve([[3, 0], [3, 2]])
+    top = PolylineCurve([[0, 2], [3, 2]]).reversed()
+    left = PolylineCurve([[0, 0], [0, 2]]).reversed().reversed().reversed()
+    loop = [bottom, right, top, left]
+    assert sum(c.swept_area() for c in loop) == pytest.approx(6.0, rel=1e-12)
+    assert CurveChain(loop).swept_area() == pytest.approx(6.0, rel=1e-12)
+    assert loop_is_counter_clockwise(loop) and not loop_is_counter_clockwise([c.reversed() for c in loop[::-1]])

@@ -85,11 +85,11 @@ class Curve(ABC):
 
     def swept_area(self) -> float:
         """½∫(x dy − y dx) along the curve: a closed loop of curves encloses the sum of theirs
-        (> 0 when it runs counter-clockwise). Exact on the path where there is one, else the
-        polyline's."""
+        (> 0 when it runs counter-clockwise). Exact on the path where there is one, else that of
+        the polyline through the sample parameters and 65 even ones (exact for a polyline)."""
         if self.path is not None:
             return self.path.swept_area
-        p = self.polyline()
+        p = self.point(merged_parameters(self.sample_parameters(), np.linspace(0.0, 1.0, 65)))
         return 0.5 * float(np.sum(p[:-1, 0] * p[1:, 1] - p[1:, 0] * p[:-1, 1]))
 
     @property

@@ -9,7 +9,9 @@ basis of its homogeneous coordinates (wX, wY, w), so that
   joins into one path: one call of PPoly's C kernel per derivative order,
   however many edges the side has;
 - the lines and arcs of CAD edges (B-splines in Bézier form) convert with one
-  small matrix product, and all the edges of a face are measured together.
+  small matrix product, and all the edges of a face are measured together
+  (arc length, swept area ½∫(x dy − y dx) for orientation, both ends);
+- a reversed edge joins a chain as its spans flipped, all in one pass.
 
 The arc-length map s -> v interpolates a table of Gauss-Legendre arc lengths
 linearly, so ``point(s)`` lies exactly on the spline and ``tangent(s) =
