@@ -9,7 +9,8 @@ divided into the same number of elements by length); gmsh unstructured quads
 uniform-node mesh of paper Fig. 2. gmsh gets each face the way users give it
 one: export_brep, then occ.importShapes (inside the timing). Every mesh is
 rated by the same function (quadlayer_cad.core.quality). Time: best of
-``--repeat`` in this process; "vs gmsh" divides by gmsh transfinite with the
+``--repeat`` rounds in this process, each round running every mesher once in
+turn (so that the machine's drift slows them alike); "vs gmsh" divides by gmsh transfinite with the
 same number of elements across.
 """
 
@@ -23,34 +24,41 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
-from strips import best_time  # noqa: E402
+from strips import best_times  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
 MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening")
-COLUMNS = ("model", "method", "quads", "tris", "min SJ", "mean SJ", "<0.5", "max AR", "max skew", "time s", "vs gmsh")
+COLUMNS = ("model", "method", "quads", "tris", "min SJ", "mean SJ", "<0.5", "max AR", "max skew", "time ms", "vs gmsh")
 
 
 def rows_for(name: str, repeat: int) -> list[dict]:
     model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
     face, d = model["face"], float(model["MIN_WIDTH"])
     sides = face_sides(face)
+    n = len(ql.mesh_face(face, size=d).quads)
+    methods = {  # label: (mesher, elements across, or None when not applicable)
+        "quad-layer, 1 layer": (lambda: ql.mesh_face(face, size=d), 1),
+        "quad-layer, 4 layers": (lambda: ql.mesh_face(face, size=d, layers=4), 4),
+        "gmsh transfinite, 1 across": (lambda: gmsh_face_transfinite(face, sides, n, 1), 1),
+        "gmsh transfinite, 4 across": (lambda: gmsh_face_transfinite(face, sides, n, 4), 4),
+        "gmsh quads (blossom)": (lambda: gmsh_face_unstructured(face, d, False), None),
+        "gmsh quads (full-quad)": (lambda: gmsh_face_unstructured(face, d, True), None),
+        "uniform nodes (Fig. 2)": (lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, n), None),
+    }
+    timed = best_times({label: mesher for label, (mesher, _) in methods.items()}, repeat)
     runs = []
-    t1, single = best_time(lambda: ql.mesh_face(face, size=d), repeat)
-    runs.append(("quad-layer, 1 layer", single.nodes, single.quads, 0, t1, 1))
-    t4, four = best_time(lambda: ql.mesh_face(face, size=d, layers=4), repeat)
-    runs.append(("quad-layer, 4 layers", four.nodes, four.quads, 0, t4, 4))
-    n = len(single.quads)
-    for across in (1, 4):
-        t, (nodes, quads, tris) = best_time(lambda: gmsh_face_transfinite(face, sides, n, across), repeat)
-        runs.append((f"gmsh transfinite, {across} across", nodes, quads, tris, t, across))
-    for full, label in ((False, "gmsh quads (blossom)"), (True, "gmsh quads (full-quad)")):
-        t, (nodes, quads, tris) = best_time(lambda: gmsh_face_unstructured(face, d, full), repeat)
-        runs.append((label, nodes, quads, tris, t, None))
-    t, (nodes, quads) = best_time(lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, n), repeat)
-    runs.append(("uniform nodes (Fig. 2)", nodes, quads, 0, t, None))
+    for label, (_, across) in methods.items():
+        seconds, result = timed[label]
+        if isinstance(result, ql.QuadMesh):
+            nodes, quads, tris = result.nodes, result.quads, 0
+        elif len(result) == 3:  # gmsh: nodes, quads, triangles left over
+            nodes, quads, tris = result
+        else:  # the uniform-node mesh
+            (nodes, quads), tris = result, 0
+        runs.append((label, nodes, quads, tris, seconds, across))
     transfinite = {r[5]: r[4] for r in runs if r[0].startswith("gmsh transfinite")}
     rows = []
     for method, nodes, quads, tris, seconds, across in runs:
@@ -58,7 +66,7 @@ def rows_for(name: str, repeat: int) -> list[dict]:
         ratio = seconds / transfinite[across] if method.startswith("quad-layer") else None
         rows.append({"model": name, "method": method, "quads": q["elements"], "tris": tris,
                      "min SJ": q["min_scaled_jacobian"], "mean SJ": q["mean_scaled_jacobian"], "<0.5": q["below_0.5"],
-                     "max AR": q["max_aspect_ratio"], "max skew": q["max_skew"], "time s": seconds, "vs gmsh": ratio})
+                     "max AR": q["max_aspect_ratio"], "max skew": q["max_skew"], "time ms": 1000 * seconds, "vs gmsh": ratio})
     return rows
 
 

@@ -61,11 +61,11 @@ def verdicts(rows: list[dict]) -> list[str]:
                              f"(ours {ours['min SJ']:.3f}) with {r['quads']} quads.")
             if r["model"] == model and r["method"].startswith("quad-layer") and r["vs gmsh"] and r["vs gmsh"] > 2:
                 lines.append(f"- **{model}**: {r['method']} takes {r['vs gmsh']:.1f}x the time of gmsh transfinite "
-                             f"({r['time s'] * 1000:.0f} ms); the goal is within 2x.")
-        unstructured = min(r["time s"] for r in rows if r["model"] == model and r["method"].startswith("gmsh quads"))
-        if ours["time s"] > unstructured:
-            lines.append(f"- **{model}**: speed: our single layer takes {ours['time s'] * 1000:.0f} ms, gmsh's unstructured "
-                         f"quads {unstructured * 1000:.0f} ms (the goal is to be ahead of them).")
+                             f"({r['time ms']:.1f} ms); the goal is within 2x.")
+        unstructured = min(r["time ms"] for r in rows if r["model"] == model and r["method"].startswith("gmsh quads"))
+        if ours["time ms"] > unstructured:
+            lines.append(f"- **{model}**: speed: our single layer takes {ours['time ms']:.1f} ms, gmsh's unstructured "
+                         f"quads {unstructured:.1f} ms (the goal is to be ahead of them).")
     return lines or ["- On every model our minimum scaled Jacobian is above every gmsh mesh's, within 2x of gmsh's time."]
 
 
@@ -133,7 +133,8 @@ def main(argv=None) -> Path:
         f"({platform.machine()}, Python {platform.python_version()}); every number below is what that run measured. "
         "All meshes are rated by the same function (`quadlayer_cad.core.quality`, Verdict definitions). "
         "gmsh gets each face through `export_brep` and `occ.importShapes`, inside its timing; times are the best of "
-        f"{args.repeat} in one process ({args.scaling_repeat} on the long strip); *vs gmsh* divides our time by gmsh transfinite's with as many elements across.",
+        f"{args.repeat} rounds in one process, each round running every mesher of a model once in turn so that the "
+        f"machine's drift slows them alike ({args.scaling_repeat} runs on the long strip); *vs gmsh* divides our time by gmsh transfinite's with as many elements across.",
         "",
         "## Quality and speed on the models (element length = the model's minimum width)",
         "",

@@ -31,6 +31,18 @@ def best_time(function, repeat: int = 3):
     return best, result
 
 
+def best_times(functions: dict, repeat: int = 3) -> dict:
+    """{name: (best wall time in seconds, last result)} over ``repeat`` rounds, each round calling
+    every function once in turn: on a machine whose speed drifts, all of them see the drift alike."""
+    best = {name: (np.inf, None) for name in functions}
+    for _ in range(repeat):
+        for name, function in functions.items():
+            started = time.perf_counter()
+            result = function()
+            best[name] = (min(best[name][0], time.perf_counter() - started), result)
+    return best
+
+
 def counter_clockwise(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Quads (M, 4) with each clockwise one reversed (gmsh orients by its surface normal)."""
     from quadlayer_cad.core.quality import signed_area
