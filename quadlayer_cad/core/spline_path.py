@@ -121,9 +121,7 @@ class SplinePath:
         self.length = length
         self.swept_area = swept_area
         self._ends: tuple[np.ndarray, np.ndarray] | None = None
-        self._slope = (v_table[1:] - v_table[:-1]) / (s_table[1:] - s_table[:-1])
-        self._intercept = v_table[:-1] - self._slope * s_table[:-1]  # piece i: v = intercept + slope s
-        self._inner_s = s_table[1:-1]
+        self._map: tuple[np.ndarray, np.ndarray] | None = None  # slope, intercept of each table piece, when first asked
 
     @property
     def degree(self) -> int:
@@ -151,10 +149,10 @@ class SplinePath:
             raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
         spans = np.array([len(b) - 1 for b, _ in pieces])
         widths = np.concatenate([b[1:] - b[:-1] for b, _ in pieces])
-        tables = _arc_length_tables(pieces, stacked, widths, spans, linear, rational)
+        tables, end_slopes = _arc_length_tables(pieces, stacked, widths, spans, linear, rational)
         paths = [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, tables)]
         last = np.cumsum(spans) - 1
-        points, tangents = _ends(stacked, widths, last - spans + 1, last, np.array([p._slope[[0, -1]] for p in paths]))
+        points, tangents = _ends(stacked, widths, last - spans + 1, last, end_slopes)
         for p, point, tangent in zip(paths, points, tangents):
             p._ends = (point, tangent)
         return paths
@@ -176,8 +174,9 @@ class SplinePath:
         coefficients alone (no evaluator is made); computed once."""
         if self._ends is None:
             spans = len(self.breaks) - 1
-            points, tangents = _ends(self.coefficients, np.diff(self.breaks), np.array([0]), np.array([spans - 1]),
-                                     self._slope[[0, -1]][None])
+            s, v = self.s_table, self.v_table
+            slopes = np.array([[(v[1] - v[0]) / (s[1] - s[0]), (v[-1] - v[-2]) / (s[-1] - s[-2])]])
+            points, tangents = _ends(self.coefficients, np.diff(self.breaks), np.array([0]), np.array([spans - 1]), slopes)
             self._ends = (points[0], tangents[0])
         return self._ends
 
@@ -197,9 +196,12 @@ class SplinePath:
     def _locate(self, s) -> tuple[np.ndarray, np.ndarray]:
         """Own parameter v (n,) and dv/ds (n,) at arc-length parameters s (n,)."""
         s = np.minimum(np.maximum(np.asarray(s, dtype=float).reshape(-1), 0.0), 1.0)
-        k = np.searchsorted(self._inner_s, s, side="right")  # the table piece, 0 .. p - 2
-        slope = self._slope[k]
-        return self._intercept[k] + slope * s, slope  # within the ends to rounding
+        if self._map is None:
+            slope = (self.v_table[1:] - self.v_table[:-1]) / (self.s_table[1:] - self.s_table[:-1])
+            self._map = slope, self.v_table[:-1] - slope * self.s_table[:-1]  # piece i: v = intercept + slope s
+        k = np.searchsorted(self.s_table[1:-1], s, side="right")  # the table piece, 0 .. p - 2
+        slope = self._map[0][k]
+        return self._map[1][k] + slope * s, slope  # within the ends to rounding
 
     def parameter(self, s) -> np.ndarray:
         """The path's own parameter v (n,) at arc-length parameters s (n,)."""
@@ -363,8 +365,9 @@ def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray
 def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients: np.ndarray, widths: np.ndarray,
                        spans: np.ndarray, linear: np.ndarray, rational: np.ndarray) -> list[tuple]:
     """(s_table, v_table, length, swept_area) of each of several (breaks, coefficients), integrated
-    in one go; coefficients (k + 1, s, 3) and widths (s,) of all their spans side by side
-    (:func:`_stacked`), spans (c,): how many each has.
+    in one go, and the slopes dv/ds (c, 2) of each table's first and last piece; coefficients
+    (k + 1, s, 3) and widths (s,) of all their spans side by side (:func:`_stacked`), spans (c,):
+    how many each has.
 
     A polyline (``linear``) gets the exact table at its breaks; any other curve a few
     Gauss-Legendre pieces per span: 16 a span (64 for a ``rational`` one), fewer for a
@@ -397,7 +400,9 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients
     bounds = np.concatenate([[0], np.cumsum(np.bincount(owner[keep], minlength=curves))])
     s, v = s[keep], v[keep]
     areas = swept[first[1:]] - swept[first[:-1]]
-    return [(s[bounds[j]:bounds[j + 1]], v[bounds[j]:bounds[j + 1]], float(lengths[j]), float(areas[j])) for j in range(curves)]
+    outer = np.stack([bounds[:-1], bounds[1:] - 2], axis=1)  # (c, 2): first and last piece of each table
+    slopes = (v[outer + 1] - v[outer]) / (s[outer + 1] - s[outer])
+    return [(s[bounds[j]:bounds[j + 1]], v[bounds[j]:bounds[j + 1]], float(lengths[j]), float(areas[j])) for j in range(curves)], slopes
 
 
 def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
