@@ -130,3 +130,9 @@ def test_swept_areas_of_a_loop_of_polylines_add_up_to_its_signed_area():
     assert sum(c.swept_area() for c in loop) == pytest.approx(6.0, rel=1e-12)
     assert CurveChain(loop).swept_area() == pytest.approx(6.0, rel=1e-12)
     assert loop_is_counter_clockwise(loop) and not loop_is_counter_clockwise([c.reversed() for c in loop[::-1]])
+
+
+def test_a_chain_with_a_gap_names_the_curves_on_either_side():
+    pieces = [PolylineCurve([[0, 0], [1, 0]]), PolylineCurve([[1, 0], [2, 0]]), PolylineCurve([[2.5, 0], [3, 0]])]
+    with pytest.raises(GeometryError, match=r"open between curves 1 and 2: their ends are 0\.5 apart"):
+        CurveChain(pieces)

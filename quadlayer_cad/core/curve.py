@@ -309,14 +309,14 @@ class CurveChain(Curve):
         lengths = np.array([c.length for c in self.curves])
         self.length = float(lengths.sum())
         self.bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / self.length
-        for k in range(len(self.curves) - 1):
-            end, start = self.curves[k].ends()[0][1], self.curves[k + 1].ends()[0][0]
-            gap = float(np.linalg.norm(end - start))
-            if gap > gap_tolerance * self.length:
-                raise GeometryError(
-                    f"the chain is open between curves {k} and {k + 1}: their ends are {gap:.3g} apart; "
-                    "expected curves joined end to end"
-                )
+        ends = np.array([c.ends()[0] for c in self.curves])  # (m, 2, 2): start and end of each
+        gaps = norms(ends[:-1, 1] - ends[1:, 0])
+        if np.any(gaps > gap_tolerance * self.length):
+            k = int(np.argmax(gaps > gap_tolerance * self.length))
+            raise GeometryError(
+                f"the chain is open between curves {k} and {k + 1}: their ends are {gaps[k]:.3g} apart; "
+                "expected curves joined end to end"
+            )
         # a reversed member joins as its curve's path flipped: no reversed path is made for it
         own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
         if all(c.path is not None for c, _ in own):

@@ -260,14 +260,12 @@ class SplinePath:
         lengths = np.array([p.length for p in paths])
         bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / lengths.sum()
         breaks, coefficients, shifts = _end_to_end(pieces)
-        s_table, v_table = [], []
-        for j, ((s, v), shift) in enumerate(zip(tables, shifts)):
-            first = 1 if j else 0  # a junction is already the last entry of the path before
-            s_table.append((bounds[j] + s * (bounds[j + 1] - bounds[j]))[first:])
-            v_table.append(v[first:] + shift)
-        s = np.concatenate(s_table)
-        v = np.concatenate(v_table)
-        keep = np.concatenate([[True], np.diff(s) > 0])
+        sizes = [len(s) for s, _ in tables]
+        owner = np.repeat(np.arange(len(paths)), sizes)
+        s = bounds[owner] + np.concatenate([s for s, _ in tables]) * np.diff(bounds)[owner]
+        v = np.concatenate([v for _, v in tables]) + shifts[owner]
+        keep = np.concatenate([[True], s[1:] > s[:-1]])
+        keep[np.cumsum(sizes)[:-1]] = False  # a junction is already the last entry of the path before
         s, v = s[keep], v[keep]
         s[-1] = 1.0
         area = sum(-p.swept_area if f else p.swept_area for p, f in zip(paths, flipped))
