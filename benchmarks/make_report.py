@@ -18,6 +18,10 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
+SPREAD = 0.15
+"""How much one mesher's best time on a model moved between runs on this machine (2026-12-13: the
+hem's ours / gmsh ratio measured 0.86, 1.00 and 1.09 in three runs a minute apart): a lead smaller
+than this is called a tie."""
 sys.path.insert(0, str(HERE))
 import bench_scaling  # noqa: E402
 import compare  # noqa: E402
@@ -66,6 +70,10 @@ def verdicts(rows: list[dict]) -> list[str]:
         if ours["time ms"] > unstructured:
             lines.append(f"- **{model}**: speed: our single layer takes {ours['time ms']:.1f} ms, gmsh's unstructured "
                          f"quads {unstructured:.1f} ms (the goal is to be ahead of them).")
+        elif ours["time ms"] > unstructured * (1 - SPREAD):
+            lines.append(f"- **{model}**: speed: our single layer takes {ours['time ms']:.1f} ms, gmsh's unstructured "
+                         f"quads {unstructured:.1f} ms: ahead in this run by less than the ±{SPREAD:.0%} that timings "
+                         "move between runs here, so call it a tie.")
     return lines or ["- On every model our minimum scaled Jacobian is above every gmsh mesh's, within 2x of gmsh's time."]
 
 

@@ -81,6 +81,22 @@ def test_benchmark_report_is_generated(tmp_path):
     assert (tmp_path / "img" / "bench_hat.png").stat().st_size > 10_000
 
 
+def test_speed_verdicts_tell_a_lead_from_a_tie_and_a_loss():
+    report = _benchmark("make_report")
+    spread = report["SPREAD"]
+
+    def rows(ours_ms):
+        return [{"model": "m", "method": "quad-layer, 1 layer", "min SJ": 0.9, "vs gmsh": 0.5, "time ms": ours_ms, "quads": 9},
+                {"model": "m", "method": "gmsh quads (blossom)", "min SJ": 0.5, "vs gmsh": None, "time ms": 10.0, "quads": 9}]
+
+    def said(ours_ms):
+        return " ".join(report["verdicts"](rows(ours_ms)))
+
+    assert "**m**" not in said(10.0 * (1 - 2 * spread))  # a clear lead
+    assert "call it a tie" in said(10.0 * (1 - spread / 2))
+    assert "the goal is to be ahead" in said(11.0)
+
+
 def test_readme_example_runs(tmp_path, monkeypatch):
     text = (ROOT / "README.md").read_text()
     block = text.split("```python\n", 1)[1].split("```", 1)[0]
