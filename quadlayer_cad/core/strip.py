@@ -164,12 +164,12 @@ def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float,
         return np.interp(s, grid, lengths)
 
     try:
-        initial_guess(axis, diameter, max_bubbles=max_elements + 1)
+        start = initial_guess(axis, diameter, max_bubbles=max_elements + 1)
     except SizeFieldError as exc:
         if "cap" not in str(exc):
             raise
         _too_many(max_elements, axis.length)
-    return pack_bubbles(axis, diameter, settings, periodic=False)
+    return pack_bubbles(axis, diameter, settings, periodic=False, initial=start)
 
 
 def _too_many(max_elements: int, length: float):
