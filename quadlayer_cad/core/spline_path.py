@@ -361,7 +361,7 @@ def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray
 
 
 def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients: np.ndarray, widths: np.ndarray,
-                       spans: np.ndarray, linear: np.ndarray, rational: np.ndarray) -> list[tuple]:
+                       spans: np.ndarray, linear: np.ndarray, rational: np.ndarray) -> tuple[list[tuple], np.ndarray]:
     """(s_table, v_table, length, swept_area) of each of several (breaks, coefficients), integrated
     in one go, and the slopes dv/ds (c, 2) of each table's first and last piece; coefficients
     (k + 1, s, 3) and widths (s,) of all their spans side by side (:func:`_stacked`), spans (c,):
