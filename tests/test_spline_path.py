@@ -139,3 +139,18 @@ def test_swept_area_of_a_circle_of_arcs_is_its_area_and_changes_sign_backwards()
     assert backwards.path.swept_area == pytest.approx(-np.pi * r**2, rel=1e-9)
     assert backwards.swept_area() == pytest.approx(-np.pi * r**2, rel=1e-9)
     assert backwards.path.reversed().swept_area == pytest.approx(np.pi * r**2, rel=1e-9)
+
+
+def test_a_chains_native_parameters_come_from_its_joined_path_as_from_its_members():
+    """Spline parameters of members, some reversed, read off the joined path (member_shifts) agree with
+    asking each member."""
+    line = BSplineCurve([0, 0, 1, 1], [[0, 0], [2, 0]], 1, u_range=(0.0, 1.0))
+    w = np.sqrt(0.5)
+    arc = BSplineCurve([0, 0, 0, 1, 1, 1], [[2, 0], [3, 0], [3, 1]], 2, [1, w, 1])
+    wiggle = BSplineCurve.interpolate(np.column_stack([3 + np.sin(np.linspace(0, 3, 40)), np.linspace(1, 5, 40)]))
+    members = [wiggle.reversed(), arc.reversed(), line.reversed()]
+    chain = CurveChain(members)
+    s = np.linspace(0.0, 1.0, 301)
+    k, local = chain.member(s)
+    one_by_one = np.array([members[j].native_parameter(np.array([t]))[0] for j, t in zip(k, local)])
+    np.testing.assert_allclose(chain.native_parameter(s), one_by_one, rtol=1e-12, atol=1e-12)

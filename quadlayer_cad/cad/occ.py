@@ -92,11 +92,16 @@ class OccEdgeCurve(BSplineCurve):
         return float(np.abs(self._point_u(probe) - own).max()) <= 1e-9 * self.length
 
     def native_parameter(self, s):
-        u = self.spline_parameter(s)
+        return self.native_from_spline(self.spline_parameter(s))
+
+    def native_from_spline(self, u: np.ndarray, points: np.ndarray | None = None) -> np.ndarray:
+        """The edge's own parameter (n,) at B-spline parameters u (n,); ``points`` (n, 2): the
+        curve there, if already known (else evaluated when the tie-back needs them)."""
         tie = self._tie()
         if tie[0] == "same":
             return u
-        points = self._point_u(u)
+        if points is None:
+            points = self._point_u(u)
         if tie[0] == "circle":  # the angle about the centre, exactly, in [first, last]
             _, centre, x_axis, y_axis = tie
             d = points - centre

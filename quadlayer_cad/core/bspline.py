@@ -75,7 +75,12 @@ class BSplineCurve(Curve):
         return self.path.parameter(s)
 
     def native_parameter(self, s):
-        return self.spline_parameter(s)
+        return self.native_from_spline(self.spline_parameter(s))
+
+    def native_from_spline(self, u: np.ndarray, points: np.ndarray | None = None) -> np.ndarray:
+        """The native parameter (n,) at B-spline parameters u (n,): u itself (``points``, the curve
+        there, are for subclasses whose native parameter is another one, as a CAD edge's may be)."""
+        return u
 
     def point(self, s):
         return self.path.point(s)

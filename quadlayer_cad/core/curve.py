@@ -352,7 +352,21 @@ class CurveChain(Curve):
         return self._each_member(s, lambda j, t: self.curves[j].tangent(t) * scale[j])
 
     def native_parameter(self, s):
-        return self._each_member(s, lambda j, t: self.curves[j].native_parameter(t))
+        own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
+        if self.path is None or not all(hasattr(c, "native_from_spline") for c, _ in own):
+            return self._each_member(s, lambda j, t: self.curves[j].native_parameter(t))
+        # B-spline members: their spline parameters from the joined path's, in one pass
+        s = _as_parameters(s)
+        k, _ = self.member(s)
+        v = self.path.parameter(s)
+        shift = self.path.member_shifts[k]
+        u = np.where(np.array([flipped for _, flipped in own])[k], shift - v, v - shift)
+        points = self.path.point(s)
+        out = np.empty(len(s))
+        for j in np.unique(k):
+            mask = k == j
+            out[mask] = own[j][0].native_from_spline(u[mask], points[mask])
+        return out
 
     def swept_area(self) -> float:
         return float(sum(c.swept_area() for c in self.curves))

@@ -122,6 +122,9 @@ class SplinePath:
         self.swept_area = swept_area
         self._ends: tuple[np.ndarray, np.ndarray] | None = None
         self._map: tuple[np.ndarray, np.ndarray] | None = None  # slope, intercept of each table piece, when first asked
+        self.member_shifts: np.ndarray | None = None
+        """For a join of several paths, (m,): path j's own parameter at v is v - shift[j], or
+        shift[j] - v where it was flipped; None otherwise."""
 
     @property
     def degree(self) -> int:
@@ -269,7 +272,9 @@ class SplinePath:
         s, v = s[keep], v[keep]
         s[-1] = 1.0
         area = sum(-p.swept_area if f else p.swept_area for p, f in zip(paths, flipped))
-        return SplinePath(breaks, coefficients, s, v, float(lengths.sum()), float(area))
+        joined = SplinePath(breaks, coefficients, s, v, float(lengths.sum()), float(area))
+        joined.member_shifts = shifts
+        return joined
 
 
 def _taylor_at_right_ends(coefficients: np.ndarray, widths: np.ndarray) -> list[np.ndarray]:
