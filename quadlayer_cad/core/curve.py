@@ -377,6 +377,8 @@ class CurveChain(Curve):
         return self._each_member(s, lambda j, t: self.curves[j].curvature(t))
 
     def sample_parameters(self):
+        if self.path is not None:  # the joined arc-length table: the members' tables, end to end
+            return self.path.s_table
         parts = [
             self.bounds[j] + c.sample_parameters() * (self.bounds[j + 1] - self.bounds[j])
             for j, c in enumerate(self.curves)
