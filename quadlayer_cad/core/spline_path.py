@@ -121,7 +121,7 @@ class SplinePath:
         self.length = length
         self.swept_area = swept_area
         self._ends: tuple[np.ndarray, np.ndarray] | None = None
-        self._map: tuple[np.ndarray, np.ndarray] | None = None  # slope, intercept of each table piece, when first asked
+        self._slope: np.ndarray | None = None  # dv/ds on each table piece, made when first asked for
         self.member_shifts: np.ndarray | None = None
         """For a join of several paths, (m,): path j's own parameter at v is v - shift[j], or
         shift[j] - v where it was flipped; None otherwise."""
@@ -198,17 +198,15 @@ class SplinePath:
 
     def _locate(self, s) -> tuple[np.ndarray, np.ndarray]:
         """Own parameter v (n,) and dv/ds (n,) at arc-length parameters s (n,)."""
-        s = np.minimum(np.maximum(np.asarray(s, dtype=float).reshape(-1), 0.0), 1.0)
-        if self._map is None:
-            slope = (self.v_table[1:] - self.v_table[:-1]) / (self.s_table[1:] - self.s_table[:-1])
-            self._map = slope, self.v_table[:-1] - slope * self.s_table[:-1]  # piece i: v = intercept + slope s
-        k = np.searchsorted(self.s_table[1:-1], s, side="right")  # the table piece, 0 .. p - 2
-        slope = self._map[0][k]
-        return self._map[1][k] + slope * s, slope  # within the ends to rounding
+        s = np.asarray(s, dtype=float).reshape(-1)
+        if self._slope is None:
+            self._slope = (self.v_table[1:] - self.v_table[:-1]) / (self.s_table[1:] - self.s_table[:-1])
+        slope = self._slope[np.searchsorted(self.s_table[1:-1], s, side="right")]  # the table piece, 0 .. p - 2
+        return np.interp(s, self.s_table, self.v_table), slope
 
     def parameter(self, s) -> np.ndarray:
-        """The path's own parameter v (n,) at arc-length parameters s (n,)."""
-        return self._locate(s)[0]
+        """The path's own parameter v (n,) at arc-length parameters s (n,) (s is held to [0, 1])."""
+        return np.interp(np.asarray(s, dtype=float).reshape(-1), self.s_table, self.v_table)
 
     def arc_parameter(self, v: np.ndarray) -> np.ndarray:
         """Arc-length parameters s (n,) of own parameters v (n,)."""
@@ -216,7 +214,7 @@ class SplinePath:
 
     def point(self, s) -> np.ndarray:
         """Positions (n, 2) at s (n,)."""
-        return self.derivatives_at(self._locate(s)[0], 0)[0]
+        return self.derivatives_at(self.parameter(s), 0)[0]
 
     def tangent(self, s) -> np.ndarray:
         """dC/ds (n, 2) at s (n,)."""
