@@ -23,12 +23,7 @@ def curvy_strip(elements: int, width: float = 1.0, amplitude: float = 3.0, wavel
 
 def best_time(function, repeat: int = 3):
     """(best wall time in seconds, last result) of ``repeat`` calls."""
-    best, result = np.inf, None
-    for _ in range(repeat):
-        started = time.perf_counter()
-        result = function()
-        best = min(best, time.perf_counter() - started)
-    return best, result
+    return best_times({"only": function}, repeat)["only"]
 
 
 def best_times(functions: dict, repeat: int = 3) -> dict:

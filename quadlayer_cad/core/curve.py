@@ -317,10 +317,11 @@ class CurveChain(Curve):
                 f"the chain is open between curves {k} and {k + 1}: their ends are {gaps[k]:.3g} apart; "
                 "expected curves joined end to end"
             )
-        # a reversed member joins as its curve's path flipped: no reversed path is made for it
-        own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
-        if all(c.path is not None for c, _ in own):
-            self.path = SplinePath.join([c.path for c, _ in own], [flipped for _, flipped in own])
+        # each member as (its own curve, whether reversed): a reversed member joins as its curve's path
+        # flipped (no reversed path is made for it), and its tie-back reads that curve's parameter
+        self._own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
+        if all(c.path is not None for c, _ in self._own):
+            self.path = SplinePath.join([c.path for c, _ in self._own], [flipped for _, flipped in self._own])
 
     def member(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Member index (n,) int64 and member parameter (n,) for chain parameters s (n,)."""
@@ -352,7 +353,7 @@ class CurveChain(Curve):
         return self._each_member(s, lambda j, t: self.curves[j].tangent(t) * scale[j])
 
     def native_parameter(self, s):
-        own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
+        own = self._own
         if self.path is None or not all(hasattr(c, "native_from_spline") for c, _ in own):
             return self._each_member(s, lambda j, t: self.curves[j].native_parameter(t))
         # B-spline members: their spline parameters from the joined path's, in one pass
