@@ -69,7 +69,7 @@ class OccEdgeCurve(BSplineCurve):
     def __init__(self, edge, _converted: tuple | None = None):
         knots, poles, weights, degree, u_range, curve, first, last, tie, path = _converted or _converted_edges([edge])[0]
         self._geom, self._first, self._last = curve, first, last
-        self.z = float(poles[:, 2].mean())
+        self.z = float(poles[:, 2].sum()) / len(poles)  # the mean height
         super().__init__(knots, poles[:, :2], degree, weights, u_range, path=path)
         if self.length <= 1e-12:
             raise GeometryError(f"an edge of the face has zero length ({self.length:.3g})")
@@ -198,6 +198,13 @@ def outer_edges(face) -> list:
     return edges
 
 
+def _homogeneous(poles: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Homogeneous control points (w x, w y, w) (n, 3) of poles (n, 3) with weights (n,)."""
+    out = poles * weights[:, None]
+    out[:, 2] = weights
+    return out
+
+
 def _converted_edges(edges) -> list[tuple]:
     """:func:`_edge_spline` of each edge with its SplinePath appended, all measured in one go."""
     converted = []
@@ -206,8 +213,7 @@ def _converted_edges(edges) -> list[tuple]:
             converted.append(_edge_spline(edge))
         except GeometryError as exc:
             raise GeometryError(f"edge {k} of the outer wire: {exc}") from None
-    splines = [(knots, np.column_stack([poles[:, :2] * weights[:, None], weights]), degree, u_range)
-               for knots, poles, weights, degree, u_range, *_ in converted]
+    splines = [(knots, _homogeneous(poles, weights), degree, u_range) for knots, poles, weights, degree, u_range, *_ in converted]
     try:
         paths = SplinePath.from_bsplines(splines)
     except GeometryError as exc:

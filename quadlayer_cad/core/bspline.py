@@ -18,6 +18,7 @@ from scipy.interpolate import make_interp_spline
 
 from ..errors import GeometryError
 from .curve import Curve
+from .planar import norms
 from .spline_path import SplinePath
 
 __all__ = ["BSplineCurve"]
@@ -53,10 +54,10 @@ class BSplineCurve(Curve):
     def interpolate(cls, points: np.ndarray, degree: int = 3) -> "BSplineCurve":
         """An interpolating spline through ``points`` (n, 2), chord-length parametrised."""
         points = np.asarray(points, dtype=float)
-        chord = np.linalg.norm(np.diff(points, axis=0), axis=1)
+        chord = norms(points[1:] - points[:-1])
         keep = np.concatenate([[True], chord > 1e-12 * chord.sum()])
         points = points[keep]
-        u = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+        u = np.concatenate([[0.0], norms(points[1:] - points[:-1]).cumsum()])
         degree = min(degree, len(points) - 1)
         if degree < 1:
             raise GeometryError("an interpolating spline needs two distinct points at least")

@@ -31,9 +31,12 @@ import numpy as np
 
 from ..errors import SizeFieldError
 from .curve import Curve, merged_parameters
+from .grid import even_grid
 from .planar import norms, units
 
 __all__ = ["Integrator", "BubbleSettings", "BubblePacking", "pack_bubbles", "spring_force", "initial_guess"]
+
+_EVEN_257 = np.linspace(0.0, 1.0, 257)  #: the even part of the initial guess's grid
 
 DiameterFunction = Callable[[np.ndarray], np.ndarray]
 """d(s): curve parameters (n,) -> bubble diameters (n,)."""
@@ -94,11 +97,11 @@ def _checked_diameters(diameter: DiameterFunction, s: np.ndarray) -> np.ndarray:
 def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5_000_000) -> np.ndarray:
     """Parameters (n,) that equidistribute ∫ ds / d(s): the packing's starting point."""
     features = curve.sample_parameters()
-    grid = merged_parameters(features[:: max(1, len(features) // 4096)], np.linspace(0.0, 1.0, 257))
+    grid = merged_parameters(features[:: max(1, len(features) // 4096)], _EVEN_257)
 
     def counts(grid):
         density = curve.length / _checked_diameters(diameter, grid)
-        return 0.5 * (density[1:] + density[:-1]) * np.diff(grid)
+        return 0.5 * (density[1:] + density[:-1]) * (grid[1:] - grid[:-1])
 
     steps = counts(grid)
     for _ in range(12):
@@ -107,7 +110,7 @@ def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5
             break
         grid = np.sort(np.concatenate([grid, 0.5 * (grid[1:] + grid[:-1])[coarse]]))
         steps = counts(grid)
-    cumulative = np.concatenate([[0.0], np.cumsum(steps)])
+    cumulative = np.concatenate([[0.0], steps.cumsum()])
     total = cumulative[-1]
     if total > max_bubbles:
         raise SizeFieldError(
@@ -115,7 +118,7 @@ def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5
             f"length {curve.length:.6g}; the cap is {max_bubbles}"
         )
     gaps = max(1, int(round(total)))
-    return np.interp(np.linspace(0.0, total, gaps + 1), cumulative, grid)
+    return np.interp(even_grid(0.0, total, gaps + 1), cumulative, grid)
 
 
 class _Packer:
@@ -203,7 +206,7 @@ class _Packer:
             back = np.roll(gap, 1)
         else:
             step = s[1:] - s[:-1]
-            gap = np.append(step, np.inf)
+            gap = np.concatenate([step, [np.inf]])
             back = np.concatenate([[np.inf], step])
         ds = np.minimum(np.maximum(ds, -0.4 * back), 0.4 * gap)
         return self._wrap(s + ds), v
@@ -230,9 +233,9 @@ class _Packer:
     def respaced(self, s: np.ndarray, w: np.ndarray, gaps: int) -> np.ndarray:
         """Parameters with ``gaps`` gaps, each an equal share of Σ w (ends kept)."""
         total = float(w.sum())
-        measure = np.concatenate([[0.0], np.cumsum(w)])
+        measure = np.concatenate([[0.0], w.cumsum()])
         knots = np.concatenate([s, [s[0] + 1.0]]) if self.periodic else s
-        new = np.interp(np.linspace(0.0, total, gaps + 1), measure, knots)
+        new = np.interp(even_grid(0.0, total, gaps + 1), measure, knots)
         new = new[:-1] if self.periodic else new
         new[0] = s[0]
         if not self.periodic:
@@ -248,7 +251,7 @@ class _Packer:
         """
         for _ in range(sweeps):
             w = self.gaps(s)[3]
-            if len(w) == 0 or np.ptp(w) < self.settings.force_tolerance:
+            if len(w) == 0 or w.max() - w.min() < self.settings.force_tolerance:
                 break
             s = self.respaced(s, w, len(w))
         return s
@@ -272,9 +275,9 @@ def pack_bubbles(
     if initial is None:
         s = initial_guess(curve, diameter, settings.max_bubbles)
     else:
-        s = np.unique(np.clip(np.asarray(initial, dtype=float), 0.0, 1.0))
+        s = merged_parameters(np.asarray(initial, dtype=float).clip(0.0, 1.0))
         if not periodic:
-            s = np.unique(np.concatenate([[0.0], s, [1.0]]))
+            s = merged_parameters(np.array([0.0]), s, np.array([1.0]))
     if periodic and s[-1] >= 1.0:
         s = s[:-1]
     packer = _Packer(curve, diameter, settings, periodic)
@@ -286,7 +289,7 @@ def pack_bubbles(
     while iteration < settings.max_iterations:
         iteration += 1
         s, v, f = packer.advance(s, v)
-        settled = np.max(np.abs(f), initial=0.0) < tol_f and np.max(np.abs(v), initial=0.0) < settings.velocity_tolerance
+        settled = np.abs(f).max(initial=0.0) < tol_f and np.abs(v).max(initial=0.0) < settings.velocity_tolerance
         if settled or iteration % settings.population_every == 0:
             s, v, change = packer.control_population(s, v)
             if len(s) > settings.max_bubbles:

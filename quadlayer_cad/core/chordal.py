@@ -23,6 +23,7 @@ from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
 from .cdt import triangulate_strip
 from .crossing import first_crossing
 from .curve import Curve
+from .grid import even_grid
 from .planar import norms
 from .width import local_widths
 
@@ -75,12 +76,12 @@ def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     """
     shortest_end = float(norms(gamma1.ends()[0] - gamma2.ends()[0]).min())
     spacing = max((gamma1.length + gamma2.length) / (2 * most), shortest_end / 8)
-    sides = [curve.point(np.linspace(0.0, 1.0, int(np.clip(curve.length / spacing, 16, most)))) for curve in (gamma1, gamma2)]
+    sides = [curve.point(even_grid(0.0, 1.0, int(min(max(curve.length / spacing, 16), most)))) for curve in (gamma1, gamma2)]
     p1, p2 = sides
     ends = []
     for a, b in ((p1[-1], p2[-1]), (p2[0], p1[0])):
-        pieces = int(np.clip(np.linalg.norm(b - a) / spacing, 1, most))
-        ends.append(a + np.linspace(0.0, 1.0, pieces + 1)[1:-1, None] * (b - a))
+        pieces = int(min(max(float(norms(b - a)) / spacing, 1), most))
+        ends.append(a + even_grid(0.0, 1.0, pieces + 1)[1:-1, None] * (b - a))
     ring = np.concatenate([p1, ends[0], p2[::-1], ends[1]])
     crossing = first_crossing(ring)
     if crossing is not None:
@@ -128,15 +129,17 @@ def chordal_axis(
     b1, b2 = packings
     vertices, triangles, edges = triangulate_strip(b1.points, b2.points)
     chords = _ordered_chords(edges, len(b1.points))
-    if np.any(np.diff(chords[:, 1]) < 0):
+    if (chords[1:, 1] < chords[:-1, 1]).any():
         raise NotNarrowError("the chordal axis of the strip branches; expected one axis from Π1 to Π2")
     midpoints = 0.5 * (vertices[chords[:, 0]] + vertices[chords[:, 1]])
     smooth = _smooth(midpoints, _SMOOTHING_SWEEPS)
-    keep = np.unique(np.concatenate([np.arange(0, len(smooth), _AXIS_STRIDE), [len(smooth) - 1]]))
+    keep = np.arange(0, len(smooth), _AXIS_STRIDE)
+    if keep[-1] != len(smooth) - 1:
+        keep = np.concatenate([keep, [len(smooth) - 1]])
     axis = BSplineCurve.interpolate(smooth[keep])
-    chord_u = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(smooth, axis=0), axis=1))])
+    chord_u = np.concatenate([[0.0], norms(smooth[1:] - smooth[:-1]).cumsum()])
     chord_s = np.maximum.accumulate(axis.spline_parameter_to_s(chord_u / chord_u[-1]))
-    chord_length = np.linalg.norm(vertices[chords[:, 0]] - vertices[chords[:, 1]], axis=1)
+    chord_length = norms(vertices[chords[:, 0]] - vertices[chords[:, 1]])
     typical_width = float(np.median(chord_length))
     if axis.length < MIN_SLENDERNESS * typical_width:
         raise NotNarrowError(

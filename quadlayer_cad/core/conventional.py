@@ -21,5 +21,5 @@ def uniform_node_mesh(gamma1, gamma2, elements: int) -> tuple[np.ndarray, np.nda
     """Nodes (2(n+1), 2) and counter-clockwise quads (n, 4) of the uniform-node method."""
     g1, g2 = as_curve(gamma1), as_curve(gamma2)
     s = np.linspace(0.0, 1.0, int(elements) + 1)
-    built = build_layers(g1.point(s), g2.point(s), np.ones(len(s), np.int64), np.zeros((len(s) - 1, 2)), gamma1_is_left(g1, g2))
+    built = build_layers(g1.point(s), g2.point(s), np.ones(len(s), np.int64), None, gamma1_is_left(g1, g2))
     return built.nodes, built.quads

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from .planar import norms
+
 __all__ = ["first_crossing"]
 
 
@@ -20,8 +22,8 @@ def first_crossing(ring: np.ndarray) -> np.ndarray | None:
     is O(m) pairs.
     """
     a = ring
-    b = np.roll(ring, -1, axis=0)
-    length = np.linalg.norm(b - a, axis=1)
+    b = np.concatenate([ring[1:], ring[:1]])  # each edge runs a[i] -> b[i] = a[i + 1], the last back to a[0]
+    length = norms(b - a)
     pairs = cKDTree(0.5 * (a + b)).query_pairs(float(length.max()) * (1 + 1e-9), output_type="ndarray")
     if len(pairs) == 0:
         return None

@@ -162,11 +162,11 @@ def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndar
     best_s = np.zeros(len(points))
     best_d = np.full(len(points), np.inf)
     for start in np.concatenate([near - 1, near], axis=1).T:
-        i = np.clip(start, 0, m - 2)
+        i = start.clip(0, m - 2)
         a, b = vertices[i], vertices[i + 1]
         ab = b - a
         t = np.einsum("ij,ij->i", points - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-        t = np.clip(t, 0.0, 1.0)
+        t = t.clip(0.0, 1.0)
         dist = norms(a + t[:, None] * ab - points)
         better = dist < best_d
         best_d[better] = dist[better]
@@ -308,10 +308,10 @@ class CurveChain(Curve):
         self.curves = list(curves)
         lengths = np.array([c.length for c in self.curves])
         self.length = float(lengths.sum())
-        self.bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / self.length
+        self.bounds = np.concatenate([[0.0], lengths.cumsum()]) / self.length
         ends = np.array([c.ends()[0] for c in self.curves])  # (m, 2, 2): start and end of each
         gaps = norms(ends[:-1, 1] - ends[1:, 0])
-        if np.any(gaps > gap_tolerance * self.length):
+        if (gaps > gap_tolerance * self.length).any():
             k = int(np.argmax(gaps > gap_tolerance * self.length))
             raise GeometryError(
                 f"the chain is open between curves {k} and {k + 1}: their ends are {gaps[k]:.3g} apart; "
@@ -326,9 +326,9 @@ class CurveChain(Curve):
     def member(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Member index (n,) int64 and member parameter (n,) for chain parameters s (n,)."""
         s = _as_parameters(s)
-        k = np.clip(np.searchsorted(self.bounds, s, side="right") - 1, 0, len(self.curves) - 1)
+        k = (self.bounds.searchsorted(s, side="right") - 1).clip(0, len(self.curves) - 1)
         local = (s - self.bounds[k]) / (self.bounds[k + 1] - self.bounds[k])
-        return k.astype(np.int64), np.clip(local, 0.0, 1.0)
+        return k.astype(np.int64), local.clip(0.0, 1.0)
 
     def _each_member(self, s, evaluate) -> np.ndarray:
         k, local = self.member(s)
@@ -364,7 +364,7 @@ class CurveChain(Curve):
         u = np.where(np.array([flipped for _, flipped in own])[k], shift - v, v - shift)
         points = self.path.point(s)
         out = np.empty(len(s))
-        for j in np.unique(k):
+        for j in np.bincount(k).nonzero()[0]:  # the members present, in order
             mask = k == j
             out[mask] = own[j][0].native_from_spline(u[mask], points[mask])
         return out

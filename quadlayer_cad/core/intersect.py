@@ -27,20 +27,20 @@ def intersect_lines(
     directions = np.asarray(directions, dtype=float)
     directions = units(directions)
     scale = tolerance * max(curve.length, 1e-300)
-    u = np.clip(np.asarray(guess, dtype=float).copy(), 0.0, 1.0)
+    u = np.asarray(guess, dtype=float).clip(0.0, 1.0)
     active = np.arange(len(u))
     for _ in range(_NEWTON_STEPS):
         points, tangents = curve.point_and_tangent(u[active])
         g = cross(directions[active], points - origins[active])
         dg = cross(directions[active], tangents)
         step = np.where(np.abs(dg) > 1e-300, g / np.where(dg == 0, 1.0, dg), 0.0)
-        u[active] = np.clip(u[active] - step, 0.0, 1.0)
+        u[active] = (u[active] - step).clip(0.0, 1.0)
         active = active[np.abs(step) > 1e-15]
         if len(active) == 0:
             break
     g = cross(directions, curve.point(u) - origins)
     ok = np.abs(g) <= scale * 10
-    bad = np.flatnonzero(~ok)
+    bad = (~ok).nonzero()[0]
     if len(bad):
         grid = curve.sample_parameters()
         polyline = curve.point(grid)

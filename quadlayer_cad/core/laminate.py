@@ -106,8 +106,7 @@ def mesh_stack(
     _check_sides(outer)
     chordal = chordal_axis(outer.gamma1, outer.gamma2, fraction, settings)
     stations = _axis_stations(outer, chordal, field, grading, max_elements, settings)
-    u_top, u_bottom = _single_layer(outer, chordal, stations.s, smooth)
-    top, bottom = outer.gamma1.point(u_top), outer.gamma2.point(u_bottom)
+    u_top, u_bottom, top, bottom = _single_layer(outer, chordal, stations.s, smooth)
     rows, params = [top], [u_top]
     for p, ply in enumerate(plies[:-1]):
         interface = ply.gamma2
@@ -123,7 +122,7 @@ def mesh_stack(
     params.append(u_bottom)
     n, P = len(u_top), len(plies)
     per_column = P * k
-    built = build_layers(top, bottom, np.full(n, per_column), np.zeros((n - 1, 2)), gamma1_is_left(outer.gamma1, outer.gamma2))
+    built = build_layers(top, bottom, np.full(n, per_column), None, gamma1_is_left(outer.gamma1, outer.gamma2))
     g = built.layer
     ply_of = np.minimum(g // k, P - 1)
     t = (g - ply_of * k) / k

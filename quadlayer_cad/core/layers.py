@@ -128,13 +128,14 @@ class LayeredColumns:
     templates: np.ndarray
 
 
-def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray, gamma1_left: bool,
+def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray | None, gamma1_left: bool,
                  ratio: float = 1.0, toward: Toward = Toward.GAMMA1) -> LayeredColumns:
     """Nodes and quads of columns row1[j] (Γ1) -> row2[j] (Γ2) split into counts[j] layers.
 
     row1, row2 (n, 2); counts (n,) with |counts[j+1] - counts[j]| <= 1;
     gamma2_mid (n - 1, 2): the point of Γ2 halfway between columns j and j+1
-    (used only where a transition template needs its node E); gamma1_left:
+    (used only where a transition template needs its node E; None where counts never
+    change); gamma1_left:
     whether Γ1 lies left of the direction of increasing j. The orientation
     comes from that, never from each quad's own area, so a quad that the
     geometry turns inside out stays visibly inverted. ``ratio`` and ``toward``
@@ -142,13 +143,13 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     """
     n = len(counts)
     per_column = counts + 1
-    offset = np.concatenate([[0], np.cumsum(per_column)[:-1]])
+    offset = np.concatenate([[0], per_column.cumsum()[:-1]])
     total = int(per_column.sum())
-    column = np.repeat(np.arange(n), per_column)
+    column = np.arange(n).repeat(per_column)
     layer = np.arange(total) - offset[column]
     top = int(counts.max())
     table = np.zeros((top + 1, top + 1))
-    for c in np.unique(counts):  # a handful of distinct counts
+    for c in np.bincount(counts).nonzero()[0]:  # the counts present: a handful
         table[c, : c + 1] = layer_fractions(int(c), ratio, toward)
     t = table[counts[column], layer]
     nodes = (1.0 - t)[:, None] * row1[column] + t[:, None] * row2[column]  # exact at both ends
@@ -156,15 +157,17 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     left, right = counts[:-1], counts[1:]
     same = left == right
     bands = np.where(same, left, np.minimum(left, right) - 1)
-    element = np.repeat(np.arange(n - 1), bands)
-    l = np.arange(int(bands.sum())) - np.repeat(np.cumsum(bands) - bands, bands)
+    element = np.arange(n - 1).repeat(bands)
+    l = np.arange(int(bands.sum())) - (bands.cumsum() - bands).repeat(bands)
     a, b = offset[element] + l, offset[element + 1] + l
     regular = np.column_stack([a, a + 1, b + 1, b])
 
-    transition = np.flatnonzero(~same)
+    transition = (~same).nonzero()[0]
     T = len(transition)
     # quads are drawn for Γ1 left and the small side left; each mirror reverses the order
     if T:
+        if gamma2_mid is None:
+            raise ValueError("the layer counts change between columns, so gamma2_mid (n - 1, 2) is needed")
         templates, e_points, p_points, small_is_left = _transition_templates(nodes, offset, left, right, transition, gamma2_mid, total)
         nodes = np.concatenate([nodes, e_points, p_points])
         quads = np.concatenate([regular, templates])

@@ -47,7 +47,7 @@ def station_directions(axis: Curve, gamma1: Curve, gamma2: Curve, s: np.ndarray)
     along = s * axis.length
     for k, distance in enumerate((along, axis.length - along)):
         e = pi[k] * (1.0 if end_normal[k] @ pi[k] >= 0 else -1.0)
-        weight = np.clip(1.0 - distance / pi_length[k], 0.0, 1.0)[:, None]
+        weight = (1.0 - distance / pi_length[k]).clip(0.0, 1.0)[:, None]
         normal = units((1.0 - weight) * normal + weight * e)
     return normal
 

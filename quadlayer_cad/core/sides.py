@@ -14,6 +14,7 @@ import numpy as np
 from ..errors import GeometryError, NotNarrowError
 from .chordal import MIN_SLENDERNESS
 from .curve import Curve, CurveChain
+from .planar import norms
 from .strip import StripSides
 
 __all__ = ["find_ends", "sides_from_loop", "loop_is_counter_clockwise"]
@@ -24,9 +25,9 @@ _CORNER_DEGREES = 30.0
 def _turning_degrees(curves: list[Curve]) -> np.ndarray:
     """Turning angle (m,) at the start vertex of each curve of the loop."""
     ends = np.array([c.ends()[1] for c in curves])  # (m, 2, 2): tangents at each curve's start and end
-    ends /= np.maximum(np.linalg.norm(ends, axis=2, keepdims=True), 1e-300)
-    out, into = ends[:, 0], np.roll(ends[:, 1], 1, axis=0)
-    return np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", out, into), -1.0, 1.0)))
+    ends /= np.maximum(norms(ends), 1e-300)[..., None]
+    out, into = ends[:, 0], np.concatenate([ends[-1:, 1], ends[:-1, 1]])  # into: the previous curve's end
+    return np.degrees(np.arccos(np.einsum("ij,ij->i", out, into).clip(-1.0, 1.0)))
 
 
 def loop_is_counter_clockwise(curves: list[Curve]) -> bool:
@@ -44,16 +45,15 @@ def find_ends(curves: list[Curve]) -> tuple[int, int]:
         )
     length = np.array([c.length for c in curves])
     corner = _turning_degrees(curves) >= _CORNER_DEGREES
-    a, b = np.triu_indices(m, 2)  # every pair a < b of edges that do not touch
-    keep = (a - b) % m >= 2
-    a, b = a[keep], b[keep]
-    cumulative = np.concatenate([[0.0], np.cumsum(length)])
+    i, j = np.arange(m)[:, None], np.arange(m)[None, :]
+    a, b = ((j - i >= 2) & ((i - j) % m >= 2)).nonzero()  # every pair a < b of edges that do not touch
+    cumulative = np.concatenate([[0.0], length.cumsum()])
     chain1 = cumulative[b] - cumulative[a + 1]
     chain2 = cumulative[-1] - chain1 - length[a] - length[b]
     slenderness = np.minimum(chain1, chain2) / np.maximum(length[a], length[b])
     sharp = corner[a] & corner[(a + 1) % m] & corner[b] & corner[(b + 1) % m]
     pick = int(np.lexsort((slenderness, sharp))[-1])  # sharp corners first, then the most slender
-    first = int(np.flatnonzero((sharp == sharp[pick]) & (slenderness == slenderness[pick]))[0])
+    first = int(((sharp == sharp[pick]) & (slenderness == slenderness[pick])).argmax())
     best, best_key = (int(a[first]), int(b[first])), (bool(sharp[first]), float(slenderness[first]))
     if best_key[1] < MIN_SLENDERNESS:
         raise NotNarrowError(

@@ -34,7 +34,7 @@ def untangle(u: np.ndarray) -> np.ndarray:
     are spread evenly towards the next distinct value.
     """
     u = np.sort(np.asarray(u, dtype=float))
-    if np.all(np.diff(u) > 0):
+    if (u[1:] > u[:-1]).all():
         return u
     n = len(u)
     index = np.arange(n)
@@ -51,12 +51,12 @@ def untangle(u: np.ndarray) -> np.ndarray:
 def node_elements(quads: np.ndarray, n_nodes: int) -> np.ndarray:
     """Elements around each node, padded with -1: (n_nodes, max valence) int64."""
     flat = quads.ravel()
-    element = np.repeat(np.arange(len(quads)), quads.shape[1])
+    element = np.arange(len(quads)).repeat(quads.shape[1])
     order = np.argsort(flat, kind="stable")
     flat, element = flat[order], element[order]
     counts = np.bincount(flat, minlength=n_nodes)
     width = max(int(counts.max(initial=1)), 1)
-    slot = np.arange(len(flat)) - np.repeat(np.cumsum(counts) - counts, counts)
+    slot = np.arange(len(flat)) - (counts.cumsum() - counts).repeat(counts)
     table = np.full((n_nodes, width), -1, dtype=np.int64)
     table[flat, slot] = element
     return table
@@ -66,7 +66,8 @@ def _neighbour_gaps(node_curve: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, 
     """Parameter gaps (N,) to the previous and next node on the same curve (0 at the ends)."""
     order = np.lexsort((u, node_curve))
     same = node_curve[order][1:] == node_curve[order][:-1]
-    gap = np.where(same, np.diff(u[order]), 0.0)
+    ordered = u[order]
+    gap = np.where(same, ordered[1:] - ordered[:-1], 0.0)
     back = np.empty_like(u)
     ahead = np.empty_like(u)
     back[order] = np.concatenate([[0.0], gap])
@@ -125,8 +126,8 @@ def slide_boundary_nodes(
     for _ in range(sweeps):
         moved_any = False
         back, ahead = _neighbour_gaps(node_curve, u)  # once a sweep: only step sizes, every move is checked
-        for colour in np.unique(colours[movable]):
-            ids = np.flatnonzero(movable & (colours == colour))
+        for colour in np.bincount(colours[movable]).nonzero()[0]:  # the colours present, ascending
+            ids = (movable & (colours == colour)).nonzero()[0]
             current = element_sj[around[ids]].min(axis=1)
             ids, current = ids[current < target], current[current < target]
             if len(ids) == 0:
@@ -140,7 +141,7 @@ def slide_boundary_nodes(
             )
             best_u, best_q = u[ids].copy(), current.copy()
             for c in range(candidates.shape[1]):
-                trial_u = np.clip(candidates[:, c], 0.0, 1.0)
+                trial_u = candidates[:, c].clip(0.0, 1.0)
                 trial_x = _positions(curves, node_curve[ids], trial_u)
                 q = _local_quality(nodes, quads, around, ids, trial_x)
                 better = q > best_q + 1e-12
@@ -160,7 +161,7 @@ def slide_boundary_nodes(
 
 def _positions(curves: list[Curve], node_curve: np.ndarray, u: np.ndarray) -> np.ndarray:
     out = np.empty((len(u), 2))
-    for k in np.unique(node_curve):
+    for k in np.bincount(node_curve).nonzero()[0]:  # the curves present
         mask = node_curve == k
         out[mask] = curves[k].point(u[mask])
     return out

@@ -141,20 +141,20 @@ class SplinePath:
         measured together (the edges of a face): one-span Bézier edges of a degree in one matrix
         product, one arc-length integration for all, all their ends at once."""
         weights = np.concatenate([spline[1][:, 2] for spline in splines])
-        if np.any(weights <= 0):
+        if (weights <= 0).any():
             raise GeometryError("B-spline weights must be positive")
-        starts = np.cumsum([0] + [len(spline[1]) for spline in splines[:-1]])
+        starts = np.array([0] + [len(spline[1]) for spline in splines[:-1]]).cumsum()
         rational = np.maximum.reduceat(weights, starts) > np.minimum.reduceat(weights, starts)
         linear = (np.array([spline[2] for spline in splines]) == 1) & ~rational
         pieces = _all_spans(splines)
         stacked = _stacked([c for _, c in pieces])  # (k + 1, all spans, 3)
-        if not np.all(np.isfinite(stacked)):
+        if not np.isfinite(stacked).all():
             raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
         spans = np.array([len(b) - 1 for b, _ in pieces])
         widths = np.concatenate([b[1:] - b[:-1] for b, _ in pieces])
         tables, end_slopes = _arc_length_tables(pieces, stacked, widths, spans, linear, rational)
         paths = [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, tables)]
-        last = np.cumsum(spans) - 1
+        last = spans.cumsum() - 1
         points, tangents = _ends(stacked, widths, last - spans + 1, last, end_slopes)
         for p, point, tangent in zip(paths, points, tangents):
             p._ends = (point, tangent)
@@ -179,7 +179,7 @@ class SplinePath:
             spans = len(self.breaks) - 1
             s, v = self.s_table, self.v_table
             slopes = np.array([[(v[1] - v[0]) / (s[1] - s[0]), (v[-1] - v[-2]) / (s[-1] - s[-2])]])
-            points, tangents = _ends(self.coefficients, np.diff(self.breaks), np.array([0]), np.array([spans - 1]), slopes)
+            points, tangents = _ends(self.coefficients, self.breaks[1:] - self.breaks[:-1], np.array([0]), np.array([spans - 1]), slopes)
             self._ends = (points[0], tangents[0])
         return self._ends
 
@@ -201,7 +201,7 @@ class SplinePath:
         s = np.asarray(s, dtype=float).reshape(-1)
         if self._slope is None:
             self._slope = (self.v_table[1:] - self.v_table[:-1]) / (self.s_table[1:] - self.s_table[:-1])
-        slope = self._slope[np.searchsorted(self.s_table[1:-1], s, side="right")]  # the table piece, 0 .. p - 2
+        slope = self._slope[self.s_table[1:-1].searchsorted(s, side="right")]  # the table piece, 0 .. p - 2
         return np.interp(s, self.s_table, self.v_table), slope
 
     def parameter(self, s) -> np.ndarray:
@@ -249,9 +249,9 @@ class SplinePath:
         tables = [(p.s_table, p.v_table) for p in paths]
         turned = [j for j, f in enumerate(flipped) if f]
         if turned:
-            widths = np.concatenate([np.diff(paths[j].breaks) for j in turned])
+            widths = np.concatenate([paths[j].breaks[1:] - paths[j].breaks[:-1] for j in turned])
             backwards = _backwards_spans(_stacked([paths[j].coefficients for j in turned]), widths)
-            first = np.concatenate([[0], np.cumsum([len(paths[j].breaks) - 1 for j in turned])])
+            first = np.array([0] + [len(paths[j].breaks) - 1 for j in turned]).cumsum()
             for n, j in enumerate(turned):
                 pieces[j] = (-paths[j].breaks[::-1], backwards[:, first[n]:first[n + 1]][:, ::-1])
                 tables[j] = (1.0 - paths[j].s_table[::-1], -paths[j].v_table[::-1])
@@ -259,14 +259,14 @@ class SplinePath:
             (breaks, coefficients), (s, v) = pieces[0], tables[0]
             return SplinePath(breaks, coefficients, s, v, paths[0].length, -paths[0].swept_area if flipped[0] else paths[0].swept_area)
         lengths = np.array([p.length for p in paths])
-        bounds = np.concatenate([[0.0], np.cumsum(lengths)]) / lengths.sum()
+        bounds = np.concatenate([[0.0], lengths.cumsum()]) / lengths.sum()
         breaks, coefficients, shifts = _end_to_end(pieces)
         sizes = [len(s) for s, _ in tables]
-        owner = np.repeat(np.arange(len(paths)), sizes)
-        s = bounds[owner] + np.concatenate([s for s, _ in tables]) * np.diff(bounds)[owner]
+        owner = np.arange(len(paths)).repeat(sizes)
+        s = bounds[owner] + np.concatenate([s for s, _ in tables]) * (bounds[1:] - bounds[:-1])[owner]
         v = np.concatenate([v for _, v in tables]) + shifts[owner]
         keep = np.concatenate([[True], s[1:] > s[:-1]])
-        keep[np.cumsum(sizes)[:-1]] = False  # a junction is already the last entry of the path before
+        keep[np.array(sizes).cumsum()[:-1]] = False  # a junction is already the last entry of the path before
         s, v = s[keep], v[keep]
         s[-1] = 1.0
         area = sum(-p.swept_area if f else p.swept_area for p, f in zip(paths, flipped))
@@ -281,7 +281,7 @@ def _taylor_at_right_ends(coefficients: np.ndarray, widths: np.ndarray) -> list[
     k + 1 arrays (m, 3), the j-th derivative over j! for j = 0 .. k."""
     degree = coefficients.shape[0] - 1
     h = widths[:, None]
-    values = [coefficients[0]] + [np.zeros_like(coefficients[0]) for _ in range(degree)]
+    values = [coefficients[0]] + list(np.zeros((degree,) + coefficients.shape[1:]))
     for row in coefficients[1:]:  # Horner with all derivatives (the j-th comes out divided by j!)
         for j in range(degree, 0, -1):
             values[j] = values[j] * h + values[j - 1]
@@ -303,8 +303,8 @@ def _ends(coefficients: np.ndarray, widths: np.ndarray, first: np.ndarray, last:
     first[j] .. last[j] of coefficients (k + 1, s, 3) with widths (s,); slopes (p, 2): dv/ds of
     each at s = 0 and s = 1. From the end spans alone."""
     end = _taylor_at_right_ends(coefficients[:, last], widths[last])
-    homogeneous = np.stack([coefficients[-1, first], end[0]], axis=1)  # (p, 2, 3): at the start, at the end
-    derivative = np.stack([coefficients[-2, first], end[1]], axis=1)  # degree >= 1
+    homogeneous = np.concatenate([coefficients[-1, first, None], end[0][:, None]], axis=1)  # (p, 2, 3): at the start, at the end
+    derivative = np.concatenate([coefficients[-2, first, None], end[1][:, None]], axis=1)  # degree >= 1
     w = homogeneous[:, :, 2:]
     points = homogeneous[:, :, :2] / w
     tangents = (derivative[:, :, :2] - points * derivative[:, :, 2:]) / w * slopes[:, :, None]
@@ -358,7 +358,7 @@ def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray
     added to each one's own parameter."""
     starts = np.array([b[0] for b, _ in pieces])
     widths = np.array([b[-1] for b, _ in pieces]) - starts
-    shifts = np.concatenate([[0.0], np.cumsum(widths)[:-1]]) - starts
+    shifts = np.concatenate([[0.0], widths.cumsum()[:-1]]) - starts
     breaks = np.concatenate([[0.0]] + [b[1:] + shift for (b, _), shift in zip(pieces, shifts)])
     return breaks, _stacked([c for _, c in pieces]), shifts
 
@@ -375,35 +375,42 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients
     curve of over 512 spans (about 8192 pieces for it then, at least one a span).
     """
     most = np.where(rational, _RATIONAL_PIECES_PER_SPAN, _PIECES_PER_SPAN)
-    per_span = np.where(linear, 1, np.clip(_TABLE_PIECES // np.maximum(spans, 1), 1, most))
-    count = np.repeat(per_span, spans)  # pieces in each span, all spans end to end (s,)
-    span = np.repeat(np.arange(len(count)), count)
-    fraction = (np.arange(len(span)) - np.repeat(np.cumsum(count) - count, count)) / count[span]
+    per_span = np.where(linear, 1, np.minimum(np.maximum(_TABLE_PIECES // np.maximum(spans, 1), 1), most))
+    count = per_span.repeat(spans)  # pieces in each span, all spans end to end (s,)
+    span = np.arange(len(count)).repeat(count)
+    fraction = (np.arange(len(span)) - (count.cumsum() - count).repeat(count)) / count[span]
     own_starts = np.concatenate([own[:-1] for own, _ in pieces])  # span starts in each curve's own parameter
-    first = np.concatenate([[0], np.cumsum(per_span * spans)])  # first piece of each curve; (c + 1,)
+    first = np.concatenate([[0], (per_span * spans).cumsum()])  # first piece of each curve; (c + 1,)
     a_own = own_starts[span] + fraction * widths[span]  # piece starts, own parameter (exact at span starts)
     piece_length, piece_area = _piece_integrals(coefficients, widths, count)
-    arc = np.concatenate([[0.0], np.cumsum(piece_length)])
-    swept = np.concatenate([[0.0], np.cumsum(piece_area)])
+    arc = np.concatenate([[0.0], piece_length.cumsum()])
+    swept = np.concatenate([[0.0], piece_area.cumsum()])
     lengths = arc[first[1:]] - arc[first[:-1]]
-    if not np.all(lengths > 0):
+    if not (lengths > 0).all():
         raise GeometryError("a B-spline edge has zero length")
     # each curve's table: its piece starts, then its end (the next curve's first piece starts there too)
     curves = len(pieces)
-    owner = np.repeat(np.arange(curves), np.diff(first) + 1)  # (P + c,)
+    pieces_of = first[1:] - first[:-1]
+    owner = np.arange(curves).repeat(pieces_of + 1)  # (P + c,)
     ends = first[1:] + np.arange(curves)  # where each curve's end entry goes
-    starts = np.arange(first[-1]) + np.repeat(np.arange(curves), np.diff(first))  # ... and each piece's start
+    starts = np.arange(first[-1]) + np.arange(curves).repeat(pieces_of)  # ... and each piece's start
     v, along = np.empty(len(owner)), np.empty(len(owner))
     v[starts], v[ends] = a_own, [own[-1] for own, _ in pieces]
     along[starts], along[ends] = arc[:-1], arc[first[1:]]
     s = (along - arc[first[:-1]][owner]) / lengths[owner]
     keep = np.concatenate([[True], (s[1:] - s[:-1] > 1e-15) | (owner[1:] != owner[:-1])])
-    bounds = np.concatenate([[0], np.cumsum(np.bincount(owner[keep], minlength=curves))])
+    bounds = np.concatenate([[0], np.bincount(owner[keep], minlength=curves).cumsum()])
     s, v = s[keep], v[keep]
     areas = swept[first[1:]] - swept[first[:-1]]
-    outer = np.stack([bounds[:-1], bounds[1:] - 2], axis=1)  # (c, 2): first and last piece of each table
+    outer = np.column_stack([bounds[:-1], bounds[1:] - 2])  # (c, 2): first and last piece of each table
     slopes = (v[outer + 1] - v[outer]) / (s[outer + 1] - s[outer])
     return [(s[bounds[j]:bounds[j + 1]], v[bounds[j]:bounds[j + 1]], float(lengths[j]), float(areas[j])) for j in range(curves)], slopes
+
+
+def _distinct(values: np.ndarray) -> np.ndarray:
+    """The distinct values of an integer array (n,), ascending (most often there is one)."""
+    lo, hi = values.min(), values.max()
+    return np.array([lo]) if lo == hi else np.unique(values)
 
 
 def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -415,10 +422,10 @@ def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.nda
     """
     k = coefficients.shape[0] - 1
     powers = np.arange(k, -1, -1.0)  # of row j, in powers of the fraction of the span
-    first = np.concatenate([[0], np.cumsum(count)])
+    first = np.concatenate([[0], count.cumsum()])
     length, area = np.empty(first[-1]), np.empty(first[-1])
-    for q in np.unique(count):
-        spans = np.flatnonzero(count == q)
+    for q in _distinct(count):
+        spans = (count == q).nonzero()[0]
         h = widths[spans]
         fraction = ((np.arange(q)[:, None] + 0.5 * (1.0 + _GAUSS_X)[None, :]) / q).ravel()  # (3q,), inside (0, 1)
         value_basis = fraction[:, None] ** powers  # (3q, k + 1)

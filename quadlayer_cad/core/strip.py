@@ -29,6 +29,8 @@ __all__ = ["StripSides", "mesh_strip", "mesh_sides", "check_not_inverted", "DEFA
 DEFAULT_MAX_ELEMENTS = 2_000_000
 """Element cap: a size field asking for more raises SizeFieldError instead of running for hours."""
 
+_EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
+
 
 @dataclass(frozen=True)
 class StripSides:
@@ -75,7 +77,7 @@ def _check_sides(sides: StripSides) -> None:
     p1, p2 = sides.gamma1.ends()[0], sides.gamma2.ends()[0]
     scale = max(sides.gamma1.length, sides.gamma2.length)
     for k, name in enumerate(("Π1", "Π2")):
-        if np.linalg.norm(p1[k] - p2[k]) <= 1e-9 * scale:
+        if norms(p1[k] - p2[k]) <= 1e-9 * scale:
             raise GeometryError(
                 f"the end {name} has zero length: Γ1 and Γ2 meet at ({p1[k][0]:.6g}, {p1[k][1]:.6g}); "
                 "expected two long sides joined by two short ends"
@@ -120,10 +122,9 @@ def mesh_sides(
     _check_sides(sides)
     chordal = chordal_axis(sides.gamma1, sides.gamma2, fraction, settings)
     stations = _axis_stations(sides, chordal, field, grading, max_elements, settings)
-    u1, u2 = _single_layer(sides, chordal, stations.s, smooth)
-    widths = norms(sides.gamma1.point(u1) - sides.gamma2.point(u2))
-    counts = layer_counts(widths, threshold, layers, max_layers)
-    return _layered_mesh(sides, u1, u2, counts, chordal, stations.points, ratio, side)
+    u1, u2, row1, row2 = _single_layer(sides, chordal, stations.s, smooth)
+    counts = layer_counts(norms(row1 - row2), threshold, layers, max_layers)
+    return _layered_mesh(sides, u1, u2, row1, row2, counts, chordal, stations.points, ratio, side)
 
 
 def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float, max_elements: int, settings: BubbleSettings):
@@ -135,7 +136,7 @@ def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float,
     :func:`graded`, and interpolated for the bubbles.
     """
     axis, g1, g2 = chordal.curve, sides.gamma1, sides.gamma2
-    geometry = merged_parameters(chordal.chord_s[::12], np.linspace(0.0, 1.0, 513))
+    geometry = merged_parameters(chordal.chord_s[::12], _EVEN_513)
     if field.uses_geometry:
         columns = station_columns(axis, g1, g2, geometry, *chordal.side_guess(geometry))
         width = column_widths(g1, g2, columns)
@@ -149,7 +150,7 @@ def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float,
 
     grid, lengths = geometry, ask(geometry)
     for _ in range(20):
-        spacing = np.diff(grid) * axis.length
+        spacing = (grid[1:] - grid[:-1]) * axis.length
         coarse = spacing > 0.5 * np.minimum(lengths[1:], lengths[:-1])
         if not coarse.any():
             break
@@ -179,13 +180,14 @@ def _too_many(max_elements: int, length: float):
     ) from None
 
 
-def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool) -> tuple[np.ndarray, np.ndarray]:
-    """Parameters u1 (n,) on Γ1 and u2 (n,) on Γ2 of the single-layer columns, smoothed and checked."""
+def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool) -> tuple[np.ndarray, ...]:
+    """Parameters u1 (n,) on Γ1 and u2 (n,) on Γ2 of the single-layer columns, smoothed and checked,
+    and the column ends there, Γ1.point(u1) (n, 2) and Γ2.point(u2) (n, 2)."""
     g1, g2 = sides.gamma1, sides.gamma2
     columns = station_columns(chordal.curve, g1, g2, stations, *chordal.side_guess(stations))
     u1, u2 = untangle(columns.u1), untangle(columns.u2)
     n = len(u1)
-    single = build_layers(g1.point(u1), g2.point(u2), np.ones(n, np.int64), np.zeros((n - 1, 2)), gamma1_is_left(g1, g2))
+    single = build_layers(g1.point(u1), g2.point(u2), np.ones(n, np.int64), None, gamma1_is_left(g1, g2))
     nodes, quads = single.nodes, single.quads  # node 2j = N1j, 2j + 1 = N2j
     u = np.empty(2 * n)
     u[0::2], u[1::2] = u1, u2
@@ -196,13 +198,13 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
         colours = node_curve * 2 + (np.arange(2 * n) // 2) % 2
         nodes, u = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
     check_not_inverted(nodes, quads, "the requested element length is too short for the curvature there: use a larger size")
-    return u[0::2], u[1::2]
+    return u[0::2], u[1::2], nodes[0::2], nodes[1::2]  # the nodes are the curves' points at u, exactly
 
 
 def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> None:
     """Raise InvertedElementError, saying where and ``advice``, if any quad is inverted or degenerate."""
     sj = scaled_jacobian(nodes, quads)
-    if np.any(sj <= 0):
+    if (sj <= 0).any():
         m = int(np.argmin(sj))
         centre = nodes[quads[m]].mean(axis=0)
         raise InvertedElementError(
@@ -211,18 +213,20 @@ def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> Non
         )
 
 
-def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations, ratio: float, toward: Toward) -> QuadMesh:
-    """The QuadMesh of columns (u1, u2) split into counts[j] layers, with every boundary node tagged."""
+def _layered_mesh(sides: StripSides, u1, u2, row1, row2, counts, chordal, stations, ratio: float, toward: Toward) -> QuadMesh:
+    """The QuadMesh of columns (u1, u2), from row1 (n, 2) on Γ1 to row2 (n, 2) on Γ2, split into
+    counts[j] layers, with every boundary node tagged."""
     g1, g2 = sides.gamma1, sides.gamma2
     u_mid = 0.5 * (u2[:-1] + u2[1:])
-    built = build_layers(g1.point(u1), g2.point(u2), counts, g2.point(u_mid), gamma1_is_left(g1, g2), ratio, toward)
+    gamma2_mid = g2.point(u_mid) if (counts[1:] != counts[:-1]).any() else None  # only transitions need it
+    built = build_layers(row1, row2, counts, gamma2_mid, gamma1_is_left(g1, g2), ratio, toward)
     nodes = built.nodes
     node_edge = np.full(len(nodes), -1, np.int64)
     node_parameter = np.full(len(nodes), np.nan)
     node_sets: dict[str, np.ndarray] = {}
     on_columns = built.column >= 0
-    ids1 = np.flatnonzero(on_columns & (built.layer == 0))
-    last = np.flatnonzero(on_columns & (built.layer == counts[np.maximum(built.column, 0)]))
+    ids1 = (on_columns & (built.layer == 0)).nonzero()[0]
+    last = (on_columns & (built.layer == counts[np.maximum(built.column, 0)])).nonzero()[0]
     ids2 = np.concatenate([last, built.e_nodes])
     params2 = np.concatenate([u2, u_mid[built.e_elements]])
     order = np.argsort(params2, kind="stable")
@@ -235,7 +239,7 @@ def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations, ratio: f
             node_sets[sides.edge_names[edge]] = ids[mask]
     n = len(u1)
     for name, column, edge, curve in (("PI1", 0, sides.pi1_edge, sides.pi1), ("PI2", n - 1, sides.pi2_edge, sides.pi2)):
-        ids = np.flatnonzero(built.column == column)
+        ids = (built.column == column).nonzero()[0]
         inner = ids[1:-1]
         if curve is not None and len(inner):
             t = curve.locate(nodes[inner])
@@ -250,7 +254,7 @@ def _layered_mesh(sides: StripSides, u1, u2, counts, chordal, stations, ratio: f
         if ratio == 1.0:  # smoothing would undo a deliberate bias
             nodes = smooth_interior(nodes, built.quads, node_edge < 0)
         check_not_inverted(nodes, built.quads, "the layers do not fit there: use fewer layers, a larger width_threshold or a larger size")
-    uniform = len(built.e_nodes) == 0 and np.all(counts == counts[0])
+    uniform = len(built.e_nodes) == 0 and bool((counts == counts[0]).all())
     return QuadMesh(
         nodes=nodes,
         quads=built.quads,

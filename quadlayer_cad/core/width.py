@@ -6,6 +6,7 @@ import numpy as np
 
 from ..errors import GeometryError
 from .curve import Curve, _project_on_polyline
+from .grid import even_grid
 from .planar import norms
 
 __all__ = ["local_widths"]
@@ -26,7 +27,7 @@ def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> 
     count = _FIRST_SAMPLES
     longest = max(gamma1.length, gamma2.length)
     while True:
-        grid = np.linspace(0.0, 1.0, count)
+        grid = even_grid(0.0, 1.0, count)
         samples = [gamma1.point(grid), gamma2.point(grid)]
         widths = []
         for curve, points, other, other_points in ((gamma1, samples[0], gamma2, samples[1]), (gamma2, samples[1], gamma1, samples[0])):
