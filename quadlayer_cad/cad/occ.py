@@ -132,7 +132,7 @@ def check_planar_xy(face) -> None:
     from OCP.BRepAdaptor import BRepAdaptor_Surface
     from OCP.GeomAbs import GeomAbs_Plane
 
-    surface = BRepAdaptor_Surface(face)
+    surface = BRepAdaptor_Surface(face, False)  # unrestricted: the plane alone, without the face's UV bounds
     if surface.GetType() != GeomAbs_Plane:
         raise GeometryError(f"the face is not planar (its surface is of type {surface.GetType().name}); expected a planar face")
     d = surface.Plane().Axis().Direction()
