@@ -1,77 +1,79 @@
 """Two checkouts of quadlayer_cad side by side on the models: is a change faster?
 
     git worktree add /tmp/before HEAD~3
-    python benchmarks/ab.py /tmp/before . [--models hat hem] [--rounds 10] [--repeat 6]
+    python benchmarks/ab.py /tmp/before . [--models hat hem] [--rounds 200]
 
-Each round runs every model once in a fresh process per checkout, alternating
-(before, after), and keeps the fastest single-layer mesh of ``--repeat``; the
-table shows the best over all rounds. The machine this was written on drifts by
-±30 % over tens of seconds, so alternation matters: a difference under about
-8 % is within what two identical checkouts show.
-The processes run outside both trees with the checkout first on ``PYTHONPATH``
-(a ``python -c`` started inside a checkout would import that one instead).
+Both checkouts' packages are copied (as ``ql_before`` and ``ql_after``) and imported into one
+process, and the meshes alternate: before, after, after, before, ... ``--rounds`` times on each
+model. The table shows each one's best time, their ratio, and the median ratio of neighbouring
+pairs. This machine's speed drifts by ±30 % over tens of seconds; alternating mesh by mesh, the
+drift hits both alike. Two identical checkouts measure within 1 % (2026-12-13: 0.993 and 0.999);
+separate processes, alternated run by run, drifted apart by up to 8 %.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-import os
-import subprocess
+import importlib
+import runpy
+import shutil
 import sys
 import tempfile
+import time
 from pathlib import Path
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
-
-_CHILD = r"""
-import json, runpy, sys, time
-import quadlayer_cad as ql
-models, repeat = sys.argv[2].split(","), int(sys.argv[3])
-best = {"file": ql.__file__}
-for name in models:
-    model = runpy.run_path(f"{sys.argv[1]}/models/{name}.py", run_name="benchmark")
-    face, d = model["face"], float(model["MIN_WIDTH"])
-    ql.mesh_face(face, size=d)
-    fastest = float("inf")
-    for _ in range(repeat):
-        started = time.perf_counter()
-        ql.mesh_face(face, size=d)
-        fastest = min(fastest, time.perf_counter() - started)
-    best[name] = fastest
-print(json.dumps(best))
-"""
+LABELS = ("before", "after")
 
 
-def _run(checkout: Path, models: list[str], repeat: int) -> dict:
-    env = dict(os.environ, PYTHONPATH=str(checkout))
-    with tempfile.TemporaryDirectory() as outside:
-        result = subprocess.run([sys.executable, "-c", _CHILD, str(ROOT), ",".join(models), str(repeat)],
-                                capture_output=True, text=True, cwd=outside, env=env, check=True)
-    times = json.loads(result.stdout.strip().splitlines()[-1])
-    loaded = Path(times.pop("file")).resolve()
-    if checkout.resolve() not in loaded.parents:
-        raise RuntimeError(f"the child imported {loaded}, not the checkout {checkout}")
+def _import_copies(checkouts: dict[str, Path], into: Path) -> dict:
+    """Each checkout's package imported under its own name ql_<label> (the package imports
+    itself only relatively, so a copy under another name is the same code)."""
+    for label, checkout in checkouts.items():
+        for name in [n for n in sys.modules if n == f"ql_{label}" or n.startswith(f"ql_{label}.")]:
+            del sys.modules[name]  # an earlier copy under this name
+        shutil.copytree(checkout / "quadlayer_cad", into / f"ql_{label}", ignore=shutil.ignore_patterns("__pycache__"))
+    sys.path.insert(0, str(into))
+    try:
+        return {label: importlib.import_module(f"ql_{label}") for label in checkouts}
+    finally:
+        sys.path.remove(str(into))
+
+
+def _alternated(libraries: dict, face, size: float, rounds: int) -> dict[str, np.ndarray]:
+    """Single-layer mesh times (rounds,) in seconds of each library, alternating which goes first."""
+    for library in libraries.values():
+        library.mesh_face(face, size=size)  # warm up
+    times = {label: np.empty(rounds) for label in libraries}
+    for r in range(rounds):
+        for label in (LABELS if r % 2 == 0 else LABELS[::-1]):
+            started = time.perf_counter()
+            libraries[label].mesh_face(face, size=size)
+            times[label][r] = time.perf_counter() - started
     return times
 
 
-def main(argv=None) -> dict[str, tuple[float, float]]:
+def main(argv=None) -> dict[str, tuple[float, float, float]]:
+    """{model: (best before s, best after s, median after/before of neighbouring pairs)}."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("before", type=Path)
     parser.add_argument("after", type=Path)
     parser.add_argument("--models", nargs="*", default=["tire", "hat", "wavy", "hem", "letter_m", "widening"])
-    parser.add_argument("--rounds", type=int, default=10)
-    parser.add_argument("--repeat", type=int, default=6)
+    parser.add_argument("--rounds", type=int, default=200)
     args = parser.parse_args(argv)
-    best = {"before": {}, "after": {}}
-    for _ in range(args.rounds):
-        for label in ("before", "after"):
-            for name, seconds in _run(getattr(args, label), args.models, args.repeat).items():
-                best[label][name] = min(best[label].get(name, float("inf")), seconds)
-    rows = {name: (best["before"][name], best["after"][name]) for name in args.models}
-    print(f"{'model':10s} {'before ms':>10s} {'after ms':>10s} {'after/before':>13s}")
-    for name, (before, after) in rows.items():
-        print(f"{name:10s} {before * 1e3:10.2f} {after * 1e3:10.2f} {after / before:13.2f}")
+    rows = {}
+    with tempfile.TemporaryDirectory() as copies:
+        libraries = _import_copies({"before": args.before.resolve(), "after": args.after.resolve()}, Path(copies))
+        for name in args.models:
+            model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
+            times = _alternated(libraries, model["face"], float(model["MIN_WIDTH"]), args.rounds)
+            before, after = times["before"], times["after"]
+            rows[name] = (float(before.min()), float(after.min()), float(np.median(after / before)))
+    print(f"{'model':10s} {'before ms':>10s} {'after ms':>10s} {'after/before':>13s} {'median pair':>12s}")
+    for name, (before, after, paired) in rows.items():
+        print(f"{name:10s} {before * 1e3:10.2f} {after * 1e3:10.2f} {after / before:13.3f} {paired:12.3f}")
     return rows
 
 

@@ -74,7 +74,8 @@ def verdicts(rows: list[dict]) -> list[str]:
             lines.append(f"- **{model}**: speed: our single layer takes {ours['time ms']:.1f} ms, gmsh's unstructured "
                          f"quads {unstructured:.1f} ms: ahead in this run by less than the ±{SPREAD:.0%} that timings "
                          "move between runs here, so call it a tie.")
-    return lines or ["- On every model our minimum scaled Jacobian is above every gmsh mesh's, within 2x of gmsh's time."]
+    return lines or [f"- On every model our minimum scaled Jacobian is above every gmsh mesh's, our time is within 2x "
+                     f"of gmsh transfinite's, and our single layer is more than {SPREAD:.0%} faster than gmsh's unstructured quads."]
 
 
 def scaling_verdicts(scaling: list[dict]) -> list[str]:
@@ -105,7 +106,7 @@ def fitted_exponents(scaling: list[dict]) -> list[str]:
 def main(argv=None) -> Path:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "docs"))
-    parser.add_argument("--repeat", type=int, default=7, help="best of this many runs on each model")
+    parser.add_argument("--repeat", type=int, default=15, help="best of this many rounds on each model")
     parser.add_argument("--scaling-repeat", type=int, default=3, help="best of this many runs on the long strip")
     parser.add_argument("--max-elements", type=int, default=100_000)
     parser.add_argument("--models", nargs="*", default=list(compare.MODELS))

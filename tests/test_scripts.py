@@ -58,10 +58,14 @@ def test_stage_times_add_up_to_less_than_the_total():
     assert hem["stage-1 bubbles"] < hem["chordal axis (all)"]
 
 
-def test_ab_runs_each_checkout_in_its_own_process():
-    rows = _benchmark("ab")["main"]([str(ROOT), str(ROOT), "--models", "hem", "--rounds", "1", "--repeat", "1"])
-    before, after = rows["hem"]
-    assert before > 0 and after > 0
+def test_ab_alternates_two_copies_of_a_checkout_in_one_process(tmp_path):
+    ab = _benchmark("ab")
+    libraries = ab["_import_copies"]({"before": ROOT, "after": ROOT}, tmp_path)
+    assert {label: lib.__name__ for label, lib in libraries.items()} == {"before": "ql_before", "after": "ql_after"}
+    assert libraries["before"].mesh_face is not libraries["after"].mesh_face
+    rows = ab["main"]([str(ROOT), str(ROOT), "--models", "hem", "--rounds", "3"])
+    before, after, paired = rows["hem"]
+    assert before > 0 and after > 0 and paired > 0
 
 
 def test_conventional_comparison_shows_quad_layer_ahead():
@@ -93,6 +97,7 @@ def test_speed_verdicts_tell_a_lead_from_a_tie_and_a_loss():
         return " ".join(report["verdicts"](rows(ours_ms)))
 
     assert "**m**" not in said(10.0 * (1 - 2 * spread))  # a clear lead
+    assert "faster than gmsh's unstructured quads" in said(10.0 * (1 - 2 * spread))
     assert "call it a tie" in said(10.0 * (1 - spread / 2))
     assert "the goal is to be ahead" in said(11.0)
 

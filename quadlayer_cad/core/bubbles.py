@@ -127,6 +127,7 @@ class _Packer:
     def __init__(self, curve: Curve, diameter: DiameterFunction, settings: BubbleSettings, periodic: bool):
         self.curve, self.diameter, self.settings, self.periodic = curve, diameter, settings, periodic
         self._last = (None, None)
+        self._last_forces = (None, None)
 
     def gaps(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Points (n, 2), diameters (n,), neighbour vectors (g, 2) and ratios w (g,).
@@ -151,7 +152,17 @@ class _Packer:
         return x, d, delta, norms(delta) / l0
 
     def forces(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Tangential force (n,) on each bubble (free ones only), diameters (n,) and speeds |C'| (n,)."""
+        """Tangential force (n,) on each bubble (free ones only), diameters (n,) and speeds |C'| (n,).
+
+        Kept like :meth:`gaps`: the force that decided a step is not computed again to take it.
+        """
+        if self._last_forces[0] is s:
+            return self._last_forces[1]
+        result = self._forces(s)
+        self._last_forces = (s, result)
+        return result
+
+    def _forces(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         _, d, delta, w = self.gaps(s)
         unit = units(delta)
         pair = spring_force(w, self.settings.spring)[:, None] * unit  # force on the later bubble
@@ -286,16 +297,19 @@ def pack_bubbles(
     tol_f = settings.force_tolerance * settings.spring
     converged = False
     iteration = 0
-    while iteration < settings.max_iterations:
-        iteration += 1
-        s, v, f = packer.advance(s, v)
+    while True:  # settled is judged where the bubbles are, before a step: a settled start takes none
+        f = packer.forces(s)[0]
         settled = np.abs(f).max(initial=0.0) < tol_f and np.abs(v).max(initial=0.0) < settings.velocity_tolerance
-        if settled or iteration % settings.population_every == 0:
+        if settled or (iteration > 0 and iteration % settings.population_every == 0):
             s, v, change = packer.control_population(s, v)
             if len(s) > settings.max_bubbles:
                 raise SizeFieldError(f"bubble packing needs more than {settings.max_bubbles} bubbles")
             if settled and change == 0:
                 converged = True
                 break
+        if iteration == settings.max_iterations:
+            break
+        iteration += 1
+        s, v, _ = packer.advance(s, v)
     points, diameters, _, _ = packer.gaps(s)
     return BubblePacking(s, points, diameters, iteration, converged)
