@@ -154,3 +154,26 @@ def test_a_chains_native_parameters_come_from_its_joined_path_as_from_its_member
     k, local = chain.member(s)
     one_by_one = np.array([members[j].native_parameter(np.array([t]))[0] for j, t in zip(k, local)])
     np.testing.assert_allclose(chain.native_parameter(s), one_by_one, rtol=1e-12, atol=1e-12)
+
+
+def test_polynomial_paths_skip_the_division_by_w_and_give_the_same_numbers():
+    rng = np.random.default_rng(11)
+    t = np.linspace(0.0, 3.0, 40)
+    axis = BSplineCurve.interpolate(np.column_stack([t, np.sin(t)]))  # not in Bézier form: the span route
+    path = axis.path
+    assert path.polynomial and np.array_equal(path.coefficients[:-1, :, 2], np.zeros_like(path.coefficients[:-1, :, 2]))
+    assert np.array_equal(path.coefficients[-1, :, 2], np.ones(path.coefficients.shape[1]))
+    general = SplinePath(path.breaks, path.coefficients, path.s_table, path.v_table, path.length, path.swept_area)
+    assert not general.polynomial
+    v = rng.uniform(path.breaks[0], path.breaks[-1], 200)
+    for fast, slow in zip(path.derivatives_at(v, 2), general.derivatives_at(v, 2)):
+        np.testing.assert_array_equal(fast, slow)
+    # the arc-length table: integrated as a polynomial alone, and along with a rational spline (quotients taken)
+    cubic = (np.array([0, 0, 0, 0, 1, 2, 2, 2, 2.0]), np.column_stack([rng.uniform(-1, 1, (5, 2)), np.ones(5)]), 3, (0.0, 2.0))
+    knots, homogeneous, breaks = bezier_form_spline(2, 1, rng)
+    alone = SplinePath.from_bsplines([cubic])[0]
+    mixed = SplinePath.from_bsplines([cubic, (knots, homogeneous, 2, (breaks[0], breaks[-1]))])
+    assert alone.polynomial and mixed[0].polynomial and not mixed[1].polynomial
+    np.testing.assert_array_equal(alone.s_table, mixed[0].s_table)
+    assert alone.length == mixed[0].length and alone.swept_area == mixed[0].swept_area
+    assert not SplinePath.join([mixed[0], mixed[1]]).polynomial and SplinePath.join([alone, alone], [False, True]).polynomial

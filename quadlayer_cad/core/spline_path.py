@@ -98,6 +98,9 @@ def _span_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> n
     coefficients = np.empty((degree + 1, len(breaks) - 1, 3))
     for order in range(degree + 1):
         coefficients[degree - order] = spline(breaks[:-1], nu=order) / factorial(order)
+    if (homogeneous[:, 2] == 1.0).all():  # a polynomial: w = 1 exactly (de Boor's sums of ones can miss by an ulp)
+        coefficients[:, :, 2] = 0.0
+        coefficients[-1, :, 2] = 1.0
     return coefficients
 
 
@@ -108,18 +111,20 @@ class SplinePath:
     (wX, wY, w) on span i in powers of (v - breaks[i]), highest power first;
     s_table (p,) from 0 to 1 and v_table (p,) from breaks[0] to breaks[-1]: the
     arc-length map; length: the arc length; swept_area: ½∫(x dy − y dx) along
-    the path (a closed loop of paths encloses the sum of theirs, > 0 counter-clockwise).
+    the path (a closed loop of paths encloses the sum of theirs, > 0 counter-clockwise);
+    polynomial: w = 1 exactly on every span (all weights 1), so evaluation skips the division by w.
     """
 
     def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, s_table: np.ndarray, v_table: np.ndarray,
-                 length: float, swept_area: float):
+                 length: float, swept_area: float, polynomial: bool = False):
         self.breaks = np.ascontiguousarray(breaks, dtype=float)
         self.coefficients = np.ascontiguousarray(coefficients, dtype=float)  # else PPoly copies it every call
-        self._polynomial: PPoly | None = None  # the evaluator of (wX, wY, w), made when first asked for
+        self._evaluator: PPoly | None = None  # the evaluator of (wX, wY, w), made when first asked for
         self.s_table = s_table
         self.v_table = v_table
         self.length = length
         self.swept_area = swept_area
+        self.polynomial = polynomial
         self._ends: tuple[np.ndarray, np.ndarray] | None = None
         self._slope: np.ndarray | None = None  # dv/ds on each table piece, made when first asked for
         self.member_shifts: np.ndarray | None = None
@@ -144,7 +149,9 @@ class SplinePath:
         if (weights <= 0).any():
             raise GeometryError("B-spline weights must be positive")
         starts = np.array([0] + [len(spline[1]) for spline in splines[:-1]]).cumsum()
-        rational = np.maximum.reduceat(weights, starts) > np.minimum.reduceat(weights, starts)
+        lowest = np.minimum.reduceat(weights, starts)
+        rational = np.maximum.reduceat(weights, starts) > lowest
+        polynomial = ~rational & (lowest == 1.0)  # w = 1 exactly: Bézier and span conversions keep it so
         linear = (np.array([spline[2] for spline in splines]) == 1) & ~rational
         pieces = _all_spans(splines)
         stacked = _stacked([c for _, c in pieces])  # (k + 1, all spans, 3)
@@ -152,8 +159,8 @@ class SplinePath:
             raise GeometryError("a B-spline edge could not be evaluated on its parameter range")
         spans = np.array([len(b) - 1 for b, _ in pieces])
         widths = np.concatenate([b[1:] - b[:-1] for b, _ in pieces])
-        tables, end_slopes = _arc_length_tables(pieces, stacked, widths, spans, linear, rational)
-        paths = [cls(breaks, coefficients, *table) for (breaks, coefficients), table in zip(pieces, tables)]
+        tables, end_slopes = _arc_length_tables(pieces, stacked, widths, spans, linear, rational, bool(polynomial.all()))
+        paths = [cls(breaks, coefficients, *table, polynomial=bool(p)) for (breaks, coefficients), table, p in zip(pieces, tables, polynomial)]
         last = spans.cumsum() - 1
         points, tangents = _ends(stacked, widths, last - spans + 1, last, end_slopes)
         for p, point, tangent in zip(paths, points, tangents):
@@ -164,9 +171,9 @@ class SplinePath:
         """(wX, wY, w) at v (n,) and its derivatives up to ``order``: (order + 1, n, 3)."""
         v = np.ascontiguousarray(v, dtype=float)
         if _evaluate is None:  # the public route, for a scipy without PPoly's kernel at the usual place
-            if self._polynomial is None:
-                self._polynomial = PPoly(self.coefficients, self.breaks)
-            return np.stack([self._polynomial(v, nu=j) for j in range(order + 1)])
+            if self._evaluator is None:
+                self._evaluator = PPoly(self.coefficients, self.breaks)
+            return np.stack([self._evaluator(v, nu=j) for j in range(order + 1)])
         out = np.empty((order + 1, len(v), 3))
         for j in range(order + 1):
             _evaluate(self.coefficients, self.breaks, v, j, True, out[j])
@@ -186,6 +193,8 @@ class SplinePath:
     def derivatives_at(self, v: np.ndarray, order: int) -> list[np.ndarray]:
         """C(v) and its derivatives dC/dv, d²C/dv² up to ``order`` (≤ 2): a list of (n, 2) arrays."""
         h = self._homogeneous(v, order)
+        if self.polynomial:  # w = 1, w' = w'' = 0: the rational quotient rule below gives these, bit for bit
+            return [h[j][:, :2] for j in range(order + 1)]
         w = h[0][:, 2:]
         c = h[0][:, :2] / w
         out = [c]
@@ -257,7 +266,8 @@ class SplinePath:
                 tables[j] = (1.0 - paths[j].s_table[::-1], -paths[j].v_table[::-1])
         if len(paths) == 1:
             (breaks, coefficients), (s, v) = pieces[0], tables[0]
-            return SplinePath(breaks, coefficients, s, v, paths[0].length, -paths[0].swept_area if flipped[0] else paths[0].swept_area)
+            return SplinePath(breaks, coefficients, s, v, paths[0].length, -paths[0].swept_area if flipped[0] else paths[0].swept_area,
+                              paths[0].polynomial)
         lengths = np.array([p.length for p in paths])
         bounds = np.concatenate([[0.0], lengths.cumsum()]) / lengths.sum()
         breaks, coefficients, shifts = _end_to_end(pieces)
@@ -270,7 +280,7 @@ class SplinePath:
         s, v = s[keep], v[keep]
         s[-1] = 1.0
         area = sum(-p.swept_area if f else p.swept_area for p, f in zip(paths, flipped))
-        joined = SplinePath(breaks, coefficients, s, v, float(lengths.sum()), float(area))
+        joined = SplinePath(breaks, coefficients, s, v, float(lengths.sum()), float(area), all(p.polynomial for p in paths))
         joined.member_shifts = shifts
         return joined
 
@@ -364,7 +374,8 @@ def _end_to_end(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray
 
 
 def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients: np.ndarray, widths: np.ndarray,
-                       spans: np.ndarray, linear: np.ndarray, rational: np.ndarray) -> tuple[list[tuple], np.ndarray]:
+                       spans: np.ndarray, linear: np.ndarray, rational: np.ndarray,
+                       polynomial: bool = False) -> tuple[list[tuple], np.ndarray]:
     """(s_table, v_table, length, swept_area) of each of several (breaks, coefficients), integrated
     in one go, and the slopes dv/ds (c, 2) of each table's first and last piece; coefficients
     (k + 1, s, 3) and widths (s,) of all their spans side by side (:func:`_stacked`), spans (c,):
@@ -382,7 +393,7 @@ def _arc_length_tables(pieces: list[tuple[np.ndarray, np.ndarray]], coefficients
     own_starts = np.concatenate([own[:-1] for own, _ in pieces])  # span starts in each curve's own parameter
     first = np.concatenate([[0], (per_span * spans).cumsum()])  # first piece of each curve; (c + 1,)
     a_own = own_starts[span] + fraction * widths[span]  # piece starts, own parameter (exact at span starts)
-    piece_length, piece_area = _piece_integrals(coefficients, widths, count)
+    piece_length, piece_area = _piece_integrals(coefficients, widths, count, polynomial)
     arc = np.concatenate([[0.0], piece_length.cumsum()])
     swept = np.concatenate([[0.0], piece_area.cumsum()])
     lengths = arc[first[1:]] - arc[first[:-1]]
@@ -413,7 +424,8 @@ def _distinct(values: np.ndarray) -> np.ndarray:
     return np.array([lo]) if lo == hi else np.unique(values)
 
 
-def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.ndarray,
+                     polynomial: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Arc length (P,) and swept area ½∫(x dy − y dx) (P,) of every piece, when span i (of
     coefficients (k + 1, s, 3), widths (s,)) is cut into count[i] equal pieces, in span order.
 
@@ -433,9 +445,12 @@ def _piece_integrals(coefficients: np.ndarray, widths: np.ndarray, count: np.nda
         scaled = (coefficients[:, spans] * (h[:, None] ** powers).T[:, :, None]).reshape(k + 1, -1)
         values = (value_basis @ scaled).reshape(3 * q, len(spans), 3)
         slopes = (slope_basis @ scaled).reshape(3 * q, len(spans), 3) / h[:, None]
-        w = values[:, :, 2]
-        x, y = values[:, :, 0] / w, values[:, :, 1] / w
-        dx, dy = (slopes[:, :, 0] - x * slopes[:, :, 2]) / w, (slopes[:, :, 1] - y * slopes[:, :, 2]) / w
+        if polynomial:  # w = 1: the quotients below would give these, bit for bit
+            x, y, dx, dy = values[:, :, 0], values[:, :, 1], slopes[:, :, 0], slopes[:, :, 1]
+        else:
+            w = values[:, :, 2]
+            x, y = values[:, :, 0] / w, values[:, :, 1] / w
+            dx, dy = (slopes[:, :, 0] - x * slopes[:, :, 2]) / w, (slopes[:, :, 1] - y * slopes[:, :, 2]) / w
         half = 0.5 * h / q  # (g,): half a piece
         at = first[spans] + np.arange(q)[:, None]  # (q, g): where the pieces go
         length[at] = half * np.einsum("pns,n->ps", np.sqrt(dx * dx + dy * dy).reshape(q, 3, -1), _GAUSS_W)
