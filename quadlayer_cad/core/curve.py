@@ -159,19 +159,13 @@ def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndar
     k = min(neighbours, m)
     _, near = cKDTree(vertices).query(points, k=k)
     near = near.reshape(len(points), k)
-    best_s = np.zeros(len(points))
-    best_d = np.full(len(points), np.inf)
-    for start in np.concatenate([near - 1, near], axis=1).T:
-        i = start.clip(0, m - 2)
-        a, b = vertices[i], vertices[i + 1]
-        ab = b - a
-        t = np.einsum("ij,ij->i", points - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-        t = t.clip(0.0, 1.0)
-        dist = norms(a + t[:, None] * ab - points)
-        better = dist < best_d
-        best_d[better] = dist[better]
-        best_s[better] = (grid[i] + t * (grid[i + 1] - grid[i]))[better]
-    return best_s
+    i = np.concatenate([near - 1, near], axis=1).clip(0, m - 2)  # (n, 2k): the segments starting there
+    a, ab = vertices[i], vertices[i + 1] - vertices[i]  # (n, 2k, 2)
+    offset = points[:, None, :] - a
+    t = ((offset * ab).sum(axis=2) / np.maximum((ab * ab).sum(axis=2), 1e-300)).clip(0.0, 1.0)  # (n, 2k)
+    best = norms(offset - t[..., None] * ab).argmin(axis=1)  # the first of the closest
+    i, t = i[np.arange(len(points)), best], t[np.arange(len(points)), best]
+    return grid[i] + t * (grid[i + 1] - grid[i])
 
 
 def _closest_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
