@@ -314,8 +314,9 @@ class CurveChain(Curve):
         # each member as (its own curve, whether reversed): a reversed member joins as its curve's path
         # flipped (no reversed path is made for it), and its tie-back reads that curve's parameter
         self._own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
+        self._flipped = np.array([flipped for _, flipped in self._own])  # (m,) bool
         if all(c.path is not None for c, _ in self._own):
-            self.path = SplinePath.join([c.path for c, _ in self._own], [flipped for _, flipped in self._own])
+            self.path = SplinePath.join([c.path for c, _ in self._own], list(self._flipped))
 
     def member(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Member index (n,) int64 and member parameter (n,) for chain parameters s (n,)."""
@@ -355,7 +356,7 @@ class CurveChain(Curve):
         k, _ = self.member(s)
         v = self.path.parameter(s)
         shift = self.path.member_shifts[k]
-        u = np.where(np.array([flipped for _, flipped in own])[k], shift - v, v - shift)
+        u = np.where(self._flipped[k], shift - v, v - shift)
         points = self.path.point(s)
         out = np.empty(len(s))
         for j in np.bincount(k).nonzero()[0]:  # the members present, in order

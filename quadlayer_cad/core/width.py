@@ -20,8 +20,9 @@ def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> 
     Both curves are sampled uniformly in arc length, the same number of samples
     each, and the sampling is refined until the samples are no farther apart than
     the narrowest width they see, so the result resolves the strip however its
-    width varies along it. The distance is measured to the other curve's sample
-    polyline, which is enough for what it is used for (stage-1 bubble sizes).
+    width varies along it. The distance is measured to the other curve at the
+    parameter of the closest point of its sample polyline, which is enough for
+    what it is used for (stage-1 bubble sizes).
     Raises GeometryError where the two curves touch.
     """
     count = _FIRST_SAMPLES
