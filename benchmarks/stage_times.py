@@ -27,10 +27,15 @@ STAGES = (
     ("local width", chordal_module, "local_widths"),
     ("stage-1 bubbles", chordal_module, "pack_bubbles"),
     ("triangulation", chordal_module, "triangulate_strip"),
-    ("chordal axis (all)", strip_module, "chordal_axis"),
+    ("stage 1 (all)", strip_module, "triangulate_boundary"),
+    ("branch + kink checks", strip_module, "check_not_branching"),
+    ("branch + kink checks", strip_module, "check_no_kinks"),
+    ("chordal axis", strip_module, "axis_of"),
     ("axis sizing + bubbles", strip_module, "_axis_stations"),
     ("columns + smoothing", strip_module, "_single_layer"),
     ("layers + tie-back", strip_module, "_layered_mesh"),
+    ("face boundary", strip_module, "StripSides.boundary"),
+    ("guard", strip_module, "check_mesh"),
 )
 
 
@@ -39,8 +44,10 @@ def _timed(totals: dict):
     """Wrap every stage function so that its wall time adds up in ``totals``."""
     originals = []
     for label, module, name in STAGES:
-        function = getattr(module, name)
-        originals.append((module, name, function))
+        owner, _, attribute = name.rpartition(".")
+        holder = getattr(module, owner) if owner else module
+        function = getattr(holder, attribute)
+        originals.append((holder, attribute, function))
 
         def timed(*args, _function=function, _label=label, **kwargs):
             started = time.perf_counter()
@@ -49,12 +56,12 @@ def _timed(totals: dict):
             finally:
                 totals[_label] = totals.get(_label, 0.0) + time.perf_counter() - started
 
-        setattr(module, name, timed)
+        setattr(holder, attribute, timed)
     try:
         yield
     finally:
-        for module, name, function in originals:
-            setattr(module, name, function)
+        for holder, attribute, function in reversed(originals):
+            setattr(holder, attribute, function)
 
 
 def stage_times(name: str, repeat: int) -> dict:
@@ -76,7 +83,7 @@ def stage_times(name: str, repeat: int) -> dict:
 
 def table(rows: dict[str, dict]) -> str:
     """A Markdown table: a row per model, a column per stage, milliseconds."""
-    columns = [label for label, _, _ in STAGES] + ["total"]
+    columns = list(dict.fromkeys(label for label, _, _ in STAGES)) + ["total"]
     lines = ["| model | " + " | ".join(columns) + " |", "|---|" + "---|" * len(columns)]
     for name, times in rows.items():
         lines.append(f"| {name} | " + " | ".join(f"{times.get(c, 0.0) * 1e3:.1f}" for c in columns) + " |")

@@ -16,8 +16,10 @@ from .core.mesh import QuadMesh
 from .core.sizing import CurvatureBased, FromField, FromPoints, SizeField, Stations, Uniform, UniformAspect
 from .core.strip import mesh_strip
 from .errors import (
+    BranchingError,
     GeometryError,
     InvertedElementError,
+    MeshCheckError,
     MeshIOError,
     ModelError,
     NotNarrowError,
@@ -52,8 +54,10 @@ __all__ = [
     "QuadLayerError",
     "GeometryError",
     "NotNarrowError",
+    "BranchingError",
     "SizeFieldError",
     "InvertedElementError",
+    "MeshCheckError",
     "ModelError",
     "MeshIOError",
     "OptionError",

@@ -11,11 +11,13 @@ __all__ = [
     "QuadLayerError",
     "GeometryError",
     "NotNarrowError",
+    "BranchingError",
     "SizeFieldError",
     "InvertedElementError",
     "ModelError",
     "MeshIOError",
     "OptionError",
+    "MeshCheckError",
 ]
 
 
@@ -29,6 +31,10 @@ class GeometryError(QuadLayerError):
 
 class NotNarrowError(GeometryError):
     """The domain is not a narrow four-sided strip (Γ1, Γ2 long; Π1, Π2 short)."""
+
+
+class BranchingError(NotNarrowError):
+    """The face's chordal axis branches (a T, a Y, a web between flanges): not one strip."""
 
 
 class SizeFieldError(QuadLayerError):
@@ -49,3 +55,8 @@ class MeshIOError(QuadLayerError):
 
 class OptionError(QuadLayerError):
     """A meshing option is out of range (layers < 1, ...)."""
+
+
+class MeshCheckError(QuadLayerError):
+    """The finished mesh does not cover its face exactly (a part left out, a corner cut off, a node
+    off its edge, a hole or an overlap); it is neither returned nor written."""

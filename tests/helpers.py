@@ -132,3 +132,96 @@ def sine_strip(length: float = 40.0, width: float = 1.0, amplitude: float = 3.0,
     d = np.column_stack([np.ones(n), amplitude * 2 * np.pi / wavelength * np.cos(2 * np.pi * x / wavelength)])
     normal = np.column_stack([-d[:, 1], d[:, 0]]) / np.linalg.norm(d, axis=1)[:, None]
     return BSplineCurve.interpolate(c + width / 2 * normal), BSplineCurve.interpolate(c - width / 2 * normal)
+
+
+def _dense_boundary(face, per_edge: int = 200) -> tuple[np.ndarray, np.ndarray]:
+    """The face's outer boundary sampled by OCC itself, counter-clockwise: points (K, 2) and the
+    index (m,) of each CAD vertex among them."""
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.TopAbs import TopAbs_REVERSED
+    import quadlayer_cad as ql
+
+    pieces, vertex = [], []
+    for edge in ql.face_edges(face):
+        curve = BRepAdaptor_Curve(edge)
+        t = np.linspace(curve.FirstParameter(), curve.LastParameter(), per_edge)
+        if edge.Orientation() == TopAbs_REVERSED:
+            t = t[::-1]
+        vertex.append(sum(len(p) for p in pieces))
+        pieces.append(np.array([[curve.Value(x).X(), curve.Value(x).Y()] for x in t])[:-1])
+    points, vertex = np.concatenate(pieces), np.array(vertex)
+    if _polygon_area(points) < 0:
+        points, vertex = points[::-1].copy(), (len(points) - 1 - vertex) % len(points)
+    return points, vertex
+
+
+def _polygon_area(p: np.ndarray) -> float:
+    return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+
+def _wire_distances(face, points: np.ndarray) -> np.ndarray:
+    """Distances (n,) from points (n, 2) to the face's outer wire, by OCC (in the face's plane)."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
+    from OCP.BRepExtrema import BRepExtrema_DistShapeShape
+    from OCP.BRepTools import BRepTools
+    from OCP.gp import gp_Pnt
+    from quadlayer_cad.cad.face import to_topods_face
+
+    topods = to_topods_face(face)
+    wire, z = BRepTools.OuterWire_s(topods), _face_z(face)
+    return np.array([BRepExtrema_DistShapeShape(BRepBuilderAPI_MakeVertex(gp_Pnt(x, y, z)).Vertex(), wire).Value() for x, y in points])
+
+
+def coverage_problems(mesh, face, corner_degrees: float = 5.0) -> list[str]:
+    """What is wrong with ``mesh`` as a mesh of ``face``, judged without the library's tie-back:
+    the boundary sampled by OCC, every free element edge joining neighbours along it, the mesh's
+    area plus the areas between the free edges and the boundary equal to the sampled boundary's,
+    every vertex turning by ``corner_degrees`` or more a node, no element below 0.05. [] if none."""
+    from quadlayer_cad.core.quality import scaled_jacobian, signed_area
+
+    loop, vertex = _dense_boundary(face)
+    problems = []
+    edges, counts = edge_use(mesh.quads)
+    if counts.max() > 2:
+        problems.append("an edge is shared by more than two quads")
+    directed = np.concatenate([mesh.quads[:, [i, (i + 1) % 4]] for i in range(4)])
+    n = len(mesh.nodes)
+    key = np.sort(directed, axis=1) @ np.array([n, 1])
+    free = directed[np.isin(key, edges[counts == 1] @ np.array([n, 1]))]
+    a, ab = loop, np.roll(loop, -1, axis=0) - loop
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(ab, axis=1))])
+    nodes = mesh.nodes[np.unique(free)]
+    t = np.clip(np.einsum("nkj,kj->nk", nodes[:, None] - a[None], ab) / np.einsum("kj,kj->k", ab, ab), 0, 1)
+    gap = np.linalg.norm(a[None] + t[..., None] * ab[None] - nodes[:, None], axis=2)
+    nearest = gap.argmin(axis=1)
+    scale = float(np.ptp(loop, axis=0).max())
+    off = _wire_distances(face, nodes)
+    if off.max() > 1e-9 * scale:
+        problems.append(f"a boundary node is {off.max():.3g} off the boundary")
+    sigma = dict(zip(np.unique(free).tolist(), (arc[nearest] + t[np.arange(len(nodes)), nearest] * np.linalg.norm(ab[nearest], axis=1)).tolist()))
+    order = sorted(sigma, key=sigma.get)
+    following = dict(free.tolist())
+    for k, i in enumerate(order):
+        if following.get(i) != order[(k + 1) % len(order)]:
+            problems.append(f"no element edge covers the boundary after {mesh.nodes[i]}")
+            break
+    chords = 0.0
+    for i in order:
+        j = following.get(i)
+        if j is None:
+            continue
+        s0, s1 = sigma[i], sigma[j] if sigma[j] > sigma[i] else sigma[j] + arc[-1]
+        between = [loop[m % len(loop)] for m in range(2 * len(loop)) if s0 < arc[m % len(loop)] + arc[-1] * (m >= len(loop)) < s1]
+        chords += _polygon_area(np.array([mesh.nodes[i], *between, mesh.nodes[j]]))
+    total = float(signed_area(mesh.nodes, mesh.quads).sum()) + chords
+    if abs(total - _polygon_area(loop)) > 1e-6 * abs(_polygon_area(loop)):
+        problems.append(f"mesh area + chord areas {total:.9g}, boundary area {_polygon_area(loop):.9g}")
+    before, after = loop[vertex - 1] - loop[vertex - 2], loop[(vertex + 1) % len(loop)] - loop[vertex]
+    turn = np.degrees(np.abs(np.arctan2(before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0], np.einsum("ij,ij->i", before, after))))
+    for p in loop[vertex[turn >= corner_degrees]]:
+        if np.linalg.norm(mesh.nodes - p, axis=1).min() > 1e-7 * scale:
+            problems.append(f"the corner at {p} is not a node")
+            break
+    if scaled_jacobian(mesh.nodes, mesh.quads).min() < 0.05:
+        problems.append(f"an element has scaled Jacobian {scaled_jacobian(mesh.nodes, mesh.quads).min():.3g}")
+    return problems

@@ -1,17 +1,41 @@
-"""Random narrow strips: a valid mesh or a QuadLayerError, never anything else."""
+"""Random narrow strips: a valid mesh or a QuadLayerError, never anything else, and never a wrong mesh
+(the guard never has to refuse what the pipeline made)."""
 
 import os
+from contextlib import contextmanager
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import quadlayer_cad as ql
+import quadlayer_cad.core.strip as strip_module
 from quadlayer_cad.core.quality import opposite_edge_ratio
 from helpers import assert_conforming
 from strategies import narrow_strips
 
 EXAMPLES = int(os.environ.get("QUADLAYER_EXAMPLES", "200"))
+
+
+@contextmanager
+def _guard_watched():
+    """A list that receives the error of the final mesh check (the guard), should it refuse the mesh:
+    a random strip may be refused before meshing, but the pipeline must never make a wrong mesh."""
+    tripped = []
+    check = strip_module.check_mesh
+
+    def watched(*args, **kwargs):
+        try:
+            check(*args, **kwargs)
+        except ql.QuadLayerError as exc:
+            tripped.append(exc)
+            raise
+
+    strip_module.check_mesh = watched
+    try:
+        yield tripped
+    finally:
+        strip_module.check_mesh = check
 OUTCOMES = {"meshed": 0, "refused": 0}
 
 
@@ -20,8 +44,10 @@ OUTCOMES = {"meshed": 0, "refused": 0}
 def test_random_strip_meshes_validly_or_raises_a_quadlayer_error(strip):
     gamma1, gamma2, size, _ = strip
     try:
-        mesh = ql.mesh_strip(gamma1, gamma2, size=size)
+        with _guard_watched() as tripped:
+            mesh = ql.mesh_strip(gamma1, gamma2, size=size)
     except ql.QuadLayerError:
+        assert not tripped, f"the guard refused a mesh the pipeline made: {tripped[0]}"
         OUTCOMES["refused"] += 1
         return
     OUTCOMES["meshed"] += 1
@@ -42,8 +68,10 @@ def test_random_strip_with_a_width_threshold(strip, threshold_factor, max_layers
     gamma1, gamma2, size, _ = strip
     width = np.linalg.norm(gamma1[0] - gamma2[0])
     try:
-        mesh = ql.mesh_strip(gamma1, gamma2, size=size, width_threshold=threshold_factor * width, max_layers=max_layers)
+        with _guard_watched() as tripped:
+            mesh = ql.mesh_strip(gamma1, gamma2, size=size, width_threshold=threshold_factor * width, max_layers=max_layers)
     except ql.QuadLayerError:
+        assert not tripped, f"the guard refused a mesh the pipeline made: {tripped[0]}"
         return
     assert mesh.quality()["inverted"] == 0
     assert_conforming(mesh)

@@ -53,9 +53,11 @@ def test_scaling_benchmark_runs_small(capsys):
 def test_stage_times_add_up_to_less_than_the_total():
     rows = _benchmark("stage_times")["main"](["--repeat", "2", "--models", "hem"])
     hem = rows["hem"]
-    parts = hem["CAD face -> sides"] + hem["chordal axis (all)"] + hem["axis sizing + bubbles"]
-    assert 0 < parts + hem["columns + smoothing"] + hem["layers + tie-back"] <= hem["total"]
-    assert hem["stage-1 bubbles"] < hem["chordal axis (all)"]
+    parts = hem["CAD face -> sides"] + hem["stage 1 (all)"] + hem["chordal axis"] + hem["axis sizing + bubbles"]
+    parts += hem["columns + smoothing"] + hem["layers + tie-back"] + hem["face boundary"] + hem["guard"]
+    assert 0 < parts <= hem["total"]
+    assert hem["stage-1 bubbles"] < hem["stage 1 (all)"]
+    assert 0 < hem["guard"] < 0.1 * hem["total"]
 
 
 def test_ab_alternates_two_copies_of_a_checkout_in_one_process(tmp_path):

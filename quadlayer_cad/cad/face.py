@@ -13,11 +13,11 @@ from __future__ import annotations
 from typing import Sequence
 
 from ..core.mesh import QuadMesh
-from ..core.sides import sides_from_loop
+from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.laminate import mesh_stack
-from ..core.strip import StripSides, mesh_sides
-from ..errors import GeometryError
+from ..core.strip import mesh_sides
+from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError
 from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges, sub_shapes
 
 __all__ = ["mesh_face", "mesh_faces", "face_sides", "to_topods_face", "face_edges"]
@@ -99,7 +99,25 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     Raises NotNarrowError when the face is not a narrow strip, GeometryError for
     non-planar faces, faces with holes, or faces not parallel to XY.
     """
-    return mesh_sides(face_sides(face, ends, name), size, **options)
+    sides = face_sides(face, ends, name)
+    try:
+        return mesh_sides(sides, size, **options)
+    except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
+        if ends is not None or isinstance(exc, BranchingError):
+            raise
+        raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
+
+
+def _ends_taken(sides: StripSides) -> str:
+    """What to tell a user whose face failed with ends that were guessed: which they were, how to choose others."""
+    described = []
+    for edge, end in ((sides.pi1_edge, 1), (sides.pi2_edge, 2)):
+        p = sides.end_curve(end).ends()[0]
+        described.append(f"{sides.edge_names[edge]} (from ({p[0][0]:.6g}, {p[0][1]:.6g}) to ({p[1][0]:.6g}, {p[1][1]:.6g}))")
+    return (
+        f"The short ends were taken to be {described[0]} and {described[1]}; if the strip's ends are other "
+        "edges, give them: ends=(i, j), indices into ql.face_edges(face) (EDGE_i is edge i), or the edges themselves"
+    )
 
 
 def face_sides(face, ends: Sequence | None = None, name: str = "FACE") -> StripSides:

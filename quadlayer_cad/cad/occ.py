@@ -28,7 +28,7 @@ def _edge_spline(edge) -> tuple:
 
     A line is read off its two ends (what GeomConvert would give: degree 1, the edge's own
     parameter, tie-back ("same",)); a circle arc in a plane parallel to XY gets the tie-back
-    ("circle", centre, x axis, y axis); anything else None (found when first needed)."""
+    ("circle", centre, x axis, y axis, radius); anything else None (found when first needed)."""
     from OCP.BRep import BRep_Tool
     from OCP.BRepAdaptor import BRepAdaptor_Curve
     from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
@@ -78,7 +78,7 @@ class OccEdgeCurve(BSplineCurve):
     def _tie(self):
         """How to get the edge's own parameter: ("same",) when the B-spline's parameter is the
         edge's (lines; anything else not a circle is checked at 5 points when first asked),
-        ("circle", centre, x axis, y axis) for a circle arc in the XY plane, else ("project",):
+        ("circle", centre, x axis, y axis, radius) for a circle arc in the XY plane, else ("project",):
         one OCC projection per point."""
         if self._tie_back is None:
             first, last = self._first, self._last
@@ -103,7 +103,7 @@ class OccEdgeCurve(BSplineCurve):
         if points is None:
             points = self._point_u(u)
         if tie[0] == "circle":  # the angle about the centre, exactly, in [first, last]
-            _, centre, x_axis, y_axis = tie
+            _, centre, x_axis, y_axis, _ = tie
             d = points - centre
             angle = np.arctan2(d @ y_axis, d @ x_axis)
             slack = 1e-9 * (self._last - self._first)
@@ -112,19 +112,41 @@ class OccEdgeCurve(BSplineCurve):
         from OCP.gp import gp_Pnt
 
         out = np.empty(len(u))
-        for i, (x, y) in enumerate(points):
+        for i, (x, y) in enumerate(points):  # one OCC projection per point
             projector = GeomAPI_ProjectPointOnCurve(gp_Pnt(x, y, self.z), self._geom, self._first, self._last)
             out[i] = projector.LowerDistanceParameter() if projector.NbPoints() else np.nan
         return out
 
 
-def _circle_in_xy(circle) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """Centre (2,) and in-plane axes (2,), (2,) of a gp_Circ lying in a plane parallel to XY, else None."""
+    def native_range(self) -> tuple[float, float]:
+        """The edge's own first and last parameter."""
+        return self._first, self._last
+
+    def native_form(self) -> tuple | None:
+        tie = self._tie()
+        if tie[0] == "circle":
+            return tie
+        return super().native_form() if tie[0] == "same" else None
+
+    def native_point(self, t) -> np.ndarray:
+        """Points (n, 2) of the edge at its own parameters t (n,): what :meth:`native_parameter` inverts."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        tie = self._tie()
+        if tie[0] == "same":
+            return self._point_u(t)
+        if tie[0] == "circle":
+            _, centre, x_axis, y_axis, radius = tie
+            return centre + radius * (np.cos(t)[:, None] * x_axis + np.sin(t)[:, None] * y_axis)
+        return np.array([[p.X(), p.Y()] for p in map(self._geom.Value, t)]).reshape(len(t), 2)
+
+
+def _circle_in_xy(circle) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | None:
+    """Centre (2,), in-plane axes (2,), (2,) and radius of a gp_Circ lying in a plane parallel to XY, else None."""
     position = circle.Position()
     x, y, c = position.XDirection(), position.YDirection(), position.Location()
     if abs(x.Z()) > 1e-12 or abs(y.Z()) > 1e-12:
         return None
-    return np.array([c.X(), c.Y()]), np.array([x.X(), x.Y()]), np.array([y.X(), y.Y()])
+    return np.array([c.X(), c.Y()]), np.array([x.X(), x.Y()]), np.array([y.X(), y.Y()]), float(circle.Radius())
 
 
 def check_planar_xy(face) -> None:

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import GeometryError, NotNarrowError
+from .axis_graph import check_not_branching
 from .bspline import BSplineCurve
 from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
 from .cdt import triangulate_strip
@@ -27,7 +28,7 @@ from .grid import even_grid
 from .planar import norms
 from .width import local_widths
 
-__all__ = ["ChordalAxis", "chordal_axis", "MIN_SLENDERNESS"]
+__all__ = ["ChordalAxis", "BoundaryTriangulation", "triangulate_boundary", "axis_of", "chordal_axis", "MIN_SLENDERNESS"]
 
 MIN_SLENDERNESS = 2.0
 """A strip is narrow when its axis is at least this many times its largest width."""
@@ -108,17 +109,29 @@ def _smooth(points: np.ndarray, sweeps: int) -> np.ndarray:
     return p
 
 
-def chordal_axis(
+@dataclass(frozen=True)
+class BoundaryTriangulation:
+    """Stage 1 (paper §6, steps 1–2): bubbles on Γ1 and Γ2 and their constrained Delaunay triangulation.
+
+    boundary1, boundary2: the packings; vertices (n1 + n2, 2) = their points; triangles (t, 3); edges (e, 2).
+    """
+
+    boundary1: BubblePacking
+    boundary2: BubblePacking
+    vertices: np.ndarray
+    triangles: np.ndarray
+    edges: np.ndarray
+
+
+def triangulate_boundary(
     gamma1: Curve,
     gamma2: Curve,
     fraction: float = 1 / 3,
     settings: BubbleSettings = BubbleSettings(),
-) -> ChordalAxis:
-    """The smoothed discrete chordal axis of the strip between ``gamma1`` and ``gamma2``.
+) -> BoundaryTriangulation:
+    """Bubbles on Γ1 and Γ2 with diameters ``fraction`` (1/10 to 1/3) of the local width, triangulated.
 
-    ``fraction`` (1/10 to 1/3) sets the stage-1 bubble diameter relative to the
-    local width. Raises :class:`NotNarrowError` when the strip is not narrow and
-    :class:`GeometryError` when its boundary crosses itself.
+    Raises :class:`GeometryError` when the boundary crosses itself.
     """
     if not 0.1 - 1e-12 <= fraction <= 1 / 3 + 1e-12:
         raise ValueError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
@@ -128,7 +141,17 @@ def chordal_axis(
         packings.append(pack_bubbles(curve, lambda s, g=grid, w=width: fraction * np.interp(s, g, w), settings, periodic=False))
     b1, b2 = packings
     vertices, triangles, edges = triangulate_strip(b1.points, b2.points)
-    chords = _ordered_chords(edges, len(b1.points))
+    return BoundaryTriangulation(b1, b2, vertices, triangles, edges)
+
+
+def axis_of(triangulation: BoundaryTriangulation) -> ChordalAxis:
+    """The smoothed discrete chordal axis (paper §6, step 3) of a strip's boundary triangulation.
+
+    Raises :class:`NotNarrowError` when the strip is not narrow.
+    """
+    b1, b2 = triangulation.boundary1, triangulation.boundary2
+    vertices, triangles = triangulation.vertices, triangulation.triangles
+    chords = _ordered_chords(triangulation.edges, len(b1.points))
     if (chords[1:, 1] < chords[:-1, 1]).any():
         raise NotNarrowError("the chordal axis of the strip branches; expected one axis from Π1 to Π2")
     midpoints = 0.5 * (vertices[chords[:, 0]] + vertices[chords[:, 1]])
@@ -147,3 +170,22 @@ def chordal_axis(
             f"{typical_width:.4g} wide; expected an axis at least {MIN_SLENDERNESS:g} times the width"
         )
     return ChordalAxis(axis, b1, b2, vertices, triangles, chords, midpoints, chord_s)
+
+
+def chordal_axis(
+    gamma1: Curve,
+    gamma2: Curve,
+    fraction: float = 1 / 3,
+    settings: BubbleSettings = BubbleSettings(),
+) -> ChordalAxis:
+    """The smoothed discrete chordal axis of the strip between ``gamma1`` and ``gamma2``: the stages
+    :func:`triangulate_boundary`, :func:`~quadlayer_cad.core.axis_graph.check_not_branching` and
+    :func:`axis_of` in turn.
+
+    ``fraction`` (1/10 to 1/3) sets the stage-1 bubble diameter relative to the
+    local width. Raises :class:`NotNarrowError` when the strip branches or is not narrow, and
+    :class:`GeometryError` when its boundary crosses itself.
+    """
+    triangulation = triangulate_boundary(gamma1, gamma2, fraction, settings)
+    check_not_branching(triangulation.vertices, triangulation.triangles)
+    return axis_of(triangulation)

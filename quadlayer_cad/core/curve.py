@@ -23,12 +23,17 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import GeometryError
-from .planar import norms
+from .planar import cross, norms
 from .spline_path import SplinePath
 
 __all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters"]
 
 _LOCATE_NEWTON_STEPS = 4
+SHARP_DEGREES = 30.0  #: a polyline vertex turning by this much is a kink, whatever its neighbours do
+ISOLATED = 3.0  #: ... and so is one turning by over this many times as much as each neighbour
+_NO_KINKS = (np.zeros(0), np.zeros(0))
+_NO_KINKS[0].setflags(write=False)
+_NO_KINKS[1].setflags(write=False)
 
 
 def _as_parameters(s) -> np.ndarray:
@@ -100,6 +105,27 @@ class Curve(ABC):
     def native_parameter(self, s: np.ndarray) -> np.ndarray:
         """Parameter of the source geometry at ``s`` (n,) -> (n,); s itself by default."""
         return _as_parameters(s)
+
+    def native_point(self, t: np.ndarray) -> np.ndarray:
+        """Points (n, 2) at native parameters t (n,): the tie-back read backwards, so that a node's
+        tagged parameter can be checked against its position. s itself by default."""
+        return self.point(t)
+
+    def native_range(self) -> tuple[float, float]:
+        """The native parameters at s = 0 and s = 1."""
+        t = self.native_parameter(np.array([0.0, 1.0]))
+        return float(t[0]), float(t[1])
+
+    def native_form(self) -> tuple | None:
+        """:meth:`native_point` in closed form, so that many curves evaluate in one pass:
+        ("line", t0, p0 (2,), dp/dt (2,)) for p0 + (t - t0) dp/dt, ("circle", centre (2,), x axis (2,),
+        y axis (2,), radius) for centre + radius (cos t x + sin t y), or None."""
+        return None
+
+    def kinks(self, degrees: float) -> tuple[np.ndarray, np.ndarray]:
+        """Parameters (k,) of the interior points where the curve turns by ``degrees`` or more at
+        once, and the signed turn there (k,) in degrees (> 0 to the left). Smooth curves have none."""
+        return _NO_KINKS
 
     def reversed(self) -> "Curve":
         """The same curve run from its end to its start."""
@@ -213,6 +239,11 @@ class PolylineCurve(Curve):
     def sample_parameters(self) -> np.ndarray:
         return self._s
 
+    def native_form(self) -> tuple | None:
+        if len(self.points) == 2:
+            return ("line", 0.0, self.points[0], self.points[1] - self.points[0])
+        return None
+
     def _segment(self, s: np.ndarray) -> np.ndarray:
         return np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._s) - 2)
 
@@ -229,6 +260,21 @@ class PolylineCurve(Curve):
     def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))
         return _closest_on_polyline(self.points, self._s, points) if refine else _project_on_polyline(self.points, self._s, points, 1)
+
+    def _turns(self) -> np.ndarray:
+        """Signed turn (k - 2,) in radians at each interior vertex (> 0 to the left)."""
+        d = self.points[1:] - self.points[:-1]
+        return np.arctan2(cross(d[:-1], d[1:]), np.einsum("ij,ij->i", d[:-1], d[1:]))
+
+    def kinks(self, degrees: float) -> tuple[np.ndarray, np.ndarray]:
+        """The vertices that turn by ``degrees`` or more and either by :data:`SHARP_DEGREES` or more or
+        by over :data:`ISOLATED` times as much as each neighbouring vertex: a smooth curve drawn as a
+        polyline turns about as much at every vertex, and none of those is a kink."""
+        turn = np.degrees(self._turns())
+        size = np.abs(turn)
+        around = np.maximum(np.concatenate([[0.0], size[:-1]]), np.concatenate([size[1:], [0.0]]))
+        sharp = ((size >= degrees) & ((size >= SHARP_DEGREES) | (size > ISOLATED * around))).nonzero()[0]
+        return self._s[1:-1][sharp], turn[sharp]
 
     def curvature(self, s: np.ndarray) -> np.ndarray:
         """Discrete curvature: turning angle at each vertex over the mean of its two segments, interpolated."""
@@ -278,6 +324,19 @@ class ReversedCurve(Curve):
 
     def native_parameter(self, s):
         return self.curve.native_parameter(1.0 - _as_parameters(s))
+
+    def native_point(self, t):
+        return self.curve.native_point(t)
+
+    def native_range(self) -> tuple[float, float]:
+        return self.curve.native_range()[::-1]
+
+    def native_form(self) -> tuple | None:
+        return self.curve.native_form()
+
+    def kinks(self, degrees: float):
+        s, turn = self.curve.kinks(degrees)
+        return ((1.0 - s)[::-1], -turn[::-1]) if len(s) else _NO_KINKS
 
     def curvature(self, s):
         return -self.curve.curvature(1.0 - _as_parameters(s))
@@ -363,6 +422,9 @@ class CurveChain(Curve):
             mask = k == j
             out[mask] = own[j][0].native_from_spline(u[mask], points[mask])
         return out
+
+    def native_point(self, t):
+        raise TypeError("a chain's native parameters are its members' own: ask the member (CurveChain.curves[k])")
 
     def swept_area(self) -> float:
         return float(sum(c.swept_area() for c in self.curves))

@@ -14,15 +14,18 @@ from dataclasses import replace
 import numpy as np
 
 from ..errors import GeometryError
+from .axis_graph import check_not_branching
 from .bubbles import BubbleSettings
-from .chordal import chordal_axis
+from .chordal import axis_of, triangulate_boundary
 from .curve import Curve, CurveChain
+from .guard import check_mesh
 from .intersect import intersect_lines
 from .layers import build_layers, check_layers
 from .mesh import QuadMesh
 from .quads import gamma1_is_left
 from .sizing import DEFAULT_GRADING, SizeLike, as_size_field, check_grading
-from .strip import DEFAULT_MAX_ELEMENTS, StripSides, _axis_stations, _check_sides, _edge_tags, _single_layer, check_not_inverted
+from .sides import StripSides, check_ends, check_no_kinks
+from .strip import DEFAULT_MAX_ELEMENTS, _axis_stations, _edge_tags, _single_layer, check_not_inverted, place_end_nodes
 
 __all__ = ["flipped", "stack_plies", "mesh_stack"]
 
@@ -103,8 +106,13 @@ def mesh_stack(
     field = as_size_field(size)
     plies = stack_plies(plies)
     outer = replace(plies[0], gamma2=plies[-1].gamma2, gamma2_edges=plies[-1].gamma2_edges)
-    _check_sides(outer)
-    chordal = chordal_axis(outer.gamma1, outer.gamma2, fraction, settings)
+    check_ends(outer)
+    boundaries = [ply.boundary() for ply in plies]
+    triangulation = triangulate_boundary(outer.gamma1, outer.gamma2, fraction, settings)
+    check_not_branching(triangulation.vertices, triangulation.triangles)
+    for ply, boundary in zip(plies, boundaries):
+        check_no_kinks(ply, boundary)
+    chordal = axis_of(triangulation)
     stations = _axis_stations(outer, chordal, field, grading, max_elements, settings)
     u_top, u_bottom, top, bottom = _single_layer(outer, chordal, stations.s, smooth)
     rows, params = [top], [u_top]
@@ -128,9 +136,22 @@ def mesh_stack(
     t = (g - ply_of * k) / k
     stacked = np.stack(rows)  # (P + 1, n, 2)
     nodes = (1.0 - t)[:, None] * stacked[ply_of, built.column] + t[:, None] * stacked[ply_of + 1, built.column]
-    mesh = _tag_stack(plies, nodes, built, params, k, chordal, stations.points)
+    mesh, own_tags = _tag_stack(plies, nodes, built, params, k, chordal, stations.points)
     check_not_inverted(mesh.nodes, mesh.quads, "a ply is too thin for the element length there: use a larger size")
+    for f, boundary in enumerate(boundaries):
+        _check_ply(mesh, f, own_tags[f], boundary)
     return mesh
+
+
+def _check_ply(mesh: QuadMesh, f: int, own_tags: list, boundary) -> None:
+    """The guard on ply f's elements against its own face: the interface nodes tagged with the ply's
+    own edges (``own_tags``: (node ids, edges, parameters) per interface row of the ply)."""
+    edge, parameter = mesh.node_edge.copy(), mesh.node_parameter.copy()
+    for ids, e, p in own_tags:
+        edge[ids], parameter[ids] = e, p
+    quads = mesh.quads[mesh.element_face == f]
+    used, local = np.unique(quads, return_inverse=True)
+    check_mesh(mesh.nodes[used], local.reshape(quads.shape), edge[used], parameter[used], boundary, mesh.edge_names)
 
 
 def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
@@ -140,30 +161,27 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
     node_parameter = np.full(len(nodes), np.nan)
     node_sets: dict[str, np.ndarray] = {}
     names = plies[0].edge_names
+    own_tags: list[list] = [[] for _ in plies]  # per ply: its own tags of the interface rows it shares
     for r in range(P + 1):  # rows: Γ1 of ply 0, the interfaces, Γ2 of the last ply
         ids = np.flatnonzero(built.layer == r * k)
-        sides = ([(plies[r - 1].gamma2, plies[r - 1].gamma2_edges)] if r > 0 else []) + (
-            [(plies[r].gamma1, plies[r].gamma1_edges)] if r < P else []
+        sides = ([(r - 1, plies[r - 1].gamma2, plies[r - 1].gamma2_edges)] if r > 0 else []) + (
+            [(r, plies[r].gamma1, plies[r].gamma1_edges)] if r < P else []
         )
-        for curve, edges in sides:
-            u = curve.locate(nodes[ids]) if len(sides) > 1 and curve is not sides[0][0] else params[r]
+        for ply, curve, edges in sides:
+            u = curve.locate(nodes[ids]) if len(sides) > 1 and curve is not sides[0][1] else params[r]
             e, p, masks = _edge_tags(curve, edges, u)
             if node_edge[ids[0]] < 0:
                 node_edge[ids], node_parameter[ids] = e, p
+            elif 0 < r < P:
+                own_tags[ply].append((ids, e, p))
             for edge, mask in zip(edges, masks):
                 node_sets[names[edge]] = ids[mask]
     node_sets["GAMMA1"] = np.flatnonzero(built.layer == 0)
     node_sets["GAMMA2"] = np.flatnonzero(built.layer == P * k)
     for p, ply in enumerate(plies):
-        for end, column, edge, curve in (("PI1", 0, ply.pi1_edge, ply.pi1), ("PI2", n - 1, ply.pi2_edge, ply.pi2)):
+        for end, column, edge in ((1, 0, ply.pi1_edge), (2, n - 1, ply.pi2_edge)):
             ids = np.flatnonzero((built.column == column) & (built.layer >= p * k) & (built.layer <= (p + 1) * k))
-            inner = ids[1:-1]
-            if len(inner):
-                if curve is not None:
-                    s = curve.locate(nodes[inner])
-                    nodes[inner] = curve.point(s)
-                    node_parameter[inner] = curve.native_parameter(s)
-                node_edge[inner] = edge
+            place_end_nodes(ply, end, ids, nodes, node_edge, node_parameter)
             node_sets[names[edge]] = ids
     node_sets["PI1"] = np.flatnonzero(built.column == 0)
     node_sets["PI2"] = np.flatnonzero(built.column == n - 1)
@@ -181,4 +199,4 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
         stations=stations,
         boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
         layers=P * k,
-    )
+    ), own_tags

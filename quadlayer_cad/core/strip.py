@@ -8,59 +8,29 @@ from a face so that every node is tied back to its CAD edge.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from ..errors import GeometryError, InvertedElementError, SizeFieldError
+from ..errors import InvertedElementError, QuadLayerError, SizeFieldError
+from .axis_graph import check_not_branching
 from .bubbles import BubbleSettings, initial_guess, pack_bubbles
-from .chordal import chordal_axis
-from .curve import Curve, CurveChain, as_curve, merged_parameters
+from .chordal import axis_of, triangulate_boundary
+from .curve import Curve, CurveChain, merged_parameters
+from .guard import check_mesh
 from .mesh import QuadMesh
 from .planar import norms
 from .layers import Toward, build_layers, check_bias, check_layers, check_width_threshold, layer_counts
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sizing import DEFAULT_GRADING, SizeField, SizeLike, Stations, as_size_field, check_grading, graded
+from .sides import StripSides, check_ends, check_no_kinks
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
-__all__ = ["StripSides", "mesh_strip", "mesh_sides", "check_not_inverted", "DEFAULT_MAX_ELEMENTS"]
+__all__ = ["mesh_strip", "mesh_sides", "check_not_inverted", "place_end_nodes", "DEFAULT_MAX_ELEMENTS"]
 
 DEFAULT_MAX_ELEMENTS = 2_000_000
 """Element cap: a size field asking for more raises SizeFieldError instead of running for hours."""
 
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
-
-
-@dataclass(frozen=True)
-class StripSides:
-    """Γ1 and Γ2 (both from Π1 to Π2) and the boundary edges they are made of.
-
-    gamma1_edges[k] is the edge index of member k of Γ1 (a CurveChain), or of Γ1
-    itself; likewise gamma2_edges. pi1_edge, pi2_edge: edge indices of the ends,
-    pi1, pi2 their curves (None: the straight segment between the corners).
-    edge_names[i] names edge i.
-    """
-
-    gamma1: Curve
-    gamma2: Curve
-    gamma1_edges: tuple[int, ...]
-    gamma2_edges: tuple[int, ...]
-    pi1_edge: int
-    pi2_edge: int
-    edge_names: tuple[str, ...]
-    face_name: str = "FACE"
-    pi1: Curve | None = None
-    pi2: Curve | None = None
-
-    @classmethod
-    def from_curves(cls, gamma1, gamma2, face_name: str = "FACE") -> "StripSides":
-        """Sides with edges named GAMMA1_k, GAMMA2_k (one per chain member), PI1, PI2."""
-        g1, g2 = as_curve(gamma1), as_curve(gamma2)
-        m1 = len(g1.curves) if isinstance(g1, CurveChain) else 1
-        m2 = len(g2.curves) if isinstance(g2, CurveChain) else 1
-        names = tuple(f"GAMMA1_{k}" for k in range(m1)) + tuple(f"GAMMA2_{k}" for k in range(m2)) + ("PI1", "PI2")
-        return cls(g1, g2, tuple(range(m1)), tuple(range(m1, m1 + m2)), m1 + m2, m1 + m2 + 1, names, face_name)
 
 
 def _edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
@@ -71,17 +41,6 @@ def _edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.
         masks = [(s >= gamma.bounds[k] - tol) & (s <= gamma.bounds[k + 1] + tol) for k in range(len(gamma.curves))]
         return np.asarray(edges)[member], gamma.native_parameter(s), masks
     return np.full(len(s), edges[0]), gamma.native_parameter(s), [np.ones(len(s), bool)]
-
-
-def _check_sides(sides: StripSides) -> None:
-    p1, p2 = sides.gamma1.ends()[0], sides.gamma2.ends()[0]
-    scale = max(sides.gamma1.length, sides.gamma2.length)
-    for k, name in enumerate(("Π1", "Π2")):
-        if norms(p1[k] - p2[k]) <= 1e-9 * scale:
-            raise GeometryError(
-                f"the end {name} has zero length: Γ1 and Γ2 meet at ({p1[k][0]:.6g}, {p1[k][1]:.6g}); "
-                "expected two long sides joined by two short ends"
-            )
 
 
 def mesh_sides(
@@ -98,6 +57,7 @@ def mesh_sides(
     max_elements: int = DEFAULT_MAX_ELEMENTS,
     smooth: bool = True,
     settings: BubbleSettings = BubbleSettings(),
+    _advise: bool = True,
 ) -> QuadMesh:
     """Quad-Layer mesh of the strip described by ``sides``.
 
@@ -108,7 +68,9 @@ def mesh_sides(
     ``bias``: each layer is this many times as thick as its neighbour nearer
     ``toward`` (``Toward.GAMMA1``, ``GAMMA2`` or ``BOTH``), as for contact surfaces.
 
-    ``size``: element length d(x) along the axis (number, SizeField, callable);
+    ``size``: element length d(x) along the axis (number, SizeField, callable); where the
+    columns cannot be untangled, the error says which larger size meshes (2 or 4 times a
+    number size, tried; ``_advise=False`` skips that);
     ``grading``: neighbouring elements differ by at most this ratio; ``fraction``: stage-1 bubble
     diameter / local width (1/10 to 1/3); ``max_elements``: the cap on the
     number of columns; ``smooth``: slide boundary nodes to fix and improve elements.
@@ -119,12 +81,29 @@ def mesh_sides(
     ratio, side = check_bias(bias, toward)
     grading = check_grading(grading)
     field = as_size_field(size)
-    _check_sides(sides)
-    chordal = chordal_axis(sides.gamma1, sides.gamma2, fraction, settings)
+    check_ends(sides)
+    boundary = sides.boundary()
+    triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, fraction, settings)
+    check_not_branching(triangulation.vertices, triangulation.triangles)
+    check_no_kinks(sides, boundary)
+    chordal = axis_of(triangulation)
     stations = _axis_stations(sides, chordal, field, grading, max_elements, settings)
-    u1, u2, row1, row2 = _single_layer(sides, chordal, stations.s, smooth)
+    try:
+        u1, u2, row1, row2 = _single_layer(sides, chordal, stations.s, smooth)
+    except InvertedElementError as exc:
+        if not _advise:
+            raise
+
+        def retry(larger: float) -> QuadMesh:
+            return mesh_sides(sides, larger, layers=layers, width_threshold=width_threshold, max_layers=max_layers, bias=bias,
+                              toward=toward, grading=grading, fraction=fraction, max_elements=max_elements, smooth=smooth,
+                              settings=settings, _advise=False)
+
+        raise InvertedElementError(f"{exc}; {_larger_size_advice(size, retry)}") from None
     counts = layer_counts(norms(row1 - row2), threshold, layers, max_layers)
-    return _layered_mesh(sides, u1, u2, row1, row2, counts, chordal, stations.points, ratio, side)
+    mesh = _layered_mesh(sides, u1, u2, row1, row2, counts, chordal, stations.points, ratio, side)
+    check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
+    return mesh
 
 
 def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float, max_elements: int, settings: BubbleSettings):
@@ -197,8 +176,25 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
         movable[[0, 1, -2, -1]] = False
         colours = node_curve * 2 + (np.arange(2 * n) // 2) % 2
         nodes, u = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
-    check_not_inverted(nodes, quads, "the requested element length is too short for the curvature there: use a larger size")
+    check_not_inverted(nodes, quads, "the elements asked for there are too short for how tightly the strip bends")
     return u[0::2], u[1::2], nodes[0::2], nodes[1::2]  # the nodes are the curves' points at u, exactly
+
+
+_LARGER = (2.0, 4.0)  #: the multiples of a failing element length tried before a larger one is advised
+
+
+def _larger_size_advice(size, retry) -> str:
+    """Advice that works when followed: the first of 2 and 4 times ``size`` with which ``retry(size)``
+    meshes (only a plain number is tried), or that a larger size does not help."""
+    if isinstance(size, bool) or not isinstance(size, (int, float, np.integer, np.floating)):
+        return "longer elements there may help (only a plain number size is tried for advice)"
+    for factor in _LARGER:
+        try:
+            retry(factor * float(size))
+        except QuadLayerError:
+            continue
+        return f"use a larger size: size={factor * float(size):.6g} meshes this face"
+    return f"larger sizes do not help here (size={_LARGER[-1] * float(size):.6g} fails too)"
 
 
 def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> None:
@@ -238,16 +234,9 @@ def _layered_mesh(sides: StripSides, u1, u2, row1, row2, counts, chordal, statio
         for edge, mask in zip(edges, masks):
             node_sets[sides.edge_names[edge]] = ids[mask]
     n = len(u1)
-    for name, column, edge, curve in (("PI1", 0, sides.pi1_edge, sides.pi1), ("PI2", n - 1, sides.pi2_edge, sides.pi2)):
+    for name, column, edge, end in (("PI1", 0, sides.pi1_edge, 1), ("PI2", n - 1, sides.pi2_edge, 2)):
         ids = (built.column == column).nonzero()[0]
-        inner = ids[1:-1]
-        if curve is not None and len(inner):
-            t = curve.locate(nodes[inner])
-            nodes[inner] = curve.point(t)
-            node_parameter[inner] = curve.native_parameter(t)
-        elif len(inner):
-            node_parameter[inner] = np.linspace(0.0, 1.0, len(ids))[1:-1]
-        node_edge[inner] = edge
+        place_end_nodes(sides, end, ids, nodes, node_edge, node_parameter)
         node_sets[name] = ids
         node_sets[sides.edge_names[edge]] = ids
     if counts.max() > 1:  # one layer: these are the quads _single_layer smoothed and checked
@@ -270,6 +259,24 @@ def _layered_mesh(sides: StripSides, u1, u2, row1, row2, counts, chordal, statio
         layers=int(counts[0]) if uniform else 0,
         transition_elements=built.templates,
     )
+
+
+def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndarray, node_edge: np.ndarray,
+                    node_parameter: np.ndarray) -> None:
+    """Put the inner nodes of an end column on Π1 (end 1) or Π2 (end 2) and tag them, in place.
+
+    ids (c + 1,): the column's nodes from its Γ1 corner to its Γ2 corner, in nodes (N, 2); each
+    inner one goes to the point of Π at its fraction of the way along the straight column, so a
+    round end keeps them spread as they were (not piled on its corners) and a straight one keeps
+    them where they are; node_edge (N,) and node_parameter (N,) get Π's edge and parameter there.
+    """
+    inner = ids[1:-1]
+    if len(inner):
+        curve = sides.end_curve(end)
+        t = norms(nodes[inner] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
+        nodes[inner] = curve.point(t)
+        node_parameter[inner] = curve.native_parameter(t)
+        node_edge[inner] = sides.pi1_edge if end == 1 else sides.pi2_edge
 
 
 def mesh_strip(gamma1, gamma2, size: SizeLike, **options) -> QuadMesh:

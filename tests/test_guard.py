@@ -1,0 +1,274 @@
+"""Never a wrong mesh: every mesh is checked against its face before the library returns it.
+
+Faces drawn the everyday way that the method cannot mesh yet are refused by their shape, naming
+the place; faces it meshes are judged here without the library's tie-back (helpers.coverage_problems);
+and the guard itself must trip on broken meshes.
+"""
+
+import re
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import quadlayer_cad as ql
+from quadlayer_cad.cad.face import face_sides
+from quadlayer_cad.cad.occ import edge_loop
+from quadlayer_cad.core.guard import check_mesh
+from quadlayer_cad.core.sides import StripSides, find_ends
+from helpers import MODEL_NAMES, coverage_problems, exact_face_area, load_model
+from user_shapes import BRANCHING, MESHES, SHARP, i_beam, l_bracket, round_cap, t_joint, z_purlin, z_sharp, hat_sharp
+
+
+def _place(message: str) -> np.ndarray:
+    """The first point (x, y) a message names."""
+    x, y = re.search(r"\(([-\d.e+]+), ([-\d.e+]+)\)", message).groups()
+    return np.array([float(x), float(y)])
+
+
+@pytest.mark.parametrize("name", sorted(BRANCHING))
+def test_branching_faces_are_refused_naming_the_branch_point(name):
+    with pytest.raises(ql.BranchingError, match=r"the face branches near \(.*\) into 3 arms") as caught:
+        ql.mesh_face(BRANCHING[name](), size=1.0)
+    assert isinstance(caught.value, ql.NotNarrowError)
+
+
+def test_the_t_is_said_to_branch_where_its_stem_meets_the_bar():
+    with pytest.raises(ql.BranchingError) as caught:
+        ql.mesh_face(t_joint(), size=2.0)
+    assert np.linalg.norm(_place(str(caught.value))) < 1.5
+
+
+@pytest.mark.parametrize("name", sorted(SHARP))
+def test_sharp_bends_inside_a_long_side_are_refused_saying_where_and_what_works(name):
+    with pytest.raises(ql.NotNarrowError, match=r"a long side turns sharply, by .*°, at \(.*\).* Round each bend") as caught:
+        ql.mesh_face(SHARP[name](), size=1.0)
+    assert not isinstance(caught.value, ql.BranchingError)
+
+
+def test_the_l_bracket_is_refused_at_one_of_its_bend_corners():
+    with pytest.raises(ql.NotNarrowError) as caught:
+        ql.mesh_face(l_bracket(), size=1.0)
+    place = _place(str(caught.value))
+    assert min(np.linalg.norm(place - (28, 2)), np.linalg.norm(place - (30, 0))) < 1e-9
+    assert "The short ends were taken to be EDGE_" in str(caught.value) and "ends=(i, j)" in str(caught.value)
+
+
+@pytest.mark.parametrize("name", sorted(MESHES))
+@pytest.mark.parametrize("layers", [1, 4])
+def test_faces_users_draw_mesh_covering_the_face_and_keeping_its_corners(name, layers):
+    face = MESHES[name]()
+    mesh = ql.mesh_face(face, size=1.0, layers=layers)
+    assert coverage_problems(mesh, face) == []
+
+
+def test_the_advice_for_a_sharp_bend_works_when_followed():
+    from user_shapes import l_bracket_filleted
+
+    face = l_bracket_filleted()
+    mesh = ql.mesh_face(face, size=1.0)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.9
+
+
+def test_a_round_cap_spreads_its_end_nodes_along_the_arc():
+    mesh = ql.mesh_face(round_cap(), size=1.0, layers=4)
+    for name in ("PI1", "PI2"):
+        ends = mesh.nodes[mesh.node_sets[name]]
+        centre = 0.5 * (ends[0] + ends[-1])  # the corners: the ends of the cap's diameter
+        np.testing.assert_allclose(np.linalg.norm(ends - centre, axis=1), 1.0, rtol=1e-12)  # on the cap
+        gaps = np.linalg.norm(ends[1:] - ends[:-1], axis=1)
+        np.testing.assert_allclose(gaps, 2 * np.sin(np.radians(22.5)), rtol=1e-9)  # 45° apart, not piled on the corners
+    assert mesh.quality()["min_scaled_jacobian"] > 0.38
+
+
+@pytest.mark.parametrize("make, ends", [(z_sharp, (0, 4)), (z_purlin, (0, 6)), (hat_sharp, (0, 6))])
+def test_round_caps_are_found_as_the_ends_not_bends(make, ends):
+    assert find_ends(edge_loop(ql.face_edges(make()))) == ends
+
+
+def test_a_polyline_strip_with_a_sharp_corner_is_refused_and_a_sampled_curve_is_not():
+    outer = np.array([[0, 0], [30, 0], [30, 20.0]])
+    inner = np.array([[0, 2], [28, 2], [28, 20.0]])
+    with pytest.raises(ql.NotNarrowError, match=r"turns sharply, by 90°, at \(28, 2\)|turns sharply, by 90°, at \(30, 0\)"):
+        ql.mesh_strip(inner, outer, size=1.0)
+    x = np.linspace(0, 30, 300)
+    mesh = ql.mesh_strip(np.column_stack([x, np.sin(x / 3) + 1]), np.column_stack([x, np.sin(x / 3)]), size=1.0)
+    assert mesh.quality()["min_scaled_jacobian"] > 0.8
+
+
+def test_polyline_kinks_are_turns_of_their_own():
+    x = np.linspace(0, 10, 101)
+    smooth = ql.PolylineCurve(np.column_stack([x, 0.5 * x**2]))  # turns a few degrees at every vertex
+    assert len(smooth.kinks(5.0)[0]) == 0
+    bent = ql.PolylineCurve(np.concatenate([np.column_stack([x, 0 * x]), np.column_stack([10 + 0 * x[1:], x[1:]])]))
+    s, turn = bent.kinks(5.0)
+    np.testing.assert_allclose(turn, [90.0])
+    np.testing.assert_allclose(bent.point(s), [[10.0, 0.0]])
+    s, turn = bent.reversed().kinks(5.0)
+    np.testing.assert_allclose(turn, [-90.0])
+
+
+def test_the_cli_refuses_the_i_beam_step_file_and_writes_nothing(tmp_path, capsys):
+    import build123d as bd
+    from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
+
+    step, out = tmp_path / "ibeam.step", tmp_path / "ibeam.inp"
+    bd.export_step(i_beam(), str(step))
+    assert main(["mesh", str(step), "--size", "0.5", "-o", str(out)]) == EXIT_USER_ERROR
+    assert "the face branches near" in capsys.readouterr().err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_the_area_the_guard_compares_with_is_the_cad_kernels(name):
+    face = load_model(name)["face"]
+    assert face_sides(face).boundary().area == pytest.approx(exact_face_area(face), rel=1e-9)
+
+
+@pytest.mark.parametrize("name", sorted(MESHES))
+def test_the_area_of_user_faces_is_the_cad_kernels(name):
+    face = MESHES[name]()
+    assert face_sides(face).boundary().area == pytest.approx(exact_face_area(face), rel=1e-9)
+
+
+# the guard itself must be able to fail -------------------------------------------------------
+
+
+def _meshed(layers: int = 1):
+    """A correct mesh of the hat model and the boundary of its face."""
+    face = load_model("hat")["face"]
+    mesh = ql.mesh_face(face, size=load_model("hat")["MIN_WIDTH"], layers=layers)
+    return mesh, face_sides(face).boundary()
+
+
+def _check(mesh, boundary, nodes=None, quads=None, node_edge=None, node_parameter=None):
+    check_mesh(
+        mesh.nodes if nodes is None else nodes, mesh.quads if quads is None else quads,
+        mesh.node_edge if node_edge is None else node_edge,
+        mesh.node_parameter if node_parameter is None else node_parameter, boundary, mesh.edge_names,
+    )
+
+
+def test_the_guard_passes_a_correct_mesh():
+    for layers in (1, 3):
+        mesh, boundary = _meshed(layers)
+        _check(mesh, boundary)
+
+
+def test_the_guard_trips_when_a_column_is_removed():
+    mesh, boundary = _meshed()
+    with pytest.raises(ql.MeshCheckError, match=r"the mesh leaves out part of the face near \("):
+        _check(mesh, boundary, quads=np.delete(mesh.quads, len(mesh.quads) // 2, axis=0))
+
+
+def test_the_guard_trips_when_an_inner_element_is_removed():
+    mesh, boundary = _meshed(layers=3)
+    inner = int(np.flatnonzero((mesh.node_edge[mesh.quads] < 0).all(axis=1))[0])
+    with pytest.raises(ql.MeshCheckError, match="a hole or a hanging node"):
+        _check(mesh, boundary, quads=np.delete(mesh.quads, inner, axis=0))
+
+
+def test_the_guard_trips_on_a_hanging_node():
+    mesh, boundary = _meshed()
+    j = len(mesh.quads) // 2
+    a, b, c, d = mesh.quads[j]
+    nodes = np.concatenate([mesh.nodes, [0.5 * (mesh.nodes[a] + mesh.nodes[d]), 0.5 * (mesh.nodes[b] + mesh.nodes[c])]])
+    e, f = len(mesh.nodes), len(mesh.nodes) + 1  # a quad cut in two along its length: E, F hang on its neighbours
+    quads = np.concatenate([np.delete(mesh.quads, j, axis=0), [[a, b, f, e], [e, f, c, d]]])
+    with pytest.raises(ql.MeshCheckError, match="a hole or a hanging node"):
+        _check(mesh, boundary, nodes=nodes, quads=quads, node_edge=np.concatenate([mesh.node_edge, [-1, -1]]),
+               node_parameter=np.concatenate([mesh.node_parameter, [np.nan, np.nan]]))
+
+
+def test_the_guard_trips_when_a_corner_node_is_moved_off_its_vertex():
+    mesh, boundary = _meshed()
+    corner = int(mesh.node_sets["PI1"][0])
+    k = int(np.flatnonzero(boundary.edges == mesh.node_edge[corner])[0])
+    t0, t1 = boundary.native[k]
+    t = mesh.node_parameter[corner] + 0.05 * (t1 - t0) * (1 if mesh.node_parameter[corner] == t0 else -1)
+    nodes, parameter = mesh.nodes.copy(), mesh.node_parameter.copy()
+    nodes[corner], parameter[corner] = boundary.native_points(np.array([k]), np.array([t]))[0], t
+    with pytest.raises(ql.MeshCheckError, match=r"cuts off the corner of the face at \("):
+        _check(mesh, boundary, nodes=nodes, node_parameter=parameter)
+
+
+def test_the_guard_trips_when_a_boundary_node_is_moved_off_its_edge():
+    mesh, boundary = _meshed()
+    node = int(mesh.node_sets["GAMMA1"][len(mesh.node_sets["GAMMA1"]) // 2])
+    nodes = mesh.nodes.copy()
+    nodes[node] += [0.0, 1e-6]
+    with pytest.raises(ql.MeshCheckError, match="is off its edge"):
+        _check(mesh, boundary, nodes=nodes)
+
+
+def test_the_guard_trips_when_a_node_is_tied_to_another_face_or_outside_its_edge():
+    mesh, boundary = _meshed()
+    node = int(mesh.node_sets["GAMMA1"][3])
+    edge, parameter = mesh.node_edge.copy(), mesh.node_parameter.copy()
+    edge[node] = 99
+    with pytest.raises(ql.MeshCheckError, match="not an edge of this face"):
+        _check(mesh, boundary, node_edge=edge)
+    parameter[node] = np.nan
+    with pytest.raises(ql.MeshCheckError, match="outside the edge's range"):
+        _check(mesh, boundary, node_parameter=parameter)
+
+
+def _straight_two_layers():
+    """A straight strip meshed in two layers, and its boundary."""
+    x = np.linspace(0.0, 10.0, 11)
+    gamma1, gamma2 = np.column_stack([x, np.full(11, 1.0)]), np.column_stack([x, np.zeros(11)])
+    return ql.mesh_strip(gamma1, gamma2, size=1.0, layers=2), StripSides.from_curves(gamma1, gamma2).boundary()
+
+
+def test_the_guard_trips_on_an_inverted_element():
+    mesh, boundary = _straight_two_layers()
+    middle = int(np.flatnonzero(mesh.node_edge < 0)[4])
+    nodes = mesh.nodes.copy()
+    nodes[middle] += [1.5, 0.0]  # past its neighbour: the elements on one side turn inside out
+    with pytest.raises(ql.InvertedElementError, match="inverted"):
+        _check(mesh, boundary, nodes=nodes)
+
+
+def test_the_guard_trips_on_a_nearly_degenerate_element():
+    from quadlayer_cad.core.quality import scaled_jacobian
+
+    mesh, boundary = _straight_two_layers()
+    a, b, c, _ = mesh.quads[8]  # (N1, M, M', N1'): M inside, between N1 on Γ1 and M' further along
+    nodes = mesh.nodes.copy()
+    nodes[b] = 0.5 * (nodes[a] + nodes[c]) + [0.0, -0.01]  # M nearly on the line N1 M': a corner of nearly 180°
+    assert 0 < scaled_jacobian(nodes, mesh.quads).min() < 0.05
+    with pytest.raises(ql.InvertedElementError, match="nearly degenerate"):
+        _check(mesh, boundary, nodes=nodes)
+
+
+def test_the_guard_trips_when_the_area_is_not_the_faces():
+    mesh, boundary = _meshed()
+    with pytest.raises(ql.MeshCheckError, match="area"):
+        _check(mesh, replace(boundary, area=boundary.area * (1 + 1e-5)))
+
+
+def test_a_stack_ply_is_checked_against_its_own_face(monkeypatch):
+    import quadlayer_cad.core.laminate as laminate
+
+    faces = load_model("laminate")["faces"]
+    ql.mesh_faces(faces, size=2.0, layers=2)  # a correct stack passes every ply's check
+    place = laminate.place_end_nodes
+
+    def misplaced(sides, end, ids, nodes, node_edge, node_parameter):
+        place(sides, end, ids, nodes, node_edge, node_parameter)
+        nodes[ids[1]] += [1e-6, 1e-6]  # one end node of each ply off its CAD edge
+
+    monkeypatch.setattr(laminate, "place_end_nodes", misplaced)
+    with pytest.raises(ql.MeshCheckError, match="is off its edge"):
+        ql.mesh_faces(faces, size=2.0, layers=2)
+
+
+def test_the_advice_to_use_a_larger_size_names_one_that_works():
+    from quadlayer_cad.cad.profiles import bent_strip
+
+    face = bent_strip(np.array([(0, 0), (10, 0), (3, 6)], float), 0.51, 1.0)  # inner bend radius 0.01
+    with pytest.raises(ql.InvertedElementError, match=r"use a larger size: size=[\d.]+ meshes this face") as caught:
+        ql.mesh_face(face, size=0.05)
+    assert "The short ends were taken to be" in str(caught.value)
+    larger = float(re.search(r"size=([\d.]+) meshes", str(caught.value)).group(1))
+    assert coverage_problems(ql.mesh_face(face, size=larger), face) == []

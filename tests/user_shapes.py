@@ -1,0 +1,134 @@
+"""Faces drawn the everyday build123d way, as users draw them (not our own filleted models).
+
+Each function returns a build123d Face or Sketch. ``BRANCHING``, ``SHARP`` and ``MESHES``
+say what quadlayer_cad does with each today: refuse it as branching, refuse it for a sharp
+bend inside a long side, or mesh it.
+"""
+
+from __future__ import annotations
+
+import build123d as bd
+import numpy as np
+
+from quadlayer_cad.cad.profiles import bent_strip
+
+
+def t_joint():
+    """Two 2-wide strips as a T."""
+    return bd.Rectangle(60, 2) + bd.Pos(0, -15) * bd.Rectangle(2, 30)
+
+
+def y_joint():
+    """Three straight arms 1.5 wide, 120° apart."""
+    arms = [bd.Rot(0, 0, a) * bd.Pos(10, 0) * bd.Rectangle(20, 1.5) for a in (0, 120, 240)]
+    return arms[0] + arms[1] + arms[2]
+
+
+def i_beam():
+    """build123d's introductory example 8: an I-beam drawn with Polyline and mirror."""
+    height, width, thickness = 15.0, 10.0, 1.0
+    with bd.BuildSketch() as sketch:
+        with bd.BuildLine() as line:
+            bd.Polyline(
+                (0, height / 2), (width / 2, height / 2), (width / 2, height / 2 - thickness),
+                (thickness / 2, height / 2 - thickness), (thickness / 2, -height / 2 + thickness),
+                (width / 2, -height / 2 + thickness), (width / 2, -height / 2), (0, -height / 2),
+            )
+            bd.mirror(line.line, about=bd.Plane.YZ)
+        bd.make_face()
+    return sketch.sketch
+
+
+def disc_with_arms():
+    """A disc of radius 5 with two 1.2-wide arms."""
+    return bd.Circle(5) + bd.Pos(10, 0) * bd.Rectangle(20, 1.2) + bd.Pos(-10, 0) * bd.Rectangle(20, 1.2)
+
+
+def disc_with_arms_filleted():
+    """The same with every corner rounded (r = 0.5)."""
+    with bd.BuildSketch() as sketch:
+        bd.insert(disc_with_arms())
+        bd.fillet(sketch.vertices(), 0.5)
+    return sketch.sketch
+
+
+def l_bracket():
+    """An L bracket drawn as a polygon with sharp corners: sheet 2, legs 30 and 20."""
+    return bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 20), (28, 20), (28, 2), (0, 2)]))
+
+
+def l_bracket_filleted():
+    """The L bracket with its bend rounded on both sides (inner radius 1, outer 1 + 2)."""
+    with bd.BuildSketch() as sketch:
+        bd.insert(l_bracket())
+        bd.fillet(sketch.vertices().filter_by(lambda v: abs(v.X - 28) < 1e-9 and abs(v.Y - 2) < 1e-9), 1.0)
+        bd.fillet(sketch.vertices().filter_by(lambda v: abs(v.X - 30) < 1e-9 and abs(v.Y) < 1e-9), 3.0)
+    return sketch.sketch
+
+
+def z_sharp():
+    """A Z profile the build123d way: a polyline offset with sharp bends and round end caps."""
+    wire = bd.Wire(bd.Polyline((0, 0), (20, 0), (20, 18), (40, 18)).edges())
+    return bd.Face(wire.offset_2d(0.75, kind=bd.Kind.INTERSECTION, side=bd.Side.BOTH, closed=False))
+
+
+def lip_profile():
+    """A lip profile with a 45° and a 120° sharp turn, made the same way."""
+    c, s = np.cos(np.radians(45)), np.sin(np.radians(45))
+    wire = bd.Wire(bd.Polyline((0, 0), (30, 0), (30 + 10 * c, 10 * s), (20, 20)).edges())
+    return bd.Face(wire.offset_2d(0.75, kind=bd.Kind.INTERSECTION, side=bd.Side.BOTH, closed=False))
+
+
+def hat_sharp():
+    """A hat channel: a polyline offset with sharp bends."""
+    wire = bd.Wire(bd.Polyline((0, 0), (10, 0), (10, 15), (30, 15), (30, 0), (40, 0)).edges())
+    return bd.Face(wire.offset_2d(1.0, kind=bd.Kind.INTERSECTION, side=bd.Side.BOTH, closed=False))
+
+
+def z_purlin():
+    """A Z purlin whose inner bend radius equals the thickness: FilletPolyline + offset_2d, round caps."""
+    t = 2.0
+    line = bd.FilletPolyline((0, 0), (30, 0), (30, 60), (60, 60), radius=t + t / 2)
+    return bd.Face(bd.Wire(line.edges()).offset_2d(t / 2, side=bd.Side.BOTH, closed=False))
+
+
+def round_cap():
+    """A strip with half-round ends: a line offset to both sides."""
+    return bd.Face(bd.Wire([bd.Line((0, 0), (30, 0))]).offset_2d(1.0, side=bd.Side.BOTH))
+
+
+def slot():
+    """build123d's SlotCenterToCenter."""
+    return bd.SlotCenterToCenter(30, 2)
+
+
+def quarter_caps():
+    """A strip whose right end is two quarter arcs and whose left end is a semicircle."""
+    return bd.Face(bd.Wire([
+        bd.Line((0, 0), (30, 0)), bd.CenterArc((30, 1), 1, -90, 90), bd.CenterArc((30, 1), 1, 0, 90),
+        bd.Line((30, 2), (0, 2)), bd.CenterArc((0, 1), 1, 90, 180),
+    ]))
+
+
+def mitred():
+    """A strip with one oblique (mitred) end."""
+    return bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (32, 2), (0, 2)]))
+
+
+def polyline_sine():
+    """A wavy strip drawn as a polygon of 120 line edges."""
+    x = np.linspace(0, 30, 61)
+    return bd.Face(bd.Wire.make_polygon([(a, np.sin(a / 4) + 1) for a in x] + [(a, np.sin(a / 4)) for a in x[::-1]]))
+
+
+def small_fillets():
+    """A Z of sheet 0.5 whose inner bend radius (0.26) is half the element length users ask for."""
+    return bent_strip(np.array([(0, 0), (20, 0), (20, 10), (40, 10)], float), 0.51, 0.5)
+
+
+BRANCHING = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam}
+SHARP = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp,
+         "disc_with_arms": disc_with_arms}
+MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
+          "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
+          "mitred": mitred, "polyline_sine": polyline_sine, "small_fillets": small_fillets}
