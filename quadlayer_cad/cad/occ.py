@@ -123,10 +123,10 @@ class OccEdgeCurve(BSplineCurve):
         return self._first, self._last
 
     def native_form(self) -> tuple | None:
-        tie = self._tie()
-        if tie[0] == "circle":
-            return tie
-        return super().native_form() if tie[0] == "same" else None
+        tie = self._tie_back  # known from the conversion for lines and circles; anything else has no form
+        if tie is None:
+            return None
+        return tie if tie[0] == "circle" else super().native_form() if tie[0] == "same" else None
 
     def native_point(self, t) -> np.ndarray:
         """Points (n, 2) of the edge at its own parameters t (n,): what :meth:`native_parameter` inverts."""

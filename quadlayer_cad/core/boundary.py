@@ -61,12 +61,14 @@ class FaceBoundary:
             curves, edges, enclosed = [c.reversed() for c in curves[::-1]], edges[::-1].copy(), -enclosed
         m = len(curves)
         native = np.array([c.native_range() for c in curves], dtype=float).reshape(m, 2)
-        tangents = np.array([c.ends()[1] for c in curves])  # (m, 2, 2): at each curve's start and end
+        ends = [c.ends() for c in curves]
+        points = np.array([p for p, _ in ends])  # (m, 2, 2): at each curve's start and end
+        tangents = np.array([t for _, t in ends])
         into, out = tangents[np.arange(-1, m - 1), 1], tangents[:, 0]  # at vertex k: the end of curve k - 1, the start of k
         vertex_turn = np.degrees(np.arctan2(cross(into, out), np.einsum("ij,ij->i", into, out)))
         corner = (np.abs(vertex_turn) >= KINK_DEGREES).nonzero()[0]
         coordinates, turns = corner.astype(float), vertex_turn[corner]
-        points = np.array([curves[k].ends()[0][0] for k in corner]).reshape(len(corner), 2)
+        corner_points = points[corner, 0]
         inside = [(k, curve, *curve.kinks(KINK_DEGREES)) for k, curve in enumerate(curves)]
         inside = [(k, curve, s, turn) for k, curve, s, turn in inside if len(s)]
         if inside:
@@ -74,11 +76,11 @@ class FaceBoundary:
                 k + (curve.native_parameter(s) - native[k, 0]) / (native[k, 1] - native[k, 0]) for k, curve, s, _ in inside
             ])
             turns = np.concatenate([turns] + [turn for *_, turn in inside])
-            points = np.concatenate([points] + [curve.point(s) for _, curve, s, _ in inside])
+            corner_points = np.concatenate([corner_points] + [curve.point(s) for _, curve, s, _ in inside])
             order = np.argsort(coordinates, kind="stable")
-            coordinates, turns, points = coordinates[order], turns[order], points[order]
-        boundary = cls(tuple(curves), edges, native, enclosed if area is None else float(area), coordinates, turns, points,
-                       _forms(curves))
+            coordinates, turns, corner_points = coordinates[order], turns[order], corner_points[order]
+        boundary = cls(tuple(curves), edges, native, enclosed if area is None else float(area), coordinates, turns, corner_points,
+                       _forms(curves, points, native))
         boundary.__dict__["_enclosed"] = enclosed
         return boundary
 
@@ -108,19 +110,12 @@ class FaceBoundary:
         return self.native_points(k, t0 + (c - k) * (t1 - t0))
 
     def native_points(self, k: np.ndarray, t: np.ndarray) -> np.ndarray:
-        """Points (n, 2) of curves k (n,) at their native parameters t (n,): the lines and the circle
-        arcs all in one pass each, any other curve by its own :meth:`~quadlayer_cad.core.curve.Curve.native_point`."""
-        kind, (t0, p0, slope), (centre, x_axis, y_axis, radius) = self.forms
-        kind = kind[k]
-        line, circle = kind == 1, kind == 2
-        out = np.empty((len(k), 2))
-        if line.any():
-            j = k[line]
-            out[line] = p0[j] + (t[line] - t0[j])[:, None] * slope[j]
-        if circle.any():
-            j, a = k[circle], t[circle]
-            out[circle] = centre[j] + radius[j, None] * (np.cos(a)[:, None] * x_axis[j] + np.sin(a)[:, None] * y_axis[j])
-        other = kind == 0
+        """Points (n, 2) of curves k (n,) at their native parameters t (n,): lines and circle arcs in
+        one pass, as a + t b + cos(t) c + sin(t) d, any other curve by its own
+        :meth:`~quadlayer_cad.core.curve.Curve.native_point`."""
+        closed, a, b, c, d = self.forms
+        out = a[k] + t[:, None] * b[k] + np.cos(t)[:, None] * c[k] + np.sin(t)[:, None] * d[k]
+        other = ~closed[k]
         if other.any():
             for j in np.bincount(k[other]).nonzero()[0]:
                 mine = other & (k == j)
@@ -128,19 +123,21 @@ class FaceBoundary:
         return out
 
 
-def _forms(curves: list[Curve]) -> tuple:
-    """The curves' :meth:`~quadlayer_cad.core.curve.Curve.native_form` as arrays: kind (m,) (1 line,
-    2 circle, 0 neither); t0 (m,), p0 (m, 2), dp/dt (m, 2) of the lines; centre (m, 2), x and y
-    axes (m, 2), radius (m,) of the circles (zeros where the curve is not of that kind)."""
-    m = len(curves)
-    kind, t0, p0, slope = np.zeros(m, np.int64), np.zeros(m), np.zeros((m, 2)), np.zeros((m, 2))
-    centre, x_axis, y_axis, radius = np.zeros((m, 2)), np.zeros((m, 2)), np.zeros((m, 2)), np.zeros(m)
-    for j, curve in enumerate(curves):
-        form = curve.native_form()
-        if form is None:
-            continue
-        if form[0] == "line":
-            kind[j], t0[j], p0[j], slope[j] = 1, form[1], form[2], form[3]
-        elif form[0] == "circle":
-            kind[j], centre[j], x_axis[j], y_axis[j], radius[j] = 2, form[1], form[2], form[3], form[4]
-    return kind, (t0, p0, slope), (centre, x_axis, y_axis, radius)
+def _forms(curves: list[Curve], points: np.ndarray, native: np.ndarray) -> tuple:
+    """The curves' :meth:`~quadlayer_cad.core.curve.Curve.native_form` as arrays: closed (m,) bool,
+    whether the curve has one, and a, b, c, d (m, 2) so that its point at native parameter t is
+    a + t b + cos(t) c + sin(t) d: for a line, from its end points (m, 2, 2) and native range
+    (m, 2), a = p0 - t0 b and b its slope; for a circle, a its centre and c, d its radius times
+    its axes."""
+    forms = [curve.native_form() for curve in curves]
+    kind = [f[0] if f is not None else "" for f in forms]
+    line = np.array([k == "line" for k in kind])
+    slope = (points[:, 1] - points[:, 0]) / (native[:, 1] - native[:, 0])[:, None]
+    a = np.where(line[:, None], points[:, 0] - native[:, :1] * slope, 0.0)
+    b = np.where(line[:, None], slope, 0.0)
+    c, d = np.zeros_like(a), np.zeros_like(a)
+    circles = [j for j, k in enumerate(kind) if k == "circle"]
+    if circles:
+        centre, x_axis, y_axis, radius = (np.array([forms[j][i] for j in circles], dtype=float) for i in (1, 2, 3, 4))
+        a[circles], c[circles], d[circles] = centre, radius[:, None] * x_axis, radius[:, None] * y_axis
+    return line | np.array([k == "circle" for k in kind]), a, b, c, d

@@ -89,10 +89,7 @@ class BSplineCurve(Curve):
     def native_form(self) -> tuple | None:
         """("line", ...) for a straight one-span polynomial spline of degree 1 (its own parameter is linear)."""
         path = self.path
-        if path.degree == 1 and path.polynomial and len(path.breaks) == 2:
-            (u0, u1), ends = self.u_range, path.ends()[0]
-            return ("line", u0, ends[0], (ends[1] - ends[0]) / (u1 - u0))
-        return None
+        return ("line",) if path.degree == 1 and path.polynomial and len(path.breaks) == 2 else None
 
     def native_point(self, t):
         """Points (n, 2) at native parameters t (n,): here the B-spline's own parameter."""

@@ -31,6 +31,7 @@ __all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", 
 _LOCATE_NEWTON_STEPS = 4
 SHARP_DEGREES = 30.0  #: a polyline vertex turning by this much is a kink, whatever its neighbours do
 ISOLATED = 3.0  #: ... and so is one turning by over this many times as much as each neighbour
+_LINE = ("line",)
 _NO_KINKS = (np.zeros(0), np.zeros(0))
 _NO_KINKS[0].setflags(write=False)
 _NO_KINKS[1].setflags(write=False)
@@ -117,9 +118,9 @@ class Curve(ABC):
         return float(t[0]), float(t[1])
 
     def native_form(self) -> tuple | None:
-        """:meth:`native_point` in closed form, so that many curves evaluate in one pass:
-        ("line", t0, p0 (2,), dp/dt (2,)) for p0 + (t - t0) dp/dt, ("circle", centre (2,), x axis (2,),
-        y axis (2,), radius) for centre + radius (cos t x + sin t y), or None."""
+        """:meth:`native_point` in closed form, so that many curves evaluate in one pass: ("line",)
+        for a straight curve whose native parameter runs linearly along it, ("circle", centre (2,),
+        x axis (2,), y axis (2,), radius) for centre + radius (cos t x + sin t y), or None."""
         return None
 
     def kinks(self, degrees: float) -> tuple[np.ndarray, np.ndarray]:
@@ -240,9 +241,7 @@ class PolylineCurve(Curve):
         return self._s
 
     def native_form(self) -> tuple | None:
-        if len(self.points) == 2:
-            return ("line", 0.0, self.points[0], self.points[1] - self.points[0])
-        return None
+        return _LINE if len(self.points) == 2 else None
 
     def _segment(self, s: np.ndarray) -> np.ndarray:
         return np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._s) - 2)

@@ -66,8 +66,7 @@ def _corner_jacobians(e: np.ndarray) -> np.ndarray:
     length = norms(e)
     shortest = np.minimum(length[:, _PREV], length)
     denominator = length[:, _PREV] * length
-    with np.errstate(invalid="ignore", divide="ignore"):
-        j = cross(before, e) / denominator
+    j = cross(before, e) / np.maximum(denominator, _TINY)  # where the maximum binds, the corner is degenerate
     degenerate = (denominator <= _TINY) | (shortest <= _COLLAPSED * length.max(axis=1, keepdims=True))
     return np.where(degenerate, 0.0, j)
 
