@@ -41,7 +41,7 @@ def test_the_t_is_said_to_branch_where_its_stem_meets_the_bar():
 
 @pytest.mark.parametrize("name", sorted(SHARP))
 def test_sharp_bends_inside_a_long_side_are_refused_saying_where_and_what_works(name):
-    with pytest.raises(ql.NotNarrowError, match=r"a long side turns sharply, by .*°, at \(.*\).* Round each bend") as caught:
+    with pytest.raises(ql.NotNarrowError, match=r"a long side has a sharp corner: it turns by .*° at once at \(.*\).* Round each bend") as caught:
         ql.mesh_face(SHARP[name](), size=1.0)
     assert not isinstance(caught.value, ql.BranchingError)
 
@@ -89,7 +89,7 @@ def test_round_caps_are_found_as_the_ends_not_bends(make, ends):
 def test_a_polyline_strip_with_a_sharp_corner_is_refused_and_a_sampled_curve_is_not():
     outer = np.array([[0, 0], [30, 0], [30, 20.0]])
     inner = np.array([[0, 2], [28, 2], [28, 20.0]])
-    with pytest.raises(ql.NotNarrowError, match=r"turns sharply, by 90°, at \(28, 2\)|turns sharply, by 90°, at \(30, 0\)"):
+    with pytest.raises(ql.NotNarrowError, match=r"turns by 90° at once at \((28, 2|30, 0)\)"):
         ql.mesh_strip(inner, outer, size=1.0)
     x = np.linspace(0, 30, 300)
     mesh = ql.mesh_strip(np.column_stack([x, np.sin(x / 3) + 1]), np.column_stack([x, np.sin(x / 3)]), size=1.0)
@@ -272,3 +272,15 @@ def test_the_advice_to_use_a_larger_size_names_one_that_works():
     assert "The short ends were taken to be" in str(caught.value)
     larger = float(re.search(r"size=([\d.]+) meshes", str(caught.value)).group(1))
     assert coverage_problems(ql.mesh_face(face, size=larger), face) == []
+
+
+def test_a_curve_drawn_as_a_polygon_is_refused_and_drawn_as_a_spline_it_meshes():
+    import build123d as bd
+    from user_shapes import polyline_sine
+
+    with pytest.raises(ql.NotNarrowError, match="draw it as a spline instead"):
+        ql.mesh_face(polyline_sine(), size=1.0)
+    x = np.linspace(0, 30, 61)
+    top, bottom = bd.Spline(*[(a, np.sin(a / 4) + 1) for a in x]), bd.Spline(*[(a, np.sin(a / 4)) for a in x[::-1]])
+    face = bd.Face(bd.Wire([top, bd.Line((30, np.sin(7.5) + 1), (30, np.sin(7.5))), bottom, bd.Line((0, 0), (0, 1))]))
+    assert coverage_problems(ql.mesh_face(face, size=1.0), face) == []

@@ -116,7 +116,7 @@ def mitred():
 
 
 def polyline_sine():
-    """A wavy strip drawn as a polygon of 120 line edges."""
+    """A wavy strip drawn as a polygon of 120 line edges: every vertex a corner of 0.3° to 1.8°."""
     x = np.linspace(0, 30, 61)
     return bd.Face(bd.Wire.make_polygon([(a, np.sin(a / 4) + 1) for a in x] + [(a, np.sin(a / 4)) for a in x[::-1]]))
 
@@ -128,7 +128,7 @@ def small_fillets():
 
 BRANCHING = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam}
 SHARP = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp,
-         "disc_with_arms": disc_with_arms}
+         "disc_with_arms": disc_with_arms, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
-          "mitred": mitred, "polyline_sine": polyline_sine, "small_fillets": small_fillets}
+          "mitred": mitred, "small_fillets": small_fillets}

@@ -7,9 +7,12 @@ k + f: on edge k, at the fraction f in [0, 1] of the way from the edge's
 loop-start parameter to its loop-end parameter. Coordinates run from 0 to m
 (m edges) and m is 0 again.
 
-A *corner* is a point where the boundary turns by :data:`KINK_DEGREES` or more
-at once: a vertex where two edges meet at an angle, or a sharp vertex inside a
-polyline edge. Fillets that meet their neighbours tangentially make no corner.
+A *corner* is a point where the boundary turns at once: a vertex where two edges
+meet at an angle (of :data:`CORNER_DEGREES` or more: fillets that meet their
+neighbours tangentially make none), or a sharp vertex inside a polyline edge (one
+that turns by :data:`KINK_DEGREES` or more and stands out from its neighbours, see
+:meth:`~quadlayer_cad.core.curve.PolylineCurve.kinks`: a polyline is most often a
+sampled curve, and its vertices are not the face's).
 """
 
 from __future__ import annotations
@@ -21,11 +24,14 @@ import numpy as np
 from .curve import Curve
 from .planar import cross
 
-__all__ = ["FaceBoundary", "KINK_DEGREES"]
+__all__ = ["FaceBoundary", "CORNER_DEGREES", "KINK_DEGREES"]
 
+CORNER_DEGREES = 0.5
+"""Two edges that meet at a vertex turning by this much or more make a corner, which a mesh must keep
+as a node (tangent joints turn by rounding errors only: 1e-7° and less)."""
 KINK_DEGREES = 5.0
-"""A boundary that turns by this much or more at one point has a corner there, which a mesh must
-keep as a node. Less is taken as a smooth curve drawn as a polyline (a chord may cross it)."""
+"""A vertex inside a polyline edge that turns by this much or more, and more than its neighbours, is a
+corner; a polyline whose every vertex turns a little is a sampled curve (a chord may cross those)."""
 
 
 @dataclass(frozen=True)
@@ -66,7 +72,7 @@ class FaceBoundary:
         tangents = np.array([t for _, t in ends])
         into, out = tangents[np.arange(-1, m - 1), 1], tangents[:, 0]  # at vertex k: the end of curve k - 1, the start of k
         vertex_turn = np.degrees(np.arctan2(cross(into, out), np.einsum("ij,ij->i", into, out)))
-        corner = (np.abs(vertex_turn) >= KINK_DEGREES).nonzero()[0]
+        corner = (np.abs(vertex_turn) >= CORNER_DEGREES).nonzero()[0]
         coordinates, turns = corner.astype(float), vertex_turn[corner]
         corner_points = points[corner, 0]
         inside = [(k, curve, *curve.kinks(KINK_DEGREES)) for k, curve in enumerate(curves)]

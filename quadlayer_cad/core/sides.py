@@ -110,8 +110,8 @@ def check_no_kinks(sides: StripSides, boundary: FaceBoundary) -> None:
     where = f"where {names[before[q]]} meets {names[after[q]]}" if before[q] != after[q] else f"inside {names[after[q]]}"
     more = f" (and {int(kink.sum()) - 1} more)" if kink.sum() > 1 else ""
     raise NotNarrowError(
-        f"a long side turns sharply, by {abs(boundary.turns[q]):.3g}°, at ({x:.6g}, {y:.6g}), {where}{more}; "
-        "sharp bends inside a long side are not meshed yet. Round each bend on both sides (an inner radius r > 0 "
+        f"a long side has a sharp corner: it turns by {abs(boundary.turns[q]):.3g}° at once at ({x:.6g}, {y:.6g}), "
+        f"{where}{more}; sharp bends inside a long side are not meshed yet. Round each bend on both sides (an inner radius r > 0 "
         "and an outer radius r + thickness), e.g. with build123d's fillet() on the bend vertices, or make the "
         "profile with quadlayer_cad.cad.profiles.bent_strip(points, bend_radius, thickness). If the side is a "
         "smooth curve drawn as a polygon, draw it as a spline instead"

@@ -117,7 +117,8 @@ def slide_boundary_nodes(
     nodes (N, 2), quads (M, 4), node_curve (N,) index into ``curves``,
     node_parameter (N,), movable (N,) bool, colours (N,) int: nodes of one colour
     must share no element. Nodes whose surrounding elements all reach ``target``
-    are left alone. Returns the new nodes (N, 2) and parameters (N,).
+    are left alone. Returns the new nodes (N, 2), parameters (N,) and each element's
+    :func:`smoothing_quality` there (M,) (at most its scaled Jacobian: all > 0, none is inverted).
     """
     nodes = np.array(nodes, dtype=float)
     u = np.array(node_parameter, dtype=float)
@@ -156,7 +157,7 @@ def slide_boundary_nodes(
                 element_sj[touched] = smoothing_quality(nodes, quads[touched])
         if not moved_any:
             break
-    return nodes, u
+    return nodes, u, element_sj[:-1]
 
 
 def _positions(curves: list[Curve], node_curve: np.ndarray, u: np.ndarray) -> np.ndarray:

@@ -175,8 +175,9 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
         movable = np.ones(2 * n, bool)
         movable[[0, 1, -2, -1]] = False
         colours = node_curve * 2 + (np.arange(2 * n) // 2) % 2
-        nodes, u = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
-    check_not_inverted(nodes, quads, "the elements asked for there are too short for how tightly the strip bends")
+        nodes, u, quality = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
+    if not smooth or quality.min() <= 0:  # smoothing's quality is at most the scaled Jacobian: > 0 means none inverted
+        check_not_inverted(nodes, quads, "the elements asked for there are too short for how tightly the strip bends")
     return u[0::2], u[1::2], nodes[0::2], nodes[1::2]  # the nodes are the curves' points at u, exactly
 
 
