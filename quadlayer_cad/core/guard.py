@@ -17,7 +17,11 @@ names the first place where one fails):
 6. The mesh's area plus the areas between each free edge and its curve is the
    face's exact area, to :data:`AREA_TOLERANCE`. Given 1–4, the free edges tile the
    loop, so the curve areas add up to what the curves enclose and the chords to the
-   mesh's own outline: this compares the curves the mesh was made on with the face.
+   mesh's own outline: this compares the curves the mesh was made on with the face's
+   area as ``boundary.area`` gives it. For a CAD face that is the area its exact edge
+   curves enclose (they agree with OCC's BRepGProp to 1e-14 on the models; BRepGProp
+   itself takes 0.4 to 6 ms a face, as long as a whole mesh, so it is a test, not a
+   step of every mesh).
 7. No element is inverted, and none is nearly degenerate (scaled Jacobian below
    :data:`DEGENERATE`) unless its worst corner sits on a corner of the face that sharp.
 
