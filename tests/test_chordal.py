@@ -1,6 +1,7 @@
 import numpy as np
 import pytest
 
+import quadlayer_cad as ql
 from quadlayer_cad import GeometryError, NotNarrowError, PolylineCurve
 from quadlayer_cad.core.cdt import triangulate_strip
 from quadlayer_cad.core.chordal import chordal_axis
@@ -56,8 +57,10 @@ def test_square_is_not_narrow():
 
 def test_fraction_outside_the_papers_range_is_refused():
     g1, g2 = straight_strip()
-    with pytest.raises(ValueError, match="1/10 and 1/3"):
+    with pytest.raises(ql.OptionError, match="1/10 and 1/3"):
         chordal_axis(PolylineCurve(g1), PolylineCurve(g2), fraction=0.5)
+    with pytest.raises(ql.OptionError, match="1/10 and 1/3"):
+        ql.mesh_strip(g1, g2, size=1.0, fraction=0.5)
 
 
 def test_chunked_triangulation_equals_the_global_one():

@@ -16,6 +16,7 @@ from ..core.mesh import QuadMesh
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.laminate import mesh_stack
+from ..core.options import STACK_OPTIONS, MeshOptions, with_options
 from ..core.strip import mesh_sides
 from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError
 from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges, sub_shapes
@@ -89,19 +90,20 @@ def _end_positions(edges: list, ends: Sequence) -> tuple[int, int]:
 
 
 def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str = "FACE", **options) -> QuadMesh:
-    """Single-layer Quad-Layer mesh of a planar, narrow, four-sided face.
+    """Quad-Layer mesh of a planar, narrow, four-sided face, checked against the face before it is returned.
 
-    ``size``: element length d(x) (number, SizeField or callable on (n, 2) points).
-    ``ends``: optionally the two short sides Π1, Π2, as edges or as indices into
-    :func:`face_edges`; by default they are found (see :mod:`quadlayer_cad.core.sides`).
-    ``name``: the face's element set name. Other options go to
-    :func:`quadlayer_cad.core.strip.mesh_sides`.
-    Raises NotNarrowError when the face is not a narrow strip, GeometryError for
-    non-planar faces, faces with holes, or faces not parallel to XY.
+    ``size``: element length d(x) (a number, a SizeField such as ``ql.UniformAspect(1.0)``, or a
+    callable on (n, 2) points). ``ends``: optionally the two short sides Π1, Π2, as edges or as
+    indices into :func:`face_edges`; by default they are found (see :mod:`quadlayer_cad.core.sides`).
+    ``name``: the face's element set name.
+    Raises NotNarrowError when the face is not a narrow strip (BranchingError where it branches),
+    GeometryError for non-planar faces, faces with holes, or faces not parallel to XY,
+    MeshCheckError if a mesh would not cover the face, OptionError for a bad option.
     """
+    checked = MeshOptions.from_keywords(options, "mesh_face")
     sides = face_sides(face, ends, name)
     try:
-        return mesh_sides(sides, size, **options)
+        return mesh_sides(sides, size, checked)
     except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
         if ends is not None or isinstance(exc, BranchingError):
             raise
@@ -136,10 +138,11 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
     ``names``: element set name per face (default FACE_0, FACE_1, ...); edge k
     of face i is named ``<name>_EDGE_k``, so a shared edge has a node set under
     both faces' names, holding the same (shared) nodes. ``layers`` applies to
-    each ply. Other options as for :func:`mesh_face`.
+    each ply; each ply's elements are checked against its own face.
     """
     from dataclasses import replace
 
+    checked = MeshOptions.from_keywords(options, "mesh_faces", STACK_OPTIONS)
     faces = list(faces)
     if len(faces) < 2:
         raise GeometryError(f"mesh_faces needs a stack of at least two faces; got {len(faces)} (use mesh_face for one)")
@@ -159,4 +162,8 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
             pi2_edge=sides.pi2_edge + shift,
         ))
     plies = [replace(ply, edge_names=tuple(edge_names)) for ply in plies]
-    return mesh_stack(plies, size, **options)
+    return mesh_stack(plies, size, checked)
+
+
+with_options(mesh_face)
+with_options(mesh_faces, STACK_OPTIONS)

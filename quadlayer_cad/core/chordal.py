@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import GeometryError, NotNarrowError
+from ..errors import GeometryError, NotNarrowError, OptionError
 from .axis_graph import check_not_branching
 from .bspline import BSplineCurve
 from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
@@ -134,7 +134,7 @@ def triangulate_boundary(
     Raises :class:`GeometryError` when the boundary crosses itself.
     """
     if not 0.1 - 1e-12 <= fraction <= 1 / 3 + 1e-12:
-        raise ValueError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
+        raise OptionError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
     _check_simple(gamma1, gamma2)
     packings = []
     for curve, (grid, width) in zip((gamma1, gamma2), local_widths(gamma1, gamma2)):

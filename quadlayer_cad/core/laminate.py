@@ -15,17 +15,17 @@ import numpy as np
 
 from ..errors import GeometryError
 from .axis_graph import check_not_branching
-from .bubbles import BubbleSettings
 from .chordal import axis_of, triangulate_boundary
 from .curve import Curve, CurveChain
 from .guard import check_mesh
 from .intersect import intersect_lines
-from .layers import build_layers, check_layers
+from .layers import build_layers
 from .mesh import QuadMesh
 from .quads import gamma1_is_left
-from .sizing import DEFAULT_GRADING, SizeLike, as_size_field, check_grading
+from .options import STACK_OPTIONS, MeshOptions
+from .sizing import SizeLike, as_size_field
 from .sides import StripSides, check_ends, check_no_kinks
-from .strip import DEFAULT_MAX_ELEMENTS, _axis_stations, _edge_tags, _single_layer, check_not_inverted, place_end_nodes
+from .strip import _axis_stations, _edge_tags, _single_layer, check_not_inverted, place_end_nodes
 
 __all__ = ["flipped", "stack_plies", "mesh_stack"]
 
@@ -85,36 +85,26 @@ def stack_plies(plies: list[StripSides]) -> list[StripSides]:
     return [oriented[i] for i in order]
 
 
-def mesh_stack(
-    plies: list[StripSides],
-    size: SizeLike,
-    *,
-    layers: int = 1,
-    grading: float = DEFAULT_GRADING,
-    fraction: float = 1 / 3,
-    max_elements: int = DEFAULT_MAX_ELEMENTS,
-    smooth: bool = True,
-    settings: BubbleSettings = BubbleSettings(),
-) -> QuadMesh:
-    """One conforming mesh of the stacked plies (see :func:`stack_plies`); ``layers`` per ply.
+def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = MeshOptions()) -> QuadMesh:
+    """One conforming mesh of the stacked plies (see :func:`stack_plies`), ``options.layers`` per ply,
+    each ply checked against its own face. Of the options a stack uses :data:`STACK_OPTIONS`.
 
     The plies' edge indices must already be global (distinct across plies, the
     shared edges under both plies' names); element set f is ply f.
     """
-    k = check_layers(layers)
-    grading = check_grading(grading)
+    k = options.layers
     field = as_size_field(size)
     plies = stack_plies(plies)
     outer = replace(plies[0], gamma2=plies[-1].gamma2, gamma2_edges=plies[-1].gamma2_edges)
     check_ends(outer)
     boundaries = [ply.boundary() for ply in plies]
-    triangulation = triangulate_boundary(outer.gamma1, outer.gamma2, fraction, settings)
+    triangulation = triangulate_boundary(outer.gamma1, outer.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
     for ply, boundary in zip(plies, boundaries):
         check_no_kinks(ply, boundary)
     chordal = axis_of(triangulation)
-    stations = _axis_stations(outer, chordal, field, grading, max_elements, settings)
-    u_top, u_bottom, top, bottom = _single_layer(outer, chordal, stations.s, smooth)
+    stations = _axis_stations(outer, chordal, field, options.grading, options.max_elements, options.settings)
+    u_top, u_bottom, top, bottom = _single_layer(outer, chordal, stations.s, options.smooth)
     rows, params = [top], [u_top]
     for p, ply in enumerate(plies[:-1]):
         interface = ply.gamma2

@@ -18,17 +18,15 @@ from .curve import Curve, CurveChain, merged_parameters
 from .guard import check_mesh
 from .mesh import QuadMesh
 from .planar import norms
-from .layers import Toward, build_layers, check_bias, check_layers, check_width_threshold, layer_counts
+from .layers import Toward, build_layers, layer_counts
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
-from .sizing import DEFAULT_GRADING, SizeField, SizeLike, Stations, as_size_field, check_grading, graded
+from .options import MeshOptions, with_options
+from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
 from .sides import StripSides, check_ends, check_no_kinks
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
-__all__ = ["mesh_strip", "mesh_sides", "check_not_inverted", "place_end_nodes", "DEFAULT_MAX_ELEMENTS"]
-
-DEFAULT_MAX_ELEMENTS = 2_000_000
-"""Element cap: a size field asking for more raises SizeFieldError instead of running for hours."""
+__all__ = ["mesh_strip", "mesh_sides", "check_not_inverted", "place_end_nodes"]
 
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
 
@@ -43,65 +41,35 @@ def _edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.
     return np.full(len(s), edges[0]), gamma.native_parameter(s), [np.ones(len(s), bool)]
 
 
-def mesh_sides(
-    sides: StripSides,
-    size: SizeLike,
-    *,
-    layers: int = 1,
-    width_threshold: float | None = None,
-    max_layers: int = 2,
-    bias: float = 1.0,
-    toward: Toward | str = Toward.GAMMA1,
-    grading: float = DEFAULT_GRADING,
-    fraction: float = 1 / 3,
-    max_elements: int = DEFAULT_MAX_ELEMENTS,
-    smooth: bool = True,
-    settings: BubbleSettings = BubbleSettings(),
-    _advise: bool = True,
-) -> QuadMesh:
-    """Quad-Layer mesh of the strip described by ``sides``.
+def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOptions()) -> QuadMesh:
+    """Quad-Layer mesh of the strip described by ``sides``, checked against its face (the guard).
 
-    ``layers``: elements across every column; with ``width_threshold`` a column
-    of width w gets ceil(w / width_threshold) layers, at least ``layers`` and
-    at most ``max_layers`` (2 by default, as in the paper), with transition
-    templates where the count changes (see :mod:`quadlayer_cad.core.layers`).
-    ``bias``: each layer is this many times as thick as its neighbour nearer
-    ``toward`` (``Toward.GAMMA1``, ``GAMMA2`` or ``BOTH``), as for contact surfaces.
-
-    ``size``: element length d(x) along the axis (number, SizeField, callable); where the
-    columns cannot be untangled, the error says which larger size meshes (2 or 4 times a
-    number size, tried; ``_advise=False`` skips that);
-    ``grading``: neighbouring elements differ by at most this ratio; ``fraction``: stage-1 bubble
-    diameter / local width (1/10 to 1/3); ``max_elements``: the cap on the
-    number of columns; ``smooth``: slide boundary nodes to fix and improve elements.
+    ``size``: element length d(x) along the axis (number, SizeField, callable);
+    ``options``: see :class:`~quadlayer_cad.core.options.MeshOptions`. Where the columns cannot
+    be untangled, the error names a larger size that meshes (2 or 4 times a number size, tried).
     """
-    layers = check_layers(layers)
-    threshold = check_width_threshold(width_threshold)
-    max_layers = max(check_layers(max_layers), layers)
-    ratio, side = check_bias(bias, toward)
-    grading = check_grading(grading)
+    return _mesh_sides(sides, size, options, advise=True)
+
+
+def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool) -> QuadMesh:
     field = as_size_field(size)
     check_ends(sides)
     boundary = sides.boundary()
-    triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, fraction, settings)
+    triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
     check_no_kinks(sides, boundary)
     chordal = axis_of(triangulation)
-    stations = _axis_stations(sides, chordal, field, grading, max_elements, settings)
+    stations = _axis_stations(sides, chordal, field, options.grading, options.max_elements, options.settings)
     try:
-        u1, u2, row1, row2 = _single_layer(sides, chordal, stations.s, smooth)
+        u1, u2, row1, row2 = _single_layer(sides, chordal, stations.s, options.smooth)
     except InvertedElementError as exc:
-        if not _advise:
+        if not advise:
             raise
-
-        def retry(larger: float) -> QuadMesh:
-            return mesh_sides(sides, larger, layers=layers, width_threshold=width_threshold, max_layers=max_layers, bias=bias,
-                              toward=toward, grading=grading, fraction=fraction, max_elements=max_elements, smooth=smooth,
-                              settings=settings, _advise=False)
-
-        raise InvertedElementError(f"{exc}; {_larger_size_advice(size, retry)}") from None
-    counts = layer_counts(norms(row1 - row2), threshold, layers, max_layers)
-    mesh = _layered_mesh(sides, u1, u2, row1, row2, counts, chordal, stations.points, ratio, side)
+        advice = _larger_size_advice(size, lambda larger: _mesh_sides(sides, larger, options, advise=False))
+        raise InvertedElementError(f"{exc}; {advice}") from None
+    max_layers = max(options.max_layers, options.layers)
+    counts = layer_counts(norms(row1 - row2), options.width_threshold, options.layers, max_layers)
+    mesh = _layered_mesh(sides, u1, u2, row1, row2, counts, chordal, stations.points, options.bias, options.toward)
     check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
     return mesh
 
@@ -281,12 +249,15 @@ def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndar
 
 
 def mesh_strip(gamma1, gamma2, size: SizeLike, **options) -> QuadMesh:
-    """Quad-Layer mesh of the strip between two side curves (one layer unless ``layers=k``).
+    """Quad-Layer mesh of the strip between two side curves, checked against it before it is returned.
 
     gamma1, gamma2: (n, 2) polylines or :class:`Curve` objects, both running
     from the Π1 end to the Π2 end; Π1 and Π2 are the straight segments joining
     their starts and their ends. ``size`` is the element length d(x): a number,
     a :class:`~quadlayer_cad.core.sizing.SizeField` or a callable on (n, 2) points.
-    Options: see :func:`mesh_sides`.
     """
-    return mesh_sides(StripSides.from_curves(gamma1, gamma2), size, **options)
+    checked = MeshOptions.from_keywords(options, "mesh_strip")
+    return mesh_sides(StripSides.from_curves(gamma1, gamma2), size, checked)
+
+
+with_options(mesh_strip)
