@@ -157,7 +157,9 @@ def main(argv=None) -> Path:
         "## Where our time goes (`benchmarks/stage_times.py`)",
         "",
         "Wall time in ms of each stage of our single-layer mesh (the fastest of "
-        f"{args.repeat * 2} runs; the chordal-axis column includes the four before it).",
+        f"{args.repeat * 2} runs). \"stage 1 (all)\" is the bubbles on the sides and their triangulation, timed "
+        "again in its four parts in the columns before it; the total is the sum of the other stages. \"face boundary\" "
+        "and \"guard\" are the check of every mesh against its face.",
         "",
         stage_times.table(stages),
         "",

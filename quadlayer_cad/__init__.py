@@ -6,13 +6,16 @@
     mesh.write("part.inp"); mesh.plot("part.png")
 """
 
-from .cad.face import face_edges, mesh_face, mesh_faces
+from importlib import metadata as _metadata
+
+from .cad.face import face_edges, mesh_face, mesh_faces, pick_face
 from .core.bspline import BSplineCurve
 from .core.bubbles import BubbleSettings, Integrator
 from .core.conventional import uniform_node_mesh
 from .core.curve import Curve, CurveChain, PolylineCurve
 from .core.layers import Toward
 from .core.mesh import QuadMesh
+from .core.options import MeshOptions
 from .core.sizing import CurvatureBased, FromField, FromPoints, SizeField, Stations, Uniform, UniformAspect
 from .core.strip import mesh_strip
 from .errors import (
@@ -28,13 +31,18 @@ from .errors import (
     SizeFieldError,
 )
 
-__version__ = "0.1.0"
+try:
+    __version__ = _metadata.version("quadlayer_cad")  # the one version, pyproject.toml's
+except _metadata.PackageNotFoundError:  # pragma: no cover - a source tree that was never installed
+    __version__ = "0+unknown"
 
 __all__ = [
     "mesh_face",
     "mesh_faces",
     "mesh_strip",
     "face_edges",
+    "pick_face",
+    "MeshOptions",
     "QuadMesh",
     "Toward",
     "Curve",

@@ -122,3 +122,51 @@ def test_bias_option(capsys):
     assert main(["mesh", model, "--size", "6", "--layers", "4", "--bias", "1.5:both"]) == EXIT_OK
     assert main(["mesh", model, "--size", "6", "--layers", "4", "--bias", "0.2"]) == EXIT_USER_ERROR
     assert "bias must be a growth ratio" in capsys.readouterr().err
+
+
+def test_version(capsys):
+    import quadlayer_cad as ql
+
+    with pytest.raises(SystemExit) as stopped:
+        main(["--version"])
+    assert stopped.value.code == 0 and ql.__version__ in capsys.readouterr().out
+
+
+def test_an_unknown_output_format_is_refused_before_meshing(monkeypatch, capsys):
+    from quadlayer_cad.cli import mesh as mesh_command
+
+    def never(*args, **kwargs):
+        raise AssertionError("meshed before the output name was checked")
+
+    monkeypatch.setattr(mesh_command, "mesh_face", never)
+    assert main(["mesh", str(ROOT / "models" / "tire.py"), "--size", "6", "-o", "tire.imp"]) == EXIT_USER_ERROR
+    assert "unknown mesh format '.imp'" in capsys.readouterr().err
+    assert main(["mesh", str(ROOT / "models" / "tire.py"), "--size", "6", "--plot", "tire.jpg"]) == EXIT_USER_ERROR
+    assert ".png" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("option", [["--width-threshold", "3"], ["--bias", "1.3"], ["--max-layers", "3"], ["--ends", "0", "2"]])
+def test_a_stack_refuses_options_it_cannot_use(capsys, option):
+    assert main(["mesh", str(ROOT / "models" / "laminate.py"), "--size", "2"] + option) == EXIT_USER_ERROR
+    assert "stack of plies" in capsys.readouterr().err
+
+
+def test_ends_on_the_command_line(capsys):
+    model = str(ROOT / "models" / "hat.py")
+    assert main(["mesh", model, "--size", "1.5", "--ends", "0", "10"]) == EXIT_OK
+    assert main(["mesh", model, "--size", "1.5", "--ends", "0", "1"]) == EXIT_USER_ERROR
+    assert "ends must be two edges that do not touch" in capsys.readouterr().err
+
+
+def test_face_picks_one_of_several_in_a_step_file(tmp_path, capsys):
+    import build123d as bd
+
+    faces = [bd.Pos(0, 10 * i) * bd.Rectangle(30, 2) for i in range(2)]
+    step = tmp_path / "two.step"
+    bd.export_step(bd.Compound(faces), str(step))
+    assert main(["mesh", str(step), "--size", "1"]) == EXIT_USER_ERROR
+    assert "--face I" in capsys.readouterr().err
+    assert main(["mesh", str(step), "--size", "1", "--face", "1"]) == EXIT_OK
+    assert "30 quads" in capsys.readouterr().out
+    assert main(["mesh", str(step), "--size", "1", "--face", "2"]) == EXIT_USER_ERROR
+    assert "0 to 1" in capsys.readouterr().err

@@ -53,11 +53,12 @@ def test_scaling_benchmark_runs_small(capsys):
 def test_stage_times_add_up_to_less_than_the_total():
     rows = _benchmark("stage_times")["main"](["--repeat", "2", "--models", "hem"])
     hem = rows["hem"]
-    parts = hem["CAD face -> sides"] + hem["stage 1 (all)"] + hem["chordal axis"] + hem["axis sizing + bubbles"]
-    parts += hem["columns + smoothing"] + hem["layers + tie-back"] + hem["face boundary"] + hem["guard"]
-    assert 0 < parts <= hem["total"]
+    stages = ("CAD face -> sides", "face boundary", "stage 1 (all)", "branch + kink checks", "chordal axis",
+              "axis sizing + bubbles", "columns + smoothing", "layers + tie-back", "guard")
+    assert all(hem[stage] > 0 for stage in stages)
+    assert sum(hem[stage] for stage in stages) == pytest.approx(hem["total"])
     assert hem["stage-1 bubbles"] < hem["stage 1 (all)"]
-    assert 0 < hem["guard"] < 0.1 * hem["total"]
+    assert hem["guard"] < 0.1 * hem["total"]
 
 
 def test_ab_alternates_two_copies_of_a_checkout_in_one_process(tmp_path):

@@ -10,6 +10,7 @@ returns them.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Sequence
 
 from ..core.mesh import QuadMesh
@@ -18,10 +19,10 @@ from ..core.sizing import SizeLike
 from ..core.laminate import mesh_stack
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
 from ..core.strip import mesh_sides
-from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError
-from .occ import check_planar_xy, edge_loop, face_from_wire, outer_edges, sub_shapes
+from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError
+from .occ import edge_loop, face_frame, face_from_wire, outer_edges, sub_shapes, to_plane_coordinates
 
-__all__ = ["mesh_face", "mesh_faces", "face_sides", "to_topods_face", "face_edges"]
+__all__ = ["mesh_face", "mesh_faces", "face_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
 
 
 def _shape_of(obj):
@@ -57,13 +58,30 @@ def to_topods_face(obj):
     if len(faces) == 1:
         return TopoDS.Face_s(faces[0])
     if len(faces) > 1:
-        raise GeometryError(f"the shape holds {len(faces)} faces; expected exactly one")
+        raise GeometryError(
+            f"the shape holds {len(faces)} faces; expected exactly one: pick one with ql.pick_face(shape, i) "
+            f"(or quadlayer mesh --face I), i from 0 to {len(faces) - 1}"
+        )
     wires = sub_shapes(shape, TopAbs_WIRE)
     if len(wires) == 1:
         return face_from_wire(TopoDS.Wire_s(wires[0]))
     if not wires and sub_shapes(shape, TopAbs_EDGE):
         raise GeometryError("the shape holds loose edges and no wire; expected a face or a closed wire")
     raise GeometryError(f"the shape holds no face and {len(wires)} wires; expected one face or one closed wire")
+
+
+def pick_face(obj, index: int | None):
+    """Face ``index`` (from 0) of a CAD object holding several (a STEP file's shape, a Sketch), as an
+    OCP TopoDS_Face; the object itself when ``index`` is None."""
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopoDS import TopoDS
+
+    if index is None:
+        return obj
+    faces = sub_shapes(_shape_of(obj), TopAbs_FACE)
+    if isinstance(index, bool) or not isinstance(index, int) or not 0 <= index < len(faces):
+        raise OptionError(f"face {index!r} is out of range: the shape holds {len(faces)} face(s), 0 to {len(faces) - 1}")
+    return TopoDS.Face_s(faces[index])
 
 
 def face_edges(face) -> list:
@@ -96,18 +114,21 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     callable on (n, 2) points). ``ends``: optionally the two short sides Π1, Π2, as edges or as
     indices into :func:`face_edges`; by default they are found (see :mod:`quadlayer_cad.core.sides`).
     ``name``: the face's element set name.
+    A face in any plane is meshed in its own plane's 2D coordinates; ``mesh.frame`` says which,
+    and ``mesh.write`` puts the nodes back in model coordinates (``local=True``: the 2D ones).
     Raises NotNarrowError when the face is not a narrow strip (BranchingError where it branches),
-    GeometryError for non-planar faces, faces with holes, or faces not parallel to XY,
+    GeometryError for non-planar faces or faces with holes,
     MeshCheckError if a mesh would not cover the face, OptionError for a bad option.
     """
     checked = MeshOptions.from_keywords(options, "mesh_face")
-    sides = face_sides(face, ends, name)
+    sides, frame = _sides(face, ends, name)
     try:
-        return mesh_sides(sides, size, checked)
+        mesh = mesh_sides(sides, size, checked)
     except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
         if ends is not None or isinstance(exc, BranchingError):
             raise
         raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
+    return mesh if frame is None else replace(mesh, frame=frame)
 
 
 def _ends_taken(sides: StripSides) -> str:
@@ -123,13 +144,40 @@ def _ends_taken(sides: StripSides) -> str:
 
 
 def face_sides(face, ends: Sequence | None = None, name: str = "FACE") -> StripSides:
-    """Γ1, Γ2 and the edge tags of a narrow face, as :func:`mesh_face` sees them."""
+    """Γ1, Γ2 and the edge tags of a narrow face, as :func:`mesh_face` sees them (in the face's own
+    plane coordinates, see :func:`face_in_plane`)."""
+    return _sides(face, ends, name)[0]
+
+
+def face_in_plane(face, frame=None):
+    """The TopoDS_Face of ``face`` moved into the XY plane, and the frame it came from.
+
+    A face in any plane is meshed in its own 2D coordinates: ``frame`` (origin (3,), x axis (3,),
+    y axis (3,)) is the plane's (:func:`~quadlayer_cad.cad.occ.face_frame`), None for a face
+    already in the XY plane; give ``frame`` to move the face by another face's frame (the plies
+    of a stack), and GeometryError says so if it does not lie in that plane.
+    """
     topods = to_topods_face(face)
-    check_planar_xy(topods)
-    edges = outer_edges(topods)
+    own = face_frame(topods)
+    if frame is None:
+        frame = own
+    if frame is None:
+        return topods, None
+    local = to_plane_coordinates(topods, frame)
+    if face_frame(local) is not None:
+        raise GeometryError("the faces do not lie in one plane; expected the plies of a stack in the same plane")
+    return local, frame
+
+
+def _sides(face, ends: Sequence | None, name: str, frame=None) -> tuple[StripSides, tuple | None]:
+    """The face's StripSides in its plane's coordinates, and that plane's frame (see :func:`face_in_plane`)."""
+    if ends is not None:
+        positions = _end_positions(outer_edges(to_topods_face(face)), ends)  # edges given as the face's own
+    local, frame = face_in_plane(face, frame)
+    edges = outer_edges(local)
     names = tuple(f"EDGE_{k}" for k in range(len(edges)))
-    positions = _end_positions(edges, ends) if ends is not None else None
-    return sides_from_loop(edge_loop(edges), list(range(len(edges))), names, positions, face_name=name)
+    sides = sides_from_loop(edge_loop(edges), list(range(len(edges))), names, positions if ends is not None else None, face_name=name)
+    return sides, frame
 
 
 def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None = None, **options) -> QuadMesh:
@@ -140,8 +188,6 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
     both faces' names, holding the same (shared) nodes. ``layers`` applies to
     each ply; each ply's elements are checked against its own face.
     """
-    from dataclasses import replace
-
     checked = MeshOptions.from_keywords(options, "mesh_faces", STACK_OPTIONS)
     faces = list(faces)
     if len(faces) < 2:
@@ -150,8 +196,9 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
     if len(names) != len(faces):
         raise GeometryError(f"got {len(names)} names for {len(faces)} faces")
     plies, edge_names = [], []
+    frame = face_in_plane(faces[0])[1]
     for face, name in zip(faces, names):
-        sides = face_sides(face, name=name)
+        sides, _ = _sides(face, None, name, frame)
         shift = len(edge_names)
         edge_names += [f"{name}_{edge}" for edge in sides.edge_names]
         plies.append(replace(
@@ -162,7 +209,8 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
             pi2_edge=sides.pi2_edge + shift,
         ))
     plies = [replace(ply, edge_names=tuple(edge_names)) for ply in plies]
-    return mesh_stack(plies, size, checked)
+    mesh = mesh_stack(plies, size, checked)
+    return mesh if frame is None else replace(mesh, frame=frame)
 
 
 with_options(mesh_face)

@@ -17,7 +17,8 @@ from ..core.spline_path import SplinePath
 from ..core.curve import Curve
 from ..errors import GeometryError, NotNarrowError
 
-__all__ = ["OccEdgeCurve", "edge_curves", "outer_edges", "sub_shapes", "edge_loop", "check_planar_xy", "face_from_wire", "vertex_distance"]
+__all__ = ["OccEdgeCurve", "edge_curves", "outer_edges", "sub_shapes", "edge_loop", "face_frame", "to_plane_coordinates",
+           "face_from_wire", "vertex_distance"]
 
 _PLANE_TOLERANCE = 1e-9
 
@@ -149,20 +150,37 @@ def _circle_in_xy(circle) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | 
     return np.array([c.X(), c.Y()]), np.array([x.X(), x.Y()]), np.array([y.X(), y.Y()]), float(circle.Radius())
 
 
-def check_planar_xy(face) -> None:
-    """Raise GeometryError unless ``face`` (TopoDS_Face) is planar and parallel to the XY plane."""
+def face_frame(face) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """The plane of a planar TopoDS_Face as (origin (3,), x axis (3,), y axis (3,)): its own frame, so
+    a profile drawn on Plane.XZ keeps its sketch coordinates (for a face parallel to XY, the
+    global X and Y axes at its height). None for a face in the XY plane itself. GeometryError
+    for a face that is not planar."""
     from OCP.BRepAdaptor import BRepAdaptor_Surface
     from OCP.GeomAbs import GeomAbs_Plane
 
     surface = BRepAdaptor_Surface(face, False)  # unrestricted: the plane alone, without the face's UV bounds
     if surface.GetType() != GeomAbs_Plane:
         raise GeometryError(f"the face is not planar (its surface is of type {surface.GetType().name}); expected a planar face")
-    d = surface.Plane().Axis().Direction()
-    if abs(abs(d.Z()) - 1.0) > _PLANE_TOLERANCE:
-        raise GeometryError(
-            f"the face lies in a plane with normal ({d.X():.3g}, {d.Y():.3g}, {d.Z():.3g}); "
-            "expected a face parallel to the XY plane (normal ±z): rotate it first"
-        )
+    position = surface.Plane().Position()
+    normal, origin = np.array(position.Direction().Coord()), np.array(position.Location().Coord())
+    if abs(abs(normal[2]) - 1.0) <= _PLANE_TOLERANCE:
+        if abs(origin[2]) <= _PLANE_TOLERANCE * max(1.0, float(np.abs(origin).max())):
+            return None
+        return np.array([0.0, 0.0, origin[2]]), np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])
+    return origin, np.array(position.XDirection().Coord()), np.array(position.YDirection().Coord())
+
+
+def to_plane_coordinates(face, frame: tuple[np.ndarray, np.ndarray, np.ndarray]):
+    """A copy of ``face`` moved rigidly so that ``frame`` becomes the XY plane (its x, y axes X and Y):
+    the same edges in the same order, with the same parameters."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_Transform
+    from OCP.TopoDS import TopoDS
+    from OCP.gp import gp_Ax3, gp_Dir, gp_Pnt, gp_Trsf
+
+    origin, x_axis, y_axis = frame
+    transform = gp_Trsf()
+    transform.SetTransformation(gp_Ax3(gp_Pnt(*origin), gp_Dir(*np.cross(x_axis, y_axis)), gp_Dir(*x_axis)))
+    return TopoDS.Face_s(BRepBuilderAPI_Transform(face, transform, True).Shape())
 
 
 def face_from_wire(wire):

@@ -30,7 +30,10 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .. import __version__
+
     parser = _Parser(prog="quadlayer", description="Layered quadrilateral meshes of narrow CAD faces (Quad-Layer).")
+    parser.add_argument("--version", action="version", version=f"quadlayer_cad {__version__}")
     commands = parser.add_subparsers(dest="command", parser_class=_Parser, required=True)
     mesh_command.add_parser(commands)
     return parser

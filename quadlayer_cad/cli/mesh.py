@@ -1,4 +1,4 @@
-"""``quadlayer mesh MODEL --size D|aspect:R|curvature:MIN:MAX [--size-points CSV] [--layers K] [-o FILE] [--plot PNG]``."""
+"""``quadlayer mesh MODEL --size D|aspect:R|curvature:MIN:MAX [--size-points CSV] [--layers K] [--ends I J] [--face N] [-o FILE] [--plot PNG]``."""
 
 from __future__ import annotations
 
@@ -6,10 +6,13 @@ import argparse
 import math
 import sys
 import time
+from pathlib import Path
 
-from ..cad.face import mesh_face, mesh_faces
+from ..cad.face import mesh_face, mesh_faces, pick_face
 from ..cad.load import load_model
-from ..errors import SizeFieldError
+from ..core.options import MeshOptions
+from ..errors import MeshIOError, OptionError, SizeFieldError
+from ..io.export import FORMATS, check_format
 
 __all__ = ["add_parser", "run"]
 
@@ -57,27 +60,52 @@ def read_size_points(path: str):
     return FromPoints({(x, y): d for x, y, d in rows})
 
 
+def _default(name: str) -> str:
+    """The default of option ``name``, as --help shows it (defined once, in MeshOptions)."""
+    return f"{getattr(MeshOptions, name):g}"
+
+
 def add_parser(commands) -> None:
     p = commands.add_parser("mesh", help="mesh one face of a model script or STEP/BREP file")
     p.add_argument("model", help="a build123d/cadquery script defining `face` or `model()`, or a .step/.brep file")
     p.add_argument("--size", type=parse_size,
                    help="element length: a number, aspect:RATIO or curvature:MIN:MAX[:DEGREES]; default: the script's SIZE")
     p.add_argument("--size-points", metavar="CSV", help="element lengths at points: rows of x, y, length (interpolated)")
-    p.add_argument("--grading", type=float, default=1.3, help="largest ratio of neighbouring element lengths (default 1.3)")
-    p.add_argument("--layers", type=int, default=1, help="elements across the strip (default 1)")
-    p.add_argument("--width-threshold", type=float, default=None,
+    p.add_argument("--grading", type=float, help=f"largest ratio of neighbouring element lengths (default {_default('grading')})")
+    p.add_argument("--layers", type=int, help=f"elements across the strip (default {_default('layers')})")
+    p.add_argument("--width-threshold", type=float,
                    help="columns wider than this get more layers, with transition templates (paper §7)")
-    p.add_argument("--max-layers", type=int, default=2, help="most layers a column gets with --width-threshold (default 2)")
-    p.add_argument("--bias", default="1", metavar="RATIO[:gamma1|gamma2|both]",
+    p.add_argument("--max-layers", type=int, help=f"most layers a column gets with --width-threshold (default {_default('max_layers')})")
+    p.add_argument("--bias", metavar="RATIO[:gamma1|gamma2|both]",
                    help="grow layer thickness by RATIO away from the named side (default: even layers)")
-    p.add_argument("-o", "--output", help="mesh file to write: .inp (Abaqus), .msh (Gmsh 2.2), .vtu")
+    p.add_argument("--ends", type=int, nargs=2, metavar=("I", "J"),
+                   help="the two short ends, as edge indices (EDGE_I, EDGE_J: the numbering of the mesh's node sets), "
+                        "when the ones found are not the strip's")
+    p.add_argument("--face", type=int, metavar="N",
+                   help="which face of a STEP/BREP file (or of a shape) holding several to mesh, from 0")
+    p.add_argument("-o", "--output", help=f"mesh file to write: {', '.join(sorted(FORMATS))} (by extension)")
     p.add_argument("--plot", help="PNG picture of the mesh to write")
     p.add_argument("--element-type", default=None, help="Abaqus element type for .inp (default CPS4)")
     p.set_defaults(run=run)
 
 
+def _options(args: argparse.Namespace) -> dict:
+    """The meshing options given on the command line (the others keep MeshOptions' defaults)."""
+    given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading")}
+    if args.bias is not None:
+        ratio, _, toward = args.bias.partition(":")
+        given["bias"] = ratio
+        if toward:
+            given["toward"] = toward
+    return {name: value for name, value in given.items() if value is not None}
+
+
 def run(args: argparse.Namespace) -> int:
     started = time.perf_counter()
+    if args.output:
+        check_format(args.output)  # before any meshing: a typo costs nothing
+    if args.plot and Path(args.plot).suffix.lower() != ".png":
+        raise MeshIOError(f"--plot writes a PNG picture; got {args.plot!r} (expected a name ending in .png)")
     face, namespace = load_model(args.model)
     if args.size_points:
         size = read_size_points(args.size_points)
@@ -85,12 +113,13 @@ def run(args: argparse.Namespace) -> int:
         size = args.size if args.size is not None else namespace.get("SIZE")
     if size is None:
         raise SizeFieldError(f"no element length: give --size (the model {args.model} defines no SIZE)")
+    options = _options(args)
     if isinstance(face, list):  # a stack of plies
-        mesh = mesh_faces(face, size, layers=args.layers, grading=args.grading)
+        if args.ends is not None or args.face is not None:
+            raise OptionError(f"--{'ends' if args.ends is not None else 'face'} picks from one face; {args.model} is a stack of plies")
+        mesh = mesh_faces(face, size, **options)
     else:
-        ratio, _, toward = args.bias.partition(":")
-        mesh = mesh_face(face, size, layers=args.layers, width_threshold=args.width_threshold,
-                         max_layers=args.max_layers, bias=ratio, toward=toward or "gamma1", grading=args.grading)
+        mesh = mesh_face(pick_face(face, args.face), size, ends=args.ends, **options)
     if args.output:
         mesh.write(args.output, element_type=args.element_type)
     if args.plot:

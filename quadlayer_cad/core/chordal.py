@@ -28,7 +28,7 @@ from .grid import even_grid
 from .planar import norms
 from .width import local_widths
 
-__all__ = ["ChordalAxis", "BoundaryTriangulation", "triangulate_boundary", "axis_of", "chordal_axis", "MIN_SLENDERNESS"]
+__all__ = ["ChordalAxis", "BoundaryTriangulation", "check_simple", "triangulate_boundary", "axis_of", "chordal_axis", "MIN_SLENDERNESS"]
 
 MIN_SLENDERNESS = 2.0
 """A strip is narrow when its axis is at least this many times its largest width."""
@@ -68,7 +68,7 @@ class ChordalAxis:
         return np.interp(s, self.chord_s, u1), np.interp(s, self.chord_s, u2)
 
 
-def _check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
+def check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     """Raise GeometryError if the boundary Γ1, Π2, Γ2 reversed, Π1 crosses itself.
 
     Both sides are sampled evenly in arc length, an eighth of the shorter end
@@ -135,7 +135,7 @@ def triangulate_boundary(
     """
     if not 0.1 - 1e-12 <= fraction <= 1 / 3 + 1e-12:
         raise OptionError(f"fraction must be between 1/10 and 1/3 of the local width; got {fraction}")
-    _check_simple(gamma1, gamma2)
+    check_simple(gamma1, gamma2)
     packings = []
     for curve, (grid, width) in zip((gamma1, gamma2), local_widths(gamma1, gamma2)):
         packings.append(pack_bubbles(curve, lambda s, g=grid, w=width: fraction * np.interp(s, g, w), settings, periodic=False))

@@ -25,7 +25,7 @@ from .quads import gamma1_is_left
 from .options import STACK_OPTIONS, MeshOptions
 from .sizing import SizeLike, as_size_field
 from .sides import StripSides, check_ends, check_no_kinks
-from .strip import _axis_stations, _edge_tags, _single_layer, check_not_inverted, place_end_nodes
+from .strip import axis_stations, check_not_inverted, edge_tags, place_end_nodes, single_layer
 
 __all__ = ["flipped", "stack_plies", "mesh_stack"]
 
@@ -103,8 +103,9 @@ def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = M
     for ply, boundary in zip(plies, boundaries):
         check_no_kinks(ply, boundary)
     chordal = axis_of(triangulation)
-    stations = _axis_stations(outer, chordal, field, options.grading, options.max_elements, options.settings)
-    u_top, u_bottom, top, bottom = _single_layer(outer, chordal, stations.s, options.smooth)
+    stations = axis_stations(outer, chordal, field, options)
+    single = single_layer(outer, chordal, stations.s, options.smooth)
+    u_top, u_bottom, top, bottom = single.u1, single.u2, single.row1, single.row2
     rows, params = [top], [u_top]
     for p, ply in enumerate(plies[:-1]):
         interface = ply.gamma2
@@ -159,7 +160,7 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
         )
         for ply, curve, edges in sides:
             u = curve.locate(nodes[ids]) if len(sides) > 1 and curve is not sides[0][1] else params[r]
-            e, p, masks = _edge_tags(curve, edges, u)
+            e, p, masks = edge_tags(curve, edges, u)
             if node_edge[ids[0]] < 0:
                 node_edge[ids], node_parameter[ids] = e, p
             elif 0 < r < P:
@@ -189,4 +190,7 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
         stations=stations,
         boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
         layers=P * k,
+        node_column=built.column,
+        element_column=built.element_column,
+        element_layer=built.element_layer,
     ), own_tags

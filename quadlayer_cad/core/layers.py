@@ -117,7 +117,9 @@ class LayeredColumns:
     """nodes (N, 2); quads (M, 4) counter-clockwise; column (N,) column of each node, -1 for template nodes;
     layer (N,) layer line of each column node (-1 for template nodes);
     e_nodes (T,) the template nodes on Γ2 and e_elements (T,) the element (column gap) each sits in;
-    templates (3T,) the indices of the template quads."""
+    templates (3T,) the indices of the template quads; element_column (M,): the gap j (between
+    columns j and j + 1) each quad lies in; element_layer (M,): its layer there, 0 at Γ1 (a
+    template's three quads: the layer of the band at Γ2 of the side with fewer layers)."""
 
     nodes: np.ndarray
     quads: np.ndarray
@@ -126,6 +128,8 @@ class LayeredColumns:
     e_nodes: np.ndarray
     e_elements: np.ndarray
     templates: np.ndarray
+    element_column: np.ndarray
+    element_layer: np.ndarray
 
 
 def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray | None, gamma1_left: bool,
@@ -175,6 +179,7 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
         quads[mirrored] = quads[mirrored][:, [0, 3, 2, 1]]
     else:  # regular quads only
         quads = regular if gamma1_left else regular[:, [0, 3, 2, 1]]
+    band = np.minimum(left, right)[transition] - 1  # the template fills the band at Γ2 of the smaller side
     return LayeredColumns(
         nodes=nodes,
         quads=quads,
@@ -183,6 +188,8 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
         e_nodes=total + np.arange(T),
         e_elements=transition,
         templates=len(regular) + np.arange(3 * T),
+        element_column=np.concatenate([element, np.tile(transition, 3)]),
+        element_layer=np.concatenate([l, np.tile(band, 3)]),
     )
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from os import PathLike
+from types import MappingProxyType
 from typing import Mapping
 
 import numpy as np
@@ -42,9 +43,13 @@ class QuadMesh:
     element_face (M,) int64; edge_names[k] names edge k; face_names[f] names face f;
     node_sets: name -> node indices; axis (K, 2): the chordal axis polyline;
     stations (S, 2): the axis bubble centres; boundary_bubbles (B, 2): stage-1 nodes;
-    layers: elements across each column (nodes are numbered column by column),
-    0 when the count varies; transition_elements: indices of the quads of
-    transition templates (see :mod:`quadlayer_cad.core.layers`).
+    layers: the most elements any column has across it (nodes are numbered column by column);
+    node_column (N,): each node's column, -1 for a transition template's own nodes;
+    element_column (M,): the gap between columns j and j + 1 each element lies in;
+    element_layer (M,): its layer there, 0 at Γ1; transition_elements: indices of the quads of
+    transition templates (see :mod:`quadlayer_cad.core.layers`); frame: the plane
+    the nodes are 2D coordinates in, (origin (3,), x axis (3,), y axis (3,)), so that
+    node (x, y) is the model point origin + x X + y Y; None for the XY plane.
     """
 
     nodes: np.ndarray
@@ -60,6 +65,10 @@ class QuadMesh:
     boundary_bubbles: np.ndarray | None = None
     layers: int = 1
     transition_elements: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    frame: tuple | None = None
+    node_column: np.ndarray | None = None
+    element_column: np.ndarray | None = None
+    element_layer: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         setter = object.__setattr__
@@ -69,20 +78,32 @@ class QuadMesh:
         setter(self, "node_parameter", _frozen(self.node_parameter, np.float64))
         setter(self, "element_face", _frozen(self.element_face, np.int64))
         setter(self, "transition_elements", _frozen(self.transition_elements, np.int64))
-        setter(self, "node_sets", {k: _frozen(v, np.int64) for k, v in self.node_sets.items()})
+        setter(self, "node_sets", MappingProxyType({k: _frozen(v, np.int64) for k, v in self.node_sets.items()}))
+        for name, size in (("node_column", len(self.nodes)), ("element_column", len(self.quads)), ("element_layer", len(self.quads))):
+            value = getattr(self, name)
+            setter(self, name, _frozen(np.zeros(size, np.int64) if value is None else value, np.int64))
         for name in ("axis", "stations", "boundary_bubbles"):
             value = getattr(self, name)
             if value is not None:
                 setter(self, name, _frozen(value, np.float64))
+        if self.frame is not None:
+            setter(self, "frame", tuple(_frozen(v, np.float64) for v in self.frame))
         if self.nodes.ndim != 2 or self.nodes.shape[1] != 2:
             raise ValueError(f"nodes must be (N, 2); got {self.nodes.shape}")
         if self.quads.ndim != 2 or self.quads.shape[1] != 4:
             raise ValueError(f"quads must be (M, 4); got {self.quads.shape}")
 
     @property
-    def element_sets(self) -> dict[str, np.ndarray]:
-        """Face name -> element indices."""
-        return {name: np.flatnonzero(self.element_face == f) for f, name in enumerate(self.face_names)}
+    def element_sets(self) -> Mapping[str, np.ndarray]:
+        """Face name -> element indices (read-only)."""
+        return MappingProxyType({name: _frozen(np.flatnonzero(self.element_face == f), np.int64) for f, name in enumerate(self.face_names)})
+
+    def model_points(self) -> np.ndarray:
+        """The nodes as points (N, 3) in model coordinates (the face's own plane put back)."""
+        if self.frame is None:
+            return np.column_stack([self.nodes, np.zeros(len(self.nodes))])
+        origin, x_axis, y_axis = self.frame
+        return origin + self.nodes[:, :1] * x_axis + self.nodes[:, 1:] * y_axis
 
     def element_quality(self) -> dict[str, np.ndarray]:
         """Per-element metrics, each (M,): scaled_jacobian, aspect_ratio, skew, min_angle, max_angle."""
@@ -96,22 +117,25 @@ class QuadMesh:
         }
 
     def widthwise_midpoints(self) -> tuple[np.ndarray, np.ndarray]:
-        """Midpoints (M, 2), (M, 2) of each quad's two widthwise edges (the ones along a column).
-
-        Nodes are numbered column by column, ``layers + 1`` to a column (see
-        :mod:`quadlayer_cad.core.layers`), so an edge is widthwise when both its
-        nodes are in the same column.
-        """
-        column = self.quads // (self.layers + 1)
-        along = column == np.roll(column, -1, axis=1)  # (M, 4): edge i joins corner i to i + 1
-        if not np.all(along.sum(axis=1) == 2):
-            raise ValueError("this mesh's quads do not all have two widthwise edges")
+        """Midpoints (M, 2), (M, 2) of each quad's two widthwise edges (the ones along a column, both
+        nodes in one column). A transition template's quad has one: its other midpoint is taken on
+        the neighbouring column's line, halfway across it."""
+        column = self.node_column[self.quads]  # (M, 4)
+        along = (column == column[:, [1, 2, 3, 0]]) & (column >= 0)  # (M, 4): edge i joins corner i to i + 1
         corners = self.nodes[self.quads]
-        mid = 0.5 * (corners + np.roll(corners, -1, axis=1))
+        mid = 0.5 * (corners + corners[:, [1, 2, 3, 0]])
+        rows = np.arange(len(self.quads))
         first = np.argmax(along, axis=1)
         second = 3 - np.argmax(along[:, ::-1], axis=1)
-        rows = np.arange(len(self.quads))
-        return mid[rows, first], mid[rows, second]
+        a, b = mid[rows, first], mid[rows, second].copy()
+        single = along.sum(axis=1) == 1  # template quads: the other side is the neighbouring column's line
+        if single.any():
+            j = self.element_column[single]
+            own = column[single, first[single]]
+            other = np.where(own == j, j + 1, j)
+            ends = np.array([np.flatnonzero(self.node_column == c)[[0, -1]] for c in other])  # (t, 2): its Γ1 and Γ2 nodes
+            b[single] = self.nodes[ends].mean(axis=1)
+        return a, b
 
     def element_lengths(self) -> np.ndarray:
         """Length (M,) of each element along the strip: the distance between its widthwise edge midpoints."""
@@ -122,14 +146,18 @@ class QuadMesh:
         """Summary: min/mean scaled Jacobian, inverted count, max aspect ratio, skew, angles."""
         return quality_summary(self.nodes, self.quads)
 
-    def write(self, path: str | PathLike, file_format: str | None = None, element_type: str | None = None) -> None:
+    def write(self, path: str | PathLike, file_format: str | None = None, element_type: str | None = None,
+              local: bool = False) -> None:
         """Write the mesh (.inp, .msh, .vtu by extension) atomically; needs the ``io`` extra.
 
-        ``element_type`` names the Abaqus element (default CPS4; CPE4, CAX4, ...).
+        ``element_type`` names the Abaqus element (default CPS4; CPE4, CAX4, ...). The nodes go out
+        in model coordinates (:meth:`model_points`; in 2D for a face in the XY plane), or with
+        ``local=True`` as the 2D coordinates in the face's own plane (for a 2D analysis of a
+        profile drawn on another plane).
         """
         from ..io.export import write_mesh
 
-        write_mesh(self, path, file_format, element_type)
+        write_mesh(self, path, file_format, element_type, local)
 
     def plot(self, path: str | PathLike, *, axis: bool = True, bubbles: bool = False, colour_by_quality: bool = True) -> None:
         """Draw the mesh to a PNG (optionally the chordal axis and bubbles); needs the ``plot`` extra."""

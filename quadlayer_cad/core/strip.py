@@ -1,24 +1,37 @@
-"""The single-layer Quad-Layer pipeline on two side curves (paper §4, steps 1–5 and smoothing).
+"""The Quad-Layer pipeline on a strip's sides (paper §4–§7), as public stages.
 
 :func:`mesh_strip` takes Γ1 and Γ2 (arrays or Curves, both running from the Π1
 end to the Π2 end). :func:`mesh_sides` takes a :class:`StripSides`, which also
 says which boundary edge each piece of Γ1 and Γ2 is — the CAD adapter builds one
-from a face so that every node is tied back to its CAD edge.
+from a face so that every node is tied back to its CAD edge. It runs, in turn:
+
+1. :func:`~quadlayer_cad.core.sides.check_ends`, :meth:`StripSides.boundary` (the face for the checks);
+2. :func:`~quadlayer_cad.core.chordal.triangulate_boundary`: bubbles on Γ1, Γ2, triangulated;
+3. :func:`~quadlayer_cad.core.axis_graph.check_not_branching`, :func:`~quadlayer_cad.core.sides.check_no_kinks`;
+4. :func:`~quadlayer_cad.core.chordal.axis_of`: the chordal axis;
+5. :func:`axis_stations`: bubbles on the axis with d(x);
+6. :func:`single_layer`: the columns normal to the axis, smoothed;
+7. :func:`layers_per_column`, :func:`layered_mesh`: layers, transitions, tagging;
+8. :func:`~quadlayer_cad.core.guard.check_mesh`: the guard.
+
+A piece-by-piece mesher (or ``benchmarks/stage_times.py``) calls the same stages.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import InvertedElementError, QuadLayerError, SizeFieldError
 from .axis_graph import check_not_branching
-from .bubbles import BubbleSettings, initial_guess, pack_bubbles
-from .chordal import axis_of, triangulate_boundary
+from .bubbles import BubblePacking, initial_guess, pack_bubbles
+from .chordal import ChordalAxis, axis_of, triangulate_boundary
 from .curve import Curve, CurveChain, merged_parameters
 from .guard import check_mesh
 from .mesh import QuadMesh
 from .planar import norms
-from .layers import Toward, build_layers, layer_counts
+from .layers import build_layers, layer_counts
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .options import MeshOptions, with_options
@@ -26,13 +39,15 @@ from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
 from .sides import StripSides, check_ends, check_no_kinks
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
-__all__ = ["mesh_strip", "mesh_sides", "check_not_inverted", "place_end_nodes"]
+__all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
+           "edge_tags", "place_end_nodes", "check_not_inverted"]
 
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
 
 
-def _edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
-    """Edge index (n,), native parameter (n,) and, per member, a mask (n,) of the nodes on it."""
+def edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
+    """The tie-back of nodes at parameters s (n,) on a long side ``gamma`` whose members are the edges
+    ``edges``: edge index (n,), native parameter (n,) and, per member, a mask (n,) of the nodes on it."""
     if isinstance(gamma, CurveChain):
         member, _ = gamma.member(s)
         tol = 1e-12
@@ -59,23 +74,39 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     check_not_branching(triangulation.vertices, triangulation.triangles)
     check_no_kinks(sides, boundary)
     chordal = axis_of(triangulation)
-    stations = _axis_stations(sides, chordal, field, options.grading, options.max_elements, options.settings)
+    stations = axis_stations(sides, chordal, field, options)
     try:
-        u1, u2, row1, row2 = _single_layer(sides, chordal, stations.s, options.smooth)
+        single = single_layer(sides, chordal, stations.s, options.smooth)
     except InvertedElementError as exc:
         if not advise:
             raise
         advice = _larger_size_advice(size, lambda larger: _mesh_sides(sides, larger, options, advise=False))
         raise InvertedElementError(f"{exc}; {advice}") from None
-    max_layers = max(options.max_layers, options.layers)
-    counts = layer_counts(norms(row1 - row2), options.width_threshold, options.layers, max_layers)
-    mesh = _layered_mesh(sides, u1, u2, row1, row2, counts, chordal, stations.points, options.bias, options.toward)
+    mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, stations.points, options)
     check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
     return mesh
 
 
-def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float, max_elements: int, settings: BubbleSettings):
-    """Bubble packing on the axis with diameters d(x), graded.
+@dataclass(frozen=True)
+class SingleLayer:
+    """The single-layer columns: parameters u1 (n,) on Γ1 and u2 (n,) on Γ2, and the column ends
+    there, row1 = Γ1.point(u1) (n, 2) and row2 = Γ2.point(u2) (n, 2), exactly."""
+
+    u1: np.ndarray
+    u2: np.ndarray
+    row1: np.ndarray
+    row2: np.ndarray
+
+
+def layers_per_column(single: SingleLayer, options: MeshOptions) -> np.ndarray:
+    """Layers (n,) of each column: ``options.layers``, or more where a column is wider than
+    ``options.width_threshold`` (at most ``max_layers``; see :func:`~quadlayer_cad.core.layers.layer_counts`)."""
+    width = norms(single.row1 - single.row2)
+    return layer_counts(width, options.width_threshold, options.layers, max(options.max_layers, options.layers))
+
+
+def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, options: MeshOptions = MeshOptions()) -> BubblePacking:
+    """The stations: bubble packing on the axis with diameters d(x), graded (paper §7, step 1).
 
     The size field is evaluated on a grid along the axis (refined until the grid
     is finer than half the lengths it asks for), told the local width and the
@@ -101,23 +132,23 @@ def _axis_stations(sides: StripSides, chordal, field: SizeField, grading: float,
         coarse = spacing > 0.5 * np.minimum(lengths[1:], lengths[:-1])
         if not coarse.any():
             break
-        if len(grid) > 8 * (max_elements + 1):
-            _too_many(max_elements, axis.length)
+        if len(grid) > 8 * (options.max_elements + 1):
+            _too_many(options.max_elements, axis.length)
         extra = 0.5 * (grid[1:] + grid[:-1])[coarse]
         grid = merged_parameters(grid, extra)
         lengths = ask(grid)
-    lengths = graded(grid * axis.length, lengths, grading)
+    lengths = graded(grid * axis.length, lengths, options.grading)
 
     def diameter(s: np.ndarray) -> np.ndarray:
         return np.interp(s, grid, lengths)
 
     try:
-        start = initial_guess(axis, diameter, max_bubbles=max_elements + 1)
+        start = initial_guess(axis, diameter, max_bubbles=options.max_elements + 1)
     except SizeFieldError as exc:
         if "cap" not in str(exc):
             raise
-        _too_many(max_elements, axis.length)
-    return pack_bubbles(axis, diameter, settings, periodic=False, initial=start)
+        _too_many(options.max_elements, axis.length)
+    return pack_bubbles(axis, diameter, options.settings, periodic=False, initial=start)
 
 
 def _too_many(max_elements: int, length: float):
@@ -127,9 +158,10 @@ def _too_many(max_elements: int, length: float):
     ) from None
 
 
-def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool) -> tuple[np.ndarray, ...]:
-    """Parameters u1 (n,) on Γ1 and u2 (n,) on Γ2 of the single-layer columns, smoothed and checked,
-    and the column ends there, Γ1.point(u1) (n, 2) and Γ2.point(u2) (n, 2)."""
+def single_layer(sides: StripSides, chordal: ChordalAxis, stations: np.ndarray, smooth: bool = True) -> SingleLayer:
+    """The single-layer columns at axis stations (n,) (paper §7, step 2): where the lines normal to the
+    axis meet Γ1 and Γ2, untangled and, with ``smooth``, slid along the sides to improve the quads
+    (step 3); InvertedElementError if one stays inverted."""
     g1, g2 = sides.gamma1, sides.gamma2
     columns = station_columns(chordal.curve, g1, g2, stations, *chordal.side_guess(stations))
     u1, u2 = untangle(columns.u1), untangle(columns.u2)
@@ -146,7 +178,7 @@ def _single_layer(sides: StripSides, chordal, stations: np.ndarray, smooth: bool
         nodes, u, quality = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
     if not smooth or quality.min() <= 0:  # smoothing's quality is at most the scaled Jacobian: > 0 means none inverted
         check_not_inverted(nodes, quads, "the elements asked for there are too short for how tightly the strip bends")
-    return u[0::2], u[1::2], nodes[0::2], nodes[1::2]  # the nodes are the curves' points at u, exactly
+    return SingleLayer(u[0::2], u[1::2], nodes[0::2], nodes[1::2])  # the nodes are the curves' points at u, exactly
 
 
 _LARGER = (2.0, 4.0)  #: the multiples of a failing element length tried before a larger one is advised
@@ -178,13 +210,17 @@ def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> Non
         )
 
 
-def _layered_mesh(sides: StripSides, u1, u2, row1, row2, counts, chordal, stations, ratio: float, toward: Toward) -> QuadMesh:
-    """The QuadMesh of columns (u1, u2), from row1 (n, 2) on Γ1 to row2 (n, 2) on Γ2, split into
-    counts[j] layers, with every boundary node tagged."""
+def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, chordal: ChordalAxis, stations: np.ndarray,
+                 options: MeshOptions = MeshOptions()) -> QuadMesh:
+    """The QuadMesh of the single-layer columns split into counts[j] layers (n,) (paper §7), graded by
+    ``options.bias`` towards ``options.toward``, the inner nodes smoothed (unless biased), and every
+    boundary node tagged with its edge and parameter (:func:`edge_tags`, :func:`place_end_nodes`).
+    ``stations`` (n, 2): the axis bubble centres, kept in the mesh for pictures."""
+    u1, u2, row1, row2, ratio = single.u1, single.u2, single.row1, single.row2, options.bias
     g1, g2 = sides.gamma1, sides.gamma2
     u_mid = 0.5 * (u2[:-1] + u2[1:])
     gamma2_mid = g2.point(u_mid) if (counts[1:] != counts[:-1]).any() else None  # only transitions need it
-    built = build_layers(row1, row2, counts, gamma2_mid, gamma1_is_left(g1, g2), ratio, toward)
+    built = build_layers(row1, row2, counts, gamma2_mid, gamma1_is_left(g1, g2), ratio, options.toward)
     nodes = built.nodes
     node_edge = np.full(len(nodes), -1, np.int64)
     node_parameter = np.full(len(nodes), np.nan)
@@ -197,7 +233,7 @@ def _layered_mesh(sides: StripSides, u1, u2, row1, row2, counts, chordal, statio
     order = np.argsort(params2, kind="stable")
     ids2, params2 = ids2[order], params2[order]
     for side, ids, u, gamma, edges in (("GAMMA1", ids1, u1, g1, sides.gamma1_edges), ("GAMMA2", ids2, params2, g2, sides.gamma2_edges)):
-        e, p, masks = _edge_tags(gamma, edges, u)
+        e, p, masks = edge_tags(gamma, edges, u)
         node_edge[ids], node_parameter[ids] = e, p
         node_sets[side] = ids
         for edge, mask in zip(edges, masks):
@@ -208,11 +244,10 @@ def _layered_mesh(sides: StripSides, u1, u2, row1, row2, counts, chordal, statio
         place_end_nodes(sides, end, ids, nodes, node_edge, node_parameter)
         node_sets[name] = ids
         node_sets[sides.edge_names[edge]] = ids
-    if counts.max() > 1:  # one layer: these are the quads _single_layer smoothed and checked
+    if counts.max() > 1:  # one layer: these are the quads single_layer smoothed and checked
         if ratio == 1.0:  # smoothing would undo a deliberate bias
             nodes = smooth_interior(nodes, built.quads, node_edge < 0)
         check_not_inverted(nodes, built.quads, "the layers do not fit there: use fewer layers, a larger width_threshold or a larger size")
-    uniform = len(built.e_nodes) == 0 and bool((counts == counts[0]).all())
     return QuadMesh(
         nodes=nodes,
         quads=built.quads,
@@ -225,8 +260,11 @@ def _layered_mesh(sides: StripSides, u1, u2, row1, row2, counts, chordal, statio
         axis=chordal.curve.polyline(),
         stations=stations,
         boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
-        layers=int(counts[0]) if uniform else 0,
+        layers=int(counts.max()),
         transition_elements=built.templates,
+        node_column=built.column,
+        element_column=built.element_column,
+        element_layer=built.element_layer,
     )
 
 

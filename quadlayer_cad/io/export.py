@@ -23,7 +23,7 @@ from ..core.quality import scaled_jacobian
 from ..errors import MeshIOError
 from .atomic import atomic_path
 
-__all__ = ["write_mesh", "FORMATS"]
+__all__ = ["write_mesh", "check_format", "FORMATS"]
 
 
 def _meshio():
@@ -34,14 +34,11 @@ def _meshio():
     return meshio
 
 
-def _points3(mesh: QuadMesh) -> np.ndarray:
-    return np.column_stack([mesh.nodes, np.zeros(len(mesh.nodes))])
-
-
-def _write_abaqus(mesh: QuadMesh, path: Path, element_type: str = "CPS4") -> None:
+def _write_abaqus(mesh: QuadMesh, path: Path, points: np.ndarray, element_type: str = "CPS4") -> None:
     meshio = _meshio()
+    flat = mesh.frame is None or np.all(points[:, 2] == 0.0)  # a face in the XY plane, or asked for locally
     out = meshio.Mesh(
-        mesh.nodes,
+        points[:, :2] if flat else points,
         [("quad", mesh.quads)],
         point_sets={name: np.asarray(ids) for name, ids in mesh.node_sets.items()},
         cell_sets={name: [ids] for name, ids in mesh.element_sets.items()},
@@ -50,17 +47,17 @@ def _write_abaqus(mesh: QuadMesh, path: Path, element_type: str = "CPS4") -> Non
     meshio.abaqus.write(str(path), out, translate_cell_names=False)
 
 
-def _write_gmsh(mesh: QuadMesh, path: Path, element_type: str | None = None) -> None:
+def _write_gmsh(mesh: QuadMesh, path: Path, points: np.ndarray, element_type: str | None = None) -> None:
     meshio = _meshio()
     tag = mesh.element_face.astype(np.int32) + 1
-    out = meshio.Mesh(_points3(mesh), [("quad", mesh.quads)], cell_data={"gmsh:physical": [tag], "gmsh:geometrical": [tag]})
+    out = meshio.Mesh(points, [("quad", mesh.quads)], cell_data={"gmsh:physical": [tag], "gmsh:geometrical": [tag]})
     meshio.write(str(path), out, file_format="gmsh22", binary=False)
 
 
-def _write_vtu(mesh: QuadMesh, path: Path, element_type: str | None = None) -> None:
+def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element_type: str | None = None) -> None:
     meshio = _meshio()
     out = meshio.Mesh(
-        _points3(mesh),
+        points,
         [("quad", mesh.quads)],
         point_data={"edge": mesh.node_edge.astype(np.int32)},
         cell_data={"face": [mesh.element_face.astype(np.int32)], "scaled_jacobian": [scaled_jacobian(mesh.nodes, mesh.quads)]},
@@ -71,19 +68,30 @@ def _write_vtu(mesh: QuadMesh, path: Path, element_type: str | None = None) -> N
 FORMATS: dict[str, Callable[..., None]] = {".inp": _write_abaqus, ".msh": _write_gmsh, ".vtu": _write_vtu}
 
 
-def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None = None, element_type: str | None = None) -> None:
-    """Write ``mesh`` to ``path`` atomically; the format comes from ``file_format`` or the extension."""
+def check_format(path: str | os.PathLike, file_format: str | None = None) -> Callable[..., None]:
+    """The writer for ``path`` (by ``file_format`` or the extension), or MeshIOError naming the formats
+    there are: call it before meshing, so that a typo in a file name costs nothing."""
     path = Path(path)
     key = ("." + file_format.lstrip(".")) if file_format else path.suffix.lower()
     writer = FORMATS.get(key)
     if writer is None:
         raise MeshIOError(f"unknown mesh format {key!r} for {path.name}; expected one of {', '.join(sorted(FORMATS))}")
+    return writer
+
+
+def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None = None, element_type: str | None = None,
+               local: bool = False) -> None:
+    """Write ``mesh`` to ``path`` atomically; the format comes from ``file_format`` or the extension.
+    The nodes go out in model coordinates, or in the face's own plane with ``local=True``."""
+    path = Path(path)
+    writer = check_format(path, file_format)
+    points = np.column_stack([mesh.nodes, np.zeros(len(mesh.nodes))]) if local else mesh.model_points()
     try:
         with atomic_path(path) as temporary:
             if element_type is None:
-                writer(mesh, temporary)
+                writer(mesh, temporary, points)
             else:
-                writer(mesh, temporary, element_type)
+                writer(mesh, temporary, points, element_type)
     except MeshIOError:
         raise
     except OSError as exc:
