@@ -86,3 +86,30 @@ def test_tire_partially_double_layered():
     mesh = ql.mesh_face(face, size=6.0, width_threshold=10.0)
     q, transition = check_valid(mesh, face)
     assert transition.any() and q[~transition].min() >= 0.5 and q[transition].min() >= 0.3
+
+
+def test_every_element_knows_its_column_and_layer_and_its_length(widening):
+    mesh = ql.mesh_face(widening, size=1.0, width_threshold=2.0, max_layers=3)
+    assert len(mesh.transition_elements) and mesh.layers == 3  # the most any column has
+    column, layer = mesh.element_column, mesh.element_layer
+    assert column.min() == 0 and column.max() == mesh.node_column.max() - 1
+    counts = np.bincount(mesh.node_column[mesh.node_column >= 0]) - 1  # layers of each column
+    left, right = counts[:-1], counts[1:]
+    expected = np.where(left == right, left, np.minimum(left, right) - 1 + 3)  # a template: k - 1 bands and 3 quads
+    np.testing.assert_array_equal(np.bincount(column), expected)
+    assert layer.min() == 0 and layer.max() == 2
+    assert (layer < np.maximum(left, right)[column]).all()
+    lengths = mesh.element_lengths()
+    assert np.isfinite(lengths).all() and (lengths > 0).all()
+    spacing = np.linalg.norm(np.diff(mesh.stations, axis=0), axis=1)  # the axis stations, one per column
+    assert np.allclose(np.median(lengths), np.median(spacing), rtol=0.2)
+
+
+def test_node_and_element_sets_are_read_only(widening):
+    mesh = ql.mesh_face(widening, size=1.0)
+    with pytest.raises(TypeError):
+        mesh.node_sets["EDGE_0"] = np.array([0])
+    with pytest.raises(TypeError):
+        mesh.element_sets["FACE"] = np.array([0])
+    with pytest.raises(ValueError):
+        mesh.node_sets["EDGE_0"][0] = 5

@@ -121,6 +121,7 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     MeshCheckError if a mesh would not cover the face, OptionError for a bad option.
     """
     checked = MeshOptions.from_keywords(options, "mesh_face")
+    _check_name(name, "name")
     sides, frame = _sides(face, ends, name)
     try:
         mesh = mesh_sides(sides, size, checked)
@@ -129,6 +130,12 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
             raise
         raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
     return mesh if frame is None else replace(mesh, frame=frame)
+
+
+def _check_name(name, option: str) -> None:
+    """An element set name: a non-empty string (the mesh files name sets by it)."""
+    if not isinstance(name, str) or not name.strip():
+        raise OptionError(f"{option} must be a non-empty string naming the face's element set; got {name!r}")
 
 
 def _ends_taken(sides: StripSides) -> str:
@@ -189,12 +196,16 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
     each ply; each ply's elements are checked against its own face.
     """
     checked = MeshOptions.from_keywords(options, "mesh_faces", STACK_OPTIONS)
+    if isinstance(faces, (str, bytes)) or not hasattr(faces, "__iter__"):
+        raise GeometryError(f"mesh_faces takes a list of faces (the plies of a stack); got {type(faces).__name__}")
     faces = list(faces)
     if len(faces) < 2:
         raise GeometryError(f"mesh_faces needs a stack of at least two faces; got {len(faces)} (use mesh_face for one)")
     names = list(names) if names is not None else [f"FACE_{i}" for i in range(len(faces))]
     if len(names) != len(faces):
-        raise GeometryError(f"got {len(names)} names for {len(faces)} faces")
+        raise OptionError(f"got {len(names)} names for {len(faces)} faces")
+    for each in names:
+        _check_name(each, "names")
     plies, edge_names = [], []
     frame = face_in_plane(faces[0])[1]
     for face, name in zip(faces, names):

@@ -358,6 +358,9 @@ class CurveChain(Curve):
         if not curves:
             raise GeometryError("a curve chain needs at least one curve; got none")
         self.curves = list(curves)
+        if not all(isinstance(c, Curve) for c in self.curves):
+            bad = next(c for c in self.curves if not isinstance(c, Curve))
+            raise GeometryError(f"a curve chain joins Curves; got a {type(bad).__name__}")
         lengths = np.array([c.length for c in self.curves])
         self.length = float(lengths.sum())
         self.bounds = np.concatenate([[0.0], lengths.cumsum()]) / self.length
@@ -459,4 +462,8 @@ def as_curve(curve) -> Curve:
     """A Curve as it is, or a PolylineCurve from an (n, 2) array-like."""
     if isinstance(curve, Curve):
         return curve
-    return PolylineCurve(np.asarray(curve, dtype=float))
+    try:
+        points = np.asarray(curve, dtype=float)
+    except (TypeError, ValueError):
+        raise GeometryError(f"a side must be a Curve or an (n, 2) array of points; got {type(curve).__name__} {curve!r:.40}") from None
+    return PolylineCurve(points)

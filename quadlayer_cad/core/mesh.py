@@ -23,6 +23,7 @@ from typing import Mapping
 
 import numpy as np
 
+from ..errors import GeometryError
 from .quality import aspect_ratio, angles, quality_summary, scaled_jacobian, skew
 
 __all__ = ["QuadMesh"]
@@ -89,9 +90,9 @@ class QuadMesh:
         if self.frame is not None:
             setter(self, "frame", tuple(_frozen(v, np.float64) for v in self.frame))
         if self.nodes.ndim != 2 or self.nodes.shape[1] != 2:
-            raise ValueError(f"nodes must be (N, 2); got {self.nodes.shape}")
+            raise GeometryError(f"a QuadMesh's nodes must be (N, 2); got {self.nodes.shape}")
         if self.quads.ndim != 2 or self.quads.shape[1] != 4:
-            raise ValueError(f"quads must be (M, 4); got {self.quads.shape}")
+            raise GeometryError(f"a QuadMesh's quads must be (M, 4); got {self.quads.shape}")
 
     @property
     def element_sets(self) -> Mapping[str, np.ndarray]:

@@ -217,8 +217,8 @@ class FromPoints(SizeField):
     uses_geometry = False
 
     def __init__(self, lengths: Mapping[tuple[float, float], float]):
-        if not lengths:
-            raise SizeFieldError("FromPoints needs at least one (x, y): length pair")
+        if not isinstance(lengths, Mapping) or not lengths:
+            raise SizeFieldError(f"FromPoints needs a mapping of (x, y): length pairs, at least one; got {lengths!r:.60}")
         self.points, self.values = _scattered(list(lengths.keys()), list(lengths.values()), "FromPoints")
         bad = self.values <= 0
         if bad.any():
