@@ -31,7 +31,7 @@ from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import scaled_jacobian  # noqa: E402
-from quadlayer_cad.io.plot import _pyplot, draw_quads, save_figure  # noqa: E402
+from quadlayer_cad.io.plot import pyplot, draw_quads, save_figure  # noqa: E402
 
 
 def picture(name: str, path: Path) -> Path:
@@ -43,7 +43,7 @@ def picture(name: str, path: Path) -> Path:
         ("gmsh transfinite", *gmsh_face_transfinite(face, face_sides(face), len(ours.quads))[:2]),
         ("gmsh quads (full-quad)", *gmsh_face_unstructured(face, d, True)[:2]),
     ]
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(3, 1, figsize=(10, 9), dpi=100)
     for ax, (title, nodes, quads) in zip(axes, meshes):
         sj = scaled_jacobian(nodes, quads)

@@ -29,6 +29,7 @@ from .errors import (
     OptionError,
     QuadLayerError,
     SizeFieldError,
+    TooManyElementsError,
 )
 
 try:
@@ -64,6 +65,7 @@ __all__ = [
     "NotNarrowError",
     "BranchingError",
     "SizeFieldError",
+    "TooManyElementsError",
     "InvertedElementError",
     "MeshCheckError",
     "ModelError",

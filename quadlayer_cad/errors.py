@@ -13,6 +13,7 @@ __all__ = [
     "NotNarrowError",
     "BranchingError",
     "SizeFieldError",
+    "TooManyElementsError",
     "InvertedElementError",
     "ModelError",
     "MeshIOError",
@@ -39,6 +40,10 @@ class BranchingError(NotNarrowError):
 
 class SizeFieldError(QuadLayerError):
     """The element length distribution d(x) is invalid somewhere on the domain."""
+
+
+class TooManyElementsError(SizeFieldError):
+    """The size field asks for more elements than the cap (``max_elements``) allows."""
 
 
 class InvertedElementError(QuadLayerError):

@@ -65,11 +65,11 @@ def test_non_planar_face():
 
 
 def test_ends_that_do_not_join_the_long_sides():
-    with pytest.raises(GeometryError, match="ends must be two edges that do not touch"):
+    with pytest.raises(OptionError, match="ends must be two edges that do not touch"):
         ql.mesh_face(STRIP, size=1.0, ends=(0, 1))
-    with pytest.raises(GeometryError, match="ends must be two edges that do not touch"):
+    with pytest.raises(OptionError, match="ends must be two edges that do not touch"):
         ql.mesh_face(STRIP, size=1.0, ends=(2, 2))
-    with pytest.raises(GeometryError, match="out of range"):
+    with pytest.raises(OptionError, match="out of range"):
         ql.mesh_face(STRIP, size=1.0, ends=(0, 7))
 
 

@@ -98,7 +98,7 @@ def test_explicit_ends_by_edge_and_by_index():
 
     by_edge = ql.mesh_face(face, size=1.0, ends=(Edge(edges[0]), Edge(edges[2])))
     np.testing.assert_allclose(by_edge.nodes, by_index.nodes)
-    with pytest.raises(GeometryError, match="do not touch"):
+    with pytest.raises(ql.OptionError, match="do not touch"):
         ql.mesh_face(face, size=1.0, ends=(0, 1))
 
 

@@ -91,18 +91,18 @@ def face_edges(face) -> list:
 
 def _end_positions(edges: list, ends: Sequence) -> tuple[int, int]:
     if len(ends) != 2:
-        raise GeometryError(f"ends must name two edges; got {len(ends)}")
+        raise OptionError(f"ends must name two edges; got {len(ends)}")
     positions = []
     for end in ends:
         if isinstance(end, int):
             if not 0 <= end < len(edges):
-                raise GeometryError(f"end edge index {end} is out of range; the outer wire has {len(edges)} edges")
+                raise OptionError(f"end edge index {end} is out of range; the outer wire has {len(edges)} edges (0 to {len(edges) - 1})")
             positions.append(end)
             continue
         target = _shape_of(end)
         match = [k for k, e in enumerate(edges) if e.IsSame(target)]
         if not match:
-            raise GeometryError("an end edge given in ends= is not an edge of the face's outer wire")
+            raise OptionError("an end edge given in ends= is not an edge of the face's outer wire; give edges of ql.face_edges(face), or their indices")
         positions.append(match[0])
     return positions[0], positions[1]
 

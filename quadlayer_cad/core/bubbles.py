@@ -29,7 +29,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..errors import SizeFieldError
+from ..errors import SizeFieldError, TooManyElementsError
 from .curve import Curve, merged_parameters
 from .grid import even_grid
 from .planar import norms, units
@@ -113,7 +113,7 @@ def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5
     cumulative = np.concatenate([[0.0], steps.cumsum()])
     total = cumulative[-1]
     if total > max_bubbles:
-        raise SizeFieldError(
+        raise TooManyElementsError(
             f"the element length is so small that {total:.3g} bubbles would be needed on a curve of "
             f"length {curve.length:.6g}; the cap is {max_bubbles}"
         )

@@ -26,7 +26,7 @@ from ..errors import GeometryError
 from .planar import cross, norms
 from .spline_path import SplinePath
 
-__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters"]
+__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters", "project_on_polyline"]
 
 _LOCATE_NEWTON_STEPS = 4
 SHARP_DEGREES = 30.0  #: a polyline vertex turning by this much is a kink, whatever its neighbours do
@@ -149,7 +149,7 @@ class Curve(ABC):
         points = np.atleast_2d(np.asarray(points, dtype=float))
         grid = self.sample_parameters()
         polyline = self.polyline()
-        s = _closest_on_polyline(polyline, grid, points) if refine else _project_on_polyline(polyline, grid, points, 1)
+        s = _closest_on_polyline(polyline, grid, points) if refine else project_on_polyline(polyline, grid, points, 1)
         for _ in range(_LOCATE_NEWTON_STEPS if refine else 0):
             d = self.tangent(s)
             r = points - self.point(s)
@@ -174,7 +174,7 @@ def _evenly_split(vertices: np.ndarray, grid: np.ndarray) -> tuple[np.ndarray, n
     return split_vertices, split_grid
 
 
-def _project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray, neighbours: int = 3) -> np.ndarray:
+def project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray, neighbours: int = 3) -> np.ndarray:
     """Parameter of the closest polyline point, interpolated on ``grid``.
 
     vertices (m, 2) at parameters grid (m,); points (n, 2) -> (n,).
@@ -258,7 +258,7 @@ class PolylineCurve(Curve):
 
     def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))
-        return _closest_on_polyline(self.points, self._s, points) if refine else _project_on_polyline(self.points, self._s, points, 1)
+        return _closest_on_polyline(self.points, self._s, points) if refine else project_on_polyline(self.points, self._s, points, 1)
 
     def _turns(self) -> np.ndarray:
         """Signed turn (k - 2,) in radians at each interior vertex (> 0 to the left)."""

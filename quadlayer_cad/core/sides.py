@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import GeometryError, NotNarrowError
+from ..errors import GeometryError, NotNarrowError, OptionError
 from .boundary import FaceBoundary
 from .chordal import MIN_SLENDERNESS
 from .curve import Curve, CurveChain, PolylineCurve, as_curve
@@ -198,7 +198,7 @@ def sides_from_loop(
     else:
         a, b = sorted(int(e) % m for e in ends)
         if a == b or (b - a) < 2 or (a - b) % m < 2:
-            raise GeometryError(
+            raise OptionError(
                 f"the ends must be two edges that do not touch each other; got loop positions {a} and {b}"
             )
     if not loop_is_counter_clockwise(curves):

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvertedElementError, QuadLayerError, SizeFieldError
+from ..errors import InvertedElementError, QuadLayerError, TooManyElementsError
 from .axis_graph import check_not_branching
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
 from .chordal import ChordalAxis, axis_of, triangulate_boundary
@@ -144,15 +144,13 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
 
     try:
         start = initial_guess(axis, diameter, max_bubbles=options.max_elements + 1)
-    except SizeFieldError as exc:
-        if "cap" not in str(exc):
-            raise
+    except TooManyElementsError:
         _too_many(options.max_elements, axis.length)
     return pack_bubbles(axis, diameter, options.settings, periodic=False, initial=start)
 
 
 def _too_many(max_elements: int, length: float):
-    raise SizeFieldError(
+    raise TooManyElementsError(
         f"the size field asks for more than max_elements={max_elements} elements along an axis of length "
         f"{length:.6g}; use a larger size or raise max_elements"
     ) from None

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import GeometryError
-from .curve import Curve, _project_on_polyline
+from .curve import Curve, project_on_polyline
 from .grid import even_grid
 from .planar import norms
 
@@ -32,7 +32,7 @@ def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> 
         samples = [gamma1.point(grid), gamma2.point(grid)]
         widths = []
         for curve, points, other, other_points in ((gamma1, samples[0], gamma2, samples[1]), (gamma2, samples[1], gamma1, samples[0])):
-            nearest = _project_on_polyline(other_points, grid, points, neighbours=1)
+            nearest = project_on_polyline(other_points, grid, points, neighbours=1)
             width = norms(other.point(nearest) - points)
             if width.min() <= 1e-12 * curve.length:
                 x, y = points[int(np.argmin(width))]

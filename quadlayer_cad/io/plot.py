@@ -12,10 +12,10 @@ from ..core.quality import scaled_jacobian
 from ..errors import MeshIOError
 from .atomic import atomic_path
 
-__all__ = ["plot_mesh", "new_figure", "save_figure", "draw_quads"]
+__all__ = ["plot_mesh", "pyplot", "new_figure", "save_figure", "draw_quads"]
 
 
-def _pyplot():
+def pyplot():
     try:
         import matplotlib
 
@@ -28,7 +28,7 @@ def _pyplot():
 
 def new_figure(extent: np.ndarray, title: str = ""):
     """A figure and axes sized to the aspect of points ``extent`` (n, 2)."""
-    plt = _pyplot()
+    plt = pyplot()
     span = np.ptp(extent, axis=0) + 1e-12
     ratio = float(np.clip(span[1] / span[0], 0.15, 2.0))
     fig, ax = plt.subplots(figsize=(10, max(2.5, 10 * ratio)), dpi=110)
@@ -40,7 +40,7 @@ def new_figure(extent: np.ndarray, title: str = ""):
 
 def save_figure(fig, path: str | os.PathLike) -> None:
     """Save ``fig`` to ``path`` as PNG atomically and close it."""
-    plt = _pyplot()
+    plt = pyplot()
     try:
         with atomic_path(Path(path)) as temporary:
             fig.savefig(temporary, format="png", bbox_inches="tight")
