@@ -1,5 +1,5 @@
 # make demo: .venv, install, mesh models/tire.py -> tire.inp + tire.png
-# make test: .venv, install with the test extras, run the whole suite
+# make test: .venv, install with the test extras, check the style (ruff), run the whole suite
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 BIN := $(VENV)/bin
@@ -22,6 +22,7 @@ demo: $(VENV)/.demo
 	$(BIN)/quadlayer mesh models/tire.py --size 6 -o tire.inp --plot tire.png
 
 test: $(VENV)/.test
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
 bench: $(VENV)/.test

@@ -27,7 +27,6 @@ from strips import best_time, curvy_strip, gmsh_samples, gmsh_strip, gmsh_transf
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
-
 KERNELS = (("geo", "gmsh geo"), ("occ", "gmsh occ"))
 """gmsh transfinite with the sides as splines of its built-in kernel, and of its OCC kernel."""
 

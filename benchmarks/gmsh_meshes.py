@@ -14,7 +14,6 @@ import os
 import tempfile
 
 import numpy as np
-
 from strips import counter_clockwise
 
 

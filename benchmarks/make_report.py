@@ -31,7 +31,7 @@ from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import scaled_jacobian  # noqa: E402
-from quadlayer_cad.io.plot import pyplot, draw_quads, save_figure  # noqa: E402
+from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure  # noqa: E402
 
 
 def picture(name: str, path: Path) -> Path:
@@ -143,7 +143,8 @@ def main(argv=None) -> Path:
         "All meshes are rated by the same function (`quadlayer_cad.core.quality`, Verdict definitions). "
         "gmsh gets each face through `export_brep` and `occ.importShapes`, inside its timing; times are the best of "
         f"{args.repeat} rounds in one process, each round running every mesher of a model once in turn so that the "
-        f"machine's drift slows them alike ({args.scaling_repeat} runs on the long strip); *vs gmsh* divides our time by gmsh transfinite's with as many elements across.",
+        f"machine's drift slows them alike ({args.scaling_repeat} runs on the long strip); *vs gmsh* divides our time by "
+        "gmsh transfinite's with as many elements across.",
         "",
         "## Quality and speed on the models (element length = the model's minimum width)",
         "",

@@ -5,9 +5,8 @@ meshes them as one conforming mesh with an element set per ply.
 Run it: ``python models/laminate.py`` writes laminate_model.png.
 """
 
-import numpy as np
-
 import build123d as bd
+import numpy as np
 
 PLY_THICKNESSES = (1.0, 2.0, 1.0)  #: from the inner to the outer ply (mm)
 MIN_WIDTH = min(PLY_THICKNESSES)
@@ -27,7 +26,7 @@ def model(thicknesses=PLY_THICKNESSES, radius: float = 30.0, angle: float = 120.
 
 
 faces = model()
-face = faces[1]  # the middle ply on its own, for `quadlayer mesh`
+face = faces[1]  # the middle ply alone, for ql.mesh_face; `quadlayer mesh models/laminate.py` meshes the whole stack `faces`
 
 if __name__ == "__main__":
     import quadlayer_cad as ql

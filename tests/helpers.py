@@ -82,17 +82,19 @@ def cad_edge_distances(mesh, face) -> np.ndarray:
 
 
 def _face_z(face) -> float:
-    from quadlayer_cad.cad.face import to_topods_face
     from OCP.BRepAdaptor import BRepAdaptor_Surface
+
+    from quadlayer_cad.cad.face import to_topods_face
 
     return BRepAdaptor_Surface(to_topods_face(face)).Plane().Location().Z()
 
 
 def model_size(face) -> float:
     """The diagonal of the face's bounding box."""
-    from quadlayer_cad.cad.face import to_topods_face
     from OCP.Bnd import Bnd_Box
     from OCP.BRepBndLib import BRepBndLib
+
+    from quadlayer_cad.cad.face import to_topods_face
 
     box = Bnd_Box()
     BRepBndLib.Add_s(to_topods_face(face), box)
@@ -102,9 +104,10 @@ def model_size(face) -> float:
 
 def exact_face_area(face) -> float:
     """Face area by BRepGProp with a precision target (build123d's Face.area can be off on B-splines)."""
-    from quadlayer_cad.cad.face import to_topods_face
     from OCP.BRepGProp import BRepGProp
     from OCP.GProp import GProp_GProps
+
+    from quadlayer_cad.cad.face import to_topods_face
 
     props = GProp_GProps()
     BRepGProp.SurfaceProperties_s(to_topods_face(face), props, 1e-9)
@@ -139,6 +142,7 @@ def _dense_boundary(face, per_edge: int = 200) -> tuple[np.ndarray, np.ndarray]:
     index (m,) of each CAD vertex among them."""
     from OCP.BRepAdaptor import BRepAdaptor_Curve
     from OCP.TopAbs import TopAbs_REVERSED
+
     import quadlayer_cad as ql
 
     pieces, vertex = [], []
@@ -165,6 +169,7 @@ def _wire_distances(face, points: np.ndarray) -> np.ndarray:
     from OCP.BRepExtrema import BRepExtrema_DistShapeShape
     from OCP.BRepTools import BRepTools
     from OCP.gp import gp_Pnt
+
     from quadlayer_cad.cad.face import to_topods_face
 
     topods = to_topods_face(face)

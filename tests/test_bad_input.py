@@ -3,11 +3,11 @@
 import build123d as bd
 import numpy as np
 import pytest
+from helpers import straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import GeometryError, ModelError, NotNarrowError, OptionError, SizeFieldError
 from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
-from helpers import straight_strip
 
 STRIP = bd.Face(bd.Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 1)]))
 

@@ -1,14 +1,14 @@
 import numpy as np
 import pytest
+from helpers import sine_strip
 
 from quadlayer_cad import BubbleSettings, Integrator, PolylineCurve, SizeFieldError
 from quadlayer_cad.core.bubbles import initial_guess, pack_bubbles, spring_force
-from helpers import sine_strip
 
 
 def spacing_ratio(packing):
-    l = np.linalg.norm(np.diff(packing.points, axis=0), axis=1)
-    return l / (0.5 * (packing.diameters[1:] + packing.diameters[:-1]))
+    gaps = np.linalg.norm(np.diff(packing.points, axis=0), axis=1)
+    return gaps / (0.5 * (packing.diameters[1:] + packing.diameters[:-1]))
 
 
 def test_spring_force_is_the_papers_cubic():

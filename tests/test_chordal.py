@@ -1,11 +1,11 @@
 import numpy as np
 import pytest
+from helpers import straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import GeometryError, NotNarrowError, PolylineCurve
 from quadlayer_cad.core.cdt import triangulate_strip
 from quadlayer_cad.core.chordal import chordal_axis
-from helpers import straight_strip
 
 
 def test_axis_of_a_straight_strip_is_its_midline():
@@ -91,7 +91,11 @@ def test_local_widths_of_a_ring_sector_are_its_radial_width():
 
     def half_ring(r):
         w = np.sqrt(0.5)
-        quarter = lambda a: BSplineCurve([0, 0, 0, 1, 1, 1], r * np.array([[np.cos(a), np.sin(a)], [np.cos(a) - np.sin(a), np.sin(a) + np.cos(a)], [np.cos(a + np.pi / 2), np.sin(a + np.pi / 2)]]), 2, [1, w, 1])
+        quarter = lambda a: BSplineCurve(  # a quarter circle from angle a, as a rational quadratic
+            [0, 0, 0, 1, 1, 1],
+            r * np.array([[np.cos(a), np.sin(a)], [np.cos(a) - np.sin(a), np.sin(a) + np.cos(a)], [np.cos(a + np.pi / 2), np.sin(a + np.pi / 2)]]),
+            2, [1, w, 1],
+        )
         return CurveChain([quarter(0.0), quarter(np.pi / 2)])
 
     for (grid, width) in local_widths(half_ring(11.0), half_ring(10.0)):

@@ -2,9 +2,9 @@ import subprocess
 import sys
 
 import pytest
+from helpers import ROOT, load_model
 
 from quadlayer_cad.cli.main import EXIT_INTERNAL_ERROR, EXIT_OK, EXIT_USER_ERROR, main
-from helpers import ROOT, load_model
 
 
 def test_mesh_a_model_script(tmp_path, capsys):

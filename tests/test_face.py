@@ -2,10 +2,10 @@ import build123d as bd
 import cadquery as cq
 import numpy as np
 import pytest
+from helpers import assert_conforming, assert_counter_clockwise
 
 import quadlayer_cad as ql
 from quadlayer_cad import GeometryError
-from helpers import assert_conforming, assert_counter_clockwise
 
 
 def arc_strip():
@@ -45,6 +45,7 @@ def _distances_to(face, points: np.ndarray) -> np.ndarray:
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
     from OCP.BRepExtrema import BRepExtrema_DistShapeShape
     from OCP.gp import gp_Pnt
+
     from quadlayer_cad.cad.face import to_topods_face
 
     topods = to_topods_face(face)

@@ -4,9 +4,9 @@ import sys
 
 import numpy as np
 import pytest
+from helpers import ROOT, load_model
 
 from quadlayer_cad.core.quality import corner_jacobian_ratio, scaled_jacobian
-from helpers import ROOT, load_model
 
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from gmsh_meshes import gmsh_face_transfinite, gmsh_min_sj  # noqa: E402

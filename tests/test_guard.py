@@ -10,14 +10,14 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from helpers import MODEL_NAMES, coverage_problems, exact_face_area, load_model
+from user_shapes import BRANCHING, MESHES, SHARP, hat_sharp, i_beam, l_bracket, round_cap, t_joint, z_purlin, z_sharp
 
 import quadlayer_cad as ql
 from quadlayer_cad.cad.face import face_sides
 from quadlayer_cad.cad.occ import edge_loop
 from quadlayer_cad.core.guard import check_mesh
 from quadlayer_cad.core.sides import StripSides, find_ends
-from helpers import MODEL_NAMES, coverage_problems, exact_face_area, load_model
-from user_shapes import BRANCHING, MESHES, SHARP, i_beam, l_bracket, round_cap, t_joint, z_purlin, z_sharp, hat_sharp
 
 
 def _place(message: str) -> np.ndarray:
@@ -110,6 +110,7 @@ def test_polyline_kinks_are_turns_of_their_own():
 
 def test_the_cli_refuses_the_i_beam_step_file_and_writes_nothing(tmp_path, capsys):
     import build123d as bd
+
     from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
 
     step, out = tmp_path / "ibeam.step", tmp_path / "ibeam.inp"

@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
+from helpers import assert_conforming, load_model, sine_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad.cad.profiles import bent_strip
-from helpers import assert_conforming, load_model, sine_strip
 
 
 @pytest.mark.parametrize("scale", [1e-3, 1e4])

@@ -1,11 +1,11 @@
 import meshio
 import numpy as np
 import pytest
+from helpers import load_model, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import MeshIOError
 from quadlayer_cad.io import export
-from helpers import load_model, straight_strip
 
 
 @pytest.fixture(scope="module")

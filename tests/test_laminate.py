@@ -3,10 +3,10 @@
 import meshio
 import numpy as np
 import pytest
+from helpers import ROOT, assert_conforming, exact_face_area, load_model
 
 import quadlayer_cad as ql
 from quadlayer_cad import GeometryError
-from helpers import ROOT, assert_conforming, exact_face_area, load_model
 
 
 @pytest.fixture(scope="module")

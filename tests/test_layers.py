@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
+from helpers import assert_conforming, assert_counter_clockwise, cad_edge_distances, load_model, model_size, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import OptionError
-from helpers import assert_conforming, assert_counter_clockwise, cad_edge_distances, load_model, model_size, straight_strip
 
 
 def test_straight_strip_in_four_layers():

@@ -2,10 +2,6 @@
 
 import numpy as np
 import pytest
-
-import quadlayer_cad as ql
-from quadlayer_cad.core.conventional import uniform_node_mesh
-from quadlayer_cad.core.quality import quality_summary
 from helpers import (
     MODEL_NAMES,
     assert_conforming,
@@ -17,6 +13,10 @@ from helpers import (
     mesh_area,
     model_size,
 )
+
+import quadlayer_cad as ql
+from quadlayer_cad.core.conventional import uniform_node_mesh
+from quadlayer_cad.core.quality import quality_summary
 
 
 @pytest.fixture(scope="module", params=MODEL_NAMES)

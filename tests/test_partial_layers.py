@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
+from helpers import assert_conforming, cad_edge_distances, load_model, model_size
 
 import quadlayer_cad as ql
 from quadlayer_cad import OptionError
 from quadlayer_cad.cad.face import face_sides
-from helpers import assert_conforming, cad_edge_distances, load_model, model_size
 
 
 @pytest.fixture(scope="module")

@@ -5,14 +5,14 @@ import os
 from contextlib import contextmanager
 
 import numpy as np
+from helpers import assert_conforming
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from strategies import narrow_strips
 
 import quadlayer_cad as ql
 import quadlayer_cad.core.strip as strip_module
 from quadlayer_cad.core.quality import opposite_edge_ratio
-from helpers import assert_conforming
-from strategies import narrow_strips
 
 EXAMPLES = int(os.environ.get("QUADLAYER_EXAMPLES", "200"))
 

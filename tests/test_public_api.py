@@ -3,9 +3,9 @@ a TypeError, ValueError or AttributeError from deep inside (a parametric study c
 
 import numpy as np
 import pytest
+from helpers import straight_strip
 
 import quadlayer_cad as ql
-from helpers import straight_strip
 
 G1, G2 = straight_strip(20.0, 1.0)
 FACE = __import__("build123d").Face(__import__("build123d").Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 1)]))

@@ -4,7 +4,6 @@ import runpy
 import sys
 
 import pytest
-
 from helpers import MODEL_NAMES, ROOT
 
 

@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
+from helpers import assert_conforming, element_lengths, load_model, straight_strip, widthwise_edge_midpoints
 
 import quadlayer_cad as ql
 from quadlayer_cad import SizeFieldError
 from quadlayer_cad.core.sizing import Stations, graded
-from helpers import assert_conforming, element_lengths, load_model, straight_strip, widthwise_edge_midpoints
 
 
 def centres(mesh):

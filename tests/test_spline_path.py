@@ -66,7 +66,8 @@ def test_a_chain_of_reversed_splines_of_mixed_degrees_evaluates_as_its_members()
     tangents = np.array([members[j].tangent(np.array([t]))[0] * scale[j] for j, t in zip(k, local)])
     inner = (local > 1e-9) & (local < 1 - 1e-9)  # at a member's end either side's tangent is right
     np.testing.assert_allclose(chain.tangent(s)[inner], tangents[inner], rtol=1e-9, atol=1e-9)
-    np.testing.assert_allclose(chain.curvature(s)[inner], [members[j].curvature(np.array([t]))[0] for j, t in zip(k[inner], local[inner])], rtol=1e-7, atol=1e-9)
+    expected = [members[j].curvature(np.array([t]))[0] for j, t in zip(k[inner], local[inner])]
+    np.testing.assert_allclose(chain.curvature(s)[inner], expected, rtol=1e-7, atol=1e-9)
 
 
 def test_the_fast_evaluator_gives_what_ppoly_gives():

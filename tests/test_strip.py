@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
+from helpers import assert_conforming, assert_counter_clockwise, element_lengths, sine_strip, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import InvertedElementError, SizeFieldError
-from helpers import assert_conforming, assert_counter_clockwise, element_lengths, sine_strip, straight_strip
 
 
 def test_straight_strip_gives_unit_squares():

@@ -1,4 +1,4 @@
-"""mesh_face: a CAD face in, a single-layer Quad-Layer mesh out.
+"""mesh_face and mesh_faces: CAD faces in, layered Quad-Layer meshes out (checked against the faces).
 
 Accepts a build123d Face / Sketch / closed Wire, a cadquery Face / Workplane /
 Sketch, or a raw OCP TopoDS shape. All of them become one ``TopoDS_Face`` and
@@ -13,11 +13,11 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Sequence
 
+from ..core.laminate import mesh_stack
 from ..core.mesh import QuadMesh
+from ..core.options import STACK_OPTIONS, MeshOptions, with_options
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
-from ..core.laminate import mesh_stack
-from ..core.options import STACK_OPTIONS, MeshOptions, with_options
 from ..core.strip import mesh_sides
 from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError
 from .occ import edge_loop, face_frame, face_from_wire, outer_edges, sub_shapes, to_plane_coordinates

@@ -13,8 +13,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.bspline import BSplineCurve
-from ..core.spline_path import SplinePath
 from ..core.curve import Curve
+from ..core.spline_path import SplinePath
+from ..core.tolerance import MODEL_TOLERANCE
 from ..errors import GeometryError, NotNarrowError
 
 __all__ = ["OccEdgeCurve", "edge_curves", "outer_edges", "sub_shapes", "edge_loop", "face_frame", "to_plane_coordinates",
@@ -32,8 +33,8 @@ def _edge_spline(edge) -> tuple:
     ("circle", centre, x axis, y axis, radius); anything else None (found when first needed)."""
     from OCP.BRep import BRep_Tool
     from OCP.BRepAdaptor import BRepAdaptor_Curve
-    from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
     from OCP.Geom import Geom_TrimmedCurve
+    from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
     from OCP.GeomConvert import GeomConvert
 
     adaptor = BRepAdaptor_Curve(edge)
@@ -90,7 +91,7 @@ class OccEdgeCurve(BSplineCurve):
     def _agrees_at_5_points(self) -> bool:
         probe = np.linspace(self._first, self._last, 5)
         own = np.array([[p.X(), p.Y()] for p in (self._geom.Value(t) for t in probe)])
-        return float(np.abs(self._point_u(probe) - own).max()) <= 1e-9 * self.length
+        return float(np.abs(self._point_u(probe) - own).max()) <= MODEL_TOLERANCE * self.length
 
     def native_parameter(self, s):
         return self.native_from_spline(self.spline_parameter(s))
@@ -174,8 +175,8 @@ def to_plane_coordinates(face, frame: tuple[np.ndarray, np.ndarray, np.ndarray])
     """A copy of ``face`` moved rigidly so that ``frame`` becomes the XY plane (its x, y axes X and Y):
     the same edges in the same order, with the same parameters."""
     from OCP.BRepBuilderAPI import BRepBuilderAPI_Transform
-    from OCP.TopoDS import TopoDS
     from OCP.gp import gp_Ax3, gp_Dir, gp_Pnt, gp_Trsf
+    from OCP.TopoDS import TopoDS
 
     origin, x_axis, y_axis = frame
     transform = gp_Trsf()

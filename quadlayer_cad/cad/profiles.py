@@ -14,6 +14,7 @@ from typing import Callable
 
 import numpy as np
 
+from ..core.tolerance import MODEL_TOLERANCE
 from ..errors import GeometryError
 
 __all__ = ["offset_strip", "bent_strip"]
@@ -82,7 +83,7 @@ def _add_line(edges: list, start: np.ndarray, end: np.ndarray, k: int) -> None:
     """Append the straight piece before point k, unless two bends meet there tangentially."""
     bd = _bd()
     gap = end - start
-    if np.linalg.norm(gap) <= 1e-9 * max(1.0, float(np.abs(end).max())):
+    if np.linalg.norm(gap) <= MODEL_TOLERANCE * max(1.0, float(np.abs(end).max())):
         return
     if edges and hasattr(edges[-1], "tangent_at") and np.dot(gap, tuple(edges[-1].tangent_at(1))[:2]) < 0:
         raise GeometryError(f"the bends next to point {k} overlap: the straight piece between them is too short")

@@ -32,8 +32,8 @@ def parse_size(text: str):
         if kind == "aspect" and len(numbers) == 1:
             return UniformAspect(numbers[0])
         if kind == "curvature" and len(numbers) in (2, 3):
-            angle = math.radians(numbers[2]) if len(numbers) == 3 else math.radians(15.0)
-            return CurvatureBased(numbers[0], numbers[1], angle)
+            angle = {"angle": math.radians(numbers[2])} if len(numbers) == 3 else {}  # else CurvatureBased's own default
+            return CurvatureBased(numbers[0], numbers[1], **angle)
     except ValueError:
         pass
     except SizeFieldError as exc:

@@ -12,8 +12,8 @@ import numpy as np
 
 from ..errors import OptionError
 from .curve import as_curve
-from .quads import gamma1_is_left
 from .layers import build_layers
+from .quads import gamma1_is_left
 
 __all__ = ["uniform_node_mesh"]
 

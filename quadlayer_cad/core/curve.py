@@ -25,6 +25,7 @@ from scipy.spatial import cKDTree
 from ..errors import GeometryError
 from .planar import cross, norms
 from .spline_path import SplinePath
+from .tolerance import MODEL_TOLERANCE
 
 __all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters", "project_on_polyline"]
 
@@ -101,7 +102,7 @@ class Curve(ABC):
     @property
     def closed(self) -> bool:
         ends = self.ends()[0]
-        return bool(np.linalg.norm(ends[1] - ends[0]) <= 1e-9 * max(self.length, 1e-300))
+        return bool(np.linalg.norm(ends[1] - ends[0]) <= MODEL_TOLERANCE * max(self.length, 1e-300))
 
     def native_parameter(self, s: np.ndarray) -> np.ndarray:
         """Parameter of the source geometry at ``s`` (n,) -> (n,); s itself by default."""

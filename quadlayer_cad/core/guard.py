@@ -36,10 +36,11 @@ from ..errors import InvertedElementError, MeshCheckError
 from .boundary import FaceBoundary
 from .planar import cross, norms
 from .quality import corner_jacobians_and_areas
+from .tolerance import MODEL_TOLERANCE
 
 __all__ = ["check_mesh", "ON_EDGE", "AREA_TOLERANCE", "DEGENERATE"]
 
-ON_EDGE = 1e-9
+ON_EDGE = MODEL_TOLERANCE
 """A boundary node lies on its edge: within this fraction of the model size of its tagged point."""
 AREA_TOLERANCE = 1e-6
 """Relative difference allowed between the chord-corrected mesh area and the face's area."""

@@ -21,10 +21,10 @@ from .guard import check_mesh
 from .intersect import intersect_lines
 from .layers import build_layers
 from .mesh import QuadMesh
+from .options import MeshOptions
 from .quads import gamma1_is_left
-from .options import STACK_OPTIONS, MeshOptions
-from .sizing import SizeLike, as_size_field
 from .sides import StripSides, check_ends, check_no_kinks
+from .sizing import SizeLike, as_size_field
 from .strip import axis_stations, check_not_inverted, edge_tags, place_end_nodes, single_layer
 
 __all__ = ["flipped", "stack_plies", "mesh_stack"]

@@ -162,8 +162,8 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     same = left == right
     bands = np.where(same, left, np.minimum(left, right) - 1)
     element = np.arange(n - 1).repeat(bands)
-    l = np.arange(int(bands.sum())) - (bands.cumsum() - bands).repeat(bands)
-    a, b = offset[element] + l, offset[element + 1] + l
+    band_of = np.arange(int(bands.sum())) - (bands.cumsum() - bands).repeat(bands)  # each regular quad's layer
+    a, b = offset[element] + band_of, offset[element + 1] + band_of
     regular = np.column_stack([a, a + 1, b + 1, b])
 
     transition = (~same).nonzero()[0]
@@ -189,7 +189,7 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
         e_elements=transition,
         templates=len(regular) + np.arange(3 * T),
         element_column=np.concatenate([element, np.tile(transition, 3)]),
-        element_layer=np.concatenate([l, np.tile(band, 3)]),
+        element_layer=np.concatenate([band_of, np.tile(band, 3)]),
     )
 
 

@@ -24,7 +24,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import GeometryError
-from .quality import aspect_ratio, angles, quality_summary, scaled_jacobian, skew
+from .quality import angles, aspect_ratio, quality_summary, scaled_jacobian, skew
 
 __all__ = ["QuadMesh"]
 

@@ -112,5 +112,6 @@ def with_options(function: Callable, allowed: Iterable[str] | None = None) -> Ca
     parameters += [inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, default=f.default, annotation=f.type) for f in chosen]
     function.__signature__ = signature.replace(parameters=parameters)
     lines = [f"    {f.name}={_shown(f.default)}: {f.metadata['meaning']}" for f in chosen]
-    function.__doc__ = (function.__doc__ or "").rstrip() + "\n\n    Options (keywords; a misspelt one raises OptionError naming the closest):\n\n" + "\n".join(lines) + "\n"
+    heading = "\n\n    Options (keywords; a misspelt one raises OptionError naming the closest):\n\n"
+    function.__doc__ = (function.__doc__ or "").rstrip() + heading + "\n".join(lines) + "\n"
     return function

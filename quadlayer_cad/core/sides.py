@@ -20,6 +20,7 @@ from .boundary import FaceBoundary
 from .chordal import MIN_SLENDERNESS
 from .curve import Curve, CurveChain, PolylineCurve, as_curve
 from .planar import norms
+from .tolerance import MODEL_TOLERANCE
 
 _BATCH = 16  #: candidate pairs of ends whose chains are measured at once
 
@@ -83,7 +84,7 @@ def check_ends(sides: StripSides) -> None:
     p1, p2 = sides.gamma1.ends()[0], sides.gamma2.ends()[0]
     scale = max(sides.gamma1.length, sides.gamma2.length)
     for k, name in enumerate(("Π1", "Π2")):
-        if norms(p1[k] - p2[k]) <= 1e-9 * scale:
+        if norms(p1[k] - p2[k]) <= MODEL_TOLERANCE * scale:
             raise GeometryError(
                 f"the end {name} has zero length: Γ1 and Γ2 meet at ({p1[k][0]:.6g}, {p1[k][1]:.6g}); "
                 "expected two long sides joined by two short ends"

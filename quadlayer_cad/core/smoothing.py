@@ -184,7 +184,8 @@ def smooth_interior(nodes: np.ndarray, quads: np.ndarray, movable: np.ndarray, s
         return nodes
     edges = np.concatenate([quads[:, [i, (i + 1) % 4]] for i in range(4)])
     n = len(nodes)
-    adjacency = coo_matrix((np.ones(2 * len(edges)), (np.concatenate([edges[:, 0], edges[:, 1]]), np.concatenate([edges[:, 1], edges[:, 0]]))), shape=(n, n)).tocsr()
+    rows, columns = np.concatenate([edges[:, 0], edges[:, 1]]), np.concatenate([edges[:, 1], edges[:, 0]])
+    adjacency = coo_matrix((np.ones(2 * len(edges)), (rows, columns)), shape=(n, n)).tocsr()
     adjacency.data[:] = 1.0  # an edge shared by two quads counts once
     degree = np.asarray(adjacency.sum(axis=1)).ravel()
     around = node_elements(quads, n)

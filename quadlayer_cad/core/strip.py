@@ -29,14 +29,14 @@ from .bubbles import BubblePacking, initial_guess, pack_bubbles
 from .chordal import ChordalAxis, axis_of, triangulate_boundary
 from .curve import Curve, CurveChain, merged_parameters
 from .guard import check_mesh
-from .mesh import QuadMesh
-from .planar import norms
 from .layers import build_layers, layer_counts
+from .mesh import QuadMesh
+from .options import MeshOptions, with_options
+from .planar import norms
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
-from .options import MeshOptions, with_options
-from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
 from .sides import StripSides, check_ends, check_no_kinks
+from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
 __all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
