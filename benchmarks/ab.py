@@ -5,8 +5,9 @@
 
 Both checkouts' packages are copied (as ``ql_before`` and ``ql_after``) and imported into one
 process, and the meshes alternate: before, after, after, before, ... ``--rounds`` times on each
-model. The table shows each one's best time, their ratio, and the median ratio of neighbouring
-pairs. This machine's speed drifts by ±30 % over tens of seconds; alternating mesh by mesh, the
+model. The table shows each one's best time, their ratio, the median ratio of neighbouring
+pairs, and whether the two give the same meshes to the bit (1 and several layers, a width
+threshold, a bias). This machine's speed drifts by ±30 % over tens of seconds; alternating mesh by mesh, the
 drift hits both alike. Two identical checkouts measure within 1 % (2026-12-13: 0.993 and 0.999);
 separate processes, alternated run by run, drifted apart by up to 8 %.
 """
@@ -55,8 +56,24 @@ def _alternated(libraries: dict, face, size: float, rounds: int) -> dict[str, np
     return times
 
 
-def main(argv=None) -> dict[str, tuple[float, float, float]]:
-    """{model: (best before s, best after s, median after/before of neighbouring pairs)}."""
+_SAME_OPTIONS = ({}, {"layers": 3}, {"width_threshold": 0.7, "max_layers": 3}, {"layers": 4, "bias": 1.3})
+"""The meshes compared bit for bit (width_threshold as a multiple of the model's MIN_WIDTH)."""
+
+
+def identical_meshes(libraries: dict, face, size: float) -> bool:
+    """Whether both libraries give the same meshes of ``face``, to the bit: nodes, quads and tie-back,
+    with one layer, several, a width threshold and a bias."""
+    for options in _SAME_OPTIONS:
+        options = {k: v * size if k == "width_threshold" else v for k, v in options.items()}
+        before, after = (lib.mesh_face(face, size=size, **options) for lib in libraries.values())
+        arrays = ("nodes", "quads", "node_edge", "node_parameter")
+        if not all(np.array_equal(getattr(before, a), getattr(after, a), equal_nan=a == "node_parameter") for a in arrays):
+            return False
+    return True
+
+
+def main(argv=None) -> dict[str, tuple[float, float, float, bool]]:
+    """{model: (best before s, best after s, median after/before of neighbouring pairs, meshes identical)}."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("before", type=Path)
     parser.add_argument("after", type=Path)
@@ -70,10 +87,11 @@ def main(argv=None) -> dict[str, tuple[float, float, float]]:
             model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
             times = _alternated(libraries, model["face"], float(model["MIN_WIDTH"]), args.rounds)
             before, after = times["before"], times["after"]
-            rows[name] = (float(before.min()), float(after.min()), float(np.median(after / before)))
-    print(f"{'model':10s} {'before ms':>10s} {'after ms':>10s} {'after/before':>13s} {'median pair':>12s}")
-    for name, (before, after, paired) in rows.items():
-        print(f"{name:10s} {before * 1e3:10.2f} {after * 1e3:10.2f} {after / before:13.3f} {paired:12.3f}")
+            same = identical_meshes(libraries, model["face"], float(model["MIN_WIDTH"]))
+            rows[name] = (float(before.min()), float(after.min()), float(np.median(after / before)), same)
+    print(f"{'model':10s} {'before ms':>10s} {'after ms':>10s} {'after/before':>13s} {'median pair':>12s} {'same meshes':>12s}")
+    for name, (before, after, paired, same) in rows.items():
+        print(f"{name:10s} {before * 1e3:10.2f} {after * 1e3:10.2f} {after / before:13.3f} {paired:12.3f} {'yes' if same else 'NO':>12s}")
     return rows
 
 

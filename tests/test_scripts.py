@@ -66,8 +66,8 @@ def test_ab_alternates_two_copies_of_a_checkout_in_one_process(tmp_path):
     assert {label: lib.__name__ for label, lib in libraries.items()} == {"before": "ql_before", "after": "ql_after"}
     assert libraries["before"].mesh_face is not libraries["after"].mesh_face
     rows = ab["main"]([str(ROOT), str(ROOT), "--models", "hem", "--rounds", "3"])
-    before, after, paired = rows["hem"]
-    assert before > 0 and after > 0 and paired > 0
+    before, after, paired, same = rows["hem"]
+    assert before > 0 and after > 0 and paired > 0 and same
 
 
 def test_conventional_comparison_shows_quad_layer_ahead():

@@ -277,9 +277,16 @@ def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndar
     """
     inner = ids[1:-1]
     if len(inner):
-        curve = sides.end_curve(end)
-        t = norms(nodes[inner] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
-        nodes[inner] = curve.point(t)
+        given = sides.pi1 if end == 1 else sides.pi2
+        if given is not None and given.native_form() == ("line",):  # a straight edge: onto it (they are on it but for rounding)
+            curve = given
+            t = curve.locate(nodes[inner])
+            nodes[inner] = curve.point(t)
+        else:  # along Π as along the straight column: a round end keeps them apart
+            curve = sides.end_curve(end)
+            t = norms(nodes[inner] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
+            if given is not None:  # (on the segment between the corners, where Π is None, they are already)
+                nodes[inner] = curve.point(t)
         node_parameter[inner] = curve.native_parameter(t)
         node_edge[inner] = sides.pi1_edge if end == 1 else sides.pi2_edge
 
