@@ -105,11 +105,11 @@ def test_local_widths_of_a_ring_sector_are_its_radial_width():
 
 def test_local_widths_sample_finer_than_the_narrowest_width():
     """A strip 40 long that necks down to 0.02: the samples end up closer together than the neck."""
-    from quadlayer_cad.core.width import _FIRST_SAMPLES, local_widths
+    from quadlayer_cad.core.width import FIRST_SAMPLES, local_widths
 
     x = np.linspace(0.0, 40.0, 801)
     neck = 0.02 + 0.98 * np.minimum(np.abs(x - 20.0) / 2.0, 1.0)
     (grid, width), _ = local_widths(PolylineCurve(np.column_stack([x, neck])), PolylineCurve(np.column_stack([x, 0 * x])))
-    assert len(grid) > _FIRST_SAMPLES
+    assert len(grid) > FIRST_SAMPLES
     assert np.diff(grid).max() * 40.0 <= width.min() * (1 + 1e-9)
     assert width.min() == pytest.approx(0.02, rel=0.05)

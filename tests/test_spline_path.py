@@ -6,7 +6,7 @@ import pytest
 from scipy.interpolate import BSpline
 
 from quadlayer_cad import BSplineCurve, CurveChain
-from quadlayer_cad.core.spline_path import SplinePath, _bezier_coefficients, _span_coefficients
+from quadlayer_cad.core.spline_path import SplinePath, bezier_coefficients, span_coefficients
 
 
 def bezier_form_spline(degree, spans, rng):
@@ -22,8 +22,8 @@ def bezier_form_spline(degree, spans, rng):
 def test_bezier_shortcut_matches_the_general_conversion_and_scipy(degree):
     rng = np.random.default_rng(degree)
     knots, homogeneous, breaks = bezier_form_spline(degree, 4, rng)
-    fast = _bezier_coefficients(knots, homogeneous, degree, breaks)
-    general = _span_coefficients(knots, homogeneous, degree, breaks)
+    fast = bezier_coefficients(knots, homogeneous, degree, breaks)
+    general = span_coefficients(knots, homogeneous, degree, breaks)
     np.testing.assert_allclose(fast, general, rtol=1e-9, atol=1e-9 * np.abs(general).max())
     path = SplinePath.from_bspline(knots, homogeneous, degree, (breaks[0], breaks[-1]))
     v = np.linspace(breaks[0], breaks[-1], 333)
@@ -33,7 +33,7 @@ def test_bezier_shortcut_matches_the_general_conversion_and_scipy(degree):
 
 def test_a_spline_not_in_bezier_form_takes_the_general_route():
     knots = np.array([0, 0, 0, 0, 0.3, 0.7, 1, 1, 1, 1.0])
-    assert _bezier_coefficients(knots, np.ones((6, 3)), 3, np.array([0, 0.3, 0.7, 1.0])) is None
+    assert bezier_coefficients(knots, np.ones((6, 3)), 3, np.array([0, 0.3, 0.7, 1.0])) is None
 
 
 def test_reversed_path_runs_backwards_with_opposite_tangent_and_curvature():

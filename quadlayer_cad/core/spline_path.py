@@ -33,7 +33,7 @@ try:  # PPoly's own C kernel: the same numbers as PPoly(c, x)(v, nu) without its
 except ImportError:  # pragma: no cover - a scipy that moved it
     _evaluate = None
 
-__all__ = ["SplinePath"]
+__all__ = ["SplinePath", "bezier_coefficients", "span_coefficients"]
 
 _PIECES_PER_SPAN = 16  #: arc-length table pieces per knot span, for curves of few spans ...
 _RATIONAL_PIECES_PER_SPAN = 64  #: ... and for rational ones (a wide arc in one span: speed varies by 3x)
@@ -66,7 +66,7 @@ def _bezier_power(segments: np.ndarray, widths: np.ndarray) -> np.ndarray:
     return (power * scale[:, :, None]).transpose(1, 0, 2)
 
 
-def _bezier_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray | None:
+def bezier_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray | None:
     """Power coefficients (k + 1, m, 3) of a B-spline in Bézier form (ends clamped, every inner
     knot of multiplicity k, trimmed at its knots): control points k i ... k i + k form span i.
     None when the spline is not of that form.
@@ -92,7 +92,7 @@ def _is_one_bezier_span(knots, homogeneous, degree: int, v_range: tuple[float, f
             and knots[0] == knots[k] == v_range[0] < v_range[1] == knots[k + 1] == knots[-1])
 
 
-def _span_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray:
+def span_coefficients(knots, homogeneous, degree: int, breaks: np.ndarray) -> np.ndarray:
     """Power coefficients (k + 1, m, 3) of any B-spline: its derivatives at the span starts."""
     spline = BSpline(knots, homogeneous, degree, extrapolate=False)
     coefficients = np.empty((degree + 1, len(breaks) - 1, 3))
@@ -356,9 +356,9 @@ def _spans(knots: np.ndarray, homogeneous: np.ndarray, degree: int, v_range: tup
     breaks = np.concatenate([[v0], inner, [v1]])
     if len(breaks) > 2:
         breaks = breaks[np.concatenate([[True], breaks[1:] > breaks[:-1]])]
-    coefficients = _bezier_coefficients(knots, homogeneous, degree, breaks)
+    coefficients = bezier_coefficients(knots, homogeneous, degree, breaks)
     if coefficients is None:
-        coefficients = _span_coefficients(knots, homogeneous, degree, breaks)
+        coefficients = span_coefficients(knots, homogeneous, degree, breaks)
     return breaks, coefficients
 
 

@@ -9,9 +9,9 @@ from .curve import Curve, project_on_polyline
 from .grid import even_grid
 from .planar import norms
 
-__all__ = ["local_widths"]
+__all__ = ["local_widths", "FIRST_SAMPLES"]
 
-_FIRST_SAMPLES = 129  #: samples a side to start with (refined where the strip is narrower than their spacing)
+FIRST_SAMPLES = 129  #: samples a side to start with (refined where the strip is narrower than their spacing)
 
 
 def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -25,7 +25,7 @@ def local_widths(gamma1: Curve, gamma2: Curve, max_samples: int = 4_000_000) -> 
     what it is used for (stage-1 bubble sizes).
     Raises GeometryError where the two curves touch.
     """
-    count = _FIRST_SAMPLES
+    count = FIRST_SAMPLES
     longest = max(gamma1.length, gamma2.length)
     while True:
         grid = even_grid(0.0, 1.0, count)
