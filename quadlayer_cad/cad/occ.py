@@ -152,10 +152,10 @@ def _circle_in_xy(circle) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | 
 
 
 def face_frame(face) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """The plane of a planar TopoDS_Face as (origin (3,), x axis (3,), y axis (3,)): its own frame, so
-    a profile drawn on Plane.XZ keeps its sketch coordinates (for a face parallel to XY, the
-    global X and Y axes at its height). None for a face in the XY plane itself. GeometryError
-    for a face that is not planar."""
+    """The plane of a planar TopoDS_Face as (origin (3,), x axis (3,), y axis (3,)): the frame its
+    surface carries (for a face sketched on a build123d Plane, most often that plane, so its sketch
+    coordinates are kept; for a face parallel to XY, the global X and Y axes at its height).
+    None for a face in the XY plane itself. GeometryError for a face that is not planar."""
     from OCP.BRepAdaptor import BRepAdaptor_Surface
     from OCP.GeomAbs import GeomAbs_Plane
 
