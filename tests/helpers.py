@@ -137,26 +137,42 @@ def sine_strip(length: float = 40.0, width: float = 1.0, amplitude: float = 3.0,
     return BSplineCurve.interpolate(c + width / 2 * normal), BSplineCurve.interpolate(c - width / 2 * normal)
 
 
-def _dense_boundary(face, per_edge: int = 200) -> tuple[np.ndarray, np.ndarray]:
-    """The face's outer boundary sampled by OCC itself, counter-clockwise: points (K, 2) and the
-    index (m,) of each CAD vertex among them."""
+def _dense_boundary(face, samples: int = 4_000) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The face's outer boundary sampled by OCC itself, counter-clockwise, about ``samples`` points
+    in all, shared out by length (20 at least an edge: the sagittas stay far below the area
+    tolerance): points (K, 2), the index (m,) of each CAD vertex among them, and the turn in
+    degrees (m,) there, from OCC's own tangents."""
     from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.GCPnts import GCPnts_AbscissaPoint
+    from OCP.gp import gp_Pnt, gp_Vec
     from OCP.TopAbs import TopAbs_REVERSED
 
     import quadlayer_cad as ql
 
-    pieces, vertex = [], []
-    for edge in ql.face_edges(face):
+    edges = ql.face_edges(face)
+    lengths = np.array([GCPnts_AbscissaPoint.Length_s(BRepAdaptor_Curve(e)) for e in edges])
+    pieces, vertex, tangents = [], [], []
+    for edge, length in zip(edges, lengths):
         curve = BRepAdaptor_Curve(edge)
-        t = np.linspace(curve.FirstParameter(), curve.LastParameter(), per_edge)
-        if edge.Orientation() == TopAbs_REVERSED:
+        t = np.linspace(curve.FirstParameter(), curve.LastParameter(), max(20, int(samples * length / lengths.sum())))
+        sign = -1.0 if edge.Orientation() == TopAbs_REVERSED else 1.0
+        if sign < 0:
             t = t[::-1]
         vertex.append(sum(len(p) for p in pieces))
-        pieces.append(np.array([[curve.Value(x).X(), curve.Value(x).Y()] for x in t])[:-1])
+        pieces.append(np.array([curve.Value(x).Coord()[:2] for x in t])[:-1])
+        ends = []
+        for x in (t[0], t[-1]):
+            point, d = gp_Pnt(), gp_Vec()
+            curve.D1(x, point, d)
+            ends.append(sign * np.array(d.Coord()[:2]))
+        tangents.append(ends)
+    tangents = np.array(tangents)  # (m, 2, 2): each edge's tangent at its start and end, along the wire
+    into, out = np.roll(tangents[:, 1], 1, axis=0), tangents[:, 0]
+    turn = np.degrees(np.abs(np.arctan2(into[:, 0] * out[:, 1] - into[:, 1] * out[:, 0], np.einsum("ij,ij->i", into, out))))
     points, vertex = np.concatenate(pieces), np.array(vertex)
     if _polygon_area(points) < 0:
         points, vertex = points[::-1].copy(), (len(points) - 1 - vertex) % len(points)
-    return points, vertex
+    return points, vertex, turn
 
 
 def _polygon_area(p: np.ndarray) -> float:
@@ -184,7 +200,7 @@ def coverage_problems(mesh, face, corner_degrees: float = 5.0) -> list[str]:
     every vertex turning by ``corner_degrees`` or more a node, no element below 0.05. [] if none."""
     from quadlayer_cad.core.quality import scaled_jacobian, signed_area
 
-    loop, vertex = _dense_boundary(face)
+    loop, vertex, turn = _dense_boundary(face)
     problems = []
     edges, counts = edge_use(mesh.quads)
     if counts.max() > 2:
@@ -221,8 +237,6 @@ def coverage_problems(mesh, face, corner_degrees: float = 5.0) -> list[str]:
     total = float(signed_area(mesh.nodes, mesh.quads).sum()) + chords
     if abs(total - _polygon_area(loop)) > 1e-6 * abs(_polygon_area(loop)):
         problems.append(f"mesh area + chord areas {total:.9g}, boundary area {_polygon_area(loop):.9g}")
-    before, after = loop[vertex - 1] - loop[vertex - 2], loop[(vertex + 1) % len(loop)] - loop[vertex]
-    turn = np.degrees(np.abs(np.arctan2(before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0], np.einsum("ij,ij->i", before, after))))
     for p in loop[vertex[turn >= corner_degrees]]:
         if np.linalg.norm(mesh.nodes - p, axis=1).min() > 1e-7 * scale:
             problems.append(f"the corner at {p} is not a node")
