@@ -83,7 +83,7 @@ def test_a_round_cap_spreads_its_end_nodes_along_the_arc():
 
 @pytest.mark.parametrize("make, ends", [(z_sharp, (0, 4)), (z_purlin, (0, 6)), (hat_sharp, (0, 6))])
 def test_round_caps_are_found_as_the_ends_not_bends(make, ends):
-    assert find_ends(edge_loop(ql.face_edges(make()))) == ends
+    assert find_ends(edge_loop(ql.face_edges(make()))) == ((ends[0], 1), (ends[1], 1))
 
 
 def test_a_polyline_strip_with_a_sharp_corner_is_refused_and_a_sampled_curve_is_not():
@@ -256,8 +256,9 @@ def test_a_stack_ply_is_checked_against_its_own_face(monkeypatch):
     place = laminate.place_end_nodes
 
     def misplaced(sides, end, ids, nodes, node_edge, node_parameter):
-        place(sides, end, ids, nodes, node_edge, node_parameter)
+        placed = place(sides, end, ids, nodes, node_edge, node_parameter)
         nodes[ids[1]] += [1e-6, 1e-6]  # one end node of each ply off its CAD edge
+        return placed
 
     monkeypatch.setattr(laminate, "place_end_nodes", misplaced)
     with pytest.raises(ql.MeshCheckError, match="is off its edge"):
@@ -285,3 +286,46 @@ def test_a_curve_drawn_as_a_polygon_is_refused_and_drawn_as_a_spline_it_meshes()
     top, bottom = bd.Spline(*[(a, np.sin(a / 4) + 1) for a in x]), bd.Spline(*[(a, np.sin(a / 4)) for a in x[::-1]])
     face = bd.Face(bd.Wire([top, bd.Line((30, np.sin(7.5) + 1), (30, np.sin(7.5))), bottom, bd.Line((0, 0), (0, 1))]))
     assert coverage_problems(ql.mesh_face(face, size=1.0), face) == []
+
+
+@pytest.mark.parametrize("make, ends", [
+    ("split_end", ((1, 2), (4, 1))),  # the two collinear halves are one end
+    ("quarter_caps", ((1, 2), (4, 1))),  # the two quarter arcs are one cap
+    ("chamfered_end", ((1, 3), (5, 1))),  # chamfer, cut, chamfer
+])
+def test_ends_of_several_edges_are_found(make, ends):
+    import user_shapes
+
+    assert find_ends(edge_loop(ql.face_edges(getattr(user_shapes, make)()))) == ends
+
+
+def test_an_end_of_several_edges_gets_nodes_along_it_and_in_its_node_sets():
+    from user_shapes import quarter_caps
+
+    face = quarter_caps()
+    mesh = ql.mesh_face(face, size=1.0, layers=4)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.38
+    cap = mesh.nodes[np.concatenate([mesh.node_sets["EDGE_1"], mesh.node_sets["EDGE_2"]])]
+    np.testing.assert_allclose(np.linalg.norm(cap - (30, 1), axis=1), 1.0, rtol=1e-12)  # on the cap
+    assert len(np.unique(cap, axis=0)) == 5  # 4 layers: 5 nodes on the cap, the middle one in both quarters' sets
+
+
+def test_a_chamfered_end_needs_a_node_at_each_of_its_corners():
+    from user_shapes import chamfered_end
+
+    face = chamfered_end()
+    with pytest.raises(ql.OptionError, match=r"has 2 corner\(s\) inside it .* \(use layers=3\)"):
+        ql.mesh_face(face, size=1.0)
+    mesh = ql.mesh_face(face, size=1.0, layers=3)  # the advice, followed
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.7
+
+
+def test_ends_given_as_groups_of_edges():
+    from user_shapes import split_end
+
+    face = split_end()
+    found = ql.mesh_face(face, size=1.0)
+    given = ql.mesh_face(face, size=1.0, ends=((1, 2), 4))
+    assert (found.nodes == given.nodes).all()
+    with pytest.raises(ql.OptionError, match="consecutive edges"):
+        ql.mesh_face(face, size=1.0, ends=((0, 2), 4))

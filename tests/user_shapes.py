@@ -121,6 +121,16 @@ def polyline_sine():
     return bd.Face(bd.Wire.make_polygon([(a, np.sin(a / 4) + 1) for a in x] + [(a, np.sin(a / 4)) for a in x[::-1]]))
 
 
+def split_end():
+    """A strip whose right end is split into two collinear edges (common in STEP files)."""
+    return bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 1), (30, 2), (0, 2)]))
+
+
+def chamfered_end():
+    """A strip whose right end is chamfered: three edges, with two 45° corners inside the end."""
+    return bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30.5, 0.5), (30.5, 1.5), (30, 2), (0, 2)]))
+
+
 def small_fillets():
     """A Z of sheet 0.5 whose inner bend radius (0.26) is half the element length users ask for."""
     return bent_strip(np.array([(0, 0), (20, 0), (20, 10), (40, 10)], float), 0.51, 0.5)
@@ -131,4 +141,4 @@ SHARP = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile,
          "disc_with_arms": disc_with_arms, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
-          "mitred": mitred, "small_fillets": small_fillets}
+          "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end}

@@ -13,6 +13,8 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Sequence
 
+import numpy as np
+
 from ..core.laminate import mesh_stack
 from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
@@ -89,22 +91,29 @@ def face_edges(face) -> list:
     return outer_edges(to_topods_face(face))
 
 
-def _end_positions(edges: list, ends: Sequence) -> tuple[int, int]:
-    if len(ends) != 2:
-        raise OptionError(f"ends must name two edges; got {len(ends)}")
-    positions = []
-    for end in ends:
-        if isinstance(end, int):
-            if not 0 <= end < len(edges):
-                raise OptionError(f"end edge index {end} is out of range; the outer wire has {len(edges)} edges (0 to {len(edges) - 1})")
-            positions.append(end)
-            continue
+def _end_positions(edges: list, ends: Sequence) -> tuple:
+    """The loop positions of the ends a user gave: each end an edge index, an edge, or a tuple of
+    them (an end of several consecutive edges)."""
+    if isinstance(ends, (str, bytes)) or not hasattr(ends, "__len__") or len(ends) != 2:
+        raise OptionError(f"ends must name two ends (edges, edge indices, or tuples of them); got {ends!r:.60}")
+    return tuple(tuple(_edge_position(edges, e) for e in end) if isinstance(end, (list, tuple)) else _edge_position(edges, end)
+                 for end in ends)
+
+
+def _edge_position(edges: list, end) -> int:
+    """The position in ``edges`` of an end edge given as an index or as the edge itself."""
+    if isinstance(end, (int, np.integer)) and not isinstance(end, bool):
+        if not 0 <= end < len(edges):
+            raise OptionError(f"end edge index {end} is out of range; the outer wire has {len(edges)} edges (0 to {len(edges) - 1})")
+        return int(end)
+    try:
         target = _shape_of(end)
-        match = [k for k, e in enumerate(edges) if e.IsSame(target)]
-        if not match:
-            raise OptionError("an end edge given in ends= is not an edge of the face's outer wire; give edges of ql.face_edges(face), or their indices")
-        positions.append(match[0])
-    return positions[0], positions[1]
+    except GeometryError:
+        raise OptionError(f"an end in ends= must be an edge or an edge index; got {type(end).__name__}") from None
+    match = [k for k, e in enumerate(edges) if e.IsSame(target)]
+    if not match:
+        raise OptionError("an end edge given in ends= is not an edge of the face's outer wire; give edges of ql.face_edges(face), or their indices")
+    return match[0]
 
 
 def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str = "FACE", **options) -> QuadMesh:
@@ -141,12 +150,14 @@ def _check_name(name, option: str) -> None:
 def _ends_taken(sides: StripSides) -> str:
     """What to tell a user whose face failed with ends that were guessed: which they were, how to choose others."""
     described = []
-    for edge, end in ((sides.pi1_edge, 1), (sides.pi2_edge, 2)):
+    for end in (1, 2):
         p = sides.end_curve(end).ends()[0]
-        described.append(f"{sides.edge_names[edge]} (from ({p[0][0]:.6g}, {p[0][1]:.6g}) to ({p[1][0]:.6g}, {p[1][1]:.6g}))")
+        names = " + ".join(sides.edge_names[e] for e in sides.end_edges(end))
+        described.append(f"{names} (from ({p[0][0]:.6g}, {p[0][1]:.6g}) to ({p[1][0]:.6g}, {p[1][1]:.6g}))")
     return (
         f"The short ends were taken to be {described[0]} and {described[1]}; if the strip's ends are other "
-        "edges, give them: ends=(i, j), indices into ql.face_edges(face) (EDGE_i is edge i), or the edges themselves"
+        "edges, give them: ends=(i, j), indices into ql.face_edges(face) (EDGE_i is edge i), or the edges themselves; "
+        "an end of several edges as a tuple, ends=((i, k), j)"
     )
 
 
@@ -216,8 +227,8 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
             sides,
             gamma1_edges=tuple(e + shift for e in sides.gamma1_edges),
             gamma2_edges=tuple(e + shift for e in sides.gamma2_edges),
-            pi1_edge=sides.pi1_edge + shift,
-            pi2_edge=sides.pi2_edge + shift,
+            pi1_edges=tuple(e + shift for e in sides.pi1_edges),
+            pi2_edges=tuple(e + shift for e in sides.pi2_edges),
         ))
     plies = [replace(ply, edge_names=tuple(edge_names)) for ply in plies]
     mesh = mesh_stack(plies, size, checked)

@@ -41,7 +41,7 @@ def flipped(sides: StripSides) -> StripSides:
     g1, e1 = _reversed_side(sides.gamma2, sides.gamma2_edges)
     g2, e2 = _reversed_side(sides.gamma1, sides.gamma1_edges)
     return replace(sides, gamma1=g1, gamma2=g2, gamma1_edges=e1, gamma2_edges=e2,
-                   pi1_edge=sides.pi2_edge, pi2_edge=sides.pi1_edge, pi1=sides.pi2, pi2=sides.pi1)
+                   pi1_edges=sides.pi2_edges, pi2_edges=sides.pi1_edges, pi1=sides.pi2, pi2=sides.pi1)
 
 
 def _end_midpoints(sides: StripSides) -> np.ndarray:
@@ -170,10 +170,10 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
     node_sets["GAMMA1"] = np.flatnonzero(built.layer == 0)
     node_sets["GAMMA2"] = np.flatnonzero(built.layer == P * k)
     for p, ply in enumerate(plies):
-        for end, column, edge in ((1, 0, ply.pi1_edge), (2, n - 1, ply.pi2_edge)):
+        for end, column in ((1, 0), (2, n - 1)):
             ids = np.flatnonzero((built.column == column) & (built.layer >= p * k) & (built.layer <= (p + 1) * k))
-            place_end_nodes(ply, end, ids, nodes, node_edge, node_parameter)
-            node_sets[names[edge]] = ids
+            for edge, members in place_end_nodes(ply, end, ids, nodes, node_edge, node_parameter).items():
+                node_sets[names[edge]] = members
     node_sets["PI1"] = np.flatnonzero(built.column == 0)
     node_sets["PI2"] = np.flatnonzero(built.column == n - 1)
     element_face = (np.arange(len(built.quads)) % (P * k)) // k

@@ -12,6 +12,7 @@ chains far apart, so it is never taken.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -19,10 +20,13 @@ from ..errors import GeometryError, NotNarrowError, OptionError
 from .boundary import FaceBoundary
 from .chordal import MIN_SLENDERNESS
 from .curve import Curve, CurveChain, PolylineCurve, as_curve
-from .planar import norms
+from .planar import cross, norms
 from .tolerance import MODEL_TOLERANCE
 
 _BATCH = 16  #: candidate pairs of ends whose chains are measured at once
+_LONGEST_END = 3  #: edges an end may be made of
+_ROUND_DEGREES = 15.0  #: two ends with their corners that turn by 360° within this turn the strip round ...
+_ROUGHLY_ROUND_DEGREES = 60.0  #: ... and within this, roughly (sides whose end directions differ)
 
 __all__ = ["StripSides", "check_ends", "check_no_kinks", "find_ends", "sides_from_loop", "loop_is_counter_clockwise"]
 
@@ -32,8 +36,9 @@ class StripSides:
     """Γ1 and Γ2 (both from Π1 to Π2) and the boundary edges they are made of.
 
     gamma1_edges[k] is the edge index of member k of Γ1 (a CurveChain), or of Γ1
-    itself; likewise gamma2_edges. pi1_edge, pi2_edge: edge indices of the ends,
-    pi1, pi2 their curves (None: the straight segment between the corners).
+    itself; likewise gamma2_edges. pi1_edges, pi2_edges: edge indices of the ends
+    (one edge, or several in loop order), pi1, pi2 their curves (a CurveChain for
+    several; None: the straight segment between the corners).
     edge_names[i] names edge i.
     """
 
@@ -41,8 +46,8 @@ class StripSides:
     gamma2: Curve
     gamma1_edges: tuple[int, ...]
     gamma2_edges: tuple[int, ...]
-    pi1_edge: int
-    pi2_edge: int
+    pi1_edges: tuple[int, ...]
+    pi2_edges: tuple[int, ...]
     edge_names: tuple[str, ...]
     face_name: str = "FACE"
     pi1: Curve | None = None
@@ -55,27 +60,41 @@ class StripSides:
         m1 = len(g1.curves) if isinstance(g1, CurveChain) else 1
         m2 = len(g2.curves) if isinstance(g2, CurveChain) else 1
         names = tuple(f"GAMMA1_{k}" for k in range(m1)) + tuple(f"GAMMA2_{k}" for k in range(m2)) + ("PI1", "PI2")
-        return cls(g1, g2, tuple(range(m1)), tuple(range(m1, m1 + m2)), m1 + m2, m1 + m2 + 1, names, face_name)
+        return cls(g1, g2, tuple(range(m1)), tuple(range(m1, m1 + m2)), (m1 + m2,), (m1 + m2 + 1,), names, face_name)
 
     def members(self, side: int) -> list[Curve]:
         """The edge curves of Γ1 (side 1) or Γ2 (side 2), in order from Π1 to Π2."""
         gamma = self.gamma1 if side == 1 else self.gamma2
         return list(gamma.curves) if isinstance(gamma, CurveChain) else [gamma]
 
-    def end_curve(self, end: int) -> Curve:
-        """Π1 (end 1) or Π2 (end 2) as a curve from its Γ1 corner to its Γ2 corner."""
+    def end_edges(self, end: int) -> tuple[int, ...]:
+        """The edge indices of Π1 (end 1) or Π2 (end 2)."""
+        return self.pi1_edges if end == 1 else self.pi2_edges
+
+    def end_members(self, end: int) -> tuple[list[Curve], tuple[int, ...]]:
+        """Π1 (end 1) or Π2 (end 2) from its Γ1 corner to its Γ2 corner: its edge curves and their indices."""
         k = 0 if end == 1 else 1
         a, b = self.gamma1.ends()[0][k], self.gamma2.ends()[0][k]
-        curve = self.pi1 if end == 1 else self.pi2
+        curve, edges = (self.pi1, self.pi1_edges) if end == 1 else (self.pi2, self.pi2_edges)
         if curve is None:
-            return PolylineCurve(np.array([a, b]))
+            return [PolylineCurve(np.array([a, b]))], edges
+        members = list(curve.curves) if isinstance(curve, CurveChain) else [curve]
         start = curve.ends()[0][0]
-        return curve if norms(start - a) <= norms(start - b) else curve.reversed()
+        if norms(start - a) <= norms(start - b):
+            return members, edges
+        return [c.reversed() for c in members[::-1]], edges[::-1]
+
+    def end_curve(self, end: int) -> Curve:
+        """Π1 (end 1) or Π2 (end 2) as one curve from its Γ1 corner to its Γ2 corner."""
+        members, _ = self.end_members(end)
+        return CurveChain(members) if len(members) > 1 else members[0]
 
     def boundary(self) -> FaceBoundary:
         """The face's boundary for the guard: Γ1, Π2, Γ2 backwards, Π1, with the edge indices."""
-        curves = self.members(1) + [self.end_curve(2)] + [c.reversed() for c in self.members(2)[::-1]] + [self.end_curve(1).reversed()]
-        edges = list(self.gamma1_edges) + [self.pi2_edge] + list(self.gamma2_edges[::-1]) + [self.pi1_edge]
+        pi1, pi1_edges = self.end_members(1)
+        pi2, pi2_edges = self.end_members(2)
+        curves = self.members(1) + pi2 + [c.reversed() for c in self.members(2)[::-1]] + [c.reversed() for c in pi1[::-1]]
+        edges = list(self.gamma1_edges) + list(pi2_edges) + list(self.gamma2_edges[::-1]) + list(pi1_edges[::-1])
         return FaceBoundary.from_loop(curves, edges)
 
 
@@ -135,8 +154,59 @@ def loop_is_counter_clockwise(curves: list[Curve]) -> bool:
     return sum(c.swept_area() for c in curves) > 0
 
 
-def find_ends(curves: list[Curve]) -> tuple[int, int]:
-    """Indices (a, b), a < b, of the two end edges of a closed loop of curves."""
+def _turns(curves: list[Curve]) -> tuple[np.ndarray, np.ndarray]:
+    """Signed turns in degrees (> 0 left) at the start vertex of each curve of the loop (m,), and
+    along each curve (m,), from its start tangent to its chord and on to its end tangent (exact for
+    an arc of any angle, right for any edge that does not wind away from its chord)."""
+    ends = [c.ends() for c in curves]
+    points, tangents = np.array([p for p, _ in ends]), np.array([t for _, t in ends])  # (m, 2, 2) each
+    into, out = tangents[np.arange(-1, len(curves) - 1), 1], tangents[:, 0]
+
+    def angle(a, b):
+        return np.degrees(np.arctan2(cross(a, b), np.einsum("ij,ij->i", a, b)))
+
+    chord = points[:, 1] - points[:, 0]
+    return angle(into, out), angle(tangents[:, 0], chord) + angle(chord, tangents[:, 1])
+
+
+def _run_sums(cumulative: np.ndarray, start: np.ndarray, count: np.ndarray) -> np.ndarray:
+    """Sums (p,) over the runs of ``count`` (p,) loop positions from ``start`` (p,), round the loop, of the
+    values whose :func:`_round_cumulative` is ``cumulative``."""
+    return cumulative[start + count] - cumulative[start]
+
+
+def _round_cumulative(values: np.ndarray) -> np.ndarray:
+    """Cumulative sums (2m + 1,) of values (m,) taken twice round the loop, starting at 0."""
+    return np.concatenate([[0.0], np.tile(values, 2).cumsum()])
+
+
+@lru_cache(maxsize=64)
+def _end_pairs(m: int, longest: int) -> tuple[np.ndarray, ...]:
+    """Every pair of ends (s1, c1), (s2, c2), s1 < s2, of 1 to ``longest`` edges each, with at least one
+    edge between them either way: c1, c2, s1, s2 (p,) each (made once for each loop size)."""
+    c1, c2, s1, gap = (g.ravel() for g in np.meshgrid(*(np.arange(1, longest + 1),) * 2, np.arange(m), np.arange(1, m), indexing="ij"))
+    keep = m - c1 - c2 - gap >= 1
+    c1, c2, s1, gap = c1[keep], c2[keep], s1[keep], gap[keep]
+    s2 = (s1 + c1 + gap) % m
+    keep = s1 < s2
+    pairs = c1[keep], c2[keep], s1[keep], s2[keep]
+    for a in pairs:
+        a.setflags(write=False)
+    return pairs
+
+
+def find_ends(curves: list[Curve]) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The two ends of a closed loop of curves, each as (first loop position, number of edges).
+
+    An end is one edge or, where no pair of single edges turns the strip round, a run of up to
+    three (a cut split into collinear pieces, a chamfered end, a cap of two quarter arcs).
+    Preferred are pairs that turn the strip round (the two ends with their corners turn by 360°
+    together, to 15°, as the sides turn opposite ways: a single piece of a split or chamfered end
+    does not), then pairs that do so roughly (to 60°), and of those the most slender pair:
+    shortest side over its width, the longer end or, if larger, how far apart the sides are a
+    quarter, half and three quarters along (so that a pair whose sides run out along a flange and
+    back is never taken).
+    """
     m = len(curves)
     if m < 4:
         raise NotNarrowError(
@@ -144,81 +214,131 @@ def find_ends(curves: list[Curve]) -> tuple[int, int]:
             "two long sides and two short ends"
         )
     length = np.array([c.length for c in curves])
-    i, j = np.arange(m)[:, None], np.arange(m)[None, :]
-    a, b = ((j - i >= 2) & ((i - j) % m >= 2)).nonzero()  # every pair a < b of edges that do not touch
-    cumulative = np.concatenate([[0.0], length.cumsum()])
-    chain1 = cumulative[b] - cumulative[a + 1]
-    chain2 = cumulative[-1] - chain1 - length[a] - length[b]
-    # the width of a strip with these ends: the longer end, or the distance between the chains a
-    # quarter, half and three quarters along if larger (about the width for a strip's sides; as
-    # far as the part is long for a wrong pair, whose chains run out along a flange and back).
-    # The end lengths alone bound the slenderness from above, so the chains are measured for the
-    # most promising pairs only, a batch at a time, until no other pair could do better.
-    bound = np.minimum(chain1, chain2) / np.maximum(length[a], length[b])
-    order = np.argsort(-bound, kind="stable")
+    at_vertex, along = _turns(curves)
+    sums = [_round_cumulative(v) for v in (length, along, at_vertex)]
+    orientation = 1.0 if loop_is_counter_clockwise(curves) else -1.0
+    for longest in (1, _LONGEST_END):
+        pairs = _end_pairs(m, longest)
+        scored = _scored(pairs, sums, length.sum(), orientation, m)
+        tiers = [scored[3] & (scored[4] <= _ROUND_DEGREES), scored[3] & (scored[4] <= _ROUGHLY_ROUND_DEGREES), scored[3]]
+        if tiers[0].any() or longest == _LONGEST_END:
+            break
+    c1, c2, s1, s2 = pairs
+    bound, chain1, chain2, _, _ = scored
+    wanted = next((tier for tier in tiers if tier.any()), None)
+    if wanted is None:
+        k = int(bound.argmax())  # the sides far apart too (a face that branches, or bulges) is told later
+        raise NotNarrowError(
+            f"the face is not a narrow strip: with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and "
+            f"{_edges_of(s2[k], c2[k], m)}) its long sides are only {bound[k]:.3g} times as long as its ends; "
+            f"expected at least {MIN_SLENDERNESS:g}"
+        )
+    candidates = wanted.nonzero()[0]
     chords = np.array([c.ends()[0] for c in curves])  # (m, 2, 2)
+    cumulative = sums[0][: m + 1]
+    first = _most_slender(candidates[np.argsort(-bound[candidates], kind="stable")], bound, chain1, chain2,
+                          cumulative[(s1 + c1) % m], cumulative[(s2 + c2) % m], chords, cumulative)
+    return (int(s1[first]), int(c1[first])), (int(s2[first]), int(c2[first]))
+
+
+def _scored(pairs, sums, perimeter: float, orientation: float, m: int) -> tuple[np.ndarray, ...]:
+    """For pairs of ends (c1, c2, s1, s2): the slenderness bound from the end lengths, the two sides'
+    lengths, whether it is slender enough, and how far from 360° the two ends with their corners turn."""
+    c1, c2, s1, s2 = pairs
+    lengths, along, at_vertex = sums
+    end1, end2 = _run_sums(lengths, s1, c1), _run_sums(lengths, s2, c2)
+    chain1 = _run_sums(lengths, (s1 + c1) % m, (s2 - s1 - c1) % m)
+    chain2 = perimeter - end1 - end2 - chain1
+    bound = np.minimum(chain1, chain2) / np.maximum(end1, end2)
+    turn = _run_sums(along, s1, c1) + _run_sums(at_vertex, s1, c1 + 1) + _run_sums(along, s2, c2) + _run_sums(at_vertex, s2, c2 + 1)
+    return bound, chain1, chain2, bound >= MIN_SLENDERNESS, np.abs(orientation * turn - 360.0)
+
+
+def _edges_of(start: int, count: int, m: int) -> str:
+    """Loop positions of a run, for messages: '3' or '3-5'."""
+    return f"{start}" if count == 1 else f"{start}-{(start + count - 1) % m}"
+
+
+def _most_slender(order, bound, chain1, chain2, start1, start2, chords, cumulative) -> int:
+    """The pair (of ``order``, by falling ``bound``) most slender once the sides' distance counts: the
+    end lengths alone bound it from above, so the sides are measured a batch at a time, until no
+    other pair could do better. start1, start2 (p,): where each pair's sides start along the loop."""
     f = np.array([0.25, 0.5, 0.75])
-    first, best_slenderness = int(order[0]), -np.inf
+    first, best = int(order[0]), -np.inf
     for at in range(0, len(order), _BATCH):
         batch = order[at : at + _BATCH]
-        if bound[batch[0]] <= best_slenderness:
+        if bound[batch[0]] <= best:
             break
-        p1 = _loop_points(chords, cumulative, (cumulative[a[batch] + 1][:, None] + f * chain1[batch, None]).ravel())
-        p2 = _loop_points(chords, cumulative, (cumulative[b[batch] + 1][:, None] + (1.0 - f) * chain2[batch, None]).ravel())
+        p1 = _loop_points(chords, cumulative, (start1[batch][:, None] + f * chain1[batch, None]).ravel())
+        p2 = _loop_points(chords, cumulative, (start2[batch][:, None] + (1.0 - f) * chain2[batch, None]).ravel())
         across = norms(p1 - p2).reshape(len(batch), 3).max(axis=1)
         slenderness = np.minimum(bound[batch], np.minimum(chain1[batch], chain2[batch]) / across)
         k = int(slenderness.argmax())
-        if slenderness[k] > best_slenderness:
-            first, best_slenderness = int(batch[k]), float(slenderness[k])
-    best = (int(a[first]), int(b[first]))
-    if bound[first] < MIN_SLENDERNESS:  # the sides far apart too (a face that branches, or bulges) is told later
-        raise NotNarrowError(
-            f"the face is not a narrow strip: with the best choice of ends (edges {best[0]} and {best[1]}) its "
-            f"long sides are only {bound[first]:.3g} times as long as its ends; expected at least {MIN_SLENDERNESS:g}"
-        )
-    return best
+        if slenderness[k] > best:
+            first, best = int(batch[k]), float(slenderness[k])
+    return first
 
 
 def sides_from_loop(
     curves: list[Curve],
     edge_ids: list[int],
     edge_names: tuple[str, ...],
-    ends: tuple[int, int] | None = None,
+    ends: tuple | None = None,
     face_name: str = "FACE",
 ) -> StripSides:
     """StripSides of a closed loop of curves (in loop order, each running along the loop).
 
-    ``edge_ids[k]`` is the edge index of curve k; ``ends`` are positions in the
-    loop of Π1 and Π2 (found by :func:`find_ends` when None). Γ1 is chosen so
-    that it lies to the left of the axis, so quads (N1j, N2j, N2j+1, N1j+1) are
+    ``edge_ids[k]`` is the edge index of curve k; ``ends`` are Π1 and Π2, each a loop position or
+    a sequence of consecutive ones (an end of several edges); found by :func:`find_ends` when None.
+    Γ1 is chosen so that it lies to the left of the axis, so quads (N1j, N2j, N2j+1, N1j+1) are
     counter-clockwise.
     """
     m = len(curves)
-    if ends is None:
-        a, b = find_ends(curves)
-    else:
-        a, b = sorted(int(e) % m for e in ends)
-        if a == b or (b - a) < 2 or (a - b) % m < 2:
-            raise OptionError(
-                f"the ends must be two edges that do not touch each other; got loop positions {a} and {b}"
-            )
+    (a, na), (b, nb) = find_ends(curves) if ends is None else _given_ends(ends, m)
     if not loop_is_counter_clockwise(curves):
         curves = [c.reversed() for c in curves[::-1]]
         edge_ids = list(edge_ids)[::-1]
-        a, b = sorted((m - 1 - a, m - 1 - b))
-    chain1 = list(range(a + 1, b))  # runs Π1 -> Π2, right of the axis: Γ2
-    chain2 = [k % m for k in range(b + 1, a + m)]  # runs Π2 -> Π1; reversed it is Γ1
+        (a, na), (b, nb) = sorted([((m - a - na) % m, na), ((m - b - nb) % m, nb)])
+    run1 = [(a + i) % m for i in range(na)]
+    run2 = [(b + i) % m for i in range(nb)]
+    chain1 = [k % m for k in range(a + na, a + na + (b - a - na) % m)]  # runs Π1 -> Π2, right of the axis: Γ2
+    chain2 = [k % m for k in range(b + nb, b + nb + (a - b - nb) % m)]  # runs Π2 -> Π1; reversed it is Γ1
     gamma2 = [curves[k] for k in chain1]
     gamma1 = [curves[k].reversed() for k in chain2[::-1]]
+
+    def joined(members: list[Curve]) -> Curve:
+        return CurveChain(members) if len(members) > 1 else members[0]
+
     return StripSides(
-        gamma1=CurveChain(gamma1) if len(gamma1) > 1 else gamma1[0],
-        gamma2=CurveChain(gamma2) if len(gamma2) > 1 else gamma2[0],
+        gamma1=joined(gamma1),
+        gamma2=joined(gamma2),
         gamma1_edges=tuple(edge_ids[k] for k in chain2[::-1]),
         gamma2_edges=tuple(edge_ids[k] for k in chain1),
-        pi1_edge=edge_ids[a],
-        pi2_edge=edge_ids[b],
+        pi1_edges=tuple(edge_ids[k] for k in run1),
+        pi2_edges=tuple(edge_ids[k] for k in run2),
         edge_names=edge_names,
         face_name=face_name,
-        pi1=curves[a],
-        pi2=curves[b],
+        pi1=joined([curves[k] for k in run1]),
+        pi2=joined([curves[k] for k in run2]),
     )
+
+
+def _given_ends(ends, m: int) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The ends a user gave (each a loop position or consecutive ones) as runs (start, count), ordered,
+    or OptionError: they must be two, each of consecutive edges, with an edge between them either way."""
+    if len(ends) != 2:
+        raise OptionError(f"ends must name two ends; got {len(ends)}")
+    runs = []
+    for end in ends:
+        positions = {int(p) % m for p in (end if isinstance(end, (list, tuple)) else [end])}
+        starts = [p for p in positions if (p - 1) % m not in positions]  # one, if the edges are consecutive
+        if len(starts) != 1:
+            raise OptionError(f"an end must be one edge or consecutive edges of the outer wire; got loop positions {sorted(positions)}")
+        runs.append((starts[0], len(positions)))
+    (a, na), (b, nb) = sorted(runs)
+    if (b - a - na) % m < 1 or (a - b - nb) % m < 1 or b < a + na:
+        raise OptionError(
+            f"the ends must be two edges that do not touch each other (or two runs of consecutive edges); got loop positions "
+            f"{_edges_of(a, na, m)} and {_edges_of(b, nb, m)}"
+        )
+    return (a, na), (b, nb)

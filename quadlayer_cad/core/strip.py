@@ -23,8 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvertedElementError, QuadLayerError, TooManyElementsError
+from ..errors import InvertedElementError, OptionError, QuadLayerError, TooManyElementsError
 from .axis_graph import check_not_branching
+from .boundary import CORNER_DEGREES
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
 from .chordal import ChordalAxis, axis_of, triangulate_boundary
 from .curve import Curve, CurveChain, merged_parameters
@@ -32,7 +33,7 @@ from .guard import check_mesh
 from .layers import build_layers, layer_counts
 from .mesh import QuadMesh
 from .options import MeshOptions, with_options
-from .planar import norms
+from .planar import cross, norms
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sides import StripSides, check_ends, check_no_kinks
@@ -237,11 +238,11 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
         for edge, mask in zip(edges, masks):
             node_sets[sides.edge_names[edge]] = ids[mask]
     n = len(u1)
-    for name, column, edge, end in (("PI1", 0, sides.pi1_edge, 1), ("PI2", n - 1, sides.pi2_edge, 2)):
+    for name, column, end in (("PI1", 0, 1), ("PI2", n - 1, 2)):
         ids = (built.column == column).nonzero()[0]
-        place_end_nodes(sides, end, ids, nodes, node_edge, node_parameter)
+        for edge, members in place_end_nodes(sides, end, ids, nodes, node_edge, node_parameter).items():
+            node_sets[sides.edge_names[edge]] = members
         node_sets[name] = ids
-        node_sets[sides.edge_names[edge]] = ids
     if counts.max() > 1:  # one layer: these are the quads single_layer smoothed and checked
         if ratio == 1.0:  # smoothing would undo a deliberate bias
             nodes = smooth_interior(nodes, built.quads, node_edge < 0)
@@ -267,28 +268,62 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
 
 
 def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndarray, node_edge: np.ndarray,
-                    node_parameter: np.ndarray) -> None:
-    """Put the inner nodes of an end column on Π1 (end 1) or Π2 (end 2) and tag them, in place.
+                    node_parameter: np.ndarray) -> dict[int, np.ndarray]:
+    """Put the inner nodes of an end column on Π1 (end 1) or Π2 (end 2) and tag them, in place;
+    returns each of Π's edges with the column's nodes on it (its corners included).
 
     ids (c + 1,): the column's nodes from its Γ1 corner to its Γ2 corner, in nodes (N, 2); each
     inner one goes to the point of Π at its fraction of the way along the straight column, so a
-    round end keeps them spread as they were (not piled on its corners) and a straight one keeps
+    round end keeps them spread as they were (not piled on its corners) and a straight edge keeps
     them where they are; node_edge (N,) and node_parameter (N,) get Π's edge and parameter there.
     """
     inner = ids[1:-1]
-    if len(inner):
-        given = sides.pi1 if end == 1 else sides.pi2
-        if given is not None and given.native_form() == ("line",):  # a straight edge: onto it (they are on it but for rounding)
-            curve = given
-            t = curve.locate(nodes[inner])
-            nodes[inner] = curve.point(t)
-        else:  # along Π as along the straight column: a round end keeps them apart
-            curve = sides.end_curve(end)
-            t = norms(nodes[inner] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
-            if given is not None:  # (on the segment between the corners, where Π is None, they are already)
+    given = sides.pi1 if end == 1 else sides.pi2
+    members, edges = sides.end_members(end)
+    if len(edges) == 1:  # one edge: every node of the column is on it
+        if len(inner):
+            if given is not None and given.native_form() == ("line",):  # straight: onto it (on it but for rounding)
+                curve = given
+                t = curve.locate(nodes[inner])
                 nodes[inner] = curve.point(t)
-        node_parameter[inner] = curve.native_parameter(t)
-        node_edge[inner] = sides.pi1_edge if end == 1 else sides.pi2_edge
+            else:  # along Π as along the straight column: a round end keeps them apart
+                curve = members[0]
+                t = norms(nodes[inner] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
+                if given is not None:  # (on the segment between the corners, where Π is None, they are already)
+                    nodes[inner] = curve.point(t)
+            node_parameter[inner] = curve.native_parameter(t)
+            node_edge[inner] = edges[0]
+        return {edges[0]: ids}
+    curve = CurveChain(members)  # an end of several edges: along it by arc length as along the column,
+    t = norms(nodes[ids] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
+    _on_corners(curve, t, sides, end)  # and a node at each corner inside it
+    nodes[inner] = curve.point(t[1:-1])
+    e, p, masks = edge_tags(curve, edges, t)
+    node_edge[inner], node_parameter[inner] = e[1:-1], p[1:-1]
+    return {edge: ids[mask] for edge, mask in zip(edges, masks)}
+
+def _on_corners(chain: CurveChain, t: np.ndarray, sides: StripSides, end: int) -> None:
+    """Move, in place, the nearest of the column's fractions t (c + 1,) along an end of several edges
+    onto each vertex inside it where the end turns (a chamfered end's corners), or OptionError
+    saying how many layers it needs."""
+    tangents = np.array([c.ends()[1] for c in chain.curves])  # (k, 2, 2)
+    into, out = tangents[:-1, 1], tangents[1:, 0]
+    turn = np.degrees(np.arctan2(cross(into, out), np.einsum("ij,ij->i", into, out)))
+    corners = chain.bounds[1:-1][np.abs(turn) >= CORNER_DEGREES]
+    if not len(corners):
+        return
+    if len(t) - 2 < len(corners):
+        names = " + ".join(sides.edge_names[e] for e in sides.end_edges(end))
+        raise OptionError(
+            f"the end {names} has {len(corners)} corner(s) inside it (as a chamfered end has), and each must be a "
+            f"node: it needs at least {len(corners) + 1} layers; got {len(t) - 1} (use layers={len(corners) + 1})"
+        )
+    taken = []  # the column node each corner takes: the nearest one after the last taken, leaving one for each next corner
+    for k, corner in enumerate(corners):
+        free = np.arange(taken[-1] + 1 if taken else 1, len(t) - 1 - (len(corners) - 1 - k))
+        taken.append(int(free[np.argmin(np.abs(t[free] - corner))]))
+    anchors = np.concatenate([[0], taken, [len(t) - 1]])  # pinned: the column's two ends and the corners; the rest spread between
+    t[:] = np.interp(np.arange(len(t)), anchors, np.concatenate([[0.0], corners, [1.0]]))
 
 
 def mesh_strip(gamma1, gamma2, size: SizeLike, **options) -> QuadMesh:
