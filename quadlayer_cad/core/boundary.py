@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .curve import Curve
-from .planar import cross
+from .planar import turn_degrees
 
 __all__ = ["FaceBoundary", "CORNER_DEGREES", "KINK_DEGREES"]
 
@@ -71,7 +71,7 @@ class FaceBoundary:
         points = np.array([p for p, _ in ends])  # (m, 2, 2): at each curve's start and end
         tangents = np.array([t for _, t in ends])
         into, out = tangents[np.arange(-1, m - 1), 1], tangents[:, 0]  # at vertex k: the end of curve k - 1, the start of k
-        vertex_turn = np.degrees(np.arctan2(cross(into, out), np.einsum("ij,ij->i", into, out)))
+        vertex_turn = turn_degrees(into, out)
         corner = (np.abs(vertex_turn) >= CORNER_DEGREES).nonzero()[0]
         coordinates, turns = corner.astype(float), vertex_turn[corner]
         corner_points = points[corner, 0]

@@ -23,7 +23,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import GeometryError
-from .planar import cross, norms
+from .planar import norms, turn_degrees
 from .spline_path import SplinePath
 from .tolerance import MODEL_TOLERANCE
 
@@ -261,16 +261,12 @@ class PolylineCurve(Curve):
         points = np.atleast_2d(np.asarray(points, dtype=float))
         return _closest_on_polyline(self.points, self._s, points) if refine else project_on_polyline(self.points, self._s, points, 1)
 
-    def _turns(self) -> np.ndarray:
-        """Signed turn (k - 2,) in radians at each interior vertex (> 0 to the left)."""
-        d = self.points[1:] - self.points[:-1]
-        return np.arctan2(cross(d[:-1], d[1:]), np.einsum("ij,ij->i", d[:-1], d[1:]))
-
     def kinks(self, degrees: float) -> tuple[np.ndarray, np.ndarray]:
         """The vertices that turn by ``degrees`` or more and either by :data:`SHARP_DEGREES` or more or
         by over :data:`ISOLATED` times as much as each neighbouring vertex: a smooth curve drawn as a
         polyline turns about as much at every vertex, and none of those is a kink."""
-        turn = np.degrees(self._turns())
+        d = self.points[1:] - self.points[:-1]
+        turn = turn_degrees(d[:-1], d[1:])  # (k - 2,): at each interior vertex
         size = np.abs(turn)
         around = np.maximum(np.concatenate([[0.0], size[:-1]]), np.concatenate([size[1:], [0.0]]))
         sharp = ((size >= degrees) & ((size >= SHARP_DEGREES) | (size > ISOLATED * around))).nonzero()[0]

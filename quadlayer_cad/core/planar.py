@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["norms", "units", "cross"]
+__all__ = ["norms", "units", "cross", "turn_degrees"]
 
 
 def norms(v: np.ndarray) -> np.ndarray:
@@ -25,3 +25,8 @@ def units(v: np.ndarray) -> np.ndarray:
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """z component (...) of a × b for vectors a, b (..., 2)."""
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def turn_degrees(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Signed angle in degrees (n,) from directions a (n, 2) to b (n, 2), > 0 turning left."""
+    return np.degrees(np.arctan2(cross(a, b), np.einsum("ij,ij->i", a, b)))

@@ -20,7 +20,7 @@ from ..errors import GeometryError, NotNarrowError, OptionError
 from .boundary import FaceBoundary
 from .chordal import MIN_SLENDERNESS
 from .curve import Curve, CurveChain, PolylineCurve, as_curve
-from .planar import cross, norms
+from .planar import norms, turn_degrees
 from .tolerance import MODEL_TOLERANCE
 
 _BATCH = 16  #: candidate pairs of ends whose chains are measured at once
@@ -161,12 +161,8 @@ def _turns(curves: list[Curve]) -> tuple[np.ndarray, np.ndarray]:
     ends = [c.ends() for c in curves]
     points, tangents = np.array([p for p, _ in ends]), np.array([t for _, t in ends])  # (m, 2, 2) each
     into, out = tangents[np.arange(-1, len(curves) - 1), 1], tangents[:, 0]
-
-    def angle(a, b):
-        return np.degrees(np.arctan2(cross(a, b), np.einsum("ij,ij->i", a, b)))
-
     chord = points[:, 1] - points[:, 0]
-    return angle(into, out), angle(tangents[:, 0], chord) + angle(chord, tangents[:, 1])
+    return turn_degrees(into, out), turn_degrees(tangents[:, 0], chord) + turn_degrees(chord, tangents[:, 1])
 
 
 def _run_sums(cumulative: np.ndarray, start: np.ndarray, count: np.ndarray) -> np.ndarray:

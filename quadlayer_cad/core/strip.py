@@ -33,7 +33,7 @@ from .guard import check_mesh
 from .layers import build_layers, layer_counts
 from .mesh import QuadMesh
 from .options import MeshOptions, with_options
-from .planar import cross, norms
+from .planar import norms, turn_degrees
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sides import StripSides, check_ends, check_no_kinks
@@ -307,8 +307,7 @@ def _on_corners(chain: CurveChain, t: np.ndarray, sides: StripSides, end: int) -
     onto each vertex inside it where the end turns (a chamfered end's corners), or OptionError
     saying how many layers it needs."""
     tangents = np.array([c.ends()[1] for c in chain.curves])  # (k, 2, 2)
-    into, out = tangents[:-1, 1], tangents[1:, 0]
-    turn = np.degrees(np.arctan2(cross(into, out), np.einsum("ij,ij->i", into, out)))
+    turn = turn_degrees(tangents[:-1, 1], tangents[1:, 0])  # at each vertex inside the end
     corners = chain.bounds[1:-1][np.abs(turn) >= CORNER_DEGREES]
     if not len(corners):
         return
