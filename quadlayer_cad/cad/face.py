@@ -121,7 +121,8 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
 
     ``size``: element length d(x) (a number, a SizeField such as ``ql.UniformAspect(1.0)``, or a
     callable on (n, 2) points). ``ends``: optionally the two short sides Π1, Π2, as edges or as
-    indices into :func:`face_edges`; by default they are found (see :mod:`quadlayer_cad.core.sides`).
+    indices into :func:`face_edges`, an end of several consecutive edges as a tuple of them; by
+    default they are found (see :mod:`quadlayer_cad.core.sides`).
     ``name``: the face's element set name.
     A face in any plane is meshed in its own plane's 2D coordinates; ``mesh.frame`` says which,
     and ``mesh.write`` puts the nodes back in model coordinates (``local=True``: the 2D ones).
