@@ -2,7 +2,7 @@ import build123d as bd
 import cadquery as cq
 import numpy as np
 import pytest
-from helpers import assert_conforming, assert_counter_clockwise
+from helpers import assert_conforming, assert_counter_clockwise, load_model
 
 import quadlayer_cad as ql
 from quadlayer_cad import GeometryError
@@ -106,3 +106,9 @@ def test_explicit_ends_by_edge_and_by_index():
 def test_unsupported_object_names_its_type():
     with pytest.raises(GeometryError, match="type int"):
         ql.mesh_face(5, size=1.0)
+
+
+def test_a_stack_with_a_ply_in_another_plane_is_refused():
+    faces = load_model("laminate")["faces"]
+    with pytest.raises(GeometryError, match="do not lie in one plane"):
+        ql.mesh_faces([faces[0], bd.Plane.XZ * faces[1], faces[2]], size=2.0)

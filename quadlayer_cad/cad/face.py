@@ -168,35 +168,35 @@ def face_sides(face, ends: Sequence | None = None, name: str = "FACE") -> StripS
     return _sides(face, ends, name)[0]
 
 
-def face_in_plane(face, frame=None):
+_OWN = object()  #: face_in_plane's default: the face's own plane
+
+
+def face_in_plane(face, frame=_OWN):
     """The TopoDS_Face of ``face`` moved into the XY plane, and the frame it came from.
 
-    A face in any plane is meshed in its own 2D coordinates: ``frame`` (origin (3,), x axis (3,),
+    A face in any plane is meshed in its own 2D coordinates: the frame (origin (3,), x axis (3,),
     y axis (3,)) is the plane's (:func:`~quadlayer_cad.cad.occ.face_frame`), None for a face
-    already in the XY plane; give ``frame`` to move the face by another face's frame (the plies
-    of a stack), and GeometryError says so if it does not lie in that plane.
+    already in the XY plane. Give ``frame`` (None: the XY plane) to move the face by another
+    face's frame, as the plies of a stack are; GeometryError if it does not lie in that plane.
     """
     topods = to_topods_face(face)
-    own = face_frame(topods)
-    if frame is None:
-        frame = own
-    if frame is None:
-        return topods, None
-    local = to_plane_coordinates(topods, frame)
-    if face_frame(local) is not None:
+    own = frame is _OWN
+    if own:
+        frame = face_frame(topods)
+    local = topods if frame is None else to_plane_coordinates(topods, frame)
+    if not own and face_frame(local) is not None:  # moved by its own frame, a face is in the XY plane
         raise GeometryError("the faces do not lie in one plane; expected the plies of a stack in the same plane")
     return local, frame
 
 
-def _sides(face, ends: Sequence | None, name: str, frame=None) -> tuple[StripSides, tuple | None]:
+def _sides(face, ends: Sequence | None, name: str, frame=_OWN) -> tuple[StripSides, tuple | None]:
     """The face's StripSides in its plane's coordinates, and that plane's frame (see :func:`face_in_plane`)."""
-    if ends is not None:
-        positions = _end_positions(outer_edges(to_topods_face(face)), ends)  # edges given as the face's own
-    local, frame = face_in_plane(face, frame)
+    topods = to_topods_face(face)
+    positions = None if ends is None else _end_positions(outer_edges(topods), ends)  # edges given as the face's own
+    local, frame = face_in_plane(topods, frame)
     edges = outer_edges(local)
     names = tuple(f"EDGE_{k}" for k in range(len(edges)))
-    sides = sides_from_loop(edge_loop(edges), list(range(len(edges))), names, positions if ends is not None else None, face_name=name)
-    return sides, frame
+    return sides_from_loop(edge_loop(edges), list(range(len(edges))), names, positions, face_name=name), frame
 
 
 def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None = None, **options) -> QuadMesh:

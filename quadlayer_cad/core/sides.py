@@ -1,12 +1,11 @@
 """A strip's sides: Γ1, Π2, Γ2, Π1 (:class:`StripSides`), and how a closed loop of edges splits into them.
 
-The ends Π1 and Π2 are two single edges of the loop; the chains of edges
-between them are the long sides. Without a hint, the pair of ends is the one
-that makes the strip most slender: shortest chain / its width, the larger of
-the longest end and the distance between the chains a quarter, half and three
-quarters along them. A pair whose chains run out along a flange and back (two
-inner-bend arcs, two webs between sharp bends, the two arcs of one fillet) has
-chains far apart, so it is never taken.
+The ends Π1 and Π2 are one edge each, or a run of up to three consecutive edges; the
+chains of edges between them are the long sides. Without a hint they are found by
+:func:`find_ends`: the ends must turn the strip round (the two with their corners turn
+by 360° together), and of the pairs that do, the one that makes the strip most slender
+is taken, measured so that a pair whose chains run out along a flange and back (two
+inner-bend arcs, two webs between sharp bends) is never taken.
 """
 
 from __future__ import annotations
