@@ -278,8 +278,7 @@ def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndar
     them where they are; node_edge (N,) and node_parameter (N,) get Π's edge and parameter there.
     """
     inner = ids[1:-1]
-    given = sides.pi1 if end == 1 else sides.pi2
-    members, edges = sides.end_members(end)
+    given, edges = (sides.pi1 if end == 1 else sides.pi2), sides.end_edges(end)
     if len(edges) == 1:  # one edge: every node of the column is on it
         if len(inner):
             if given is not None and given.native_form() == ("line",):  # straight: onto it (on it but for rounding)
@@ -287,13 +286,14 @@ def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndar
                 t = curve.locate(nodes[inner])
                 nodes[inner] = curve.point(t)
             else:  # along Π as along the straight column: a round end keeps them apart
-                curve = members[0]
+                curve = sides.end_curve(end)
                 t = norms(nodes[inner] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
                 if given is not None:  # (on the segment between the corners, where Π is None, they are already)
                     nodes[inner] = curve.point(t)
             node_parameter[inner] = curve.native_parameter(t)
             node_edge[inner] = edges[0]
         return {edges[0]: ids}
+    members, edges = sides.end_members(end)
     curve = CurveChain(members)  # an end of several edges: along it by arc length as along the column,
     t = norms(nodes[ids] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
     _on_corners(curve, t, sides, end)  # and a node at each corner inside it
@@ -301,6 +301,7 @@ def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndar
     e, p, masks = edge_tags(curve, edges, t)
     node_edge[inner], node_parameter[inner] = e[1:-1], p[1:-1]
     return {edge: ids[mask] for edge, mask in zip(edges, masks)}
+
 
 def _on_corners(chain: CurveChain, t: np.ndarray, sides: StripSides, end: int) -> None:
     """Move, in place, the nearest of the column's fractions t (c + 1,) along an end of several edges
