@@ -11,7 +11,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from helpers import MODEL_NAMES, coverage_problems, exact_face_area, load_model
-from user_shapes import BRANCHING, MESHES, SHARP, hat_sharp, i_beam, l_bracket, round_cap, t_joint, z_purlin, z_sharp
+from user_shapes import BRANCHING, MESHES, SHARP, disc_with_arms, hat_sharp, i_beam, round_cap, t_joint, z_purlin, z_sharp
 
 import quadlayer_cad as ql
 from quadlayer_cad.cad.face import face_sides
@@ -41,16 +41,16 @@ def test_the_t_is_said_to_branch_where_its_stem_meets_the_bar():
 
 @pytest.mark.parametrize("name", sorted(SHARP))
 def test_sharp_bends_inside_a_long_side_are_refused_saying_where_and_what_works(name):
-    with pytest.raises(ql.NotNarrowError, match=r"a long side has a sharp corner: it turns by .*° at once at \(.*\).* Round each bend") as caught:
+    with pytest.raises(ql.NotNarrowError, match=r"a long side has a sharp corner: it turns by .*° at once at \(.*\).* round this corner") as caught:
         ql.mesh_face(SHARP[name](), size=1.0)
     assert not isinstance(caught.value, ql.BranchingError)
 
 
-def test_the_l_bracket_is_refused_at_one_of_its_bend_corners():
+def test_a_corner_that_is_no_bend_is_refused_saying_where_and_which_ends_were_taken():
     with pytest.raises(ql.NotNarrowError) as caught:
-        ql.mesh_face(l_bracket(), size=1.0)
+        ql.mesh_face(disc_with_arms(), size=1.0)
     place = _place(str(caught.value))
-    assert min(np.linalg.norm(place - (28, 2)), np.linalg.norm(place - (30, 0))) < 1e-9
+    assert abs(abs(place[0]) - 4.96387) < 1e-4 and abs(abs(place[1]) - 0.6) < 1e-9  # where an arm meets the disc
     assert "The short ends were taken to be EDGE_" in str(caught.value) and "ends=(i, j)" in str(caught.value)
 
 
@@ -86,11 +86,13 @@ def test_round_caps_are_found_as_the_ends_not_bends(make, ends):
     assert find_ends(edge_loop(ql.face_edges(make()))) == ((ends[0], 1), (ends[1], 1))
 
 
-def test_a_polyline_strip_with_a_sharp_corner_is_refused_and_a_sampled_curve_is_not():
+def test_a_polyline_strip_with_a_sharp_corner_meshes_with_its_corners_as_nodes_and_a_sampled_curve_too():
     outer = np.array([[0, 0], [30, 0], [30, 20.0]])
     inner = np.array([[0, 2], [28, 2], [28, 20.0]])
-    with pytest.raises(ql.NotNarrowError, match=r"turns by 90° at once at \((28, 2|30, 0)\)"):
-        ql.mesh_strip(inner, outer, size=1.0)
+    mesh = ql.mesh_strip(inner, outer, size=1.0)
+    for corner in ((28, 2), (30, 0)):
+        assert np.linalg.norm(mesh.nodes - corner, axis=1).min() < 1e-12
+    assert mesh.quality()["min_scaled_jacobian"] > 0.999
     x = np.linspace(0, 30, 300)
     mesh = ql.mesh_strip(np.column_stack([x, np.sin(x / 3) + 1]), np.column_stack([x, np.sin(x / 3)]), size=1.0)
     assert mesh.quality()["min_scaled_jacobian"] > 0.8
@@ -280,7 +282,7 @@ def test_a_curve_drawn_as_a_polygon_is_refused_and_drawn_as_a_spline_it_meshes()
     import build123d as bd
     from user_shapes import polyline_sine
 
-    with pytest.raises(ql.NotNarrowError, match="draw it as a spline instead"):
+    with pytest.raises(ql.NotNarrowError, match="draw it as a spline"):
         ql.mesh_face(polyline_sine(), size=1.0)
     x = np.linspace(0, 30, 61)
     top, bottom = bd.Spline(*[(a, np.sin(a / 4) + 1) for a in x]), bd.Spline(*[(a, np.sin(a / 4)) for a in x[::-1]])

@@ -3,7 +3,7 @@
 import pydoc
 
 import pytest
-from helpers import straight_strip
+from helpers import coverage_problems, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad.core.options import STACK_OPTIONS, MeshOptions
@@ -56,5 +56,5 @@ def test_a_cadquery_sketch_is_meshed_by_its_faces_whatever_it_selects():
     plain = ql.mesh_face(cq.Sketch().rect(30, 2), size=1.0)
     selected = ql.mesh_face(cq.Sketch().rect(30, 2).vertices(), size=1.0)
     assert (plain.nodes == selected.nodes).all()
-    with pytest.raises(ql.NotNarrowError):  # a U channel with sharp corners: refused, not a crash
-        ql.mesh_face(cq.Sketch().rect(30, 4).push([(0, 1)]).rect(28, 2.1, mode="s"), size=1.0)
+    channel = cq.Sketch().rect(30, 4).push([(0, 1)]).rect(28, 2.1, mode="s")  # a U channel with sharp bends
+    assert coverage_problems(ql.mesh_face(channel, size=1.0), channel) == []

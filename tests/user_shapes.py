@@ -1,8 +1,8 @@
 """Faces drawn the everyday build123d way, as users draw them (not our own filleted models).
 
-Each function returns a build123d Face or Sketch. ``BRANCHING``, ``SHARP`` and ``MESHES``
-say what quadlayer_cad does with each today: refuse it as branching, refuse it for a sharp
-bend inside a long side, or mesh it.
+Each function returns a build123d Face or Sketch. ``BRANCHING``, ``SHARP``, ``BENDS`` and
+``MESHES`` say what quadlayer_cad does with each today: refuse it as branching, refuse it for a
+sharp corner inside a long side that is not a bend's, mesh it with sharp bends, or mesh it.
 """
 
 from __future__ import annotations
@@ -137,8 +137,43 @@ def small_fillets():
 
 
 BRANCHING = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam}
-SHARP = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp,
-         "disc_with_arms": disc_with_arms, "polyline_sine": polyline_sine}
+SHARP = {"disc_with_arms": disc_with_arms, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
           "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end}
+
+
+def bent_polygon(turn: float, thickness: float = 2.0, legs: float = 20.0):
+    """A strip of one sharp bend turning by ``turn`` degrees, drawn as a polygon with straight ends: the
+    polyline (0, 0), (legs, 0), and on at ``turn``, offset by half the thickness to each side, the corners
+    where the offset lines meet."""
+    a = np.radians(turn)
+    d2 = np.array([np.cos(a), np.sin(a)])
+    n1, n2 = np.array([0.0, 1.0]), np.array([-np.sin(a), np.cos(a)])
+    corner = np.array([legs, 0.0])
+    h = thickness / 2
+    mitre = (n1 + n2) / (1 + n1 @ n2)  # from the polyline's corner to where the offset lines meet, per unit offset
+    end = corner + legs * d2
+    left = [h * n1, corner + h * mitre, end + h * n2]
+    right = [end - h * n2, corner - h * mitre, -h * n1]
+    return bd.Face(bd.Wire.make_polygon([tuple(p) for p in left + right]))
+
+
+def z_arc():
+    """The Z profile with build123d's default offset: outer corners round (Kind.ARC), inner ones sharp."""
+    wire = bd.Wire(bd.Polyline((0, 0), (20, 0), (20, 18), (40, 18)).edges())
+    return bd.Face(wire.offset_2d(0.75, kind=bd.Kind.ARC, side=bd.Side.BOTH, closed=False))
+
+
+def stepped_bracket():
+    """An L bracket whose legs differ in thickness (2 and 4), sharp corners."""
+    return bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 20), (26, 20), (26, 2), (0, 2)]))
+
+
+def u_channel():
+    """A U channel with sharp corners: sheet 1, base 30, flanges 10."""
+    return bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 10), (29, 10), (29, 1), (1, 1), (1, 10), (0, 10)]))
+
+
+BENDS = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp, "z_arc": z_arc,
+         "stepped_bracket": stepped_bracket, "u_channel": u_channel}

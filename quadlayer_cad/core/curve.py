@@ -10,7 +10,7 @@ and evaluates vectorised::
     native_parameter(s)          parameter in the source geometry (the tie-back)
 
 Concrete curves here: :class:`PolylineCurve`, :class:`CurveChain` (curves end
-to end) and :class:`ReversedCurve`. Exact B-splines (what CAD edges become)
+to end), :class:`ReversedCurve` and :class:`TrimmedCurve` (a piece of a curve). Exact B-splines (what CAD edges become)
 live in :mod:`quadlayer_cad.core.bspline`.
 """
 
@@ -27,7 +27,7 @@ from .planar import norms, turn_degrees
 from .spline_path import SplinePath
 from .tolerance import MODEL_TOLERANCE
 
-__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "as_curve", "merged_parameters", "project_on_polyline"]
+__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "TrimmedCurve", "as_curve", "merged_parameters", "project_on_polyline"]
 
 _LOCATE_NEWTON_STEPS = 4
 SHARP_DEGREES = 30.0  #: a polyline vertex turning by this much is a kink, whatever its neighbours do
@@ -342,6 +342,52 @@ class ReversedCurve(Curve):
 
     def reversed(self) -> Curve:
         return self.curve
+
+
+class TrimmedCurve(Curve):
+    """The piece of ``curve`` between its parameters ``start`` < ``end``, run from ``start``: point(s) =
+    curve.point(start + s (end - start)). Its native parameters are the curve's own, so nodes on a piece
+    of a CAD edge are tied back to that edge."""
+
+    def __init__(self, curve: Curve, start: float, end: float):
+        if not 0.0 <= start < end <= 1.0:
+            raise GeometryError(f"a trimmed curve needs 0 <= start < end <= 1; got start={start!r}, end={end!r}")
+        self.curve, self.start, self.end = curve, float(start), float(end)
+        self.length = curve.length * (self.end - self.start)
+
+    def _outer(self, s) -> np.ndarray:
+        return self.start + _as_parameters(s) * (self.end - self.start)
+
+    def point(self, s):
+        return self.curve.point(self._outer(s))
+
+    def tangent(self, s):
+        return self.curve.tangent(self._outer(s)) * (self.end - self.start)
+
+    def curvature(self, s):
+        return self.curve.curvature(self._outer(s))
+
+    def sample_parameters(self):
+        inner = self.curve.sample_parameters()
+        inner = inner[(inner > self.start) & (inner < self.end)]
+        return merged_parameters((inner - self.start) / (self.end - self.start), np.array([0.0, 1.0]))
+
+    def native_parameter(self, s):
+        return self.curve.native_parameter(self._outer(s))
+
+    def native_point(self, t):
+        return self.curve.native_point(t)
+
+    def native_form(self) -> tuple | None:
+        return self.curve.native_form()
+
+    def kinks(self, degrees: float):
+        s, turn = self.curve.kinks(degrees)
+        inside = (s > self.start) & (s < self.end)
+        return ((s[inside] - self.start) / (self.end - self.start), turn[inside]) if inside.any() else _NO_KINKS
+
+    def locate(self, points, refine: bool = True):
+        return ((self.curve.locate(points, refine) - self.start) / (self.end - self.start)).clip(0.0, 1.0)
 
 
 class CurveChain(Curve):

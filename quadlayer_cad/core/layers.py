@@ -34,7 +34,7 @@ import numpy as np
 
 from ..errors import OptionError
 
-__all__ = ["Toward", "check_layers", "check_width_threshold", "check_bias", "layer_counts", "layer_fractions",
+__all__ = ["Toward", "check_layers", "check_width_threshold", "check_bias", "layer_counts", "stepped_counts", "layer_fractions",
            "LayeredColumns", "build_layers"]
 
 
@@ -106,10 +106,15 @@ def layer_counts(widths: np.ndarray, threshold: float | None, minimum: int, maxi
     if threshold is None:
         return np.full(n, minimum, dtype=np.int64)
     counts = np.clip(np.ceil(widths / threshold - 1e-9), minimum, maximum).astype(np.int64)
-    index = np.arange(n)
+    return np.clip(stepped_counts(counts), minimum, maximum)
+
+
+def stepped_counts(counts: np.ndarray) -> np.ndarray:
+    """The least counts (n,) >= ``counts`` (n,) whose neighbours differ by at most one."""
+    index = np.arange(len(counts))
     forward = np.maximum.accumulate(counts + index) - index  # max over j' <= j of counts[j'] - (j - j')
     backward = np.maximum.accumulate((counts - index)[::-1])[::-1] + index  # ... over j' >= j
-    return np.clip(np.maximum(counts, np.maximum(forward, backward)), minimum, maximum)
+    return np.maximum(counts, np.maximum(forward, backward))
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,8 @@ from a face so that every node is tied back to its CAD edge. It runs, in turn:
 
 1. :func:`~quadlayer_cad.core.sides.check_ends`, :meth:`StripSides.boundary` (the face for the checks);
 2. :func:`~quadlayer_cad.core.chordal.triangulate_boundary`: bubbles on Γ1, Γ2, triangulated;
-3. :func:`~quadlayer_cad.core.axis_graph.check_not_branching`, :func:`~quadlayer_cad.core.sides.check_no_kinks`;
+3. :func:`~quadlayer_cad.core.axis_graph.check_not_branching`, :func:`~quadlayer_cad.core.bends.find_bends` (a strip with
+   sharp bends goes to :func:`~quadlayer_cad.core.bent.mesh_bent`, which meshes its arms with these stages);
 4. :func:`~quadlayer_cad.core.chordal.axis_of`: the chordal axis;
 5. :func:`axis_stations`: bubbles on the axis with d(x);
 6. :func:`single_layer`: the columns normal to the axis, smoothed;
@@ -25,6 +26,7 @@ import numpy as np
 
 from ..errors import InvertedElementError, OptionError, QuadLayerError, TooManyElementsError
 from .axis_graph import check_not_branching
+from .bends import find_bends
 from .boundary import CORNER_DEGREES
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
 from .chordal import ChordalAxis, axis_of, triangulate_boundary
@@ -36,7 +38,7 @@ from .options import MeshOptions, with_options
 from .planar import norms, turn_degrees
 from .quads import column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
-from .sides import StripSides, check_ends, check_no_kinks
+from .sides import StripSides, check_ends
 from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
@@ -73,7 +75,13 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     boundary = sides.boundary()
     triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
-    check_no_kinks(sides, boundary)
+    bends = find_bends(sides)
+    if bends:
+        from .bent import mesh_bent  # it meshes each arm with the stages here
+
+        mesh = mesh_bent(sides, bends, field, options)
+        check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
+        return mesh
     chordal = axis_of(triangulation)
     stations = axis_stations(sides, chordal, field, options)
     try:
@@ -209,12 +217,13 @@ def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> Non
         )
 
 
-def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, chordal: ChordalAxis, stations: np.ndarray,
+def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, chordal: ChordalAxis | None, stations: np.ndarray,
                  options: MeshOptions = MeshOptions()) -> QuadMesh:
     """The QuadMesh of the single-layer columns split into counts[j] layers (n,) (paper §7), graded by
     ``options.bias`` towards ``options.toward``, the inner nodes smoothed (unless biased), and every
     boundary node tagged with its edge and parameter (:func:`edge_tags`, :func:`place_end_nodes`).
-    ``stations`` (n, 2): the axis bubble centres, kept in the mesh for pictures."""
+    ``stations`` (n, 2): the axis bubble centres, and ``chordal`` the axis (None: none was made, as for
+    a short arm between two bends), kept in the mesh for pictures."""
     u1, u2, row1, row2, ratio = single.u1, single.u2, single.row1, single.row2, options.bias
     g1, g2 = sides.gamma1, sides.gamma2
     u_mid = 0.5 * (u2[:-1] + u2[1:])
@@ -256,9 +265,9 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
         edge_names=sides.edge_names,
         face_names=(sides.face_name,),
         node_sets=node_sets,
-        axis=chordal.curve.polyline(),
+        axis=None if chordal is None else chordal.curve.polyline(),
         stations=stations,
-        boundary_bubbles=np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
+        boundary_bubbles=None if chordal is None else np.concatenate([chordal.boundary1.points, chordal.boundary2.points]),
         layers=int(counts.max()),
         transition_elements=built.templates,
         node_column=built.column,

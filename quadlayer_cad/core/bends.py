@@ -1,0 +1,202 @@
+"""Sharp bends inside a strip's long sides, and the strip cut into straight-through arms at them.
+
+A *bend* is a re-entrant corner R of one long side (the inner side, where the material turns by
+more than 180°). The lines through R normal to the side before and after it meet the other
+(outer) side at the feet F_a and F_b. Between them the outer side has one convex corner O (a
+sharp bend, as a polygon or an ``Kind.INTERSECTION`` offset draws it) or none (a round outer
+corner, as ``Kind.ARC`` draws it; its point M on the bisector through R stands for O)::
+
+         arm before                  bends by φ: the corner block R, F_a, O, F_b
+    ─────────────────── F_a ─── O    (its angles: φ at R, 180° − φ at O, 90° at the feet)
+                        |  block|
+    ─────────────────── R ───── F_b
+                        |       |
+                        |  arm  |    below MITRE_DEGREES the arms meet on one cut R–O instead
+                                     (the bisector: every angle there is 90° ± φ/2)
+
+The arms between the cuts are strips of their own (:class:`Arm`); the corner blocks are
+meshed by :mod:`quadlayer_cad.core.bent`. A corner of a long side that is not the inner
+corner of a bend nor the outer corner of one is refused with advice.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import NotNarrowError
+from .boundary import CORNER_DEGREES, KINK_DEGREES
+from .curve import Curve, CurveChain, TrimmedCurve
+from .intersect import intersect_lines
+from .planar import norms, turn_degrees, units
+from .quads import gamma1_is_left
+from .sides import StripSides
+
+__all__ = ["Bend", "MITRE_DEGREES", "side_corners", "find_bends", "arm_sides", "side_piece"]
+
+MITRE_DEGREES = 60.0
+"""A bend turning by less than this gets one cut along its bisector; one turning by more, a corner block."""
+PARALLEL_DEGREES = 15.0
+"""At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
+_STEP = 1e-7  #: how far before and after a corner its tangents are taken (a fraction of the side)
+
+
+@dataclass(frozen=True)
+class Bend:
+    """A sharp bend: its inner side (1 for Γ1, 2 for Γ2) and the parameter ``reflex`` of R there, the
+    turn in degrees (> 0), the cut ending the arm before and the cut starting the arm after, each as
+    parameters (u1, u2) on Γ1 and Γ2 (the same cut for a mitre), and the parameter ``outer`` on the
+    outer side of the block's outer corner O or M (None for a mitre)."""
+
+    inner: int
+    reflex: float
+    turn: float
+    before: tuple[float, float]
+    after: tuple[float, float]
+    outer: float | None
+
+    @property
+    def mitred(self) -> bool:
+        return self.outer is None
+
+
+def side_corners(gamma: Curve) -> tuple[np.ndarray, np.ndarray]:
+    """Parameters (k,) of the corners inside a long side, ascending, and its signed turn there (k,) in
+    degrees (> 0 to the left going along it): vertices between its edges that turn by
+    :data:`~quadlayer_cad.core.boundary.CORNER_DEGREES` or more, and sharp vertices inside its
+    polyline edges (as :class:`~quadlayer_cad.core.boundary.FaceBoundary` finds them)."""
+    members = gamma.curves if isinstance(gamma, CurveChain) else [gamma]
+    bounds = gamma.bounds if isinstance(gamma, CurveChain) else np.array([0.0, 1.0])
+    tangents = np.array([c.ends()[1] for c in members])  # (m, 2, 2)
+    turn = turn_degrees(tangents[:-1, 1], tangents[1:, 0])
+    at = np.abs(turn) >= CORNER_DEGREES
+    s, turns = [bounds[1:-1][at]], [turn[at]]
+    for k, member in enumerate(members):
+        inside, kink_turn = member.kinks(KINK_DEGREES)
+        s.append(bounds[k] + inside * (bounds[k + 1] - bounds[k]))
+        turns.append(kink_turn)
+    s, turns = np.concatenate(s), np.concatenate(turns)
+    order = np.argsort(s)
+    return s[order], turns[order]
+
+
+def _refuse(sides: StripSides, side: int, s: float, turn: float, why: str):
+    gamma = sides.gamma1 if side == 1 else sides.gamma2
+    x, y = gamma.point(np.array([s]))[0]
+    raise NotNarrowError(
+        f"a long side has a sharp corner: it turns by {abs(turn):.3g}° at once at ({x:.6g}, {y:.6g}), {why}. "
+        "Sharp bends are meshed where the inner corner is sharp and the outer one sharp or round about it (a polygon, "
+        "or build123d's offset_2d of a polyline); round this corner on both sides (an inner radius r > 0 and an outer "
+        "radius r + thickness, e.g. with fillet() on the bend's vertices, or quadlayer_cad.cad.profiles.bent_strip), or, "
+        "if the side is a smooth curve drawn as a polygon, draw it as a spline"
+    )
+
+
+def _hit(curve: Curve, origin: np.ndarray, direction: np.ndarray, reach: float) -> float | None:
+    """Parameter where the ray origin + λ direction (λ > 0) first meets ``curve``, or None."""
+    guess = curve.locate((origin + reach * direction)[None])
+    u, ok = intersect_lines(curve, origin[None], direction[None], guess)
+    if not ok[0] or (curve.point(u)[0] - origin) @ direction <= 0:
+        return None
+    return float(u[0])
+
+
+def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: bool, outer_corners) -> Bend:
+    """The bend at the re-entrant corner at parameter s of side ``inner``; ``outer_corners``: the
+    (parameters, turns) of the convex corners of the other side."""
+    g_in, g_out = (sides.gamma1, sides.gamma2) if inner == 1 else (sides.gamma2, sides.gamma1)
+    reflex = g_in.point(np.array([s]))[0]
+    e = units(g_in.tangent(np.array([max(s - _STEP, 0.0), min(s + _STEP, 1.0)])))  # (2, 2): before, after
+    normal = np.column_stack([e[:, 1], -e[:, 0]]) if inner_is_left else np.column_stack([-e[:, 1], e[:, 0]])
+    reach = float(norms(g_out.point(g_out.locate(reflex[None])) - reflex)[0])
+    feet = [_hit(g_out, reflex, n, reach) for n in normal]
+    where = "where no bend is: the side across is not parallel to it there"
+    if feet[0] is None or feet[1] is None or feet[0] >= feet[1]:
+        _refuse(sides, inner, s, turn, where)
+    along = units(g_out.tangent(np.array(feet)))
+    if (np.abs(turn_degrees(along, e)) > PARALLEL_DEGREES).any():
+        _refuse(sides, inner, s, turn, where)
+    u_out, turn_out = outer_corners
+    width = norms(g_out.point(np.array(feet)) - reflex)
+    slack = 1e-6
+    inside = (u_out > feet[0] - slack) & (u_out < feet[1] + slack)
+    if inside.sum() > 1:
+        _refuse(sides, inner, s, turn, f"with {int(inside.sum())} corners across it (expected one, or a round outer corner)")
+    if inside.any():
+        corner = float(u_out[inside][0])
+    else:
+        bisector = units(normal.sum(axis=0))
+        corner = _hit(g_out, reflex, bisector, float(width.mean()))
+        if corner is None or not feet[0] < corner < feet[1]:
+            _refuse(sides, inner, s, turn, where)
+    if abs(turn) < MITRE_DEGREES:
+        cut = (s, corner) if inner == 1 else (corner, s)
+        return Bend(inner, s, abs(turn), cut, cut, None)
+    before = (s, feet[0]) if inner == 1 else (feet[0], s)
+    after = (s, feet[1]) if inner == 1 else (feet[1], s)
+    return Bend(inner, s, abs(turn), before, after, corner)
+
+
+def find_bends(sides: StripSides) -> list[Bend]:
+    """The sharp bends of the strip, in order from Π1 to Π2 ([] for a strip whose long sides do not
+    turn at once anywhere), or NotNarrowError naming a corner that is not a bend's, or bends too
+    close together for an arm between them."""
+    corners = {1: side_corners(sides.gamma1), 2: side_corners(sides.gamma2)}
+    if not len(corners[1][0]) and not len(corners[2][0]):
+        return []
+    left = gamma1_is_left(sides.gamma1, sides.gamma2)
+    reflex_sign = {1: 1.0 if left else -1.0, 2: -1.0 if left else 1.0}  # the sign a re-entrant corner turns by
+    convex = {k: (s[np.sign(t) != reflex_sign[k]], t[np.sign(t) != reflex_sign[k]]) for k, (s, t) in corners.items()}
+    bends = []
+    for k in (1, 2):
+        s, t = corners[k]
+        for s_k, t_k in zip(s[np.sign(t) == reflex_sign[k]], t[np.sign(t) == reflex_sign[k]]):
+            bends.append(_bend(sides, k, float(s_k), float(t_k), reflex_sign[k] > 0, convex[3 - k]))
+    bends.sort(key=lambda b: b.before[0])
+    for k in (1, 2):  # every convex corner must be the outer corner of a bend
+        taken = np.array([b.outer if b.outer is not None else b.before[k - 1] for b in bends if b.inner != k])
+        for s_k, t_k in zip(*convex[k]):
+            if not len(taken) or np.abs(taken - s_k).min() > 1e-6:
+                _refuse(sides, k, float(s_k), float(t_k), "where the other side has no sharp re-entrant corner facing it")
+    starts = np.array([(0.0, 0.0)] + [b.after for b in bends])  # (b + 1, 2): where each arm starts, on Γ1 and Γ2
+    ends = np.array([b.before for b in bends] + [(1.0, 1.0)])
+    short = (ends <= starts).any(axis=1)
+    if short.any():
+        b = bends[min(int(np.argmax(short)), len(bends) - 1)]
+        _refuse(sides, b.inner, b.reflex, b.turn, "too close to the next bend or end for the strip between them")
+    return bends
+
+
+def side_piece(gamma: Curve, edges: tuple[int, ...], start: float, end: float) -> tuple[Curve, tuple[int, ...]]:
+    """The piece of a long side between its parameters start < end, and the edges it lies on."""
+    if isinstance(gamma, CurveChain):
+        members, kept = [], []
+        for k, member in enumerate(gamma.curves):
+            lo, hi = gamma.bounds[k], gamma.bounds[k + 1]
+            a, b = (max(start, lo) - lo) / (hi - lo), (min(end, hi) - lo) / (hi - lo)
+            if b - a <= 1e-12:
+                continue
+            members.append(member if (a <= 0.0 and b >= 1.0) else TrimmedCurve(member, max(a, 0.0), min(b, 1.0)))
+            kept.append(edges[k])
+        return (CurveChain(members) if len(members) > 1 else members[0]), tuple(kept)
+    return (gamma if (start <= 0.0 and end >= 1.0) else TrimmedCurve(gamma, start, end)), edges
+
+
+def arm_sides(sides: StripSides, start: tuple[float, float], end: tuple[float, float], cut_edges: tuple[int | None, int | None],
+              edge_names: tuple[str, ...]) -> StripSides:
+    """The arm of the strip between the cuts ``start`` and ``end`` ((u1, u2) each; (0, 0) is Π1 and
+    (1, 1) is Π2): a strip of its own whose ends are Π1, Π2 or the straight cuts, whose edge
+    indices ``cut_edges`` (None for Π1 or Π2) name in ``edge_names``."""
+    g1, e1 = side_piece(sides.gamma1, sides.gamma1_edges, start[0], end[0])
+    g2, e2 = side_piece(sides.gamma2, sides.gamma2_edges, start[1], end[1])
+    first, last = cut_edges
+    return StripSides(
+        gamma1=g1, gamma2=g2, gamma1_edges=e1, gamma2_edges=e2,
+        pi1_edges=sides.pi1_edges if first is None else (first,),
+        pi2_edges=sides.pi2_edges if last is None else (last,),
+        edge_names=edge_names, face_name=sides.face_name,
+        pi1=sides.pi1 if first is None else None,
+        pi2=sides.pi2 if last is None else None,
+    )
+

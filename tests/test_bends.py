@@ -1,0 +1,111 @@
+"""Sharp bends inside a long side: arms and corner blocks (quadlayer_cad.core.bends, core.bent)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from helpers import coverage_problems
+from user_shapes import BENDS, bent_polygon, l_bracket, stepped_bracket, z_arc
+
+import quadlayer_cad as ql
+from quadlayer_cad.core.bends import MITRE_DEGREES, find_bends, side_corners
+from quadlayer_cad.core.quality import scaled_jacobian
+from quadlayer_cad.core.sides import StripSides
+
+
+def _bend_quality(turn: float, layers: int) -> float:
+    """Min scaled Jacobian of the mesh of a polygon strip bent once by ``turn`` degrees (straight ends)."""
+    return ql.mesh_face(bent_polygon(turn), size=2.0, layers=layers).quality()["min_scaled_jacobian"]
+
+
+@pytest.mark.parametrize("name", sorted(BENDS))
+@pytest.mark.parametrize("layers", [1, 2, 4])
+def test_profiles_with_sharp_bends_mesh_covering_the_face_and_keeping_every_vertex(name, layers):
+    face = BENDS[name]()
+    mesh = ql.mesh_face(face, size=1.0, layers=layers)
+    assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+    assert mesh.layers == layers
+
+
+@pytest.mark.parametrize("turn", [10, 30, 45, 59, 61, 75, 90, 105, 120])
+def test_a_sharp_bend_gets_the_quality_of_its_template_at_one_layer_and_at_four(turn):
+    one, four = _bend_quality(turn, 1), _bend_quality(turn, 4)
+    half = np.radians(turn) / 2
+    theory = np.cos(half) if turn < MITRE_DEGREES else min(np.sin(np.radians(turn)), np.sin(np.radians(180 - turn)))
+    assert one >= theory - 1e-3  # a mitre: 90° ± φ/2; a block: φ at R and 180° - φ at O
+    assert one >= (0.95 if turn == 90 else 0.85)
+    assert four >= one - 1e-9
+
+
+def test_the_bends_of_an_l_bracket_are_its_inner_corner_with_feet_across():
+    from quadlayer_cad.cad.face import face_sides
+
+    sides = face_sides(l_bracket())
+    (bend,) = find_bends(sides)
+    assert bend.turn == pytest.approx(90.0) and not bend.mitred
+    inner = sides.gamma1 if bend.inner == 1 else sides.gamma2
+    outer = sides.gamma2 if bend.inner == 1 else sides.gamma1
+    np.testing.assert_allclose(inner.point(np.array([bend.reflex]))[0], (28, 2), atol=1e-12)
+    feet = outer.point(np.array([bend.before[2 - bend.inner], bend.after[2 - bend.inner]]))
+    np.testing.assert_allclose(np.sort(feet, axis=0), [[28, 0], [30, 2]], atol=1e-9)
+    np.testing.assert_allclose(outer.point(np.array([bend.outer]))[0], (30, 0), atol=1e-12)
+
+
+def test_a_straight_strip_has_no_bends_and_its_mesh_is_the_strip_pipelines():
+    sides = StripSides.from_curves(np.array([[0, 1.0], [30, 1.0]]), np.array([[0, 0.0], [30, 0.0]]))
+    assert find_bends(sides) == [] and len(side_corners(sides.gamma1)[0]) == 0
+
+
+def test_every_vertex_is_in_the_node_sets_of_both_its_edges_and_every_node_of_a_set_on_its_edge():
+    import build123d as bd
+
+    face = l_bracket()
+    mesh = ql.mesh_face(face, size=1.0, layers=2)
+    for k, topods in enumerate(ql.face_edges(face)):
+        edge = bd.Edge(topods)
+        for vertex in edge.vertices():
+            gap = np.linalg.norm(mesh.nodes - (vertex.X, vertex.Y), axis=1)
+            assert gap.min() < 1e-12 and int(gap.argmin()) in mesh.node_sets[f"EDGE_{k}"]
+        off = [edge.distance_to(bd.Vector(x, y)) for x, y in mesh.nodes[mesh.node_sets[f"EDGE_{k}"]]]
+        assert max(off) < 1e-9
+
+
+def test_no_node_of_a_cut_between_arm_and_corner_block_is_tied_to_an_edge():
+    mesh = ql.mesh_face(l_bracket(), size=1.0, layers=4)
+    inner = np.isnan(mesh.node_parameter)
+    assert (mesh.node_edge[inner] == -1).all() and (mesh.node_edge[~inner] >= 0).all()
+    tagged = np.concatenate([ids for name, ids in mesh.node_sets.items() if name.startswith("EDGE_")])
+    assert set(np.unique(tagged)) == set(np.flatnonzero(~inner))
+
+
+def test_legs_of_different_thickness_get_their_own_layer_counts_and_a_block_between():
+    mesh = ql.mesh_face(stepped_bracket(), size=1.0, width_threshold=1.0, max_layers=4)  # legs 2 and 4 thick: 2 and 4 layers
+    assert coverage_problems(mesh, stepped_bracket(), corner_degrees=0.5) == []
+    assert mesh.layers == 4 and mesh.quality()["min_scaled_jacobian"] > 0.999
+    centre = mesh.nodes[mesh.quads].mean(axis=1)
+    in_block = (centre[:, 0] > 26) & (centre[:, 1] < 2)  # the square R (26, 2), F_a (26, 0), O (30, 0), F_b (30, 2)
+    assert in_block.sum() == 2 * 4  # the corner block: 2 (across the thin leg) x 4 (across the thick one)
+
+
+def test_a_round_outer_corner_gets_a_block_whose_corner_is_on_the_arc():
+    mesh = ql.mesh_face(z_arc(), size=1.0)
+    assert coverage_problems(mesh, z_arc(), corner_degrees=0.5) == []
+    assert mesh.quality()["min_scaled_jacobian"] > 0.94  # measured 0.943: the block's corner on the arc bisector
+
+
+def test_bent_meshes_are_biased_and_graded_across_their_bends():
+    face = l_bracket()
+    biased = ql.mesh_face(face, size=1.0, layers=4, bias=1.5, toward="gamma1")
+    assert coverage_problems(biased, face, corner_degrees=0.5) == []
+    assert biased.quality()["min_scaled_jacobian"] > 0.9
+    graded = ql.mesh_face(face, size=lambda p: 0.5 + 0.05 * p[:, 0], grading=1.2)
+    assert coverage_problems(graded, face, corner_degrees=0.5) == []
+    lengths = graded.element_lengths()
+    assert lengths.max() > 1.5 * lengths.min()
+
+
+def test_a_corner_block_is_one_quad_at_one_layer_whose_opposite_corners_are_the_bend_corners():
+    mesh = ql.mesh_face(l_bracket(), size=1.0)
+    sj = scaled_jacobian(mesh.nodes, mesh.quads)
+    corner = [q for q in mesh.quads if {tuple(p) for p in mesh.nodes[q].round(9)} == {(28, 2), (28, 0), (30, 0), (30, 2)}]
+    assert len(corner) == 1 and sj.min() > 0.999
