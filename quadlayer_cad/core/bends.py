@@ -33,10 +33,13 @@ from .planar import norms, turn_degrees, units
 from .quads import gamma1_is_left
 from .sides import StripSides
 
-__all__ = ["Bend", "MITRE_DEGREES", "side_corners", "find_bends", "arm_sides", "side_piece"]
+__all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "find_bends", "arm_sides", "side_piece"]
 
 MITRE_DEGREES = 60.0
 """A bend turning by less than this gets one cut along its bisector; one turning by more, a corner block."""
+ROUND_MITRE_DEGREES = 70.0
+"""The same where the outer corner is round: its block's corner M lies inside the sharp corner's, and
+below this a mitre is the better (measured: at 61° the block gives 0.73, the mitre 0.86)."""
 PARALLEL_DEGREES = 15.0
 """At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
 _STEP = 1e-7  #: how far before and after a corner its tangents are taken (a fraction of the side)
@@ -47,7 +50,8 @@ class Bend:
     """A sharp bend: its inner side (1 for Γ1, 2 for Γ2) and the parameter ``reflex`` of R there, the
     turn in degrees (> 0), the cut ending the arm before and the cut starting the arm after, each as
     parameters (u1, u2) on Γ1 and Γ2 (the same cut for a mitre), and the parameter ``outer`` on the
-    outer side of the block's outer corner O or M (None for a mitre)."""
+    outer side of the block's outer corner O or M (None for a mitre), and whether the outer side has a
+    corner there (O) or is smooth (M, on the bisector through R)."""
 
     inner: int
     reflex: float
@@ -55,6 +59,7 @@ class Bend:
     before: tuple[float, float]
     after: tuple[float, float]
     outer: float | None
+    outer_sharp: bool = True
 
     @property
     def mitred(self) -> bool:
@@ -130,12 +135,13 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
         corner = _hit(g_out, reflex, bisector, float(width.mean()))
         if corner is None or not feet[0] < corner < feet[1]:
             _refuse(sides, inner, s, turn, where)
-    if abs(turn) < MITRE_DEGREES:
+    sharp = bool(inside.any())
+    if abs(turn) < (MITRE_DEGREES if sharp else ROUND_MITRE_DEGREES):
         cut = (s, corner) if inner == 1 else (corner, s)
-        return Bend(inner, s, abs(turn), cut, cut, None)
+        return Bend(inner, s, abs(turn), cut, cut, None, sharp)
     before = (s, feet[0]) if inner == 1 else (feet[0], s)
     after = (s, feet[1]) if inner == 1 else (feet[1], s)
-    return Bend(inner, s, abs(turn), before, after, corner)
+    return Bend(inner, s, abs(turn), before, after, corner, sharp)
 
 
 def find_bends(sides: StripSides) -> list[Bend]:

@@ -11,6 +11,7 @@ is the one quad whose opposite corners are R and O.
 
 from __future__ import annotations
 
+from copy import copy
 from dataclasses import replace
 
 import numpy as np
@@ -23,6 +24,7 @@ from .layers import stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
 from .planar import cross, norms
+from .quality import scaled_jacobian
 from .sides import StripSides
 from .sizing import SizeField, Stations
 from .smoothing import smooth_interior
@@ -104,52 +106,125 @@ class _Assembly:
     def add_to_set(self, name: str, ids: np.ndarray) -> None:
         self.sets.setdefault(name, []).append(np.asarray(ids, np.int64))
 
+    def copy(self) -> "_Assembly":
+        """A copy to try a template on (the arrays are replaced, never changed in place, as nodes are added)."""
+        twin = copy(self)
+        twin.sets = {name: list(parts) for name, parts in self.sets.items()}
+        return twin
+
+
+def _outer_nodes(assembly: _Assembly, sides: StripSides, outer: int, u: np.ndarray) -> np.ndarray:
+    """New nodes at parameters u (n,) of the outer side (1 for Γ1, 2 for Γ2), tied back and put in the
+    node sets of their edges and side; returns their indices (n,)."""
+    gamma: Curve = sides.gamma1 if outer == 1 else sides.gamma2
+    edges = sides.gamma1_edges if outer == 1 else sides.gamma2_edges
+    edge, parameter, masks = edge_tags(gamma, edges, u)
+    ids = assembly.add_nodes(gamma.point(u), edge, parameter)
+    for e, mask in zip(edges, masks):
+        if mask.any():
+            assembly.add_to_set(sides.edge_names[e], ids[mask])
+    assembly.add_to_set("GAMMA1" if outer == 1 else "GAMMA2", ids)
+    return ids
+
+
+def _spoke(assembly: _Assembly, start: int, end: int, segments: int) -> np.ndarray:
+    """Indices (segments + 1,) of the nodes evenly spaced on the straight line from node start to node
+    end, the inner ones new interior nodes."""
+    t = np.linspace(0.0, 1.0, segments + 1)[1:-1, None]
+    points = (1 - t) * assembly.nodes[start] + t * assembly.nodes[end]
+    inner = assembly.add_nodes(points, np.full(len(t), -1), np.full(len(t), np.nan))
+    return np.concatenate([[start], inner, [end]])
+
+
+def _patch(assembly: _Assembly, bottom: np.ndarray, right: np.ndarray, top: np.ndarray, left: np.ndarray) -> np.ndarray:
+    """Quads (counter-clockwise) of the structured grid of a four-sided patch whose sides are the node
+    indices bottom (n,) from c00 to c10, right (m,) from c10 to c11, top (n,) from c01 to c11, left (m,)
+    from c00 to c01 (:func:`coons_grid`); its inner nodes are added."""
+    nodes = assembly.nodes
+    grid = coons_grid(nodes[bottom], nodes[right], nodes[top], nodes[left])
+    n, m = grid.shape[:2]
+    ids = np.empty((n, m), np.int64)
+    ids[:, 0], ids[0], ids[-1], ids[:, -1] = bottom, left, right, top
+    if n > 2 and m > 2:
+        count = (n - 2) * (m - 2)
+        ids[1:-1, 1:-1] = assembly.add_nodes(grid[1:-1, 1:-1].reshape(-1, 2), np.full(count, -1), np.full(count, np.nan)).reshape(n - 2, m - 2)
+    quads = grid_quads(ids)
+    corners = assembly.nodes[[bottom[0], bottom[-1], top[-1], top[0]]]
+    return quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads
+
+
+def _even_fractions(points: np.ndarray) -> np.ndarray:
+    along = np.concatenate([[0.0], norms(points[1:] - points[:-1]).cumsum()])
+    return along / along[-1]
+
+
+def _grid_block(assembly: _Assembly, sides: StripSides, bend: Bend, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The block R, F_a, X, F_b as one grid: cut A's fractions (a: node indices from R to F_a) repeated
+    from F_b to X along the outer side, and cut B's (b: from R to F_b) from F_a to X. Its quads."""
+    outer = 3 - bend.inner
+    u_a, u_b, u_x = bend.before[outer - 1], bend.after[outer - 1], bend.outer
+    u_right = u_a + _even_fractions(assembly.nodes[b]) * (u_x - u_a)  # F_a -> X, as many nodes as cut B
+    u_top = u_b + _even_fractions(assembly.nodes[a]) * (u_x - u_b)  # F_b -> X, as many as cut A
+    new = _outer_nodes(assembly, sides, outer, np.concatenate([u_right[1:], u_top[1:-1]]))  # X once; F_a, F_b are the cuts'
+    right = np.concatenate([[a[-1]], new[: len(b) - 1]])
+    top = np.concatenate([[b[-1]], new[len(b) - 1 :], [right[-1]]])
+    return _patch(assembly, a, right, top, b)
+
+
+def _three_sided_block(assembly: _Assembly, sides: StripSides, bend: Bend, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The block R, F_a, F_b (its outer side smooth from F_a to F_b) as three patches round a node C
+    inside, joined to a point of each side: p_a + p_b segments on the outer side, p_a of cut A and
+    p_b of cut B at R. Its quads."""
+    k_a, k_b = len(a) - 1, len(b) - 1
+    p_a = (k_a + 1) // 2
+    p_b = p_a - (k_a - k_b)
+    if p_b < 1 or k_a - p_a < 1:
+        p_b = (k_b + 1) // 2
+        p_a = p_b + (k_a - k_b)
+    outer = 3 - bend.inner
+    ring = np.linspace(bend.before[outer - 1], bend.after[outer - 1], p_a + p_b + 1)  # F_a to F_b
+    arc = np.concatenate([[a[-1]], _outer_nodes(assembly, sides, outer, ring[1:-1]), [b[-1]]])
+    s_a, s_b, s_c = a[p_a], b[p_b], arc[p_b]
+    middle = (assembly.nodes[s_a] + assembly.nodes[s_b] + assembly.nodes[s_c]) / 3
+    centre = int(assembly.add_nodes(middle[None], np.array([-1]), np.array([np.nan]))[0])
+    spoke_a, spoke_b, spoke_c = _spoke(assembly, s_a, centre, p_b), _spoke(assembly, s_b, centre, p_a), _spoke(assembly, s_c, centre, k_a - p_a)
+    return np.concatenate([
+        _patch(assembly, a[: p_a + 1], spoke_a, spoke_b, b[: p_b + 1]),  # at R
+        _patch(assembly, a[p_a:], arc[: p_b + 1], spoke_c[::-1], spoke_a),  # at F_a
+        _patch(assembly, spoke_b, spoke_c[::-1], arc[p_b:][::-1], b[p_b:]),  # at F_b
+    ])
+
 
 def _block(assembly: _Assembly, sides: StripSides, bend: Bend, cut_a: np.ndarray, cut_b: np.ndarray, column: int) -> None:
     """Mesh the corner block of ``bend`` between the column cut_a (ending the arm before) and cut_b
-    (starting the arm after), both node indices from Γ1 to Γ2, into ``assembly``."""
-    inner, outer = bend.inner, 3 - bend.inner
+    (starting the arm after), both node indices from Γ1 to Γ2, into ``assembly``.
+
+    A sharp outer corner O (or a round one at one layer): the grid R, F_a, O, F_b, cut A's
+    fractions repeated from F_b to O and cut B's from F_a to O. A round outer corner with more
+    layers: three patches round a node inside (a three-sided block R, F_a, F_b split at its
+    sides), so that no element has a corner of nearly 180° on the arc.
+    """
+    inner = bend.inner
     a = cut_a if inner == 1 else cut_a[::-1]  # from R to F_a
     b = cut_b if inner == 1 else cut_b[::-1]  # from R to F_b
     assembly.alias[b[0]] = a[0]  # R
-    nodes = assembly.nodes
-    bottom, left = nodes[a], nodes[b]
-    gamma: Curve = sides.gamma1 if outer == 1 else sides.gamma2
-    edges = sides.gamma1_edges if outer == 1 else sides.gamma2_edges
-    u_a, u_b, u_x = bend.before[outer - 1], bend.after[outer - 1], bend.outer
-
-    def fractions(points: np.ndarray) -> np.ndarray:
-        along = np.concatenate([[0.0], norms(points[1:] - points[:-1]).cumsum()])
-        return along / along[-1]
-
-    u_right = u_a + fractions(left) * (u_x - u_a)  # F_a -> X, as many nodes as cut B
-    u_top = u_b + fractions(bottom) * (u_x - u_b)  # F_b -> X, as many as cut A
-    u_new = np.concatenate([u_right[1:], u_top[1:-1]])  # X once, F_a and F_b are the cuts' own
-    edge, parameter, masks = edge_tags(gamma, edges, u_new)
-    outer_ids = assembly.add_nodes(gamma.point(u_new), edge, parameter)
-    for e, mask in zip(edges, masks):
-        if mask.any():
-            assembly.add_to_set(sides.edge_names[e], outer_ids[mask])
-    assembly.add_to_set("GAMMA1" if outer == 1 else "GAMMA2", outer_ids)
-    right_ids = np.concatenate([[a[-1]], outer_ids[: len(u_right) - 1]])
-    top_ids = np.concatenate([[b[-1]], outer_ids[len(u_right) - 1 :], [right_ids[-1]]])
-    grid = coons_grid(bottom, assembly.nodes[right_ids], assembly.nodes[top_ids], left)
-    n, m = grid.shape[:2]
-    ids = np.empty((n, m), np.int64)
-    ids[:, 0], ids[0], ids[-1], ids[:, -1] = a, b, right_ids, top_ids
-    if n > 2 and m > 2:
-        inner_ids = assembly.add_nodes(grid[1:-1, 1:-1].reshape(-1, 2), np.full((n - 2) * (m - 2), -1), np.full((n - 2) * (m - 2), np.nan))
-        ids[1:-1, 1:-1] = inner_ids.reshape(n - 2, m - 2)
-    quads = grid_quads(ids)
-    corners = assembly.nodes[[a[0], a[-1], right_ids[-1], b[-1]]]  # R, F_a, X, F_b
-    if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0:
-        quads = quads[:, ::-1]
-    i, j = np.meshgrid(np.arange(n - 1), np.arange(m - 1), indexing="ij")
-    ring = np.maximum(i, j).ravel()  # the layers bend round R: 0 there, up to k - 1 at O
-    layers = max(n, m) - 2
+    b = np.concatenate([[a[0]], b[1:]])
+    k_a, k_b = len(a) - 1, len(b) - 1
+    if bend.outer_sharp or min(k_a, k_b) < 2:
+        quads = _grid_block(assembly, sides, bend, a, b)
+    else:  # a round outer corner with layers: the better of the grid and the three patches
+        tries = [assembly.copy(), assembly.copy()]
+        made = [_grid_block(tries[0], sides, bend, a, b), _three_sided_block(tries[1], sides, bend, a, b)]
+        best = int(np.argmax([scaled_jacobian(t.nodes, q).min() for t, q in zip(tries, made)]))
+        assembly.__dict__.update(tries[best].__dict__)
+        quads = made[best]
+    k = max(k_a, k_b)
+    reach = assembly.nodes[quads].mean(axis=1) - assembly.nodes[a[0]]
+    width = 0.5 * (norms(assembly.nodes[a[-1]] - assembly.nodes[a[0]]) + norms(assembly.nodes[b[-1]] - assembly.nodes[b[0]]))
+    ring_of = np.minimum((k * norms(reach) / width).astype(np.int64), k - 1)  # the layers bend round R: 0 there, k - 1 outside
     assembly.quads.append(quads)
     assembly.element_column.append(np.full(len(quads), column))
-    assembly.element_layer.append(ring if inner == 1 else layers - ring)
+    assembly.element_layer.append(ring_of if inner == 1 else k - 1 - ring_of)
 
 
 def mesh_bent(sides: StripSides, bends: list[Bend], field: SizeField, options: MeshOptions = MeshOptions()) -> QuadMesh:
