@@ -70,15 +70,22 @@ def test_the_advice_for_a_sharp_bend_works_when_followed():
     assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.9
 
 
-def test_a_round_cap_spreads_its_end_nodes_along_the_arc():
-    mesh = ql.mesh_face(round_cap(), size=1.0, layers=4)
+@pytest.mark.parametrize("layers", [2, 4, 5])
+def test_a_round_cap_with_layers_has_its_nodes_spread_along_the_arc_and_good_elements(layers):
+    mesh = ql.mesh_face(round_cap(), size=1.0, layers=layers)
+    assert coverage_problems(mesh, round_cap()) == []
+    sides = np.concatenate([mesh.node_sets["GAMMA1"], mesh.node_sets["GAMMA2"]])
     for name in ("PI1", "PI2"):
-        ends = mesh.nodes[mesh.node_sets[name]]
-        centre = 0.5 * (ends[0] + ends[-1])  # the corners: the ends of the cap's diameter
-        np.testing.assert_allclose(np.linalg.norm(ends - centre, axis=1), 1.0, rtol=1e-12)  # on the cap
-        gaps = np.linalg.norm(ends[1:] - ends[:-1], axis=1)
-        np.testing.assert_allclose(gaps, 2 * np.sin(np.radians(22.5)), rtol=1e-9)  # 45° apart, not piled on the corners
-    assert mesh.quality()["min_scaled_jacobian"] > 0.38
+        ids = mesh.node_sets[name]
+        corners = mesh.nodes[np.intersect1d(ids, sides)]
+        assert len(corners) == 2 and len(ids) >= layers + 1
+        centre = corners.mean(axis=0)
+        np.testing.assert_allclose(np.linalg.norm(mesh.nodes[ids] - centre, axis=1), 1.0, rtol=1e-12)  # on the cap
+        d, d0 = mesh.nodes[ids] - centre, corners[0] - centre
+        angle = np.sort(np.abs(np.arctan2(d0[0] * d[:, 1] - d0[1] * d[:, 0], d @ d0)))  # from one corner, 0 to π
+        gaps = np.diff(angle)
+        assert angle[-1] == pytest.approx(np.pi) and gaps.max() < 2.5 * gaps.min()  # not piled on the corners
+    assert mesh.quality()["min_scaled_jacobian"] > (0.7 if layers == 2 else 0.8)
 
 
 @pytest.mark.parametrize("make, ends", [(z_sharp, (0, 4)), (z_purlin, (0, 6)), (hat_sharp, (0, 6))])

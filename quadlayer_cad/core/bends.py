@@ -15,7 +15,7 @@ corner, as ``Kind.ARC`` draws it; its point M on the bisector through R stands f
                                      (the bisector: every angle there is 90° ± φ/2)
 
 The arms between the cuts are strips of their own (:class:`Arm`); the corner blocks are
-meshed by :mod:`quadlayer_cad.core.bent`. A corner of a long side that is not the inner
+meshed by :mod:`quadlayer_cad.core.pieces`. A corner of a long side that is not the inner
 corner of a bend nor the outer corner of one is refused with advice.
 """
 

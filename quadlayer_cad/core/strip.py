@@ -8,7 +8,8 @@ from a face so that every node is tied back to its CAD edge. It runs, in turn:
 1. :func:`~quadlayer_cad.core.sides.check_ends`, :meth:`StripSides.boundary` (the face for the checks);
 2. :func:`~quadlayer_cad.core.chordal.triangulate_boundary`: bubbles on Γ1, Γ2, triangulated;
 3. :func:`~quadlayer_cad.core.axis_graph.check_not_branching`, :func:`~quadlayer_cad.core.bends.find_bends` (a strip with
-   sharp bends goes to :func:`~quadlayer_cad.core.bent.mesh_bent`, which meshes its arms with these stages);
+   sharp bends or round caps with layers goes to :func:`~quadlayer_cad.core.pieces.mesh_pieces`, which meshes
+   its arms with these stages);
 4. :func:`~quadlayer_cad.core.chordal.axis_of`: the chordal axis;
 5. :func:`axis_stations`: bubbles on the axis with d(x);
 6. :func:`single_layer`: the columns normal to the axis, smoothed;
@@ -76,10 +77,10 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
     bends = find_bends(sides)
-    if bends:
-        from .bent import mesh_bent  # it meshes each arm with the stages here
+    from .pieces import mesh_pieces, needs_pieces  # (they mesh each arm with the stages here)
 
-        mesh = mesh_bent(sides, bends, field, options)
+    if needs_pieces(sides, bends, options):
+        mesh = mesh_pieces(sides, bends, field, options)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
         return mesh
     chordal = axis_of(triangulation)

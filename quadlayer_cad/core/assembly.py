@@ -1,0 +1,123 @@
+"""Pieces' meshes put together into one: the arms of a bent strip, its corner blocks and end caps.
+
+An :class:`Assembly` starts from the arms' QuadMeshes, one after the other, and grows as the
+templates add nodes and quads. Where two pieces share a column (a mitre cut, the corner R
+of a block), the second piece's nodes are *aliased* to the first's and dropped at the end
+(:meth:`Assembly.mesh`). Nodes are only ever appended: each array is replaced, never
+changed in place, so :meth:`Assembly.copy` is cheap and a template can be tried on a copy.
+"""
+
+from __future__ import annotations
+
+from copy import copy
+from dataclasses import dataclass
+
+import numpy as np
+
+from .coons import coons_grid, grid_quads
+from .curve import Curve
+from .mesh import QuadMesh
+from .planar import cross
+from .strip import edge_tags
+
+__all__ = ["Rim", "Assembly"]
+
+
+@dataclass(frozen=True)
+class Rim:
+    """A piece of the face's boundary that a template puts nodes on: ``curve`` (a side, an end), the
+    tie-back edge indices of its members, the edge names, and the node set of the side its nodes join."""
+
+    curve: Curve
+    edges: tuple[int, ...]
+    edge_names: tuple[str, ...]
+    side_set: str
+
+
+class Assembly:
+    """Nodes (N, 2) with their tags node_edge (N,), node_parameter (N,), node_column (N,) and alias (N,)
+    (the node each stands for); quads, element_column and element_layer as lists of per-piece arrays;
+    node sets as lists of index arrays per name."""
+
+    def __init__(self, meshes: list[QuadMesh]):
+        self.offsets = np.concatenate([[0], np.cumsum([len(m.nodes) for m in meshes])])
+        self.nodes = np.concatenate([m.nodes for m in meshes])
+        self.node_edge = np.concatenate([m.node_edge for m in meshes])
+        self.node_parameter = np.concatenate([m.node_parameter for m in meshes])
+        self.node_column = np.concatenate([m.node_column for m in meshes])
+        self.quads = [m.quads + o for m, o in zip(meshes, self.offsets)]
+        self.element_column = [m.element_column for m in meshes]
+        self.element_layer = [m.element_layer for m in meshes]
+        self.alias = np.arange(len(self.nodes))
+        self.sets: dict[str, list[np.ndarray]] = {}
+
+    def copy(self) -> "Assembly":
+        """A copy to try a template on."""
+        twin = copy(self)
+        twin.sets = {name: list(parts) for name, parts in self.sets.items()}
+        twin.quads, twin.element_column, twin.element_layer = list(self.quads), list(self.element_column), list(self.element_layer)
+        return twin
+
+    def add_nodes(self, points: np.ndarray, edge: np.ndarray | None = None, parameter: np.ndarray | None = None) -> np.ndarray:
+        """Append nodes (n, 2) with their tags (n,), (n,) (None: interior nodes); returns their indices (n,)."""
+        n = len(points)
+        ids = len(self.nodes) + np.arange(n)
+        self.nodes = np.concatenate([self.nodes, points])
+        self.node_edge = np.concatenate([self.node_edge, np.full(n, -1) if edge is None else edge])
+        self.node_parameter = np.concatenate([self.node_parameter, np.full(n, np.nan) if parameter is None else parameter])
+        self.node_column = np.concatenate([self.node_column, np.full(n, -1)])
+        self.alias = np.concatenate([self.alias, ids])
+        return ids
+
+    def add_to_set(self, name: str, ids: np.ndarray) -> None:
+        self.sets.setdefault(name, []).append(np.asarray(ids, np.int64))
+
+    def add_quads(self, quads: np.ndarray, column: int, layer: np.ndarray) -> None:
+        """Append quads (q, 4) lying in the column gap ``column``, in the layers (q,)."""
+        self.quads.append(quads)
+        self.element_column.append(np.full(len(quads), column))
+        self.element_layer.append(layer)
+
+    def rim_nodes(self, rim: Rim, u: np.ndarray) -> np.ndarray:
+        """New nodes at parameters u (n,) of ``rim``, tied back and put in their edges' and side's node sets."""
+        edge, parameter, masks = edge_tags(rim.curve, rim.edges, u)
+        ids = self.add_nodes(rim.curve.point(u), edge, parameter)
+        for e, mask in zip(rim.edges, masks):
+            if mask.any():
+                self.add_to_set(rim.edge_names[e], ids[mask])
+        self.add_to_set(rim.side_set, ids)
+        return ids
+
+    def spoke(self, start: int, end: int, segments: int) -> np.ndarray:
+        """Indices (segments + 1,) of nodes evenly spaced on the straight line from node start to node end,
+        the inner ones new interior nodes."""
+        t = np.linspace(0.0, 1.0, segments + 1)[1:-1, None]
+        inner = self.add_nodes((1 - t) * self.nodes[start] + t * self.nodes[end])
+        return np.concatenate([[start], inner, [end]])
+
+    def patch(self, bottom: np.ndarray, right: np.ndarray, top: np.ndarray, left: np.ndarray) -> np.ndarray:
+        """Quads (counter-clockwise) of the structured grid of the four-sided patch whose sides are the node
+        indices bottom (n,) from c00 to c10, right (m,) from c10 to c11, top (n,) from c01 to c11 and left
+        (m,) from c00 to c01 (:func:`~quadlayer_cad.core.coons.coons_grid`); its inner nodes are added."""
+        grid = coons_grid(self.nodes[bottom], self.nodes[right], self.nodes[top], self.nodes[left])
+        n, m = grid.shape[:2]
+        ids = np.empty((n, m), np.int64)
+        ids[:, 0], ids[0], ids[-1], ids[:, -1] = bottom, left, right, top
+        if n > 2 and m > 2:
+            ids[1:-1, 1:-1] = self.add_nodes(grid[1:-1, 1:-1].reshape(-1, 2)).reshape(n - 2, m - 2)
+        quads = grid_quads(ids)
+        corners = self.nodes[[bottom[0], bottom[-1], top[-1], top[0]]]
+        return quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads
+
+    def merged(self, real_edges: int) -> tuple[np.ndarray, ...]:
+        """The arrays with aliased nodes dropped: nodes (N, 2), quads (M, 4), node_edge (N,) (tags of
+        edges ``real_edges`` and beyond, the cuts', cleared), node_parameter (N,), node_column (N,),
+        element_column (M,), element_layer (M,), and the node sets."""
+        keep = self.alias == np.arange(len(self.alias))
+        new = (np.cumsum(keep) - 1)[self.alias]
+        node_edge, node_parameter = self.node_edge[keep], self.node_parameter[keep]
+        cut = node_edge >= real_edges
+        node_edge[cut], node_parameter[cut] = -1, np.nan
+        sets = {name: np.unique(new[np.concatenate(parts)]) for name, parts in self.sets.items()}
+        return (self.nodes[keep], new[np.concatenate(self.quads)], node_edge, node_parameter, self.node_column[keep],
+                np.concatenate(self.element_column), np.concatenate(self.element_layer), sets)

@@ -1,0 +1,77 @@
+"""Templates for the corner blocks of sharp bends (and the quarters of round end caps).
+
+A block has a corner R inside the face's material and two straight sides from it, the node
+columns ``a`` (R to F_a) and ``b`` (R to F_b), already meshed; its third side, the *rim*, is
+the face's boundary from F_a to F_b. :func:`grid_block` puts a corner X on the rim and meshes
+R, F_a, X, F_b as one structured grid (cut A's fractions repeated from F_b to X, cut B's from
+F_a to X: with k layers on both, k × k); right for a sharp outer corner X = O::
+
+    F_b ----- X            F_b --- C2 ----             three patches round a node C inside
+     |        |             |       \\      \\           (:func:`three_sided_block`), so that
+     |  grid  |             |  at R  C ---- C1         no element has a corner of nearly 180°
+     |        |             |       /        |         on a smooth rim
+     R ----- F_a            R ---- S_a ---- F_a
+
+:func:`round_block` takes whichever of the two is better where the rim is smooth.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .assembly import Assembly, Rim
+from .planar import norms
+from .quality import scaled_jacobian
+
+__all__ = ["grid_block", "three_sided_block", "round_block"]
+
+
+def _fractions(points: np.ndarray) -> np.ndarray:
+    along = np.concatenate([[0.0], norms(points[1:] - points[:-1]).cumsum()])
+    return along / along[-1]
+
+
+def grid_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a: float, u_b: float, u_x: float) -> np.ndarray:
+    """The block R, F_a, X, F_b as one grid, X at parameter u_x of the rim (F_a at u_a, F_b at u_b);
+    a (k_a + 1,), b (k_b + 1,): node indices from R to F_a and to F_b. Its quads (k_a k_b, 4)."""
+    u_right = u_a + _fractions(assembly.nodes[b]) * (u_x - u_a)  # F_a -> X, as many nodes as cut B
+    u_top = u_b + _fractions(assembly.nodes[a]) * (u_x - u_b)  # F_b -> X, as many as cut A
+    new = assembly.rim_nodes(rim, np.concatenate([u_right[1:], u_top[1:-1]]))  # X once; F_a and F_b are the cuts'
+    right = np.concatenate([[a[-1]], new[: len(b) - 1]])
+    top = np.concatenate([[b[-1]], new[len(b) - 1 :], [right[-1]]])
+    return assembly.patch(a, right, top, b)
+
+
+def three_sided_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a: float, u_b: float) -> np.ndarray:
+    """The block R, F_a, F_b (the rim smooth from F_a at u_a to F_b at u_b) as three patches round a node
+    inside, each joined to a point of a side: p_a + p_b segments on the rim, p_a of a and p_b of b at R,
+    as even as the counts k_a, k_b >= 2 allow. Its quads."""
+    k_a, k_b = len(a) - 1, len(b) - 1
+    p_a = (k_a + 1) // 2
+    p_b = p_a - (k_a - k_b)
+    if p_b < 1 or k_a - p_a < 1:
+        p_b = (k_b + 1) // 2
+        p_a = p_b + (k_a - k_b)
+    u = np.linspace(u_a, u_b, p_a + p_b + 1)
+    arc = np.concatenate([[a[-1]], assembly.rim_nodes(rim, u[1:-1]), [b[-1]]])
+    s_a, s_b, s_c = a[p_a], b[p_b], arc[p_b]
+    centre = int(assembly.add_nodes(assembly.nodes[[s_a, s_b, s_c]].mean(axis=0)[None])[0])
+    spoke_a, spoke_b, spoke_c = assembly.spoke(s_a, centre, p_b), assembly.spoke(s_b, centre, p_a), assembly.spoke(s_c, centre, k_a - p_a)
+    return np.concatenate([
+        assembly.patch(a[: p_a + 1], spoke_a, spoke_b, b[: p_b + 1]),  # at R
+        assembly.patch(a[p_a:], arc[: p_b + 1], spoke_c[::-1], spoke_a),  # at F_a
+        assembly.patch(spoke_b, spoke_c[::-1], arc[p_b:][::-1], b[p_b:]),  # at F_b
+    ])
+
+
+def round_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a: float, u_b: float, u_x: float) -> np.ndarray:
+    """The better (by smallest scaled Jacobian) of :func:`grid_block` (X at u_x) and
+    :func:`three_sided_block` for a block whose rim is smooth; the grid alone where a side has one
+    segment. Its quads; ``assembly`` takes the nodes of the one chosen."""
+    if min(len(a), len(b)) < 3:
+        return grid_block(assembly, rim, a, b, u_a, u_b, u_x)
+    tries = [assembly.copy(), assembly.copy()]
+    made = [grid_block(tries[0], rim, a, b, u_a, u_b, u_x), three_sided_block(tries[1], rim, a, b, u_a, u_b)]
+    best = int(np.argmax([scaled_jacobian(t.nodes, q).min() for t, q in zip(tries, made)]))
+    assembly.__dict__.update(tries[best].__dict__)
+    return made[best]

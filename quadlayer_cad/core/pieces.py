@@ -1,0 +1,183 @@
+"""A strip meshed piece by piece: arms, the corner blocks of sharp bends, round end caps with layers.
+
+Each arm between two cuts (see :mod:`quadlayer_cad.core.bends`) is meshed by the strip stages of
+:mod:`quadlayer_cad.core.strip` (or, too short for an axis of its own, as even columns); its cut
+ends are straight columns whose nodes stay where the layers put them. At a mitred bend the two
+arms share their cut; elsewhere the corner block between them is a template of
+:mod:`quadlayer_cad.core.corner_blocks`: one structured grid R, F_a, O, F_b at a sharp outer
+corner (k × k with k layers; one quad whose opposite corners are R and O at one layer), the
+better of that and three patches at a round one. A round end cap with layers is cut off at its
+chord and meshed by :mod:`quadlayer_cad.core.caps`. The pieces are put together by an
+:class:`~quadlayer_cad.core.assembly.Assembly`; the caller runs the guard on the result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from .assembly import Assembly, Rim
+from .bends import Bend, arm_sides
+from .caps import cap_block, is_cap
+from .chordal import MIN_SLENDERNESS, axis_of, triangulate_boundary
+from .corner_blocks import grid_block, round_block
+from .layers import stepped_counts
+from .mesh import QuadMesh
+from .options import MeshOptions
+from .planar import norms
+from .sides import StripSides
+from .sizing import SizeField, Stations
+from .smoothing import smooth_interior
+from .strip import SingleLayer, axis_stations, check_not_inverted, layered_mesh, layers_per_column, single_layer
+
+__all__ = ["mesh_pieces", "needs_pieces"]
+
+
+def needs_pieces(sides: StripSides, bends: list[Bend], options: MeshOptions) -> bool:
+    """Whether the strip is meshed piece by piece: it has sharp bends, or a round end cap and layers
+    (a cap is cut off where its end column has two or more layers; with ``width_threshold`` that is
+    known only once the columns are made, so any threshold counts)."""
+    layered = options.layers > 1 or options.width_threshold is not None
+    return bool(bends) or (layered and (is_cap(sides, 1) or is_cap(sides, 2)))
+
+
+def _arm_cuts(bends: list[Bend]) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    """(start, end) cut of each arm, from Π1 ((0, 0)) to Π2 ((1, 1))."""
+    starts, ends = [(0.0, 0.0)] + [b.after for b in bends], [b.before for b in bends] + [(1.0, 1.0)]
+    return list(zip(starts, ends))
+
+
+def _is_short(arm: StripSides) -> bool:
+    """Whether an arm is too short for a chordal axis: a long side under MIN_SLENDERNESS times an end."""
+    corners = norms(arm.gamma1.ends()[0] - arm.gamma2.ends()[0])
+    return min(arm.gamma1.length, arm.gamma2.length) < MIN_SLENDERNESS * float(corners.max())
+
+
+def _short_arm(arm: StripSides, field: SizeField) -> tuple[SingleLayer, None, np.ndarray]:
+    """Even columns of a short arm, as many as its length over the element length asked for midway."""
+    ends = np.array([0.5])
+    p1, p2 = arm.gamma1.point(ends), arm.gamma2.point(ends)
+    length = float(field.checked_lengths(Stations(0.5 * (p1 + p2), norms(p1 - p2), np.zeros(1)))[0])
+    n = max(1, int(round(0.5 * (arm.gamma1.length + arm.gamma2.length) / length)))
+    u = np.linspace(0.0, 1.0, n + 1)
+    row1, row2 = arm.gamma1.point(u), arm.gamma2.point(u)
+    return SingleLayer(u, u.copy(), row1, row2), None, 0.5 * (row1 + row2)
+
+
+def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
+    """The single-layer columns of an arm, its chordal axis (None for a short arm) and stations (n, 2)."""
+    if _is_short(arm):
+        return _short_arm(arm, field)
+    chordal = axis_of(triangulate_boundary(arm.gamma1, arm.gamma2, options.fraction, options.settings))
+    stations = axis_stations(arm, chordal, field, options)
+    return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points
+
+
+def _matched_counts(counts: list[np.ndarray], bends: list[Bend]) -> None:
+    """Give the two arms of each mitred bend the same count on their shared cut (the larger), in place."""
+    for k, bend in enumerate(bends):
+        if bend.mitred and counts[k][-1] != counts[k + 1][0]:
+            counts[k][-1] = counts[k + 1][0] = max(counts[k][-1], counts[k + 1][0])
+            counts[k][:] = stepped_counts(counts[k])
+            counts[k + 1][:] = stepped_counts(counts[k + 1])
+
+
+def _corner_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.ndarray, cut_b: np.ndarray, gap: int) -> None:
+    """Mesh the corner block of ``bend`` between the column cut_a (ending the arm before) and cut_b
+    (starting the arm after), both node indices from Γ1 to Γ2; its quads lie in the column gap ``gap``."""
+    inner, outer = bend.inner, 3 - bend.inner
+    a = cut_a if inner == 1 else cut_a[::-1]  # from R to F_a
+    b = cut_b if inner == 1 else cut_b[::-1]  # from R to F_b
+    assembly.alias[b[0]] = a[0]  # R, once
+    b = np.concatenate([[a[0]], b[1:]])
+    gamma, edges = (sides.gamma1, sides.gamma1_edges) if outer == 1 else (sides.gamma2, sides.gamma2_edges)
+    rim = Rim(gamma, edges, sides.edge_names, f"GAMMA{outer}")
+    corner = (bend.before[outer - 1], bend.after[outer - 1], bend.outer)
+    quads = (grid_block if bend.outer_sharp else round_block)(assembly, rim, a, b, *corner)
+    k = max(len(a), len(b)) - 1
+    reach = norms(assembly.nodes[quads].mean(axis=1) - assembly.nodes[a[0]])
+    width = 0.5 * (norms(assembly.nodes[a[-1]] - assembly.nodes[a[0]]) + norms(assembly.nodes[b[-1]] - assembly.nodes[b[0]]))
+    ring = np.minimum((k * reach / width).astype(np.int64), k - 1)  # the layers bend round R: 0 there, k - 1 outside
+    assembly.add_quads(quads, gap, ring if inner == 1 else k - 1 - ring)
+
+
+def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options: MeshOptions = MeshOptions()) -> QuadMesh:
+    """The mesh of a strip with sharp ``bends`` (from :func:`~quadlayer_cad.core.bends.find_bends`) or round
+    caps: its arms by the strip stages, its corners by blocks or shared mitre cuts, its caps by
+    :func:`~quadlayer_cad.core.caps.cap_block` where their columns have layers. Not yet checked against
+    the face (the caller runs the guard)."""
+    real = len(sides.edge_names)
+    names = sides.edge_names + tuple(f"CUT_{k}" for k in range(2 * len(bends) + 2))
+    arms = [arm_sides(sides, start, end, (None if k == 0 else real + 2 * k - 1, None if k == len(bends) else real + 2 * k), names)
+            for k, (start, end) in enumerate(_arm_cuts(bends))]
+    for k, bend in enumerate(bends):  # a mitre's two arms end on one cut: one name for it
+        if bend.mitred:
+            arms[k + 1] = replace(arms[k + 1], pi1_edges=arms[k].pi2_edges)
+    columns = [_arm_columns(arm, field, options) for arm in arms]
+    counts = [layers_per_column(single, options) for single, _, _ in columns]
+    _matched_counts(counts, bends)
+    capped = (is_cap(sides, 1) and counts[0][0] > 1, is_cap(sides, 2) and counts[-1][-1] > 1)
+    if capped[0]:  # the cap is cut off at its chord: the arm ends there
+        arms[0] = replace(arms[0], pi1=None, pi1_edges=(real + 2 * len(bends),))
+    if capped[1]:
+        arms[-1] = replace(arms[-1], pi2=None, pi2_edges=(real + 2 * len(bends) + 1,))
+    meshes = [layered_mesh(arm, single, c, chordal, stations, options)
+              for arm, (single, chordal, stations), c in zip(arms, columns, counts)]
+    assembly = Assembly(meshes)
+    shift = np.concatenate([[0], np.cumsum([m.node_column.max() + 1 for m in meshes])])
+    last = len(meshes) - 1
+    for k, mesh in enumerate(meshes):
+        o = assembly.offsets[k]
+        assembly.node_column[o : o + len(mesh.nodes)] = np.where(mesh.node_column >= 0, mesh.node_column + shift[k], -1)
+        assembly.element_column[k] = mesh.element_column + shift[k]
+        for name, ids in mesh.node_sets.items():
+            inside = (name == "PI1" and (k > 0 or capped[0])) or (name == "PI2" and (k < last or capped[1]))
+            if not name.startswith("CUT_") and not inside:
+                assembly.add_to_set(name, ids + o)
+    for k, bend in enumerate(bends):
+        cut_a = meshes[k].node_sets["PI2"] + assembly.offsets[k]
+        cut_b = meshes[k + 1].node_sets["PI1"] + assembly.offsets[k + 1]
+        if bend.mitred:
+            assembly.alias[cut_b] = cut_a
+        else:
+            _corner_block(assembly, sides, bend, cut_a, cut_b, int(shift[k + 1] - 1))
+    if capped[0]:
+        cap_block(assembly, sides, 1, meshes[0].node_sets["PI1"], 0)
+    if capped[1]:
+        cap_block(assembly, sides, 2, meshes[-1].node_sets["PI2"] + assembly.offsets[last], int(shift[-1] - 2))
+    return _assembled(assembly, sides, meshes, options)
+
+
+def _assembled(assembly: Assembly, sides: StripSides, meshes: list[QuadMesh], options: MeshOptions) -> QuadMesh:
+    """The QuadMesh of the assembly: merged nodes dropped, the cut tags cleared, the interior smoothed."""
+    nodes, quads, node_edge, node_parameter, node_column, element_column, element_layer, sets = assembly.merged(len(sides.edge_names))
+    layers = max(m.layers for m in meshes)
+    if layers > 1:
+        if options.bias == 1.0:
+            nodes = smooth_interior(nodes, quads, node_edge < 0)
+        check_not_inverted(nodes, quads, "the layers do not fit round a bend or cap there: use fewer layers or a larger size")
+    first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
+
+    def joined(name: str):
+        parts = [getattr(m, name) for m in meshes if getattr(m, name) is not None]
+        return np.concatenate(parts) if parts else None
+
+    return QuadMesh(
+        nodes=nodes,
+        quads=quads,
+        node_edge=node_edge,
+        node_parameter=node_parameter,
+        element_face=np.zeros(len(quads), np.int64),
+        edge_names=sides.edge_names,
+        face_names=(sides.face_name,),
+        node_sets=sets,
+        axis=joined("axis"),
+        stations=joined("stations"),
+        boundary_bubbles=joined("boundary_bubbles"),
+        layers=layers,
+        transition_elements=np.concatenate([m.transition_elements + o for m, o in zip(meshes, first_quad)]),
+        node_column=node_column,
+        element_column=element_column,
+        element_layer=element_layer,
+    )
