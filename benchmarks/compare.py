@@ -5,7 +5,8 @@
 For each model at element length = its minimum width: Quad-Layer with 1 and 4
 layers; gmsh transfinite + recombine with 1 and 4 across (both long sides
 divided into the same number of elements by length); gmsh unstructured quads
-(Mesh.Algorithm 8, blossom recombination, and the full-quad variant); and the
+(Mesh.Algorithm 8, blossom recombination, and the full-quad variant); gmsh's
+quasi-structured quads (Mesh.Algorithm 11); and the
 uniform-node mesh of paper Fig. 2. gmsh gets each face the way users give it
 one: export_brep, then occ.importShapes (inside the timing). Every mesh is
 rated by the same function (quadlayer_cad.core.quality). Time: best of
@@ -23,20 +24,27 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
+from gmsh_meshes import gmsh_face_quasi_structured, gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
 from strips import best_times  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
-MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening")
+MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "bracket:z_face", "bracket:drawn_face", "purlin")
+"""Models by file name in models/; "file:variable" takes another face the file makes (its ``face`` by default)."""
+
+
+def load_face(name: str):
+    """The face a model name stands for (see :data:`MODELS`) and its element length (the model's MIN_WIDTH)."""
+    file, _, variable = name.partition(":")
+    model = runpy.run_path(str(ROOT / "models" / f"{file}.py"), run_name="benchmark")
+    return model[variable or "face"], float(model["MIN_WIDTH"])
 COLUMNS = ("model", "method", "quads", "tris", "min SJ", "mean SJ", "<0.5", "max AR", "max skew", "time ms", "vs gmsh")
 
 
 def rows_for(name: str, repeat: int) -> list[dict]:
-    model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
-    face, d = model["face"], float(model["MIN_WIDTH"])
+    face, d = load_face(name)
     sides = face_sides(face)
     n = len(ql.mesh_face(face, size=d).quads)
     methods = {  # label: (mesher, elements across, or None when not applicable)
@@ -46,6 +54,7 @@ def rows_for(name: str, repeat: int) -> list[dict]:
         "gmsh transfinite, 4 across": (lambda: gmsh_face_transfinite(face, sides, n, 4), 4),
         "gmsh quads (blossom)": (lambda: gmsh_face_unstructured(face, d, False), None),
         "gmsh quads (full-quad)": (lambda: gmsh_face_unstructured(face, d, True), None),
+        "gmsh quasi-structured (alg 11)": (lambda: gmsh_face_quasi_structured(face, d), None),
         "uniform nodes (Fig. 2)": (lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, n), None),
     }
     timed = best_times({label: mesher for label, (mesher, _) in methods.items()}, repeat)

@@ -3,7 +3,8 @@
 - :func:`gmsh_face_transfinite`: transfinite + recombine, ``across`` elements across, both long
   sides divided into the same number of elements spread over their edges by length;
 - :func:`gmsh_face_unstructured`: Mesh.Algorithm = 8 with blossom recombination (``full_quad``
-  for the full-quad variant).
+  for the full-quad variant);
+- :func:`gmsh_face_quasi_structured`: Mesh.Algorithm = 11, gmsh's quasi-structured quads.
 
 Both return (nodes (N, 2), quads (M, 4) counter-clockwise, triangles left over (int)).
 """
@@ -108,6 +109,22 @@ def gmsh_face_unstructured(face, size: float, full_quad: bool = False):
         gmsh.option.setNumber("Mesh.Algorithm", 8)
         gmsh.option.setNumber("Mesh.RecombineAll", 1)
         gmsh.option.setNumber("Mesh.RecombinationAlgorithm", 3 if full_quad else 1)
+        gmsh.option.setNumber("Mesh.MeshSizeMin", size)
+        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+        gmsh.model.mesh.generate(2)
+        return _mesh_arrays()
+    finally:
+        gmsh.finalize()
+
+
+def gmsh_face_quasi_structured(face, size: float):
+    """gmsh's quasi-structured quad mesher (Mesh.Algorithm = 11) at element length ``size``."""
+    import gmsh
+
+    _import_face(face)
+    try:
+        gmsh.option.setNumber("Mesh.Algorithm", 11)
+        gmsh.option.setNumber("Mesh.RecombineAll", 1)
         gmsh.option.setNumber("Mesh.MeshSizeMin", size)
         gmsh.option.setNumber("Mesh.MeshSizeMax", size)
         gmsh.model.mesh.generate(2)

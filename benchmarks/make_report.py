@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import platform
-import runpy
 import sys
 from pathlib import Path
 
@@ -35,8 +34,7 @@ from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure  # noqa: E402
 
 
 def picture(name: str, path: Path) -> Path:
-    model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
-    face, d = model["face"], float(model["MIN_WIDTH"])
+    face, d = compare.load_face(name)
     ours = ql.mesh_face(face, size=d)
     meshes = [
         ("quadlayer_cad", ours.nodes, ours.quads),
@@ -115,8 +113,8 @@ def main(argv=None) -> Path:
     (out / "img").mkdir(parents=True, exist_ok=True)
     rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
     scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
-    stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *args.models])
-    pictures = [picture(name, out / "img" / f"bench_{name}.png") for name in args.models]
+    stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *[m for m in args.models if m in stage_times.MODELS]])
+    pictures = [picture(name, out / "img" / f"bench_{name.replace(':', '_')}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",
                    "|---|---|---|---|---|---|---|---|---|---|---|"]

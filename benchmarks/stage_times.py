@@ -31,7 +31,8 @@ from quadlayer_cad.core.strip import axis_stations, layered_mesh, layers_per_col
 from quadlayer_cad.core.width import local_widths
 
 ROOT = Path(__file__).resolve().parents[1]
-MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening")
+MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "purlin")
+"""The models meshed in one piece (those with sharp bends are meshed piece by piece, not by these stages)."""
 COLUMNS = (
     "CAD face -> sides", "boundary check", "local width", "stage-1 bubbles", "triangulation", "stage 1 (all)",
     "branch + kink checks", "chordal axis", "axis sizing + bubbles", "columns + smoothing", "layers + tie-back",

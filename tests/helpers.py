@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening")
+MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin")
 
 
 @lru_cache(maxsize=None)

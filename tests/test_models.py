@@ -48,7 +48,9 @@ def test_mesh_conforms_and_is_counter_clockwise(meshed):
 
 def test_element_lengths_follow_d(meshed):
     name, _, d, mesh = meshed
-    lengths = element_lengths(mesh)
+    in_columns = (mesh.node_column[mesh.quads] >= 0).all(axis=1)  # not a corner block's, whose size the bend sets
+    in_columns[mesh.transition_elements] = True
+    lengths = element_lengths(mesh)[in_columns]
     share = np.mean(np.abs(lengths / d - 1) <= 0.10)
     assert share >= 0.95, f"{name}: only {share:.0%} of elements within ±10 % of d"
 

@@ -31,6 +31,7 @@ from .curve import Curve, CurveChain, TrimmedCurve
 from .intersect import intersect_lines
 from .planar import norms, turn_degrees, units
 from .quads import gamma1_is_left
+from .quality import scaled_jacobian
 from .sides import StripSides
 
 __all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "find_bends", "arm_sides", "side_piece"]
@@ -42,6 +43,8 @@ ROUND_MITRE_DEGREES = 70.0
 below this a mitre is the better (measured: at 61° the block gives 0.73, the mitre 0.86)."""
 PARALLEL_DEGREES = 15.0
 """At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
+LEAN_DEGREES = 120.0
+"""The angle at R a round outer corner's block is widened to, where that is better (:func:`_leaned_feet`)."""
 _STEP = 1e-7  #: how far before and after a corner its tangents are taken (a fraction of the side)
 
 
@@ -136,12 +139,35 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
         if corner is None or not feet[0] < corner < feet[1]:
             _refuse(sides, inner, s, turn, where)
     sharp = bool(inside.any())
+    if not sharp:
+        feet = _leaned_feet(g_out, reflex, feet, corner, abs(turn))
     if abs(turn) < (MITRE_DEGREES if sharp else ROUND_MITRE_DEGREES):
         cut = (s, corner) if inner == 1 else (corner, s)
         return Bend(inner, s, abs(turn), cut, cut, None, sharp)
     before = (s, feet[0]) if inner == 1 else (feet[0], s)
     after = (s, feet[1]) if inner == 1 else (feet[1], s)
     return Bend(inner, s, abs(turn), before, after, corner, sharp)
+
+
+def _leaned_feet(g_out: Curve, reflex: np.ndarray, feet: list[float], corner: float, turn: float) -> list[float]:
+    """The feet of a bend whose outer corner is round, moved away from the bend along the outer side where
+    that makes its one-layer block R, F_a, M, F_b better: leaning each cut back by θ = (LEAN_DEGREES - φ) / 2
+    widens the block's angle at R to LEAN_DEGREES and narrows the one at M (a quarter disc round R:
+    0.71 -> 0.84); the arms' last elements get cos θ."""
+    lean = np.radians(max(LEAN_DEGREES - turn, 0.0) / 2)
+    if lean == 0.0:
+        return feet
+    width = norms(g_out.point(np.array(feet)) - reflex)
+    shift = width * np.tan(lean) / g_out.length
+    leaned = [max(feet[0] - shift[0], 0.0), min(feet[1] + shift[1], 1.0)]
+    middle = g_out.point(np.array([corner]))[0]
+
+    def quality(f: list[float], cosine: float) -> float:
+        a, b = g_out.point(np.array(f))
+        quad = np.array([reflex, a, middle, b])
+        return min(cosine, float(scaled_jacobian(quad, np.array([[0, 1, 2, 3], [0, 3, 2, 1]])).max()))  # either way round
+
+    return leaned if quality(leaned, float(np.cos(lean))) > quality(feet, 1.0) else feet
 
 
 def find_bends(sides: StripSides) -> list[Bend]:
