@@ -57,7 +57,43 @@ def main(folder: Path) -> list[Path]:
     ql.mesh_faces(laminate["faces"], size=2.0, layers=2, names=["INNER", "CORE", "OUTER"]).plot(path, axis=False)
     paths.append(path)
     paths += size_figures(folder, models)
+    paths.append(bend_figure(folder / "bends.png", models))
     return paths
+
+
+def bend_figure(path: Path, models: Path) -> Path:
+    """Sharp bends and round caps (docs/pipeline.md): the corner templates, coloured by scaled Jacobian."""
+    import runpy
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.core.quality import scaled_jacobian
+    from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure
+
+    import build123d as bd
+
+    from quadlayer_cad.cad.profiles import bent_polygon
+
+    bracket = runpy.run_path(str(models / "bracket.py"), run_name="docs")
+    slight = np.array([[0, 0], [8, 0], [8 + 8 * np.cos(0.7), 8 * np.sin(0.7)]])  # turning by 40°
+    cap = bd.Face(bd.Wire([bd.Line((0, 0), (8, 0))]).offset_2d(1.0, side=bd.Side.BOTH))
+    panels = [
+        ("drawn sharp, 90°, 4 layers: a 4 x 4 block", bracket["l_bracket"](flanges=(8, 8), drawn_sharp=True), dict(layers=4)),
+        ("drawn sharp, 40°: one mitre cut", bent_polygon(slight, 2.0), dict(layers=2)),
+        ("press brake (inner radius 0), 1 layer", bracket["l_bracket"](flanges=(8, 8)), {}),
+        ("press brake, 4 layers: three patches", bracket["l_bracket"](flanges=(8, 8)), dict(layers=4)),
+        ("round cap, 4 layers: two quarter blocks", cap, dict(layers=4)),
+    ]
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(panels), figsize=(4 * len(panels), 4.5), dpi=100)
+    for ax, (title, face, options) in zip(axes, panels):
+        mesh = ql.mesh_face(face, size=2.0, **options)
+        sj = scaled_jacobian(mesh.nodes, mesh.quads)
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        ax.set_title(f"{title}\nmin scaled Jacobian {sj.min():.2f}", fontsize=9)
+        draw_quads(ax, mesh.nodes, mesh.quads, sj)
+    save_figure(fig, path)
+    return path
 
 
 def size_figures(folder: Path, models: Path) -> list[Path]:
