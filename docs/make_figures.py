@@ -65,13 +65,12 @@ def bend_figure(path: Path, models: Path) -> Path:
     """Sharp bends and round caps (docs/pipeline.md): the corner templates, coloured by scaled Jacobian."""
     import runpy
 
-    import quadlayer_cad as ql
-    from quadlayer_cad.core.quality import scaled_jacobian
-    from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure
-
     import build123d as bd
 
+    import quadlayer_cad as ql
     from quadlayer_cad.cad.profiles import bent_polygon
+    from quadlayer_cad.core.quality import scaled_jacobian
+    from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure
 
     bracket = runpy.run_path(str(models / "bracket.py"), run_name="docs")
     slight = np.array([[0, 0], [8, 0], [8 + 8 * np.cos(0.7), 8 * np.sin(0.7)]])  # turning by 40°

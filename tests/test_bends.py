@@ -27,13 +27,13 @@ def test_profiles_with_sharp_bends_mesh_covering_the_face_and_keeping_every_vert
     assert mesh.layers == layers
 
 
-@pytest.mark.parametrize("turn", [10, 30, 45, 59, 61, 75, 90, 105, 120])
+@pytest.mark.parametrize("turn", [10, 30, 45, 59, 61, 75, 90, 105, 120, 150])
 def test_a_sharp_bend_gets_the_quality_of_its_template_at_one_layer_and_at_four(turn):
     one, four = _bend_quality(turn, 1), _bend_quality(turn, 4)
     half = np.radians(turn) / 2
     theory = np.cos(half) if turn < MITRE_DEGREES else min(np.sin(np.radians(turn)), np.sin(np.radians(180 - turn)))
-    assert one >= theory - 1e-3  # a mitre: 90° ± φ/2; a block: φ at R and 180° - φ at O
-    assert one >= (0.95 if turn == 90 else 0.85)
+    assert one >= theory - 1e-3  # a mitre: 90° ± φ/2; a block: φ at R and 180° - φ at O (the face's own corner)
+    assert one >= (0.95 if turn == 90 else 0.85 if turn <= 120 else theory - 1e-3)
     assert four >= one - 1e-9
 
 
@@ -109,3 +109,16 @@ def test_a_corner_block_is_one_quad_at_one_layer_whose_opposite_corners_are_the_
     sj = scaled_jacobian(mesh.nodes, mesh.quads)
     corner = [q for q in mesh.quads if {tuple(p) for p in mesh.nodes[q].round(9)} == {(28, 2), (28, 0), (30, 0), (30, 2)}]
     assert len(corner) == 1 and sj.min() > 0.999
+
+
+def test_the_press_brake_bend_leans_its_feet_back_and_beats_the_plain_quarter_disc():
+    import runpy
+
+    from helpers import ROOT
+
+    bracket = runpy.run_path(str(ROOT / "models" / "bracket.py"), run_name="test")
+    face = bracket["face"]  # inner radius 0, outer arc of radius 2 round R
+    for layers, better_than in ((1, 0.83), (4, 0.84)):  # a quarter disc R, T_a, M, T_b alone: 0.707
+        mesh = ql.mesh_face(face, size=2.0, layers=layers)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+        assert mesh.quality()["min_scaled_jacobian"] > better_than

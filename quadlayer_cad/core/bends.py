@@ -27,7 +27,7 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .boundary import CORNER_DEGREES, KINK_DEGREES
-from .curve import Curve, CurveChain, TrimmedCurve
+from .curve import Curve, CurveChain, TrimmedCurve, merged_parameters
 from .intersect import intersect_lines
 from .planar import norms, turn_degrees, units
 from .quads import gamma1_is_left
@@ -45,6 +45,7 @@ PARALLEL_DEGREES = 15.0
 """At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
 LEAN_DEGREES = 120.0
 """The angle at R a round outer corner's block is widened to, where that is better (:func:`_leaned_feet`)."""
+_EVEN = np.linspace(0.0, 1.0, 129)  #: where a side is sampled for first guesses, besides its own sample points
 _STEP = 1e-7  #: how far before and after a corner its tangents are taken (a fraction of the side)
 
 
@@ -101,9 +102,17 @@ def _refuse(sides: StripSides, side: int, s: float, turn: float, why: str):
     )
 
 
+def _nearest_sample(curve: Curve, point: np.ndarray) -> tuple[float, float]:
+    """The parameter of the curve's sample point nearest ``point`` (2,), and its distance (a guess, no search tree)."""
+    s = merged_parameters(curve.sample_parameters(), _EVEN)
+    distance = norms(curve.point(s) - point)
+    k = int(distance.argmin())
+    return float(s[k]), float(distance[k])
+
+
 def _hit(curve: Curve, origin: np.ndarray, direction: np.ndarray, reach: float) -> float | None:
     """Parameter where the ray origin + λ direction (λ > 0) first meets ``curve``, or None."""
-    guess = curve.locate((origin + reach * direction)[None])
+    guess = np.array([_nearest_sample(curve, origin + reach * direction)[0]])
     u, ok = intersect_lines(curve, origin[None], direction[None], guess)
     if not ok[0] or (curve.point(u)[0] - origin) @ direction <= 0:
         return None
@@ -117,7 +126,7 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
     reflex = g_in.point(np.array([s]))[0]
     e = units(g_in.tangent(np.array([max(s - _STEP, 0.0), min(s + _STEP, 1.0)])))  # (2, 2): before, after
     normal = np.column_stack([e[:, 1], -e[:, 0]]) if inner_is_left else np.column_stack([-e[:, 1], e[:, 0]])
-    reach = float(norms(g_out.point(g_out.locate(reflex[None])) - reflex)[0])
+    reach = _nearest_sample(g_out, reflex)[1]
     feet = [_hit(g_out, reflex, n, reach) for n in normal]
     where = "where no bend is: the side across is not parallel to it there"
     if feet[0] is None or feet[1] is None or feet[0] >= feet[1]:

@@ -23,12 +23,13 @@ from .bspline import BSplineCurve
 from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
 from .cdt import triangulate_strip
 from .crossing import first_crossing
-from .curve import Curve
+from .curve import Curve, CurveChain, PolylineCurve
 from .grid import even_grid
 from .planar import norms
 from .width import local_widths
 
-__all__ = ["ChordalAxis", "BoundaryTriangulation", "check_simple", "triangulate_boundary", "axis_of", "chordal_axis", "MIN_SLENDERNESS"]
+__all__ = ["ChordalAxis", "BoundaryTriangulation", "check_simple", "triangulate_boundary", "axis_of", "chordal_axis", "straight_axis",
+           "is_straight", "MIN_SLENDERNESS"]
 
 MIN_SLENDERNESS = 2.0
 """A strip is narrow when its axis is at least this many times its largest width."""
@@ -170,6 +171,27 @@ def axis_of(triangulation: BoundaryTriangulation) -> ChordalAxis:
             f"{typical_width:.4g} wide; expected an axis at least {MIN_SLENDERNESS:g} times the width"
         )
     return ChordalAxis(axis, b1, b2, vertices, triangles, chords, midpoints, chord_s)
+
+
+def is_straight(curve: Curve) -> bool:
+    """Whether ``curve`` is one straight segment (a line edge, or a piece of one)."""
+    return curve.native_form() == ("line",) and not isinstance(curve, CurveChain)
+
+
+def straight_axis(gamma1: Curve, gamma2: Curve) -> ChordalAxis:
+    """The chordal axis of a strip whose sides are straight segments (an arm of a sheet-metal
+    profile): with only its four corners as boundary nodes the triangulation is two triangles and
+    the chords are the two ends, so the axis is the segment from the midpoint of Π1 to that of Π2."""
+    (a1, b1), (a2, b2) = gamma1.ends()[0], gamma2.ends()[0]
+    ends = np.array([0.0, 1.0])
+
+    def corners(points: np.ndarray) -> BubblePacking:
+        return BubblePacking(ends.copy(), points, np.full(2, norms(points[1] - points[0])), 0, True)
+
+    vertices = np.array([a1, b1, a2, b2])
+    midpoints = 0.5 * np.array([a1 + a2, b1 + b2])
+    return ChordalAxis(PolylineCurve(midpoints), corners(np.array([a1, b1])), corners(np.array([a2, b2])), vertices,
+                       np.array([[0, 2, 1], [1, 2, 3]]), np.array([[0, 2], [1, 3]]), midpoints, ends.copy())
 
 
 def chordal_axis(

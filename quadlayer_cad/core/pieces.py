@@ -20,7 +20,7 @@ import numpy as np
 from .assembly import Assembly, Rim
 from .bends import Bend, arm_sides
 from .caps import cap_block, is_cap
-from .chordal import MIN_SLENDERNESS, axis_of, triangulate_boundary
+from .chordal import MIN_SLENDERNESS, axis_of, is_straight, straight_axis, triangulate_boundary
 from .corner_blocks import grid_block, round_block
 from .layers import stepped_counts
 from .mesh import QuadMesh
@@ -69,7 +69,10 @@ def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
     """The single-layer columns of an arm, its chordal axis (None for a short arm) and stations (n, 2)."""
     if _is_short(arm):
         return _short_arm(arm, field)
-    chordal = axis_of(triangulate_boundary(arm.gamma1, arm.gamma2, options.fraction, options.settings))
+    if is_straight(arm.gamma1) and is_straight(arm.gamma2):  # a flange: no triangulation needed for its axis
+        chordal = straight_axis(arm.gamma1, arm.gamma2)
+    else:
+        chordal = axis_of(triangulate_boundary(arm.gamma1, arm.gamma2, options.fraction, options.settings))
     stations = axis_stations(arm, chordal, field, options)
     return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points
 

@@ -25,12 +25,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvertedElementError, OptionError, QuadLayerError, TooManyElementsError
+from ..errors import InvertedElementError, NotNarrowError, OptionError, QuadLayerError, TooManyElementsError
 from .axis_graph import check_not_branching
 from .bends import find_bends
 from .boundary import CORNER_DEGREES
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
-from .chordal import ChordalAxis, axis_of, triangulate_boundary
+from .chordal import ChordalAxis, axis_of, check_simple, triangulate_boundary
 from .curve import Curve, CurveChain, merged_parameters
 from .guard import check_mesh
 from .layers import build_layers, layer_counts
@@ -74,11 +74,21 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     field = as_size_field(size)
     check_ends(sides)
     boundary = sides.boundary()
-    triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
-    check_not_branching(triangulation.vertices, triangulation.triangles)
-    bends = find_bends(sides)
     from .pieces import mesh_pieces, needs_pieces  # (they mesh each arm with the stages here)
 
+    try:
+        bends = find_bends(sides)
+    except NotNarrowError:  # a corner that is no bend's: say so, unless the face branches there
+        triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
+        check_not_branching(triangulation.vertices, triangulation.triangles)
+        raise
+    if bends:  # each arm is triangulated where it needs it; the guard checks how they fit together
+        check_simple(sides.gamma1, sides.gamma2)
+        mesh = mesh_pieces(sides, bends, field, options)
+        check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
+        return mesh
+    triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
+    check_not_branching(triangulation.vertices, triangulation.triangles)
     if needs_pieces(sides, bends, options):
         mesh = mesh_pieces(sides, bends, field, options)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
