@@ -122,3 +122,42 @@ def test_the_press_brake_bend_leans_its_feet_back_and_beats_the_plain_quarter_di
         mesh = ql.mesh_face(face, size=2.0, layers=layers)
         assert coverage_problems(mesh, face, corner_degrees=0.5) == []
         assert mesh.quality()["min_scaled_jacobian"] > better_than
+
+
+@pytest.mark.parametrize("layers", [1, 2])
+def test_a_coated_l_bracket_meshes_as_one_stack_through_its_bend(layers):
+    import build123d as bd
+    from helpers import exact_face_area, mesh_area
+    from user_shapes import coated_l_bracket
+
+    faces = coated_l_bracket()
+    mesh = ql.mesh_faces(faces, size=1.0, layers=layers)  # each ply checked against its own face by the guard
+    assert mesh.layers == 2 * layers and mesh.quality()["min_scaled_jacobian"] > 0.999
+    for f, face in enumerate(faces):
+        ply = replace_quads(mesh, mesh.element_face == f)
+        assert mesh_area(ply) == pytest.approx(exact_face_area(face), rel=1e-9)  # straight edges: exact
+        for k, topods in enumerate(ql.face_edges(face)):
+            ids = mesh.node_sets[f"FACE_{f}_EDGE_{k}"]
+            for vertex in bd.Edge(topods).vertices():  # the interface's corner too, in both plies' sets
+                assert np.linalg.norm(mesh.nodes[ids] - (vertex.X, vertex.Y), axis=1).min() < 1e-12
+    corner = np.linalg.norm(mesh.nodes - (31, -1), axis=1).argmin()  # the interface's corner, inside the block
+    assert np.linalg.norm(mesh.nodes[corner] - (31, -1)) < 1e-12 and mesh.node_edge[corner] >= 0
+
+
+@pytest.mark.parametrize("middle, quality", [
+    (((0, 0), (20, 0), (20, 15), (40, 15)), 0.999),  # a coated Z: the bends' inner corners on either side
+    (((0, 0), (20, 0), (20 + 14 * np.cos(0.7), 14 * np.sin(0.7))), 0.93),  # 40°: one mitre cut through the interface's corner
+])
+def test_coated_profiles_keep_every_ply_whole_through_their_bends(middle, quality):
+    from user_shapes import coated_l_bracket
+
+    for layers in (1, 2):
+        mesh = ql.mesh_faces(coated_l_bracket(middle=middle), size=1.0, layers=layers)
+        assert mesh.quality()["min_scaled_jacobian"] > quality and set(np.unique(mesh.element_face)) == {0, 1}
+
+
+def replace_quads(mesh, keep):
+    from dataclasses import replace
+
+    return replace(mesh, quads=mesh.quads[keep], element_face=mesh.element_face[keep], element_column=mesh.element_column[keep],
+                   element_layer=mesh.element_layer[keep], transition_elements=np.zeros(0, np.int64))

@@ -177,3 +177,15 @@ def u_channel():
 
 BENDS = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp, "z_arc": z_arc,
          "stepped_bracket": stepped_bracket, "u_channel": u_channel}
+
+
+def coated_l_bracket(thickness: float = 2.0, coating: float = 0.5, middle=((0.0, 0.0), (30.0, 0.0), (30.0, 20.0))):
+    """An L bracket with sharp bends and a coating on its outer side (the right of the ``middle`` polyline):
+    two faces sharing the interface."""
+    from quadlayer_cad.cad.profiles import bent_polygon
+
+    middle = np.asarray(middle, float)
+    normals = np.array([[-(b - a)[1], (b - a)[0]] / np.linalg.norm(b - a) for a, b in zip(middle[:-1], middle[1:])])
+    at_vertices = np.concatenate([normals[:1], [(n1 + n2) / (1 + n1 @ n2) for n1, n2 in zip(normals[:-1], normals[1:])], normals[-1:]])
+    coat_middle = middle - (thickness / 2 + coating / 2) * at_vertices  # the sheet's middle line offset to the right, mitred
+    return [bent_polygon(middle, thickness), bent_polygon(coat_middle, coating)]

@@ -48,6 +48,7 @@ class Assembly:
         self.quads = [m.quads + o for m, o in zip(meshes, self.offsets)]
         self.element_column = [m.element_column for m in meshes]
         self.element_layer = [m.element_layer for m in meshes]
+        self.element_face = [m.element_face for m in meshes]
         self.alias = np.arange(len(self.nodes))
         self.sets: dict[str, list[np.ndarray]] = {}
 
@@ -55,7 +56,8 @@ class Assembly:
         """A copy to try a template on."""
         twin = copy(self)
         twin.sets = {name: list(parts) for name, parts in self.sets.items()}
-        twin.quads, twin.element_column, twin.element_layer = list(self.quads), list(self.element_column), list(self.element_layer)
+        for name in ("quads", "element_column", "element_layer", "element_face"):
+            setattr(twin, name, list(getattr(self, name)))
         return twin
 
     def add_nodes(self, points: np.ndarray, edge: np.ndarray | None = None, parameter: np.ndarray | None = None) -> np.ndarray:
@@ -72,11 +74,12 @@ class Assembly:
     def add_to_set(self, name: str, ids: np.ndarray) -> None:
         self.sets.setdefault(name, []).append(np.asarray(ids, np.int64))
 
-    def add_quads(self, quads: np.ndarray, column: int, layer: np.ndarray) -> None:
-        """Append quads (q, 4) lying in the column gap ``column``, in the layers (q,)."""
+    def add_quads(self, quads: np.ndarray, column: int, layer: np.ndarray, face: np.ndarray | None = None) -> None:
+        """Append quads (q, 4) lying in the column gap ``column``, in the layers (q,), of the faces (q,) (0 by default)."""
         self.quads.append(quads)
         self.element_column.append(np.full(len(quads), column))
         self.element_layer.append(layer)
+        self.element_face.append(np.zeros(len(quads), np.int64) if face is None else face)
 
     def rim_nodes(self, rim: Rim, u: np.ndarray) -> np.ndarray:
         """New nodes at parameters u (n,) of ``rim``, tied back and put in their edges' and side's node sets."""
@@ -99,6 +102,11 @@ class Assembly:
         """Quads (counter-clockwise) of the structured grid of the four-sided patch whose sides are the node
         indices bottom (n,) from c00 to c10, right (m,) from c10 to c11, top (n,) from c01 to c11 and left
         (m,) from c00 to c01 (:func:`~quadlayer_cad.core.coons.coons_grid`); its inner nodes are added."""
+        return self.patch_grid(bottom, right, top, left)[0]
+
+    def patch_grid(self, bottom: np.ndarray, right: np.ndarray, top: np.ndarray, left: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`patch`'s quads ((n - 1) (m - 1), 4), cell (i, j) at row i (n - 1) + j, and the grid's node
+        indices (n, m): node (i, j) is i along bottom and top, j along left and right."""
         grid = coons_grid(self.nodes[bottom], self.nodes[right], self.nodes[top], self.nodes[left])
         n, m = grid.shape[:2]
         ids = np.empty((n, m), np.int64)
@@ -107,12 +115,12 @@ class Assembly:
             ids[1:-1, 1:-1] = self.add_nodes(grid[1:-1, 1:-1].reshape(-1, 2)).reshape(n - 2, m - 2)
         quads = grid_quads(ids)
         corners = self.nodes[[bottom[0], bottom[-1], top[-1], top[0]]]
-        return quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads
+        return (quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads), ids
 
     def merged(self, real_edges: int) -> tuple[np.ndarray, ...]:
         """The arrays with aliased nodes dropped: nodes (N, 2), quads (M, 4), node_edge (N,) (tags of
         edges ``real_edges`` and beyond, the cuts', cleared), node_parameter (N,), node_column (N,),
-        element_column (M,), element_layer (M,), and the node sets."""
+        element_column (M,), element_layer (M,), element_face (M,), and the node sets."""
         keep = self.alias == np.arange(len(self.alias))
         new = (np.cumsum(keep) - 1)[self.alias]
         node_edge, node_parameter = self.node_edge[keep], self.node_parameter[keep]
@@ -120,4 +128,4 @@ class Assembly:
         node_edge[cut], node_parameter[cut] = -1, np.nan
         sets = {name: np.unique(new[np.concatenate(parts)]) for name, parts in self.sets.items()}
         return (self.nodes[keep], new[np.concatenate(self.quads)], node_edge, node_parameter, self.node_column[keep],
-                np.concatenate(self.element_column), np.concatenate(self.element_layer), sets)
+                np.concatenate(self.element_column), np.concatenate(self.element_layer), np.concatenate(self.element_face), sets)

@@ -23,7 +23,7 @@ from .assembly import Assembly, Rim
 from .planar import norms
 from .quality import scaled_jacobian
 
-__all__ = ["grid_block", "three_sided_block", "round_block"]
+__all__ = ["grid_block", "grid_block_ids", "three_sided_block", "round_block"]
 
 
 def _fractions(points: np.ndarray) -> np.ndarray:
@@ -34,12 +34,19 @@ def _fractions(points: np.ndarray) -> np.ndarray:
 def grid_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a: float, u_b: float, u_x: float) -> np.ndarray:
     """The block R, F_a, X, F_b as one grid, X at parameter u_x of the rim (F_a at u_a, F_b at u_b);
     a (k_a + 1,), b (k_b + 1,): node indices from R to F_a and to F_b. Its quads (k_a k_b, 4)."""
+    return grid_block_ids(assembly, rim, a, b, u_a, u_b, u_x)[0]
+
+
+def grid_block_ids(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a: float, u_b: float,
+                   u_x: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`grid_block`'s quads, cell (i, j) at row i k_b + j, and its grid's node indices (k_a + 1, k_b + 1):
+    node (i, j) is i along a and j along b from R."""
     u_right = u_a + _fractions(assembly.nodes[b]) * (u_x - u_a)  # F_a -> X, as many nodes as cut B
     u_top = u_b + _fractions(assembly.nodes[a]) * (u_x - u_b)  # F_b -> X, as many as cut A
     new = assembly.rim_nodes(rim, np.concatenate([u_right[1:], u_top[1:-1]]))  # X once; F_a and F_b are the cuts'
     right = np.concatenate([[a[-1]], new[: len(b) - 1]])
     top = np.concatenate([[b[-1]], new[len(b) - 1 :], [right[-1]]])
-    return assembly.patch(a, right, top, b)
+    return assembly.patch_grid(a, right, top, b)
 
 
 def three_sided_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a: float, u_b: float) -> np.ndarray:

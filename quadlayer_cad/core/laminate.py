@@ -13,21 +13,24 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..errors import GeometryError
+from ..errors import GeometryError, NotNarrowError
 from .axis_graph import check_not_branching
-from .chordal import axis_of, triangulate_boundary
+from .bends import find_bends
+from .chordal import ChordalAxis, axis_of, check_simple, triangulate_boundary
 from .curve import Curve, CurveChain
 from .guard import check_mesh
 from .intersect import intersect_lines
 from .layers import build_layers
 from .mesh import QuadMesh
 from .options import MeshOptions
+from .planar import norms
 from .quads import gamma1_is_left
 from .sides import StripSides, check_ends, check_no_kinks
-from .sizing import SizeLike, as_size_field
+from .sizing import SizeField, SizeLike, as_size_field
 from .strip import axis_stations, check_not_inverted, edge_tags, place_end_nodes, single_layer
+from .tolerance import MODEL_TOLERANCE
 
-__all__ = ["flipped", "stack_plies", "mesh_stack"]
+__all__ = ["flipped", "stack_plies", "mesh_stack", "stacked_mesh", "own_tags"]
 
 
 def _reversed_side(curve: Curve, edges: tuple[int, ...]) -> tuple[Curve, tuple[int, ...]]:
@@ -87,22 +90,47 @@ def stack_plies(plies: list[StripSides]) -> list[StripSides]:
 
 def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = MeshOptions()) -> QuadMesh:
     """One conforming mesh of the stacked plies (see :func:`stack_plies`), ``options.layers`` per ply,
-    each ply checked against its own face. Of the options a stack uses :data:`STACK_OPTIONS`.
+    each ply checked against its own face. Of the options a stack uses :data:`STACK_OPTIONS`. A stack
+    with sharp bends (a coated L bracket) is meshed piece by piece (:mod:`quadlayer_cad.core.bent_stack`).
 
     The plies' edge indices must already be global (distinct across plies, the
     shared edges under both plies' names); element set f is ply f.
     """
-    k = options.layers
     field = as_size_field(size)
     plies = stack_plies(plies)
     outer = replace(plies[0], gamma2=plies[-1].gamma2, gamma2_edges=plies[-1].gamma2_edges)
     check_ends(outer)
     boundaries = [ply.boundary() for ply in plies]
+    try:
+        bends = find_bends(outer)
+    except NotNarrowError:  # say so, unless the stack branches there
+        bends = None
+    if bends:
+        from .bent_stack import mesh_bent_stack
+
+        check_simple(outer.gamma1, outer.gamma2)
+        mesh = mesh_bent_stack(plies, outer, bends, field, options)
+        for f, (ply, boundary) in enumerate(zip(plies, boundaries)):
+            _check_ply(mesh, f, own_tags(mesh, f, ply), boundary)
+        return mesh
     triangulation = triangulate_boundary(outer.gamma1, outer.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
+    if bends is None:
+        find_bends(outer)
     for ply, boundary in zip(plies, boundaries):
         check_no_kinks(ply, boundary)
-    chordal = axis_of(triangulation)
+    mesh, tags = stacked_mesh(plies, outer, axis_of(triangulation), field, options)
+    for f, boundary in enumerate(boundaries):
+        _check_ply(mesh, f, tags[f], boundary)
+    return mesh
+
+
+def stacked_mesh(plies: list[StripSides], outer: StripSides, chordal: ChordalAxis, field: SizeField,
+                 options: MeshOptions) -> tuple[QuadMesh, list]:
+    """The mesh of stacked plies (ordered) whose outer strip is ``outer``, on its axis ``chordal``, not yet
+    checked against the plies' faces, and each ply's own tags of the interface nodes it shares (for
+    the guard: (node ids, edges, parameters) per interface row)."""
+    k = options.layers
     stations = axis_stations(outer, chordal, field, options)
     single = single_layer(outer, chordal, stations.s, options.smooth)
     u_top, u_bottom, top, bottom = single.u1, single.u2, single.row1, single.row2
@@ -127,11 +155,30 @@ def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = M
     t = (g - ply_of * k) / k
     stacked = np.stack(rows)  # (P + 1, n, 2)
     nodes = (1.0 - t)[:, None] * stacked[ply_of, built.column] + t[:, None] * stacked[ply_of + 1, built.column]
-    mesh, own_tags = _tag_stack(plies, nodes, built, params, k, chordal, stations.points)
+    mesh, tags = _tag_stack(plies, nodes, built, params, k, chordal, stations.points)
     check_not_inverted(mesh.nodes, mesh.quads, "a ply is too thin for the element length there: use a larger size")
-    for f, boundary in enumerate(boundaries):
-        _check_ply(mesh, f, own_tags[f], boundary)
-    return mesh
+    return mesh, tags
+
+
+def own_tags(mesh: QuadMesh, f: int, ply: StripSides) -> list:
+    """Ply f's own tags of the nodes of its elements that lie on its long sides but are tagged with
+    another ply's edge (the interfaces): [(node ids, edges, parameters)] per side, for the guard."""
+    ids = np.unique(mesh.quads[mesh.element_face == f])
+    mine = np.zeros(len(mesh.edge_names) + 1, bool)
+    mine[list(ply.gamma1_edges) + list(ply.gamma2_edges) + list(ply.pi1_edges) + list(ply.pi2_edges)] = True
+    foreign = ids[(mesh.node_edge[ids] >= 0) & ~mine[mesh.node_edge[ids]]]
+    tags = []
+    scale = max(ply.gamma1.length, ply.gamma2.length)
+    for curve, edges in ((ply.gamma1, ply.gamma1_edges), (ply.gamma2, ply.gamma2_edges)):
+        if not len(foreign):
+            break
+        u = curve.locate(mesh.nodes[foreign])
+        on = norms(curve.point(u) - mesh.nodes[foreign]) <= MODEL_TOLERANCE * scale
+        if on.any():
+            e, p, _ = edge_tags(curve, edges, u[on])
+            tags.append((foreign[on], e, p))
+            foreign = foreign[~on]
+    return tags
 
 
 def _check_ply(mesh: QuadMesh, f: int, own_tags: list, boundary) -> None:

@@ -154,7 +154,7 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
 
 def _assembled(assembly: Assembly, sides: StripSides, meshes: list[QuadMesh], options: MeshOptions) -> QuadMesh:
     """The QuadMesh of the assembly: merged nodes dropped, the cut tags cleared, the interior smoothed."""
-    nodes, quads, node_edge, node_parameter, node_column, element_column, element_layer, sets = assembly.merged(len(sides.edge_names))
+    nodes, quads, node_edge, node_parameter, node_column, element_column, element_layer, _, sets = assembly.merged(len(sides.edge_names))
     layers = max(m.layers for m in meshes)
     if layers > 1:
         if options.bias == 1.0:
