@@ -161,3 +161,31 @@ def replace_quads(mesh, keep):
 
     return replace(mesh, quads=mesh.quads[keep], element_face=mesh.element_face[keep], element_column=mesh.element_column[keep],
                    element_layer=mesh.element_layer[keep], transition_elements=np.zeros(0, np.int64))
+
+
+def test_inner_fillets_shorter_than_the_elements_get_a_node_at_each_end_and_a_block_along_them():
+    import build123d as bd
+    from user_shapes import din_rail
+
+    face = din_rail()  # inner radius 0.25: each inner fillet 0.39 long, at element length 0.5
+    mesh = ql.mesh_face(face, size=0.5)
+    assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+    assert mesh.quality()["min_scaled_jacobian"] > 0.95  # the session before: 0.878
+    for topods in ql.face_edges(face):
+        edge = bd.Edge(topods)
+        if edge.geom_type.name == "CIRCLE" and edge.radius < 0.3:
+            for vertex in edge.vertices():
+                assert np.linalg.norm(mesh.nodes - (vertex.X, vertex.Y), axis=1).min() < 1e-12
+
+
+def test_long_fillets_and_filleted_models_are_left_to_the_columns():
+    from helpers import load_model
+
+    from quadlayer_cad.cad.face import face_sides
+    from quadlayer_cad.core.sizing import as_size_field
+    from quadlayer_cad.core.strip import lengths_at
+
+    for name in ("hat", "hem", "letter_m", "purlin"):  # fillets (or runs of them) at least the element length
+        model = load_model(name)
+        sides = face_sides(model["face"])
+        assert find_bends(sides, lengths_at(sides, as_size_field(model["MIN_WIDTH"]))) == []

@@ -277,7 +277,7 @@ def test_a_stack_ply_is_checked_against_its_own_face(monkeypatch):
 def test_the_advice_to_use_a_larger_size_names_one_that_works():
     from quadlayer_cad.cad.profiles import bent_strip
 
-    face = bent_strip(np.array([(0, 0), (10, 0), (3, 6)], float), 0.51, 1.0)  # inner bend radius 0.01
+    face = bent_strip(np.array([(0, 0), (10, 0), (3, 6)], float), 0.53, 1.0)  # inner bend radius 0.03: longer than 0.05
     with pytest.raises(ql.InvertedElementError, match=r"use a larger size: size=[\d.]+ meshes this face") as caught:
         ql.mesh_face(face, size=0.05)
     assert "The short ends were taken to be" in str(caught.value)

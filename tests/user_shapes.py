@@ -175,8 +175,7 @@ def u_channel():
     return bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 10), (29, 10), (29, 1), (1, 1), (1, 10), (0, 10)]))
 
 
-BENDS = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp, "z_arc": z_arc,
-         "stepped_bracket": stepped_bracket, "u_channel": u_channel}
+
 
 
 def coated_l_bracket(thickness: float = 2.0, coating: float = 0.5, middle=((0.0, 0.0), (30.0, 0.0), (30.0, 20.0))):
@@ -189,3 +188,22 @@ def coated_l_bracket(thickness: float = 2.0, coating: float = 0.5, middle=((0.0,
     at_vertices = np.concatenate([normals[:1], [(n1 + n2) / (1 + n1 @ n2) for n1, n2 in zip(normals[:-1], normals[1:])], normals[-1:]])
     coat_middle = middle - (thickness / 2 + coating / 2) * at_vertices  # the sheet's middle line offset to the right, mitred
     return [bent_polygon(middle, thickness), bent_polygon(coat_middle, coating)]
+
+
+def din_rail():
+    """A top-hat rail (EN 60715, 35 x 7.5) of sheet 1 with inner bend radius 0.25: fillets shorter than the
+    element length 0.5 users ask for."""
+    points = np.array([(0, 0), (5, 0), (5, 7.5), (30, 7.5), (30, 0), (35, 0)], float)
+    return bent_strip(points, 0.25 + 0.5, 1.0)
+
+
+def reverse_bend(radius: float = 1.0):
+    """An L bracket whose inner corner is filleted and whose outer corner is sharp."""
+    with bd.BuildSketch() as sketch:
+        bd.insert(l_bracket())
+        bd.fillet(sketch.vertices().filter_by(lambda v: abs(v.X - 28) < 1e-9 and abs(v.Y - 2) < 1e-9), radius)
+    return sketch.sketch
+
+
+BENDS = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp, "z_arc": z_arc,
+         "stepped_bracket": stepped_bracket, "u_channel": u_channel, "din_rail": din_rail, "reverse_bend": reverse_bend}

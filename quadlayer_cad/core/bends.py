@@ -34,13 +34,15 @@ from .quads import gamma1_is_left
 from .quality import scaled_jacobian
 from .sides import StripSides
 
-__all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "find_bends", "arm_sides", "side_piece"]
+__all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "side_fillets", "find_bends", "arm_sides", "side_piece"]
 
 MITRE_DEGREES = 60.0
 """A bend turning by less than this gets one cut along its bisector; one turning by more, a corner block."""
 ROUND_MITRE_DEGREES = 70.0
 """The same where the outer corner is round: its block's corner M lies inside the sharp corner's, and
 below this a mitre is the better (measured: at 61° the block gives 0.73, the mitre 0.86)."""
+FILLET_DEGREES = 15.0
+"""An edge of a long side turning towards the material by this much or more is (part of) an inner fillet."""
 PARALLEL_DEGREES = 15.0
 """At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
 LEAN_DEGREES = 120.0
@@ -64,10 +66,16 @@ class Bend:
     after: tuple[float, float]
     outer: float | None
     outer_sharp: bool = True
+    reflex_end: float | None = None
+    """Where a *soft* bend's inner fillet ends (it starts at ``reflex``); None for a sharp inner corner."""
 
     @property
     def mitred(self) -> bool:
         return self.outer is None
+
+    @property
+    def soft(self) -> bool:
+        return self.reflex_end is not None
 
 
 def side_corners(gamma: Curve) -> tuple[np.ndarray, np.ndarray]:
@@ -119,20 +127,24 @@ def _hit(curve: Curve, origin: np.ndarray, direction: np.ndarray, reach: float) 
     return float(u[0])
 
 
-def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: bool, outer_corners) -> Bend:
-    """The bend at the re-entrant corner at parameter s of side ``inner``; ``outer_corners``: the
-    (parameters, turns) of the convex corners of the other side."""
+def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: bool, outer_corners,
+          s_end: float | None = None, lengths=None) -> Bend | None:
+    """The bend at the re-entrant corner at parameter s of side ``inner``, or (with ``s_end``) at its inner
+    fillet from s to s_end: None if that fillet is longer than the elements ``lengths(points)`` asks for
+    there and faces no sharp corner (the strip's columns mesh it). ``outer_corners``: the (parameters,
+    turns) of the convex corners of the other side."""
     g_in, g_out = (sides.gamma1, sides.gamma2) if inner == 1 else (sides.gamma2, sides.gamma1)
-    reflex = g_in.point(np.array([s]))[0]
-    e = units(g_in.tangent(np.array([max(s - _STEP, 0.0), min(s + _STEP, 1.0)])))  # (2, 2): before, after
+    ends = np.array([s, s if s_end is None else s_end])
+    reflex = g_in.point(ends)  # (2, 2): R twice, or the fillet's ends
+    e = units(g_in.tangent(np.array([max(ends[0] - _STEP, 0.0), min(ends[1] + _STEP, 1.0)])))  # (2, 2): before, after
     normal = np.column_stack([e[:, 1], -e[:, 0]]) if inner_is_left else np.column_stack([-e[:, 1], e[:, 0]])
-    reach = _nearest_sample(g_out, reflex)[1]
-    feet = [_hit(g_out, reflex, n, reach) for n in normal]
+    reach = _nearest_sample(g_out, reflex[0])[1]
+    feet = [_hit(g_out, r, n, reach) for r, n in zip(reflex, normal)]
     where = "where no bend is: the side across is not parallel to it there"
-    if feet[0] is None or feet[1] is None or feet[0] >= feet[1]:
-        _refuse(sides, inner, s, turn, where)
-    along = units(g_out.tangent(np.array(feet)))
-    if (np.abs(turn_degrees(along, e)) > PARALLEL_DEGREES).any():
+    soft = s_end is not None
+    if feet[0] is None or feet[1] is None or feet[0] >= feet[1] or (np.abs(turn_degrees(units(g_out.tangent(np.array(feet))), e)) > PARALLEL_DEGREES).any():
+        if soft:
+            return None  # a curve the columns follow
         _refuse(sides, inner, s, turn, where)
     u_out, turn_out = outer_corners
     width = norms(g_out.point(np.array(feet)) - reflex)
@@ -140,22 +152,50 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
     inside = (u_out > feet[0] - slack) & (u_out < feet[1] + slack)
     if inside.sum() > 1:
         _refuse(sides, inner, s, turn, f"with {int(inside.sum())} corners across it (expected one, or a round outer corner)")
-    if inside.any():
+    sharp = bool(inside.any())
+    if soft and not sharp:
+        middle = g_in.point(np.array([0.5 * (s + s_end)]))
+        if lengths is None or g_in.length * (s_end - s) >= float(lengths(middle)[0]) or width.max() > 1.5 * width.min():
+            return None  # a long fillet, or one where the strip widens (a bulge): the columns follow it
+    if sharp:
         corner = float(u_out[inside][0])
     else:
         bisector = units(normal.sum(axis=0))
-        corner = _hit(g_out, reflex, bisector, float(width.mean()))
+        corner = _hit(g_out, reflex.mean(axis=0), bisector, float(width.mean()))
         if corner is None or not feet[0] < corner < feet[1]:
             _refuse(sides, inner, s, turn, where)
-    sharp = bool(inside.any())
-    if not sharp:
-        feet = _leaned_feet(g_out, reflex, feet, corner, abs(turn))
-    if abs(turn) < (MITRE_DEGREES if sharp else ROUND_MITRE_DEGREES):
+    if not sharp and not soft:
+        feet = _leaned_feet(g_out, reflex[0], feet, corner, abs(turn))
+    if not soft and abs(turn) < (MITRE_DEGREES if sharp else ROUND_MITRE_DEGREES):
         cut = (s, corner) if inner == 1 else (corner, s)
         return Bend(inner, s, abs(turn), cut, cut, None, sharp)
-    before = (s, feet[0]) if inner == 1 else (feet[0], s)
-    after = (s, feet[1]) if inner == 1 else (feet[1], s)
-    return Bend(inner, s, abs(turn), before, after, corner, sharp)
+    before = (ends[0], feet[0]) if inner == 1 else (feet[0], ends[0])
+    after = (ends[1], feet[1]) if inner == 1 else (feet[1], ends[1])
+    return Bend(inner, s, abs(turn), tuple(map(float, before)), tuple(map(float, after)), corner, sharp, s_end)
+
+
+def side_fillets(gamma: Curve, sign: float) -> list[tuple[float, float, float]]:
+    """The fillets of a long side that turn towards ``sign`` (the way a re-entrant corner turns): runs of
+    consecutive edges, joined smoothly, each turning that way by :data:`FILLET_DEGREES` or more, as
+    (start, end, turn in degrees) in its parameters."""
+    members = gamma.curves if isinstance(gamma, CurveChain) else [gamma]
+    bounds = gamma.bounds if isinstance(gamma, CurveChain) else np.array([0.0, 1.0])
+    tangents = np.array([c.ends()[1] for c in members])  # (m, 2, 2)
+    turn = turn_degrees(tangents[:, 0], tangents[:, 1])
+    smooth = np.array([len(c.kinks(KINK_DEGREES)[0]) == 0 for c in members])  # a polygon edge's turns are corners
+    bending = (np.sign(turn) == sign) & (np.abs(turn) >= FILLET_DEGREES) & smooth
+    joined = np.abs(turn_degrees(tangents[:-1, 1], tangents[1:, 0])) < CORNER_DEGREES  # (m - 1,): smooth joints
+    runs, k = [], 0
+    while k < len(members):
+        if not bending[k]:
+            k += 1
+            continue
+        first = k
+        while k + 1 < len(members) and bending[k + 1] and joined[k]:
+            k += 1
+        runs.append((float(bounds[first]), float(bounds[k + 1]), float(turn[first : k + 1].sum())))
+        k += 1
+    return runs
 
 
 def _leaned_feet(g_out: Curve, reflex: np.ndarray, feet: list[float], corner: float, turn: float) -> list[float]:
@@ -179,34 +219,46 @@ def _leaned_feet(g_out: Curve, reflex: np.ndarray, feet: list[float], corner: fl
     return leaned if quality(leaned, float(np.cos(lean))) > quality(feet, 1.0) else feet
 
 
-def find_bends(sides: StripSides) -> list[Bend]:
+def find_bends(sides: StripSides, lengths=None) -> list[Bend]:
     """The sharp bends of the strip, in order from Π1 to Π2 ([] for a strip whose long sides do not
-    turn at once anywhere), or NotNarrowError naming a corner that is not a bend's, or bends too
-    close together for an arm between them."""
+    turn at once anywhere, nor have inner fillets shorter than the element lengths ``lengths(points)``
+    asks for), or NotNarrowError naming a corner that is not a bend's, or bends too close together for
+    an arm between them. An inner fillet facing a sharp outer corner is a (soft) bend whatever its length."""
     corners = {1: side_corners(sides.gamma1), 2: side_corners(sides.gamma2)}
-    if not len(corners[1][0]) and not len(corners[2][0]):
-        return []
     left = gamma1_is_left(sides.gamma1, sides.gamma2)
     reflex_sign = {1: 1.0 if left else -1.0, 2: -1.0 if left else 1.0}  # the sign a re-entrant corner turns by
     convex = {k: (s[np.sign(t) != reflex_sign[k]], t[np.sign(t) != reflex_sign[k]]) for k, (s, t) in corners.items()}
+    fillets = {k: side_fillets(sides.gamma1 if k == 1 else sides.gamma2, reflex_sign[k]) for k in (1, 2)}
+    if not len(corners[1][0]) and not len(corners[2][0]) and (lengths is None or not (fillets[1] or fillets[2])):
+        return []
     bends = []
     for k in (1, 2):
         s, t = corners[k]
         for s_k, t_k in zip(s[np.sign(t) == reflex_sign[k]], t[np.sign(t) == reflex_sign[k]]):
             bends.append(_bend(sides, k, float(s_k), float(t_k), reflex_sign[k] > 0, convex[3 - k]))
-    bends.sort(key=lambda b: b.before[0])
+        gamma = sides.gamma1 if k == 1 else sides.gamma2
+        for start, end, turn in fillets[k]:
+            facing = len(convex[3 - k][0]) > 0  # a sharp corner across may make any fillet a bend's
+            if facing or (lengths is not None and gamma.length * (end - start) < float(lengths(gamma.point(np.array([0.5 * (start + end)])))[0])):
+                bends.append(_bend(sides, k, start, turn, reflex_sign[k] > 0, convex[3 - k], end, lengths))
+    bends = sorted((b for b in bends if b is not None), key=lambda b: b.before[0])
     for k in (1, 2):  # every convex corner must be the outer corner of a bend
         taken = np.array([b.outer if b.outer is not None else b.before[k - 1] for b in bends if b.inner != k])
         for s_k, t_k in zip(*convex[k]):
             if not len(taken) or np.abs(taken - s_k).min() > 1e-6:
                 _refuse(sides, k, float(s_k), float(t_k), "where the other side has no sharp re-entrant corner facing it")
-    starts = np.array([(0.0, 0.0)] + [b.after for b in bends])  # (b + 1, 2): where each arm starts, on Γ1 and Γ2
-    ends = np.array([b.before for b in bends] + [(1.0, 1.0)])
-    short = (ends <= starts).any(axis=1)
-    if short.any():
-        b = bends[min(int(np.argmax(short)), len(bends) - 1)]
-        _refuse(sides, b.inner, b.reflex, b.turn, "too close to the next bend or end for the strip between them")
-    return bends
+    while True:
+        starts = np.array([(0.0, 0.0)] + [b.after for b in bends])  # (b + 1, 2): where each arm starts, on Γ1 and Γ2
+        ends = np.array([b.before for b in bends] + [(1.0, 1.0)])
+        short = (ends <= starts).any(axis=1)
+        if not short.any():
+            return bends
+        j = int(np.argmax(short))  # the arm between bends j - 1 and j is too short: drop a short fillet's bend there
+        optional = [i for i in (j - 1, j) if 0 <= i < len(bends) and bends[i].soft and not bends[i].outer_sharp]
+        if not optional:
+            b = bends[min(j, len(bends) - 1)]
+            _refuse(sides, b.inner, b.reflex, b.turn, "too close to the next bend or end for the strip between them")
+        del bends[optional[0]]
 
 
 def side_piece(gamma: Curve, edges: tuple[int, ...], start: float, end: float) -> tuple[Curve, tuple[int, ...]]:

@@ -31,7 +31,11 @@ from .sizing import SizeField, Stations
 from .smoothing import smooth_interior
 from .strip import SingleLayer, axis_stations, check_not_inverted, layered_mesh, layers_per_column, single_layer
 
-__all__ = ["mesh_pieces", "needs_pieces"]
+__all__ = ["mesh_pieces", "needs_pieces", "FILLET_STEP_DEGREES"]
+
+FILLET_STEP_DEGREES = 30.0
+"""A soft bend's block has an element along its fillet for every this much the fillet turns, at least:
+its elements' angles are then within 90° ± 15° (min scaled Jacobian cos 15° = 0.97 round a circular fillet)."""
 
 
 def needs_pieces(sides: StripSides, bends: list[Bend], options: MeshOptions) -> bool:
@@ -77,13 +81,48 @@ def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
     return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points
 
 
+def _length_at(field: SizeField, column: np.ndarray) -> float:
+    """The element length the size field asks for at the middle of a column (k + 1, 2) of node positions."""
+    middle = column[[0, -1]].mean(axis=0)[None]
+    return float(field.checked_lengths(Stations(middle, norms(column[-1:] - column[:1]), np.zeros(1)))[0])
+
+
 def _matched_counts(counts: list[np.ndarray], bends: list[Bend]) -> None:
-    """Give the two arms of each mitred bend the same count on their shared cut (the larger), in place."""
+    """Give the two arms of each mitred or soft bend the same count on their cuts (the larger), in place: a
+    mitre's is one cut, a soft bend's block a grid between its two."""
     for k, bend in enumerate(bends):
-        if bend.mitred and counts[k][-1] != counts[k + 1][0]:
+        if (bend.mitred or bend.soft) and counts[k][-1] != counts[k + 1][0]:
             counts[k][-1] = counts[k + 1][0] = max(counts[k][-1], counts[k + 1][0])
             counts[k][:] = stepped_counts(counts[k])
             counts[k + 1][:] = stepped_counts(counts[k + 1])
+
+
+def _fillet_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.ndarray, cut_b: np.ndarray, gap: int,
+                  length: float) -> None:
+    """Mesh the block of a soft bend: cut A (ending the arm before, from Γ1 to Γ2), its inner fillet, the outer
+    side from F_a to F_b (through the sharp corner O, a node, if there is one) and cut B, as one grid with
+    elements about ``length`` long along the outer side, as many on the fillet."""
+    inner, outer = bend.inner, 3 - bend.inner
+    rims = {}
+    for side in (1, 2):
+        gamma, edges = (sides.gamma1, sides.gamma1_edges) if side == 1 else (sides.gamma2, sides.gamma2_edges)
+        rims[side] = Rim(gamma, edges, sides.edge_names, f"GAMMA{side}")
+    u_a, u_b = bend.before[outer - 1], bend.after[outer - 1]
+    along = rims[outer].curve.length * (u_b - u_a)
+    count = max(int(round(along / length)), int(np.ceil(bend.turn / FILLET_STEP_DEGREES - 1e-9)), 1)
+    if bend.outer_sharp:  # O a node: as many segments on either side of it
+        half = (count + 1) // 2
+        u = np.concatenate([np.linspace(u_a, bend.outer, half + 1), np.linspace(bend.outer, u_b, half + 1)[1:]])
+    else:
+        u = np.linspace(u_a, u_b, count + 1)
+    v = np.linspace(bend.before[inner - 1], bend.after[inner - 1], len(u))
+    a, b = (cut_a, cut_b) if inner == 1 else (cut_a[::-1], cut_b[::-1])  # from the inner side out
+    rim_out = np.concatenate([[a[-1]], assembly.rim_nodes(rims[outer], u[1:-1]), [b[-1]]])
+    rim_in = np.concatenate([[a[0]], assembly.rim_nodes(rims[inner], v[1:-1]), [b[0]]])
+    quads = assembly.patch(a, rim_out, b, rim_in)  # bottom cut A, right the outer side, top cut B, left the fillet
+    k = len(a) - 1
+    layer = np.repeat(np.arange(k), len(u) - 1)  # cell (i, j) at i (len(u) - 1) + j: i counts the layers from the fillet
+    assembly.add_quads(quads, gap, layer if inner == 1 else k - 1 - layer)
 
 
 def _corner_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.ndarray, cut_b: np.ndarray, gap: int) -> None:
@@ -143,6 +182,8 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         cut_b = meshes[k + 1].node_sets["PI1"] + assembly.offsets[k + 1]
         if bend.mitred:
             assembly.alias[cut_b] = cut_a
+        elif bend.soft:
+            _fillet_block(assembly, sides, bend, cut_a, cut_b, int(shift[k + 1] - 1), _length_at(field, assembly.nodes[cut_a]))
         else:
             _corner_block(assembly, sides, bend, cut_a, cut_b, int(shift[k + 1] - 1))
     if capped[0]:

@@ -43,7 +43,7 @@ from .sides import StripSides, check_ends
 from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 
-__all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
+__all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "lengths_at", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
            "edge_tags", "place_end_nodes", "check_not_inverted"]
 
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
@@ -77,7 +77,7 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     from .pieces import mesh_pieces, needs_pieces  # (they mesh each arm with the stages here)
 
     try:
-        bends = find_bends(sides)
+        bends = find_bends(sides, lengths_at(sides, field))
     except NotNarrowError:  # a corner that is no bend's: say so, unless the face branches there
         triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
         check_not_branching(triangulation.vertices, triangulation.triangles)
@@ -105,6 +105,21 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, stations.points, options)
     check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
     return mesh
+
+
+def lengths_at(sides: StripSides, field: SizeField):
+    """The element lengths (n,) the size field asks for at points (n, 2) on the sides (told the width there
+    as the distance across, and the sides' curvature)."""
+    def lengths(points: np.ndarray) -> np.ndarray:
+        if not field.uses_geometry:
+            return field.checked_lengths(Stations(points, np.full(len(points), np.nan), np.full(len(points), np.nan)))
+        g1, g2 = sides.gamma1, sides.gamma2
+        u1, u2 = g1.locate(points), g2.locate(points)
+        width = norms(g1.point(u1) - points) + norms(g2.point(u2) - points)  # one of them is 0: the point is on a side
+        bend = np.maximum(np.abs(g1.curvature(u1)), np.abs(g2.curvature(u2)))
+        return field.checked_lengths(Stations(points, width, bend))
+
+    return lengths
 
 
 @dataclass(frozen=True)
