@@ -358,6 +358,23 @@ class TrimmedCurve(Curve):
     def _outer(self, s) -> np.ndarray:
         return self.start + _as_parameters(s) * (self.end - self.start)
 
+    def ends(self):
+        cached = self.__dict__.get("_ends")
+        if cached is None:
+            cached = self.__dict__["_ends"] = super().ends()
+        return cached
+
+    def swept_area(self) -> float:
+        cached = self.__dict__.get("_swept")
+        if cached is None:
+            if self.native_form() == _LINE:  # exact from the ends
+                (x0, y0), (x1, y1) = self.ends()[0]
+                cached = 0.5 * (x0 * y1 - x1 * y0)
+            else:
+                cached = super().swept_area()
+            self.__dict__["_swept"] = cached
+        return cached
+
     def point(self, s):
         return self.curve.point(self._outer(s))
 
