@@ -189,3 +189,15 @@ def test_long_fillets_and_filleted_models_are_left_to_the_columns():
         model = load_model(name)
         sides = face_sides(model["face"])
         assert find_bends(sides, lengths_at(sides, as_size_field(model["MIN_WIDTH"]))) == []
+
+
+def test_the_reverse_bend_gives_its_sharp_outer_corner_one_element():
+    from user_shapes import reverse_bend
+
+    face = reverse_bend(1.0)  # inner fillet r = 1, outer corner (30, 0) sharp
+    for layers in (1, 4):
+        mesh = ql.mesh_face(face, size=1.0, layers=layers)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+        corner = int(np.linalg.norm(mesh.nodes - (30, 0), axis=1).argmin())
+        assert (mesh.quads == corner).any(axis=1).sum() == 1  # two elements sharing its 90° would get 0.707
+        assert mesh.quality()["min_scaled_jacobian"] > 0.92

@@ -20,10 +20,11 @@ from __future__ import annotations
 import numpy as np
 
 from .assembly import Assembly, Rim
+from .intersect import intersect_lines
 from .planar import norms
 from .quality import scaled_jacobian
 
-__all__ = ["grid_block", "grid_block_ids", "three_sided_block", "round_block"]
+__all__ = ["grid_block", "grid_block_ids", "three_sided_block", "round_block", "fillet_corner_block"]
 
 
 def _fractions(points: np.ndarray) -> np.ndarray:
@@ -82,3 +83,52 @@ def round_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a:
     best = int(np.argmax([scaled_jacobian(t.nodes, q).min() for t, q in zip(tries, made)]))
     assembly.__dict__.update(tries[best].__dict__)
     return made[best]
+
+
+def fillet_corner_block(assembly: Assembly, fillet: Rim, rim: Rim, a: np.ndarray, b: np.ndarray, v: tuple[float, float],
+                        u: tuple[float, float, float], along: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """The block of an inner fillet (from v[0] at T_a to v[1] at T_b on ``fillet``) inside a sharp outer corner O
+    (u = parameters of F_a, O and F_b on ``rim``), so that O is the corner of one element only: the
+    sharp-corner grid k x k at O whose inner corner is the fillet's middle M, and a patch k x ``along``
+    on either side, between a cut and the line from M across to the outer side (X before O, Z after)::
+
+        T_b --- F_b             a (k + 1,): node indices from T_a to F_a; b: from T_b to F_b
+         \\  P_B  |
+          M ---- Z              None where X or Z would not lie between its foot and O
+         /|  P_O |
+    T_a / P_A    |
+     |   |       |
+    F_a --X----- O
+
+    Its quads and each one's layer, counted from the fillet."""
+    nodes = assembly.nodes
+    u_a, u_o, u_b = u
+    middle = fillet.curve.point(np.array([0.5 * (v[0] + v[1])]))[0]
+    hits = []
+    for foot, cut, lo, hi in ((u_a, a, u_a, u_o), (u_b, b, u_o, u_b)):
+        direction = nodes[cut[-1]] - nodes[cut[0]]  # across the strip, as the cut
+        t, ok = intersect_lines(rim.curve, middle[None], direction[None], np.array([0.5 * (lo + hi)]))
+        if not ok[0] or not lo < t[0] < hi:
+            return None
+        hits.append(float(t[0]))
+    u_x, u_z = hits
+    k = len(a) - 1
+    m = assembly.rim_nodes(fillet, np.array([0.5 * (v[0] + v[1])]))[0]
+    half_a = np.linspace(v[0], 0.5 * (v[0] + v[1]), along + 1)[1:-1]
+    half_b = np.linspace(v[1], 0.5 * (v[0] + v[1]), along + 1)[1:-1]
+    left_a = np.concatenate([[a[0]], assembly.rim_nodes(fillet, half_a), [m]])  # T_a -> M
+    left_b = np.concatenate([[b[0]], assembly.rim_nodes(fillet, half_b), [m]])  # T_b -> M
+    x, o, z = assembly.rim_nodes(rim, np.array([u_x, u_o, u_z]))
+    to_x = np.concatenate([[a[-1]], assembly.rim_nodes(rim, np.linspace(u_a, u_x, along + 1)[1:-1]), [x]])  # F_a -> X
+    to_z = np.concatenate([[b[-1]], assembly.rim_nodes(rim, np.linspace(u_b, u_z, along + 1)[1:-1]), [z]])  # F_b -> Z
+    x_o = np.concatenate([[x], assembly.rim_nodes(rim, np.linspace(u_x, u_o, k + 1)[1:-1]), [o]])
+    z_o = np.concatenate([[z], assembly.rim_nodes(rim, np.linspace(u_z, u_o, k + 1)[1:-1]), [o]])
+    m_x, m_z = assembly.spoke(m, x, k), assembly.spoke(m, z, k)
+    quads = np.concatenate([
+        assembly.patch(a, to_x, m_x, left_a),  # P_A: cut A, F_a -> X, M -> X, T_a -> M
+        assembly.patch(m_x, x_o, z_o, m_z),  # P_O: the grid at O, its corner M opposite
+        assembly.patch(b, to_z, m_z, left_b),  # P_B
+    ])
+    i, j = np.meshgrid(np.arange(k), np.arange(k), indexing="ij")
+    side_layers = np.repeat(np.arange(k), along)
+    return quads, np.concatenate([side_layers, np.maximum(i, j).ravel(), side_layers])

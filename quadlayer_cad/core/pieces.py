@@ -21,7 +21,7 @@ from .assembly import Assembly, Rim
 from .bends import Bend, arm_sides
 from .caps import cap_block, is_cap
 from .chordal import MIN_SLENDERNESS, axis_of, is_straight, straight_axis, triangulate_boundary
-from .corner_blocks import grid_block, round_block
+from .corner_blocks import fillet_corner_block, grid_block, round_block
 from .layers import stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
@@ -108,6 +108,18 @@ def _fillet_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.n
         gamma, edges = (sides.gamma1, sides.gamma1_edges) if side == 1 else (sides.gamma2, sides.gamma2_edges)
         rims[side] = Rim(gamma, edges, sides.edge_names, f"GAMMA{side}")
     u_a, u_b = bend.before[outer - 1], bend.after[outer - 1]
+    a, b = (cut_a, cut_b) if inner == 1 else (cut_a[::-1], cut_b[::-1])  # from the inner side out
+    v = (bend.before[inner - 1], bend.after[inner - 1])
+    fillet_length = rims[inner].curve.length * (v[1] - v[0])
+    if bend.outer_sharp:  # O the corner of one element: the sharp-corner grid at O and a patch either side
+        half = max(int(round(0.5 * fillet_length / length)), 1)
+        made = fillet_corner_block(assembly.copy(), rims[inner], rims[outer], a, b, v, (u_a, bend.outer, u_b), half)
+        if made is not None:
+            trial = assembly.copy()
+            quads, layer = fillet_corner_block(trial, rims[inner], rims[outer], a, b, v, (u_a, bend.outer, u_b), half)
+            assembly.__dict__.update(trial.__dict__)
+            assembly.add_quads(quads, gap, layer if inner == 1 else len(a) - 2 - layer)
+            return
     along = rims[outer].curve.length * (u_b - u_a)
     count = max(int(round(along / length)), int(np.ceil(bend.turn / FILLET_STEP_DEGREES - 1e-9)), 1)
     if bend.outer_sharp:  # O a node: as many segments on either side of it
@@ -115,8 +127,7 @@ def _fillet_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.n
         u = np.concatenate([np.linspace(u_a, bend.outer, half + 1), np.linspace(bend.outer, u_b, half + 1)[1:]])
     else:
         u = np.linspace(u_a, u_b, count + 1)
-    v = np.linspace(bend.before[inner - 1], bend.after[inner - 1], len(u))
-    a, b = (cut_a, cut_b) if inner == 1 else (cut_a[::-1], cut_b[::-1])  # from the inner side out
+    v = np.linspace(v[0], v[1], len(u))
     rim_out = np.concatenate([[a[-1]], assembly.rim_nodes(rims[outer], u[1:-1]), [b[-1]]])
     rim_in = np.concatenate([[a[0]], assembly.rim_nodes(rims[inner], v[1:-1]), [b[0]]])
     quads = assembly.patch(a, rim_out, b, rim_in)  # bottom cut A, right the outer side, top cut B, left the fillet
