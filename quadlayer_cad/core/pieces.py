@@ -20,14 +20,15 @@ import numpy as np
 from .assembly import Assembly, Rim
 from .bends import Bend, arm_sides
 from .caps import cap_block, is_cap
-from .chordal import MIN_SLENDERNESS, axis_of, is_straight, straight_axis, triangulate_boundary
+from .chordal import MIN_SLENDERNESS, ChordalAxis, axis_of, is_straight, straight_axis, triangulate_boundary
 from .corner_blocks import fillet_corner_block, grid_block, round_block
 from .layers import stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
-from .planar import norms
+from .planar import cross, norms
+from .quads import station_directions
 from .sides import StripSides
-from .sizing import SizeField, Stations
+from .sizing import SizeField, Stations, Uniform
 from .smoothing import smooth_interior
 from .strip import SingleLayer, axis_stations, check_not_inverted, layered_mesh, layers_per_column, single_layer
 
@@ -69,11 +70,31 @@ def _short_arm(arm: StripSides, field: SizeField) -> tuple[SingleLayer, None, np
     return SingleLayer(u, u.copy(), row1, row2), None, 0.5 * (row1 + row2)
 
 
+def _flange(arm: StripSides, length: float) -> tuple[SingleLayer, ChordalAxis, np.ndarray]:
+    """The columns of a flange (an arm whose sides are straight) at elements ``length`` long: stations evenly
+    spaced on its straight axis (what bubbles of one diameter settle to), each station line (the axis
+    normal, turned towards the end near each end) meeting the two sides in closed form."""
+    chordal = straight_axis(arm.gamma1, arm.gamma2)
+    axis = chordal.curve
+    s = np.linspace(0.0, 1.0, max(1, int(round(axis.length / length))) + 1)
+    x, d = axis.point(s), station_directions(axis, arm.gamma1, arm.gamma2, s)
+    u = []
+    for side in (arm.gamma1, arm.gamma2):
+        a, b = side.ends()[0]
+        t = cross(x - a, d) / cross(np.broadcast_to(b - a, d.shape), d)  # a + t (b - a) on the station line
+        t[0], t[-1] = 0.0, 1.0
+        u.append(t.clip(0.0, 1.0))
+    return SingleLayer(u[0], u[1], arm.gamma1.point(u[0]), arm.gamma2.point(u[1])), chordal, x
+
+
 def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
     """The single-layer columns of an arm, its chordal axis (None for a short arm) and stations (n, 2)."""
     if _is_short(arm):
         return _short_arm(arm, field)
-    if is_straight(arm.gamma1) and is_straight(arm.gamma2):  # a flange: no triangulation needed for its axis
+    straight = is_straight(arm.gamma1) and is_straight(arm.gamma2)
+    if straight and isinstance(field, Uniform):
+        return _flange(arm, field.length)
+    if straight:  # a flange: no triangulation needed for its axis
         chordal = straight_axis(arm.gamma1, arm.gamma2)
     else:
         chordal = axis_of(triangulate_boundary(arm.gamma1, arm.gamma2, options.fraction, options.settings))
