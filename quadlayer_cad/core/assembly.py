@@ -18,7 +18,8 @@ from .coons import coons_grid, grid_quads
 from .curve import Curve
 from .mesh import QuadMesh
 from .planar import cross
-from .strip import edge_tags
+from .smoothing import smooth_interior
+from .strip import check_not_inverted, edge_tags
 
 __all__ = ["Rim", "Assembly"]
 
@@ -39,18 +40,29 @@ class Assembly:
     (the node each stands for); quads, element_column and element_layer as lists of per-piece arrays;
     node sets as lists of index arrays per name."""
 
-    def __init__(self, meshes: list[QuadMesh]):
+    def __init__(self, meshes: list[QuadMesh], ends_kept: tuple[bool, bool] = (True, True)):
+        """The arms' meshes (from Π1 to Π2) one after the other, their columns numbered on from one arm to
+        the next (``first_column[k]``: arm k's first); the node sets of the arms' edges and sides are
+        kept, those of the cuts (CUT_...) are not, nor PI1 and PI2 but of the strip's own ends
+        (``ends_kept``: whether Π1, Π2 are still the first and last arm's, not cut off for a cap)."""
         self.offsets = np.concatenate([[0], np.cumsum([len(m.nodes) for m in meshes])])
+        self.first_column = np.concatenate([[0], np.cumsum([m.node_column.max() + 1 for m in meshes])])
         self.nodes = np.concatenate([m.nodes for m in meshes])
         self.node_edge = np.concatenate([m.node_edge for m in meshes])
         self.node_parameter = np.concatenate([m.node_parameter for m in meshes])
-        self.node_column = np.concatenate([m.node_column for m in meshes])
+        self.node_column = np.concatenate([np.where(m.node_column >= 0, m.node_column + c, -1) for m, c in zip(meshes, self.first_column)])
         self.quads = [m.quads + o for m, o in zip(meshes, self.offsets)]
-        self.element_column = [m.element_column for m in meshes]
+        self.element_column = [m.element_column + c for m, c in zip(meshes, self.first_column)]
         self.element_layer = [m.element_layer for m in meshes]
         self.element_face = [m.element_face for m in meshes]
         self.alias = np.arange(len(self.nodes))
         self.sets: dict[str, list[np.ndarray]] = {}
+        last = len(meshes) - 1
+        for k, (mesh, o) in enumerate(zip(meshes, self.offsets)):
+            for name, ids in mesh.node_sets.items():
+                inside = (name == "PI1" and (k > 0 or not ends_kept[0])) or (name == "PI2" and (k < last or not ends_kept[1]))
+                if not name.startswith("CUT_") and not inside:
+                    self.add_to_set(name, ids + o)
 
     def copy(self) -> "Assembly":
         """A copy to try a template on."""
@@ -117,15 +129,43 @@ class Assembly:
         corners = self.nodes[[bottom[0], bottom[-1], top[-1], top[0]]]
         return (quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads), ids
 
-    def merged(self, real_edges: int) -> tuple[np.ndarray, ...]:
-        """The arrays with aliased nodes dropped: nodes (N, 2), quads (M, 4), node_edge (N,) (tags of
-        edges ``real_edges`` and beyond, the cuts', cleared), node_parameter (N,), node_column (N,),
-        element_column (M,), element_layer (M,), element_face (M,), and the node sets."""
+    def mesh(self, meshes: list[QuadMesh], edge_names: tuple[str, ...], face_names: tuple[str, ...], smooth: bool,
+             advice: str) -> QuadMesh:
+        """The QuadMesh of the assembly of the arms' ``meshes``: aliased nodes dropped, the tags of the cuts'
+        edges (those past ``edge_names``) cleared, the interior smoothed (with ``smooth`` and more than one
+        layer), and InvertedElementError with ``advice`` if an element is inverted."""
         keep = self.alias == np.arange(len(self.alias))
         new = (np.cumsum(keep) - 1)[self.alias]
-        node_edge, node_parameter = self.node_edge[keep], self.node_parameter[keep]
-        cut = node_edge >= real_edges
+        nodes, node_edge, node_parameter = self.nodes[keep], self.node_edge[keep], self.node_parameter[keep]
+        cut = node_edge >= len(edge_names)
         node_edge[cut], node_parameter[cut] = -1, np.nan
-        sets = {name: np.unique(new[np.concatenate(parts)]) for name, parts in self.sets.items()}
-        return (self.nodes[keep], new[np.concatenate(self.quads)], node_edge, node_parameter, self.node_column[keep],
-                np.concatenate(self.element_column), np.concatenate(self.element_layer), np.concatenate(self.element_face), sets)
+        quads = new[np.concatenate(self.quads)]
+        layers = max(m.layers for m in meshes)
+        if layers > 1:
+            if smooth:
+                nodes = smooth_interior(nodes, quads, node_edge < 0)
+            check_not_inverted(nodes, quads, advice)
+        first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
+
+        def joined(name: str):
+            parts = [getattr(m, name) for m in meshes if getattr(m, name) is not None]
+            return np.concatenate(parts) if parts else None
+
+        return QuadMesh(
+            nodes=nodes,
+            quads=quads,
+            node_edge=node_edge,
+            node_parameter=node_parameter,
+            element_face=np.concatenate(self.element_face),
+            edge_names=edge_names,
+            face_names=face_names,
+            node_sets={name: np.unique(new[np.concatenate(parts)]) for name, parts in self.sets.items()},
+            axis=joined("axis"),
+            stations=joined("stations"),
+            boundary_bubbles=joined("boundary_bubbles"),
+            layers=layers,
+            transition_elements=np.concatenate([m.transition_elements + o for m, o in zip(meshes, first_quad)]),
+            node_column=self.node_column[keep],
+            element_column=np.concatenate(self.element_column),
+            element_layer=np.concatenate(self.element_layer),
+        )

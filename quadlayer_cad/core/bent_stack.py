@@ -25,8 +25,7 @@ from .mesh import QuadMesh
 from .options import MeshOptions
 from .sides import StripSides
 from .sizing import SizeField
-from .smoothing import smooth_interior
-from .strip import check_not_inverted, edge_tags
+from .strip import edge_tags
 
 __all__ = ["mesh_bent_stack"]
 
@@ -137,15 +136,7 @@ def mesh_bent_stack(plies: list[StripSides], outer: StripSides, bends: list[Bend
             first = real + (2 * a - 2) * P  # the mitre's one cut: the arm before's end
         meshes.append(_arm_mesh(_arm_plies(plies, crossings[start], crossings[end], (first, last), names), field, options))
     assembly = Assembly(meshes)
-    shift = np.concatenate([[0], np.cumsum([m.node_column.max() + 1 for m in meshes])])
-    for a, mesh in enumerate(meshes):
-        o = assembly.offsets[a]
-        assembly.node_column[o : o + len(mesh.nodes)] = np.where(mesh.node_column >= 0, mesh.node_column + shift[a], -1)
-        assembly.element_column[a] = mesh.element_column + shift[a]
-        for name, ids in mesh.node_sets.items():
-            inside = (name == "PI1" and a > 0) or (name == "PI2" and a < len(bends))
-            if not name.startswith("CUT_") and not inside:
-                assembly.add_to_set(name, ids + o)
+    shift = assembly.first_column
     for a, bend in enumerate(bends):
         cut_a = meshes[a].node_sets["PI2"] + assembly.offsets[a]
         cut_b = meshes[a + 1].node_sets["PI1"] + assembly.offsets[a + 1]
@@ -165,19 +156,5 @@ def mesh_bent_stack(plies: list[StripSides], outer: StripSides, bends: list[Bend
         ply = from_r if inner == 1 else P - 1 - from_r
         layer = np.maximum(i, j).ravel()
         assembly.add_quads(quads, int(shift[a + 1] - 1), layer if inner == 1 else P * k - 1 - layer, ply)
-    return _stack_mesh(assembly, plies, outer, meshes, real, options)
-
-
-def _stack_mesh(assembly: Assembly, plies, outer: StripSides, meshes: list[QuadMesh], real: int, options: MeshOptions) -> QuadMesh:
-    nodes, quads, node_edge, node_parameter, node_column, element_column, element_layer, element_face, sets = assembly.merged(real)
-    if options.layers * len(plies) > 1:
-        nodes = smooth_interior(nodes, quads, node_edge < 0)
-    check_not_inverted(nodes, quads, "a ply is too thin for the element length at a bend: use a larger size")
-    axes = [m.axis for m in meshes if m.axis is not None]
-    return QuadMesh(
-        nodes=nodes, quads=quads, node_edge=node_edge, node_parameter=node_parameter, element_face=element_face,
-        edge_names=outer.edge_names, face_names=tuple(p.face_name for p in plies), node_sets=sets,
-        axis=np.concatenate(axes) if axes else None, stations=np.concatenate([m.stations for m in meshes]),
-        boundary_bubbles=None, layers=options.layers * len(plies), node_column=node_column,
-        element_column=element_column, element_layer=element_layer,
-    )
+    return assembly.mesh(meshes, outer.edge_names, tuple(p.face_name for p in plies), True,
+                         "a ply is too thin for the element length at a bend: use a larger size")

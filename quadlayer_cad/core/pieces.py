@@ -29,8 +29,7 @@ from .planar import cross, norms
 from .quads import station_directions
 from .sides import StripSides
 from .sizing import SizeField, Stations, Uniform
-from .smoothing import smooth_interior
-from .strip import SingleLayer, axis_stations, check_not_inverted, layered_mesh, layers_per_column, single_layer
+from .strip import SingleLayer, axis_stations, layered_mesh, layers_per_column, single_layer
 
 __all__ = ["mesh_pieces", "needs_pieces", "FILLET_STEP_DEGREES"]
 
@@ -198,17 +197,8 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         arms[-1] = replace(arms[-1], pi2=None, pi2_edges=(real + 2 * len(bends) + 1,))
     meshes = [layered_mesh(arm, single, c, chordal, stations, options)
               for arm, (single, chordal, stations), c in zip(arms, columns, counts)]
-    assembly = Assembly(meshes)
-    shift = np.concatenate([[0], np.cumsum([m.node_column.max() + 1 for m in meshes])])
-    last = len(meshes) - 1
-    for k, mesh in enumerate(meshes):
-        o = assembly.offsets[k]
-        assembly.node_column[o : o + len(mesh.nodes)] = np.where(mesh.node_column >= 0, mesh.node_column + shift[k], -1)
-        assembly.element_column[k] = mesh.element_column + shift[k]
-        for name, ids in mesh.node_sets.items():
-            inside = (name == "PI1" and (k > 0 or capped[0])) or (name == "PI2" and (k < last or capped[1]))
-            if not name.startswith("CUT_") and not inside:
-                assembly.add_to_set(name, ids + o)
+    assembly = Assembly(meshes, (not capped[0], not capped[1]))
+    shift, last = assembly.first_column, len(meshes) - 1
     for k, bend in enumerate(bends):
         cut_a = meshes[k].node_sets["PI2"] + assembly.offsets[k]
         cut_b = meshes[k + 1].node_sets["PI1"] + assembly.offsets[k + 1]
@@ -222,38 +212,5 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         cap_block(assembly, sides, 1, meshes[0].node_sets["PI1"], 0)
     if capped[1]:
         cap_block(assembly, sides, 2, meshes[-1].node_sets["PI2"] + assembly.offsets[last], int(shift[-1] - 2))
-    return _assembled(assembly, sides, meshes, options)
-
-
-def _assembled(assembly: Assembly, sides: StripSides, meshes: list[QuadMesh], options: MeshOptions) -> QuadMesh:
-    """The QuadMesh of the assembly: merged nodes dropped, the cut tags cleared, the interior smoothed."""
-    nodes, quads, node_edge, node_parameter, node_column, element_column, element_layer, _, sets = assembly.merged(len(sides.edge_names))
-    layers = max(m.layers for m in meshes)
-    if layers > 1:
-        if options.bias == 1.0:
-            nodes = smooth_interior(nodes, quads, node_edge < 0)
-        check_not_inverted(nodes, quads, "the layers do not fit round a bend or cap there: use fewer layers or a larger size")
-    first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
-
-    def joined(name: str):
-        parts = [getattr(m, name) for m in meshes if getattr(m, name) is not None]
-        return np.concatenate(parts) if parts else None
-
-    return QuadMesh(
-        nodes=nodes,
-        quads=quads,
-        node_edge=node_edge,
-        node_parameter=node_parameter,
-        element_face=np.zeros(len(quads), np.int64),
-        edge_names=sides.edge_names,
-        face_names=(sides.face_name,),
-        node_sets=sets,
-        axis=joined("axis"),
-        stations=joined("stations"),
-        boundary_bubbles=joined("boundary_bubbles"),
-        layers=layers,
-        transition_elements=np.concatenate([m.transition_elements + o for m, o in zip(meshes, first_quad)]),
-        node_column=node_column,
-        element_column=element_column,
-        element_layer=element_layer,
-    )
+    return assembly.mesh(meshes, sides.edge_names, (sides.face_name,), options.bias == 1.0,
+                         "the layers do not fit round a bend or cap there: use fewer layers or a larger size")
