@@ -201,3 +201,14 @@ def test_the_reverse_bend_gives_its_sharp_outer_corner_one_element():
         corner = int(np.linalg.norm(mesh.nodes - (30, 0), axis=1).argmin())
         assert (mesh.quads == corner).any(axis=1).sum() == 1  # two elements sharing its 90° would get 0.707
         assert mesh.quality()["min_scaled_jacobian"] > 0.92
+
+
+def test_a_stack_with_a_round_outer_corner_at_a_sharp_bend_is_refused_saying_what_works():
+    import build123d as bd
+
+    inner = bd.Face(bd.Wire.make_polygon([(0, 0), (20, 0), (20, 15), (19, 15), (19, 1), (0, 1)]))  # sharp bend
+    coat = bd.Face(  # its coating, 0.5 thick, round about the outer corner
+        bd.Wire([bd.Line((0, 0), (20, 0)), bd.Line((20, 0), (20, 15)), bd.Line((20, 15), (20.5, 15)), bd.Line((20.5, 15), (20.5, 0)),
+                 bd.CenterArc((20, 0), 0.5, 0, -90), bd.Line((20, -0.5), (0, -0.5)), bd.Line((0, -0.5), (0, 0))]))
+    with pytest.raises(ql.NotNarrowError, match="is not meshed yet; draw the bend sharp on both sides"):
+        ql.mesh_faces([inner, coat], size=1.0)

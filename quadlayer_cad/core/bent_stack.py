@@ -104,7 +104,7 @@ def _interfaces_on_grid(assembly: Assembly, plies: list[StripSides], bend: Bend,
             if mask.any():
                 assembly.add_to_set(plies[p].edge_names[edge], path[mask])
         neighbour = plies[p + 1]
-        e2, _, masks2 = edge_tags(neighbour.gamma1, neighbour.gamma1_edges, neighbour.gamma1.locate(assembly.nodes[path]))
+        _, _, masks2 = edge_tags(neighbour.gamma1, neighbour.gamma1_edges, neighbour.gamma1.locate(assembly.nodes[path]))
         for edge, mask in zip(neighbour.gamma1_edges, masks2):
             if mask.any():
                 assembly.add_to_set(neighbour.edge_names[edge], path[mask])
@@ -114,12 +114,13 @@ def mesh_bent_stack(plies: list[StripSides], outer: StripSides, bends: list[Bend
                     options: MeshOptions = MeshOptions()) -> QuadMesh:
     """The mesh of stacked plies (ordered, see :func:`~quadlayer_cad.core.laminate.stack_plies`) whose outer
     strip ``outer`` has the sharp ``bends``; not yet checked against the plies' faces."""
-    round_corner = next((b for b in bends if not b.mitred and not b.outer_sharp), None)
-    if round_corner is not None:
-        gamma = outer.gamma1 if round_corner.inner == 1 else outer.gamma2
-        x, y = gamma.point(np.array([round_corner.reflex]))[0]
+    unmeshed = next((b for b in bends if b.soft or (not b.mitred and not b.outer_sharp)), None)
+    if unmeshed is not None:
+        gamma = outer.gamma1 if unmeshed.inner == 1 else outer.gamma2
+        x, y = gamma.point(np.array([unmeshed.reflex]))[0]
+        what = "an inner fillet inside a sharp outer corner" if unmeshed.soft else "a round outer corner at a sharp inner one"
         raise NotNarrowError(
-            f"a stack of plies with a round outer corner at a sharp bend (at ({x:.6g}, {y:.6g})) is not meshed yet; "
+            f"a stack of plies with {what} (at ({x:.6g}, {y:.6g})) is not meshed yet; "
             "draw the bend sharp on both sides, or round it on both sides"
         )
     P, k = len(plies), options.layers
