@@ -22,6 +22,7 @@ corner of a bend nor the outer corner of one is refused with advice.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -33,6 +34,9 @@ from .planar import norms, turn_degrees, units
 from .quads import gamma1_is_left
 from .quality import scaled_jacobian
 from .sides import StripSides
+
+Lengths = Callable[[np.ndarray], np.ndarray]
+"""The element lengths (n,) a size field asks for at points (n, 2) (see :func:`~quadlayer_cad.core.strip.lengths_at`)."""
 
 __all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "side_fillets", "find_bends", "arm_sides", "side_piece"]
 
@@ -128,7 +132,7 @@ def _hit(curve: Curve, origin: np.ndarray, direction: np.ndarray, reach: float) 
 
 
 def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: bool, outer_corners,
-          s_end: float | None = None, lengths=None) -> Bend | None:
+          s_end: float | None = None, lengths: Lengths | None = None) -> Bend | None:
     """The bend at the re-entrant corner at parameter s of side ``inner``, or (with ``s_end``) at its inner
     fillet from s to s_end: None if that fillet is longer than the elements ``lengths(points)`` asks for
     there and faces no sharp corner (the strip's columns mesh it). ``outer_corners``: the (parameters,
@@ -219,7 +223,7 @@ def _leaned_feet(g_out: Curve, reflex: np.ndarray, feet: list[float], corner: fl
     return leaned if quality(leaned, float(np.cos(lean))) > quality(feet, 1.0) else feet
 
 
-def find_bends(sides: StripSides, lengths=None) -> list[Bend]:
+def find_bends(sides: StripSides, lengths: Lengths | None = None) -> list[Bend]:
     """The sharp bends of the strip, in order from Π1 to Π2 ([] for a strip whose long sides do not
     turn at once anywhere, nor have inner fillets shorter than the element lengths ``lengths(points)``
     asks for), or NotNarrowError naming a corner that is not a bend's, or bends too close together for
