@@ -338,3 +338,42 @@ def test_ends_given_as_groups_of_edges():
     assert (found.nodes == given.nodes).all()
     with pytest.raises(ql.OptionError, match="consecutive edges"):
         ql.mesh_face(face, size=1.0, ends=((0, 2), 4))
+
+
+def _annulus_mesh(n: int = 48):
+    """A structured mesh of the ring between polygons of radius 1 and 2 (n sides each), with its boundaries:
+    nodes, quads, node_edge, node_parameter, outer and hole."""
+    from quadlayer_cad.core.boundary import FaceBoundary
+
+    angle = np.linspace(0.0, 2 * np.pi, n + 1)
+    circle = np.column_stack([np.cos(angle), np.sin(angle)])
+    outer, inner = ql.PolylineCurve(2 * circle), ql.PolylineCurve(circle)
+    s = np.linspace(0.0, 1.0, n + 1)[:-1]
+    nodes = np.concatenate([outer.point(s), inner.point(s)])
+    i = np.arange(n)
+    quads = np.column_stack([n + i, i, (i + 1) % n, n + (i + 1) % n])  # counter-clockwise
+    node_edge = np.repeat([0, 1], n)
+    node_parameter = np.concatenate([s, s])
+    return nodes, quads, node_edge, node_parameter, FaceBoundary.from_loop([outer], [0]), FaceBoundary.from_loop([inner], [1], hole=True)
+
+
+def test_the_guard_checks_a_face_with_a_hole_loop_by_loop():
+    nodes, quads, node_edge, node_parameter, outer, hole = _annulus_mesh()
+    assert hole.area < 0 and outer.area > 0
+    from quadlayer_cad.core.quality import signed_area
+
+    assert signed_area(nodes, quads).min() > 0
+    check_mesh(nodes, quads, node_edge, node_parameter, outer, ("OUTER", "INNER"), holes=[hole])
+    with pytest.raises(ql.MeshCheckError, match="tied to INNER, which is not an edge of this face"):
+        check_mesh(nodes, quads, node_edge, node_parameter, outer, ("OUTER", "INNER"))  # the hole not given
+    with pytest.raises(ql.MeshCheckError, match=r"touches itself at \(1, 0\)"):  # an element missing: the ring is cut
+        check_mesh(nodes, quads[1:], node_edge, node_parameter, outer, ("OUTER", "INNER"), holes=[hole])
+    from quadlayer_cad.core.boundary import FaceBoundary
+
+    smaller = FaceBoundary.from_loop(list(hole.curves), hole.edges, area=0.99 * hole.area, hole=True)  # another face's hole
+    with pytest.raises(ql.MeshCheckError, match="the mesh's area with the chord areas added is"):
+        check_mesh(nodes, quads, node_edge, node_parameter, outer, ("OUTER", "INNER"), holes=[smaller])
+    moved = node_parameter.copy()
+    moved[1] += 0.5 / 48  # a node off its tagged place on the outer polygon
+    with pytest.raises(ql.MeshCheckError, match="off its edge"):
+        check_mesh(nodes, quads, node_edge, moved, outer, ("OUTER", "INNER"), holes=[hole])

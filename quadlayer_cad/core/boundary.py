@@ -40,7 +40,7 @@ class FaceBoundary:
 
     curves: the m edges, each running along the loop; edges (m,) int64: each one's
     index in the mesh's tie-back; native (m, 2): each one's native parameter at
-    its loop start and loop end; area: the face's exact area; corners (c,):
+    its loop start and loop end; area: the face's exact area (a hole's: < 0); corners (c,):
     ascending loop coordinates of the corners; turns (c,): the turn there in
     degrees (> 0 where the face is convex, < 0 at a re-entrant corner);
     corner_points (c, 2): where they are.
@@ -57,13 +57,15 @@ class FaceBoundary:
     """The curves' native forms as arrays, for :meth:`native_points` (see :func:`_forms`)."""
 
     @classmethod
-    def from_loop(cls, curves: list[Curve], edges, area: float | None = None) -> "FaceBoundary":
+    def from_loop(cls, curves: list[Curve], edges, area: float | None = None, hole: bool = False) -> "FaceBoundary":
         """The boundary of the loop ``curves`` (in order, each running along the loop, either way
         round) whose tie-back indices are ``edges`` (m,). ``area``: the face's exact area, from the
-        CAD kernel; by default the area the curves enclose (exact for polylines)."""
+        CAD kernel; by default the area the curves enclose (exact for polylines). A ``hole``'s loop
+        runs clockwise (the face on its left, as the mesh's free edges run) and its area is < 0: the
+        face's area is the outer loop's plus its holes'."""
         curves, edges = list(curves), np.asarray(edges, dtype=np.int64)
         enclosed = float(sum(c.swept_area() for c in curves))
-        if enclosed < 0:
+        if (enclosed < 0) != hole:
             curves, edges, enclosed = [c.reversed() for c in curves[::-1]], edges[::-1].copy(), -enclosed
         m = len(curves)
         native = np.array([c.native_range() for c in curves], dtype=float).reshape(m, 2)
@@ -102,7 +104,7 @@ class FaceBoundary:
 
     @property
     def enclosed_area(self) -> float:
-        """The area the curves themselves enclose, ½∮(x dy − y dx) (> 0)."""
+        """The area the curves themselves enclose, ½∮(x dy − y dx) (> 0; < 0 for a hole)."""
         cached = self.__dict__.get("_enclosed")
         if cached is None:
             cached = self.__dict__["_enclosed"] = float(sum(c.swept_area() for c in self.curves))

@@ -30,6 +30,8 @@ Every step is a few vectorised passes over the elements and the boundary nodes.
 
 from __future__ import annotations
 
+from typing import Sequence
+
 import numpy as np
 
 from ..errors import InvertedElementError, MeshCheckError
@@ -62,12 +64,15 @@ def check_mesh(
     node_parameter: np.ndarray,
     boundary: FaceBoundary,
     edge_names: tuple[str, ...] = (),
+    holes: Sequence[FaceBoundary] = (),
 ) -> None:
     """Raise MeshCheckError (or InvertedElementError) unless the mesh covers ``boundary``'s face exactly.
 
     nodes (N, 2); quads (M, 4) counter-clockwise; node_edge (N,): each node's
     tie-back edge index (-1 inside); node_parameter (N,): its native parameter on
-    that edge; edge_names[i] names edge i in messages. See the module docstring.
+    that edge; edge_names[i] names edge i in messages; ``holes``: the face's inner loops
+    (:meth:`FaceBoundary.from_loop` with ``hole=True``), each covered like the outer one.
+    See the module docstring.
     """
     nodes, quads = np.asarray(nodes, dtype=float), np.asarray(quads, dtype=np.int64)
     node_edge, node_parameter = np.asarray(node_edge), np.asarray(node_parameter, dtype=float)
@@ -81,11 +86,39 @@ def check_mesh(
             f"edge from {_xy(nodes[start[i]])} to {_xy(nodes[end[i]])} borders one element only but does not lie "
             "on the face's boundary"
         )
-    c = _loop_coordinates(nodes, start, node_edge, node_parameter, boundary, name)
-    _check_coverage(nodes, start, end, c, boundary, name)
     corners, areas = corner_jacobians_and_areas(nodes, quads)
-    _check_area(nodes, areas, start, end, boundary)
-    _check_elements(nodes, quads, corners, start, c, boundary)
+    if not holes:
+        c = _loop_coordinates(nodes, start, node_edge, node_parameter, boundary, name)
+        _check_coverage(nodes, start, end, c, boundary, name)
+        _check_area(nodes, areas, start, end, boundary)
+        _check_elements(nodes, quads, corners, start, c, boundary)
+        return
+    loops = [boundary, *holes]
+    loop_of = _loop_of_edges(loops, int(node_edge.max()) + 1)[node_edge[start]]
+    if (loop_of < 0).any():
+        i = int(np.argmax(loop_of < 0))
+        raise MeshCheckError(f"the boundary node at {_xy(nodes[start[i]])} is tied to {name(int(node_edge[start[i]]))}, which is not an edge of this face")
+    allowed = np.zeros(len(nodes), bool)
+    outline = 0.0
+    for k, loop in enumerate(loops):
+        mine = loop_of == k
+        if not mine.any():
+            raise MeshCheckError(f"the mesh leaves out the whole of the face's {'outer' if k == 0 else 'inner'} boundary "
+                                 f"(near {_xy(loop.point([0.0])[0])})")
+        c = _loop_coordinates(nodes, start[mine], node_edge, node_parameter, loop, name)
+        _check_coverage(nodes, start[mine], end[mine], c, loop, name)
+        allowed |= _at_sharp_corners(len(nodes), start[mine], c, loop)
+        outline += loop.enclosed_area - 0.5 * float(cross(nodes[start[mine]], nodes[end[mine]]).sum())
+    _check_total_area(float(areas.sum()) + outline, sum(loop.area for loop in loops))
+    _check_element_quality(nodes, quads, corners, allowed)
+
+
+def _loop_of_edges(loops: list[FaceBoundary], size: int) -> np.ndarray:
+    """Which of ``loops`` each tie-back edge index (size,) is on, -1 for none."""
+    out = np.full(max(size, 1), -1, np.int64)
+    for k, loop in enumerate(loops):
+        out[loop.edges[loop.edges < size]] = k
+    return out
 
 
 def _free_edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -204,19 +237,40 @@ def _check_area(nodes, areas, start, end, boundary: FaceBoundary) -> None:
     """Mesh area (the sum of the element areas (M,)) + the areas between the free edges and their
     curves = the face's area."""
     outline = 0.5 * float(cross(nodes[start], nodes[end]).sum())
-    chords = boundary.enclosed_area - outline
-    total = float(areas.sum()) + chords
-    if abs(total - boundary.area) > AREA_TOLERANCE * abs(boundary.area):
+    _check_total_area(float(areas.sum()) + boundary.enclosed_area - outline, boundary.area)
+
+
+def _check_total_area(total: float, area: float) -> None:
+    if abs(total - area) > AREA_TOLERANCE * abs(area):
         raise MeshCheckError(
-            f"the mesh's area with the chord areas added is {total:.9g} but the face's is {boundary.area:.9g} "
-            f"(relative difference {abs(total - boundary.area) / abs(boundary.area):.3g}, allowed {AREA_TOLERANCE:g}): "
+            f"the mesh's area with the chord areas added is {total:.9g} but the face's is {area:.9g} "
+            f"(relative difference {abs(total - area) / abs(area):.3g}, allowed {AREA_TOLERANCE:g}): "
             "the mesh was not made on the face's own edges"
         )
+
+
+def _at_sharp_corners(n: int, boundary_nodes: np.ndarray, c: np.ndarray, boundary: FaceBoundary) -> np.ndarray:
+    """Mask (n,) of the boundary nodes (b,) (at loop coordinates c (b,)) on a corner of the face too sharp for
+    an element there to reach DEGENERATE."""
+    allowed = np.zeros(n, bool)
+    sharp = boundary.corners[np.abs(np.sin(np.radians(boundary.turns))) < DEGENERATE]
+    if len(sharp):
+        at_sharp = (_loop_distance(c[:, None], sharp[None, :], len(boundary.curves)) <= _ON_VERTEX).any(axis=1)
+        allowed[boundary_nodes[at_sharp]] = True
+    return allowed
 
 
 def _check_elements(nodes, quads, corners, boundary_nodes, c, boundary: FaceBoundary) -> None:
     """No inverted element; none below DEGENERATE unless its worst corner (of the corner Jacobians
     (M, 4)) is a face corner that sharp."""
+    worst = corners.argmin(axis=1)
+    if corners[np.arange(len(quads)), worst].min() >= DEGENERATE:
+        return
+    _check_element_quality(nodes, quads, corners, _at_sharp_corners(len(nodes), boundary_nodes, c, boundary))
+
+
+def _check_element_quality(nodes, quads, corners, allowed: np.ndarray) -> None:
+    """No inverted element; none below DEGENERATE unless its worst corner is a node ``allowed`` (N,)."""
     worst = corners.argmin(axis=1)
     sj = corners[np.arange(len(quads)), worst].clip(-1.0, 1.0)
     bad = sj < DEGENERATE
@@ -229,11 +283,6 @@ def _check_elements(nodes, quads, corners, boundary_nodes, c, boundary: FaceBoun
             f"{int(inverted.sum())} element(s) are inverted, the worst near {_xy(nodes[quads[m]].mean(axis=0))} "
             f"with scaled Jacobian {sj[m]:.3g}"
         )
-    sharp = boundary.corners[np.abs(np.sin(np.radians(boundary.turns))) < DEGENERATE]
-    allowed = np.zeros(len(nodes), bool)
-    if len(sharp):
-        at_sharp = (_loop_distance(c[:, None], sharp[None, :], len(boundary.curves)) <= _ON_VERTEX).any(axis=1)
-        allowed[boundary_nodes[at_sharp]] = True
     bad &= ~allowed[quads[np.arange(len(quads)), worst]]
     if bad.any():
         m = int(np.argmax(bad))
