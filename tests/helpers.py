@@ -137,24 +137,19 @@ def sine_strip(length: float = 40.0, width: float = 1.0, amplitude: float = 3.0,
     return BSplineCurve.interpolate(c + width / 2 * normal), BSplineCurve.interpolate(c - width / 2 * normal)
 
 
-def _dense_boundary(face, samples: int = 4_000) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The face's outer boundary sampled by OCC itself, counter-clockwise, about ``samples`` points
-    in all, shared out by length (20 at least an edge: the sagittas stay far below the area
-    tolerance): points (K, 2), the index (m,) of each CAD vertex among them, and the turn in
-    degrees (m,) there, from OCC's own tangents."""
+def _wire_samples(face, edges, samples: int, total_length: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One wire of the face (its ``edges`` in order) sampled by OCC: points (K, 2), the index (m,) of each CAD
+    vertex among them, and the turn in degrees (m,) there, from OCC's own tangents."""
     from OCP.BRepAdaptor import BRepAdaptor_Curve
     from OCP.GCPnts import GCPnts_AbscissaPoint
     from OCP.gp import gp_Pnt, gp_Vec
     from OCP.TopAbs import TopAbs_REVERSED
 
-    import quadlayer_cad as ql
-
-    edges = ql.face_edges(face)
-    lengths = np.array([GCPnts_AbscissaPoint.Length_s(BRepAdaptor_Curve(e)) for e in edges])
     pieces, vertex, tangents = [], [], []
-    for edge, length in zip(edges, lengths):
+    for edge in edges:
         curve = BRepAdaptor_Curve(edge)
-        t = np.linspace(curve.FirstParameter(), curve.LastParameter(), max(20, int(samples * length / lengths.sum())))
+        length = GCPnts_AbscissaPoint.Length_s(curve)
+        t = np.linspace(curve.FirstParameter(), curve.LastParameter(), max(20, int(samples * length / total_length)))
         sign = -1.0 if edge.Orientation() == TopAbs_REVERSED else 1.0
         if sign < 0:
             t = t[::-1]
@@ -169,10 +164,29 @@ def _dense_boundary(face, samples: int = 4_000) -> tuple[np.ndarray, np.ndarray,
     tangents = np.array(tangents)  # (m, 2, 2): each edge's tangent at its start and end, along the wire
     into, out = np.roll(tangents[:, 1], 1, axis=0), tangents[:, 0]
     turn = np.degrees(np.abs(np.arctan2(into[:, 0] * out[:, 1] - into[:, 1] * out[:, 0], np.einsum("ij,ij->i", into, out))))
-    points, vertex = np.concatenate(pieces), np.array(vertex)
-    if _polygon_area(points) < 0:
-        points, vertex = points[::-1].copy(), (len(points) - 1 - vertex) % len(points)
-    return points, vertex, turn
+    return np.concatenate(pieces), np.array(vertex), turn
+
+
+def _dense_wires(face, samples: int = 4_000) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Each wire of the face (the outer one first, then the holes) as :func:`_wire_samples` gives it, about
+    ``samples`` points in all, shared out by length (20 at least an edge: the sagittas stay far below the
+    area tolerance), running with the face on its left: the outer wire counter-clockwise, a hole clockwise."""
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.GCPnts import GCPnts_AbscissaPoint
+
+    from quadlayer_cad.cad.face import to_topods_face
+    from quadlayer_cad.cad.occ import hole_count, outer_edges, ring_edges
+
+    topods = to_topods_face(face)
+    wires = list(ring_edges(topods)) if hole_count(topods) else [outer_edges(topods)]
+    total = sum(GCPnts_AbscissaPoint.Length_s(BRepAdaptor_Curve(e)) for w in wires for e in w)
+    out = []
+    for k, edges in enumerate(wires):
+        points, vertex, turn = _wire_samples(face, edges, samples, total)
+        if (_polygon_area(points) < 0) == (k == 0):
+            points, vertex = points[::-1].copy(), (len(points) - 1 - vertex) % len(points)
+        out.append((points, vertex, turn))
+    return out
 
 
 def _polygon_area(p: np.ndarray) -> float:
@@ -180,27 +194,29 @@ def _polygon_area(p: np.ndarray) -> float:
 
 
 def _wire_distances(face, points: np.ndarray) -> np.ndarray:
-    """Distances (n,) from points (n, 2) to the face's outer wire, by OCC (in the face's plane)."""
+    """Distances (n,) from points (n, 2) to the face's boundary (all its wires), by OCC (in the face's plane)."""
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
     from OCP.BRepExtrema import BRepExtrema_DistShapeShape
-    from OCP.BRepTools import BRepTools
     from OCP.gp import gp_Pnt
+    from OCP.TopAbs import TopAbs_WIRE
 
     from quadlayer_cad.cad.face import to_topods_face
+    from quadlayer_cad.cad.occ import sub_shapes
 
-    topods = to_topods_face(face)
-    wire, z = BRepTools.OuterWire_s(topods), _face_z(face)
-    return np.array([BRepExtrema_DistShapeShape(BRepBuilderAPI_MakeVertex(gp_Pnt(x, y, z)).Vertex(), wire).Value() for x, y in points])
+    wires, z = sub_shapes(to_topods_face(face), TopAbs_WIRE), _face_z(face)
+    vertex = [BRepBuilderAPI_MakeVertex(gp_Pnt(x, y, z)).Vertex() for x, y in points]
+    return np.array([min(BRepExtrema_DistShapeShape(v, w).Value() for w in wires) for v in vertex])
 
 
 def coverage_problems(mesh, face, corner_degrees: float = 5.0) -> list[str]:
     """What is wrong with ``mesh`` as a mesh of ``face``, judged without the library's tie-back:
-    the boundary sampled by OCC, every free element edge joining neighbours along it, the mesh's
-    area plus the areas between the free edges and the boundary equal to the sampled boundary's,
-    every vertex turning by ``corner_degrees`` or more a node, no element below 0.05. [] if none."""
+    the boundary sampled by OCC (every wire, holes too), every free element edge joining neighbours
+    along its wire, the mesh's area plus the areas between the free edges and the boundary equal to
+    the sampled boundary's, every vertex turning by ``corner_degrees`` or more a node, no element
+    below 0.05. [] if none."""
     from quadlayer_cad.core.quality import scaled_jacobian, signed_area
 
-    loop, vertex, turn = _dense_boundary(face)
+    wires = _dense_wires(face)
     problems = []
     edges, counts = edge_use(mesh.quads)
     if counts.max() > 2:
@@ -209,38 +225,53 @@ def coverage_problems(mesh, face, corner_degrees: float = 5.0) -> list[str]:
     n = len(mesh.nodes)
     key = np.sort(directed, axis=1) @ np.array([n, 1])
     free = directed[np.isin(key, edges[counts == 1] @ np.array([n, 1]))]
-    a, ab = loop, np.roll(loop, -1, axis=0) - loop
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(ab, axis=1))])
-    nodes = mesh.nodes[np.unique(free)]
-    t = np.clip(np.einsum("nkj,kj->nk", nodes[:, None] - a[None], ab) / np.einsum("kj,kj->k", ab, ab), 0, 1)
-    gap = np.linalg.norm(a[None] + t[..., None] * ab[None] - nodes[:, None], axis=2)
-    nearest = gap.argmin(axis=1)
-    scale = float(np.ptp(loop, axis=0).max())
-    off = _wire_distances(face, nodes)
+    ids = np.unique(free)
+    scale = float(np.ptp(wires[0][0], axis=0).max())
+    off = _wire_distances(face, mesh.nodes[ids])
     if off.max() > 1e-9 * scale:
         problems.append(f"a boundary node is {off.max():.3g} off the boundary")
-    sigma = dict(zip(np.unique(free).tolist(), (arc[nearest] + t[np.arange(len(nodes)), nearest] * np.linalg.norm(ab[nearest], axis=1)).tolist()))
-    order = sorted(sigma, key=sigma.get)
+    placed = [_on_wire(mesh.nodes[ids], loop) for loop, _, _ in wires]  # (gap, arc position) of each node on each wire
+    wire_of = np.argmin(np.array([gap for gap, _ in placed]), axis=0)
     following = dict(free.tolist())
-    for k, i in enumerate(order):
-        if following.get(i) != order[(k + 1) % len(order)]:
-            problems.append(f"no element edge covers the boundary after {mesh.nodes[i]}")
-            break
     chords = 0.0
-    for i in order:
-        j = following.get(i)
-        if j is None:
+    for w, (loop, vertex, turn) in enumerate(wires):
+        arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.roll(loop, -1, axis=0) - loop, axis=1))])
+        mine = wire_of == w
+        sigma = dict(zip(ids[mine].tolist(), placed[w][1][mine].tolist()))
+        order = sorted(sigma, key=sigma.get)
+        if not order:
+            problems.append(f"no element edge lies on wire {w} of the face")
             continue
-        s0, s1 = sigma[i], sigma[j] if sigma[j] > sigma[i] else sigma[j] + arc[-1]
-        between = [loop[m % len(loop)] for m in range(2 * len(loop)) if s0 < arc[m % len(loop)] + arc[-1] * (m >= len(loop)) < s1]
-        chords += _polygon_area(np.array([mesh.nodes[i], *between, mesh.nodes[j]]))
+        for k, i in enumerate(order):
+            if following.get(i) != order[(k + 1) % len(order)]:
+                problems.append(f"no element edge covers the boundary after {mesh.nodes[i]}")
+                break
+        for i in order:
+            j = following.get(i)
+            if j is None or j not in sigma:
+                continue
+            s0, s1 = sigma[i], sigma[j] if sigma[j] > sigma[i] else sigma[j] + arc[-1]
+            between = [loop[m % len(loop)] for m in range(2 * len(loop)) if s0 < arc[m % len(loop)] + arc[-1] * (m >= len(loop)) < s1]
+            chords += _polygon_area(np.array([mesh.nodes[i], *between, mesh.nodes[j]]))
+        for p in loop[vertex[turn >= corner_degrees]]:
+            if np.linalg.norm(mesh.nodes - p, axis=1).min() > 1e-7 * scale:
+                problems.append(f"the corner at {p} is not a node")
+                break
     total = float(signed_area(mesh.nodes, mesh.quads).sum()) + chords
-    if abs(total - _polygon_area(loop)) > 1e-6 * abs(_polygon_area(loop)):
-        problems.append(f"mesh area + chord areas {total:.9g}, boundary area {_polygon_area(loop):.9g}")
-    for p in loop[vertex[turn >= corner_degrees]]:
-        if np.linalg.norm(mesh.nodes - p, axis=1).min() > 1e-7 * scale:
-            problems.append(f"the corner at {p} is not a node")
-            break
+    area = sum(_polygon_area(loop) for loop, _, _ in wires)
+    if abs(total - area) > 1e-6 * abs(area):
+        problems.append(f"mesh area + chord areas {total:.9g}, boundary area {area:.9g}")
     if scaled_jacobian(mesh.nodes, mesh.quads).min() < 0.05:
         problems.append(f"an element has scaled Jacobian {scaled_jacobian(mesh.nodes, mesh.quads).min():.3g}")
     return problems
+
+
+def _on_wire(nodes: np.ndarray, loop: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distance (n,) from each of nodes (n, 2) to the closed polygon loop (K, 2), and its arc-length position there."""
+    a, ab = loop, np.roll(loop, -1, axis=0) - loop
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(ab, axis=1))])
+    t = np.clip(np.einsum("nkj,kj->nk", nodes[:, None] - a[None], ab) / np.einsum("kj,kj->k", ab, ab), 0, 1)
+    gap = np.linalg.norm(a[None] + t[..., None] * ab[None] - nodes[:, None], axis=2)
+    nearest = gap.argmin(axis=1)
+    rows = np.arange(len(nodes))
+    return gap[rows, nearest], arc[nearest] + t[rows, nearest] * np.linalg.norm(ab[nearest], axis=1)

@@ -18,11 +18,12 @@ import numpy as np
 from ..core.laminate import mesh_stack
 from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
+from ..core.ring import RingSides, mesh_ring
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import mesh_sides
 from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError
-from .occ import edge_loop, face_frame, face_from_wire, outer_edges, sub_shapes, to_plane_coordinates
+from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates
 
 __all__ = ["mesh_face", "mesh_faces", "face_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
 
@@ -87,8 +88,13 @@ def pick_face(obj, index: int | None):
 
 
 def face_edges(face) -> list:
-    """The outer-wire edges (TopoDS_Edge) of a face, in the order the mesh numbers them."""
-    return outer_edges(to_topods_face(face))
+    """The outer-wire edges (TopoDS_Edge) of a face, in the order the mesh numbers them (for a ring, a
+    face with one hole: the outer wire's, then the inner wire's)."""
+    topods = to_topods_face(face)
+    if hole_count(topods) == 1:
+        outer, inner = ring_edges(topods)
+        return outer + inner
+    return outer_edges(topods)
 
 
 def _end_positions(edges: list, ends: Sequence) -> tuple:
@@ -132,6 +138,11 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     """
     checked = MeshOptions.from_keywords(options, "mesh_face")
     _check_name(name, "name")
+    topods = to_topods_face(face)
+    if hole_count(topods):
+        if ends is not None:
+            raise OptionError("ends= names a strip's two short ends; a ring (a face with one hole) has none")
+        return _mesh_ring(topods, size, checked, name)
     sides, frame = _sides(face, ends, name)
     try:
         mesh = mesh_sides(sides, size, checked)
@@ -139,6 +150,16 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
         if ends is not None or isinstance(exc, BranchingError):
             raise
         raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
+    return mesh if frame is None else replace(mesh, frame=frame)
+
+
+def _mesh_ring(topods, size: SizeLike, options: MeshOptions, name: str) -> QuadMesh:
+    """The mesh of a face with one hole, as a closed strip (:mod:`quadlayer_cad.core.ring`), in its own plane."""
+    local, frame = face_in_plane(topods)
+    outer, inner = ring_edges(local)
+    names = tuple(f"EDGE_{k}" for k in range(len(outer) + len(inner)))
+    ring = RingSides.from_loops(edge_loop(outer), edge_loop(inner), range(len(outer)), range(len(outer), len(names)), names, name)
+    mesh = mesh_ring(ring, size, options)
     return mesh if frame is None else replace(mesh, frame=frame)
 
 

@@ -218,9 +218,27 @@ def sub_shapes(shape, kind) -> list:
     return found
 
 
+def _wire_edges(wire, face) -> list:
+    from OCP.BRepTools import BRepTools_WireExplorer
+
+    edges = []
+    walker = BRepTools_WireExplorer(wire, face)
+    while walker.More():
+        edges.append(walker.Current())
+        walker.Next()
+    return edges
+
+
+def hole_count(face) -> int:
+    """How many inner wires (holes) the face has."""
+    from OCP.TopAbs import TopAbs_WIRE
+
+    return max(len(sub_shapes(face, TopAbs_WIRE)) - 1, 0)
+
+
 def outer_edges(face) -> list:
     """Edges (TopoDS_Edge) of the face's single outer wire, in connected order."""
-    from OCP.BRepTools import BRepTools, BRepTools_WireExplorer
+    from OCP.BRepTools import BRepTools
     from OCP.TopAbs import TopAbs_WIRE
 
     wires = len(sub_shapes(face, TopAbs_WIRE))
@@ -228,15 +246,24 @@ def outer_edges(face) -> list:
         raise GeometryError("the face has no boundary wire")
     if wires > 1:
         raise NotNarrowError(
-            f"the face has {wires - 1} hole(s); expected a narrow four-sided strip without holes"
+            f"the face has {wires - 1} hole(s); expected a narrow four-sided strip without holes, or a ring (one hole)"
         )
-    wire = BRepTools.OuterWire_s(face)
-    edges = []
-    walker = BRepTools_WireExplorer(wire, face)
-    while walker.More():
-        edges.append(walker.Current())
-        walker.Next()
-    return edges
+    return _wire_edges(BRepTools.OuterWire_s(face), face)
+
+
+def ring_edges(face) -> tuple[list, list]:
+    """Edges (TopoDS_Edge) of the outer wire and of the one inner wire of a face with one hole, each in connected order."""
+    from OCP.BRepTools import BRepTools
+    from OCP.TopAbs import TopAbs_WIRE
+    from OCP.TopoDS import TopoDS
+
+    outer = BRepTools.OuterWire_s(face)
+    inner = [TopoDS.Wire_s(w) for w in sub_shapes(face, TopAbs_WIRE) if not w.IsSame(outer)]
+    if len(inner) != 1:
+        raise NotNarrowError(
+            f"the face has {len(inner)} hole(s); a ring is a face with one hole (faces with more are not meshed yet)"
+        )
+    return _wire_edges(outer, face), _wire_edges(inner[0], face)
 
 
 def _homogeneous(poles: np.ndarray, weights: np.ndarray) -> np.ndarray:
