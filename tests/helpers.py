@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin")
+MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin", "tube")
 
 
 @lru_cache(maxsize=None)
@@ -26,13 +26,13 @@ def edge_use(quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def assert_conforming(mesh) -> None:
-    """Each interior edge in exactly two quads; boundary edges form one closed loop of boundary nodes."""
+    """Each interior edge in exactly two quads; boundary edges form closed loops of boundary nodes."""
     edges, counts = edge_use(mesh.quads)
     assert counts.max() <= 2, "an edge is shared by more than two quads"
     boundary = edges[counts == 1]
     assert np.all(mesh.node_edge[boundary] >= 0), "a boundary edge has a node that is not on the boundary"
     common = np.zeros(len(boundary), bool)  # both ends of a boundary edge lie on one side of the face
-    for name in ("GAMMA1", "GAMMA2", "PI1", "PI2"):
+    for name in [side for side in ("GAMMA1", "GAMMA2", "PI1", "PI2") if side in mesh.node_sets]:  # a ring has no ends
         members = np.zeros(len(mesh.nodes), bool)
         members[mesh.node_sets[name]] = True
         common |= members[boundary[:, 0]] & members[boundary[:, 1]]

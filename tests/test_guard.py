@@ -131,8 +131,14 @@ def test_the_cli_refuses_the_i_beam_step_file_and_writes_nothing(tmp_path, capsy
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
 def test_the_area_the_guard_compares_with_is_the_cad_kernels(name):
+    from quadlayer_cad.cad.face import ring_sides
+
     face = load_model(name)["face"]
-    assert face_sides(face).boundary().area == pytest.approx(exact_face_area(face), rel=1e-9)
+    if name == "tube":  # a ring: the outer wire's area and the hole's (< 0)
+        area = sum(b.area for b in ring_sides(face).boundaries())
+    else:
+        area = face_sides(face).boundary().area
+    assert area == pytest.approx(exact_face_area(face), rel=1e-9)
 
 
 @pytest.mark.parametrize("name", sorted(MESHES))

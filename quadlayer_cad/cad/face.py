@@ -25,7 +25,7 @@ from ..core.strip import mesh_sides
 from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError
 from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates
 
-__all__ = ["mesh_face", "mesh_faces", "face_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
+__all__ = ["mesh_face", "mesh_faces", "face_sides", "ring_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
 
 
 def _shape_of(obj):
@@ -153,12 +153,22 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     return mesh if frame is None else replace(mesh, frame=frame)
 
 
-def _mesh_ring(topods, size: SizeLike, options: MeshOptions, name: str) -> QuadMesh:
-    """The mesh of a face with one hole, as a closed strip (:mod:`quadlayer_cad.core.ring`), in its own plane."""
+def ring_sides(face, name: str = "FACE") -> RingSides:
+    """The two wires of a face with one hole (in its own plane's coordinates), as the ring mesher takes them;
+    edge k is :func:`face_edges` ``(face)[k]``: the outer wire's first, then the inner wire's."""
+    return _ring_sides(to_topods_face(face), name)[0]
+
+
+def _ring_sides(topods, name: str) -> tuple[RingSides, tuple | None]:
     local, frame = face_in_plane(topods)
     outer, inner = ring_edges(local)
     names = tuple(f"EDGE_{k}" for k in range(len(outer) + len(inner)))
-    ring = RingSides.from_loops(edge_loop(outer), edge_loop(inner), range(len(outer)), range(len(outer), len(names)), names, name)
+    return RingSides.from_loops(edge_loop(outer), edge_loop(inner), range(len(outer)), range(len(outer), len(names)), names, name), frame
+
+
+def _mesh_ring(topods, size: SizeLike, options: MeshOptions, name: str) -> QuadMesh:
+    """The mesh of a face with one hole, as a closed strip (:mod:`quadlayer_cad.core.ring`), in its own plane."""
+    ring, frame = _ring_sides(topods, name)
     mesh = mesh_ring(ring, size, options)
     return mesh if frame is None else replace(mesh, frame=frame)
 

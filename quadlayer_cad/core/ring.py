@@ -34,8 +34,8 @@ from .width import local_widths
 __all__ = ["RingSides", "mesh_ring", "RING_SLENDERNESS"]
 
 RING_SLENDERNESS = 2 * np.pi
-"""A ring is narrow when its axis is at least this many times as long as it is wide (its mean radius at
-least its width): a plate with a small hole is not."""
+"""A ring is narrow when it is at least this many times as long round the hole as it is wide anywhere (for
+an annulus: its mean radius at least its wall): a plate with a small hole, or a strip with one, is not."""
 _SMOOTHING_SWEEPS = 8
 
 
@@ -134,11 +134,12 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
     field = as_size_field(size)
     outer, inner = ring.outer, ring.inner
     widths = local_widths(outer, inner)
-    typical = float(np.median(np.concatenate([w for _, w in widths])))
-    if 0.5 * (outer.length + inner.length) < RING_SLENDERNESS * typical:
+    widest = float(max(w.max() for _, w in widths))
+    if 0.5 * (outer.length + inner.length) < RING_SLENDERNESS * widest:
         raise NotNarrowError(
-            f"the face with a hole is not a narrow ring: round the hole it is about {0.5 * (outer.length + inner.length):.4g} long "
-            f"and typically {typical:.4g} wide; expected it at least {RING_SLENDERNESS:.3g} times as long as wide"
+            f"the face has 1 hole but is not a narrow ring: round the hole it is about {0.5 * (outer.length + inner.length):.4g} "
+            f"long and up to {widest:.4g} wide; expected it at least {RING_SLENDERNESS:.3g} times as long as it is wide anywhere "
+            "(a gap narrow all round the hole)"
         )
     for loop, name in ((outer, "outer"), (inner, "inner")):
         corners, turns = side_corners(loop)
@@ -225,7 +226,7 @@ def _ring_mesh(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.nda
                                             ("INNER", ids2, params2, inner, ring.inner_edges)):
         e, p, masks = edge_tags(curve, edges, u)
         node_edge[ids], node_parameter[ids] = e, p
-        sets[loop_name] = ids
+        sets[loop_name] = sets["GAMMA1" if loop_name == "OUTER" else "GAMMA2"] = ids
         for edge, mask in zip(edges, masks):
             sets[ring.edge_names[edge]] = ids[mask]
     if counts.max() > 1 and options.bias == 1.0:

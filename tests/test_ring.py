@@ -1,0 +1,86 @@
+"""Rings: faces with one hole whose gap is narrow all round, meshed as closed strips (quadlayer_cad.core.ring)."""
+
+from __future__ import annotations
+
+import build123d as bd
+import numpy as np
+import pytest
+from helpers import coverage_problems
+
+import quadlayer_cad as ql
+
+
+def annulus():
+    return bd.Circle(11.5) - bd.Circle(10)
+
+
+def eccentric():
+    """Walls 1 and 3 thick round the ring (ratio 3)."""
+    return bd.Circle(12) - bd.Pos(1, 0) * bd.Circle(10)
+
+
+def spline_walls():
+    a = np.linspace(0, 2 * np.pi, 40, endpoint=False)
+    wobble = 1 + 0.05 * np.sin(3 * a)
+    outer = bd.Spline(*[(12 * np.cos(t) * w, 12 * np.sin(t) * w) for t, w in zip(a, wobble)], periodic=True)
+    inner = bd.Spline(*[(10.5 * np.cos(t) * w, 10.5 * np.sin(t) * w) for t, w in zip(a, wobble)], periodic=True)
+    return bd.Face(bd.Wire([outer])) - bd.Face(bd.Wire([inner]))
+
+
+def rounded_tube():
+    return bd.RectangleRounded(40, 20, 5) - bd.RectangleRounded(37, 17, 3.5)
+
+
+def many_edges():
+    """Wires of 8 and 6 arcs whose vertices do not face each other."""
+    outer = bd.Wire([bd.CenterArc((0, 0), 12, a, 45) for a in range(0, 360, 45)])
+    inner = bd.Wire([bd.CenterArc((0, 0), 10.8, a + 10, 60) for a in range(0, 360, 60)])
+    return bd.Face(outer, inner_wires=[inner])  # as drawn: no boolean to merge the arcs
+
+
+RINGS = {"annulus": annulus, "eccentric": eccentric, "spline_walls": spline_walls, "rounded_tube": rounded_tube, "many_edges": many_edges}
+
+
+@pytest.mark.parametrize("name", sorted(RINGS))
+@pytest.mark.parametrize("options", [{}, {"layers": 3}, {"width_threshold": 1.0, "max_layers": 3}, {"layers": 3, "bias": 1.4, "toward": "gamma2"}])
+def test_rings_mesh_covering_both_wires(name, options):
+    face = RINGS[name]()
+    mesh = ql.mesh_face(face, size=1.0, **options)
+    assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+    assert mesh.quality()["min_scaled_jacobian"] > (0.6 if "width_threshold" in options else 0.95)
+
+
+def test_an_annulus_gets_columns_along_radii_and_layers_of_its_wall():
+    mesh = ql.mesh_face(annulus(), size=1.5, layers=4)
+    assert mesh.layers == 4 and mesh.quality()["min_scaled_jacobian"] > 0.99
+    radius = np.linalg.norm(mesh.nodes, axis=1)
+    assert np.allclose(np.sort(np.unique(np.round(radius, 9))), [10, 10.375, 10.75, 11.125, 11.5])
+    gaps = np.linalg.norm(np.roll(mesh.stations, -1, axis=0) - mesh.stations, axis=1)  # round the axis, closing gap too
+    assert gaps.max() < 1.02 * gaps.min()  # evenly round the ring: no seam where it closes
+
+
+def test_a_ring_ties_its_nodes_to_its_wires_and_edges():
+    face = many_edges()
+    mesh = ql.mesh_face(face, size=1.0)
+    edges = ql.face_edges(face)
+    assert len(edges) == 14 and mesh.edge_names == tuple(f"EDGE_{k}" for k in range(14))
+    radius = np.linalg.norm(mesh.nodes, axis=1)
+    np.testing.assert_allclose(radius[mesh.node_sets["OUTER"]], 12, atol=1e-9)
+    np.testing.assert_allclose(radius[mesh.node_sets["INNER"]], 10.8, atol=1e-9)
+    tagged = np.concatenate([mesh.node_sets[f"EDGE_{k}"] for k in range(14)])
+    assert set(tagged) == set(np.flatnonzero(mesh.node_edge >= 0))  # every boundary node in its edge's set
+    for k, topods in enumerate(edges):
+        edge = bd.Edge(topods)
+        off = [edge.distance_to(bd.Vector(x, y)) for x, y in mesh.nodes[mesh.node_sets[f"EDGE_{k}"]]]
+        assert max(off, default=0.0) < 1e-9
+
+
+def test_faces_with_holes_that_are_not_narrow_rings_are_refused_saying_why():
+    with pytest.raises(ql.NotNarrowError, match="not a narrow ring"):
+        ql.mesh_face(bd.Circle(30) - bd.Circle(5), size=1.0)
+    with pytest.raises(ql.NotNarrowError, match="2 hole"):
+        ql.mesh_face(bd.Rectangle(60, 20) - bd.Pos(-15, 0) * bd.Circle(3) - bd.Pos(15, 0) * bd.Circle(3), size=1.0)
+    with pytest.raises(ql.NotNarrowError, match="sharp corners are not meshed yet"):
+        ql.mesh_face(bd.Rectangle(30, 20) - bd.Rectangle(28, 18), size=1.0)
+    with pytest.raises(ql.OptionError, match="a ring .* has none"):
+        ql.mesh_face(annulus(), size=1.0, ends=(0, 1))
