@@ -84,3 +84,12 @@ def test_faces_with_holes_that_are_not_narrow_rings_are_refused_saying_why():
         ql.mesh_face(bd.Rectangle(30, 20) - bd.Rectangle(28, 18), size=1.0)
     with pytest.raises(ql.OptionError, match="a ring .* has none"):
         ql.mesh_face(annulus(), size=1.0, ends=(0, 1))
+
+
+def test_the_stations_follow_the_size_field_all_round_with_no_bubble_pinned_where_the_ring_closes():
+    size = ql.FromPoints({(11, 0): 0.6, (-11, 0): 1.6})  # the short elements where the wires' vertices are
+    mesh = ql.mesh_face(annulus(), size=size)
+    x = mesh.stations
+    gaps = np.linalg.norm(np.roll(x, -1, axis=0) - x, axis=1)
+    asked = size.checked_lengths(ql.Stations(0.5 * (x + np.roll(x, -1, axis=0)), np.ones(len(x)), np.zeros(len(x))))
+    assert np.abs(gaps / asked - 1).max() < 0.15  # the closing gap too

@@ -18,7 +18,7 @@ In 1D a bubble meets only its two neighbours, so a step is O(n) numpy work.
 
 The initial guess equidistributes ∫ ds / d(s), so the simulation only settles.
 The end bubbles are pinned at s = 0 and s = 1; on a closed curve the packing is
-periodic with bubble 0 pinned at s = 0.
+periodic, with bubble 0 pinned at s = 0 or (``pinned=False``, as for a ring) none.
 """
 
 from __future__ import annotations
@@ -124,8 +124,9 @@ def initial_guess(curve: Curve, diameter: DiameterFunction, max_bubbles: int = 5
 class _Packer:
     """State of one packing: parameters, tangential velocities, and the force evaluation."""
 
-    def __init__(self, curve: Curve, diameter: DiameterFunction, settings: BubbleSettings, periodic: bool):
+    def __init__(self, curve: Curve, diameter: DiameterFunction, settings: BubbleSettings, periodic: bool, pinned: bool = True):
         self.curve, self.diameter, self.settings, self.periodic = curve, diameter, settings, periodic
+        self.pinned = pinned or not periodic  # an open curve's end bubbles always stay at its ends
         self._last = (None, None)
         self._last_forces = (None, None)
 
@@ -175,7 +176,8 @@ class _Packer:
         t = self.curve.tangent(s)
         speed = np.maximum(norms(t), 1e-300)
         f = np.einsum("ij,ij->i", total, t) / speed
-        f[0] = 0.0
+        if self.pinned:
+            f[0] = 0.0
         if not self.periodic:
             f[-1] = 0.0
         return f, d, speed
@@ -200,8 +202,9 @@ class _Packer:
             f, d, speed = self.forces(s)
             v_new = v + dt * (f - c * v) / m
             ds = dt * v_new * d / speed
-        v_new[0] = 0.0
-        ds[0] = 0.0
+        if self.pinned:
+            v_new[0] = 0.0
+            ds[0] = 0.0
         if not self.periodic:
             v_new[-1] = 0.0
             ds[-1] = 0.0
@@ -220,7 +223,11 @@ class _Packer:
             gap = np.concatenate([step, [np.inf]])
             back = np.concatenate([[np.inf], step])
         ds = np.minimum(np.maximum(ds, -0.4 * back), 0.4 * gap)
-        return self._wrap(s + ds), v
+        s = self._wrap(s + ds)
+        if not self.pinned and (s[1:] < s[:-1]).any():  # a free bubble went round past s = 0: keep them in order
+            order = np.argsort(s, kind="stable")
+            s, v = s[order], v[order]
+        return s, v
 
     def control_population(self, s: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
         """Match the number of gaps to the number of diameters that fit, Σ w.
@@ -274,12 +281,14 @@ def pack_bubbles(
     settings: BubbleSettings = BubbleSettings(),
     periodic: bool | None = None,
     initial: np.ndarray | None = None,
+    pinned: bool = True,
 ) -> BubblePacking:
     """Pack bubbles of diameters ``diameter(s)`` on ``curve`` and let them settle.
 
     ``initial`` (n,) ascending parameters replace the equidistributed start
     (population control then fixes a wrong count). Returns the settled :class:`BubblePacking`; at least two bubbles (the ends)
-    on an open curve. Raises :class:`SizeFieldError` for d <= 0, NaN or inf, or
+    on an open curve. On a closed curve bubble 0 stays at its start unless ``pinned`` is False (then none
+    does: no bubble marks where the curve closes). Raises :class:`SizeFieldError` for d <= 0, NaN or inf, or
     when more than ``settings.max_bubbles`` bubbles would be needed.
     """
     periodic = curve.closed if periodic is None else periodic
@@ -291,7 +300,7 @@ def pack_bubbles(
             s = merged_parameters(np.array([0.0]), s, np.array([1.0]))
     if periodic and s[-1] >= 1.0:
         s = s[:-1]
-    packer = _Packer(curve, diameter, settings, periodic)
+    packer = _Packer(curve, diameter, settings, periodic, pinned)
     s = packer.equalised(s, settings.equalise_sweeps)
     v = np.zeros_like(s)
     tol_f = settings.force_tolerance * settings.spring

@@ -151,7 +151,8 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
             )
     packings = []
     for curve, (grid, width) in zip((outer, inner), widths):
-        packings.append(pack_bubbles(curve, lambda s, g=grid, w=width: options.fraction * np.interp(s, g, w), options.settings, periodic=True))
+        packings.append(pack_bubbles(curve, lambda s, g=grid, w=width: options.fraction * np.interp(s, g, w), options.settings,
+                                     periodic=True, pinned=False))
     p1, p2 = packings[0].points, packings[1].points
     chords = _ring_chords(p1, p2)
     n1 = len(p1)
@@ -171,7 +172,7 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
         return np.interp(s, np.concatenate([chord_s, [1.0]]), np.concatenate([lengths, lengths[:1]]))
 
     start = initial_guess(axis, diameter, max_bubbles=options.max_elements + 1)
-    stations = pack_bubbles(axis, diameter, options.settings, periodic=True, initial=start)
+    stations = pack_bubbles(axis, diameter, options.settings, periodic=True, initial=start, pinned=False)  # no seam
     x = stations.points  # (n, 2)
     tangent = np.roll(x, -1, axis=0) - np.roll(x, 1, axis=0)
     d = units(np.column_stack([tangent[:, 1], -tangent[:, 0]]))  # the axis normal
