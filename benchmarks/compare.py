@@ -22,16 +22,19 @@ import runpy
 import sys
 from pathlib import Path
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from gmsh_meshes import gmsh_face_quasi_structured, gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
+from gmsh_meshes import gmsh_face_quasi_structured, gmsh_face_transfinite, gmsh_face_unstructured, gmsh_ring_transfinite  # noqa: E402
 from strips import best_times  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
-MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "bracket:z_face", "bracket:drawn_face", "purlin")
+MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "bracket:z_face", "bracket:drawn_face", "purlin", "tube",
+          "tube:eccentric")
 """Models by file name in models/; "file:variable" takes another face the file makes (its ``face`` by default)."""
 
 
@@ -43,20 +46,41 @@ def load_face(name: str):
 COLUMNS = ("model", "method", "quads", "tris", "min SJ", "mean SJ", "<0.5", "max AR", "max skew", "time ms", "vs gmsh")
 
 
+def ring_cuts(mesh: ql.QuadMesh) -> np.ndarray:
+    """Four cuts (4, 2, 2) across a ring, from its outer wire to its inner one: our single-layer mesh's
+    columns a quarter of the way round apart (where a gmsh user would split it into four patches)."""
+    columns = int(mesh.node_column.max()) + 1
+    outer = np.zeros(len(mesh.nodes), bool)
+    outer[mesh.node_sets["OUTER"]] = True
+    cuts = []
+    for j in (np.arange(4) * columns) // 4:
+        ids = np.flatnonzero(mesh.node_column == j)
+        cuts.append([mesh.nodes[ids[outer[ids]][0]], mesh.nodes[ids[~outer[ids]][0]]])
+    return np.array(cuts)
+
+
 def rows_for(name: str, repeat: int) -> list[dict]:
     face, d = load_face(name)
-    sides = face_sides(face)
-    n = len(ql.mesh_face(face, size=d).quads)
+    single = ql.mesh_face(face, size=d)
+    n = len(single.quads)
+    ring = "OUTER" in single.node_sets
+    if ring:
+        cuts = ring_cuts(single)
+        transfinite = {across: (lambda a=across: gmsh_ring_transfinite(face, cuts, n, a), across) for across in (1, 4)}
+    else:
+        sides = face_sides(face)
+        transfinite = {across: (lambda a=across: gmsh_face_transfinite(face, sides, n, a), across) for across in (1, 4)}
     methods = {  # label: (mesher, elements across, or None when not applicable)
         "quad-layer, 1 layer": (lambda: ql.mesh_face(face, size=d), 1),
         "quad-layer, 4 layers": (lambda: ql.mesh_face(face, size=d, layers=4), 4),
-        "gmsh transfinite, 1 across": (lambda: gmsh_face_transfinite(face, sides, n, 1), 1),
-        "gmsh transfinite, 4 across": (lambda: gmsh_face_transfinite(face, sides, n, 4), 4),
+        f"gmsh transfinite{' (4 patches)' if ring else ''}, 1 across": transfinite[1],
+        f"gmsh transfinite{' (4 patches)' if ring else ''}, 4 across": transfinite[4],
         "gmsh quads (blossom)": (lambda: gmsh_face_unstructured(face, d, False), None),
         "gmsh quads (full-quad)": (lambda: gmsh_face_unstructured(face, d, True), None),
         "gmsh quasi-structured (alg 11)": (lambda: gmsh_face_quasi_structured(face, d), None),
-        "uniform nodes (Fig. 2)": (lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, n), None),
     }
+    if not ring:  # the uniform-node mesh of paper Fig. 2 needs two long sides
+        methods["uniform nodes (Fig. 2)"] = (lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, n), None)
     timed = best_times({label: mesher for label, (mesher, _) in methods.items()}, repeat)
     runs = []
     for label, (_, across) in methods.items():

@@ -4,7 +4,8 @@
   sides divided into the same number of elements spread over their edges by length;
 - :func:`gmsh_face_unstructured`: Mesh.Algorithm = 8 with blossom recombination (``full_quad``
   for the full-quad variant);
-- :func:`gmsh_face_quasi_structured`: Mesh.Algorithm = 11, gmsh's quasi-structured quads.
+- :func:`gmsh_face_quasi_structured`: Mesh.Algorithm = 11, gmsh's quasi-structured quads;
+- :func:`gmsh_ring_transfinite`: a ring split into four transfinite patches.
 
 Both return (nodes (N, 2), quads (M, 4) counter-clockwise, triangles left over (int)).
 """
@@ -154,3 +155,56 @@ def gmsh_min_sj(face, size: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         return nodes, counter_clockwise(nodes, quads), quality
     finally:
         gmsh.finalize()
+
+
+def gmsh_ring_transfinite(face, cuts: np.ndarray, elements: int, across: int = 1):
+    """gmsh transfinite + recombine of a ring (a face with one hole), split into four patches by the
+    segments ``cuts`` (4, 2, 2) from the outer wire to the inner one, as a gmsh user must: ``elements``
+    along the ring in all (shared by the patches by the length of their outer wall), ``across`` across."""
+    import gmsh
+
+    surface = _import_face(face)
+    try:
+        occ = gmsh.model.occ
+        ends = [(occ.addPoint(*a, 0.0), occ.addPoint(*b, 0.0)) for a, b in cuts]
+        lines = [occ.addLine(p, q) for p, q in ends]
+        pieces, _ = occ.fragment([(2, surface)], [(1, line) for line in lines])
+        occ.synchronize()
+        patches = [tag for dim, tag in pieces if dim == 2]
+        outer_ends = {tuple(np.round(a, 9)) for a, _ in cuts}
+
+        def point_xy(tag):
+            return tuple(np.round(gmsh.model.getValue(0, tag, [])[:2], 9))
+
+        cut_points = {tuple(np.round(p, 9)) for pair in cuts for p in pair}
+        outer_length = 0.0
+        plan = []
+        for patch in patches:
+            curves = [abs(c) for _, c in gmsh.model.getBoundary([(2, patch)], oriented=False)]
+            corners, walls = set(), {"outer": [], "inner": []}
+            for curve in curves:
+                points = [abs(t) for _, t in gmsh.model.getBoundary([(1, curve)], oriented=False)]
+                xy = [point_xy(t) for t in points]
+                if all(p in cut_points for p in xy) and (xy[0] in outer_ends) != (xy[1] in outer_ends):
+                    gmsh.model.mesh.setTransfiniteCurve(curve, across + 1)  # a cut
+                    corners |= set(points)
+                else:
+                    side = "outer" if any(p in outer_ends for p in xy) else "inner"  # each wall piece has a cut end
+                    walls[side].append((curve, occ.getMass(1, curve)))
+            outer_length += sum(length for _, length in walls["outer"])
+            plan.append((patch, sorted(corners), walls))
+        for patch, corners, walls in plan:
+            count = max(1, int(round(elements * sum(length for _, length in walls["outer"]) / outer_length)))
+            for side in ("outer", "inner"):
+                total = sum(length for _, length in walls[side])
+                shares = [max(1, int(round(count * length / total))) for _, length in walls[side]]
+                shares[int(np.argmax(shares))] += count - sum(shares)
+                for (curve, _), share in zip(walls[side], shares):
+                    gmsh.model.mesh.setTransfiniteCurve(curve, share + 1)
+            gmsh.model.mesh.setTransfiniteSurface(patch, "Left", corners)
+            gmsh.model.mesh.setRecombine(2, patch)
+        gmsh.model.mesh.generate(2)
+        return _mesh_arrays()
+    finally:
+        gmsh.finalize()
+

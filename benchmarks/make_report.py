@@ -25,7 +25,7 @@ sys.path.insert(0, str(HERE))
 import bench_scaling  # noqa: E402
 import compare  # noqa: E402
 import stage_times  # noqa: E402
-from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured  # noqa: E402
+from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured, gmsh_ring_transfinite  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.cad.face import face_sides  # noqa: E402
@@ -38,7 +38,8 @@ def picture(name: str, path: Path) -> Path:
     ours = ql.mesh_face(face, size=d)
     meshes = [
         ("quadlayer_cad", ours.nodes, ours.quads),
-        ("gmsh transfinite", *gmsh_face_transfinite(face, face_sides(face), len(ours.quads))[:2]),
+        ("gmsh transfinite", *(gmsh_ring_transfinite(face, compare.ring_cuts(ours), len(ours.quads)) if "OUTER" in ours.node_sets
+                               else gmsh_face_transfinite(face, face_sides(face), len(ours.quads)))[:2]),
         ("gmsh quads (full-quad)", *gmsh_face_unstructured(face, d, True)[:2]),
     ]
     plt = pyplot()

@@ -18,6 +18,7 @@ def model(inner_radius: float = INNER_RADIUS, wall: float = WALL, offset: float 
 
 
 face = model()
+eccentric = model(offset=0.75)  #: the bore 0.75 off centre: walls 0.75 and 2.25 (ratio 3)
 
 if __name__ == "__main__":
     import quadlayer_cad as ql
