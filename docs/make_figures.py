@@ -58,7 +58,36 @@ def main(folder: Path) -> list[Path]:
     paths.append(path)
     paths += size_figures(folder, models)
     paths.append(bend_figure(folder / "bends.png", models))
+    paths.append(ring_figure(folder / "rings.png", models))
     return paths
+
+
+def ring_figure(path: Path, models: Path) -> Path:
+    """Rings (docs/pipeline.md): a tube, an eccentric one in layers and a seal's bulb, coloured by scaled Jacobian."""
+    import runpy
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.core.quality import scaled_jacobian
+    from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure
+
+    tube = runpy.run_path(str(models / "tube.py"), run_name="docs")
+    bulb = runpy.run_path(str(models / "seal_bulb.py"), run_name="docs")
+    panels = [
+        ("tube (radii 10, 11.5), 1 layer", tube["face"], dict(size=1.5)),
+        ("eccentric bore (walls 0.75 to 2.25), width_threshold=1", tube["eccentric"], dict(size=1.0, width_threshold=1.0, max_layers=3)),
+        ("seal bulb, 2 layers", bulb["face"], dict(size=1.2, layers=2)),
+    ]
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4.8), dpi=100)
+    for ax, (title, face, options) in zip(axes, panels):
+        mesh = ql.mesh_face(face, **options)
+        sj = scaled_jacobian(mesh.nodes, mesh.quads)
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        ax.set_title(f"{title}\nmin scaled Jacobian {sj.min():.2f}", fontsize=9)
+        draw_quads(ax, mesh.nodes, mesh.quads, sj)
+    save_figure(fig, path)
+    return path
 
 
 def bend_figure(path: Path, models: Path) -> Path:

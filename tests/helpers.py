@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin", "tube")
+MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin", "tube", "seal_bulb")
 
 
 @lru_cache(maxsize=None)

@@ -131,10 +131,11 @@ def test_the_cli_refuses_the_i_beam_step_file_and_writes_nothing(tmp_path, capsy
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
 def test_the_area_the_guard_compares_with_is_the_cad_kernels(name):
-    from quadlayer_cad.cad.face import ring_sides
+    from quadlayer_cad.cad.face import ring_sides, to_topods_face
+    from quadlayer_cad.cad.occ import hole_count
 
     face = load_model(name)["face"]
-    if name == "tube":  # a ring: the outer wire's area and the hole's (< 0)
+    if hole_count(to_topods_face(face)):  # a ring: the outer wire's area and the hole's (< 0)
         area = sum(b.area for b in ring_sides(face).boundaries())
     else:
         area = face_sides(face).boundary().area
