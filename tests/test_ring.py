@@ -93,3 +93,21 @@ def test_the_stations_follow_the_size_field_all_round_with_no_bubble_pinned_wher
     gaps = np.linalg.norm(np.roll(x, -1, axis=0) - x, axis=1)
     asked = size.checked_lengths(ql.Stations(0.5 * (x + np.roll(x, -1, axis=0)), np.ones(len(x)), np.zeros(len(x))))
     assert np.abs(gaps / asked - 1).max() < 0.15  # the closing gap too
+
+
+def test_offset_curves_are_meshed_on_their_exact_geometry():
+    """``offset`` and ``offset_2d`` of splines make offset-curve edges, which have no exact B-spline: they are
+    approximated to a hundredth of the model tolerance, so every node still lies on its CAD edge."""
+    bulb = bd.Ellipse(7, 5)
+    ring = bulb - bd.offset(bulb, -1.2)  # a bulb of constant wall
+    with bd.BuildSketch() as cross:
+        bd.Rectangle(40, 10)
+        bd.Rectangle(20, 20)
+        bd.fillet(cross.vertices(), 2.0)
+    coating = bd.offset(cross.sketch, 1.0) - cross.sketch  # a coating of constant thickness round a profile
+    strip = bd.Face(bd.Wire([bd.Spline((0, 0), (10, 3), (20, -2), (30, 1))]).offset_2d(0.75, side=bd.Side.BOTH))
+    for face in (ring, strip):
+        assert "OFFSET" in {bd.Edge(e).geom_type.name for e in ql.face_edges(face)}
+    for face in (ring, coating, strip):  # (the coating's offset of lines and arcs is lines and arcs)
+        mesh = ql.mesh_face(face, size=1.0)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == [] and mesh.quality()["min_scaled_jacobian"] > 0.9

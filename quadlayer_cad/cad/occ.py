@@ -33,9 +33,7 @@ def _edge_spline(edge) -> tuple:
     ("circle", centre, x axis, y axis, radius); anything else None (found when first needed)."""
     from OCP.BRep import BRep_Tool
     from OCP.BRepAdaptor import BRepAdaptor_Curve
-    from OCP.Geom import Geom_TrimmedCurve
     from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
-    from OCP.GeomConvert import GeomConvert
 
     adaptor = BRepAdaptor_Curve(edge)
     first, last = adaptor.FirstParameter(), adaptor.LastParameter()
@@ -48,7 +46,7 @@ def _edge_spline(edge) -> tuple:
     curve = BRep_Tool.Curve_s(edge, first, last)
     if curve is None:
         raise GeometryError("an edge of the face has no 3D curve")
-    spline = GeomConvert.CurveToBSplineCurve_s(Geom_TrimmedCurve(curve, first, last))
+    spline = _exact_spline(curve, first, last)
     if spline.IsPeriodic():
         spline.SetNotPeriodic()
     n = spline.NbPoles()
@@ -59,6 +57,28 @@ def _edge_spline(edge) -> tuple:
     circle = _circle_in_xy(adaptor.Circle()) if kind == GeomAbs_Circle else None
     tie = ("circle",) + circle if circle is not None else None
     return knots, poles, weights, spline.Degree(), (spline.FirstParameter(), spline.LastParameter()), curve, first, last, tie
+
+
+def _exact_spline(curve, first: float, last: float):
+    """The B-spline of a Geom_Curve between its parameters first and last: GeomConvert's, exact for lines,
+    conics, Bézier and B-spline curves; an offset curve (what ``offset`` and ``offset_2d`` make of a spline)
+    has none, so it is approximated to a hundredth of :data:`MODEL_TOLERANCE` of its size, keeping its
+    parameter, or GeometryError."""
+    from OCP.Geom import Geom_OffsetCurve, Geom_TrimmedCurve
+    from OCP.GeomAbs import GeomAbs_C2
+    from OCP.GeomConvert import GeomConvert, GeomConvert_ApproxCurve
+
+    trimmed = Geom_TrimmedCurve(curve, first, last)
+    basis = curve.BasisCurve() if hasattr(curve, "BasisCurve") and not isinstance(curve, Geom_OffsetCurve) else curve
+    if not isinstance(basis, Geom_OffsetCurve):
+        return GeomConvert.CurveToBSplineCurve_s(trimmed)
+    probe = np.linspace(first, last, 9)
+    size = max(np.ptp(np.array([curve.Value(t).Coord() for t in probe]), axis=0).max(), 1e-300)
+    approx = GeomConvert_ApproxCurve(trimmed, 0.01 * MODEL_TOLERANCE * size, GeomAbs_C2, 2000, 9)
+    if not approx.HasResult() or approx.MaxError() > MODEL_TOLERANCE * size:
+        raise GeometryError(f"an offset-curve edge could not be made a B-spline to {MODEL_TOLERANCE:g} of its size "
+                            f"(best {approx.MaxError() / size if approx.HasResult() else float('nan'):.3g})")
+    return approx.Curve()
 
 
 class OccEdgeCurve(BSplineCurve):
