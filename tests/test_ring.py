@@ -111,3 +111,24 @@ def test_offset_curves_are_meshed_on_their_exact_geometry():
     for face in (ring, coating, strip):  # (the coating's offset of lines and arcs is lines and arcs)
         mesh = ql.mesh_face(face, size=1.0)
         assert coverage_problems(mesh, face, corner_degrees=0.5) == [] and mesh.quality()["min_scaled_jacobian"] > 0.9
+
+
+@pytest.mark.parametrize("layers", [1, 2])
+def test_a_coated_tube_meshes_as_one_stack_of_rings_each_ply_whole(layers):
+    from dataclasses import replace
+
+    from helpers import exact_face_area, mesh_area
+
+    tube, coating, liner = annulus(), bd.Circle(12) - bd.Circle(11.5), bd.Circle(10) - bd.Circle(9.7)
+    faces = [coating, liner, tube]  # in any order
+    mesh = ql.mesh_faces(faces, size=1.0, layers=layers, names=["COAT", "LINER", "TUBE"])  # each ply guarded
+    assert mesh.face_names == ("COAT", "TUBE", "LINER") and mesh.layers == 3 * layers  # from the outside in
+    assert mesh.quality()["min_scaled_jacobian"] > 0.99
+    for name, face in zip(("COAT", "LINER", "TUBE"), faces):
+        ply = mesh.element_face == mesh.face_names.index(name)
+        part = replace(mesh, quads=mesh.quads[ply], element_face=mesh.element_face[ply], element_column=mesh.element_column[ply],
+                       element_layer=mesh.element_layer[ply])
+        assert mesh_area(part) == pytest.approx(exact_face_area(face), rel=2e-3)  # chords of circles at d = 1
+        assert coverage_problems(part, face, corner_degrees=0.5) == []
+    shared = set(mesh.node_sets["TUBE_EDGE_1"]) & set(mesh.node_sets["LINER_EDGE_0"])  # the interface at r = 10
+    assert len(shared) == len(mesh.node_sets["TUBE_EDGE_1"]) > 0

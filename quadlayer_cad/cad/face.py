@@ -19,6 +19,7 @@ from ..core.laminate import mesh_stack
 from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
 from ..core.ring import RingSides, mesh_ring
+from ..core.ring_stack import mesh_ring_stack
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import mesh_sides
@@ -153,26 +154,6 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     return mesh if frame is None else replace(mesh, frame=frame)
 
 
-def ring_sides(face, name: str = "FACE") -> RingSides:
-    """The two wires of a face with one hole (in its own plane's coordinates), as the ring mesher takes them;
-    edge k is :func:`face_edges` ``(face)[k]``: the outer wire's first, then the inner wire's."""
-    return _ring_sides(to_topods_face(face), name)[0]
-
-
-def _ring_sides(topods, name: str) -> tuple[RingSides, tuple | None]:
-    local, frame = face_in_plane(topods)
-    outer, inner = ring_edges(local)
-    names = tuple(f"EDGE_{k}" for k in range(len(outer) + len(inner)))
-    return RingSides.from_loops(edge_loop(outer), edge_loop(inner), range(len(outer)), range(len(outer), len(names)), names, name), frame
-
-
-def _mesh_ring(topods, size: SizeLike, options: MeshOptions, name: str) -> QuadMesh:
-    """The mesh of a face with one hole, as a closed strip (:mod:`quadlayer_cad.core.ring`), in its own plane."""
-    ring, frame = _ring_sides(topods, name)
-    mesh = mesh_ring(ring, size, options)
-    return mesh if frame is None else replace(mesh, frame=frame)
-
-
 def _check_name(name, option: str) -> None:
     """An element set name: a non-empty string (the mesh files name sets by it)."""
     if not isinstance(name, str) or not name.strip():
@@ -220,6 +201,26 @@ def face_in_plane(face, frame=_OWN):
     return local, frame
 
 
+def ring_sides(face, name: str = "FACE") -> RingSides:
+    """The two wires of a face with one hole (in its own plane's coordinates), as the ring mesher takes them;
+    edge k is :func:`face_edges` ``(face)[k]``: the outer wire's first, then the inner wire's."""
+    return _ring_sides(to_topods_face(face), name)[0]
+
+
+def _ring_sides(topods, name: str, frame=_OWN) -> tuple[RingSides, tuple | None]:
+    local, frame = face_in_plane(topods, frame)
+    outer, inner = ring_edges(local)
+    names = tuple(f"EDGE_{k}" for k in range(len(outer) + len(inner)))
+    return RingSides.from_loops(edge_loop(outer), edge_loop(inner), range(len(outer)), range(len(outer), len(names)), names, name), frame
+
+
+def _mesh_ring(topods, size: SizeLike, options: MeshOptions, name: str) -> QuadMesh:
+    """The mesh of a face with one hole, as a closed strip (:mod:`quadlayer_cad.core.ring`), in its own plane."""
+    ring, frame = _ring_sides(topods, name)
+    mesh = mesh_ring(ring, size, options)
+    return mesh if frame is None else replace(mesh, frame=frame)
+
+
 def _sides(face, ends: Sequence | None, name: str, frame=_OWN) -> tuple[StripSides, tuple | None]:
     """The face's StripSides in its plane's coordinates, and that plane's frame (see :func:`face_in_plane`)."""
     topods = to_topods_face(face)
@@ -251,6 +252,15 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
         _check_name(each, "names")
     plies, edge_names = [], []
     frame = face_in_plane(faces[0])[1]
+    if all(hole_count(to_topods_face(face)) == 1 for face in faces):  # a stack of rings: a coated tube
+        for face, name in zip(faces, names):
+            ring, _ = _ring_sides(to_topods_face(face), name, frame)
+            shift = len(edge_names)
+            edge_names += [f"{name}_{edge}" for edge in ring.edge_names]
+            plies.append(replace(ring, outer_edges=tuple(e + shift for e in ring.outer_edges),
+                                 inner_edges=tuple(e + shift for e in ring.inner_edges)))
+        mesh = mesh_ring_stack([replace(ply, edge_names=tuple(edge_names)) for ply in plies], size, checked)
+        return mesh if frame is None else replace(mesh, frame=frame)
     for face, name in zip(faces, names):
         sides, _ = _sides(face, None, name, frame)
         shift = len(edge_names)

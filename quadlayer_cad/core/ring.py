@@ -31,7 +31,7 @@ from .smoothing import smooth_interior
 from .strip import check_not_inverted, edge_tags
 from .width import local_widths
 
-__all__ = ["RingSides", "mesh_ring", "RING_SLENDERNESS"]
+__all__ = ["RingSides", "mesh_ring", "ring_columns", "RING_SLENDERNESS"]
 
 RING_SLENDERNESS = 2 * np.pi
 """A ring is narrow when it is at least this many times as long round the hole as it is wide anywhere (for
@@ -131,6 +131,13 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
     ``options.layers`` per column (or more where a column is wider than ``width_threshold``), graded by
     ``bias`` towards ``toward`` (gamma1: the outer loop, gamma2: the inner one).
     """
+    return _ring_mesh(ring, *ring_columns(ring, size, options), options)
+
+
+def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOptions()):
+    """The closed ring of columns: parameters u1 (n,) on the outer loop and u2 (n,) on the inner one, the
+    stations (n, 2) on the closed chordal axis, and that axis; NotNarrowError for a face with a hole that is
+    not a narrow ring (or whose wires turn at once)."""
     field = as_size_field(size)
     outer, inner = ring.outer, ring.inner
     widths = local_widths(outer, inner)
@@ -180,7 +187,7 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
     nearest = np.searchsorted(chord_s, stations.s).clip(0, len(chord_s) - 1)
     u1 = _crossings(outer, x, d, s1[nearest])
     u2 = _crossings(inner, x, d, s2[nearest])
-    return _ring_mesh(ring, u1, u2, x, options, axis)
+    return u1, u2, x, axis
 
 
 def _periodic_counts(counts: np.ndarray) -> np.ndarray:
@@ -196,7 +203,7 @@ def _periodic_middle(u: np.ndarray) -> np.ndarray:
     return np.mod(u[:-1] + 0.5 * step, 1.0)
 
 
-def _ring_mesh(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.ndarray, options: MeshOptions, axis) -> QuadMesh:
+def _ring_mesh(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.ndarray, axis, options: MeshOptions) -> QuadMesh:
     """The layered ring of columns from the outer loop at u1 (n,) to the inner one at u2 (n,), checked."""
     outer, inner = ring.outer, ring.inner
     n = len(u1)
