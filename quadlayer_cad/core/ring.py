@@ -27,7 +27,7 @@ from .mesh import QuadMesh
 from .options import MeshOptions
 from .planar import cross, norms, units
 from .sizing import SizeLike, Stations, as_size_field
-from .smoothing import smooth_interior
+from .smoothing import slide_boundary_nodes, smooth_interior
 from .strip import check_not_inverted, edge_tags
 from .width import local_widths
 
@@ -190,6 +190,28 @@ def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOpt
     return u1, u2, x, axis
 
 
+def _slid(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The columns' ends u1 (n,), u2 (n,) slid along the two wires where that betters the single-layer quads
+    (as a strip's are, :func:`~quadlayer_cad.core.smoothing.slide_boundary_nodes`; a node next to where a
+    wire's parameter closes slides away from it only)."""
+    n = len(u1)
+    nodes = np.empty((2 * n, 2))
+    nodes[0::2], nodes[1::2] = ring.outer.point(u1), ring.inner.point(u2)
+    j = np.arange(n)
+    quads = np.column_stack([2 * j, 2 * j + 1, 2 * ((j + 1) % n) + 1, 2 * ((j + 1) % n)])
+    if cross(stations[1 % n] - stations[0], nodes[0] - stations[0]) <= 0:  # the outer wire right of the axis's direction
+        quads = quads[:, ::-1]
+    third = j % 3
+    if n % 3 == 1:
+        third[-1] = 1  # the last column touches the first: no two neighbours in one colour
+    node_curve = np.tile([0, 1], n)
+    colours = node_curve * 3 + np.repeat(third, 2)
+    u = np.empty(2 * n)
+    u[0::2], u[1::2] = u1, u2
+    _, u, _ = slide_boundary_nodes(nodes, quads, [ring.outer, ring.inner], node_curve, u, np.ones(2 * n, bool), colours)
+    return u[0::2], u[1::2]
+
+
 def _periodic_counts(counts: np.ndarray) -> np.ndarray:
     """``stepped_counts`` round a closed ring of columns (n,)."""
     n = len(counts)
@@ -207,6 +229,8 @@ def _ring_mesh(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.nda
     """The layered ring of columns from the outer loop at u1 (n,) to the inner one at u2 (n,), checked."""
     outer, inner = ring.outer, ring.inner
     n = len(u1)
+    if options.smooth:
+        u1, u2 = _slid(ring, u1, u2, stations)
     row1, row2 = outer.point(u1), inner.point(u2)
     width = norms(row1 - row2)
     counts = _periodic_counts(layer_counts(width, options.width_threshold, options.layers, max(options.max_layers, options.layers)))
