@@ -132,3 +132,14 @@ def test_a_coated_tube_meshes_as_one_stack_of_rings_each_ply_whole(layers):
         assert coverage_problems(part, face, corner_degrees=0.5) == []
     shared = set(mesh.node_sets["TUBE_EDGE_1"]) & set(mesh.node_sets["LINER_EDGE_0"])  # the interface at r = 10
     assert len(shared) == len(mesh.node_sets["TUBE_EDGE_1"]) > 0
+
+
+def test_the_command_line_meshes_a_tube_with_node_sets_per_wire(tmp_path):
+    from helpers import ROOT
+
+    from quadlayer_cad.cli.main import EXIT_OK, main
+
+    out = tmp_path / "tube.inp"
+    assert main(["mesh", str(ROOT / "models" / "tube.py"), "--size", "1.5", "--layers", "2", "-o", str(out)]) == EXIT_OK
+    text = out.read_text()
+    assert "NSET=OUTER" in text and "NSET=INNER" in text and text.count("*ELEMENT") == 1
