@@ -143,3 +143,17 @@ def test_the_command_line_meshes_a_tube_with_node_sets_per_wire(tmp_path):
     assert main(["mesh", str(ROOT / "models" / "tube.py"), "--size", "1.5", "--layers", "2", "-o", str(out)]) == EXIT_OK
     text = out.read_text()
     assert "NSET=OUTER" in text and "NSET=INNER" in text and text.count("*ELEMENT") == 1
+
+
+def test_size_fields_and_grading_work_round_a_ring():
+    face = eccentric()  # walls 1 to 3
+    aspect = ql.mesh_face(face, size=ql.UniformAspect(1.0))  # elements as long as the wall is thick
+    lengths = aspect.element_lengths()
+    assert lengths.max() > 2 * lengths.min()
+    sharp = ql.FromPoints({(12, 0): 0.3, (-12, 0): 3.0})
+    graded = ql.mesh_face(face, size=sharp, grading=1.1)
+    gaps = np.linalg.norm(np.roll(graded.stations, -1, axis=0) - graded.stations, axis=1)
+    ratio = gaps / np.roll(gaps, 1)
+    assert np.maximum(ratio, 1 / ratio).max() < 1.25  # neighbours within the grading (and the bubbles' settling)
+    for mesh in (aspect, graded):
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []

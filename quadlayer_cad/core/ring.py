@@ -26,7 +26,7 @@ from .layers import build_layers, layer_counts, stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
 from .planar import cross, norms, units
-from .sizing import SizeLike, Stations, as_size_field
+from .sizing import SizeLike, Stations, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior
 from .strip import check_not_inverted, edge_tags
 from .width import local_widths
@@ -173,7 +173,9 @@ def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOpt
             f"typically {float(np.median(width)):.4g} wide; expected an axis at least {RING_SLENDERNESS:.3g} times the width"
         )
     chord_s = axis.sample_parameters()[:-1]  # (c,): each chord's place on the axis
-    lengths = field.checked_lengths(Stations(middle, width, np.zeros(len(middle))))
+    s1, s2 = packings[0].s[chords[:, 0]], packings[1].s[chords[:, 1] - n1]
+    bend = np.maximum(np.abs(outer.curvature(s1)), np.abs(inner.curvature(s2))) if field.uses_geometry else np.zeros(len(middle))
+    lengths = _periodic_graded(chord_s * axis.length, field.checked_lengths(Stations(middle, width, bend)), axis.length, options.grading)
 
     def diameter(s: np.ndarray) -> np.ndarray:
         return np.interp(s, np.concatenate([chord_s, [1.0]]), np.concatenate([lengths, lengths[:1]]))
@@ -183,7 +185,6 @@ def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOpt
     x = stations.points  # (n, 2)
     tangent = np.roll(x, -1, axis=0) - np.roll(x, 1, axis=0)
     d = units(np.column_stack([tangent[:, 1], -tangent[:, 0]]))  # the axis normal
-    s1, s2 = packings[0].s[chords[:, 0]], packings[1].s[chords[:, 1] - n1]
     nearest = np.searchsorted(chord_s, stations.s).clip(0, len(chord_s) - 1)
     u1 = _crossings(outer, x, d, s1[nearest])
     u2 = _crossings(inner, x, d, s2[nearest])
@@ -210,6 +211,14 @@ def _slid(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.ndarray)
     u[0::2], u[1::2] = u1, u2
     _, u, _ = slide_boundary_nodes(nodes, quads, [ring.outer, ring.inner], node_curve, u, np.ones(2 * n, bool), colours)
     return u[0::2], u[1::2]
+
+
+def _periodic_graded(arc: np.ndarray, lengths: np.ndarray, perimeter: float, grading: float) -> np.ndarray:
+    """:func:`~quadlayer_cad.core.sizing.graded` round a closed axis: lengths (m,) at arc positions (m,) limited
+    across the closure too (the sequence taken three times round)."""
+    m = len(arc)
+    tripled = graded(np.concatenate([arc - perimeter, arc, arc + perimeter]), np.tile(lengths, 3), grading)
+    return tripled[m : 2 * m]
 
 
 def _periodic_counts(counts: np.ndarray) -> np.ndarray:
