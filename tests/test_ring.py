@@ -80,8 +80,6 @@ def test_faces_with_holes_that_are_not_narrow_rings_are_refused_saying_why():
         ql.mesh_face(bd.Circle(30) - bd.Circle(5), size=1.0)
     with pytest.raises(ql.NotNarrowError, match="2 hole"):
         ql.mesh_face(bd.Rectangle(60, 20) - bd.Pos(-15, 0) * bd.Circle(3) - bd.Pos(15, 0) * bd.Circle(3), size=1.0)
-    with pytest.raises(ql.NotNarrowError, match="sharp corners are not meshed yet"):
-        ql.mesh_face(bd.Rectangle(30, 20) - bd.Rectangle(28, 18), size=1.0)
     with pytest.raises(ql.OptionError, match="a ring .* has none"):
         ql.mesh_face(annulus(), size=1.0, ends=(0, 1))
 
@@ -157,3 +155,14 @@ def test_size_fields_and_grading_work_round_a_ring():
     assert np.maximum(ratio, 1 / ratio).max() < 1.25  # neighbours within the grading (and the bubbles' settling)
     for mesh in (aspect, graded):
         assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+
+
+@pytest.mark.parametrize("layers", [1, 3])
+def test_rings_with_sharp_corners_are_opened_by_one_cut_and_meshed_with_corner_blocks(layers):
+    square = bd.Rectangle(30, 20) - bd.Rectangle(28, 18)  # a square tube drawn as two rectangles
+    coating = bd.offset(bd.Rectangle(30, 10), 1.0) - bd.Rectangle(30, 10)  # round outside, sharp inside
+    for face, quality in ((square, 0.999), (coating, 0.6)):
+        mesh = ql.mesh_face(face, size=1.0, layers=layers)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+        assert mesh.quality()["min_scaled_jacobian"] > quality and mesh.layers == layers
+        assert "PI1" not in mesh.node_sets and len(mesh.node_sets["OUTER"]) and len(mesh.node_sets["INNER"])

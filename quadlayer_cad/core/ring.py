@@ -131,14 +131,17 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
     ``options.layers`` per column (or more where a column is wider than ``width_threshold``), graded by
     ``bias`` towards ``toward`` (gamma1: the outer loop, gamma2: the inner one).
     """
+    from .ring_bends import loop_corners, mesh_bent_ring  # (it meshes the opened ring with the strip's pieces)
+
+    if len(loop_corners(ring.outer)[0]) or len(loop_corners(ring.inner)[0]):
+        _narrow_widths(ring)
+        return mesh_bent_ring(ring, size, options)
     return _ring_mesh(ring, *ring_columns(ring, size, options), options)
 
 
-def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOptions()):
-    """The closed ring of columns: parameters u1 (n,) on the outer loop and u2 (n,) on the inner one, the
-    stations (n, 2) on the closed chordal axis, and that axis; NotNarrowError for a face with a hole that is
-    not a narrow ring (or whose wires turn at once)."""
-    field = as_size_field(size)
+def _narrow_widths(ring: RingSides) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The local widths of the ring (as :func:`~quadlayer_cad.core.width.local_widths` gives them), or
+    NotNarrowError where it is not narrow all round."""
     outer, inner = ring.outer, ring.inner
     widths = local_widths(outer, inner)
     widest = float(max(w.max() for _, w in widths))
@@ -148,13 +151,23 @@ def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOpt
             f"long and up to {widest:.4g} wide; expected it at least {RING_SLENDERNESS:.3g} times as long as it is wide anywhere "
             "(a gap narrow all round the hole)"
         )
+    return widths
+
+
+def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOptions()):
+    """The closed ring of columns: parameters u1 (n,) on the outer loop and u2 (n,) on the inner one, the
+    stations (n, 2) on the closed chordal axis, and that axis; NotNarrowError for a face with a hole that is
+    not a narrow ring (or whose wires turn at once)."""
+    field = as_size_field(size)
+    outer, inner = ring.outer, ring.inner
+    widths = _narrow_widths(ring)
     for loop, name in ((outer, "outer"), (inner, "inner")):
         corners, turns = side_corners(loop)
         if len(corners):
             x, y = loop.point(corners[:1])[0]
             raise NotNarrowError(
-                f"the ring's {name} wire turns at once, by {abs(turns[0]):.3g}°, at ({x:.6g}, {y:.6g}); rings with sharp corners "
-                "are not meshed yet: round the corners (fillet() in build123d)"
+                f"the ring's {name} wire turns at once, by {abs(turns[0]):.3g}°, at ({x:.6g}, {y:.6g}); stacks of rings with "
+                "sharp corners are not meshed yet: round the corners (fillet() in build123d)"
             )
     packings = []
     for curve, (grid, width) in zip((outer, inner), widths):
