@@ -208,15 +208,24 @@ def _wire_distances(face, points: np.ndarray) -> np.ndarray:
     return np.array([min(BRepExtrema_DistShapeShape(v, w).Value() for w in wires) for v in vertex])
 
 
-def coverage_problems(mesh, face, corner_degrees: float = 5.0) -> list[str]:
+def coverage_problems(mesh, face, corner_degrees: float = 5.0, samples: int = 4_000) -> list[str]:
     """What is wrong with ``mesh`` as a mesh of ``face``, judged without the library's tie-back:
-    the boundary sampled by OCC (every wire, holes too), every free element edge joining neighbours
-    along its wire, the mesh's area plus the areas between the free edges and the boundary equal to
-    the sampled boundary's, every vertex turning by ``corner_degrees`` or more a node, no element
-    below 0.05. [] if none."""
+    the boundary sampled by OCC (every wire, holes too; about ``samples`` points), every free element
+    edge joining neighbours along its wire, the mesh's area plus the areas between the free edges and
+    the boundary equal to the sampled boundary's to 1e-6, every vertex turning by ``corner_degrees`` or
+    more a node, no element below 0.05. [] if none. The sampled boundary's sagittas stay far below the
+    area tolerance on most faces; where many small arcs make them reach it, the area is judged again on
+    a boundary sampled eight times as finely before it counts as a problem."""
+    problems = _coverage_problems(mesh, face, corner_degrees, samples)
+    if problems and all(p.startswith("mesh area") for p in problems) and samples < 32_000:
+        return coverage_problems(mesh, face, corner_degrees, 8 * samples)
+    return problems
+
+
+def _coverage_problems(mesh, face, corner_degrees: float, samples: int) -> list[str]:
     from quadlayer_cad.core.quality import scaled_jacobian, signed_area
 
-    wires = _dense_wires(face)
+    wires = _dense_wires(face, samples)
     problems = []
     edges, counts = edge_use(mesh.quads)
     if counts.max() > 2:
@@ -267,11 +276,19 @@ def coverage_problems(mesh, face, corner_degrees: float = 5.0) -> list[str]:
 
 
 def _on_wire(nodes: np.ndarray, loop: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Distance (n,) from each of nodes (n, 2) to the closed polygon loop (K, 2), and its arc-length position there."""
-    a, ab = loop, np.roll(loop, -1, axis=0) - loop
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(ab, axis=1))])
-    t = np.clip(np.einsum("nkj,kj->nk", nodes[:, None] - a[None], ab) / np.einsum("kj,kj->k", ab, ab), 0, 1)
-    gap = np.linalg.norm(a[None] + t[..., None] * ab[None] - nodes[:, None], axis=2)
-    nearest = gap.argmin(axis=1)
+    """Distance (n,) from each of nodes (n, 2) to the closed polygon loop (K, 2), and its arc-length position
+    there (the closest point on the two segments at the nearest vertex)."""
+    from scipy.spatial import cKDTree
+
+    k = len(loop)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.roll(loop, -1, axis=0) - loop, axis=1))])
+    _, near = cKDTree(loop).query(nodes, k=min(4, k))
+    segments = np.concatenate([near, (near - 1) % k], axis=1)  # (n, 8): the segments next to the nearest vertices
+    a, b = loop[segments], loop[(segments + 1) % k]
+    ab = b - a
+    t = np.clip(np.einsum("nkj,nkj->nk", nodes[:, None] - a, ab) / np.einsum("nkj,nkj->nk", ab, ab), 0, 1)
+    gap = np.linalg.norm(a + t[..., None] * ab - nodes[:, None], axis=2)
+    best = gap.argmin(axis=1)
     rows = np.arange(len(nodes))
-    return gap[rows, nearest], arc[nearest] + t[rows, nearest] * np.linalg.norm(ab[nearest], axis=1)
+    seg = segments[rows, best]
+    return gap[rows, best], arc[seg] + t[rows, best] * np.linalg.norm(ab[rows, best], axis=1)

@@ -166,3 +166,13 @@ def test_rings_with_sharp_corners_are_opened_by_one_cut_and_meshed_with_corner_b
         assert coverage_problems(mesh, face, corner_degrees=0.5) == []
         assert mesh.quality()["min_scaled_jacobian"] > quality and mesh.layers == layers
         assert "PI1" not in mesh.node_sets and len(mesh.node_sets["OUTER"]) and len(mesh.node_sets["INNER"])
+
+
+def test_a_coating_of_constant_thickness_round_the_hat_profile_meshes_as_a_ring():
+    from helpers import load_model
+
+    hat = load_model("hat")["face"]
+    coating = bd.offset(hat, 0.5) - hat  # round outside the hat's sharp end corners, sharp inside them
+    mesh = ql.mesh_face(coating, size=1.0, layers=2)
+    assert coverage_problems(mesh, coating, corner_degrees=0.5) == []
+    assert mesh.quality()["min_scaled_jacobian"] > 0.8 and mesh.layers == 2
