@@ -72,13 +72,11 @@ class RingSides:
 
 
 def _hole_point(points: np.ndarray) -> np.ndarray:
-    """A point inside the polygon points (n, 2): the centroid of one triangle of its own triangulation."""
-    import triangle
-
-    n = len(points)
-    segments = np.column_stack([np.arange(n), (np.arange(n) + 1) % n])
-    result = triangle.triangulate({"vertices": points, "segments": segments}, "pQ")
-    return points[result["triangles"][0]].mean(axis=0) if len(result.get("triangles", [])) else points.mean(axis=0)
+    """A point inside the counter-clockwise polygon points (n, 2): a thousandth of its longest side to the left
+    of that side's middle (inside the triangle the hole's triangulation puts there)."""
+    side = np.roll(points, -1, axis=0) - points
+    k = int(np.argmax(norms(side)))
+    return points[k] + 0.5 * side[k] + 1e-3 * np.array([-side[k, 1], side[k, 0]])
 
 
 def _ring_chords(outer: np.ndarray, inner: np.ndarray) -> np.ndarray:
