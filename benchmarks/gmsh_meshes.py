@@ -101,37 +101,28 @@ def gmsh_face_transfinite(face, sides, elements: int, across: int = 1):
         gmsh.finalize()
 
 
-def gmsh_face_unstructured(face, size: float, full_quad: bool = False):
-    """gmsh Frontal-Delaunay for quads (Mesh.Algorithm = 8) with blossom recombination."""
+def _sized(face, size: float, options: dict):
+    """gmsh's mesh of ``face`` at element length ``size`` with the ``options`` (name: value), recombined into quads."""
     import gmsh
 
     _import_face(face)
     try:
-        gmsh.option.setNumber("Mesh.Algorithm", 8)
-        gmsh.option.setNumber("Mesh.RecombineAll", 1)
-        gmsh.option.setNumber("Mesh.RecombinationAlgorithm", 3 if full_quad else 1)
-        gmsh.option.setNumber("Mesh.MeshSizeMin", size)
-        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+        for name, value in {**options, "Mesh.RecombineAll": 1, "Mesh.MeshSizeMin": size, "Mesh.MeshSizeMax": size}.items():
+            gmsh.option.setNumber(name, value)
         gmsh.model.mesh.generate(2)
         return _mesh_arrays()
     finally:
         gmsh.finalize()
+
+
+def gmsh_face_unstructured(face, size: float, full_quad: bool = False):
+    """gmsh Frontal-Delaunay for quads (Mesh.Algorithm = 8) with blossom recombination."""
+    return _sized(face, size, {"Mesh.Algorithm": 8, "Mesh.RecombinationAlgorithm": 3 if full_quad else 1})
 
 
 def gmsh_face_quasi_structured(face, size: float):
     """gmsh's quasi-structured quad mesher (Mesh.Algorithm = 11) at element length ``size``."""
-    import gmsh
-
-    _import_face(face)
-    try:
-        gmsh.option.setNumber("Mesh.Algorithm", 11)
-        gmsh.option.setNumber("Mesh.RecombineAll", 1)
-        gmsh.option.setNumber("Mesh.MeshSizeMin", size)
-        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
-        gmsh.model.mesh.generate(2)
-        return _mesh_arrays()
-    finally:
-        gmsh.finalize()
+    return _sized(face, size, {"Mesh.Algorithm": 11})
 
 
 def gmsh_min_sj(face, size: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

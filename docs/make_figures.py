@@ -66,9 +66,6 @@ def ring_figure(path: Path, models: Path) -> Path:
     """Rings (docs/pipeline.md): a tube, an eccentric one in layers and a seal's bulb, coloured by scaled Jacobian."""
     import runpy
 
-    import quadlayer_cad as ql
-    from quadlayer_cad.core.quality import scaled_jacobian
-    from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure
 
     tube = runpy.run_path(str(models / "tube.py"), run_name="docs")
     bulb = runpy.run_path(str(models / "seal_bulb.py"), run_name="docs")
@@ -77,8 +74,17 @@ def ring_figure(path: Path, models: Path) -> Path:
         ("eccentric bore (walls 0.75 to 2.25), width_threshold=1", tube["eccentric"], dict(size=1.0, width_threshold=1.0, max_layers=3)),
         ("seal bulb, 2 layers", bulb["face"], dict(size=1.2, layers=2)),
     ]
+    return _panels(path, panels, width=5.0)
+
+
+def _panels(path: Path, panels: list, width: float) -> Path:
+    """One row of meshes, each (title, face, mesh_face options), coloured by scaled Jacobian, to ``path``."""
+    import quadlayer_cad as ql
+    from quadlayer_cad.core.quality import scaled_jacobian
+    from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure
+
     plt = pyplot()
-    fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4.8), dpi=100)
+    fig, axes = plt.subplots(1, len(panels), figsize=(width * len(panels), 4.6), dpi=100)
     for ax, (title, face, options) in zip(axes, panels):
         mesh = ql.mesh_face(face, **options)
         sj = scaled_jacobian(mesh.nodes, mesh.quads)
@@ -96,10 +102,7 @@ def bend_figure(path: Path, models: Path) -> Path:
 
     import build123d as bd
 
-    import quadlayer_cad as ql
     from quadlayer_cad.cad.profiles import bent_polygon
-    from quadlayer_cad.core.quality import scaled_jacobian
-    from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure
 
     bracket = runpy.run_path(str(models / "bracket.py"), run_name="docs")
     slight = np.array([[0, 0], [8, 0], [8 + 8 * np.cos(0.7), 8 * np.sin(0.7)]])  # turning by 40°
@@ -111,17 +114,7 @@ def bend_figure(path: Path, models: Path) -> Path:
         ("press brake, 4 layers: three patches", bracket["l_bracket"](flanges=(8, 8)), dict(layers=4)),
         ("round cap, 4 layers: two quarter blocks", cap, dict(layers=4)),
     ]
-    plt = pyplot()
-    fig, axes = plt.subplots(1, len(panels), figsize=(4 * len(panels), 4.5), dpi=100)
-    for ax, (title, face, options) in zip(axes, panels):
-        mesh = ql.mesh_face(face, size=2.0, **options)
-        sj = scaled_jacobian(mesh.nodes, mesh.quads)
-        ax.set_aspect("equal")
-        ax.set_axis_off()
-        ax.set_title(f"{title}\nmin scaled Jacobian {sj.min():.2f}", fontsize=9)
-        draw_quads(ax, mesh.nodes, mesh.quads, sj)
-    save_figure(fig, path)
-    return path
+    return _panels(path, [(title, face, {"size": 2.0, **options}) for title, face, options in panels], width=4.0)
 
 
 def size_figures(folder: Path, models: Path) -> list[Path]:
