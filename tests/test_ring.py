@@ -176,3 +176,21 @@ def test_a_coating_of_constant_thickness_round_the_hat_profile_meshes_as_a_ring(
     mesh = ql.mesh_face(coating, size=1.0, layers=2)
     assert coverage_problems(mesh, coating, corner_degrees=0.5) == []
     assert mesh.quality()["min_scaled_jacobian"] > 0.8 and mesh.layers == 2
+
+
+def test_random_rings_are_meshed_right():
+    """Wavy rings of spline wires, 5 to 30 across, walls 5 % to 25 % of that, bores off centre, 1 to 3 layers:
+    each meshed right by the independent judge (none is refused: they are narrow all round)."""
+    rng = np.random.default_rng(11)
+    a = np.linspace(0, 2 * np.pi, 48, endpoint=False)
+    for _ in range(12):
+        radius, lobes, amplitude, phase = rng.uniform(5, 30), int(rng.integers(2, 6)), rng.uniform(0, 0.15), rng.uniform(0, 6.3)
+        wall = rng.uniform(0.05, 0.25) * radius
+        off = rng.uniform(0, 0.3) * wall
+        r = radius * (1 + amplitude * np.sin(lobes * a + phase))
+        outer = bd.Spline(*[(x * np.cos(t), x * np.sin(t)) for x, t in zip(r, a)], periodic=True)
+        inner = bd.Spline(*[((x - wall) * np.cos(t) + off, (x - wall) * np.sin(t)) for x, t in zip(r, a)], periodic=True)
+        face = bd.Face(bd.Wire([outer]), inner_wires=[bd.Wire([inner])])
+        mesh = ql.mesh_face(face, size=float(rng.uniform(0.5, 2) * wall), layers=int(rng.integers(1, 4)))
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+        assert mesh.quality()["min_scaled_jacobian"] > 0.8

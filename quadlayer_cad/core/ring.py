@@ -101,7 +101,8 @@ def _ring_chords(outer: np.ndarray, inner: np.ndarray) -> np.ndarray:
     first[j[i == 0]] = True  # the inner vertices joined to it: a run round the inner loop
     start = int(np.flatnonzero(first & ~np.roll(first, 1))[0]) if not first.all() else 0
     aligned = (j - start) % n2
-    aligned = np.where((i > n1 // 2) & (aligned < n2 // 2), aligned + n2, aligned)  # past the seam at the end
+    expected = i * (n2 / n1)  # about where round the inner loop outer vertex i faces
+    aligned = aligned + n2 * np.round((expected - aligned) / n2)  # past the seam at the end: one more time round
     order = np.lexsort((aligned, i))
     if (np.diff(aligned[order]) < 0).any():
         raise NotNarrowError("the ring's chordal axis branches; expected one closed axis round the ring")
