@@ -137,6 +137,14 @@ def sine_strip(length: float = 40.0, width: float = 1.0, amplitude: float = 3.0,
     return BSplineCurve.interpolate(c + width / 2 * normal), BSplineCurve.interpolate(c - width / 2 * normal)
 
 
+def _local_face(face):
+    """The face as the mesh sees it: moved into the XY plane by its own plane's frame (a face drawn on
+    Plane.XZ is meshed in its sketch coordinates, ``mesh.frame`` takes them back)."""
+    from quadlayer_cad.cad.face import face_in_plane
+
+    return face_in_plane(face)[0]
+
+
 def _wire_samples(face, edges, samples: int, total_length: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """One wire of the face (its ``edges`` in order) sampled by OCC: points (K, 2), the index (m,) of each CAD
     vertex among them, and the turn in degrees (m,) there, from OCC's own tangents."""
@@ -174,10 +182,9 @@ def _dense_wires(face, samples: int = 4_000) -> list[tuple[np.ndarray, np.ndarra
     from OCP.BRepAdaptor import BRepAdaptor_Curve
     from OCP.GCPnts import GCPnts_AbscissaPoint
 
-    from quadlayer_cad.cad.face import to_topods_face
     from quadlayer_cad.cad.occ import hole_count, outer_edges, ring_edges
 
-    topods = to_topods_face(face)
+    topods = _local_face(face)
     wires = list(ring_edges(topods)) if hole_count(topods) else [outer_edges(topods)]
     total = sum(GCPnts_AbscissaPoint.Length_s(BRepAdaptor_Curve(e)) for w in wires for e in w)
     out = []
@@ -195,15 +202,16 @@ def _polygon_area(p: np.ndarray) -> float:
 
 def _wire_distances(face, points: np.ndarray) -> np.ndarray:
     """Distances (n,) from points (n, 2) to the face's boundary (all its wires), by OCC (in the face's plane)."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
     from OCP.BRepExtrema import BRepExtrema_DistShapeShape
     from OCP.gp import gp_Pnt
     from OCP.TopAbs import TopAbs_WIRE
 
-    from quadlayer_cad.cad.face import to_topods_face
     from quadlayer_cad.cad.occ import sub_shapes
 
-    wires, z = sub_shapes(to_topods_face(face), TopAbs_WIRE), _face_z(face)
+    local = _local_face(face)
+    wires, z = sub_shapes(local, TopAbs_WIRE), BRepAdaptor_Surface(local).Plane().Location().Z()
     vertex = [BRepBuilderAPI_MakeVertex(gp_Pnt(x, y, z)).Vertex() for x, y in points]
     return np.array([min(BRepExtrema_DistShapeShape(v, w).Value() for w in wires) for v in vertex])
 

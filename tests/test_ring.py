@@ -194,3 +194,14 @@ def test_random_rings_are_meshed_right():
         mesh = ql.mesh_face(face, size=float(rng.uniform(0.5, 2) * wall), layers=int(rng.integers(1, 4)))
         assert coverage_problems(mesh, face, corner_degrees=0.5) == []
         assert mesh.quality()["min_scaled_jacobian"] > 0.8
+
+
+def test_rings_and_bent_profiles_drawn_on_other_planes_mesh_in_their_own_plane():
+    tube = bd.Plane.XZ * annulus()
+    bracket = bd.Plane.YZ * bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 20), (28, 20), (28, 2), (0, 2)]))
+    for face in (tube, bracket):
+        mesh = ql.mesh_face(face, size=1.5, layers=2)
+        assert mesh.frame is not None and coverage_problems(mesh, face, corner_degrees=0.5) == []
+        points = mesh.model_points()
+        normal = np.cross(mesh.frame[1], mesh.frame[2])
+        assert np.abs((points - mesh.frame[0]) @ normal).max() < 1e-9  # the nodes in the face's plane
