@@ -59,7 +59,40 @@ def main(folder: Path) -> list[Path]:
     paths += size_figures(folder, models)
     paths.append(bend_figure(folder / "bends.png", models))
     paths.append(ring_figure(folder / "rings.png", models))
+    paths.append(axis_graph_figure(folder / "axis_graph.png"))
     return paths
+
+
+def axis_graph_figure(path: Path) -> Path:
+    """The chordal axis of faces that branch, as a graph (docs/pipeline.md): the triangulation, the arms,
+    the branch points (red) and the arms' tips (blue)."""
+    import build123d as bd
+
+    from quadlayer_cad.cad.face import face_loops
+    from quadlayer_cad.core.axis_graph import loops_graph
+    from quadlayer_cad.io.plot import pyplot, save_figure
+
+    t_joint = bd.Rectangle(30, 2) + bd.Pos(0, -8) * bd.Rectangle(2, 16)
+    y_joint = bd.Rectangle(14, 1.5, align=(bd.Align.MIN, bd.Align.CENTER))
+    y_joint = y_joint + bd.Rot(0, 0, 120) * y_joint + bd.Rot(0, 0, 240) * y_joint
+    beam = bd.Rectangle(10, 1) + bd.Pos(0, -13) * bd.Rectangle(10, 1) + bd.Pos(0, -6.5) * bd.Rectangle(1, 12)
+    cross = bd.Rectangle(24, 1.5) + bd.Rectangle(1.5, 24)
+    panels = [("a T", t_joint, 0.4), ("a Y", y_joint, 0.3), ("an I-beam", beam, 0.25), ("a cross", cross, 0.3),
+              ("a ring", bd.Circle(11.5) - bd.Circle(10), 0.4)]
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(panels), figsize=(4 * len(panels), 4.2), dpi=100)
+    for ax, (title, face, spacing) in zip(axes, panels):
+        graph, vertices, triangles = loops_graph(face_loops(face, spacing))
+        ax.triplot(vertices[:, 0], vertices[:, 1], triangles, color="0.8", lw=0.4)
+        for arm in graph.arms:
+            ax.plot(arm[:, 0], arm[:, 1], "-", color="tab:green", lw=1.5)
+        ax.plot(graph.branch_points[:, 0], graph.branch_points[:, 1], "o", color="tab:red", ms=6)
+        ax.plot(graph.tips[:, 0], graph.tips[:, 1], "o", color="tab:blue", ms=4)
+        ax.set_title(f"{title}: {len(graph.branch_points)} branch point(s), {len(graph.arms)} arm(s)", fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+    save_figure(fig, path)
+    return path
 
 
 def ring_figure(path: Path, models: Path) -> Path:

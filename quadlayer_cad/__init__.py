@@ -8,7 +8,7 @@
 
 from importlib import metadata as _metadata
 
-from .cad.face import face_edges, mesh_face, mesh_faces, pick_face
+from .cad.face import axis_graph, face_edges, mesh_face, mesh_faces, pick_face
 from .core.bspline import BSplineCurve
 from .core.bubbles import BubbleSettings, Integrator
 from .core.conventional import uniform_node_mesh
@@ -42,6 +42,7 @@ __all__ = [
     "mesh_faces",
     "mesh_strip",
     "face_edges",
+    "axis_graph",
     "pick_face",
     "MeshOptions",
     "QuadMesh",

@@ -384,3 +384,28 @@ def test_the_guard_checks_a_face_with_a_hole_loop_by_loop():
     moved[1] += 0.5 / 48  # a node off its tagged place on the outer polygon
     with pytest.raises(ql.MeshCheckError, match="off its edge"):
         check_mesh(nodes, quads, node_edge, moved, outer, ("OUTER", "INNER"), holes=[hole])
+
+
+def cross():
+    import build123d as bd
+
+    return bd.Rectangle(24, 1.5) + bd.Rectangle(1.5, 24)
+
+
+@pytest.mark.parametrize("make, branch_points, arms", [(t_joint, 1, 3), (i_beam, 2, 5), (z_sharp, 0, 1), (cross, 2, 5)])
+def test_the_axis_graph_of_a_face_finds_its_branch_points_and_arms(make, branch_points, arms):
+    graph = ql.axis_graph(make(), spacing=0.3)
+    assert len(graph.branch_points) == branch_points and len(graph.arms) == arms
+    assert len(graph.tips) == arms + 1 - branch_points if branch_points else len(graph.tips) == 2
+    for arm, (a, b) in zip(graph.arms, graph.arm_nodes):  # each arm runs between two of the graph's nodes
+        nodes = np.concatenate([graph.branch_points, graph.tips])
+        np.testing.assert_allclose(arm[[0, -1]], nodes[[a, b]])
+
+
+def test_the_axis_graph_of_a_ring_is_one_loop():
+    import build123d as bd
+
+    graph = ql.axis_graph(bd.Circle(11.5) - bd.Circle(10), spacing=0.4)
+    assert len(graph.branch_points) == 0 and len(graph.arms) == 1 and tuple(graph.arm_nodes[0]) == (-1, -1)
+    np.testing.assert_allclose(graph.arms[0][0], graph.arms[0][-1])
+    np.testing.assert_allclose(np.linalg.norm(graph.arms[0], axis=1), 10.75, atol=0.05)

@@ -26,7 +26,7 @@ from ..core.strip import mesh_sides
 from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError
 from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates
 
-__all__ = ["mesh_face", "mesh_faces", "face_sides", "ring_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
+__all__ = ["mesh_face", "mesh_faces", "axis_graph", "face_loops", "face_sides", "ring_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
 
 
 def _shape_of(obj):
@@ -152,6 +152,35 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
             raise
         raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
     return mesh if frame is None else replace(mesh, frame=frame)
+
+
+def face_loops(face, spacing: float) -> list[np.ndarray]:
+    """The wires of a face (the outer one first, then its holes) as closed polygons (n, 2) through points
+    of its exact edges about ``spacing`` apart (the first point not repeated), in the face's own plane."""
+    from OCP.BRepTools import BRepTools
+    from OCP.TopAbs import TopAbs_WIRE
+    from OCP.TopoDS import TopoDS
+
+    from .occ import sub_shapes, wire_edges
+
+    local, _ = face_in_plane(to_topods_face(face))
+    outer = BRepTools.OuterWire_s(local)
+    wires = [outer] + [TopoDS.Wire_s(w) for w in sub_shapes(local, TopAbs_WIRE) if not w.IsSame(outer)]
+    loops = []
+    for wire in wires:
+        curves = edge_loop(wire_edges(wire, local))
+        loops.append(np.concatenate([c.point(np.linspace(0.0, 1.0, max(2, int(np.ceil(c.length / spacing))) + 1))[:-1] for c in curves]))
+    return loops
+
+
+def axis_graph(face, spacing: float):
+    """The chordal axis of a whole face as a graph (:class:`~quadlayer_cad.core.axis_graph.AxisGraph`: branch
+    points, arm tips, arms), read from the constrained Delaunay triangulation of its wires sampled about
+    ``spacing`` apart (a third of the narrowest width resolves it; :func:`face_loops`), in the face's own
+    plane. Faces that branch (a T, a Y, an I-beam) are not meshed yet; this shows where they would be cut."""
+    from ..core.axis_graph import loops_graph
+
+    return loops_graph(face_loops(face, spacing))[0]
 
 
 def _check_name(name, option: str) -> None:

@@ -238,7 +238,8 @@ def sub_shapes(shape, kind) -> list:
     return found
 
 
-def _wire_edges(wire, face) -> list:
+def wire_edges(wire, face) -> list:
+    """The edges (TopoDS_Edge) of one wire of ``face``, in connected order."""
     from OCP.BRepTools import BRepTools_WireExplorer
 
     edges = []
@@ -268,7 +269,7 @@ def outer_edges(face) -> list:
         raise NotNarrowError(
             f"the face has {wires - 1} hole(s); expected a narrow four-sided strip without holes, or a ring (one hole)"
         )
-    return _wire_edges(BRepTools.OuterWire_s(face), face)
+    return wire_edges(BRepTools.OuterWire_s(face), face)
 
 
 def ring_edges(face) -> tuple[list, list]:
@@ -283,7 +284,7 @@ def ring_edges(face) -> tuple[list, list]:
         raise NotNarrowError(
             f"the face has {len(inner)} hole(s); a ring is a face with one hole (faces with more are not meshed yet)"
         )
-    return _wire_edges(outer, face), _wire_edges(inner[0], face)
+    return wire_edges(outer, face), wire_edges(inner[0], face)
 
 
 def _homogeneous(poles: np.ndarray, weights: np.ndarray) -> np.ndarray:

@@ -15,12 +15,14 @@ branches only where all three arms are longer than they are wide.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..errors import BranchingError
 from .planar import norms
 
-__all__ = ["triangle_neighbours", "branch_points", "check_not_branching"]
+__all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph"]
 
 _NEXT = np.array([1, 2, 0])
 
@@ -39,10 +41,12 @@ def triangle_neighbours(triangles: np.ndarray) -> np.ndarray:
     return neighbour.reshape(t, 3)
 
 
-def _arm_is_long(vertices, triangles, neighbours, junction: int, slot: int) -> bool:
+def _arm_is_long(vertices, triangles, neighbours, junction: int, slot: int, to_junction: bool = False) -> bool:
     """Whether the arm leaving ``junction`` across its edge ``slot`` is longer than it is wide: its
     length along the edge midpoints from the junction's centre, its width the longest edge of the
-    junction triangle or crossed on the way (a fan into a corner is shorter than the junction is wide)."""
+    junction triangle or crossed on the way (a fan into a corner is shorter than the junction is wide).
+    With ``to_junction``, an arm that reaches another junction counts as long however short it is (two
+    junction triangles side by side are where four arms cross)."""
     corners = vertices[triangles[junction]]
     point = corners.mean(axis=0)
     length, width = 0.0, float(norms(corners - corners[[1, 2, 0]]).max())
@@ -61,6 +65,8 @@ def _arm_is_long(vertices, triangles, neighbours, junction: int, slot: int) -> b
         if len(onward) != 1:  # a terminal (the arm's tip is its far corner) or another junction
             if not onward:
                 length += float(norms(vertices[triangles[there, (back + 2) % 3]] - point))
+            elif to_junction:
+                return True
             return length > width
         here, across = there, onward[0]
     return False
@@ -92,3 +98,118 @@ def check_not_branching(vertices: np.ndarray, triangles: np.ndarray) -> None:
             "are not meshed yet. Faces cut apart at the branch mesh one by one, but their meshes do not share "
             "nodes along the cut"
         )
+
+
+@dataclass(frozen=True)
+class AxisGraph:
+    """The chordal axis of a whole face as a graph (paper §8.3): its branch points, the tips of its arms,
+    and the arms between them.
+
+    branch_points (b, 2): centres of the junction triangles whose three arms are all longer than wide (or
+    reach another junction: where four arms cross, two branch points side by side);
+    tips (e, 2): the far corners of the terminal triangles that end an arm; arms: one polyline (k, 2) per
+    arm, through the midpoints of the interior edges it crosses, from a node to a node (a loop, as round
+    a ring, is closed: its first point again at its end); arm_nodes (a, 2): each arm's two nodes as
+    indices into [branch_points; tips] (-1 for a loop's).
+    """
+
+    branch_points: np.ndarray
+    tips: np.ndarray
+    arms: tuple[np.ndarray, ...]
+    arm_nodes: np.ndarray
+
+    @classmethod
+    def of_triangulation(cls, vertices: np.ndarray, triangles: np.ndarray) -> "AxisGraph":
+        """The graph of a constrained Delaunay triangulation (vertices (n, 2), triangles (t, 3)) of a face's
+        boundary nodes, holes left out. A junction with a short arm (a fan into a sharp corner) counts as a
+        sleeve: the axis runs on through it."""
+        neighbours = triangle_neighbours(triangles)
+        interior = (neighbours >= 0).sum(axis=1)
+        junctions = [int(j) for j in np.flatnonzero(interior == 3)
+                     if all(_arm_is_long(vertices, triangles, neighbours, int(j), slot, to_junction=True) for slot in range(3))]
+        centres = vertices[triangles[junctions]].mean(axis=1).reshape(len(junctions), 2)
+        node_of = {j: k for k, j in enumerate(junctions)}
+        tips, arms, arm_nodes = [], [], []
+        seen = np.zeros((len(triangles), 3), bool)  # interior edges walked (either way)
+
+        def walk(start: int, slot: int, first_node: int, first_point: np.ndarray) -> None:
+            points, here, across = [first_point], start, slot
+            for _ in range(len(triangles) + 1):
+                seen[here, across] = True
+                a, b = vertices[triangles[here, across]], vertices[triangles[here, _NEXT[across]]]
+                points.append(0.5 * (a + b))
+                there = int(neighbours[here, across])
+                back = int(np.argmax(neighbours[there] == here))
+                seen[there, back] = True
+                if there in node_of:  # another branch point
+                    points.append(centres[node_of[there]])
+                    arms.append(np.array(points))
+                    arm_nodes.append((first_node, node_of[there]))
+                    return
+                onward = [j for j in range(3) if j != back and neighbours[there, j] >= 0]
+                if not onward:  # a terminal triangle: the arm ends at its far corner
+                    tips.append(vertices[triangles[there, (back + 2) % 3]])
+                    points.append(tips[-1])
+                    arms.append(np.array(points))
+                    arm_nodes.append((first_node, len(junctions) + len(tips) - 1))
+                    return
+                ahead = onward[0] if len(onward) == 1 else _straightest(vertices, triangles, there, back, onward)
+                if seen[there, ahead]:
+                    if first_node < 0:  # round a loop, back where it started
+                        arms.append(np.array(points[1:] + [points[1]]))
+                        arm_nodes.append((-1, -1))
+                    elif first_node >= len(junctions):  # a fan into a corner that joins an arm already walked
+                        tips.pop()
+                    return
+                here, across = there, ahead
+            raise RuntimeError("the axis walk did not end")  # a triangulation that is not a face's
+
+        for j in junctions:
+            for slot in range(3):
+                if not seen[j, slot]:
+                    walk(j, slot, node_of[j], centres[node_of[j]])
+        for t in np.flatnonzero(interior == 1):  # arms from a tip to a tip (a strip), not yet walked
+            slot = int(np.argmax(neighbours[t] >= 0))
+            if not seen[t, slot]:
+                tips.append(vertices[triangles[t, (slot + 2) % 3]])
+                walk(int(t), slot, len(junctions) + len(tips) - 1, tips[-1])
+        for t in np.flatnonzero(interior == 2):  # loops: a ring with no branch point
+            slot = int(np.argmax(neighbours[t] >= 0))
+            if not seen[t, slot]:
+                walk(int(t), slot, -1, np.zeros(2))
+        return cls(centres, np.array(tips).reshape(len(tips), 2), tuple(arms), np.array(arm_nodes, np.int64).reshape(len(arms), 2))
+
+
+def _straightest(vertices, triangles, here: int, back: int, onward: list[int]) -> int:
+    """The way on through a junction with a short arm: the interior edge other than the short arm's (the
+    one whose far side is longer)."""
+    lengths = [float(norms(vertices[triangles[here, j]] - vertices[triangles[here, _NEXT[j]]])) for j in onward]
+    return onward[int(np.argmax(lengths))]
+
+
+def loops_graph(loops: list[np.ndarray]) -> tuple[AxisGraph, np.ndarray, np.ndarray]:
+    """The axis graph of the face bounded by closed polygons ``loops`` (the outer one first, then the holes;
+    each (n, 2), counter-clockwise or not, its first point not repeated): the graph, and the constrained
+    Delaunay triangulation it was read from (vertices (N, 2), triangles (t, 3))."""
+    import triangle
+
+    vertices = np.concatenate(loops)
+    starts = np.concatenate([[0], np.cumsum([len(p) for p in loops])])
+    segments = np.concatenate([np.column_stack([np.arange(a, b), np.roll(np.arange(a, b), -1)]) for a, b in zip(starts[:-1], starts[1:])])
+    holes = [_inside(p) for p in loops[1:]]
+    data = {"vertices": vertices, "segments": segments}
+    if holes:
+        data["holes"] = np.array(holes)
+    result = triangle.triangulate(data, "pQ")
+    triangles = np.asarray(result["triangles"], dtype=np.int64)
+    return AxisGraph.of_triangulation(vertices, triangles), vertices, triangles
+
+
+def _inside(polygon: np.ndarray) -> np.ndarray:
+    """A point just inside the closed polygon (n, 2), either way round: beside the middle of its longest side,
+    on the side its area says is in."""
+    side = np.roll(polygon, -1, axis=0) - polygon
+    area = 0.5 * float((polygon[:, 0] * np.roll(polygon[:, 1], -1) - np.roll(polygon[:, 0], -1) * polygon[:, 1]).sum())
+    k = int(np.argmax(norms(side)))
+    left = np.array([-side[k, 1], side[k, 0]]) * (1.0 if area > 0 else -1.0)
+    return polygon[k] + 0.5 * side[k] + 1e-3 * left
