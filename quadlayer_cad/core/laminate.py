@@ -30,7 +30,7 @@ from .sizing import SizeField, SizeLike, as_size_field
 from .strip import axis_stations, check_not_inverted, edge_tags, place_end_nodes, single_layer
 from .tolerance import MODEL_TOLERANCE
 
-__all__ = ["flipped", "stack_plies", "mesh_stack", "stacked_mesh", "own_tags"]
+__all__ = ["flipped", "stack_plies", "mesh_stack", "stacked_mesh", "own_tags", "check_ply"]
 
 
 def _reversed_side(curve: Curve, edges: tuple[int, ...]) -> tuple[Curve, tuple[int, ...]]:
@@ -111,7 +111,8 @@ def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = M
         check_simple(outer.gamma1, outer.gamma2)
         mesh = mesh_bent_stack(plies, outer, bends, field, options)
         for f, (ply, boundary) in enumerate(zip(plies, boundaries)):
-            _check_ply(mesh, f, own_tags(mesh, f, ply), boundary)
+            own = ply.gamma1_edges + ply.gamma2_edges + ply.pi1_edges + ply.pi2_edges
+            check_ply(mesh, f, own_tags(mesh, f, [(ply.gamma1, ply.gamma1_edges), (ply.gamma2, ply.gamma2_edges)], own), boundary)
         return mesh
     triangulation = triangulate_boundary(outer.gamma1, outer.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
@@ -121,7 +122,7 @@ def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = M
         check_no_kinks(ply, boundary)
     mesh, tags = stacked_mesh(plies, outer, axis_of(triangulation), field, options)
     for f, boundary in enumerate(boundaries):
-        _check_ply(mesh, f, tags[f], boundary)
+        check_ply(mesh, f, tags[f], boundary)
     return mesh
 
 
@@ -160,16 +161,17 @@ def stacked_mesh(plies: list[StripSides], outer: StripSides, chordal: ChordalAxi
     return mesh, tags
 
 
-def own_tags(mesh: QuadMesh, f: int, ply: StripSides) -> list:
-    """Ply f's own tags of the nodes of its elements that lie on its long sides but are tagged with
-    another ply's edge (the interfaces): [(node ids, edges, parameters)] per side, for the guard."""
+def own_tags(mesh: QuadMesh, f: int, sides: list[tuple[Curve, tuple[int, ...]]], own_edges) -> list:
+    """Ply f's own tags of the nodes of its elements that lie on its ``sides`` ((curve, edge indices) each) but
+    are tagged with another ply's edge (the interfaces): [(node ids, edges, parameters)] per side, for the
+    guard (:func:`check_ply`). ``own_edges``: all of ply f's edge indices."""
     ids = np.unique(mesh.quads[mesh.element_face == f])
     mine = np.zeros(len(mesh.edge_names) + 1, bool)
-    mine[list(ply.gamma1_edges) + list(ply.gamma2_edges) + list(ply.pi1_edges) + list(ply.pi2_edges)] = True
+    mine[list(own_edges)] = True
     foreign = ids[(mesh.node_edge[ids] >= 0) & ~mine[mesh.node_edge[ids]]]
     tags = []
-    scale = max(ply.gamma1.length, ply.gamma2.length)
-    for curve, edges in ((ply.gamma1, ply.gamma1_edges), (ply.gamma2, ply.gamma2_edges)):
+    scale = max(curve.length for curve, _ in sides)
+    for curve, edges in sides:
         if not len(foreign):
             break
         u = curve.locate(mesh.nodes[foreign])
@@ -181,15 +183,15 @@ def own_tags(mesh: QuadMesh, f: int, ply: StripSides) -> list:
     return tags
 
 
-def _check_ply(mesh: QuadMesh, f: int, own_tags: list, boundary) -> None:
-    """The guard on ply f's elements against its own face: the interface nodes tagged with the ply's
-    own edges (``own_tags``: (node ids, edges, parameters) per interface row of the ply)."""
+def check_ply(mesh: QuadMesh, f: int, tags: list, boundary, holes=()) -> None:
+    """The guard on ply f's elements against its own face (``boundary``, and ``holes`` for a ring): the
+    interface nodes tagged with the ply's own edges (``tags``: (node ids, edges, parameters) per interface)."""
     edge, parameter = mesh.node_edge.copy(), mesh.node_parameter.copy()
-    for ids, e, p in own_tags:
+    for ids, e, p in tags:
         edge[ids], parameter[ids] = e, p
     quads = mesh.quads[mesh.element_face == f]
     used, local = np.unique(quads, return_inverse=True)
-    check_mesh(mesh.nodes[used], local.reshape(quads.shape), edge[used], parameter[used], boundary, mesh.edge_names)
+    check_mesh(mesh.nodes[used], local.reshape(quads.shape), edge[used], parameter[used], boundary, mesh.edge_names, holes=holes)
 
 
 def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
@@ -199,7 +201,7 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
     node_parameter = np.full(len(nodes), np.nan)
     node_sets: dict[str, np.ndarray] = {}
     names = plies[0].edge_names
-    own_tags: list[list] = [[] for _ in plies]  # per ply: its own tags of the interface rows it shares
+    tags: list[list] = [[] for _ in plies]  # per ply: its own tags of the interface rows it shares
     for r in range(P + 1):  # rows: Γ1 of ply 0, the interfaces, Γ2 of the last ply
         ids = np.flatnonzero(built.layer == r * k)
         sides = ([(r - 1, plies[r - 1].gamma2, plies[r - 1].gamma2_edges)] if r > 0 else []) + (
@@ -211,7 +213,7 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
             if node_edge[ids[0]] < 0:
                 node_edge[ids], node_parameter[ids] = e, p
             elif 0 < r < P:
-                own_tags[ply].append((ids, e, p))
+                tags[ply].append((ids, e, p))
             for edge, mask in zip(edges, masks):
                 node_sets[names[edge]] = ids[mask]
     node_sets["GAMMA1"] = np.flatnonzero(built.layer == 0)
@@ -240,4 +242,4 @@ def _tag_stack(plies, nodes, built, params, k, chordal, stations) -> QuadMesh:
         node_column=built.column,
         element_column=built.element_column,
         element_layer=built.element_layer,
-    ), own_tags
+    ), tags

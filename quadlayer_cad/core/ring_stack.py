@@ -14,8 +14,8 @@ from dataclasses import replace
 import numpy as np
 
 from ..errors import GeometryError
-from .guard import check_mesh
 from .intersect import intersect_lines
+from .laminate import check_ply, own_tags
 from .layers import build_layers
 from .mesh import QuadMesh
 from .options import MeshOptions
@@ -24,7 +24,6 @@ from .ring import RingSides, ring_columns
 from .sizing import SizeLike
 from .smoothing import smooth_interior
 from .strip import check_not_inverted, edge_tags
-from .tolerance import MODEL_TOLERANCE
 
 __all__ = ["stack_rings", "mesh_ring_stack"]
 
@@ -44,26 +43,6 @@ def stack_rings(plies: list[RingSides]) -> list[RingSides]:
         if not _coincide(a.inner, b.outer, tolerance):
             raise GeometryError("the faces do not form one stack of rings: each one's hole must be the next one's outer wire")
     return ordered
-
-
-def _ply_tags(mesh: QuadMesh, f: int, ply: RingSides) -> tuple[np.ndarray, np.ndarray]:
-    """node_edge and node_parameter (N,) with ply f's own edges on the nodes of its wires (an interface's nodes
-    are tied to the ply outside it), for the guard on ply f."""
-    edge, parameter = mesh.node_edge.copy(), mesh.node_parameter.copy()
-    mine = np.zeros(len(mesh.edge_names) + 1, bool)
-    mine[list(ply.outer_edges) + list(ply.inner_edges)] = True
-    ids = np.unique(mesh.quads[mesh.element_face == f])
-    foreign = ids[(edge[ids] >= 0) & ~mine[edge[ids]]]
-    scale = ply.outer.length
-    for loop, edges in ((ply.outer, ply.outer_edges), (ply.inner, ply.inner_edges)):
-        if not len(foreign):
-            break
-        u = loop.locate(mesh.nodes[foreign])
-        on = norms(loop.point(u) - mesh.nodes[foreign]) <= MODEL_TOLERANCE * scale
-        e, p, _ = edge_tags(loop, edges, u[on])
-        edge[foreign[on]], parameter[foreign[on]] = e, p
-        foreign = foreign[~on]
-    return edge, parameter
 
 
 def mesh_ring_stack(plies: list[RingSides], size: SizeLike, options: MeshOptions = MeshOptions()) -> QuadMesh:
@@ -125,9 +104,7 @@ def mesh_ring_stack(plies: list[RingSides], size: SizeLike, options: MeshOptions
         layers=P * k, node_column=column, element_column=built.element_column, element_layer=built.element_layer,
     )
     for f, ply in enumerate(plies):
-        edge, parameter = _ply_tags(mesh, f, ply)
-        quads_f = mesh.quads[mesh.element_face == f]
-        used, local = np.unique(quads_f, return_inverse=True)
+        loops = [(ply.outer, ply.outer_edges), (ply.inner, ply.inner_edges)]
         boundary, hole = ply.boundaries()
-        check_mesh(mesh.nodes[used], local.reshape(quads_f.shape), edge[used], parameter[used], boundary, names, holes=[hole])
+        check_ply(mesh, f, own_tags(mesh, f, loops, ply.outer_edges + ply.inner_edges), boundary, holes=[hole])
     return mesh
