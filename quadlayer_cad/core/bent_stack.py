@@ -13,14 +13,17 @@ not meshed in a stack yet.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ..errors import NotNarrowError
 from .assembly import Assembly, Rim
 from .bends import Bend, side_corners, side_piece
-from .chordal import axis_of, is_straight, straight_axis, triangulate_boundary
+from .chordal import arm_axis
 from .corner_blocks import grid_block_ids
 from .intersect import intersect_lines
+from .laminate import stacked_mesh
 from .mesh import QuadMesh
 from .options import MeshOptions
 from .sides import StripSides
@@ -67,16 +70,9 @@ def _arm_plies(plies: list[StripSides], start: list, end: list, cut_ids: tuple, 
 
 
 def _arm_mesh(arms: list[StripSides], field: SizeField, options: MeshOptions) -> QuadMesh:
-    from dataclasses import replace
-
-    from .laminate import stacked_mesh
-
+    """The stack of one arm of every ply, on the axis of the arm of the whole stack."""
     outer = replace(arms[0], gamma2=arms[-1].gamma2, gamma2_edges=arms[-1].gamma2_edges, pi1_edges=(), pi2_edges=())
-    if is_straight(outer.gamma1) and is_straight(outer.gamma2):
-        chordal = straight_axis(outer.gamma1, outer.gamma2)
-    else:
-        chordal = axis_of(triangulate_boundary(outer.gamma1, outer.gamma2, options.fraction, options.settings))
-    return stacked_mesh(arms, outer, chordal, field, options)[0]
+    return stacked_mesh(arms, outer, arm_axis(outer.gamma1, outer.gamma2, options.fraction, options.settings), field, options)[0]
 
 
 def _interfaces_on_grid(assembly: Assembly, plies: list[StripSides], bend: Bend, ids: np.ndarray, k: int,

@@ -29,7 +29,7 @@ from .planar import norms
 from .width import local_widths
 
 __all__ = ["ChordalAxis", "BoundaryTriangulation", "check_simple", "triangulate_boundary", "axis_of", "chordal_axis", "straight_axis",
-           "is_straight", "MIN_SLENDERNESS"]
+           "is_straight", "arm_axis", "MIN_SLENDERNESS"]
 
 MIN_SLENDERNESS = 2.0
 """A strip is narrow when its axis is at least this many times its largest width."""
@@ -192,6 +192,14 @@ def straight_axis(gamma1: Curve, gamma2: Curve) -> ChordalAxis:
     midpoints = 0.5 * np.array([a1 + a2, b1 + b2])
     return ChordalAxis(PolylineCurve(midpoints), corners(np.array([a1, b1])), corners(np.array([a2, b2])), vertices,
                        np.array([[0, 2, 1], [1, 2, 3]]), np.array([[0, 2], [1, 3]]), midpoints, ends.copy())
+
+
+def arm_axis(gamma1: Curve, gamma2: Curve, fraction: float = 1 / 3, settings: BubbleSettings = BubbleSettings()) -> ChordalAxis:
+    """The chordal axis of an arm cut out of a face whose branch check is done: :func:`straight_axis` where
+    both sides are straight (no triangulation needed), else :func:`triangulate_boundary` and :func:`axis_of`."""
+    if is_straight(gamma1) and is_straight(gamma2):
+        return straight_axis(gamma1, gamma2)
+    return axis_of(triangulate_boundary(gamma1, gamma2, fraction, settings))
 
 
 def chordal_axis(

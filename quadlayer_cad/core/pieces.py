@@ -20,7 +20,7 @@ import numpy as np
 from .assembly import Assembly, Rim
 from .bends import Bend, arm_sides
 from .caps import cap_block, is_cap
-from .chordal import MIN_SLENDERNESS, ChordalAxis, axis_of, is_straight, straight_axis, triangulate_boundary
+from .chordal import MIN_SLENDERNESS, ChordalAxis, arm_axis, is_straight, straight_axis
 from .corner_blocks import fillet_corner_block, grid_block, round_block
 from .layers import stepped_counts
 from .mesh import QuadMesh
@@ -93,10 +93,7 @@ def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
     straight = is_straight(arm.gamma1) and is_straight(arm.gamma2)
     if straight and isinstance(field, Uniform):
         return _flange(arm, field.length)
-    if straight:  # a flange: no triangulation needed for its axis
-        chordal = straight_axis(arm.gamma1, arm.gamma2)
-    else:
-        chordal = axis_of(triangulate_boundary(arm.gamma1, arm.gamma2, options.fraction, options.settings))
+    chordal = arm_axis(arm.gamma1, arm.gamma2, options.fraction, options.settings)
     stations = axis_stations(arm, chordal, field, options)
     return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points
 
