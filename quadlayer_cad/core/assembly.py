@@ -21,7 +21,14 @@ from .planar import cross
 from .smoothing import smooth_interior
 from .strip import check_not_inverted, edge_tags
 
-__all__ = ["Rim", "Assembly"]
+__all__ = ["Rim", "Assembly", "dropped_aliases"]
+
+
+def dropped_aliases(alias: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For nodes (N,) each standing for node alias[i] (itself, or one it is merged into): which are kept
+    (N,) bool, and each node's index (N,) among the kept ones (a merged node's: its alias's)."""
+    keep = alias == np.arange(len(alias))
+    return keep, (np.cumsum(keep) - 1)[alias]
 
 
 @dataclass(frozen=True)
@@ -134,8 +141,7 @@ class Assembly:
         """The QuadMesh of the assembly of the arms' ``meshes``: aliased nodes dropped, the tags of the cuts'
         edges (those past ``edge_names``) cleared, the interior smoothed (with ``smooth`` and more than one
         layer), and InvertedElementError with ``advice`` if an element is inverted."""
-        keep = self.alias == np.arange(len(self.alias))
-        new = (np.cumsum(keep) - 1)[self.alias]
+        keep, new = dropped_aliases(self.alias)
         nodes, node_edge, node_parameter = self.nodes[keep], self.node_edge[keep], self.node_parameter[keep]
         cut = node_edge >= len(edge_names)
         node_edge[cut], node_parameter[cut] = -1, np.nan

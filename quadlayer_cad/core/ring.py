@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import GeometryError, NotNarrowError
+from .assembly import dropped_aliases
 from .bends import side_corners
 from .boundary import FaceBoundary
 from .bubbles import initial_guess, pack_bubbles
@@ -31,7 +32,7 @@ from .smoothing import slide_boundary_nodes, smooth_interior
 from .strip import check_not_inverted, edge_tags
 from .width import local_widths
 
-__all__ = ["RingSides", "mesh_ring", "ring_columns", "RING_SLENDERNESS"]
+__all__ = ["RingSides", "mesh_ring", "ring_columns", "outer_is_left", "closed_columns", "closing_column_dropped", "RING_SLENDERNESS"]
 
 RING_SLENDERNESS = 2 * np.pi
 """A ring is narrow when it is at least this many times as long round the hole as it is wide anywhere (for
@@ -212,7 +213,7 @@ def _slid(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.ndarray)
     nodes[0::2], nodes[1::2] = ring.outer.point(u1), ring.inner.point(u2)
     j = np.arange(n)
     quads = np.column_stack([2 * j, 2 * j + 1, 2 * ((j + 1) % n) + 1, 2 * ((j + 1) % n)])
-    if cross(stations[1 % n] - stations[0], nodes[0] - stations[0]) <= 0:  # the outer wire right of the axis's direction
+    if not outer_is_left(stations, nodes[0]):
         quads = quads[:, ::-1]
     third = j % 3
     if n % 3 == 1:
@@ -231,6 +232,25 @@ def _periodic_graded(arc: np.ndarray, lengths: np.ndarray, perimeter: float, gra
     m = len(arc)
     tripled = graded(np.concatenate([arc - perimeter, arc, arc + perimeter]), np.tile(lengths, 3), grading)
     return tripled[m : 2 * m]
+
+
+def outer_is_left(stations: np.ndarray, outer_point: np.ndarray) -> bool:
+    """Whether the outer wire (through ``outer_point``, the first column's end on it) lies left of the
+    direction the stations (n, 2) run round the ring: which way round its quads are numbered."""
+    return bool(cross(stations[1 % len(stations)] - stations[0], outer_point - stations[0]) > 0)
+
+
+def closed_columns(n: int) -> np.ndarray:
+    """Indices (n + 1,) of a ring's n columns with the first again at the end: the ring closes there."""
+    return np.concatenate([np.arange(n), [0]])
+
+
+def closing_column_dropped(column: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The nodes kept (N,) and their new indices (N,) once the nodes of the closing column n (of the column
+    numbers (N,) of layers built on :func:`closed_columns`) are made those of column 0."""
+    alias = np.arange(len(column))
+    alias[column == n] = np.flatnonzero(column == 0)
+    return dropped_aliases(alias)
 
 
 def _periodic_counts(counts: np.ndarray) -> np.ndarray:
@@ -255,16 +275,11 @@ def _ring_mesh(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.nda
     row1, row2 = outer.point(u1), inner.point(u2)
     width = norms(row1 - row2)
     counts = _periodic_counts(layer_counts(width, options.width_threshold, options.layers, max(options.max_layers, options.layers)))
-    closed = np.concatenate([np.arange(n), [0]])  # the first column again at the end: the ring closes there
+    closed = closed_columns(n)
     u2c = u2[closed]
     mid2 = inner.point(_periodic_middle(u2c))
-    left = cross(stations[1 % n] - stations[0], row1[0] - stations[0]) > 0  # the outer loop left of the axis's direction
-    built = build_layers(row1[closed], row2[closed], counts[closed], mid2, bool(left), options.bias, options.toward)
-    last = (built.column == n).nonzero()[0]
-    alias = np.arange(len(built.nodes))
-    alias[last] = (built.column == 0).nonzero()[0]  # the closing column is the first
-    keep = alias == np.arange(len(alias))
-    index = (np.cumsum(keep) - 1)[alias]
+    built = build_layers(row1[closed], row2[closed], counts[closed], mid2, outer_is_left(stations, row1[0]), options.bias, options.toward)
+    keep, index = closing_column_dropped(built.column, n)
     nodes, quads = built.nodes[keep], index[built.quads]
     column, layer = built.column[keep], built.layer[keep]
     node_edge = np.full(len(nodes), -1, np.int64)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import NotNarrowError
+from .assembly import dropped_aliases
 from .bends import find_bends, side_corners
 from .curve import Curve, CurveChain, TrimmedCurve
 from .guard import check_mesh
@@ -89,8 +90,7 @@ def mesh_bent_ring(ring, size: SizeLike, options: MeshOptions = MeshOptions()) -
         raise NotNarrowError("the ring's two ends at its cut do not match; use a uniform number of layers")
     alias = np.arange(len(mesh.nodes))
     alias[end] = start
-    keep = alias == np.arange(len(alias))
-    index = (np.cumsum(keep) - 1)[alias]
+    keep, index = dropped_aliases(alias)
     node_edge, node_parameter = mesh.node_edge[keep].copy(), mesh.node_parameter[keep].copy()
     cut = node_edge >= real
     node_edge[cut], node_parameter[cut] = -1, np.nan

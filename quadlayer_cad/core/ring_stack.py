@@ -19,8 +19,8 @@ from .laminate import check_ply, own_tags
 from .layers import build_layers
 from .mesh import QuadMesh
 from .options import MeshOptions
-from .planar import cross, norms
-from .ring import RingSides, ring_columns
+from .planar import norms
+from .ring import RingSides, closed_columns, closing_column_dropped, outer_is_left, ring_columns
 from .sizing import SizeLike
 from .smoothing import smooth_interior
 from .strip import check_not_inverted, edge_tags
@@ -64,17 +64,13 @@ def mesh_ring_stack(plies: list[RingSides], size: SizeLike, options: MeshOptions
     rows.append(bottom)
     params.append(u2)
     n = len(u1)
-    closed = np.concatenate([np.arange(n), [0]])  # the first column again at the end: the ring closes there
-    left = cross(stations[1 % n] - stations[0], top[0] - stations[0]) > 0
-    built = build_layers(top[closed], bottom[closed], np.full(n + 1, P * k), None, bool(left))
+    closed = closed_columns(n)
+    built = build_layers(top[closed], bottom[closed], np.full(n + 1, P * k), None, outer_is_left(stations, top[0]))
     ply_of = np.minimum(built.layer // k, P - 1)
     t = (built.layer - ply_of * k) / k
     stacked = np.stack(rows)[:, closed]  # (P + 1, n + 1, 2)
     nodes = (1 - t)[:, None] * stacked[ply_of, built.column] + t[:, None] * stacked[ply_of + 1, built.column]
-    alias = np.arange(len(nodes))
-    alias[built.column == n] = np.flatnonzero(built.column == 0)
-    keep = alias == np.arange(len(alias))
-    index = (np.cumsum(keep) - 1)[alias]
+    keep, index = closing_column_dropped(built.column, n)
     nodes, quads, column, layer = nodes[keep], index[built.quads], built.column[keep], built.layer[keep]
     names = plies[0].edge_names
     node_edge, node_parameter = np.full(len(nodes), -1, np.int64), np.full(len(nodes), np.nan)
