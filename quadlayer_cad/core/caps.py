@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from .assembly import Assembly, Rim
-from .boundary import CORNER_DEGREES
+from .bends import side_corners
 from .corner_blocks import round_block
 from .curve import Curve, CurveChain
 from .intersect import intersect_lines
@@ -41,11 +41,9 @@ def is_cap(sides: StripSides, end: int) -> bool:
     """Whether Π1 (end 1) or Π2 (end 2) is a round cap (see :data:`CAP_DEGREES`)."""
     if (sides.pi1 if end == 1 else sides.pi2) is None:
         return False
-    members, _ = sides.end_members(end)
-    tangents = np.array([c.ends()[1] for c in members])  # (m, 2, 2)
-    if len(members) > 1 and (np.abs(turn_degrees(tangents[:-1, 1], tangents[1:, 0])) >= CORNER_DEGREES).any():
-        return False  # a chamfered end: corners inside it
     curve, _ = _end_curve(sides, end)
+    if len(side_corners(curve)[0]):
+        return False  # a chamfered end: corners inside it
     points, tangent = curve.ends()
     chord = np.tile(points[1] - points[0], (2, 1))
     return bool((np.abs(turn_degrees(chord, tangent)) >= CAP_DEGREES).all())

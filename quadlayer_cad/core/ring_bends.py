@@ -11,8 +11,8 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .assembly import dropped_aliases
-from .bends import find_bends, side_corners
-from .curve import Curve, CurveChain, TrimmedCurve
+from .bends import find_bends, side_corners, side_piece
+from .curve import Curve, CurveChain
 from .guard import check_mesh
 from .intersect import intersect_lines
 from .mesh import QuadMesh
@@ -36,21 +36,10 @@ def loop_corners(loop: Curve) -> tuple[np.ndarray, np.ndarray]:
 
 def opened_loop(loop: Curve, edges: tuple[int, ...], at: float) -> tuple[Curve, tuple[int, ...]]:
     """The closed ``loop`` run from its parameter ``at`` once round back to it, as a chain, and its members' edges."""
-    members = list(loop.curves) if isinstance(loop, CurveChain) else [loop]
-    bounds = loop.bounds if isinstance(loop, CurveChain) else np.array([0.0, 1.0])
-    k = int(np.clip(np.searchsorted(bounds, at, side="right") - 1, 0, len(members) - 1))
-    local = (at - bounds[k]) / (bounds[k + 1] - bounds[k])
-    pieces, ids = [], []
-    if local < 1.0 - 1e-12:
-        pieces.append(TrimmedCurve(members[k], local, 1.0) if local > 1e-12 else members[k])
-        ids.append(edges[k])
-    for j in list(range(k + 1, len(members))) + list(range(0, k)):
-        pieces.append(members[j])
-        ids.append(edges[j])
-    if local > 1e-12:
-        pieces.append(TrimmedCurve(members[k], 0.0, local))
-        ids.append(edges[k])
-    return (CurveChain(pieces) if len(pieces) > 1 else pieces[0]), tuple(ids)
+    pieces = [side_piece(loop, edges, lo, hi) for lo, hi in ((at, 1.0), (0.0, at)) if hi - lo > 1e-12]
+    members = [m for curve, _ in pieces for m in (curve.curves if isinstance(curve, CurveChain) else [curve])]
+    ids = tuple(e for _, piece_edges in pieces for e in piece_edges)
+    return (CurveChain(members) if len(members) > 1 else members[0]), ids
 
 
 def _cut(ring) -> tuple[float, float]:
