@@ -32,7 +32,8 @@ def assert_conforming(mesh) -> None:
     boundary = edges[counts == 1]
     assert np.all(mesh.node_edge[boundary] >= 0), "a boundary edge has a node that is not on the boundary"
     common = np.zeros(len(boundary), bool)  # both ends of a boundary edge lie on one side of the face
-    for name in [side for side in ("GAMMA1", "GAMMA2", "PI1", "PI2") if side in mesh.node_sets]:  # a ring has no ends
+    sides = [side for side in ("GAMMA1", "GAMMA2", "PI1", "PI2") if side in mesh.node_sets]  # a ring has no ends
+    for name in sides or [e for e in mesh.edge_names if e in mesh.node_sets]:  # a branching face: its edges
         members = np.zeros(len(mesh.nodes), bool)
         members[mesh.node_sets[name]] = True
         common |= members[boundary[:, 0]] & members[boundary[:, 1]]

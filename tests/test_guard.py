@@ -11,7 +11,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from helpers import MODEL_NAMES, coverage_problems, exact_face_area, load_model
-from user_shapes import BRANCHING, MESHES, SHARP, disc_with_arms, hat_sharp, i_beam, round_cap, t_joint, z_purlin, z_sharp
+from user_shapes import MESHES, SHARP, cross, disc_with_arms, hat_sharp, i_beam, round_cap, t_joint, z_purlin, z_sharp
 
 import quadlayer_cad as ql
 from quadlayer_cad.cad.face import face_sides
@@ -26,16 +26,9 @@ def _place(message: str) -> np.ndarray:
     return np.array([float(x), float(y)])
 
 
-@pytest.mark.parametrize("name", sorted(BRANCHING))
-def test_branching_faces_are_refused_naming_the_branch_point(name):
-    with pytest.raises(ql.BranchingError, match=r"the face branches near \(.*\) into 3 arms") as caught:
-        ql.mesh_face(BRANCHING[name](), size=1.0)
-    assert isinstance(caught.value, ql.NotNarrowError)
-
-
-def test_the_t_is_said_to_branch_where_its_stem_meets_the_bar():
-    with pytest.raises(ql.BranchingError) as caught:
-        ql.mesh_face(t_joint(), size=2.0)
+def test_a_cross_is_refused_naming_a_place_where_its_arms_meet():
+    with pytest.raises(ql.NotNarrowError) as caught:  # four arms from one place: not meshed yet
+        ql.mesh_face(cross(), size=1.0)
     assert np.linalg.norm(_place(str(caught.value))) < 1.5
 
 
@@ -117,15 +110,15 @@ def test_polyline_kinks_are_turns_of_their_own():
     np.testing.assert_allclose(turn, [-90.0])
 
 
-def test_the_cli_refuses_the_i_beam_step_file_and_writes_nothing(tmp_path, capsys):
+def test_the_cli_refuses_the_cross_step_file_and_writes_nothing(tmp_path, capsys):
     import build123d as bd
 
     from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
 
-    step, out = tmp_path / "ibeam.step", tmp_path / "ibeam.inp"
-    bd.export_step(i_beam(), str(step))
+    step, out = tmp_path / "cross.step", tmp_path / "cross.inp"
+    bd.export_step(cross(), str(step))
     assert main(["mesh", str(step), "--size", "0.5", "-o", str(out)]) == EXIT_USER_ERROR
-    assert "the face branches near" in capsys.readouterr().err
+    assert "(0.75, -0.75)" in capsys.readouterr().err
     assert not out.exists()
 
 
@@ -384,12 +377,6 @@ def test_the_guard_checks_a_face_with_a_hole_loop_by_loop():
     moved[1] += 0.5 / 48  # a node off its tagged place on the outer polygon
     with pytest.raises(ql.MeshCheckError, match="off its edge"):
         check_mesh(nodes, quads, node_edge, moved, outer, ("OUTER", "INNER"), holes=[hole])
-
-
-def cross():
-    import build123d as bd
-
-    return bd.Rectangle(24, 1.5) + bd.Rectangle(1.5, 24)
 
 
 @pytest.mark.parametrize("make, branch_points, arms", [(t_joint, 1, 3), (i_beam, 2, 5), (z_sharp, 0, 1), (cross, 2, 5)])

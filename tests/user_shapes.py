@@ -1,8 +1,9 @@
 """Faces drawn the everyday build123d way, as users draw them (not our own filleted models).
 
-Each function returns a build123d Face or Sketch. ``BRANCHING``, ``SHARP``, ``BENDS`` and
-``MESHES`` say what quadlayer_cad does with each today: refuse it as branching, refuse it for a
-sharp corner inside a long side that is not a bend's, mesh it with sharp bends, or mesh it.
+Each function returns a build123d Face or Sketch. ``BRANCHES``, ``SHARP``, ``BENDS`` and
+``MESHES`` say what quadlayer_cad does with each today: mesh it piece by piece where it branches,
+refuse it for a sharp corner inside a long side that is not a bend's, mesh it with sharp bends,
+or mesh it.
 """
 
 from __future__ import annotations
@@ -136,7 +137,38 @@ def small_fillets():
     return bent_strip(np.array([(0, 0), (20, 0), (20, 10), (40, 10)], float), 0.51, 0.5)
 
 
-BRANCHING = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam}
+def t_joint_welded():
+    """The T with its two inner corners filleted (r = 1), as a welded or extruded T is drawn."""
+    face = t_joint().face()
+    return face.fillet_2d(1.0, [v for v in face.vertices() if abs(v.Y + 1) < 1e-6 and abs(abs(v.X) - 1) < 1e-6])
+
+
+def y_joint_filleted():
+    """The Y with its three inner corners filleted (r = 0.5)."""
+    face = y_joint().face()
+    return face.fillet_2d(0.5, [v for v in face.vertices() if v.X ** 2 + v.Y ** 2 < 1.0])
+
+
+def stiffened_panel():
+    """A 140 x 2 plate with three 2-wide stiffeners 15 high, 40 apart: three T's in one face."""
+    plate = bd.Rectangle(140, 2)
+    for x in (-40, 0, 40):
+        plate += bd.Pos(x, 8.5) * bd.Rectangle(2, 15)
+    return plate
+
+
+def t_joint_xz():
+    """The T drawn on the XZ plane."""
+    return bd.Plane.XZ * t_joint()
+
+
+def cross():
+    """Two 1.5-wide bars crossing: four arms from one place (two branch points side by side)."""
+    return bd.Rectangle(24, 1.5) + bd.Rectangle(1.5, 24)
+
+
+BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
+            "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz}
 SHARP = {"disc_with_arms": disc_with_arms, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,

@@ -15,6 +15,7 @@ from typing import Sequence
 
 import numpy as np
 
+from ..core.branching import loop_decomposition, mesh_branching
 from ..core.laminate import mesh_stack
 from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
@@ -144,13 +145,39 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
         if ends is not None:
             raise OptionError("ends= names a strip's two short ends; a ring (a face with one hole) has none")
         return _mesh_ring(topods, size, checked, name)
-    sides, frame = _sides(face, ends, name)
     try:
+        sides, frame = _sides(face, ends, name)
         mesh = mesh_sides(sides, size, checked)
     except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
-        if ends is not None or isinstance(exc, BranchingError):
+        if ends is not None:
+            raise
+        if isinstance(exc, NotNarrowError):
+            branching = _mesh_if_branching(topods, size, checked, name, exc)
+            if branching is not None:
+                return branching
+        if isinstance(exc, BranchingError) or "sides" not in locals():
             raise
         raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
+    return mesh if frame is None else replace(mesh, frame=frame)
+
+
+def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, refused: NotNarrowError) -> QuadMesh | None:
+    """The mesh of a face that branches (:mod:`quadlayer_cad.core.branching`), or None if it does not branch.
+    Where it branches but cannot be cut into arms, BranchingError saying why if ``refused`` (the strip
+    pipeline's error) said it branches; else None (that error says more)."""
+    local, frame = face_in_plane(topods)
+    edges = outer_edges(local)
+    curves = edge_loop(edges)
+    try:
+        decomposition = loop_decomposition(curves)
+    except NotNarrowError as exc:
+        if isinstance(refused, BranchingError):
+            raise BranchingError(str(exc)) from None
+        return None
+    if not decomposition.junctions:
+        return None
+    names = tuple(f"EDGE_{k}" for k in range(len(edges)))
+    mesh = mesh_branching(curves, range(len(edges)), names, size, options, name, decomposition)
     return mesh if frame is None else replace(mesh, frame=frame)
 
 

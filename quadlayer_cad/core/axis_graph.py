@@ -15,12 +15,12 @@ branches only where all three arms are longer than they are wide.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..errors import BranchingError
-from .planar import norms
+from .planar import cross, norms
 
 __all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph"]
 
@@ -110,13 +110,15 @@ class AxisGraph:
     tips (e, 2): the far corners of the terminal triangles that end an arm; arms: one polyline (k, 2) per
     arm, through the midpoints of the interior edges it crosses, from a node to a node (a loop, as round
     a ring, is closed: its first point again at its end); arm_nodes (a, 2): each arm's two nodes as
-    indices into [branch_points; tips] (-1 for a loop's).
+    indices into [branch_points; tips] (-1 for a loop's); junction_corners (b, 3, 2): the corners of each
+    branch point's junction triangle, counter-clockwise (the arms leave it across its three sides).
     """
 
     branch_points: np.ndarray
     tips: np.ndarray
     arms: tuple[np.ndarray, ...]
     arm_nodes: np.ndarray
+    junction_corners: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 2)))
 
     @classmethod
     def of_triangulation(cls, vertices: np.ndarray, triangles: np.ndarray) -> "AxisGraph":
@@ -177,7 +179,10 @@ class AxisGraph:
             slot = int(np.argmax(neighbours[t] >= 0))
             if not seen[t, slot]:
                 walk(int(t), slot, -1, np.zeros(2))
-        return cls(centres, np.array(tips).reshape(len(tips), 2), tuple(arms), np.array(arm_nodes, np.int64).reshape(len(arms), 2))
+        corners = vertices[triangles[junctions]].reshape(len(junctions), 3, 2)
+        clockwise = cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]) < 0
+        corners[clockwise] = corners[clockwise][:, ::-1]
+        return cls(centres, np.array(tips).reshape(len(tips), 2), tuple(arms), np.array(arm_nodes, np.int64).reshape(len(arms), 2), corners)
 
 
 def _straightest(vertices, triangles, here: int, back: int, onward: list[int]) -> int:

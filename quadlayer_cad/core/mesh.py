@@ -50,7 +50,9 @@ class QuadMesh:
     element_layer (M,): its layer there, 0 at Γ1; transition_elements: indices of the quads of
     transition templates (see :mod:`quadlayer_cad.core.layers`); frame: the plane
     the nodes are 2D coordinates in, (origin (3,), x axis (3,), y axis (3,)), so that
-    node (x, y) is the model point origin + x X + y Y; None for the XY plane.
+    node (x, y) is the model point origin + x X + y Y; None for the XY plane;
+    piece_sets: name -> element indices of each piece of a face meshed piece by piece where it branches
+    (``FACE_ARM_0``, ``FACE_JUNCTION_0``, ...), element sets beside the faces'.
     """
 
     nodes: np.ndarray
@@ -70,6 +72,7 @@ class QuadMesh:
     node_column: np.ndarray | None = None
     element_column: np.ndarray | None = None
     element_layer: np.ndarray | None = None
+    piece_sets: Mapping[str, np.ndarray] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         setter = object.__setattr__
@@ -80,6 +83,7 @@ class QuadMesh:
         setter(self, "element_face", _frozen(self.element_face, np.int64))
         setter(self, "transition_elements", _frozen(self.transition_elements, np.int64))
         setter(self, "node_sets", MappingProxyType({k: _frozen(v, np.int64) for k, v in self.node_sets.items()}))
+        setter(self, "piece_sets", MappingProxyType({k: _frozen(v, np.int64) for k, v in self.piece_sets.items()}))
         for name, size in (("node_column", len(self.nodes)), ("element_column", len(self.quads)), ("element_layer", len(self.quads))):
             value = getattr(self, name)
             setter(self, name, _frozen(np.zeros(size, np.int64) if value is None else value, np.int64))
@@ -96,8 +100,9 @@ class QuadMesh:
 
     @property
     def element_sets(self) -> Mapping[str, np.ndarray]:
-        """Face name -> element indices (read-only)."""
-        return MappingProxyType({name: _frozen(np.flatnonzero(self.element_face == f), np.int64) for f, name in enumerate(self.face_names)})
+        """Face name -> element indices (read-only), and the piece sets of a branching face (each arm and junction)."""
+        faces = {name: _frozen(np.flatnonzero(self.element_face == f), np.int64) for f, name in enumerate(self.face_names)}
+        return MappingProxyType({**faces, **self.piece_sets})
 
     def model_points(self) -> np.ndarray:
         """The nodes as points (N, 3) in model coordinates (the face's own plane put back)."""

@@ -172,11 +172,14 @@ def _corner_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.n
     assembly.add_quads(quads, gap, ring if inner == 1 else k - 1 - ring)
 
 
-def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options: MeshOptions = MeshOptions()) -> QuadMesh:
+def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options: MeshOptions = MeshOptions(),
+                end_counts: tuple[int | None, int | None] = (None, None)) -> QuadMesh:
     """The mesh of a strip with sharp ``bends`` (from :func:`~quadlayer_cad.core.bends.find_bends`) or round
     caps: its arms by the strip stages, its corners by blocks or shared mitre cuts, its caps by
-    :func:`~quadlayer_cad.core.caps.cap_block` where their columns have layers. Not yet checked against
-    the face (the caller runs the guard)."""
+    :func:`~quadlayer_cad.core.caps.cap_block` where their columns have layers. ``end_counts``: the layers
+    its end columns at Π1 and Π2 must have (None: as the options ask), for a strip cut out of a branching
+    face whose junctions take a given count; the columns step to them. Not yet checked against the face
+    (the caller runs the guard)."""
     real = len(sides.edge_names)
     names = sides.edge_names + tuple(f"CUT_{k}" for k in range(2 * len(bends) + 2))
     arms = [arm_sides(sides, start, end, (None if k == 0 else real + 2 * k - 1, None if k == len(bends) else real + 2 * k), names)
@@ -186,6 +189,10 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
             arms[k + 1] = replace(arms[k + 1], pi1_edges=arms[k].pi2_edges)
     columns = [_arm_columns(arm, field, options) for arm in arms]
     counts = [layers_per_column(single, options) for single, _, _ in columns]
+    for arm_counts, end, count in ((counts[0], 0, end_counts[0]), (counts[-1], -1, end_counts[1])):
+        if count is not None:
+            arm_counts[end] = count
+            arm_counts[:] = stepped_counts(arm_counts)
     _matched_counts(counts, bends)
     capped = (is_cap(sides, 1) and counts[0][0] > 1, is_cap(sides, 2) and counts[-1][-1] > 1)
     if capped[0]:  # the cap is cut off at its chord: the arm ends there

@@ -190,8 +190,9 @@ def _end_pairs(m: int, longest: int) -> tuple[np.ndarray, ...]:
     return pairs
 
 
-def find_ends(curves: list[Curve]) -> tuple[tuple[int, int], tuple[int, int]]:
-    """The two ends of a closed loop of curves, each as (first loop position, number of edges).
+def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The two ends of a closed loop of curves, each as (first loop position, number of edges); with
+    ``fixed``, one of them is that loop position's edge alone (an arm's cut) and only the other is found.
 
     An end is one edge or, where no pair of single edges turns the strip round, a run of up to
     three (a cut split into collinear pieces, a chamfered end, a cap of two quarter arcs).
@@ -214,6 +215,10 @@ def find_ends(curves: list[Curve]) -> tuple[tuple[int, int], tuple[int, int]]:
     orientation = 1.0 if loop_is_counter_clockwise(curves) else -1.0
     for longest in (1, _LONGEST_END):
         pairs = _end_pairs(m, longest)
+        if fixed is not None:
+            c1, c2, s1, s2 = pairs
+            kept = ((s1 == fixed) & (c1 == 1)) | ((s2 == fixed) & (c2 == 1))
+            pairs = tuple(a[kept] for a in pairs)
         scored = _scored(pairs, sums, length.sum(), orientation, m)
         tiers = [scored[3] & (scored[4] <= _ROUND_DEGREES), scored[3] & (scored[4] <= _ROUGHLY_ROUND_DEGREES), scored[3]]
         if tiers[0].any() or longest == _LONGEST_END:
@@ -221,6 +226,8 @@ def find_ends(curves: list[Curve]) -> tuple[tuple[int, int], tuple[int, int]]:
     c1, c2, s1, s2 = pairs
     bound, chain1, chain2, _, _ = scored
     wanted = next((tier for tier in tiers if tier.any()), None)
+    if wanted is None and not len(bound):
+        raise NotNarrowError(f"the piece's boundary has {m} edges; too few for a strip with edge {fixed} as one end")
     if wanted is None:
         k = int(bound.argmax())  # the sides far apart too (a face that branches, or bulges) is told later
         raise NotNarrowError(

@@ -1,0 +1,272 @@
+"""A branching face cut into pieces at the branch points of its chordal axis: junctions and arms (paper §8.3).
+
+The face's outer boundary is one counter-clockwise loop (a :class:`~quadlayer_cad.core.curve.CurveChain`;
+a *loop position* t in [0, 1) is its normalised arc length). The axis graph of the loop's samples gives each
+branch point's junction triangle, whose three corners P0, P1, P2 lie on the loop; arm k leaves it across the
+side P_k P_{k+1} and its boundary is the loop from P_k on to P_{k+1}.
+
+A corner in a *crotch* (a re-entrant vertex, or a concave fillet: where two arms meet) has the crotch's two
+ends; a corner on a straight or convex side has none (the triangulation put it there, not the shape). Each
+arm is cut straight across, square to its side, from the end of a crotch (the one farther out when both of
+its sides have one) to the foot on its other side; a foot close to the other crotch's end is moved onto it,
+so a sharp T's stem is cut from one re-entrant corner to the other. An arm with no crotch on either side is
+cut along the triangle's side.
+
+Cut k runs from ``start`` (on the side its arm's loop run starts from, near P_k) to ``end`` (near P_{k+1});
+the arm lies on the left of the loop from start on to end, the junction on the left of the cut from start
+to end. The arms are the pieces between the junctions: walking the loop forward from a cut's start to the
+next cut end, across that cut to its start, and on, until back.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import NotNarrowError
+from .axis_graph import AxisGraph
+from .curve import CurveChain
+from .planar import cross, norms, turn_degrees, units
+
+__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "decompose", "loop_distance"]
+
+CROTCH_DEGREES = 5.0
+"""A loop vertex that turns right (re-entrant, on a counter-clockwise loop) by more than this is a sharp crotch."""
+FILLET_TURN_DEGREES = 10.0
+"""An edge that turns right by more than this along its length is a concave fillet ..."""
+FILLET_REACH = 2.0
+"""... if it is at most this many times as long as the junction triangle's longest side (a longer concave
+edge is an arm's curved side: the crotch is the triangle's corner alone)."""
+SNAP = 0.3
+"""A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
+
+
+@dataclass(frozen=True)
+class Cut:
+    """A straight cut across an arm, from loop position ``start`` to ``end``; ``junction`` and ``arm`` say whose."""
+
+    start: float
+    end: float
+    junction: int
+    arm: int
+
+
+@dataclass(frozen=True)
+class Junction:
+    """A branch point: its centre (2,), its three cuts (indices into the decomposition's cuts, counter-clockwise)
+    and the crotches at its corners P0, P1, P2 ((a, b) loop positions, or None)."""
+
+    centre: np.ndarray
+    cuts: tuple[int, int, int]
+    crotches: tuple[tuple[float, float] | None, ...]
+
+
+@dataclass(frozen=True)
+class Run:
+    """The loop from position ``start`` on to ``end`` (through 0 if end < start; empty if equal)."""
+
+    start: float
+    end: float
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """Cut ``cut`` walked from its end to its start (as an arm's boundary does)."""
+
+    cut: int
+
+
+@dataclass(frozen=True)
+class Decomposition:
+    """The loop, the cuts, the junctions and the arms (each its boundary: runs and crossings, counter-clockwise)."""
+
+    loop: CurveChain
+    cuts: tuple[Cut, ...]
+    junctions: tuple[Junction, ...]
+    arms: tuple[tuple[Run | Crossing, ...], ...]
+
+    def cut_points(self, k: int) -> np.ndarray:
+        """The start and end (2, 2) of cut k."""
+        cut = self.cuts[k]
+        return self.loop.point(np.array([cut.start, cut.end]))
+
+
+def loop_distance(a: float, b: float) -> float:
+    """How far (in loop position) b lies on from a, going forward: in [0, 1)."""
+    return (b - a) % 1.0
+
+
+def _tangent(loop: CurveChain, t: float, after: bool) -> np.ndarray:
+    """The loop's unit tangent (2,) just after (or before) loop position t (a vertex has two)."""
+    k, u = loop.member(np.array([t % 1.0]))
+    k, u = int(k[0]), float(u[0])
+    m = len(loop.curves)
+    if after and u >= 1.0 - 1e-9:
+        k, u = (k + 1) % m, 0.0
+    elif not after and u <= 1e-9:
+        k, u = (k - 1) % m, 1.0
+    return units(loop.curves[k].tangent(np.array([u]))[0])
+
+
+def _member_turn(curve) -> float:
+    """Signed turn in degrees along one edge (> 0 turning left)."""
+    tangents = curve.tangent(np.linspace(0.0, 1.0, 17))
+    return float(turn_degrees(tangents[:-1], tangents[1:]).sum())
+
+
+def _crotch(loop: CurveChain, t: float, reach: float) -> tuple[float, float] | None:
+    """The crotch (a, b) about corner t: a re-entrant vertex (a = b), a concave fillet of edges no longer than
+    ``reach`` (their ends), a corner on a long concave side (a = b = t); None on a straight or convex side."""
+    bounds, m = loop.bounds, len(loop.curves)
+    vertex = np.abs(bounds[:-1] - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
+    vertex[0] |= abs(1.0 - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
+    turns = [_member_turn(c) for c in loop.curves]
+
+    def concave(k: int) -> bool:
+        return turns[k] < -FILLET_TURN_DEGREES
+
+    if vertex.any():
+        v = int(np.argmax(vertex))
+        turn = float(turn_degrees(_tangent(loop, bounds[v], False)[None], _tangent(loop, bounds[v], True)[None])[0])
+        if turn < -CROTCH_DEGREES:
+            return (float(bounds[v]), float(bounds[v]))
+        if turn > CROTCH_DEGREES:
+            return None
+        members = [k for k in ((v - 1) % m, v) if concave(k)]
+    else:
+        k = int(loop.member(np.array([t]))[0][0])
+        members = [k] if concave(k) else []
+        if not members:
+            return None
+    first, last = min(members, key=lambda k: (k - members[0]) % m), max(members, key=lambda k: (k - members[0]) % m)
+    while concave((first - 1) % m) and (first - 1) % m != last and _smooth_at(loop, first):
+        first = (first - 1) % m
+    while concave((last + 1) % m) and (last + 1) % m != first and _smooth_at(loop, (last + 1) % m):
+        last = (last + 1) % m
+    span = [(first + i) % m for i in range((last - first) % m + 1)]
+    if sum(loop.curves[k].length for k in span) > reach:
+        return (t % 1.0, t % 1.0)
+    return (float(bounds[first]), float(bounds[last + 1]) % 1.0)
+
+
+def _smooth_at(loop: CurveChain, k: int) -> bool:
+    """Whether the loop runs on smoothly into edge k from the one before it."""
+    bound = loop.bounds[k]
+    return abs(float(turn_degrees(_tangent(loop, bound, False)[None], _tangent(loop, bound, True)[None])[0])) <= CROTCH_DEGREES
+
+
+def _ray_hit(loop: CurveChain, origin: np.ndarray, direction: np.ndarray) -> float | None:
+    """Loop position where the ray origin + λ direction (λ > 0) first leaves the face, or None."""
+    polyline = loop.polyline()
+    a, b = polyline[:-1], polyline[1:]
+    e = b - a
+    denominator = cross(direction, e)
+    ok = np.abs(denominator) > 1e-300
+    safe = np.where(ok, denominator, 1.0)
+    lam = cross(a - origin, e) / safe
+    mu = cross(a - origin, direction) / safe
+    scale = float(norms(e).max())
+    hit = ok & (mu >= -1e-12) & (mu <= 1 + 1e-12) & (lam > 1e-6 * scale)
+    if not hit.any():
+        return None
+    k = np.flatnonzero(hit)[np.argmin(lam[hit])]
+    return float(loop.locate((origin + lam[k] * direction)[None])[0])
+
+
+def _cut(loop: CurveChain, corners: np.ndarray, t: np.ndarray, crotches, k: int) -> tuple[float, float]:
+    """The cut (start, end) of arm k, which leaves the junction across P_k P_{k+1} (loop positions t[k], t[k+1])."""
+    here, there = k, (k + 1) % 3
+    span = loop_distance(t[here], t[there])
+    options = []
+    if crotches[here] is not None:  # from the crotch's end on the start side, square across to the other side
+        start = crotches[here][1]
+        normal = _tangent(loop, start, True) @ np.array([[0.0, 1.0], [-1.0, 0.0]])
+        foot = _ray_hit(loop, loop.point(np.array([start]))[0], normal)
+        if foot is not None and loop_distance(t[here], start) < span and loop_distance(start, foot) <= loop_distance(start, t[there]) + 1e-12:
+            options.append((start, foot, there))
+    if crotches[there] is not None:  # or from the crotch's end on the end side
+        end = crotches[there][0]
+        normal = _tangent(loop, end, False) @ np.array([[0.0, 1.0], [-1.0, 0.0]])
+        foot = _ray_hit(loop, loop.point(np.array([end]))[0], normal)
+        if foot is not None and loop_distance(foot, end) <= loop_distance(t[here], end) + 1e-12:
+            options.append((foot, end, here))
+    if not options:
+        return float(t[here]), float(t[there])
+    centre = corners.mean(axis=0)
+    reach = [float(norms(loop.point(np.array(o[:2])).mean(axis=0) - centre)) for o in options]
+    start, end, other = options[int(np.argmax(reach))]
+    length = float(norms(np.subtract(*loop.point(np.array([start, end])))))
+    if crotches[other] is not None:  # the foot close to the other crotch's end: onto it
+        snap = crotches[other][0] if other == there else crotches[other][1]
+        foot = end if other == there else start
+        if float(norms(np.subtract(*loop.point(np.array([foot, snap]))))) <= SNAP * length:
+            start, end = (start, snap) if other == there else (snap, end)
+    return float(start), float(end)
+
+
+def decompose(loop: CurveChain, graph: AxisGraph) -> Decomposition:
+    """The cuts at ``graph``'s branch points across the face bounded by the counter-clockwise ``loop``, and the
+    arms between them. NotNarrowError where the cuts cross or a walk finds no arm (branch points too close)."""
+    cuts, junctions = [], []
+    for j, corners in enumerate(graph.junction_corners):
+        t = loop.locate(corners)
+        if loop_distance(t[0], t[1]) > loop_distance(t[0], t[2]):  # the corners in loop order
+            corners, t = corners[[0, 2, 1]], t[[0, 2, 1]]
+        reach = FILLET_REACH * float(norms(corners - corners[[1, 2, 0]]).max())
+        crotches = tuple(_crotch(loop, float(x), reach) for x in t)
+        made = [_cut(loop, corners, t, crotches, k) for k in range(3)]
+        if any(_along_boundary(loop, start, end) for start, end in made):
+            continue  # one of its arms is a fan along a side: the junction of two triangles side by side whose other is real
+        first = len(cuts)
+        cuts += [Cut(start, end, len(junctions), k) for k, (start, end) in enumerate(made)]
+        junctions.append(Junction(graph.branch_points[j], (first, first + 1, first + 2), crotches))
+    _check_cuts(loop, cuts)
+    return Decomposition(loop, tuple(cuts), tuple(junctions), _arms(cuts))
+
+
+def _along_boundary(loop: CurveChain, start: float, end: float) -> bool:
+    """Whether the loop between start and end (either way) is no longer than the straight cut between them: a cut
+    along a side, not across an arm."""
+    chord = float(norms(np.subtract(*loop.point(np.array([start, end])))))
+    return min(loop_distance(start, end), loop_distance(end, start)) * loop.length <= (1.0 + 1e-6) * chord
+
+
+def _check_cuts(loop: CurveChain, cuts: list[Cut]) -> None:
+    """NotNarrowError where two cuts cross (their branch points are closer than the arms are wide)."""
+    for i, a in enumerate(cuts):
+        for b in cuts[i + 1:]:
+            ends = {round(x, 12) for x in (a.start, a.end)} & {round(x, 12) for x in (b.start, b.end)}
+            if ends:
+                continue
+            inside = loop_distance(a.start, b.start) < loop_distance(a.start, a.end)
+            if inside != (loop_distance(a.start, b.end) < loop_distance(a.start, a.end)):
+                x, y = loop.point(np.array([a.start]))[0]
+                raise NotNarrowError(
+                    f"the face branches twice within one arm's width near ({x:.6g}, {y:.6g}) (where four arms cross, "
+                    "or two branches leave one place); the cuts at the two branch points cross. Faces whose branch points "
+                    "are at least an arm's width apart are meshed"
+                )
+
+
+def _arms(cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
+    """Each arm's boundary: from a cut's start forward along the loop to the next cut end, across that cut to its
+    start, and on until back at the first start."""
+    ends = sorted(range(len(cuts)), key=lambda k: cuts[k].end)
+    done, arms = set(), []
+    for first in range(len(cuts)):
+        if first in done:
+            continue
+        boundary, k = [], first
+        for _ in range(len(cuts) + 1):
+            done.add(k)
+            nxt = min(ends, key=lambda e: (loop_distance(cuts[k].start, cuts[e].end) - 1e-12) % 1.0)
+            boundary += [Run(cuts[k].start, cuts[nxt].end), Crossing(nxt)]
+            k = nxt
+            if k == first:
+                break
+            if k in done:
+                raise NotNarrowError("the cuts at the face's branch points do not split it into arms; expected branch points "
+                                     "at least an arm's width apart")
+        arms.append(tuple(boundary))
+    return tuple(arms)

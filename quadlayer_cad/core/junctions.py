@@ -1,0 +1,94 @@
+"""All-quad meshes of a branch point's junction piece, between the cuts of its three arms.
+
+Counting first: an all-quad mesh of a disc has Σ_interior (4 − valence) + Σ_boundary (2 − quads at
+the node) = 4. Where two arms run on into each other (a T: the bar's two arms, within
+:data:`T_DEGREES` of straight on), the junction is four-sided and mapped, with no singular node:
+the bar's cuts are opposite sides (they take one count), the stem's cut with the crotches either side
+of it is the top, the bar's far side the bottom (as many nodes, under the top's). Otherwise (a Y)
+the junction is the triangle primitive: its corners V_k in the crotches, three patches round one
+valence-3 node C, spoke k from a node M_k on side k to C with s_k = N / 2 − n_k segments (side k
+has n_k, all N; N even and every s_k ≥ 1, which :func:`y_counts` arranges).
+
+Sides are given as node index arrays of an :class:`~quadlayer_cad.core.assembly.Assembly`, in the
+junction's counter-clockwise order.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from .assembly import Assembly
+from .planar import units
+
+__all__ = ["T_DEGREES", "is_t", "arm_direction", "t_block", "y_counts", "y_block"]
+
+T_DEGREES = 150.0
+"""Two arms whose directions from the junction are this far apart or more run on into each other (a T's bar)."""
+
+
+def is_t(directions: np.ndarray) -> int | None:
+    """The stem of a T (0, 1 or 2) for the arms' unit directions (3, 2) from the junction, or None (a Y)."""
+    angles = [np.degrees(np.arccos(np.clip(directions[a] @ directions[b], -1.0, 1.0))) for a, b in ((1, 2), (2, 0), (0, 1))]
+    stem = int(np.argmax(angles))
+    return stem if angles[stem] >= T_DEGREES else None
+
+
+def t_block(assembly: Assembly, stem_side: np.ndarray, bar_a: np.ndarray, bottom: np.ndarray, bar_b: np.ndarray) -> np.ndarray:
+    """Quads of a T's mapped junction: ``stem_side`` the nodes from bar B's top corner round the stem's cut to bar
+    A's top corner (counter-clockwise), ``bar_a`` A's cut from there down to the bottom, ``bottom`` the far side
+    from A's bottom corner to B's (all its nodes, as many as the stem side's), ``bar_b`` B's cut from there up."""
+    return assembly.patch(bottom, bar_b, stem_side[::-1], bar_a[::-1])
+
+
+def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The segment counts of a Y's junction: on its cuts (3,) (at least ``cuts``; raising one steps its arm), on the
+    crotch runs after each cut (3,) (at least ``runs``; raised only where ``runs_free``: a run of some length), and
+    where each run's corner V sits (3,) (segments before it): the least change (a run's node costs 1, an arm's
+    step 3) with N = Σ cuts + Σ runs even and every side under N / 2."""
+    best, best_key = None, None
+    raise_cut = range(3)
+    for dc in itertools.product(raise_cut, repeat=3):
+        for dr in itertools.product(range(2), repeat=3):
+            if any(d and not free for d, free in zip(dr, runs_free)):
+                continue
+            c, r = cuts + np.array(dc), runs + np.array(dr)
+            total = int(c.sum() + r.sum())
+            if total % 2:
+                continue
+            for split in itertools.product(*(sorted({max(0, min(x, x // 2 + d)) for d in (-1, 0, 1)} | ({(x + 1) // 2})) for x in r)):
+                split = np.array(split)
+                sides = r[np.arange(-1, 2)] - split[np.arange(-1, 2)] + c + split  # side k: after V_{k-1}, cut k, up to V_k
+                if (sides > total // 2 - 1).any():
+                    continue
+                key = (3 * sum(dc) + sum(dr), float(np.ptp(sides)), float(np.abs(r - 2 * split).sum()))
+                if best_key is None or key < best_key:
+                    best, best_key = (c, r, split), key
+    if best is None:
+        raise ValueError("no even split of the junction found")  # unreachable: raising every cut by two always works
+    return best
+
+
+def y_block(assembly: Assembly, sides: list[np.ndarray]) -> np.ndarray:
+    """Quads of a Y's junction: ``sides`` the node indices of its three sides (3 arrays), counter-clockwise, side k
+    from corner V_k to V_{k+1} (each ending where the next begins); three patches round a new centre node."""
+    n = np.array([len(s) - 1 for s in sides])
+    half = int(n.sum()) // 2
+    spokes = half - n  # s_k, from M_k on side k to the centre
+    at = spokes[np.arange(-1, 2)]  # M_k is s_{k-1} segments along side k
+    middles = [side[a] for side, a in zip(sides, at)]
+    centre = assembly.add_nodes(assembly.nodes[[s[0] for s in sides] + middles].mean(axis=0)[None])[0]
+    spoke = [assembly.spoke(m, centre, int(s)) for m, s in zip(middles, spokes)]
+    quads = []
+    for k in range(3):
+        before = sides[k - 1]
+        quads.append(assembly.patch(sides[k][: at[k] + 1], spoke[k], spoke[k - 1], before[at[k - 1]:][::-1]))
+    return np.concatenate(quads)
+
+
+def arm_direction(cut: np.ndarray) -> np.ndarray:
+    """The unit direction (2,) an arm leaves its junction in: square to its cut (2, 2) (from start to end, the
+    junction on its left), to the right."""
+    (x0, y0), (x1, y1) = cut
+    return units(np.array([y1 - y0, x0 - x1]))

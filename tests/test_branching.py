@@ -1,0 +1,73 @@
+"""Branching faces (a T, a Y, an I-beam, a stiffened panel) meshed piece by piece into one all-quad mesh."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from helpers import assert_conforming, assert_counter_clockwise, coverage_problems
+from user_shapes import BRANCHES, i_beam, stiffened_panel, t_joint, t_joint_welded, y_joint, y_joint_filleted
+
+import quadlayer_cad as ql
+
+
+def _valences(mesh) -> np.ndarray:
+    """Quads round each node (N,)."""
+    return np.bincount(mesh.quads.ravel(), minlength=len(mesh.nodes))
+
+
+@pytest.mark.parametrize("name", sorted(BRANCHES))
+@pytest.mark.parametrize("layers", [1, 3])
+def test_branching_faces_mesh_covering_the_face_all_quad_and_conforming(name, layers):
+    face = BRANCHES[name]()
+    mesh = ql.mesh_face(face, size=1.0 if layers == 1 else 0.5, layers=layers)
+    assert coverage_problems(mesh, face) == []
+    assert_conforming(mesh)
+    assert_counter_clockwise(mesh)
+    pieces = [ids for set_name, ids in mesh.element_sets.items() if set_name != "FACE"]
+    assert np.array_equal(np.sort(np.concatenate(pieces)), np.arange(len(mesh.quads)))  # each element in one piece
+
+
+@pytest.mark.parametrize("make, size, arms, junctions", [(t_joint, 2.0, 3, 1), (i_beam, 1.0, 5, 2), (stiffened_panel, 2.0, 7, 3)])
+def test_right_angled_t_junctions_are_mapped_with_no_singular_node_and_square_elements(make, size, arms, junctions):
+    mesh = ql.mesh_face(make(), size=size)
+    names = set(mesh.element_sets)
+    assert {f"FACE_ARM_{k}" for k in range(arms)} | {f"FACE_JUNCTION_{j}" for j in range(junctions)} | {"FACE"} == names
+    assert mesh.quality()["min_scaled_jacobian"] >= 0.95
+    inner = np.ones(len(mesh.nodes), bool)
+    inner[np.unique(np.concatenate(list(mesh.node_sets.values())))] = False
+    assert np.all(_valences(mesh)[inner] == 4)
+
+
+def test_a_symmetric_y_has_one_valence_3_node_in_its_junction_and_good_kites():
+    mesh = ql.mesh_face(y_joint(), size=1.5)
+    junction = mesh.element_sets["FACE_JUNCTION_0"]
+    nodes = np.unique(mesh.quads[junction])
+    centre = nodes[(np.bincount(mesh.quads[junction].ravel(), minlength=len(mesh.nodes))[nodes] == 3)]
+    assert len(centre) == 1 and np.linalg.norm(mesh.nodes[centre[0]]) < 0.5
+    assert len(junction) == 3
+    assert mesh.quality()["min_scaled_jacobian"] >= 0.83  # the goal is 0.85; a valence-3 node bounds it by 0.866
+
+
+def test_fillets_in_the_crotches_take_the_parity_so_the_arms_keep_one_layer():
+    mesh = ql.mesh_face(y_joint_filleted(), size=1.5)
+    assert mesh.layers == 1 and len(mesh.element_sets["FACE_JUNCTION_0"]) == 3
+    assert mesh.quality()["min_scaled_jacobian"] > 0.65
+    welded = ql.mesh_face(t_joint_welded(), size=2.0)
+    assert welded.quality()["min_scaled_jacobian"] > 0.7
+
+
+def test_the_piece_sets_are_written_with_the_mesh(tmp_path):
+    mesh = ql.mesh_face(t_joint(), size=2.0)
+    path = tmp_path / "t.inp"
+    mesh.write(path)
+    text = path.read_text().upper()
+    for name in ("FACE_ARM_0", "FACE_ARM_2", "FACE_JUNCTION_0"):
+        assert f"ELSET={name}" in text.replace(" ", "")
+
+
+def test_boundary_nodes_of_a_branching_face_are_tied_back_to_their_edges():
+    from helpers import cad_edge_distances, model_size
+
+    face = stiffened_panel()
+    mesh = ql.mesh_face(face, size=2.0)
+    assert cad_edge_distances(mesh, face).max() < 1e-9 * model_size(face)
