@@ -26,14 +26,17 @@ def edge_use(quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def assert_conforming(mesh) -> None:
-    """Each interior edge in exactly two quads; boundary edges form closed loops of boundary nodes."""
+    """Each interior edge in exactly two quads; boundary edges form closed loops of boundary nodes (for a strip or
+    ring, each along one side; the edges of a branching face are checked by :func:`coverage_problems`)."""
     edges, counts = edge_use(mesh.quads)
     assert counts.max() <= 2, "an edge is shared by more than two quads"
     boundary = edges[counts == 1]
     assert np.all(mesh.node_edge[boundary] >= 0), "a boundary edge has a node that is not on the boundary"
     common = np.zeros(len(boundary), bool)  # both ends of a boundary edge lie on one side of the face
     sides = [side for side in ("GAMMA1", "GAMMA2", "PI1", "PI2") if side in mesh.node_sets]  # a ring has no ends
-    for name in sides or [e for e in mesh.edge_names if e in mesh.node_sets]:  # a branching face: its edges
+    if not sides:  # a branching face
+        common[:] = True
+    for name in sides:
         members = np.zeros(len(mesh.nodes), bool)
         members[mesh.node_sets[name]] = True
         common |= members[boundary[:, 0]] & members[boundary[:, 1]]

@@ -45,15 +45,20 @@ def test_a_symmetric_y_has_one_valence_3_node_in_its_junction_and_good_kites():
     centre = nodes[(np.bincount(mesh.quads[junction].ravel(), minlength=len(mesh.nodes))[nodes] == 3)]
     assert len(centre) == 1 and np.linalg.norm(mesh.nodes[centre[0]]) < 0.5
     assert len(junction) == 3
-    assert mesh.quality()["min_scaled_jacobian"] >= 0.83  # the goal is 0.85; a valence-3 node bounds it by 0.866
+    assert mesh.quality()["min_scaled_jacobian"] >= 0.85  # a valence-3 node bounds it by sin 120° = 0.866
 
 
-def test_fillets_in_the_crotches_take_the_parity_so_the_arms_keep_one_layer():
-    mesh = ql.mesh_face(y_joint_filleted(), size=1.5)
-    assert mesh.layers == 1 and len(mesh.element_sets["FACE_JUNCTION_0"]) == 3
-    assert mesh.quality()["min_scaled_jacobian"] > 0.65
-    welded = ql.mesh_face(t_joint_welded(), size=2.0)
-    assert welded.quality()["min_scaled_jacobian"] > 0.7
+def test_filleted_crotches_are_cut_from_the_fillets_middles_as_sharp_ones_from_their_corners():
+    from quadlayer_cad.cad.face import face_in_plane, to_topods_face
+    from quadlayer_cad.cad.occ import edge_loop, outer_edges
+    from quadlayer_cad.core.branching import loop_decomposition
+
+    decomposition = loop_decomposition(edge_loop(outer_edges(face_in_plane(to_topods_face(t_joint_welded()))[0])))
+    ends = np.concatenate([decomposition.cut_points(k) for k in range(len(decomposition.cuts))])
+    middle = np.array([-2.0, -2.0]) + np.sqrt(0.5) * np.array([1.0, 1.0])  # the left fillet's middle (centre (-2, -2), r = 1)
+    assert np.linalg.norm(ends - middle, axis=1).min() < 1e-9
+    assert ql.mesh_face(t_joint_welded(), size=2.0).quality()["min_scaled_jacobian"] > 0.95
+    assert ql.mesh_face(y_joint_filleted(), size=1.5).quality()["min_scaled_jacobian"] >= 0.85
 
 
 def test_the_piece_sets_are_written_with_the_mesh(tmp_path):

@@ -7,10 +7,11 @@ side P_k P_{k+1} and its boundary is the loop from P_k on to P_{k+1}.
 
 A corner in a *crotch* (a re-entrant vertex, or a concave fillet: where two arms meet) has the crotch's two
 ends; a corner on a straight or convex side has none (the triangulation put it there, not the shape). Each
-arm is cut straight across, square to its side, from the end of a crotch (the one farther out when both of
-its sides have one) to the foot on its other side; a foot close to the other crotch's end is moved onto it,
-so a sharp T's stem is cut from one re-entrant corner to the other. An arm with no crotch on either side is
-cut along the triangle's side.
+arm is cut straight across, square to its side beyond the crotch, from the crotch's corner or its fillet's
+middle (:func:`crotch_point`; the one farther out when both of its sides have a crotch) to the foot on its
+other side; a foot close to the other crotch is moved onto it, so a T's stem is cut from one crotch to the
+other and its junction is the sharp T's even where the crotches are filleted. An arm with no crotch on
+either side is cut along the triangle's side.
 
 Cut k runs from ``start`` (on the side its arm's loop run starts from, near P_k) to ``end`` (near P_{k+1});
 the arm lies on the left of the loop from start on to end, the junction on the left of the cut from start
@@ -29,7 +30,7 @@ from .axis_graph import AxisGraph
 from .curve import CurveChain
 from .planar import cross, norms, turn_degrees, units
 
-__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "decompose", "loop_distance"]
+__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "decompose", "loop_distance", "crotch_point"]
 
 CROTCH_DEGREES = 5.0
 """A loop vertex that turns right (re-entrant, on a counter-clockwise loop) by more than this is a sharp crotch."""
@@ -174,22 +175,31 @@ def _ray_hit(loop: CurveChain, origin: np.ndarray, direction: np.ndarray) -> flo
     return float(loop.locate((origin + lam[k] * direction)[None])[0])
 
 
+def crotch_point(crotch: tuple[float, float]) -> float:
+    """The loop position a crotch is cut from: a sharp one's corner, a fillet's middle (which then has three
+    elements, as a sharp re-entrant corner does)."""
+    a, b = crotch
+    return (a + 0.5 * loop_distance(a, b)) % 1.0
+
+
 def _cut(loop: CurveChain, corners: np.ndarray, t: np.ndarray, crotches, k: int) -> tuple[float, float]:
     """The cut (start, end) of arm k, which leaves the junction across P_k P_{k+1} (loop positions t[k], t[k+1])."""
     here, there = k, (k + 1) % 3
-    span = loop_distance(t[here], t[there])
+    turn = np.array([[0.0, 1.0], [-1.0, 0.0]])  # a direction turned a right angle to the left
     options = []
-    if crotches[here] is not None:  # from the crotch's end on the start side, square across to the other side
-        start = crotches[here][1]
-        normal = _tangent(loop, start, True) @ np.array([[0.0, 1.0], [-1.0, 0.0]])
+    if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
+        start = crotch_point(crotches[here])
+        normal = _tangent(loop, crotches[here][1], True) @ turn
         foot = _ray_hit(loop, loop.point(np.array([start]))[0], normal)
-        if foot is not None and loop_distance(t[here], start) < span and loop_distance(start, foot) <= loop_distance(start, t[there]) + 1e-12:
+        far = t[there] if crotches[there] is None else crotches[there][1]
+        if foot is not None and loop_distance(start, foot) <= loop_distance(start, far) + 1e-12:
             options.append((start, foot, there))
-    if crotches[there] is not None:  # or from the crotch's end on the end side
-        end = crotches[there][0]
-        normal = _tangent(loop, end, False) @ np.array([[0.0, 1.0], [-1.0, 0.0]])
+    if crotches[there] is not None:  # or from the crotch on the end side
+        end = crotch_point(crotches[there])
+        normal = _tangent(loop, crotches[there][0], False) @ turn
         foot = _ray_hit(loop, loop.point(np.array([end]))[0], normal)
-        if foot is not None and loop_distance(foot, end) <= loop_distance(t[here], end) + 1e-12:
+        far = t[here] if crotches[here] is None else crotches[here][0]
+        if foot is not None and loop_distance(foot, end) <= loop_distance(far, end) + 1e-12:
             options.append((foot, end, here))
     if not options:
         return float(t[here]), float(t[there])
@@ -197,8 +207,8 @@ def _cut(loop: CurveChain, corners: np.ndarray, t: np.ndarray, crotches, k: int)
     reach = [float(norms(loop.point(np.array(o[:2])).mean(axis=0) - centre)) for o in options]
     start, end, other = options[int(np.argmax(reach))]
     length = float(norms(np.subtract(*loop.point(np.array([start, end])))))
-    if crotches[other] is not None:  # the foot close to the other crotch's end: onto it
-        snap = crotches[other][0] if other == there else crotches[other][1]
+    if crotches[other] is not None:  # the foot close to the other crotch: onto it
+        snap = crotch_point(crotches[other])
         foot = end if other == there else start
         if float(norms(np.subtract(*loop.point(np.array([foot, snap]))))) <= SNAP * length:
             start, end = (start, snap) if other == there else (snap, end)
