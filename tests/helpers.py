@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin", "tube", "seal_bulb")
+MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin", "tube", "seal_bulb", "t_joint", "stiffened_panel",
+               "y_seal")
 
 
 @lru_cache(maxsize=None)

@@ -7,6 +7,7 @@ from helpers import (
     assert_conforming,
     assert_counter_clockwise,
     cad_edge_distances,
+    edge_use,
     element_lengths,
     exact_face_area,
     load_model,
@@ -35,7 +36,9 @@ def test_no_inverted_element_and_good_jacobian(meshed):
 
 def test_boundary_nodes_lie_on_their_cad_edges(meshed):
     _, face, _, mesh = meshed
-    distance = cad_edge_distances(mesh, face)
+    edges, uses = edge_use(mesh.quads)
+    boundary = np.unique(edges[uses == 1])
+    distance = cad_edge_distances(mesh, face)[boundary]
     assert np.all(np.isfinite(distance))
     assert distance.max() <= 1e-9 * model_size(face)
 
@@ -50,6 +53,11 @@ def test_element_lengths_follow_d(meshed):
     name, _, d, mesh = meshed
     in_columns = (mesh.node_column[mesh.quads] >= 0).all(axis=1)  # not a corner block's, whose size the bend sets
     in_columns[mesh.transition_elements] = True
+    junctions = [ids for set_name, ids in mesh.element_sets.items() if "_JUNCTION_" in set_name]
+    if junctions:  # nor a junction's or one the search round it reshaped
+        from quadlayer_cad.core.node_search import neighbourhood
+
+        in_columns &= ~np.isin(mesh.quads, neighbourhood(mesh.quads, np.concatenate(junctions))).any(axis=1)
     lengths = element_lengths(mesh)[in_columns]
     share = np.mean(np.abs(lengths / d - 1) <= 0.10)
     assert share >= 0.95, f"{name}: only {share:.0%} of elements within ±10 % of d"

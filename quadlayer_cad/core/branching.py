@@ -22,7 +22,7 @@ from .axis_graph import loops_graph
 from .bends import find_bends, side_piece
 from .boundary import FaceBoundary
 from .curve import Curve, CurveChain, PolylineCurve
-from .decomposition import Decomposition, Run, decompose
+from .decomposition import Decomposition, Run, crotch_point, decompose
 from .guard import check_mesh
 from .junctions import arm_direction, is_t, t_block, y_block, y_counts
 from .layers import layer_counts
@@ -226,7 +226,10 @@ def _junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fie
                 "run_counts": [_run_count(decomposition, edges, r, field) for r in runs]}
     natural = np.array([_run_count(decomposition, edges, r, field) for r in runs])
     free = np.array([_run_curve(decomposition, edges, r) is not None for r in runs])
-    c, r, split = y_counts(np.array([count[k] for k in cuts]), natural, free)
+    corners = [None if crotch is None else crotch_point(crotch) for crotch in junction.crotches[1:] + junction.crotches[:1]]
+    corner_at = ["start" if c is not None and abs(r.start - c) < 1e-12 else "end" if c is not None and abs(r.end - c) < 1e-12 else None
+                 for r, c in zip(runs, corners)]
+    c, r, split = y_counts(np.array([count[k] for k in cuts]), natural, free, corner_at)
     for k, value in zip(cuts, c):
         count[k] = int(value)
     return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split]}

@@ -24,6 +24,10 @@ from .planar import units
 
 __all__ = ["T_DEGREES", "is_t", "arm_direction", "t_block", "y_counts", "y_block"]
 
+_M_ON_BOUNDARY = 4
+"""The cost of a spoke's foot M_k on the boundary (three elements share its 180°: at most 0.707) against 3 for
+stepping an arm to one more layer at its cut (so that M_k sits inside the cut)."""
+
 T_DEGREES = 150.0
 """Two arms whose directions from the junction are this far apart or more run on into each other (a T's bar)."""
 
@@ -42,14 +46,14 @@ def t_block(assembly: Assembly, stem_side: np.ndarray, bar_a: np.ndarray, bottom
     return assembly.patch(bottom, bar_b, stem_side[::-1], bar_a[::-1])
 
 
-def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_at: list[str | None]) -> tuple[np.ndarray, ...]:
     """The segment counts of a Y's junction: on its cuts (3,) (at least ``cuts``; raising one steps its arm), on the
     crotch runs after each cut (3,) (at least ``runs``; raised only where ``runs_free``: a run of some length), and
-    where each run's corner V sits (3,) (segments before it): the least change (a run's node costs 1, an arm's
-    step 3) with N = Σ cuts + Σ runs even and every side under N / 2."""
+    where each run's corner V sits (3,) (segments before it; ``corner_at[k]`` "start" or "end" where the run's
+    crotch corner is there, None: anywhere): the least change (a run's node costs 1, an arm's step 3, a spoke's
+    foot on the boundary 4) with N = Σ cuts + Σ runs even and every side under N / 2."""
     best, best_key = None, None
-    raise_cut = range(3)
-    for dc in itertools.product(raise_cut, repeat=3):
+    for dc in itertools.product(range(3), repeat=3):
         for dr in itertools.product(range(2), repeat=3):
             if any(d and not free for d, free in zip(dr, runs_free)):
                 continue
@@ -57,12 +61,17 @@ def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray) -> tuple
             total = int(c.sum() + r.sum())
             if total % 2:
                 continue
-            for split in itertools.product(*(sorted({max(0, min(x, x // 2 + d)) for d in (-1, 0, 1)} | ({(x + 1) // 2})) for x in r)):
+            choices = [[0] if at == "start" else [int(x)] if at == "end" else sorted({max(0, min(x, x // 2 + d)) for d in (-1, 0, 1)})
+                       for x, at in zip(r, corner_at)]
+            for split in itertools.product(*choices):
                 split = np.array(split)
                 sides = r[np.arange(-1, 2)] - split[np.arange(-1, 2)] + c + split  # side k: after V_{k-1}, cut k, up to V_k
                 if (sides > total // 2 - 1).any():
                     continue
-                key = (3 * sum(dc) + sum(dr), float(np.ptp(sides)), float(np.abs(r - 2 * split).sum()))
+                before = (r - split)[np.arange(-1, 2)]  # side k's segments before its cut
+                at = (total // 2 - sides)[np.arange(-1, 2)]  # where M_k sits along side k
+                on_boundary = int(((at <= before) | (at >= before + c)).sum())  # M_k not inside the cut: a boundary node with three elements
+                key = (3 * sum(dc) + sum(dr) + _M_ON_BOUNDARY * on_boundary, float(np.ptp(sides)), float(np.abs(r - 2 * split).sum()))
                 if best_key is None or key < best_key:
                     best, best_key = (c, r, split), key
     if best is None:

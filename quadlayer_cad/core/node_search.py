@@ -19,7 +19,7 @@ from .smoothing import smoothing_quality
 
 __all__ = ["raise_worst", "neighbourhood"]
 
-_ITERATIONS = 200
+_ITERATIONS = 60
 
 
 def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np.ndarray:
