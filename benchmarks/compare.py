@@ -12,7 +12,9 @@ one: export_brep, then occ.importShapes (inside the timing). Every mesh is
 rated by the same function (quadlayer_cad.core.quality). Time: best of
 ``--repeat`` rounds in this process, each round running every mesher once in
 turn (so that the machine's drift slows them alike); "vs gmsh" divides by gmsh transfinite with the
-same number of elements across.
+same number of elements across. A face that branches (a T, a Y) has no two long sides for transfinite or
+the uniform-node mesh: there "vs gmsh" divides by gmsh's quasi-structured quads, and the 4-layer row
+is at a quarter of the element length (4 layers of square elements).
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
 MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "bracket:z_face", "bracket:drawn_face", "purlin", "tube",
-          "tube:eccentric", "seal_bulb")
+          "tube:eccentric", "seal_bulb", "t_joint", "t_joint:welded_face", "stiffened_panel", "y_seal")
 """Models by file name in models/; "file:variable" takes another face the file makes (its ``face`` by default)."""
 
 
@@ -64,7 +66,10 @@ def rows_for(name: str, repeat: int) -> list[dict]:
     single = ql.mesh_face(face, size=d)
     n = len(single.quads)
     ring = "OUTER" in single.node_sets
-    if ring:
+    branching = any("_JUNCTION_" in set_name for set_name in single.element_sets)
+    if branching:  # no two long sides: gmsh's transfinite would need the face cut by hand into patches
+        transfinite = {across: (None, across) for across in (1, 4)}
+    elif ring:
         cuts = ring_cuts(single)
         transfinite = {across: (lambda a=across: gmsh_ring_transfinite(face, cuts, n, a), across) for across in (1, 4)}
     else:
@@ -75,11 +80,16 @@ def rows_for(name: str, repeat: int) -> list[dict]:
         "quad-layer, 4 layers": (lambda: ql.mesh_face(face, size=d, layers=4), 4),
         f"gmsh transfinite{' (4 patches)' if ring else ''}, 1 across": transfinite[1],
         f"gmsh transfinite{' (4 patches)' if ring else ''}, 4 across": transfinite[4],
+    } if not branching else {
+        "quad-layer, 1 layer": (lambda: ql.mesh_face(face, size=d), 1),
+        "quad-layer, 4 layers": (lambda: ql.mesh_face(face, size=d / 4, layers=4), 4),
+    }
+    methods |= {
         "gmsh quads (blossom)": (lambda: gmsh_face_unstructured(face, d, False), None),
         "gmsh quads (full-quad)": (lambda: gmsh_face_unstructured(face, d, True), None),
         "gmsh quasi-structured (alg 11)": (lambda: gmsh_face_quasi_structured(face, d), None),
     }
-    if not ring:  # the uniform-node mesh of paper Fig. 2 needs two long sides
+    if not ring and not branching:  # the uniform-node mesh of paper Fig. 2 needs two long sides
         methods["uniform nodes (Fig. 2)"] = (lambda: ql.uniform_node_mesh(sides.gamma1, sides.gamma2, n), None)
     timed = best_times({label: mesher for label, (mesher, _) in methods.items()}, repeat)
     runs = []
@@ -92,11 +102,13 @@ def rows_for(name: str, repeat: int) -> list[dict]:
         else:  # the uniform-node mesh
             (nodes, quads), tris = result, 0
         runs.append((label, nodes, quads, tris, seconds, across))
-    transfinite = {r[5]: r[4] for r in runs if r[0].startswith("gmsh transfinite")}
+    reference = {r[5]: r[4] for r in runs if r[0].startswith("gmsh transfinite")}
+    if branching:  # against gmsh's quasi-structured quads, the one gmsh mesher that aims at structure there
+        reference = {across: next(r[4] for r in runs if r[0].startswith("gmsh quasi")) for across in (1, 4)}
     rows = []
     for method, nodes, quads, tris, seconds, across in runs:
         q = quality_summary(nodes, quads)
-        ratio = seconds / transfinite[across] if method.startswith("quad-layer") else None
+        ratio = seconds / reference[across] if method.startswith("quad-layer") else None
         rows.append({"model": name, "method": method, "quads": q["elements"], "tris": tris,
                      "min SJ": q["min_scaled_jacobian"], "mean SJ": q["mean_scaled_jacobian"], "<0.5": q["below_0.5"],
                      "max AR": q["max_aspect_ratio"], "max skew": q["max_skew"], "time ms": 1000 * seconds, "vs gmsh": ratio})

@@ -176,7 +176,7 @@ def mesh_branching(curves: list[Curve], edge_ids, edge_names: tuple[str, ...], s
     mesh = assembly.mesh(meshes, edge_names, (face_name,), False, "")
     nodes, parameters = mesh.nodes, mesh.node_parameter
     if options.smooth:
-        junctions = np.concatenate([ids for name, ids in pieces.items() if "_JUNCTION_" in name])
+        junctions = [ids for name, ids in pieces.items() if "_JUNCTION_" in name]
         nodes, parameters = _smoothed(mesh, junctions, dict(zip(edge_ids, curves)))
     check_not_inverted(nodes, mesh.quads, "the junction's elements do not fit: use a smaller size or fewer layers")
     mesh = replace(mesh, nodes=nodes, node_parameter=parameters, node_sets=_edge_sets(nodes, mesh.node_edge, edge_ids, curves, edge_names),
@@ -196,18 +196,19 @@ def _edge_sets(nodes: np.ndarray, node_edge: np.ndarray, edge_ids: list[int], cu
     return sets
 
 
-def _smoothed(mesh: QuadMesh, junctions: np.ndarray, edge_curve: dict) -> tuple[np.ndarray, np.ndarray]:
-    """The inner nodes smoothed (guarded Laplacian), then the nodes round the junctions' elements placed by a
-    search that raises the worst element there, those on the boundary sliding along their edges: nodes (N, 2)
-    and their edge parameters (N,)."""
+def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The inner nodes smoothed (guarded Laplacian), then the nodes round each junction's elements (a list of
+    index arrays) placed by a search that raises the worst element there, those on the boundary sliding along
+    their edges: nodes (N, 2) and their edge parameters (N,)."""
     nodes = smooth_interior(mesh.nodes, mesh.quads, mesh.node_edge < 0)
-    ids = neighbourhood(mesh.quads, junctions)
-    curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
-    nodes, s = raise_worst(nodes, mesh.quads, ids, curves)
     parameters = mesh.node_parameter.copy()
-    for i, curve, u in zip(ids, curves, s):
-        if curve is not None:
-            parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+    for elements in junctions:
+        ids = neighbourhood(mesh.quads, elements)
+        curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
+        nodes, s = raise_worst(nodes, mesh.quads, ids, curves)
+        for i, curve, u in zip(ids, curves, s):
+            if curve is not None:
+                parameters[i] = float(curve.native_parameter(np.array([u]))[0])
     return nodes, parameters
 
 

@@ -27,7 +27,7 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .axis_graph import AxisGraph
-from .curve import CurveChain
+from .curve import CurveChain, _closest_on_polyline
 from .planar import cross, norms, turn_degrees, units
 
 __all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "decompose", "loop_distance", "crotch_point"]
@@ -172,7 +172,24 @@ def _ray_hit(loop: CurveChain, origin: np.ndarray, direction: np.ndarray) -> flo
     if not hit.any():
         return None
     k = np.flatnonzero(hit)[np.argmin(lam[hit])]
-    return float(loop.locate((origin + lam[k] * direction)[None])[0])
+    grid = loop.sample_parameters()
+    guess = grid[k] + float(np.clip(mu[k], 0.0, 1.0)) * (grid[k + 1] - grid[k])
+    return float(_refined(loop, np.array([guess]), (origin + lam[k] * direction)[None])[0])
+
+
+def _refined(loop: CurveChain, t: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Loop positions (n,) of ``points`` (n, 2) on the loop, from guesses t (n,) close to them (Newton steps)."""
+    for _ in range(4):
+        d = loop.tangent(t)
+        t = np.clip(t + np.einsum("ij,ij->i", points - loop.point(t), d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
+    return t
+
+
+def _located(loop: CurveChain, points: np.ndarray) -> np.ndarray:
+    """Loop positions (n,) of points (n, 2) on the loop: the closest point of its sample polyline, refined (one
+    search over the whole loop, not one per edge)."""
+    guess = _closest_on_polyline(loop.polyline(), loop.sample_parameters(), points)
+    return _refined(loop, guess, points) % 1.0
 
 
 def crotch_point(crotch: tuple[float, float]) -> float:
@@ -220,7 +237,7 @@ def decompose(loop: CurveChain, graph: AxisGraph) -> Decomposition:
     arms between them. NotNarrowError where the cuts cross or a walk finds no arm (branch points too close)."""
     cuts, junctions = [], []
     for j, corners in enumerate(graph.junction_corners):
-        t = loop.locate(corners)
+        t = _located(loop, corners)
         if loop_distance(t[0], t[1]) > loop_distance(t[0], t[2]):  # the corners in loop order
             corners, t = corners[[0, 2, 1]], t[[0, 2, 1]]
         reach = FILLET_REACH * float(norms(corners - corners[[1, 2, 0]]).max())

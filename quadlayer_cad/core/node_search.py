@@ -20,6 +20,7 @@ from .smoothing import smoothing_quality
 __all__ = ["raise_worst", "neighbourhood"]
 
 _ITERATIONS = 60
+_GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 
 
 def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np.ndarray:
@@ -57,10 +58,34 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return p
 
     start = smoothing_quality(nodes, local).min()
+    if start >= _GOOD:
+        return nodes, s
     x0 = np.concatenate([nodes[inner].ravel(), np.zeros(len(slide)), [start]])
-    result = minimize(lambda z: -z[-1], x0, method="SLSQP",
-                      constraints=[{"type": "ineq", "fun": lambda z: smoothing_quality(placed(z[:-1]), local) - z[-1]}],
-                      options={"maxiter": _ITERATIONS})
+    var_node = np.concatenate([np.repeat(inner, 2), slide])
+    var_direction = np.concatenate([np.tile(np.eye(2), (len(inner), 1)), tangents])
+    rounds = _rounds(local, var_node, np.concatenate([np.tile([0, 1], len(inner)), np.zeros(len(slide), np.int64)]))
+    step = 1e-7 * float(np.ptp(nodes[local.ravel()], axis=0).max())
+
+    def quality(z: np.ndarray) -> np.ndarray:
+        return smoothing_quality(placed(z[:-1]), local) - z[-1]
+
+    def jacobian(z: np.ndarray) -> np.ndarray:  # (E, variables): each element sees one node of a round
+        p, q = placed(z[:-1]), smoothing_quality(placed(z[:-1]), local)
+        out = np.zeros((len(local), len(z)))
+        out[:, -1] = -1.0
+        for chosen in rounds:
+            moved = p.copy()
+            moved[var_node[chosen]] += step * var_direction[chosen]
+            change = (smoothing_quality(moved, local) - q) / step
+            var_of = np.full(len(p), -1)
+            var_of[var_node[chosen]] = chosen
+            touched = var_of[local].max(axis=1)
+            hit = touched >= 0
+            out[np.flatnonzero(hit), touched[hit]] = change[hit]
+        return out
+
+    result = minimize(lambda z: -z[-1], x0, jac=lambda z: np.concatenate([np.zeros(len(z) - 1), [-1.0]]), method="SLSQP",
+                      constraints=[{"type": "ineq", "fun": quality, "jac": jacobian}], options={"maxiter": _ITERATIONS})
     moved = placed(result.x[:-1])
     along = s[sliding] + result.x[n:-1] / np.array([c.length for c in slide_curves])
     if ((along <= 0.0) | (along >= 1.0)).any():
@@ -71,3 +96,20 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return nodes, s
     s[sliding] = along
     return moved, s
+
+
+def _rounds(quads: np.ndarray, var_node: np.ndarray, component: np.ndarray) -> list[np.ndarray]:
+    """Variables (indices into var_node) grouped so that no element holds two nodes of one group: the nodes
+    coloured greedily (neighbours: sharing an element), one group per colour and coordinate."""
+    nodes = np.unique(var_node)
+    colour = {}
+    around: dict[int, set] = {int(i): set() for i in nodes}
+    for quad in quads:
+        for a in quad:
+            if int(a) in around:
+                around[int(a)].update(int(b) for b in quad if b != a)
+    for i in nodes:
+        used = {colour[j] for j in around[int(i)] if j in colour}
+        colour[int(i)] = next(c for c in range(len(used) + 1) if c not in used)
+    key = np.array([colour[int(i)] for i in var_node]) * 2 + component
+    return [np.flatnonzero(key == k) for k in np.unique(key)]
