@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from helpers import assert_conforming, assert_counter_clockwise, coverage_problems
-from user_shapes import BRANCHES, i_beam, stiffened_panel, t_joint, t_joint_welded, y_joint, y_joint_filleted
+from user_shapes import BRANCHES, cross, cross_welded, disc_with_arms, i_beam, stiffened_panel, t_joint, t_joint_welded, y_joint, y_joint_filleted
 
 import quadlayer_cad as ql
 
@@ -27,7 +27,7 @@ def test_branching_faces_mesh_covering_the_face_all_quad_and_conforming(name, la
     assert np.array_equal(np.sort(np.concatenate(pieces)), np.arange(len(mesh.quads)))  # each element in one piece
 
 
-@pytest.mark.parametrize("make, size, arms, junctions", [(t_joint, 2.0, 3, 1), (i_beam, 1.0, 5, 2), (stiffened_panel, 2.0, 7, 3)])
+@pytest.mark.parametrize("make, size, arms, junctions", [(t_joint, 2.0, 3, 1), (i_beam, 1.0, 5, 2), (stiffened_panel, 2.0, 7, 3), (cross, 1.5, 4, 1)])
 def test_right_angled_t_junctions_are_mapped_with_no_singular_node_and_square_elements(make, size, arms, junctions):
     mesh = ql.mesh_face(make(), size=size)
     names = set(mesh.element_sets)
@@ -59,6 +59,8 @@ def test_filleted_crotches_are_cut_from_the_fillets_middles_as_sharp_ones_from_t
     assert np.linalg.norm(ends - middle, axis=1).min() < 1e-9
     assert ql.mesh_face(t_joint_welded(), size=2.0).quality()["min_scaled_jacobian"] > 0.95
     assert ql.mesh_face(y_joint_filleted(), size=1.5).quality()["min_scaled_jacobian"] >= 0.85
+    welded_cross = ql.mesh_face(cross_welded(), size=1.5)  # two branch points side by side, one junction of four arms
+    assert len(welded_cross.element_sets) == 6 and welded_cross.quality()["min_scaled_jacobian"] > 0.95
 
 
 def test_the_piece_sets_are_written_with_the_mesh(tmp_path):
@@ -76,3 +78,16 @@ def test_boundary_nodes_of_a_branching_face_are_tied_back_to_their_edges():
     face = stiffened_panel()
     mesh = ql.mesh_face(face, size=2.0)
     assert cad_edge_distances(mesh, face).max() < 1e-9 * model_size(face)
+
+
+def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
+    from quadlayer_cad.core.quality import scaled_jacobian
+
+    mesh = ql.mesh_face(disc_with_arms(), size=1.2)
+    assert set(mesh.element_sets) == {"FACE", "FACE_ARM_0", "FACE_ARM_1", "FACE_PATCH_0"}
+    sj = scaled_jacobian(mesh.nodes, mesh.quads)
+    assert sj[mesh.element_sets["FACE_PATCH_0"]].min() >= 0.6
+    arms = np.concatenate([mesh.element_sets["FACE_ARM_0"], mesh.element_sets["FACE_ARM_1"]])
+    assert sj[arms].min() >= 0.9
+    core = mesh.nodes[np.unique(mesh.quads[mesh.element_sets["FACE_PATCH_0"]])]
+    assert np.linalg.norm(core, axis=1).max() < 5.0 + 1e-9  # the patch is the disc, the arms start at its rim

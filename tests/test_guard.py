@@ -11,7 +11,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from helpers import MODEL_NAMES, coverage_problems, exact_face_area, load_model
-from user_shapes import MESHES, SHARP, cross, disc_with_arms, hat_sharp, i_beam, round_cap, t_joint, z_purlin, z_sharp
+from user_shapes import MESHES, SHARP, cross, hat_sharp, i_beam, notched_strip, round_cap, t_joint, z_purlin, z_sharp
 
 import quadlayer_cad as ql
 from quadlayer_cad.cad.face import face_sides
@@ -26,12 +26,6 @@ def _place(message: str) -> np.ndarray:
     return np.array([float(x), float(y)])
 
 
-def test_a_cross_is_refused_naming_a_place_where_its_arms_meet():
-    with pytest.raises(ql.NotNarrowError) as caught:  # four arms from one place: not meshed yet
-        ql.mesh_face(cross(), size=1.0)
-    assert np.linalg.norm(_place(str(caught.value))) < 1.5
-
-
 @pytest.mark.parametrize("name", sorted(SHARP))
 def test_sharp_bends_inside_a_long_side_are_refused_saying_where_and_what_works(name):
     with pytest.raises(ql.NotNarrowError, match=r"a long side has a sharp corner: it turns by .*° at once at \(.*\).* round this corner") as caught:
@@ -41,9 +35,9 @@ def test_sharp_bends_inside_a_long_side_are_refused_saying_where_and_what_works(
 
 def test_a_corner_that_is_no_bend_is_refused_saying_where_and_which_ends_were_taken():
     with pytest.raises(ql.NotNarrowError) as caught:
-        ql.mesh_face(disc_with_arms(), size=1.0)
+        ql.mesh_face(notched_strip(), size=1.0)
     place = _place(str(caught.value))
-    assert abs(abs(place[0]) - 4.96387) < 1e-4 and abs(abs(place[1]) - 0.6) < 1e-9  # where an arm meets the disc
+    assert abs(abs(place[0]) - 1.0) < 1e-9 and abs(place[1] - 0.5) < 1e-9  # a corner of the notch
     assert "The short ends were taken to be EDGE_" in str(caught.value) and "ends=(i, j)" in str(caught.value)
 
 
@@ -110,15 +104,15 @@ def test_polyline_kinks_are_turns_of_their_own():
     np.testing.assert_allclose(turn, [-90.0])
 
 
-def test_the_cli_refuses_the_cross_step_file_and_writes_nothing(tmp_path, capsys):
+def test_the_cli_refuses_a_notched_strip_step_file_and_writes_nothing(tmp_path, capsys):
     import build123d as bd
 
     from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
 
-    step, out = tmp_path / "cross.step", tmp_path / "cross.inp"
-    bd.export_step(cross(), str(step))
+    step, out = tmp_path / "notched.step", tmp_path / "notched.inp"
+    bd.export_step(notched_strip(), str(step))
     assert main(["mesh", str(step), "--size", "0.5", "-o", str(out)]) == EXIT_USER_ERROR
-    assert "(0.75, -0.75)" in capsys.readouterr().err
+    assert "a long side has a sharp corner" in capsys.readouterr().err
     assert not out.exists()
 
 

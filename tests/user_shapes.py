@@ -168,8 +168,14 @@ def cross():
 
 
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
-            "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz}
-SHARP = {"disc_with_arms": disc_with_arms, "polyline_sine": polyline_sine}
+            "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
+            "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms}
+def notched_strip():
+    """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
+    return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)
+
+
+SHARP = {"notched_strip": notched_strip, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
           "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end}
@@ -239,3 +245,9 @@ def reverse_bend(radius: float = 1.0):
 
 BENDS = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp, "z_arc": z_arc,
          "stepped_bracket": stepped_bracket, "u_channel": u_channel, "din_rail": din_rail, "reverse_bend": reverse_bend}
+
+
+def cross_welded():
+    """The cross with its four inner corners filleted (r = 0.5)."""
+    face = cross().face()
+    return face.fillet_2d(0.5, [v for v in face.vertices() if abs(v.X) < 1 and abs(v.Y) < 1])

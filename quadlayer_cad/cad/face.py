@@ -168,16 +168,16 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
     local, frame = face_in_plane(topods)
     edges = outer_edges(local)
     curves = edge_loop(edges)
+    names = tuple(f"EDGE_{k}" for k in range(len(edges)))
     try:
         decomposition = loop_decomposition(curves)
+        if not decomposition.junctions and not decomposition.patches:
+            return None
+        mesh = mesh_branching(curves, range(len(edges)), names, size, options, name, decomposition)
     except NotNarrowError as exc:
         if isinstance(refused, BranchingError):
             raise BranchingError(str(exc)) from None
         return None
-    if not decomposition.junctions:
-        return None
-    names = tuple(f"EDGE_{k}" for k in range(len(edges)))
-    mesh = mesh_branching(curves, range(len(edges)), names, size, options, name, decomposition)
     return mesh if frame is None else replace(mesh, frame=frame)
 
 

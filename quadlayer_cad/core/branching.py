@@ -22,13 +22,14 @@ from .axis_graph import loops_graph
 from .bends import find_bends, side_piece
 from .boundary import FaceBoundary
 from .curve import Curve, CurveChain, PolylineCurve
-from .decomposition import Decomposition, Run, crotch_point, decompose
+from .decomposition import Crossing, Decomposition, Run, crotch_point, decompose
 from .guard import check_mesh
-from .junctions import arm_direction, is_t, t_block, y_block, y_counts
+from .junctions import T_DEGREES, arm_direction, is_t, t_block, y_block, y_counts
 from .layers import layer_counts
 from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst
 from .options import MeshOptions
+from .patch import quad_patch
 from .pieces import mesh_pieces
 from .planar import norms
 from .sides import StripSides, find_ends, loop_is_counter_clockwise, sides_from_loop
@@ -39,6 +40,7 @@ from .strip import check_not_inverted, lengths_at
 __all__ = ["mesh_branching", "loop_decomposition"]
 
 _SAMPLES_PER_WIDTH = 3  #: boundary samples across the narrowest arm, for the axis graph
+
 
 
 def _polygon(curves: list[Curve], spacing: float) -> np.ndarray:
@@ -62,8 +64,8 @@ def loop_decomposition(curves: list[Curve]) -> Decomposition:
     lengths = norms(vertices[edges[:, 0]] - vertices[edges[:, 1]])[across]
     width = float(np.percentile(lengths, 5)) if len(lengths) else spacing
     if width / _SAMPLES_PER_WIDTH < spacing:
-        graph = loops_graph([_polygon(curves, width / _SAMPLES_PER_WIDTH)])[0]
-    return decompose(loop, graph)
+        graph, vertices, triangles = loops_graph([_polygon(curves, width / _SAMPLES_PER_WIDTH)])
+    return decompose(loop, graph, vertices, triangles, width)
 
 
 def _run_members(decomposition: Decomposition, edges: tuple[int, ...], run: Run) -> tuple[list[Curve], list[int]]:
@@ -117,6 +119,39 @@ def _arm_sides(decomposition: Decomposition, boundary, edges: tuple[int, ...], n
     return sides, which
 
 
+def _narrow_arm(decomposition: Decomposition, boundary, edges, names, real: int, face_name: str):
+    """:func:`_arm_sides` of an arm; NotNarrowError saying where if the piece is not a strip."""
+    try:
+        return _arm_sides(decomposition, boundary, edges, names, real, face_name)
+    except NotNarrowError as exc:
+        cut = next(part.cut for part in boundary if isinstance(part, Crossing))
+        (x0, y0), (x1, y1) = decomposition.cut_points(cut)
+        raise NotNarrowError(f"the piece of the face beyond the cut from ({x0:.6g}, {y0:.6g}) to ({x1:.6g}, {y1:.6g}) is not a "
+                             f"narrow strip ({exc}); faces whose pieces between branch points are strips, or wide pieces "
+                             "(a hub) with strips leaving them, are meshed") from None
+
+
+def _mesh_patch(assembly: Assembly, decomposition: Decomposition, patch, cut_nodes: dict, edges, names, field: SizeField) -> np.ndarray:
+    """Quads of a wide patch (:func:`~quadlayer_cad.core.patch.quad_patch`): its boundary the narrow arms' cuts and the
+    loop between them at the element length, one more segment on the longest run where the count is odd."""
+    runs = [Run(decomposition.cuts[k].end, decomposition.cuts[nxt].start) for k, nxt in zip(patch.cuts, patch.cuts[1:] + patch.cuts[:1])]
+    counts = [_run_count(decomposition, edges, r, field) for r in runs]
+    total = sum(len(cut_nodes[k]) - 1 for k in patch.cuts) + sum(counts)
+    if total % 2:
+        lengths = [0.0 if (made := _run_curve(decomposition, edges, r)) is None else made[0].length for r in runs]
+        if max(lengths) == 0.0:
+            raise NotNarrowError("a wide piece between arms has an odd number of nodes round it and no free side to even it")
+        counts[int(np.argmax(lengths))] += 1
+    loop = []
+    for k, nxt, run, n in zip(patch.cuts, patch.cuts[1:] + patch.cuts[:1], runs, counts):
+        nodes = _run_nodes(assembly, decomposition, run, n, cut_nodes[k][-1], cut_nodes[nxt][0], edges, names)
+        loop += [assembly.alias[cut_nodes[k][:-1]], assembly.alias[nodes[:-1]]]
+    loop = np.concatenate(loop)
+    middle = assembly.nodes[loop].mean(axis=0)[None]
+    length = float(field.checked_lengths(Stations(middle, np.array([1.0]), np.zeros(1)))[0])
+    return quad_patch(assembly, loop, length)
+
+
 def _natural_count(length: float, options: MeshOptions) -> int:
     """The layers a column of this width gets from the options."""
     return int(layer_counts(np.array([length]), options.width_threshold, options.layers, max(options.max_layers, options.layers))[0])
@@ -146,37 +181,44 @@ def mesh_branching(curves: list[Curve], edge_ids, edge_names: tuple[str, ...], s
         curves, edge_ids = [c.reversed() for c in curves[::-1]], edge_ids[::-1]
     edges = tuple(edge_ids)
     decomposition = loop_decomposition(curves) if decomposition is None else decomposition
-    if not decomposition.junctions:
+    if not decomposition.junctions and not decomposition.patches:
         raise NotNarrowError("the face does not branch; it is meshed as a strip or a ring")
     real = len(edge_names)
     cuts = decomposition.cuts
     names = edge_names + tuple(f"CUT_B{k}" for k in range(len(cuts)))
-    arms = [_arm_sides(decomposition, b, edges, names, real, face_name) for b in decomposition.arms]
+    arms = [_narrow_arm(decomposition, b, edges, names, real, face_name) for b in decomposition.arms]
+    patches = decomposition.patches
     count = {k: _natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options) for k in range(len(cuts))}
-    plans = [_junction_plan(decomposition, j, edges, count, field) for j in range(len(decomposition.junctions))]
-    meshes = []
-    for sides, (first, last) in arms:
+    plans = {j: _junction_plan(decomposition, j, edges, count, field) for j in range(len(decomposition.junctions))}
+    meshes, narrow = [], list(range(len(arms)))
+    for a in narrow:
+        sides, (first, last) = arms[a]
         counts = (None if first is None else count[first], None if last is None else count[last])
         meshes.append(mesh_pieces(sides, find_bends(sides, lengths_at(sides, field)), field, options, counts))
     assembly = Assembly(meshes)
     cut_nodes = {}
-    for a, ((sides, ends), mesh) in enumerate(zip(arms, meshes)):
-        for cut, end_set in zip(ends, ("PI1", "PI2")):
+    for k, (a, mesh) in enumerate(zip(narrow, meshes)):
+        for cut, end_set in zip(arms[a][1], ("PI1", "PI2")):
             if cut is not None:
-                ids = mesh.node_sets[end_set] + assembly.offsets[a]
+                ids = mesh.node_sets[end_set] + assembly.offsets[k]
                 start = decomposition.cut_points(cut)[0]
                 cut_nodes[cut] = ids[np.argsort(norms(assembly.nodes[ids] - start))]
     first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
-    pieces = {f"{face_name}_ARM_{a}": np.arange(first_quad[a], first_quad[a + 1]) for a in range(len(meshes))}
-    for j, plan in enumerate(plans):
+    pieces = {f"{face_name}_ARM_{a}": np.arange(first_quad[k], first_quad[k + 1]) for k, a in enumerate(narrow)}
+    for j, plan in plans.items():
         before = sum(len(q) for q in assembly.quads)
         quads = _mesh_junction(assembly, decomposition, j, plan, cut_nodes, edges, names)
         assembly.add_quads(quads, 0, np.zeros(len(quads), np.int64))
         pieces[f"{face_name}_JUNCTION_{j}"] = before + np.arange(len(quads))
+    for p, patch in enumerate(patches):
+        before = sum(len(q) for q in assembly.quads)
+        quads = _mesh_patch(assembly, decomposition, patch, cut_nodes, edges, names, field)
+        assembly.add_quads(quads, 0, np.zeros(len(quads), np.int64))
+        pieces[f"{face_name}_PATCH_{p}"] = before + np.arange(len(quads))
     mesh = assembly.mesh(meshes, edge_names, (face_name,), False, "")
     nodes, parameters = mesh.nodes, mesh.node_parameter
     if options.smooth:
-        junctions = [ids for name, ids in pieces.items() if "_JUNCTION_" in name]
+        junctions = [ids for name, ids in pieces.items() if "_JUNCTION_" in name or "_PATCH_" in name]
         nodes, parameters = _smoothed(mesh, junctions, dict(zip(edge_ids, curves)))
     check_not_inverted(nodes, mesh.quads, "the junction's elements do not fit: use a smaller size or fewer layers")
     mesh = replace(mesh, nodes=nodes, node_parameter=parameters, node_sets=_edge_sets(nodes, mesh.node_edge, edge_ids, curves, edge_names),
@@ -217,8 +259,14 @@ def _junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fie
     it) and its crotch runs'."""
     junction = decomposition.junctions[j]
     cuts = list(junction.cuts)
-    runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % 3]].start) for k in range(3)]
+    m = len(cuts)
+    runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
     directions = np.array([arm_direction(decomposition.cut_points(c)) for c in cuts])
+    if m == 4:
+        return _cross_plan(decomposition, junction, runs, directions, edges, count, field)
+    if m != 3:
+        x, y = junction.centre
+        raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three arms, and of four as a cross, are meshed")
     stem = is_t(directions)
     if stem is not None:
         a, b = cuts[(stem + 1) % 3], cuts[(stem + 2) % 3]
@@ -234,6 +282,29 @@ def _junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fie
     for k, value in zip(cuts, c):
         count[k] = int(value)
     return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split]}
+
+
+def _cross_plan(decomposition: Decomposition, junction, runs: list[Run], directions: np.ndarray, edges, count: dict,
+                field: SizeField) -> dict:
+    """A cross's plan: its four arms in two pairs running on into each other, a mapped patch whose sides are the
+    cuts (each with the crotch run after it); opposite sides made equal by stepping the arm with fewer."""
+    cuts = list(junction.cuts)
+    opposite = [float(np.degrees(np.arccos(np.clip(directions[k] @ directions[k + 2], -1.0, 1.0)))) for k in (0, 1)]
+    if min(opposite) < T_DEGREES:
+        x, y = junction.centre
+        raise NotNarrowError(f"four arms meet near ({x:.6g}, {y:.6g}) but not as a cross (two pairs running on into each other, "
+                             f"within {180 - T_DEGREES:g}° of straight); their directions are {_degrees(directions)}°")
+    run_counts = [_run_count(decomposition, edges, r, field) for r in runs]
+    for k in (0, 1):
+        a, b = cuts[k], cuts[k + 2]
+        total = max(count[a] + run_counts[k], count[b] + run_counts[k + 2])
+        count[a], count[b] = total - run_counts[k], total - run_counts[k + 2]
+    return {"kind": "X", "runs": runs, "run_counts": run_counts}
+
+
+def _degrees(directions: np.ndarray) -> list[float]:
+    """The directions (k, 2) as angles in degrees from the x axis, for messages."""
+    return np.round(np.degrees(np.arctan2(directions[:, 1], directions[:, 0])), 1).tolist()
 
 
 def _run_nodes(assembly: Assembly, decomposition: Decomposition, run: Run, segments: int, first: int, last: int,
@@ -270,6 +341,13 @@ def _mesh_junction(assembly: Assembly, decomposition: Decomposition, j: int, pla
             u = np.linspace(0.0, 1.0, len(u))
         bottom = _run_nodes(assembly, decomposition, runs[a], len(u) - 1, along[a][-1], along[b][0], edges, names, u)
         return t_block(assembly, stem_side, assembly.alias[along[a]], bottom, assembly.alias[along[b]])
+    if plan["kind"] == "X":
+        sides = []
+        for k in range(4):
+            run = _run_nodes(assembly, decomposition, runs[k], plan["run_counts"][k], along[k][-1], along[(k + 1) % 4][0], edges, names)
+            sides.append(np.concatenate([along[k][:-1], run]))
+        sides = [assembly.alias[side] for side in sides]
+        return assembly.patch(sides[0], sides[1], sides[2][::-1], sides[3][::-1])
     sides = []
     corner_runs = []
     for k in range(3):

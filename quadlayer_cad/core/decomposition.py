@@ -30,7 +30,7 @@ from .axis_graph import AxisGraph
 from .curve import CurveChain, _closest_on_polyline
 from .planar import cross, norms, turn_degrees, units
 
-__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "decompose", "loop_distance", "crotch_point"]
+__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "loop_distance", "crotch_point"]
 
 CROTCH_DEGREES = 5.0
 """A loop vertex that turns right (re-entrant, on a counter-clockwise loop) by more than this is a sharp crotch."""
@@ -39,24 +39,39 @@ FILLET_TURN_DEGREES = 10.0
 FILLET_REACH = 2.0
 """... if it is at most this many times as long as the junction triangle's longest side (a longer concave
 edge is an arm's curved side: the crotch is the triangle's corner alone)."""
+WIDE_RATIO = 3.0
+"""A triangle whose circumcircle is this many times as wide as the narrowest arm is part of a wide piece (a hub, a
+blob): the paper's width threshold (§8.3)."""
 SNAP = 0.3
 """A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
 
 
 @dataclass(frozen=True)
 class Cut:
-    """A straight cut across an arm, from loop position ``start`` to ``end``; ``junction`` and ``arm`` say whose."""
+    """A straight cut across an arm, from loop position ``start`` to ``end``; ``junction`` and ``arm`` say whose
+    (``patch`` for a wide patch's, whose ``junction`` is -1)."""
 
     start: float
     end: float
     junction: int
     arm: int
+    patch: int = -1
+
+
+@dataclass(frozen=True)
+class Patch:
+    """A wide piece (a hub, a blob): where the triangulation's triangles are wider than the arms, with the branch
+    points inside it. ``cuts``: where narrow arms leave it, in loop order; it lies on the left of each from start
+    to end."""
+
+    cuts: tuple[int, ...]
 
 
 @dataclass(frozen=True)
 class Junction:
-    """A branch point: its centre (2,), its three cuts (indices into the decomposition's cuts, counter-clockwise)
-    and the crotches at its corners P0, P1, P2 ((a, b) loop positions, or None)."""
+    """A branch point: its centre (2,), its cuts (three, or four where two branch points are side by side; indices
+    into the decomposition's cuts, counter-clockwise) and the crotches at its corners P0, P1, ... where arm k
+    starts ((a, b) loop positions, or None)."""
 
     centre: np.ndarray
     cuts: tuple[int, int, int]
@@ -86,6 +101,7 @@ class Decomposition:
     cuts: tuple[Cut, ...]
     junctions: tuple[Junction, ...]
     arms: tuple[tuple[Run | Crossing, ...], ...]
+    patches: tuple[Patch, ...] = ()
 
     def cut_points(self, k: int) -> np.ndarray:
         """The start and end (2, 2) of cut k."""
@@ -200,8 +216,9 @@ def crotch_point(crotch: tuple[float, float]) -> float:
 
 
 def _cut(loop: CurveChain, corners: np.ndarray, t: np.ndarray, crotches, k: int) -> tuple[float, float]:
-    """The cut (start, end) of arm k, which leaves the junction across P_k P_{k+1} (loop positions t[k], t[k+1])."""
-    here, there = k, (k + 1) % 3
+    """The cut (start, end) of arm k, which leaves the junction across P_k P_{k+1} (loop positions t[k], t[k+1],
+    the corners in loop order)."""
+    here, there = k, (k + 1) % len(t)
     turn = np.array([[0.0, 1.0], [-1.0, 0.0]])  # a direction turned a right angle to the left
     options = []
     if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
@@ -232,24 +249,123 @@ def _cut(loop: CurveChain, corners: np.ndarray, t: np.ndarray, crotches, k: int)
     return float(start), float(end)
 
 
-def decompose(loop: CurveChain, graph: AxisGraph) -> Decomposition:
+def decompose(loop: CurveChain, graph: AxisGraph, vertices: np.ndarray | None = None, triangles: np.ndarray | None = None,
+              width: float = np.inf) -> Decomposition:
     """The cuts at ``graph``'s branch points across the face bounded by the counter-clockwise ``loop``, and the
-    arms between them. NotNarrowError where the cuts cross or a walk finds no arm (branch points too close)."""
-    cuts, junctions = [], []
-    for j, corners in enumerate(graph.junction_corners):
-        t = _located(loop, corners)
-        if loop_distance(t[0], t[1]) > loop_distance(t[0], t[2]):  # the corners in loop order
-            corners, t = corners[[0, 2, 1]], t[[0, 2, 1]]
-        reach = FILLET_REACH * float(norms(corners - corners[[1, 2, 0]]).max())
-        crotches = tuple(_crotch(loop, float(x), reach) for x in t)
-        made = [_cut(loop, corners, t, crotches, k) for k in range(3)]
-        if any(_along_boundary(loop, start, end) for start, end in made):
-            continue  # one of its arms is a fan along a side: the junction of two triangles side by side whose other is real
+    arms between them. With the triangulation the graph was read from (vertices (n, 2), triangles (t, 3)) and the
+    narrowest arm's ``width``, triangles whose circumradius passes WIDE_RATIO / 2 times the width make wide patches,
+    cut off where narrow arms leave them; their branch points are not junctions. NotNarrowError where the cuts
+    cross or a walk finds no arm (branch points too close)."""
+    cuts, patches = [], []
+    wide = np.zeros(0, bool) if triangles is None else _circumradii(vertices[triangles]) > 0.5 * WIDE_RATIO * width
+    for mouths in _wide_regions(triangles, wide) if wide.any() else []:
+        if not mouths:  # the whole face is wide: not narrow anywhere
+            continue
         first = len(cuts)
-        cuts += [Cut(start, end, len(junctions), k) for k, (start, end) in enumerate(made)]
-        junctions.append(Junction(graph.branch_points[j], (first, first + 1, first + 2), crotches))
+        for a, b in mouths:
+            corners = vertices[[a, b]]
+            t = _located(loop, corners)
+            reach = FILLET_REACH * float(norms(corners[1] - corners[0]))
+            crotches = tuple(_crotch(loop, float(x), reach) for x in t)
+            cuts.append(Cut(*_cut(loop, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
+        patches.append(Patch(tuple(sorted(range(first, len(cuts)), key=lambda k: cuts[k].start))))
+    narrow = [j for j, corners in enumerate(graph.junction_corners) if _circumradii(corners[None])[0] <= 0.5 * WIDE_RATIO * width]
+    groups = [[narrow[k] for k in group] for group in _touching(graph.junction_corners[narrow])]
+    while True:  # junctions that cut an arm in the same place are one (a cross whose crotches are filleted)
+        made = [_junction_cuts(loop, np.concatenate([graph.junction_corners[j] for j in group])) for group in groups]
+        pair = next(((a, b) for a in range(len(groups)) for b in range(a + 1, len(groups)) if _share_a_cut(made[a][0], made[b][0])), None)
+        if pair is None:
+            break
+        groups[pair[0]] = groups[pair[0]] + groups.pop(pair[1])
+    junctions = []
+    for group, (kept, crotches) in zip(groups, made):
+        if len(kept) < 3:
+            continue
+        first = len(cuts)
+        cuts += [Cut(start, end, len(junctions), i) for i, (start, end) in enumerate(kept)]
+        centre = graph.branch_points[list(group)].mean(axis=0)
+        junctions.append(Junction(centre, tuple(range(first, first + len(kept))), crotches))
     _check_cuts(loop, cuts)
-    return Decomposition(loop, tuple(cuts), tuple(junctions), _arms(cuts))
+    return Decomposition(loop, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
+
+
+def _circumradii(corners: np.ndarray) -> np.ndarray:
+    """Circumradii (t,) of triangles with corners (t, 3, 2)."""
+    a, b, c = (norms(corners[:, (k + 1) % 3] - corners[:, (k + 2) % 3]) for k in range(3))
+    twice_area = np.abs(cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]))
+    return a * b * c / np.maximum(2.0 * twice_area, 1e-300)
+
+
+def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> list[list[tuple[int, int]]]:
+    """The wide triangles joined into regions; for each, its mouths: the sides (a, b) (vertex indices, as the wide
+    triangle runs, so the arm beyond is the loop from a on to b) it shares with a narrow triangle."""
+    from .axis_graph import triangle_neighbours
+
+    neighbours = triangle_neighbours(triangles)
+    region = np.full(len(triangles), -1)
+    regions = []
+    for seed in np.flatnonzero(wide):
+        if region[seed] >= 0:
+            continue
+        stack, mouths = [int(seed)], []
+        region[seed] = len(regions)
+        while stack:
+            here = stack.pop()
+            for j in range(3):
+                there = int(neighbours[here, j])
+                if there < 0:
+                    continue
+                if wide[there]:
+                    if region[there] < 0:
+                        region[there] = len(regions)
+                        stack.append(there)
+                else:
+                    mouths.append((int(triangles[here, j]), int(triangles[here, (j + 1) % 3])))
+        regions.append(mouths)
+    return regions
+
+
+def _junction_cuts(loop: CurveChain, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
+    """The cuts (start, end) of the arms of the junction whose triangles have ``corners`` (k, 2) (repeats allowed),
+    fans along a side left out, and the crotch where each kept arm starts."""
+    corners = np.unique(corners.round(12), axis=0)
+    t = _located(loop, corners)
+    order = np.argsort(t)
+    corners, t = corners[order], t[order]
+    reach = FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
+    crotches = tuple(_crotch(loop, float(x), reach) for x in t)
+    made = [_cut(loop, corners, t, crotches, k) for k in range(len(t))]
+    n = len(t)
+    same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
+    kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(loop, start, end)]  # nor a fan along a side
+    return [made[k] for k in kept], tuple(crotches[k] for k in kept)
+
+
+def _share_a_cut(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> bool:
+    """Whether two junctions' cuts (loop positions) have one in common, either way round."""
+    close = lambda x, y: min(abs(x - y), 1.0 - abs(x - y)) < 1e-9  # noqa: E731
+    return any((close(p, r) and close(q, u)) or (close(p, u) and close(q, r)) for p, q in a for r, u in b)
+
+
+def _touching(corners: np.ndarray) -> list[list[int]]:
+    """Junction triangles (corners (b, 3, 2)) grouped where they share a side: two side by side are one junction
+    of four arms (a cross), or of three and a fan along a side (a T whose crotches are filleted)."""
+    group = list(range(len(corners)))
+
+    def root(i: int) -> int:
+        while group[i] != i:
+            i = group[i]
+        return i
+
+    for a in range(len(corners)):
+        for b in range(a + 1, len(corners)):
+            shared = (norms(corners[a][:, None, :] - corners[b][None, :, :]) < 1e-9 * (1.0 + float(np.abs(corners).max()))).sum()
+            if shared >= 2:
+                group[root(b)] = root(a)
+    groups: dict[int, list[int]] = {}
+    for i in range(len(corners)):
+        groups.setdefault(root(i), []).append(i)
+    return list(groups.values())
 
 
 def _along_boundary(loop: CurveChain, start: float, end: float) -> bool:
