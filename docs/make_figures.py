@@ -60,7 +60,51 @@ def main(folder: Path) -> list[Path]:
     paths.append(bend_figure(folder / "bends.png", models))
     paths.append(ring_figure(folder / "rings.png", models))
     paths.append(axis_graph_figure(folder / "axis_graph.png"))
+    paths.append(branching_figure(folder / "branching.png", models))
     return paths
+
+
+def branching_figure(path: Path, models: Path) -> Path:
+    """Faces that branch (docs/pipeline.md), coloured by piece: arms blue, junctions orange, a wide patch green."""
+    import runpy
+
+    import build123d as bd
+    from matplotlib.collections import PolyCollection
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.io.plot import pyplot, save_figure
+
+    t_joint = runpy.run_path(str(models / "t_joint.py"), run_name="docs")["model"]
+    y_seal = runpy.run_path(str(models / "y_seal.py"), run_name="docs")["face"]
+    arm = bd.Rectangle(9, 1.5, align=(bd.Align.MIN, bd.Align.CENTER))
+    y_joint = arm + bd.Rot(0, 0, 120) * arm + bd.Rot(0, 0, 240) * arm
+    cross = (bd.Rectangle(18, 1.5) + bd.Rectangle(1.5, 18)).face()
+    cross = cross.fillet_2d(0.5, [v for v in cross.vertices() if abs(v.X) < 1 and abs(v.Y) < 1])
+    hub = bd.Circle(4) + bd.Pos(7, 0) * bd.Rectangle(8, 1.2) + bd.Rot(0, 0, 120) * bd.Pos(7, 0) * bd.Rectangle(8, 1.2) \
+        + bd.Rot(0, 0, 240) * bd.Pos(7, 0) * bd.Rectangle(8, 1.2)
+    panels = [
+        ("a T, 1 layer: the junction mapped", t_joint(bar_length=20, stem_height=8), dict(size=2.0)),
+        ("a welded T (r = 1), 3 layers", t_joint(bar_length=20, stem_height=8, weld_radius=1.0), dict(size=0.7, layers=3)),
+        ("a Y: three kites round one node", y_joint, dict(size=1.5)),
+        ("models/y_seal.py", y_seal, dict(size=1.5)),
+        ("a welded cross: four arms", cross, dict(size=1.5)),
+        ("a hub: a wide patch", hub, dict(size=1.0)),
+    ]
+    colours = {"ARM": "#cfe0f3", "JUNCTION": "#f6c48f", "PATCH": "#bfe3b4"}
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(panels), figsize=(3.6 * len(panels), 4.0), dpi=100)
+    for ax, (title, face, options) in zip(axes, panels):
+        mesh = ql.mesh_face(face, **options)
+        for name, ids in mesh.element_sets.items():
+            kind = name.split("_")[1] if name.count("_") >= 2 else None
+            if kind in colours:
+                ax.add_collection(PolyCollection(mesh.nodes[mesh.quads[ids]], facecolors=colours[kind], edgecolors="#1f3b5c", linewidths=0.5))
+        ax.autoscale_view()
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        ax.set_title(f"{title}\nmin scaled Jacobian {mesh.quality()['min_scaled_jacobian']:.2f}", fontsize=9)
+    save_figure(fig, path)
+    return path
 
 
 def axis_graph_figure(path: Path) -> Path:

@@ -34,12 +34,14 @@ from .pieces import mesh_pieces
 from .planar import norms
 from .sides import StripSides, find_ends, loop_is_counter_clockwise, sides_from_loop
 from .sizing import SizeField, SizeLike, Stations, as_size_field
-from .smoothing import smooth_interior
+from .smoothing import smooth_interior, smoothing_quality
 from .strip import check_not_inverted, lengths_at
 
 __all__ = ["mesh_branching", "loop_decomposition"]
 
 _SAMPLES_PER_WIDTH = 3  #: boundary samples across the narrowest arm, for the axis graph
+_SEARCHED = 40  #: a piece of more elements than this (a wide patch) has the search run round ...
+_WORST = 8  #: ... its this many worst elements only
 
 
 
@@ -50,7 +52,8 @@ def _polygon(curves: list[Curve], spacing: float) -> np.ndarray:
 
 def loop_decomposition(curves: list[Curve]) -> Decomposition:
     """The decomposition of the face bounded by the loop ``curves`` (in loop order, either way round) at its branch
-    points: sampled coarsely first, then again at a third of the narrowest width the first triangulation shows.
+    points: sampled coarsely first, then again at a third of the narrowest width the first triangulation shows
+    (its shortest edges across); wide pieces are wide against the arms' width (its median edge across).
     NotNarrowError where the cuts do not split it into arms."""
     if not loop_is_counter_clockwise(curves):
         curves = [c.reversed() for c in curves[::-1]]
@@ -62,10 +65,11 @@ def loop_decomposition(curves: list[Curve]) -> Decomposition:
     apart = np.abs(edges[:, 0] - edges[:, 1])
     across = np.minimum(apart, n - apart) > 1  # not a boundary segment
     lengths = norms(vertices[edges[:, 0]] - vertices[edges[:, 1]])[across]
-    width = float(np.percentile(lengths, 5)) if len(lengths) else spacing
-    if width / _SAMPLES_PER_WIDTH < spacing:
-        graph, vertices, triangles = loops_graph([_polygon(curves, width / _SAMPLES_PER_WIDTH)])
-    return decompose(loop, graph, vertices, triangles, width)
+    narrowest = float(np.percentile(lengths, 5)) if len(lengths) else spacing
+    typical = float(np.median(lengths)) if len(lengths) else spacing  # most edges across span an arm
+    if narrowest / _SAMPLES_PER_WIDTH < spacing:
+        graph, vertices, triangles = loops_graph([_polygon(curves, narrowest / _SAMPLES_PER_WIDTH)])
+    return decompose(loop, graph, vertices, triangles, typical)
 
 
 def _run_members(decomposition: Decomposition, edges: tuple[int, ...], run: Run) -> tuple[list[Curve], list[int]]:
@@ -245,6 +249,8 @@ def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> 
     nodes = smooth_interior(mesh.nodes, mesh.quads, mesh.node_edge < 0)
     parameters = mesh.node_parameter.copy()
     for elements in junctions:
+        if len(elements) > _SEARCHED:  # a wide patch: round its worst elements only
+            elements = elements[np.argsort(smoothing_quality(nodes, mesh.quads[elements]))[:_WORST]]
         ids = neighbourhood(mesh.quads, elements)
         curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
         nodes, s = raise_worst(nodes, mesh.quads, ids, curves)

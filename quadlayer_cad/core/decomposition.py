@@ -368,11 +368,16 @@ def _touching(corners: np.ndarray) -> list[list[int]]:
     return list(groups.values())
 
 
+STUB = 2.5
+"""A cut whose arm's boundary (the loop from its start on to its end) is at most this many times as long as the
+cut is no arm's: a fan into a corner, or a cut along a side."""
+
+
 def _along_boundary(loop: CurveChain, start: float, end: float) -> bool:
-    """Whether the loop between start and end (either way) is no longer than the straight cut between them: a cut
-    along a side, not across an arm."""
+    """Whether the loop between start and end (either way) is at most STUB times as long as the straight cut
+    between them: a cut along a side or round a corner, not across an arm."""
     chord = float(norms(np.subtract(*loop.point(np.array([start, end])))))
-    return min(loop_distance(start, end), loop_distance(end, start)) * loop.length <= (1.0 + 1e-6) * chord
+    return min(loop_distance(start, end), loop_distance(end, start)) * loop.length <= STUB * chord + 1e-12 * loop.length
 
 
 def _check_cuts(loop: CurveChain, cuts: list[Cut]) -> None:

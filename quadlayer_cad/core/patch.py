@@ -7,7 +7,7 @@ sides on the boundary are every *second* pair of the given nodes gives a quad me
 nodes are exactly the given ones, for any even number of them. So: the given loop of nodes
 (2m, counter-clockwise) is halved into m corners and m side midpoints; the polygon of the corners is
 triangulated with quality (triangle ``pq30Y``: angles of 30° or more, no point added on the
-boundary) at sides about twice the element length; each triangle becomes three quads. A good
+boundary) at sides about twice the element length (``_AREA``); each triangle becomes three quads. A good
 triangle gives good quads (an equilateral one three kites of min scaled Jacobian 0.866); the mesh
 is smoothed afterwards with the rest.
 """
@@ -21,6 +21,10 @@ from .planar import cross
 
 __all__ = ["quad_patch"]
 
+_AREA = 2.2
+"""Triangles up to this many times the area of an equilateral one of side twice the element length: refinement
+to 30° makes most of them smaller, and this gives about one quad per element length squared."""
+
 
 def quad_patch(assembly: Assembly, loop: np.ndarray, length: float) -> np.ndarray:
     """Quads (q, 4), counter-clockwise, of the region inside the closed loop of node indices ``loop`` (2m,) of the
@@ -33,7 +37,7 @@ def quad_patch(assembly: Assembly, loop: np.ndarray, length: float) -> np.ndarra
     m = len(corners)
     polygon = assembly.nodes[corners]
     segments = np.column_stack([np.arange(m), np.roll(np.arange(m), -1)])
-    area = np.sqrt(3.0) / 4.0 * (2.0 * length) ** 2
+    area = _AREA * np.sqrt(3.0) / 4.0 * (2.0 * length) ** 2
     result = triangle.triangulate({"vertices": polygon, "segments": segments}, f"pq30Ya{area:.12g}Q")
     vertices, triangles = np.asarray(result["vertices"]), np.asarray(result["triangles"], dtype=np.int64)
     ids = np.concatenate([corners, assembly.add_nodes(vertices[m:])]) if len(vertices) > m else corners.copy()
