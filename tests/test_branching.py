@@ -91,3 +91,30 @@ def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     assert sj[arms].min() >= 0.9
     core = mesh.nodes[np.unique(mesh.quads[mesh.element_sets["FACE_PATCH_0"]])]
     assert np.linalg.norm(core, axis=1).max() < 5.0 + 1e-9  # the patch is the disc, the arms start at its rim
+
+
+def test_a_cut_given_moves_the_cut_of_the_arm_it_crosses_and_bad_ones_are_refused():
+    mesh = ql.mesh_face(t_joint(), size=2.0, cuts=[((-3.0, -1.0), (-3.0, 1.0))])
+    junction = mesh.nodes[np.unique(mesh.quads[mesh.element_sets["FACE_JUNCTION_0"]])]
+    assert junction[:, 0].min() == pytest.approx(-3.0) and mesh.quality()["min_scaled_jacobian"] >= 0.95
+    with pytest.raises(ql.OptionError, match=r"\(-3, -0.5\) is 0.5 off the face's boundary"):
+        ql.mesh_face(t_joint(), size=2.0, cuts=[((-3.0, -0.5), (-3.0, 1.0))])
+    with pytest.raises(ql.OptionError, match="one strip"):
+        ql.mesh_face(_plain_strip(), size=2.0, cuts=[((0, 0), (0, 2))])
+
+
+def test_the_command_line_takes_cuts(tmp_path, capsys):
+    import build123d as bd
+
+    from quadlayer_cad.cli.main import main
+
+    step, out = tmp_path / "t.step", tmp_path / "t.inp"
+    bd.export_step(t_joint(), str(step))
+    assert main(["mesh", str(step), "--size", "2", "--cut", "-3", "-1", "-3", "1", "-o", str(out)]) == 0
+    assert out.exists() and "FACE_JUNCTION_0" in out.read_text()
+
+
+def _plain_strip():
+    import build123d as bd
+
+    return bd.Rectangle(30, 2)

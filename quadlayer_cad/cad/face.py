@@ -158,6 +158,8 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
         if isinstance(exc, BranchingError) or "sides" not in locals():
             raise
         raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
+    if checked.cuts:
+        raise OptionError("cuts= moves the cuts of a face that branches; this face is one strip and has none")
     return mesh if frame is None else replace(mesh, frame=frame)
 
 

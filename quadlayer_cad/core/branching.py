@@ -22,7 +22,7 @@ from .axis_graph import loops_graph
 from .bends import find_bends, side_piece
 from .boundary import FaceBoundary
 from .curve import Curve, CurveChain, PolylineCurve
-from .decomposition import Crossing, Decomposition, Run, crotch_point, decompose
+from .decomposition import Crossing, Decomposition, Run, crotch_point, decompose, with_cuts
 from .guard import check_mesh
 from .junctions import T_DEGREES, arm_direction, is_t, t_block, y_block, y_counts
 from .layers import layer_counts
@@ -184,7 +184,7 @@ def mesh_branching(curves: list[Curve], edge_ids, edge_names: tuple[str, ...], s
     if not loop_is_counter_clockwise(curves):
         curves, edge_ids = [c.reversed() for c in curves[::-1]], edge_ids[::-1]
     edges = tuple(edge_ids)
-    decomposition = loop_decomposition(curves) if decomposition is None else decomposition
+    decomposition = with_cuts(loop_decomposition(curves) if decomposition is None else decomposition, options.cuts)
     if not decomposition.junctions and not decomposition.patches:
         raise NotNarrowError("the face does not branch; it is meshed as a strip or a ring")
     real = len(edge_names)

@@ -30,7 +30,7 @@ from .axis_graph import AxisGraph
 from .curve import CurveChain, _closest_on_polyline
 from .planar import cross, norms, turn_degrees, units
 
-__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "loop_distance", "crotch_point"]
+__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts", "loop_distance", "crotch_point"]
 
 CROTCH_DEGREES = 5.0
 """A loop vertex that turns right (re-entrant, on a counter-clockwise loop) by more than this is a sharp crotch."""
@@ -287,6 +287,33 @@ def decompose(loop: CurveChain, graph: AxisGraph, vertices: np.ndarray | None = 
         junctions.append(Junction(centre, tuple(range(first, first + len(kept))), crotches))
     _check_cuts(loop, cuts)
     return Decomposition(loop, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
+
+
+def with_cuts(decomposition: Decomposition, given: tuple) -> Decomposition:
+    """The decomposition with the cuts a user gave (((x0, y0), (x1, y1)) pairs of boundary points), each in place of
+    the automatic cut nearest it; OptionError for a point off the boundary."""
+    from ..errors import OptionError
+
+    if not given:
+        return decomposition
+    loop, cuts = decomposition.loop, list(decomposition.cuts)
+    tolerance = 1e-6 * float(np.ptp(loop.polyline(), axis=0).max())
+    for pair in given:
+        points = np.array(pair, dtype=float)
+        t = _located(loop, points)
+        off = norms(loop.point(t) - points)
+        if (off > tolerance).any():
+            x, y = points[int(np.argmax(off))]
+            raise OptionError(f"the cut's point ({x:.6g}, {y:.6g}) is {off.max():.3g} off the face's boundary; a cut joins two "
+                              "points on it, across an arm")
+        ends = np.array([decomposition.cut_points(k) for k in range(len(cuts))])  # (c, 2, 2)
+        straight = norms(ends[:, 0] - points[0]) + norms(ends[:, 1] - points[1])
+        crossed = norms(ends[:, 0] - points[1]) + norms(ends[:, 1] - points[0])
+        k = int(np.argmin(np.minimum(straight, crossed)))
+        start, end = (t[0], t[1]) if straight[k] <= crossed[k] else (t[1], t[0])
+        cuts[k] = Cut(float(start), float(end), cuts[k].junction, cuts[k].arm, cuts[k].patch)
+    _check_cuts(loop, cuts)
+    return Decomposition(loop, tuple(cuts), decomposition.junctions, _arms(cuts), decomposition.patches)
 
 
 def _circumradii(corners: np.ndarray) -> np.ndarray:

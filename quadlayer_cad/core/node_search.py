@@ -19,7 +19,7 @@ from .smoothing import smoothing_quality
 
 __all__ = ["raise_worst", "neighbourhood"]
 
-_ITERATIONS = 60
+_ITERATIONS = 25
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 
 

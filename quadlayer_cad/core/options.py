@@ -46,6 +46,8 @@ class MeshOptions:
     max_elements: int = _option(DEFAULT_MAX_ELEMENTS, "a size field asking for more elements than this is refused")
     smooth: bool = _option(True, "slide the boundary nodes along their edges to fix and improve elements")
     settings: BubbleSettings = _option(BubbleSettings(), "constants of the bubble dynamics (quadlayer_cad.BubbleSettings)")
+    cuts: tuple = _option((), "where a face that branches is cut across an arm: ((x0, y0), (x1, y1)) pairs of points on its boundary, "
+                               "each moving the cut of the arm it crosses there")
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -64,6 +66,7 @@ class MeshOptions:
             raise OptionError(f"max_elements must be a whole number >= 1; got {self.max_elements!r}")
         if not isinstance(self.smooth, bool):
             raise OptionError(f"smooth must be True or False; got {self.smooth!r}")
+        set_(self, "cuts", _checked_cuts(self.cuts))
         if not isinstance(self.settings, BubbleSettings):
             raise OptionError(f"settings must be a quadlayer_cad.BubbleSettings; got {type(self.settings).__name__}")
 
@@ -87,6 +90,18 @@ class MeshOptions:
     def but(self, **changes) -> "MeshOptions":
         """These options with some changed (checked again)."""
         return replace(self, **changes)
+
+
+def _checked_cuts(cuts) -> tuple:
+    """``cuts`` as a tuple of ((x0, y0), (x1, y1)) float pairs, or OptionError naming the bad one."""
+    try:
+        made = tuple(tuple((float(x), float(y)) for x, y in cut) for cut in cuts)
+    except (TypeError, ValueError):
+        raise OptionError(f"cuts must be pairs of points ((x0, y0), (x1, y1)); got {cuts!r:.80}") from None
+    for cut in made:
+        if len(cut) != 2 or not all(math.isfinite(v) for point in cut for v in point) or cut[0] == cut[1]:
+            raise OptionError(f"a cut must be two different finite points ((x0, y0), (x1, y1)); got {cut!r}")
+    return made
 
 
 STACK_OPTIONS = ("layers", "grading", "fraction", "max_elements", "smooth", "settings")
