@@ -36,7 +36,8 @@ from quadlayer_cad.cad.face import face_sides  # noqa: E402
 from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
 MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "bracket:z_face", "bracket:drawn_face", "purlin", "tube",
-          "tube:eccentric", "seal_bulb", "t_joint", "t_joint:welded_face", "stiffened_panel", "y_seal", "hook")
+          "tube:eccentric", "seal_bulb", "t_joint", "t_joint:welded_face", "stiffened_panel", "y_seal", "hook",
+          "weatherstrip")
 """Models by file name in models/; "file:variable" takes another face the file makes (its ``face`` by default)."""
 
 

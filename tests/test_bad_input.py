@@ -52,10 +52,15 @@ def test_disc_is_not_narrow():
         ql.mesh_face(bd.Face(bd.Wire([bd.CenterArc((0, 0), 5, 0, 360)])), size=1.0)
 
 
-def test_face_with_a_hole():
-    face = bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 3), (0, 3)])) - bd.Pos(15, 1.5) * bd.Face(bd.Wire([bd.CenterArc((0, 0), 0.5, 0, 360)]))
+def test_face_with_a_hole_that_is_no_ring():
+    from helpers import coverage_problems
+
+    plate = bd.Rectangle(30, 30) - bd.Circle(2)  # wide all round the hole
     with pytest.raises(NotNarrowError, match="1 hole"):
-        ql.mesh_face(face, size=1.0)
+        ql.mesh_face(plate, size=1.0)
+    strip = bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 3), (0, 3)])) - bd.Pos(15, 1.5) * bd.Face(bd.Wire([bd.CenterArc((0, 0), 0.5, 0, 360)]))
+    mesh = ql.mesh_face(strip, size=1.0)  # a strip with a bolt hole branches round it: two arms past the hole
+    assert coverage_problems(mesh, strip) == [] and len([n for n in mesh.element_sets if "_JUNCTION_" in n]) == 2
 
 
 def test_non_planar_face():

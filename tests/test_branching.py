@@ -118,3 +118,17 @@ def _plain_strip():
     import build123d as bd
 
     return bd.Rectangle(30, 2)
+
+
+@pytest.mark.parametrize("layers", [1, 2])
+def test_a_ring_with_branches_is_cut_across_its_wall_where_the_neck_meets_it(layers):
+    import runpy
+
+    from helpers import ROOT
+
+    face = runpy.run_path(str(ROOT / "models" / "weatherstrip.py"), run_name="test")["face"]
+    mesh = ql.mesh_face(face, size=1.2 / layers, layers=layers)
+    assert coverage_problems(mesh, face) == []
+    assert_conforming(mesh)
+    assert len([name for name in mesh.element_sets if "_JUNCTION_" in name]) == 4  # two fins, the neck at the base and at the bulb
+    assert mesh.quality()["min_scaled_jacobian"] >= 0.95

@@ -15,7 +15,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ..core.branching import loop_decomposition, mesh_branching
+from ..core.branching import face_decomposition, mesh_branching
 from ..core.laminate import mesh_stack
 from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
@@ -144,7 +144,16 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     if hole_count(topods):
         if ends is not None:
             raise OptionError("ends= names a strip's two short ends; a ring (a face with one hole) has none")
-        return _mesh_ring(topods, size, checked, name)
+        try:
+            mesh = _mesh_ring(topods, size, checked, name)
+        except NotNarrowError as exc:  # a ring with branches (a seal's bulb with fins)?
+            branching = _mesh_if_branching(topods, size, checked, name, exc)
+            if branching is None:
+                raise
+            return branching
+        if checked.cuts:
+            raise OptionError("cuts= moves the cuts of a face that branches; this face is one ring and has none")
+        return mesh
     try:
         sides, frame = _sides(face, ends, name)
         mesh = mesh_sides(sides, size, checked)
@@ -168,14 +177,15 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
     Where it branches but cannot be cut into arms, BranchingError saying why if ``refused`` (the strip
     pipeline's error) said it branches; else None (that error says more)."""
     local, frame = face_in_plane(topods)
-    edges = outer_edges(local)
-    curves = edge_loop(edges)
-    names = tuple(f"EDGE_{k}" for k in range(len(edges)))
+    wires = list(ring_edges(local)) if hole_count(local) == 1 else [outer_edges(local)]
+    loops = [edge_loop(edges) for edges in wires]
+    starts = np.cumsum([0] + [len(edges) for edges in wires])
+    names = tuple(f"EDGE_{k}" for k in range(int(starts[-1])))
     try:
-        decomposition = loop_decomposition(curves)
+        decomposition = face_decomposition(loops)
         if not decomposition.junctions and not decomposition.patches:
             return None
-        mesh = mesh_branching(curves, range(len(edges)), names, size, options, name, decomposition)
+        mesh = mesh_branching(loops, [range(a, b) for a, b in zip(starts[:-1], starts[1:])], names, size, options, name, decomposition)
     except NotNarrowError as exc:
         if isinstance(refused, BranchingError):
             raise BranchingError(str(exc)) from None

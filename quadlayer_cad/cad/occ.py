@@ -30,10 +30,11 @@ def _edge_spline(edge) -> tuple:
 
     A line is read off its two ends (what GeomConvert would give: degree 1, the edge's own
     parameter, tie-back ("same",)); a circle arc in a plane parallel to XY gets the tie-back
-    ("circle", centre, x axis, y axis, radius); anything else None (found when first needed)."""
+    ("circle", centre, x axis, y axis, radius), an ellipse arc ("ellipse", centre, x axis, y axis, major radius,
+    minor radius) (its spline's parameter is not its angle); anything else None (found when first needed)."""
     from OCP.BRep import BRep_Tool
     from OCP.BRepAdaptor import BRepAdaptor_Curve
-    from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Line
+    from OCP.GeomAbs import GeomAbs_Circle, GeomAbs_Ellipse, GeomAbs_Line
 
     adaptor = BRepAdaptor_Curve(edge)
     first, last = adaptor.FirstParameter(), adaptor.LastParameter()
@@ -56,6 +57,9 @@ def _edge_spline(edge) -> tuple:
     knots = np.array([sequence.Value(i) for i in range(sequence.Lower(), sequence.Upper() + 1)])
     circle = _circle_in_xy(adaptor.Circle()) if kind == GeomAbs_Circle else None
     tie = ("circle",) + circle if circle is not None else None
+    if kind == GeomAbs_Ellipse:
+        ellipse = _ellipse_in_xy(adaptor.Ellipse())
+        tie = ("ellipse",) + ellipse if ellipse is not None else None
     return knots, poles, weights, spline.Degree(), (spline.FirstParameter(), spline.LastParameter()), curve, first, last, tie
 
 
@@ -124,10 +128,11 @@ class OccEdgeCurve(BSplineCurve):
             return u
         if points is None:
             points = self._point_u(u)
-        if tie[0] == "circle":  # the angle about the centre, exactly, in [first, last]
-            _, centre, x_axis, y_axis, _ = tie
+        if tie[0] in ("circle", "ellipse"):  # the (eccentric) angle about the centre, exactly, in [first, last]
+            centre, x_axis, y_axis = tie[1:4]
             d = points - centre
-            angle = np.arctan2(d @ y_axis, d @ x_axis)
+            major, minor = (1.0, 1.0) if tie[0] == "circle" else tie[4:6]
+            angle = np.arctan2((d @ y_axis) / minor, (d @ x_axis) / major)
             slack = 1e-9 * (self._last - self._first)
             return self._first + np.mod(angle - self._first + slack, 2 * np.pi) - slack
         from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve
@@ -159,7 +164,19 @@ class OccEdgeCurve(BSplineCurve):
         if tie[0] == "circle":
             _, centre, x_axis, y_axis, radius = tie
             return centre + radius * (np.cos(t)[:, None] * x_axis + np.sin(t)[:, None] * y_axis)
+        if tie[0] == "ellipse":
+            _, centre, x_axis, y_axis, major, minor = tie
+            return centre + major * np.cos(t)[:, None] * x_axis + minor * np.sin(t)[:, None] * y_axis
         return np.array([[p.X(), p.Y()] for p in map(self._geom.Value, t)]).reshape(len(t), 2)
+
+
+def _ellipse_in_xy(ellipse) -> tuple | None:
+    """Centre (2,), in-plane axes (2,), (2,), major and minor radius of a gp_Elips in a plane parallel to XY, else None."""
+    position = ellipse.Position()
+    x, y, c = position.XDirection(), position.YDirection(), position.Location()
+    if abs(x.Z()) > 1e-12 or abs(y.Z()) > 1e-12:
+        return None
+    return np.array([c.X(), c.Y()]), np.array([x.X(), x.Y()]), np.array([y.X(), y.Y()]), float(ellipse.MajorRadius()), float(ellipse.MinorRadius())
 
 
 def _circle_in_xy(circle) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | None:

@@ -36,8 +36,9 @@ from .sides import StripSides, find_ends, loop_is_counter_clockwise, sides_from_
 from .sizing import SizeField, SizeLike, Stations, as_size_field
 from .smoothing import smooth_interior, smoothing_quality
 from .strip import check_not_inverted, lengths_at
+from .wires import Wires
 
-__all__ = ["mesh_branching", "loop_decomposition"]
+__all__ = ["mesh_branching", "face_decomposition", "loop_decomposition"]
 
 _SAMPLES_PER_WIDTH = 3  #: boundary samples across the narrowest arm, for the axis graph
 _SEARCHED = 40  #: a piece of more elements than this (a wide patch) has the search run round ...
@@ -51,50 +52,66 @@ def _polygon(curves: list[Curve], spacing: float) -> np.ndarray:
 
 
 def loop_decomposition(curves: list[Curve]) -> Decomposition:
-    """The decomposition of the face bounded by the loop ``curves`` (in loop order, either way round) at its branch
-    points: sampled coarsely first, then again at a third of the narrowest width the first triangulation shows
-    (its shortest edges across); wide pieces are wide against the arms' width (its median edge across).
-    NotNarrowError where the cuts do not split it into arms."""
-    if not loop_is_counter_clockwise(curves):
-        curves = [c.reversed() for c in curves[::-1]]
-    loop = CurveChain(curves)
-    spacing = loop.length / 200.0
-    graph, vertices, triangles = loops_graph([_polygon(curves, spacing)])
+    """:func:`face_decomposition` of a face with no hole, bounded by the loop ``curves``."""
+    return face_decomposition([curves])
+
+
+def _oriented(loops: list[list[Curve]]) -> list[list[Curve]]:
+    """The loops with the face on the left of each: the outer one counter-clockwise, the holes clockwise."""
+    return [curves if loop_is_counter_clockwise(curves) == (k == 0) else [c.reversed() for c in curves[::-1]]
+            for k, curves in enumerate(loops)]
+
+
+def face_decomposition(loops: list[list[Curve]]) -> Decomposition:
+    """The decomposition at its branch points of the face bounded by ``loops`` (the outer wire's curves, then each
+    hole's; in loop order, either way round): sampled coarsely first, then again at a third of the narrowest width
+    the first triangulation shows (its shortest edges across); wide pieces are wide against the arms' width (its
+    median edge across). NotNarrowError where the cuts do not split it into arms."""
+    loops = _oriented(loops)
+    wires = Wires([CurveChain(curves) for curves in loops])
+    spacing = wires.length / 200.0
+    polygons = [_polygon(curves, spacing) for curves in loops]
+    graph, vertices, triangles = loops_graph(polygons)
+    starts = np.concatenate([[0], np.cumsum([len(p) for p in polygons])])
+    wire_of = np.repeat(np.arange(len(polygons)), np.diff(starts))
     edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
-    n = len(vertices)
+    size = np.diff(starts)[wire_of[edges[:, 0]]]
     apart = np.abs(edges[:, 0] - edges[:, 1])
-    across = np.minimum(apart, n - apart) > 1  # not a boundary segment
+    across = (wire_of[edges[:, 0]] != wire_of[edges[:, 1]]) | (np.minimum(apart, size - apart) > 1)  # not a boundary segment
     lengths = norms(vertices[edges[:, 0]] - vertices[edges[:, 1]])[across]
     narrowest = float(np.percentile(lengths, 5)) if len(lengths) else spacing
     typical = float(np.median(lengths)) if len(lengths) else spacing  # most edges across span an arm
     if narrowest / _SAMPLES_PER_WIDTH < spacing:
-        graph, vertices, triangles = loops_graph([_polygon(curves, narrowest / _SAMPLES_PER_WIDTH)])
-    return decompose(loop, graph, vertices, triangles, typical)
+        graph, vertices, triangles = loops_graph([_polygon(curves, narrowest / _SAMPLES_PER_WIDTH) for curves in loops])
+    return decompose(wires, graph, vertices, triangles, typical)
 
 
-def _run_members(decomposition: Decomposition, edges: tuple[int, ...], run: Run) -> tuple[list[Curve], list[int]]:
-    """The curves along one run of the loop and their edge indices (none for an empty run)."""
+def _run_members(decomposition: Decomposition, edges, run: Run) -> tuple[list[Curve], list[int]]:
+    """The curves along one run of a wire and their edge indices (none for an empty run); ``edges[w]``: the edge
+    indices of wire w's members."""
     if abs(run.end - run.start) < 1e-12:
         return [], []
-    parts = [(run.start, run.end)] if run.end > run.start else [(run.start, 1.0), (0.0, run.end)]
+    chain, w, a = decomposition.wires.chain(run.start)
+    b = run.end - w
+    parts = [(a, b)] if b > a else [(a, 1.0), (0.0, b)]
     curves, ids = [], []
-    for a, b in parts:
-        if b - a <= 1e-12:
+    for lo, hi in parts:
+        if hi - lo <= 1e-12:
             continue
-        piece, kept = side_piece(decomposition.loop, edges, a, b)
+        piece, kept = side_piece(chain, edges[w], lo, hi)
         curves += list(piece.curves) if isinstance(piece, CurveChain) else [piece]
         ids += list(kept)
     return curves, ids
 
 
-def _run_curve(decomposition: Decomposition, edges: tuple[int, ...], run: Run) -> tuple[Curve, tuple[int, ...]] | None:
+def _run_curve(decomposition: Decomposition, edges, run: Run) -> tuple[Curve, tuple[int, ...]] | None:
     curves, ids = _run_members(decomposition, edges, run)
     if not curves:
         return None
     return (CurveChain(curves) if len(curves) > 1 else curves[0]), tuple(ids)
 
 
-def _arm_sides(decomposition: Decomposition, boundary, edges: tuple[int, ...], names: tuple[str, ...], real: int,
+def _arm_sides(decomposition: Decomposition, boundary, edges, names: tuple[str, ...], real: int,
                face_name: str) -> tuple[StripSides, list[int | None]]:
     """An arm as a strip: its cuts (one or two) are its ends. Returns the sides and the cut at Π1 and at Π2 (None: a tip)."""
     curves, ids, cut_at = [], [], []
@@ -172,19 +189,22 @@ def _run_count(decomposition: Decomposition, edges, run: Run, field: SizeField) 
     return max(1, int(round(curve.length / length)))
 
 
-def mesh_branching(curves: list[Curve], edge_ids, edge_names: tuple[str, ...], size: SizeLike,
+def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple[str, ...], size: SizeLike,
                    options: MeshOptions = MeshOptions(), face_name: str = "FACE",
                    decomposition: Decomposition | None = None) -> QuadMesh:
-    """The all-quad mesh of the face bounded by the loop ``curves`` (in loop order, each running along it; edge k of
-    the loop has index ``edge_ids[k]`` into ``edge_names``), which branches; checked against the face (the guard).
-    ``decomposition``: :func:`loop_decomposition` of the curves, if already made."""
+    """The all-quad mesh of the face bounded by ``loops`` (the outer wire's curves, then each hole's, in loop order,
+    each running along its loop; ``loop_edges[w][k]`` is curve k of loop w's index into ``edge_names``), which
+    branches; checked against the face (the guard). ``decomposition``: :func:`face_decomposition` of the loops, if
+    already made."""
     field = as_size_field(size)
-    edge_ids = list(edge_ids)
-    boundary = FaceBoundary.from_loop(curves, edge_ids)
-    if not loop_is_counter_clockwise(curves):
-        curves, edge_ids = [c.reversed() for c in curves[::-1]], edge_ids[::-1]
-    edges = tuple(edge_ids)
-    decomposition = with_cuts(loop_decomposition(curves) if decomposition is None else decomposition, options.cuts)
+    loop_edges = [list(ids) for ids in loop_edges]
+    boundary = FaceBoundary.from_loop(loops[0], loop_edges[0])
+    holes = [FaceBoundary.from_loop(curves, ids, hole=True) for curves, ids in zip(loops[1:], loop_edges[1:])]
+    oriented = _oriented(loops)
+    loop_edges = [ids if curves is original else ids[::-1] for curves, original, ids in zip(oriented, loops, loop_edges)]
+    curves, edge_ids = [c for loop in oriented for c in loop], [e for ids in loop_edges for e in ids]
+    edges = tuple(tuple(ids) for ids in loop_edges)
+    decomposition = with_cuts(face_decomposition(loops) if decomposition is None else decomposition, options.cuts)
     if not decomposition.junctions and not decomposition.patches:
         raise NotNarrowError("the face does not branch; it is meshed as a strip or a ring")
     real = len(edge_names)
@@ -227,7 +247,7 @@ def mesh_branching(curves: list[Curve], edge_ids, edge_names: tuple[str, ...], s
     check_not_inverted(nodes, mesh.quads, "the junction's elements do not fit: use a smaller size or fewer layers")
     mesh = replace(mesh, nodes=nodes, node_parameter=parameters, node_sets=_edge_sets(nodes, mesh.node_edge, edge_ids, curves, edge_names),
                    piece_sets=pieces, axis=None, stations=None)
-    check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names)
+    check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
     return mesh
 
 

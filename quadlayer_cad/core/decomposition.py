@@ -1,9 +1,10 @@
 """A branching face cut into pieces at the branch points of its chordal axis: junctions and arms (paper §8.3).
 
-The face's outer boundary is one counter-clockwise loop (a :class:`~quadlayer_cad.core.curve.CurveChain`;
-a *loop position* t in [0, 1) is its normalised arc length). The axis graph of the loop's samples gives each
-branch point's junction triangle, whose three corners P0, P1, P2 lie on the loop; arm k leaves it across the
-side P_k P_{k+1} and its boundary is the loop from P_k on to P_{k+1}.
+The face's wires are closed chains, the face on the left of each (:class:`~quadlayer_cad.core.wires.Wires`: a
+*position* w + t is the point at normalised arc length t of wire w; a ring's walls run between two wires).
+The axis graph of the wires' samples gives each branch point's junction triangle, whose three corners P0, P1,
+P2 (counter-clockwise) lie on the wires; arm k leaves it across the side P_k P_{k+1} and, where both lie on
+one wire, its boundary is that wire from P_k on to P_{k+1}.
 
 A corner in a *crotch* (a re-entrant vertex, or a concave fillet: where two arms meet) has the crotch's two
 ends; a corner on a straight or convex side has none (the triangulation put it there, not the shape). Each
@@ -27,8 +28,9 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .axis_graph import AxisGraph
-from .curve import CurveChain, _closest_on_polyline
+from .curve import CurveChain
 from .planar import cross, norms, turn_degrees, units
+from .wires import Wires, distance_on
 
 __all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts", "loop_distance", "crotch_point"]
 
@@ -42,6 +44,9 @@ edge is an arm's curved side: the crotch is the triangle's corner alone)."""
 WIDE_RATIO = 3.0
 """A triangle whose circumcircle is this many times as wide as the narrowest arm is part of a wide piece (a hub, a
 blob): the paper's width threshold (§8.3)."""
+REACH = 2.5
+"""A cut longer than this many times the junction triangle's side it replaces runs out of its arm (through a
+neck into the next piece): not taken."""
 SNAP = 0.3
 """A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
 
@@ -97,7 +102,7 @@ class Crossing:
 class Decomposition:
     """The loop, the cuts, the junctions and the arms (each its boundary: runs and crossings, counter-clockwise)."""
 
-    loop: CurveChain
+    wires: Wires
     cuts: tuple[Cut, ...]
     junctions: tuple[Junction, ...]
     arms: tuple[tuple[Run | Crossing, ...], ...]
@@ -106,24 +111,28 @@ class Decomposition:
     def cut_points(self, k: int) -> np.ndarray:
         """The start and end (2, 2) of cut k."""
         cut = self.cuts[k]
-        return self.loop.point(np.array([cut.start, cut.end]))
+        return self.wires.point(np.array([cut.start, cut.end]))
 
 
-def loop_distance(a: float, b: float) -> float:
-    """How far (in loop position) b lies on from a, going forward: in [0, 1)."""
-    return (b - a) % 1.0
+loop_distance = distance_on
 
 
-def _tangent(loop: CurveChain, t: float, after: bool) -> np.ndarray:
-    """The loop's unit tangent (2,) just after (or before) loop position t (a vertex has two)."""
-    k, u = loop.member(np.array([t % 1.0]))
+def _chain_tangent(chain: CurveChain, t: float, after: bool) -> np.ndarray:
+    """A closed chain's unit tangent (2,) just after (or before) its parameter t (a vertex has two)."""
+    k, u = chain.member(np.array([t % 1.0]))
     k, u = int(k[0]), float(u[0])
-    m = len(loop.curves)
+    m = len(chain.curves)
     if after and u >= 1.0 - 1e-9:
         k, u = (k + 1) % m, 0.0
     elif not after and u <= 1e-9:
         k, u = (k - 1) % m, 1.0
-    return units(loop.curves[k].tangent(np.array([u]))[0])
+    return units(chain.curves[k].tangent(np.array([u]))[0])
+
+
+def _tangent(wires: Wires, p: float, after: bool) -> np.ndarray:
+    """The unit tangent (2,) just after (or before) position p."""
+    chain, _, t = wires.chain(p)
+    return _chain_tangent(chain, t, after)
 
 
 def _member_turn(curve) -> float:
@@ -132,9 +141,10 @@ def _member_turn(curve) -> float:
     return float(turn_degrees(tangents[:-1], tangents[1:]).sum())
 
 
-def _crotch(loop: CurveChain, t: float, reach: float) -> tuple[float, float] | None:
-    """The crotch (a, b) about corner t: a re-entrant vertex (a = b), a concave fillet of edges no longer than
-    ``reach`` (their ends), a corner on a long concave side (a = b = t); None on a straight or convex side."""
+def _crotch(wires: Wires, p: float, reach: float) -> tuple[float, float] | None:
+    """The crotch (a, b) about the corner at position p: a re-entrant vertex (a = b), a concave fillet of edges no
+    longer than ``reach`` (their ends); None on a straight, convex or long concave side."""
+    loop, w, t = wires.chain(p)
     bounds, m = loop.bounds, len(loop.curves)
     vertex = np.abs(bounds[:-1] - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
     vertex[0] |= abs(1.0 - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
@@ -145,9 +155,9 @@ def _crotch(loop: CurveChain, t: float, reach: float) -> tuple[float, float] | N
 
     if vertex.any():
         v = int(np.argmax(vertex))
-        turn = float(turn_degrees(_tangent(loop, bounds[v], False)[None], _tangent(loop, bounds[v], True)[None])[0])
+        turn = float(turn_degrees(_chain_tangent(loop, bounds[v], False)[None], _chain_tangent(loop, bounds[v], True)[None])[0])
         if turn < -CROTCH_DEGREES:
-            return (float(bounds[v]), float(bounds[v]))
+            return (wires.wrapped(w, bounds[v]),) * 2
         if turn > CROTCH_DEGREES:
             return None
         members = [k for k in ((v - 1) % m, v) if concave(k)]
@@ -162,94 +172,95 @@ def _crotch(loop: CurveChain, t: float, reach: float) -> tuple[float, float] | N
     while concave((last + 1) % m) and (last + 1) % m != first and _smooth_at(loop, (last + 1) % m):
         last = (last + 1) % m
     span = [(first + i) % m for i in range((last - first) % m + 1)]
-    if sum(loop.curves[k].length for k in span) > reach:
-        return (t % 1.0, t % 1.0)
-    return (float(bounds[first]), float(bounds[last + 1]) % 1.0)
+    if sum(loop.curves[k].length for k in span) > reach:  # a long concave side (a hole's wall, a bend's inside): no crotch
+        return None
+    return (wires.wrapped(w, float(bounds[first])), wires.wrapped(w, float(bounds[last + 1])))
 
 
 def _smooth_at(loop: CurveChain, k: int) -> bool:
-    """Whether the loop runs on smoothly into edge k from the one before it."""
+    """Whether the chain runs on smoothly into edge k from the one before it."""
     bound = loop.bounds[k]
-    return abs(float(turn_degrees(_tangent(loop, bound, False)[None], _tangent(loop, bound, True)[None])[0])) <= CROTCH_DEGREES
+    return abs(float(turn_degrees(_chain_tangent(loop, bound, False)[None], _chain_tangent(loop, bound, True)[None])[0])) <= CROTCH_DEGREES
 
 
-def _ray_hit(loop: CurveChain, origin: np.ndarray, direction: np.ndarray) -> float | None:
-    """Loop position where the ray origin + λ direction (λ > 0) first leaves the face, or None."""
-    polyline = loop.polyline()
-    a, b = polyline[:-1], polyline[1:]
-    e = b - a
-    denominator = cross(direction, e)
-    ok = np.abs(denominator) > 1e-300
-    safe = np.where(ok, denominator, 1.0)
-    lam = cross(a - origin, e) / safe
-    mu = cross(a - origin, direction) / safe
-    scale = float(norms(e).max())
-    hit = ok & (mu >= -1e-12) & (mu <= 1 + 1e-12) & (lam > 1e-6 * scale)
-    if not hit.any():
-        return None
-    k = np.flatnonzero(hit)[np.argmin(lam[hit])]
-    grid = loop.sample_parameters()
-    guess = grid[k] + float(np.clip(mu[k], 0.0, 1.0)) * (grid[k + 1] - grid[k])
-    return float(_refined(loop, np.array([guess]), (origin + lam[k] * direction)[None])[0])
-
-
-def _refined(loop: CurveChain, t: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Loop positions (n,) of ``points`` (n, 2) on the loop, from guesses t (n,) close to them (Newton steps)."""
-    for _ in range(4):
-        d = loop.tangent(t)
-        t = np.clip(t + np.einsum("ij,ij->i", points - loop.point(t), d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
-    return t
-
-
-def _located(loop: CurveChain, points: np.ndarray) -> np.ndarray:
-    """Loop positions (n,) of points (n, 2) on the loop: the closest point of its sample polyline, refined (one
-    search over the whole loop, not one per edge)."""
-    guess = _closest_on_polyline(loop.polyline(), loop.sample_parameters(), points)
-    return _refined(loop, guess, points) % 1.0
+def _ray_hit(wires: Wires, origin: np.ndarray, direction: np.ndarray) -> float | None:
+    """Position where the ray origin + λ direction (λ > 0) first leaves the face, or None."""
+    best, nearest = None, np.inf
+    for polyline, _ in wires.polylines():
+        a, b = polyline[:-1], polyline[1:]
+        e = b - a
+        denominator = cross(direction, e)
+        ok = np.abs(denominator) > 1e-300
+        safe = np.where(ok, denominator, 1.0)
+        lam = cross(a - origin, e) / safe
+        mu = cross(a - origin, direction) / safe
+        scale = float(norms(e).max())
+        hit = ok & (mu >= -1e-12) & (mu <= 1 + 1e-12) & (lam > 1e-6 * scale)
+        if hit.any() and lam[hit].min() < nearest:
+            nearest = float(lam[hit].min())
+            best = origin + nearest * direction
+    return None if best is None else float(wires.located(best[None])[0])
 
 
 def crotch_point(crotch: tuple[float, float]) -> float:
-    """The loop position a crotch is cut from: a sharp one's corner, a fillet's middle (which then has three
+    """The position a crotch is cut from: a sharp one's corner, a fillet's middle (which then has three
     elements, as a sharp re-entrant corner does)."""
     a, b = crotch
-    return (a + 0.5 * loop_distance(a, b)) % 1.0
+    w = int(np.floor(a))
+    return w + ((a - w + 0.5 * loop_distance(a, b)) % 1.0)
 
 
-def _cut(loop: CurveChain, corners: np.ndarray, t: np.ndarray, crotches, k: int) -> tuple[float, float]:
-    """The cut (start, end) of arm k, which leaves the junction across P_k P_{k+1} (loop positions t[k], t[k+1],
-    the corners in loop order)."""
+def _cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) -> tuple[float, float]:
+    """The cut (start, end) of arm k, which leaves the junction across P_k P_{k+1} (positions t[k], t[k+1], the
+    corners in loop order)."""
     here, there = k, (k + 1) % len(t)
     turn = np.array([[0.0, 1.0], [-1.0, 0.0]])  # a direction turned a right angle to the left
     options = []
+
     if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
         start = crotch_point(crotches[here])
-        normal = _tangent(loop, crotches[here][1], True) @ turn
-        foot = _ray_hit(loop, loop.point(np.array([start]))[0], normal)
+        normal = _tangent(wires, crotches[here][1], True) @ turn
+        foot = _ray_hit(wires, wires.point(np.array([start]))[0], normal)
         far = t[there] if crotches[there] is None else crotches[there][1]
-        if foot is not None and loop_distance(start, foot) <= loop_distance(start, far) + 1e-12:
+        if foot is not None and _on_the_way(start, foot, far):
             options.append((start, foot, there))
     if crotches[there] is not None:  # or from the crotch on the end side
         end = crotch_point(crotches[there])
-        normal = _tangent(loop, crotches[there][0], False) @ turn
-        foot = _ray_hit(loop, loop.point(np.array([end]))[0], normal)
+        normal = _tangent(wires, crotches[there][0], False) @ turn
+        foot = _ray_hit(wires, wires.point(np.array([end]))[0], normal)
         far = t[here] if crotches[here] is None else crotches[here][0]
-        if foot is not None and loop_distance(foot, end) <= loop_distance(far, end) + 1e-12:
+        if foot is not None and _on_the_way(foot, end, far, backwards=True):
             options.append((foot, end, here))
+    side = float(norms(corners[there] - corners[here]))
+    options = [o for o in options if float(norms(np.subtract(*wires.point(np.array(o[:2]))))) <= REACH * side]
     if not options:
         return float(t[here]), float(t[there])
     centre = corners.mean(axis=0)
-    reach = [float(norms(loop.point(np.array(o[:2])).mean(axis=0) - centre)) for o in options]
+    reach = [float(norms(wires.point(np.array(o[:2])).mean(axis=0) - centre)) for o in options]
     start, end, other = options[int(np.argmax(reach))]
-    length = float(norms(np.subtract(*loop.point(np.array([start, end])))))
+    length = float(norms(np.subtract(*wires.point(np.array([start, end])))))
     if crotches[other] is not None:  # the foot close to the other crotch: onto it
         snap = crotch_point(crotches[other])
         foot = end if other == there else start
-        if float(norms(np.subtract(*loop.point(np.array([foot, snap]))))) <= SNAP * length:
+        if float(norms(np.subtract(*wires.point(np.array([foot, snap]))))) <= SNAP * length:
             start, end = (start, snap) if other == there else (snap, end)
     return float(start), float(end)
 
 
-def decompose(loop: CurveChain, graph: AxisGraph, vertices: np.ndarray | None = None, triangles: np.ndarray | None = None,
+def _on_the_way(a: float, b: float, far: float, backwards: bool = False) -> bool:
+    """Whether a foot lies within its arm, along one wire: from the crotch a on to the foot b no further than to
+    ``far`` (backwards: the foot a no further back from the crotch b than ``far``); a foot on another wire (across
+    a ring's wall) is taken."""
+    if backwards:  # the foot is a, the crotch b: from far on to b, a must come no earlier than far
+        d_far, d_foot = loop_distance(far, b), loop_distance(a, b)
+    else:
+        d_far, d_foot = loop_distance(a, far), loop_distance(a, b)
+    if np.isinf(d_foot):
+        return True
+    return d_foot <= d_far + 1e-12
+
+
+def decompose(wires: Wires, graph: AxisGraph, vertices: np.ndarray | None = None, triangles: np.ndarray | None = None,
               width: float = np.inf) -> Decomposition:
     """The cuts at ``graph``'s branch points across the face bounded by the counter-clockwise ``loop``, and the
     arms between them. With the triangulation the graph was read from (vertices (n, 2), triangles (t, 3)) and the
@@ -264,15 +275,15 @@ def decompose(loop: CurveChain, graph: AxisGraph, vertices: np.ndarray | None = 
         first = len(cuts)
         for a, b in mouths:
             corners = vertices[[a, b]]
-            t = _located(loop, corners)
+            t = wires.located(corners)
             reach = FILLET_REACH * float(norms(corners[1] - corners[0]))
-            crotches = tuple(_crotch(loop, float(x), reach) for x in t)
-            cuts.append(Cut(*_cut(loop, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
+            crotches = tuple(_crotch(wires, float(x), reach) for x in t)
+            cuts.append(Cut(*_cut(wires, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
         patches.append(Patch(tuple(sorted(range(first, len(cuts)), key=lambda k: cuts[k].start))))
     narrow = [j for j, corners in enumerate(graph.junction_corners) if _circumradii(corners[None])[0] <= 0.5 * WIDE_RATIO * width]
     groups = [[narrow[k] for k in group] for group in _touching(graph.junction_corners[narrow])]
     while True:  # junctions that cut an arm in the same place are one (a cross whose crotches are filleted)
-        made = [_junction_cuts(loop, np.concatenate([graph.junction_corners[j] for j in group])) for group in groups]
+        made = [_junction_cuts(wires, np.concatenate([graph.junction_corners[j] for j in group])) for group in groups]
         pair = next(((a, b) for a in range(len(groups)) for b in range(a + 1, len(groups)) if _share_a_cut(made[a][0], made[b][0])), None)
         if pair is None:
             break
@@ -285,8 +296,8 @@ def decompose(loop: CurveChain, graph: AxisGraph, vertices: np.ndarray | None = 
         cuts += [Cut(start, end, len(junctions), i) for i, (start, end) in enumerate(kept)]
         centre = graph.branch_points[list(group)].mean(axis=0)
         junctions.append(Junction(centre, tuple(range(first, first + len(kept))), crotches))
-    _check_cuts(loop, cuts)
-    return Decomposition(loop, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
+    _check_cuts(wires, cuts)
+    return Decomposition(wires, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
 
 
 def with_cuts(decomposition: Decomposition, given: tuple) -> Decomposition:
@@ -296,12 +307,12 @@ def with_cuts(decomposition: Decomposition, given: tuple) -> Decomposition:
 
     if not given:
         return decomposition
-    loop, cuts = decomposition.loop, list(decomposition.cuts)
-    tolerance = 1e-6 * float(np.ptp(loop.polyline(), axis=0).max())
+    wires, cuts = decomposition.wires, list(decomposition.cuts)
+    tolerance = 1e-6 * float(np.ptp(wires.chains[0].polyline(), axis=0).max())
     for pair in given:
         points = np.array(pair, dtype=float)
-        t = _located(loop, points)
-        off = norms(loop.point(t) - points)
+        t = wires.located(points)
+        off = norms(wires.point(t) - points)
         if (off > tolerance).any():
             x, y = points[int(np.argmax(off))]
             raise OptionError(f"the cut's point ({x:.6g}, {y:.6g}) is {off.max():.3g} off the face's boundary; a cut joins two "
@@ -312,8 +323,8 @@ def with_cuts(decomposition: Decomposition, given: tuple) -> Decomposition:
         k = int(np.argmin(np.minimum(straight, crossed)))
         start, end = (t[0], t[1]) if straight[k] <= crossed[k] else (t[1], t[0])
         cuts[k] = Cut(float(start), float(end), cuts[k].junction, cuts[k].arm, cuts[k].patch)
-    _check_cuts(loop, cuts)
-    return Decomposition(loop, tuple(cuts), decomposition.junctions, _arms(cuts), decomposition.patches)
+    _check_cuts(wires, cuts)
+    return Decomposition(wires, tuple(cuts), decomposition.junctions, _arms(cuts), decomposition.patches)
 
 
 def _circumradii(corners: np.ndarray) -> np.ndarray:
@@ -352,19 +363,21 @@ def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> list[list[tuple[in
     return regions
 
 
-def _junction_cuts(loop: CurveChain, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
+def _junction_cuts(wires: Wires, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
     """The cuts (start, end) of the arms of the junction whose triangles have ``corners`` (k, 2) (repeats allowed),
     fans along a side left out, and the crotch where each kept arm starts."""
     corners = np.unique(corners.round(12), axis=0)
-    t = _located(loop, corners)
-    order = np.argsort(t)
+    t = wires.located(corners)
+    centre = corners.mean(axis=0)
+    order = np.argsort(np.arctan2(corners[:, 1] - centre[1], corners[:, 0] - centre[0]))  # counter-clockwise round it
+    order = np.roll(order, -int(np.argmin(t[order])))  # from the first along the wires (as the outer wire runs)
     corners, t = corners[order], t[order]
     reach = FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
-    crotches = tuple(_crotch(loop, float(x), reach) for x in t)
-    made = [_cut(loop, corners, t, crotches, k) for k in range(len(t))]
+    crotches = tuple(_crotch(wires, float(x), reach) for x in t)
+    made = [_cut(wires, corners, t, crotches, k) for k in range(len(t))]
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
-    kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(loop, start, end)]  # nor a fan along a side
+    kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
     return [made[k] for k in kept], tuple(crotches[k] for k in kept)
 
 
@@ -400,28 +413,39 @@ STUB = 2.5
 cut is no arm's: a fan into a corner, or a cut along a side."""
 
 
-def _along_boundary(loop: CurveChain, start: float, end: float) -> bool:
-    """Whether the loop between start and end (either way) is at most STUB times as long as the straight cut
+def _along_boundary(wires: Wires, start: float, end: float) -> bool:
+    """Whether the wire between start and end (either way) is at most STUB times as long as the straight cut
     between them: a cut along a side or round a corner, not across an arm."""
-    chord = float(norms(np.subtract(*loop.point(np.array([start, end])))))
-    return min(loop_distance(start, end), loop_distance(end, start)) * loop.length <= STUB * chord + 1e-12 * loop.length
+    chord = float(norms(np.subtract(*wires.point(np.array([start, end])))))
+    chain, _, _ = wires.chain(start)
+    return min(loop_distance(start, end), loop_distance(end, start)) * chain.length <= STUB * chord + 1e-12 * wires.length
 
 
-def _check_cuts(loop: CurveChain, cuts: list[Cut]) -> None:
+def _check_cuts(wires: Wires, cuts: list[Cut]) -> None:
     """NotNarrowError where two cuts cross (their branch points are closer than the arms are wide)."""
-    for i, a in enumerate(cuts):
-        for b in cuts[i + 1:]:
-            ends = {round(x, 12) for x in (a.start, a.end)} & {round(x, 12) for x in (b.start, b.end)}
-            if ends:
-                continue
-            inside = loop_distance(a.start, b.start) < loop_distance(a.start, a.end)
-            if inside != (loop_distance(a.start, b.end) < loop_distance(a.start, a.end)):
-                x, y = loop.point(np.array([a.start]))[0]
+    ends = np.array([wires.point(np.array([c.start, c.end])) for c in cuts]).reshape(len(cuts), 2, 2)
+    scale = 1e-9 * wires.length
+    for i in range(len(cuts)):
+        for j in range(i + 1, len(cuts)):
+            (a, b), (c, d) = ends[i], ends[j]
+            if min(norms(np.array([a - c, a - d, b - c, b - d]))) < scale:
+                continue  # they share an end (a sharp crotch)
+            sides_ab = cross(b - a, c - a) * cross(b - a, d - a)
+            sides_cd = cross(d - c, a - c) * cross(d - c, b - c)
+            if sides_ab < 0 and sides_cd < 0:
+                x, y = a
                 raise NotNarrowError(
                     f"the face branches twice within one arm's width near ({x:.6g}, {y:.6g}) (where four arms cross, "
                     "or two branches leave one place); the cuts at the two branch points cross. Faces whose branch points "
                     "are at least an arm's width apart are meshed"
                 )
+
+
+def _next_end(start: float, end: float) -> float:
+    """How far on from a cut's start another cut's end lies, for the walk: along its wire, past 0 (an end at the
+    start itself is the farthest); inf on another wire."""
+    d = loop_distance(start, end)
+    return d if d > 1e-12 else 1.0 + d
 
 
 def _arms(cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
@@ -435,7 +459,7 @@ def _arms(cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
         boundary, k = [], first
         for _ in range(len(cuts) + 1):
             done.add(k)
-            nxt = min(ends, key=lambda e: (loop_distance(cuts[k].start, cuts[e].end) - 1e-12) % 1.0)
+            nxt = min(ends, key=lambda e: _next_end(cuts[k].start, cuts[e].end))
             boundary += [Run(cuts[k].start, cuts[nxt].end), Crossing(nxt)]
             k = nxt
             if k == first:

@@ -1,0 +1,81 @@
+"""A face's wires as one space of positions: wire w's point at normalised arc length t is position w + t.
+
+The outer wire runs counter-clockwise and the holes clockwise, so the face lies on the left of every
+wire and a direction turned a right angle to the left of the tangent points into the face. A
+position's wire is its whole part; its t is kept in [0, 1).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .curve import CurveChain, _closest_on_polyline
+from .planar import norms
+
+__all__ = ["Wires", "distance_on"]
+
+
+def distance_on(a: float, b: float) -> float:
+    """How far (as a fraction of the wire) position b lies on from a along their wire, forward: in [0, 1); inf when
+    they are on different wires."""
+    if int(np.floor(a)) != int(np.floor(b)):
+        return np.inf
+    return (b - a) % 1.0
+
+
+class Wires:
+    """The chains (closed CurveChains, the face on the left of each; the outer one first)."""
+
+    def __init__(self, chains: list[CurveChain]):
+        self.chains = list(chains)
+        self.length = self.chains[0].length  #: the outer wire's length: the scale of tolerances
+
+    def split(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Wire index (n,) and parameter t (n,) of positions p (n,)."""
+        p = np.asarray(p, dtype=float)
+        w = np.clip(np.floor(p), 0, len(self.chains) - 1).astype(np.int64)
+        return w, np.clip(p - w, 0.0, 1.0)
+
+    def wrapped(self, w: int, t: float) -> float:
+        """The position of parameter t (any real) of wire w, t taken modulo 1."""
+        return w + (t % 1.0)
+
+    def chain(self, p: float) -> tuple[CurveChain, int, float]:
+        """The chain of position p, its index and the parameter there."""
+        w, t = self.split(np.array([p]))
+        return self.chains[int(w[0])], int(w[0]), float(t[0])
+
+    def _each(self, p: np.ndarray, evaluate) -> np.ndarray:
+        w, t = self.split(p)
+        out = np.empty((len(t), 2))
+        for k in np.unique(w):
+            mask = w == k
+            out[mask] = evaluate(self.chains[k], t[mask])
+        return out
+
+    def point(self, p: np.ndarray) -> np.ndarray:
+        """Points (n, 2) at positions p (n,)."""
+        return self._each(p, lambda chain, t: chain.point(t))
+
+    def tangent(self, p: np.ndarray) -> np.ndarray:
+        """Tangents (n, 2) d point / d t at positions p (n,)."""
+        return self._each(p, lambda chain, t: chain.tangent(t))
+
+    def polylines(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Each wire's sample polyline (m, 2) and the positions of its vertices (m,)."""
+        return [(chain.polyline(), w + chain.sample_parameters()) for w, chain in enumerate(self.chains)]
+
+    def located(self, points: np.ndarray) -> np.ndarray:
+        """Positions (n,) of points (n, 2) on the wires: the closest point of the nearest wire's polyline, refined by
+        Newton steps on it."""
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        best, distance = np.zeros(len(points)), np.full(len(points), np.inf)
+        for w, chain in enumerate(self.chains):
+            t = _closest_on_polyline(chain.polyline(), chain.sample_parameters(), points)
+            for _ in range(4):
+                d = chain.tangent(t)
+                t = np.clip(t + np.einsum("ij,ij->i", points - chain.point(t), d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
+            gap = norms(chain.point(t) - points)
+            closer = gap < distance
+            best[closer], distance[closer] = w + (t[closer] % 1.0), gap[closer]
+        return best
