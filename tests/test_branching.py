@@ -80,6 +80,13 @@ def test_boundary_nodes_of_a_branching_face_are_tied_back_to_their_edges():
     assert cad_edge_distances(mesh, face).max() < 1e-9 * model_size(face)
 
 
+def test_hub_ratio_says_how_wide_a_piece_must_be_to_be_a_patch():
+    with pytest.raises(ql.NotNarrowError, match=r"\(4.96387, -0.6\)"):  # wider than the arms, but not 20 times: no patch
+        ql.mesh_face(disc_with_arms(), size=1.2, hub_ratio=20)
+    with pytest.raises(ql.OptionError, match="hub_ratio must be a number above 1"):
+        ql.mesh_face(disc_with_arms(), size=1.2, hub_ratio=0.5)
+
+
 def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     from quadlayer_cad.core.quality import scaled_jacobian
 

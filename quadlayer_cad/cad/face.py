@@ -182,7 +182,7 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
     starts = np.cumsum([0] + [len(edges) for edges in wires])
     names = tuple(f"EDGE_{k}" for k in range(int(starts[-1])))
     try:
-        decomposition = face_decomposition(loops)
+        decomposition = face_decomposition(loops, options.hub_ratio)
         if not decomposition.junctions and not decomposition.patches:
             return None
         mesh = mesh_branching(loops, [range(a, b) for a, b in zip(starts[:-1], starts[1:])], names, size, options, name, decomposition)

@@ -81,6 +81,8 @@ def add_parser(commands) -> None:
     p.add_argument("--ends", type=int, nargs=2, metavar=("I", "J"),
                    help="the two short ends, as edge indices (EDGE_I, EDGE_J: the numbering of the mesh's node sets), "
                         "when the ones found are not the strip's")
+    p.add_argument("--hub-ratio", type=float,
+                   help=f"where a face branches, a piece this many times as wide as its arms is one patch (default {_default('hub_ratio')})")
     p.add_argument("--cut", type=float, nargs=4, action="append", metavar=("X0", "Y0", "X1", "Y1"),
                    help="where a face that branches is cut across an arm: two points on its boundary (repeat for more cuts)")
     p.add_argument("--face", type=int, metavar="N",
@@ -93,7 +95,7 @@ def add_parser(commands) -> None:
 
 def _options(args: argparse.Namespace) -> dict:
     """The meshing options given on the command line (the others keep MeshOptions' defaults)."""
-    given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading")}
+    given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading", "hub_ratio")}
     if args.cut:
         given["cuts"] = [((x0, y0), (x1, y1)) for x0, y0, x1, y1 in args.cut]
     if args.bias is not None:

@@ -1,13 +1,14 @@
 """A branching face meshed piece by piece: arms by the strip pipeline, junctions by templates, one mesh.
 
-:func:`mesh_branching` reads the axis graph of the face's boundary, cuts it at the branch points
-(:mod:`quadlayer_cad.core.decomposition`), decides the node counts on every cut at once (each cut
-belongs to one junction; an arm steps between the counts at its two ends, so the junctions' small
-integer problems are independent: :func:`~quadlayer_cad.core.junctions.y_counts`), meshes each arm
-as a strip of its own (its cuts its straight ends, bends and caps as in any strip) and each junction
-by its template (:mod:`quadlayer_cad.core.junctions`), puts them together, smooths the inner nodes
-(never lowering the worst element) and hands the result to the guard. Every element is in the
-element set of its piece: ``<face>_ARM_k``, ``<face>_JUNCTION_j``.
+:func:`mesh_branching` reads the axis graph of the face's wires, cuts it at the branch points
+(:mod:`quadlayer_cad.core.decomposition`), decides the node counts on every cut (each cut belongs to
+one junction or patch; an arm steps between the counts at its two ends, so the junctions' small
+integer problems are independent: :mod:`quadlayer_cad.core.junction_mesh`), meshes each arm as a
+strip of its own (its cuts its straight ends, bends and caps as in any strip), each junction by its
+template and each wide patch all-quad, puts them together, smooths the inner nodes and places the
+nodes round each junction by a max-min search (:mod:`quadlayer_cad.core.node_search`; never lowering
+the worst element), and hands the result to the guard. Every element is in the element set of its
+piece: ``<face>_ARM_k``, ``<face>_JUNCTION_j``, ``<face>_PATCH_p``.
 """
 
 from __future__ import annotations
@@ -17,23 +18,22 @@ from dataclasses import replace
 import numpy as np
 
 from ..errors import NotNarrowError
-from .assembly import Assembly, Rim
+from .assembly import Assembly
 from .axis_graph import loops_graph
-from .bends import find_bends, side_piece
+from .bends import find_bends
 from .boundary import FaceBoundary
 from .curve import Curve, CurveChain, PolylineCurve
-from .decomposition import Crossing, Decomposition, Run, crotch_point, decompose, with_cuts
+from .decomposition import WIDE_RATIO, Crossing, Decomposition, Run, decompose, with_cuts
 from .guard import check_mesh
-from .junctions import T_DEGREES, arm_direction, is_t, t_block, y_block, y_counts
+from .junction_mesh import junction_plan, mesh_junction, mesh_patch, run_members
 from .layers import layer_counts
 from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst
 from .options import MeshOptions
-from .patch import quad_patch
 from .pieces import mesh_pieces
 from .planar import norms
 from .sides import StripSides, find_ends, loop_is_counter_clockwise, sides_from_loop
-from .sizing import SizeField, SizeLike, Stations, as_size_field
+from .sizing import SizeLike, as_size_field
 from .smoothing import smooth_interior, smoothing_quality
 from .strip import check_not_inverted, lengths_at
 from .wires import Wires
@@ -51,9 +51,9 @@ def _polygon(curves: list[Curve], spacing: float) -> np.ndarray:
     return np.concatenate([c.point(np.linspace(0.0, 1.0, max(2, int(np.ceil(c.length / spacing))) + 1))[:-1] for c in curves])
 
 
-def loop_decomposition(curves: list[Curve]) -> Decomposition:
+def loop_decomposition(curves: list[Curve], hub_ratio: float = WIDE_RATIO) -> Decomposition:
     """:func:`face_decomposition` of a face with no hole, bounded by the loop ``curves``."""
-    return face_decomposition([curves])
+    return face_decomposition([curves], hub_ratio)
 
 
 def _oriented(loops: list[list[Curve]]) -> list[list[Curve]]:
@@ -62,11 +62,11 @@ def _oriented(loops: list[list[Curve]]) -> list[list[Curve]]:
             for k, curves in enumerate(loops)]
 
 
-def face_decomposition(loops: list[list[Curve]]) -> Decomposition:
+def face_decomposition(loops: list[list[Curve]], hub_ratio: float = WIDE_RATIO) -> Decomposition:
     """The decomposition at its branch points of the face bounded by ``loops`` (the outer wire's curves, then each
     hole's; in loop order, either way round): sampled coarsely first, then again at a third of the narrowest width
     the first triangulation shows (its shortest edges across); wide pieces are wide against the arms' width (its
-    median edge across). NotNarrowError where the cuts do not split it into arms."""
+    median edge across) times ``hub_ratio``. NotNarrowError where the cuts do not split it into arms."""
     loops = _oriented(loops)
     wires = Wires([CurveChain(curves) for curves in loops])
     spacing = wires.length / 200.0
@@ -83,32 +83,7 @@ def face_decomposition(loops: list[list[Curve]]) -> Decomposition:
     typical = float(np.median(lengths)) if len(lengths) else spacing  # most edges across span an arm
     if narrowest / _SAMPLES_PER_WIDTH < spacing:
         graph, vertices, triangles = loops_graph([_polygon(curves, narrowest / _SAMPLES_PER_WIDTH) for curves in loops])
-    return decompose(wires, graph, vertices, triangles, typical)
-
-
-def _run_members(decomposition: Decomposition, edges, run: Run) -> tuple[list[Curve], list[int]]:
-    """The curves along one run of a wire and their edge indices (none for an empty run); ``edges[w]``: the edge
-    indices of wire w's members."""
-    if abs(run.end - run.start) < 1e-12:
-        return [], []
-    chain, w, a = decomposition.wires.chain(run.start)
-    b = run.end - w
-    parts = [(a, b)] if b > a else [(a, 1.0), (0.0, b)]
-    curves, ids = [], []
-    for lo, hi in parts:
-        if hi - lo <= 1e-12:
-            continue
-        piece, kept = side_piece(chain, edges[w], lo, hi)
-        curves += list(piece.curves) if isinstance(piece, CurveChain) else [piece]
-        ids += list(kept)
-    return curves, ids
-
-
-def _run_curve(decomposition: Decomposition, edges, run: Run) -> tuple[Curve, tuple[int, ...]] | None:
-    curves, ids = _run_members(decomposition, edges, run)
-    if not curves:
-        return None
-    return (CurveChain(curves) if len(curves) > 1 else curves[0]), tuple(ids)
+    return decompose(wires, graph, vertices, triangles, typical, hub_ratio)
 
 
 def _arm_sides(decomposition: Decomposition, boundary, edges, names: tuple[str, ...], real: int,
@@ -117,7 +92,7 @@ def _arm_sides(decomposition: Decomposition, boundary, edges, names: tuple[str, 
     curves, ids, cut_at = [], [], []
     for part in boundary:
         if isinstance(part, Run):
-            members, member_ids = _run_members(decomposition, edges, part)
+            members, member_ids = run_members(decomposition, edges, part)
             curves += members
             ids += member_ids
         else:
@@ -152,41 +127,9 @@ def _narrow_arm(decomposition: Decomposition, boundary, edges, names, real: int,
                              "(a hub) with strips leaving them, are meshed") from None
 
 
-def _mesh_patch(assembly: Assembly, decomposition: Decomposition, patch, cut_nodes: dict, edges, names, field: SizeField) -> np.ndarray:
-    """Quads of a wide patch (:func:`~quadlayer_cad.core.patch.quad_patch`): its boundary the narrow arms' cuts and the
-    loop between them at the element length, one more segment on the longest run where the count is odd."""
-    runs = [Run(decomposition.cuts[k].end, decomposition.cuts[nxt].start) for k, nxt in zip(patch.cuts, patch.cuts[1:] + patch.cuts[:1])]
-    counts = [_run_count(decomposition, edges, r, field) for r in runs]
-    total = sum(len(cut_nodes[k]) - 1 for k in patch.cuts) + sum(counts)
-    if total % 2:
-        lengths = [0.0 if (made := _run_curve(decomposition, edges, r)) is None else made[0].length for r in runs]
-        if max(lengths) == 0.0:
-            raise NotNarrowError("a wide piece between arms has an odd number of nodes round it and no free side to even it")
-        counts[int(np.argmax(lengths))] += 1
-    loop = []
-    for k, nxt, run, n in zip(patch.cuts, patch.cuts[1:] + patch.cuts[:1], runs, counts):
-        nodes = _run_nodes(assembly, decomposition, run, n, cut_nodes[k][-1], cut_nodes[nxt][0], edges, names)
-        loop += [assembly.alias[cut_nodes[k][:-1]], assembly.alias[nodes[:-1]]]
-    loop = np.concatenate(loop)
-    middle = assembly.nodes[loop].mean(axis=0)[None]
-    length = float(field.checked_lengths(Stations(middle, np.array([1.0]), np.zeros(1)))[0])
-    return quad_patch(assembly, loop, length)
-
-
 def _natural_count(length: float, options: MeshOptions) -> int:
     """The layers a column of this width gets from the options."""
     return int(layer_counts(np.array([length]), options.width_threshold, options.layers, max(options.max_layers, options.layers))[0])
-
-
-def _run_count(decomposition: Decomposition, edges, run: Run, field: SizeField) -> int:
-    """Segments on a crotch run: its length over the element length asked for at its middle, at least one."""
-    made = _run_curve(decomposition, edges, run)
-    if made is None:
-        return 0
-    curve = made[0]
-    middle = curve.point(np.array([0.5]))
-    length = float(field.checked_lengths(Stations(middle, np.array([curve.length]), np.zeros(1)))[0])
-    return max(1, int(round(curve.length / length)))
 
 
 def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple[str, ...], size: SizeLike,
@@ -204,7 +147,7 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     loop_edges = [ids if curves is original else ids[::-1] for curves, original, ids in zip(oriented, loops, loop_edges)]
     curves, edge_ids = [c for loop in oriented for c in loop], [e for ids in loop_edges for e in ids]
     edges = tuple(tuple(ids) for ids in loop_edges)
-    decomposition = with_cuts(face_decomposition(loops) if decomposition is None else decomposition, options.cuts)
+    decomposition = with_cuts(face_decomposition(loops, options.hub_ratio) if decomposition is None else decomposition, options.cuts)
     if not decomposition.junctions and not decomposition.patches:
         raise NotNarrowError("the face does not branch; it is meshed as a strip or a ring")
     real = len(edge_names)
@@ -213,7 +156,7 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     arms = [_narrow_arm(decomposition, b, edges, names, real, face_name) for b in decomposition.arms]
     patches = decomposition.patches
     count = {k: _natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options) for k in range(len(cuts))}
-    plans = {j: _junction_plan(decomposition, j, edges, count, field) for j in range(len(decomposition.junctions))}
+    plans = {j: junction_plan(decomposition, j, edges, count, field) for j in range(len(decomposition.junctions))}
     meshes, narrow = [], list(range(len(arms)))
     for a in narrow:
         sides, (first, last) = arms[a]
@@ -231,12 +174,12 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     pieces = {f"{face_name}_ARM_{a}": np.arange(first_quad[k], first_quad[k + 1]) for k, a in enumerate(narrow)}
     for j, plan in plans.items():
         before = sum(len(q) for q in assembly.quads)
-        quads = _mesh_junction(assembly, decomposition, j, plan, cut_nodes, edges, names)
+        quads = mesh_junction(assembly, decomposition, j, plan, cut_nodes, edges, names)
         assembly.add_quads(quads, 0, np.zeros(len(quads), np.int64))
         pieces[f"{face_name}_JUNCTION_{j}"] = before + np.arange(len(quads))
     for p, patch in enumerate(patches):
         before = sum(len(q) for q in assembly.quads)
-        quads = _mesh_patch(assembly, decomposition, patch, cut_nodes, edges, names, field)
+        quads = mesh_patch(assembly, decomposition, patch, cut_nodes, edges, names, field)
         assembly.add_quads(quads, 0, np.zeros(len(quads), np.int64))
         pieces[f"{face_name}_PATCH_{p}"] = before + np.arange(len(quads))
     mesh = assembly.mesh(meshes, edge_names, (face_name,), False, "")
@@ -280,109 +223,3 @@ def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> 
     return nodes, parameters
 
 
-def _junction_plan(decomposition: Decomposition, j: int, edges, count: dict, field: SizeField) -> dict:
-    """The template of junction j and its counts: the cuts' (in ``count``, raised in place where the template needs
-    it) and its crotch runs'."""
-    junction = decomposition.junctions[j]
-    cuts = list(junction.cuts)
-    m = len(cuts)
-    runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
-    directions = np.array([arm_direction(decomposition.cut_points(c)) for c in cuts])
-    if m == 4:
-        return _cross_plan(decomposition, junction, runs, directions, edges, count, field)
-    if m != 3:
-        x, y = junction.centre
-        raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three arms, and of four as a cross, are meshed")
-    stem = is_t(directions)
-    if stem is not None:
-        a, b = cuts[(stem + 1) % 3], cuts[(stem + 2) % 3]
-        count[a] = count[b] = max(count[a], count[b])
-        return {"kind": "T", "stem": stem, "runs": runs,
-                "run_counts": [_run_count(decomposition, edges, r, field) for r in runs]}
-    natural = np.array([_run_count(decomposition, edges, r, field) for r in runs])
-    free = np.array([_run_curve(decomposition, edges, r) is not None for r in runs])
-    corners = [None if crotch is None else crotch_point(crotch) for crotch in junction.crotches[1:] + junction.crotches[:1]]
-    corner_at = ["start" if c is not None and abs(r.start - c) < 1e-12 else "end" if c is not None and abs(r.end - c) < 1e-12 else None
-                 for r, c in zip(runs, corners)]
-    c, r, split = y_counts(np.array([count[k] for k in cuts]), natural, free, corner_at)
-    for k, value in zip(cuts, c):
-        count[k] = int(value)
-    return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split]}
-
-
-def _cross_plan(decomposition: Decomposition, junction, runs: list[Run], directions: np.ndarray, edges, count: dict,
-                field: SizeField) -> dict:
-    """A cross's plan: its four arms in two pairs running on into each other, a mapped patch whose sides are the
-    cuts (each with the crotch run after it); opposite sides made equal by stepping the arm with fewer."""
-    cuts = list(junction.cuts)
-    opposite = [float(np.degrees(np.arccos(np.clip(directions[k] @ directions[k + 2], -1.0, 1.0)))) for k in (0, 1)]
-    if min(opposite) < T_DEGREES:
-        x, y = junction.centre
-        raise NotNarrowError(f"four arms meet near ({x:.6g}, {y:.6g}) but not as a cross (two pairs running on into each other, "
-                             f"within {180 - T_DEGREES:g}° of straight); their directions are {_degrees(directions)}°")
-    run_counts = [_run_count(decomposition, edges, r, field) for r in runs]
-    for k in (0, 1):
-        a, b = cuts[k], cuts[k + 2]
-        total = max(count[a] + run_counts[k], count[b] + run_counts[k + 2])
-        count[a], count[b] = total - run_counts[k], total - run_counts[k + 2]
-    return {"kind": "X", "runs": runs, "run_counts": run_counts}
-
-
-def _degrees(directions: np.ndarray) -> list[float]:
-    """The directions (k, 2) as angles in degrees from the x axis, for messages."""
-    return np.round(np.degrees(np.arctan2(directions[:, 1], directions[:, 0])), 1).tolist()
-
-
-def _run_nodes(assembly: Assembly, decomposition: Decomposition, run: Run, segments: int, first: int, last: int,
-               edges, names, u: np.ndarray | None = None) -> np.ndarray:
-    """Node indices along a crotch or bar run from node ``first`` to node ``last``: ``segments`` even segments (or at
-    parameters ``u``), the inner nodes new and tied back; for an empty run, ``first`` aliased to ``last``'s node."""
-    made = _run_curve(decomposition, edges, run)
-    if made is None:
-        assembly.alias[assembly.alias == first] = assembly.alias[last]
-        return np.array([last])
-    curve, ids = made
-    u = np.linspace(0.0, 1.0, segments + 1) if u is None else u
-    inner = assembly.rim_nodes(Rim(curve, ids, names, "JUNCTION_RIM"), u[1:-1])
-    return np.concatenate([[first], inner, [last]])
-
-
-def _mesh_junction(assembly: Assembly, decomposition: Decomposition, j: int, plan: dict, cut_nodes: dict, edges, names) -> np.ndarray:
-    """Quads of junction j by its plan's template."""
-    cuts = list(decomposition.junctions[j].cuts)
-    runs = plan["runs"]
-    along = [cut_nodes[k] for k in cuts]  # each from the cut's start to its end
-    if plan["kind"] == "T":
-        s = plan["stem"]
-        a, b = (s + 1) % 3, (s + 2) % 3
-        before = _run_nodes(assembly, decomposition, runs[b], plan["run_counts"][b], along[b][-1], along[s][0], edges, names)
-        after = _run_nodes(assembly, decomposition, runs[s], plan["run_counts"][s], along[s][-1], along[a][0], edges, names)
-        stem_side = np.concatenate([before, along[s][1:-1], after])
-        stem_side = assembly.alias[stem_side]
-        curve = _run_curve(decomposition, edges, runs[a])[0]
-        u = curve.locate(assembly.nodes[stem_side[::-1]])
-        u[0], u[-1] = 0.0, 1.0
-        u = np.maximum.accumulate(u)
-        if (np.diff(u) <= 1e-9).any():
-            u = np.linspace(0.0, 1.0, len(u))
-        bottom = _run_nodes(assembly, decomposition, runs[a], len(u) - 1, along[a][-1], along[b][0], edges, names, u)
-        return t_block(assembly, stem_side, assembly.alias[along[a]], bottom, assembly.alias[along[b]])
-    if plan["kind"] == "X":
-        sides = []
-        for k in range(4):
-            run = _run_nodes(assembly, decomposition, runs[k], plan["run_counts"][k], along[k][-1], along[(k + 1) % 4][0], edges, names)
-            sides.append(np.concatenate([along[k][:-1], run]))
-        sides = [assembly.alias[side] for side in sides]
-        return assembly.patch(sides[0], sides[1], sides[2][::-1], sides[3][::-1])
-    sides = []
-    corner_runs = []
-    for k in range(3):
-        segments, split = plan["run_counts"][k], plan["split"][k]
-        nodes = _run_nodes(assembly, decomposition, runs[k], segments, along[k][-1], along[(k + 1) % 3][0], edges, names)
-        corner_runs.append((assembly.alias[nodes], split if len(nodes) > 1 else 0))
-    for k in range(3):
-        run_in, split_in = corner_runs[k - 1]
-        run_out, split_out = corner_runs[k]
-        side = np.concatenate([run_in[split_in:], assembly.alias[along[k][1:-1]], run_out[: split_out + 1]])
-        sides.append(assembly.alias[side])
-    return y_block(assembly, sides)

@@ -17,6 +17,7 @@ from typing import Callable, Iterable
 
 from ..errors import OptionError
 from .bubbles import BubbleSettings
+from .decomposition import WIDE_RATIO
 from .layers import Toward, check_bias, check_layers, check_width_threshold
 from .sizing import DEFAULT_GRADING, check_grading
 
@@ -46,6 +47,8 @@ class MeshOptions:
     max_elements: int = _option(DEFAULT_MAX_ELEMENTS, "a size field asking for more elements than this is refused")
     smooth: bool = _option(True, "slide the boundary nodes along their edges to fix and improve elements")
     settings: BubbleSettings = _option(BubbleSettings(), "constants of the bubble dynamics (quadlayer_cad.BubbleSettings)")
+    hub_ratio: float = _option(WIDE_RATIO, "where a face branches, a piece this many times as wide as its arms (a hub, a blob) is meshed "
+                                    "as one all-quad patch, not as arms")
     cuts: tuple = _option((), "where a face that branches is cut across an arm: ((x0, y0), (x1, y1)) pairs of points on its boundary, "
                                "each moving the cut of the arm it crosses there")
 
@@ -67,6 +70,9 @@ class MeshOptions:
         if not isinstance(self.smooth, bool):
             raise OptionError(f"smooth must be True or False; got {self.smooth!r}")
         set_(self, "cuts", _checked_cuts(self.cuts))
+        if isinstance(self.hub_ratio, bool) or not isinstance(self.hub_ratio, (int, float)) or not (math.isfinite(self.hub_ratio) and self.hub_ratio > 1):
+            raise OptionError(f"hub_ratio must be a number above 1 (a hub this many times as wide as its arms); got {self.hub_ratio!r}")
+        set_(self, "hub_ratio", float(self.hub_ratio))
         if not isinstance(self.settings, BubbleSettings):
             raise OptionError(f"settings must be a quadlayer_cad.BubbleSettings; got {type(self.settings).__name__}")
 

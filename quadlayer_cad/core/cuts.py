@@ -1,0 +1,180 @@
+"""Where an arm leaving a branch point is cut across: crotches and cuts (see :mod:`quadlayer_cad.core.decomposition`).
+
+A corner of a junction triangle in a *crotch* (a re-entrant vertex, or a concave fillet: where two arms meet)
+has the crotch's two ends; a corner on a straight, convex or long concave side has none (the triangulation
+put it there, not the shape). An arm is cut straight across, square to its side beyond the crotch, from the
+crotch's corner or its fillet's middle (:func:`crotch_point`; the one farther out when both of its sides have
+a crotch) to the foot on its other side; a foot close to the other crotch is moved onto it, so a T's stem is
+cut from one crotch to the other and its junction is the sharp T's even where the crotches are filleted. An
+arm with no crotch on either side, or whose cut would run far past its junction, is cut along the
+triangle's side.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .curve import CurveChain
+from .planar import cross, norms, turn_degrees, units
+from .wires import Wires, distance_on
+
+__all__ = ["crotch", "crotch_point", "arm_cut", "CROTCH_DEGREES", "FILLET_TURN_DEGREES", "FILLET_REACH", "REACH", "SNAP"]
+
+loop_distance = distance_on
+
+CROTCH_DEGREES = 5.0
+"""A loop vertex that turns right (re-entrant, on a counter-clockwise loop) by more than this is a sharp crotch."""
+FILLET_TURN_DEGREES = 10.0
+"""An edge that turns right by more than this along its length is a concave fillet ..."""
+FILLET_REACH = 2.0
+"""... if it is at most this many times as long as the junction triangle's longest side (a longer concave
+edge is an arm's curved side: the crotch is the triangle's corner alone)."""
+REACH = 2.5
+"""A cut longer than this many times the junction triangle's side it replaces runs out of its arm (through a
+neck into the next piece): not taken."""
+SNAP = 0.3
+"""A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
+
+
+
+def _chain_tangent(chain: CurveChain, t: float, after: bool) -> np.ndarray:
+    """A closed chain's unit tangent (2,) just after (or before) its parameter t (a vertex has two)."""
+    k, u = chain.member(np.array([t % 1.0]))
+    k, u = int(k[0]), float(u[0])
+    m = len(chain.curves)
+    if after and u >= 1.0 - 1e-9:
+        k, u = (k + 1) % m, 0.0
+    elif not after and u <= 1e-9:
+        k, u = (k - 1) % m, 1.0
+    return units(chain.curves[k].tangent(np.array([u]))[0])
+
+
+def _tangent(wires: Wires, p: float, after: bool) -> np.ndarray:
+    """The unit tangent (2,) just after (or before) position p."""
+    chain, _, t = wires.chain(p)
+    return _chain_tangent(chain, t, after)
+
+
+def _member_turn(curve) -> float:
+    """Signed turn in degrees along one edge (> 0 turning left)."""
+    tangents = curve.tangent(np.linspace(0.0, 1.0, 17))
+    return float(turn_degrees(tangents[:-1], tangents[1:]).sum())
+
+
+def crotch(wires: Wires, p: float, reach: float) -> tuple[float, float] | None:
+    """The crotch (a, b) about the corner at position p: a re-entrant vertex (a = b), a concave fillet of edges no
+    longer than ``reach`` (their ends); None on a straight, convex or long concave side."""
+    loop, w, t = wires.chain(p)
+    bounds, m = loop.bounds, len(loop.curves)
+    vertex = np.abs(bounds[:-1] - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
+    vertex[0] |= abs(1.0 - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
+    turns = [_member_turn(c) for c in loop.curves]
+
+    def concave(k: int) -> bool:
+        return turns[k] < -FILLET_TURN_DEGREES
+
+    if vertex.any():
+        v = int(np.argmax(vertex))
+        turn = float(turn_degrees(_chain_tangent(loop, bounds[v], False)[None], _chain_tangent(loop, bounds[v], True)[None])[0])
+        if turn < -CROTCH_DEGREES:
+            return (wires.wrapped(w, bounds[v]),) * 2
+        if turn > CROTCH_DEGREES:
+            return None
+        members = [k for k in ((v - 1) % m, v) if concave(k)]
+    else:
+        k = int(loop.member(np.array([t]))[0][0])
+        members = [k] if concave(k) else []
+        if not members:
+            return None
+    first, last = min(members, key=lambda k: (k - members[0]) % m), max(members, key=lambda k: (k - members[0]) % m)
+    while concave((first - 1) % m) and (first - 1) % m != last and _smooth_at(loop, first):
+        first = (first - 1) % m
+    while concave((last + 1) % m) and (last + 1) % m != first and _smooth_at(loop, (last + 1) % m):
+        last = (last + 1) % m
+    span = [(first + i) % m for i in range((last - first) % m + 1)]
+    if sum(loop.curves[k].length for k in span) > reach:  # a long concave side (a hole's wall, a bend's inside): no crotch
+        return None
+    return (wires.wrapped(w, float(bounds[first])), wires.wrapped(w, float(bounds[last + 1])))
+
+
+def _smooth_at(loop: CurveChain, k: int) -> bool:
+    """Whether the chain runs on smoothly into edge k from the one before it."""
+    bound = loop.bounds[k]
+    return abs(float(turn_degrees(_chain_tangent(loop, bound, False)[None], _chain_tangent(loop, bound, True)[None])[0])) <= CROTCH_DEGREES
+
+
+def _ray_hit(wires: Wires, origin: np.ndarray, direction: np.ndarray) -> float | None:
+    """Position where the ray origin + λ direction (λ > 0) first leaves the face, or None."""
+    best, nearest = None, np.inf
+    for polyline, _ in wires.polylines():
+        a, b = polyline[:-1], polyline[1:]
+        e = b - a
+        denominator = cross(direction, e)
+        ok = np.abs(denominator) > 1e-300
+        safe = np.where(ok, denominator, 1.0)
+        lam = cross(a - origin, e) / safe
+        mu = cross(a - origin, direction) / safe
+        scale = float(norms(e).max())
+        hit = ok & (mu >= -1e-12) & (mu <= 1 + 1e-12) & (lam > 1e-6 * scale)
+        if hit.any() and lam[hit].min() < nearest:
+            nearest = float(lam[hit].min())
+            best = origin + nearest * direction
+    return None if best is None else float(wires.located(best[None])[0])
+
+
+def crotch_point(crotch: tuple[float, float]) -> float:
+    """The position a crotch is cut from: a sharp one's corner, a fillet's middle (which then has three
+    elements, as a sharp re-entrant corner does)."""
+    a, b = crotch
+    w = int(np.floor(a))
+    return w + ((a - w + 0.5 * loop_distance(a, b)) % 1.0)
+
+
+def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) -> tuple[float, float]:
+    """The cut (start, end) of arm k, which leaves the junction across P_k P_{k+1} (positions t[k], t[k+1], the
+    corners in loop order)."""
+    here, there = k, (k + 1) % len(t)
+    turn = np.array([[0.0, 1.0], [-1.0, 0.0]])  # a direction turned a right angle to the left
+    options = []
+
+    if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
+        start = crotch_point(crotches[here])
+        normal = _tangent(wires, crotches[here][1], True) @ turn
+        foot = _ray_hit(wires, wires.point(np.array([start]))[0], normal)
+        far = t[there] if crotches[there] is None else crotches[there][1]
+        if foot is not None and _on_the_way(start, foot, far):
+            options.append((start, foot, there))
+    if crotches[there] is not None:  # or from the crotch on the end side
+        end = crotch_point(crotches[there])
+        normal = _tangent(wires, crotches[there][0], False) @ turn
+        foot = _ray_hit(wires, wires.point(np.array([end]))[0], normal)
+        far = t[here] if crotches[here] is None else crotches[here][0]
+        if foot is not None and _on_the_way(foot, end, far, backwards=True):
+            options.append((foot, end, here))
+    side = float(norms(corners[there] - corners[here]))
+    options = [o for o in options if float(norms(np.subtract(*wires.point(np.array(o[:2]))))) <= REACH * side]
+    if not options:
+        return float(t[here]), float(t[there])
+    centre = corners.mean(axis=0)
+    reach = [float(norms(wires.point(np.array(o[:2])).mean(axis=0) - centre)) for o in options]
+    start, end, other = options[int(np.argmax(reach))]
+    length = float(norms(np.subtract(*wires.point(np.array([start, end])))))
+    if crotches[other] is not None:  # the foot close to the other crotch: onto it
+        snap = crotch_point(crotches[other])
+        foot = end if other == there else start
+        if float(norms(np.subtract(*wires.point(np.array([foot, snap]))))) <= SNAP * length:
+            start, end = (start, snap) if other == there else (snap, end)
+    return float(start), float(end)
+
+
+def _on_the_way(a: float, b: float, far: float, backwards: bool = False) -> bool:
+    """Whether a foot lies within its arm, along one wire: from the crotch a on to the foot b no further than to
+    ``far`` (backwards: the foot a no further back from the crotch b than ``far``); a foot on another wire (across
+    a ring's wall) is taken."""
+    if backwards:  # the foot is a, the crotch b: from far on to b, a must come no earlier than far
+        d_far, d_foot = loop_distance(far, b), loop_distance(a, b)
+    else:
+        d_far, d_foot = loop_distance(a, far), loop_distance(a, b)
+    if np.isinf(d_foot):
+        return True
+    return d_foot <= d_far + 1e-12
