@@ -67,7 +67,7 @@ def rows_for(name: str, repeat: int) -> list[dict]:
     single = ql.mesh_face(face, size=d)
     n = len(single.quads)
     ring = "OUTER" in single.node_sets
-    branching = any("_JUNCTION_" in set_name for set_name in single.element_sets)
+    branching = any("_JUNCTION_" in set_name or "_PATCH_" in set_name for set_name in single.element_sets)
     if branching:  # no two long sides: gmsh's transfinite would need the face cut by hand into patches
         transfinite = {across: (None, across) for across in (1, 4)}
     elif ring:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .curve import CurveChain, _closest_on_polyline
+from .curve import CurveChain
 from .planar import norms
 
 __all__ = ["Wires", "distance_on"]
@@ -21,6 +21,17 @@ def distance_on(a: float, b: float) -> float:
     if int(np.floor(a)) != int(np.floor(b)):
         return np.inf
     return (b - a) % 1.0
+
+
+def _closest_on_segments(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Parameters (n,) of the closest points of the polyline (vertices (m, 2) at parameters grid (m,)) to a few points
+    (n, 2): every segment against every point at once (the few corners and feet of a decomposition)."""
+    a, ab = vertices[:-1], np.diff(vertices, axis=0)  # (m - 1, 2)
+    offset = points[:, None, :] - a[None]  # (n, m - 1, 2)
+    f = np.clip(np.einsum("nmi,mi->nm", offset, ab) / np.maximum(np.einsum("mi,mi->m", ab, ab), 1e-300), 0.0, 1.0)
+    k = norms(offset - f[..., None] * ab[None]).argmin(axis=1)
+    rows = np.arange(len(points))
+    return grid[k] + f[rows, k] * (grid[k + 1] - grid[k])
 
 
 class Wires:
@@ -71,7 +82,7 @@ class Wires:
         points = np.atleast_2d(np.asarray(points, dtype=float))
         best, distance = np.zeros(len(points)), np.full(len(points), np.inf)
         for w, chain in enumerate(self.chains):
-            t = _closest_on_polyline(chain.polyline(), chain.sample_parameters(), points)
+            t = _closest_on_segments(chain.polyline(), chain.sample_parameters(), points)
             for _ in range(4):
                 d = chain.tangent(t)
                 t = np.clip(t + np.einsum("ij,ij->i", points - chain.point(t), d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
