@@ -62,12 +62,17 @@ def ring_cuts(mesh: ql.QuadMesh) -> np.ndarray:
     return np.array(cuts)
 
 
+def is_branching(mesh: ql.QuadMesh) -> bool:
+    """Whether the mesh is of a face that branches (it has junction or patch pieces)."""
+    return any("_JUNCTION_" in set_name or "_PATCH_" in set_name for set_name in mesh.element_sets)
+
+
 def rows_for(name: str, repeat: int) -> list[dict]:
     face, d = load_face(name)
     single = ql.mesh_face(face, size=d)
     n = len(single.quads)
     ring = "OUTER" in single.node_sets
-    branching = any("_JUNCTION_" in set_name or "_PATCH_" in set_name for set_name in single.element_sets)
+    branching = is_branching(single)
     if branching:  # no two long sides: gmsh's transfinite would need the face cut by hand into patches
         transfinite = {across: (None, across) for across in (1, 4)}
     elif ring:

@@ -25,7 +25,7 @@ sys.path.insert(0, str(HERE))
 import bench_scaling  # noqa: E402
 import compare  # noqa: E402
 import stage_times  # noqa: E402
-from gmsh_meshes import gmsh_face_transfinite, gmsh_face_unstructured, gmsh_ring_transfinite  # noqa: E402
+from gmsh_meshes import gmsh_face_quasi_structured, gmsh_face_transfinite, gmsh_face_unstructured, gmsh_ring_transfinite  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
 from quadlayer_cad.cad.face import face_sides  # noqa: E402
@@ -36,12 +36,12 @@ from quadlayer_cad.io.plot import draw_quads, pyplot, save_figure  # noqa: E402
 def picture(name: str, path: Path) -> Path:
     face, d = compare.load_face(name)
     ours = ql.mesh_face(face, size=d)
-    meshes = [
-        ("quadlayer_cad", ours.nodes, ours.quads),
-        ("gmsh transfinite", *(gmsh_ring_transfinite(face, compare.ring_cuts(ours), len(ours.quads)) if "OUTER" in ours.node_sets
-                               else gmsh_face_transfinite(face, face_sides(face), len(ours.quads)))[:2]),
-        ("gmsh quads (full-quad)", *gmsh_face_unstructured(face, d, True)[:2]),
-    ]
+    if compare.is_branching(ours):  # no transfinite to compare with: gmsh's quasi-structured quads instead
+        second = ("gmsh quasi-structured (alg 11)", *gmsh_face_quasi_structured(face, d)[:2])
+    else:
+        second = ("gmsh transfinite", *(gmsh_ring_transfinite(face, compare.ring_cuts(ours), len(ours.quads)) if "OUTER" in ours.node_sets
+                                        else gmsh_face_transfinite(face, face_sides(face), len(ours.quads)))[:2])
+    meshes = [("quadlayer_cad", ours.nodes, ours.quads), second, ("gmsh quads (full-quad)", *gmsh_face_unstructured(face, d, True)[:2])]
     plt = pyplot()
     fig, axes = plt.subplots(3, 1, figsize=(10, 9), dpi=100)
     for ax, (title, nodes, quads) in zip(axes, meshes):
@@ -62,7 +62,11 @@ def verdicts(rows: list[dict]) -> list[str]:
             if r["model"] == model and r["method"].startswith("gmsh") and r["min SJ"] >= ours["min SJ"]:
                 lines.append(f"- **{model}**: {r['method']} reaches min scaled Jacobian {r['min SJ']:.3f} "
                              f"(ours {ours['min SJ']:.3f}) with {r['quads']} quads.")
-            if r["model"] == model and r["method"].startswith("quad-layer") and r["vs gmsh"] and r["vs gmsh"] > 2:
+            branching = not any(q["model"] == model and q["method"].startswith("gmsh transfinite") for q in rows)
+            if r["model"] == model and r["method"].startswith("quad-layer") and r["vs gmsh"] and branching and r["vs gmsh"] > 1:
+                lines.append(f"- **{model}**: {r['method']} takes {r['vs gmsh']:.1f}x the time of gmsh's quasi-structured quads "
+                             f"({r['time ms']:.1f} ms); the goal is to be faster.")
+            elif r["model"] == model and r["method"].startswith("quad-layer") and r["vs gmsh"] and r["vs gmsh"] > 2:
                 lines.append(f"- **{model}**: {r['method']} takes {r['vs gmsh']:.1f}x the time of gmsh transfinite "
                              f"({r['time ms']:.1f} ms); the goal is within 2x.")
         unstructured = min(r["time ms"] for r in rows if r["model"] == model and r["method"].startswith("gmsh quads"))
