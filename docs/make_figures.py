@@ -76,6 +76,7 @@ def branching_figure(path: Path, models: Path) -> Path:
 
     t_joint = runpy.run_path(str(models / "t_joint.py"), run_name="docs")["model"]
     y_seal = runpy.run_path(str(models / "y_seal.py"), run_name="docs")["face"]
+    weatherstrip = runpy.run_path(str(models / "weatherstrip.py"), run_name="docs")["face"]
     arm = bd.Rectangle(9, 1.5, align=(bd.Align.MIN, bd.Align.CENTER))
     y_joint = arm + bd.Rot(0, 0, 120) * arm + bd.Rot(0, 0, 240) * arm
     cross = (bd.Rectangle(18, 1.5) + bd.Rectangle(1.5, 18)).face()
@@ -89,13 +90,14 @@ def branching_figure(path: Path, models: Path) -> Path:
         ("models/y_seal.py", y_seal, dict(size=1.5)),
         ("a welded cross: four arms", cross, dict(size=1.5)),
         ("a hub: a wide patch", hub, dict(size=1.0)),
+        ("models/weatherstrip.py: a ring with branches", weatherstrip, dict(size=1.2)),
     ]
     colours = {"ARM": "#cfe0f3", "JUNCTION": "#f6c48f", "PATCH": "#bfe3b4"}
     plt = pyplot()
     fig, axes = plt.subplots(1, len(panels), figsize=(3.6 * len(panels), 4.0), dpi=100)
     for ax, (title, face, options) in zip(axes, panels):
         mesh = ql.mesh_face(face, **options)
-        for name, ids in mesh.element_sets.items():
+        for name, ids in mesh.element_sets.items():  # FACE_ARM_0, FACE_JUNCTION_1, FACE_PATCH_0
             kind = name.split("_")[1] if name.count("_") >= 2 else None
             if kind in colours:
                 ax.add_collection(PolyCollection(mesh.nodes[mesh.quads[ids]], facecolors=colours[kind], edgecolors="#1f3b5c", linewidths=0.5))

@@ -139,3 +139,15 @@ def test_a_ring_with_branches_is_cut_across_its_wall_where_the_neck_meets_it(lay
     assert_conforming(mesh)
     assert len([name for name in mesh.element_sets if "_JUNCTION_" in name]) == 4  # two fins, the neck at the base and at the bulb
     assert mesh.quality()["min_scaled_jacobian"] >= 0.95
+
+
+@pytest.mark.parametrize("options", [dict(width_threshold=0.9, max_layers=3), dict(layers=2, bias=1.4), dict(grading=1.15)])
+def test_layer_options_and_size_fields_work_across_a_branching_face(options):
+    face = stiffened_panel()
+    size = ql.FromPoints({(-60.0, 0.0): 0.8, (60.0, 0.0): 3.0}) if "grading" in options else 1.0
+    mesh = ql.mesh_face(face, size=size, **options)
+    assert coverage_problems(mesh, face) == []
+    assert_conforming(mesh)
+    assert mesh.quality()["min_scaled_jacobian"] > 0.6
+    if "width_threshold" in options:
+        assert mesh.layers == 3
