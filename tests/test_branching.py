@@ -151,3 +151,10 @@ def test_layer_options_and_size_fields_work_across_a_branching_face(options):
     assert mesh.quality()["min_scaled_jacobian"] > 0.6
     if "width_threshold" in options:
         assert mesh.layers == 3
+
+
+@pytest.mark.parametrize("make, size, at_least", [("i_beam_rolled", 1.0, 0.95), ("y_thick_arm", 1.5, 0.84), ("bracket_with_stiffener", 2.0, 0.9),
+                                                  ("staggered_stems", 2.0, 0.99)])
+def test_held_out_kinds_of_branching_face_mesh_well(make, size, at_least):
+    mesh = ql.mesh_face(BRANCHES[make](), size=size)
+    assert mesh.quality()["min_scaled_jacobian"] >= at_least

@@ -167,9 +167,39 @@ def cross():
     return bd.Rectangle(24, 1.5) + bd.Rectangle(1.5, 24)
 
 
+def i_beam_rolled():
+    """The I-beam with root radii (r = 1) where the web meets the flanges, as rolled sections are."""
+    face = i_beam().face()
+    return face.fillet_2d(1.0, [v for v in face.vertices() if abs(abs(v.X) - 0.5) < 1e-6 and abs(abs(v.Y) - 6.5) < 1e-6])
+
+
+def y_thick_arm():
+    """A Y whose arm at 120° is 2.5 wide and the others 1.5: its crotches either side of a thin arm are out of line."""
+    arms = [bd.Rot(0, 0, a) * bd.Pos(10, 0) * bd.Rectangle(20, w) for a, w in ((0, 1.5), (120, 2.5), (240, 1.5))]
+    return arms[0] + arms[1] + arms[2]
+
+
+def bracket_with_stiffener():
+    """An L bracket with a stiffener standing on its flange, all inner corners filleted (r = 0.8)."""
+    face = bd.Face(bd.Wire.make_polygon([(0, 0), (30, 0), (30, 20), (28, 20), (28, 2), (16, 2), (16, 12), (14, 12), (14, 2), (0, 2)]))
+    return face.fillet_2d(0.8, [v for v in face.vertices() if abs(v.Y - 2) < 1e-6 and 10 < v.X < 29])
+
+
+def stepped_t():
+    """A T whose bar is 3 thick left of the stem and 2 right of it."""
+    return bd.Face(bd.Wire.make_polygon([(-20, 0), (20, 0), (20, 2), (1, 2), (1, 15), (-1, 15), (-1, 3), (-20, 3)]))
+
+
+def staggered_stems():
+    """A bar with a stem up and another down, 10 apart."""
+    return bd.Rectangle(40, 2) + bd.Pos(-5, 8) * bd.Rectangle(2, 14) + bd.Pos(5, -8) * bd.Rectangle(2, 14)
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
-            "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms}
+            "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
+            "y_thick_arm": y_thick_arm, "bracket_with_stiffener": bracket_with_stiffener, "stepped_t": stepped_t,
+            "staggered_stems": staggered_stems}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

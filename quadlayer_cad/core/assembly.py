@@ -137,10 +137,11 @@ class Assembly:
         return (quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads), ids
 
     def mesh(self, meshes: list[QuadMesh], edge_names: tuple[str, ...], face_names: tuple[str, ...], smooth: bool,
-             advice: str) -> QuadMesh:
+             advice: str | None) -> QuadMesh:
         """The QuadMesh of the assembly of the arms' ``meshes``: aliased nodes dropped, the tags of the cuts'
         edges (those past ``edge_names``) cleared, the interior smoothed (with ``smooth`` and more than one
-        layer), and InvertedElementError with ``advice`` if an element is inverted."""
+        layer), and InvertedElementError with ``advice`` if an element is inverted (no check with None: the
+        caller smooths and checks)."""
         keep, new = dropped_aliases(self.alias)
         nodes, node_edge, node_parameter = self.nodes[keep], self.node_edge[keep], self.node_parameter[keep]
         cut = node_edge >= len(edge_names)
@@ -150,7 +151,8 @@ class Assembly:
         if layers > 1:
             if smooth:
                 nodes = smooth_interior(nodes, quads, node_edge < 0)
-            check_not_inverted(nodes, quads, advice)
+            if advice is not None:
+                check_not_inverted(nodes, quads, advice)
         first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
 
         def joined(name: str):

@@ -182,12 +182,13 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         quads = mesh_patch(assembly, decomposition, patch, cut_nodes, edges, names, field)
         assembly.add_quads(quads, 0, np.zeros(len(quads), np.int64))
         pieces[f"{face_name}_PATCH_{p}"] = before + np.arange(len(quads))
-    mesh = assembly.mesh(meshes, edge_names, (face_name,), False, "")
+    mesh = assembly.mesh(meshes, edge_names, (face_name,), False, None)
     nodes, parameters = mesh.nodes, mesh.node_parameter
     if options.smooth:
         junctions = [ids for name, ids in pieces.items() if "_JUNCTION_" in name or "_PATCH_" in name]
         nodes, parameters = _smoothed(mesh, junctions, dict(zip(edge_ids, curves)))
-    check_not_inverted(nodes, mesh.quads, "the junction's elements do not fit: use a smaller size or fewer layers")
+    check_not_inverted(nodes, mesh.quads, "the elements round a junction do not fit: use a smaller size or fewer layers, "
+                                          "or move the cut there (cuts=)")
     mesh = replace(mesh, nodes=nodes, node_parameter=parameters, node_sets=_edge_sets(nodes, mesh.node_edge, edge_ids, curves, edge_names),
                    piece_sets=pieces, axis=None, stations=None)
     check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)

@@ -103,6 +103,8 @@ def fillet_corner_block(assembly: Assembly, fillet: Rim, rim: Rim, a: np.ndarray
     Its quads and each one's layer, counted from the fillet."""
     nodes = assembly.nodes
     u_a, u_o, u_b = u
+    if u_o is None:  # no outer corner O to give an element of its own
+        return None
     middle = fillet.curve.point(np.array([0.5 * (v[0] + v[1])]))[0]
     hits = []
     for foot, cut, lo, hi in ((u_a, a, u_a, u_o), (u_b, b, u_o, u_b)):

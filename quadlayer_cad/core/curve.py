@@ -455,7 +455,7 @@ class CurveChain(Curve):
             if out is None:
                 out = np.empty((len(k),) + values.shape[1:])
             out[mask] = values
-        return out
+        return evaluate(0, local[:0]) if out is None else out  # no parameters: an empty array of the member's kind
 
     def point(self, s):
         if self.path is not None:

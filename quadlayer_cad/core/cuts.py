@@ -33,6 +33,9 @@ REACH = 2.5
 """A cut longer than this many times the junction triangle's side it replaces runs out of its arm (through a
 neck into the next piece): not taken."""
 SNAP = 0.3
+SKEW_DEGREES = 25.0
+"""A cut from crotch to crotch leaning this far from square across its arm is taken rather than leave the
+other crotch inside a junction's side (a thick arm beside a thin one puts its two crotches out of line)."""
 """A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
 
 
@@ -62,8 +65,28 @@ def _member_turn(curve) -> float:
 
 
 def crotch(wires: Wires, p: float, reach: float) -> tuple[float, float] | None:
-    """The crotch (a, b) about the corner at position p: a re-entrant vertex (a = b), a concave fillet of edges no
-    longer than ``reach`` (their ends); None on a straight, convex or long concave side."""
+    """The crotch (a, b) about the corner at position p, or the nearest one within ``reach`` / FILLET_REACH of it
+    along its wire (the triangulation's corner may sit just beside it, on an arm's side): a re-entrant vertex
+    (a = b), a concave fillet of edges no longer than ``reach`` (their ends); None on a straight, convex or long
+    concave side with no crotch near."""
+    found = _crotch_at(wires, p, reach)
+    if found is not None:
+        return found
+    chain, w, t = wires.chain(p)
+    near = reach / FILLET_REACH / chain.length  # as a fraction of the wire
+    vertices = chain.bounds[:-1]
+    apart = np.minimum((vertices - t) % 1.0, (t - vertices) % 1.0)
+    for k in np.argsort(apart):
+        if apart[k] > near:
+            break
+        found = _crotch_at(wires, wires.wrapped(w, float(vertices[k])), reach)
+        if found is not None:
+            return found
+    return None
+
+
+def _crotch_at(wires: Wires, p: float, reach: float) -> tuple[float, float] | None:
+    """:func:`crotch` at p itself."""
     loop, w, t = wires.chain(p)
     bounds, m = loop.bounds, len(loop.curves)
     vertex = np.abs(bounds[:-1] - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
@@ -159,10 +182,11 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
     reach = [float(norms(wires.point(np.array(o[:2])).mean(axis=0) - centre)) for o in options]
     start, end, other = options[int(np.argmax(reach))]
     length = float(norms(np.subtract(*wires.point(np.array([start, end])))))
-    if crotches[other] is not None:  # the foot close to the other crotch: onto it
+    if crotches[other] is not None:  # the foot near the other crotch: onto it, if the cut leans no more than SKEW
         snap = crotch_point(crotches[other])
         foot = end if other == there else start
-        if float(norms(np.subtract(*wires.point(np.array([foot, snap]))))) <= SNAP * length:
+        miss = float(norms(np.subtract(*wires.point(np.array([foot, snap])))))
+        if miss <= SNAP * length or miss <= np.tan(np.radians(SKEW_DEGREES)) * length:
             start, end = (start, snap) if other == there else (snap, end)
     return float(start), float(end)
 

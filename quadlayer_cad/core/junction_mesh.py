@@ -13,9 +13,9 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .assembly import Assembly, Rim
-from .bends import side_piece
+from .bends import side_corners, side_piece
 from .curve import Curve, CurveChain
-from .decomposition import Decomposition, Run, crotch_point
+from .decomposition import Decomposition, Run, crotch_point, loop_distance
 from .junctions import T_DEGREES, arm_direction, is_t, t_block, y_block, y_counts
 from .patch import quad_patch
 from .sizing import SizeField, Stations
@@ -102,12 +102,24 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     natural = np.array([run_count(decomposition, edges, r, field) for r in runs])
     free = np.array([run_curve(decomposition, edges, r) is not None for r in runs])
     corners = [None if crotch is None else crotch_point(crotch) for crotch in junction.crotches[1:] + junction.crotches[:1]]
-    corner_at = ["start" if c is not None and abs(r.start - c) < 1e-12 else "end" if c is not None and abs(r.end - c) < 1e-12 else None
-                 for r, c in zip(runs, corners)]
+    corner_at = [_corner_on(run, c) for run, c in zip(runs, corners)]
+    natural = np.array([max(n, 2) if isinstance(at, float) else n for n, at in zip(natural, corner_at)])  # a node either side
     c, r, split = y_counts(np.array([count[k] for k in cuts]), natural, free, corner_at)
     for k, value in zip(cuts, c):
         count[k] = int(value)
-    return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split]}
+    return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split], "corner_at": corner_at}
+
+
+def _corner_on(run: Run, corner: float | None) -> str | float | None:
+    """Where a run's crotch corner is: "start", "end", the fraction of the way along it (inside), or None."""
+    if corner is None:
+        return None
+    if abs(run.start - corner) < 1e-12:
+        return "start"
+    if abs(run.end - corner) < 1e-12:
+        return "end"
+    along, total = loop_distance(run.start, corner), loop_distance(run.start, run.end)
+    return along / total if 0.0 < along < total else None
 
 
 def _cross_plan(decomposition: Decomposition, junction, runs: list[Run], directions: np.ndarray, edges, count: dict,
@@ -142,8 +154,16 @@ def _run_nodes(assembly: Assembly, decomposition: Decomposition, run: Run, segme
         assembly.alias[assembly.alias == first] = assembly.alias[last]
         return np.array([last])
     curve, ids = made
-    u = np.linspace(0.0, 1.0, segments + 1) if u is None else u
-    inner = assembly.rim_nodes(Rim(curve, ids, names, "JUNCTION_RIM"), u[1:-1])
+    u = np.linspace(0.0, 1.0, segments + 1) if u is None else np.array(u, dtype=float)
+    corners, _ = side_corners(curve)
+    for c in corners:  # a sharp corner inside the run is a node: the nearest inner one moves onto it
+        k = 1 + int(np.argmin(np.abs(u[1:-1] - c))) if len(u) > 2 else 0
+        if not k or (u[k - 1] >= c) or (u[k + 1] <= c) or np.isclose(u, c, atol=1e-12).sum() > 1:
+            x, y = curve.point(np.array([c]))[0]
+            raise NotNarrowError(f"a junction's side has a corner at ({x:.6g}, {y:.6g}) that no node of it can take; give a cut "
+                                 "through it (cuts=) or round it")
+        u[k] = c
+    inner = assembly.rim_nodes(Rim(curve, ids, names, "JUNCTION_RIM"), u[1:-1]) if len(u) > 2 else np.zeros(0, np.int64)
     return np.concatenate([[first], inner, [last]])
 
 
@@ -177,8 +197,11 @@ def mesh_junction(assembly: Assembly, decomposition: Decomposition, j: int, plan
     sides = []
     corner_runs = []
     for k in range(3):
-        segments, split = plan["run_counts"][k], plan["split"][k]
-        nodes = _run_nodes(assembly, decomposition, runs[k], segments, along[k][-1], along[(k + 1) % 3][0], edges, names)
+        segments, split, at = plan["run_counts"][k], plan["split"][k], plan["corner_at"][k]
+        u = None
+        if isinstance(at, float):  # the crotch inside the run is its corner V: split segments before it, the rest after
+            u = np.concatenate([np.linspace(0.0, at, split + 1), np.linspace(at, 1.0, segments - split + 1)[1:]])
+        nodes = _run_nodes(assembly, decomposition, runs[k], segments, along[k][-1], along[(k + 1) % 3][0], edges, names, u)
         corner_runs.append((assembly.alias[nodes], split if len(nodes) > 1 else 0))
     for k in range(3):
         run_in, split_in = corner_runs[k - 1]

@@ -46,11 +46,12 @@ def t_block(assembly: Assembly, stem_side: np.ndarray, bar_a: np.ndarray, bottom
     return assembly.patch(bottom, bar_b, stem_side[::-1], bar_a[::-1])
 
 
-def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_at: list[str | None]) -> tuple[np.ndarray, ...]:
+def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_at: list) -> tuple[np.ndarray, ...]:
     """The segment counts of a Y's junction: on its cuts (3,) (at least ``cuts``; raising one steps its arm), on the
     crotch runs after each cut (3,) (at least ``runs``; raised only where ``runs_free``: a run of some length), and
     where each run's corner V sits (3,) (segments before it; ``corner_at[k]`` "start" or "end" where the run's
-    crotch corner is there, None: anywhere): the least change (a run's node costs 1, an arm's step 3, a spoke's
+    crotch corner is there, the fraction of the way along it where it is inside (at least one segment either
+    side), None: anywhere): the least change (a run's node costs 1, an arm's step 3, a spoke's
     foot on the boundary 4) with N = Σ cuts + Σ runs even and every side under N / 2."""
     best, best_key = None, None
     for dc in itertools.product(range(3), repeat=3):
@@ -61,7 +62,9 @@ def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_a
             total = int(c.sum() + r.sum())
             if total % 2:
                 continue
-            choices = [[0] if at == "start" else [int(x)] if at == "end" else sorted({max(0, min(x, x // 2 + d)) for d in (-1, 0, 1)})
+            choices = [[0] if at == "start" else [int(x)] if at == "end"
+                       else [int(min(max(round(at * x), 1), x - 1))] if isinstance(at, float)
+                       else sorted({max(0, min(x, x // 2 + d)) for d in (-1, 0, 1)})
                        for x, at in zip(r, corner_at)]
             for split in itertools.product(*choices):
                 split = np.array(split)
