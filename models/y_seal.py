@@ -18,7 +18,7 @@ MIN_WIDTH = THICKNESS
 SIZE = MIN_WIDTH
 
 
-def _lip(side: float, lip: float, spread: float, curl: float, bend_radius: float) -> np.ndarray:
+def _lip(side: float, lip: float, spread: float, curl: float) -> np.ndarray:
     """A lip's middle line from the fork: out at ``spread`` from the y axis, then curling by ``curl`` (side ±1)."""
     first = np.radians(spread) * side
     second = np.radians(spread + curl) * side
@@ -31,7 +31,7 @@ def model(thickness: float = THICKNESS, foot: float = FOOT, lip: float = LIP, sp
     """The seal as a build123d Face (XY plane, mm): the foot along -y up to the fork at the origin, the lips
     up and out from it, each a strip bent once along its middle."""
     foot_strip = bent_strip(np.array([[0.0, -foot], [0.0, 0.0]]), [], thickness)
-    lips = [bent_strip(_lip(side, lip, spread, curl, bend_radius), [bend_radius], thickness) for side in (-1.0, 1.0)]
+    lips = [bent_strip(_lip(side, lip, spread, curl), [bend_radius], thickness) for side in (-1.0, 1.0)]
     return (foot_strip + lips[0] + lips[1]).face()
 
 
