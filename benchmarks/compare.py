@@ -37,7 +37,7 @@ from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
 MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "bracket:z_face", "bracket:drawn_face", "purlin", "tube",
           "tube:eccentric", "seal_bulb", "t_joint", "t_joint:welded_face", "stiffened_panel", "y_seal", "hook",
-          "weatherstrip")
+          "weatherstrip", "spiral_wheel")
 """Models by file name in models/; "file:variable" takes another face the file makes (its ``face`` by default)."""
 
 

@@ -10,7 +10,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 MODEL_NAMES = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "purlin", "tube", "seal_bulb", "t_joint", "stiffened_panel",
-               "y_seal", "hook", "weatherstrip")
+               "y_seal", "hook", "weatherstrip", "spiral_wheel")
 
 
 @lru_cache(maxsize=None)

@@ -160,10 +160,9 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
         if ends is not None:
             raise
-        if isinstance(exc, NotNarrowError):
-            branching = _mesh_if_branching(topods, size, checked, name, exc)
-            if branching is not None:
-                return branching
+        branching = _mesh_if_branching(topods, size, checked, name, exc)  # a face that branches is no one strip
+        if branching is not None:
+            return branching
         if isinstance(exc, BranchingError) or "sides" not in locals():
             raise
         raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
@@ -172,7 +171,7 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     return mesh if frame is None else replace(mesh, frame=frame)
 
 
-def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, refused: NotNarrowError) -> QuadMesh | None:
+def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, refused: Exception) -> QuadMesh | None:
     """The mesh of a face that branches (:mod:`quadlayer_cad.core.branching`), or None if it does not branch.
     Where it branches but cannot be cut into arms, BranchingError saying why if ``refused`` (the strip
     pipeline's error) said it branches; else None (that error says more)."""

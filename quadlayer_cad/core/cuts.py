@@ -107,8 +107,8 @@ def _crotch_at(wires: Wires, p: float, reach: float) -> tuple[float, float] | No
     else:
         k = int(loop.member(np.array([t]))[0][0])
         members = [k] if concave(k) else []
-        if not members:
-            return None
+    if not members:  # a smooth vertex or an edge that does not turn in: no crotch
+        return None
     first, last = min(members, key=lambda k: (k - members[0]) % m), max(members, key=lambda k: (k - members[0]) % m)
     while concave((first - 1) % m) and (first - 1) % m != last and _smooth_at(loop, first):
         first = (first - 1) % m
