@@ -39,7 +39,10 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     from scipy.optimize import minimize
 
     nodes = np.array(nodes, dtype=float)
-    s = np.array([np.nan if c is None else float(c.locate(nodes[i][None])[0]) for i, c in zip(ids, curves)])
+    s = np.full(len(ids), np.nan)
+    for curve in {id(c): c for c in curves if c is not None}.values():  # one search per curve
+        on = np.array([c is curve for c in curves])
+        s[on] = curve.locate(nodes[ids[on]])
     free = np.array([c is None for c in curves], bool)
     sliding = np.array([c is not None and 1e-9 < u < 1.0 - 1e-9 for c, u in zip(curves, s)], bool)
     elements = np.flatnonzero(np.isin(quads, ids[free | sliding]).any(axis=1))

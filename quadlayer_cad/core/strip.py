@@ -60,14 +60,15 @@ def edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.n
     return np.full(len(s), edges[0]), gamma.native_parameter(s), [np.ones(len(s), bool)]
 
 
-def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOptions()) -> QuadMesh:
+def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOptions(), advise: bool = True) -> QuadMesh:
     """Quad-Layer mesh of the strip described by ``sides``, checked against its face (the guard).
 
     ``size``: element length d(x) along the axis (number, SizeField, callable);
     ``options``: see :class:`~quadlayer_cad.core.options.MeshOptions`. Where the columns cannot
-    be untangled, the error names a larger size that meshes (2 or 4 times a number size, tried).
+    be untangled, the error names a larger size that meshes (2 or 4 times a number size, tried;
+    not with ``advise=False``).
     """
-    return _mesh_sides(sides, size, options, advise=True)
+    return _mesh_sides(sides, size, options, advise=advise)
 
 
 def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool) -> QuadMesh:
