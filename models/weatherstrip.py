@@ -12,7 +12,7 @@ TOP_WALL = 1.4  #: the bulb's wall at top and bottom (mm)
 BASE = (26.0, 1.6)  #: the base strip's length and thickness (mm)
 FIN = (1.2, 6.0)  #: each fin's thickness and height below the base (mm)
 FIN_OFFSET = 9.0  #: the fins' distance either side of the middle (mm)
-NECK = (2.0, 4.0)  #: the neck's thickness and height from the base to the bulb (mm)
+NECK = (2.0, 2.5)  #: the neck's thickness and height from the base to the bulb (mm)
 MIN_WIDTH = WALL
 SIZE = MIN_WIDTH
 
