@@ -15,8 +15,11 @@ def _valences(mesh) -> np.ndarray:
     return np.bincount(mesh.quads.ravel(), minlength=len(mesh.nodes))
 
 
-@pytest.mark.parametrize("name", sorted(BRANCHES))
-@pytest.mark.parametrize("layers", [1, 3])
+NOT_IN_LAYERS = {"y_arc_lips"}  #: its narrow V between the lips does not take 3 layers yet (see the test below)
+
+
+@pytest.mark.parametrize("name, layers", [(name, layers) for layers in (1, 3) for name in sorted(BRANCHES)
+                                          if layers == 1 or name not in NOT_IN_LAYERS])
 def test_branching_faces_mesh_covering_the_face_all_quad_and_conforming(name, layers):
     face = BRANCHES[name]()
     mesh = ql.mesh_face(face, size=1.0 if layers == 1 else 0.5, layers=layers)
@@ -154,7 +157,12 @@ def test_layer_options_and_size_fields_work_across_a_branching_face(options):
 
 
 @pytest.mark.parametrize("make, size, at_least", [("i_beam_rolled", 1.0, 0.95), ("y_thick_arm", 1.5, 0.84), ("bracket_with_stiffener", 2.0, 0.9),
-                                                  ("staggered_stems", 2.0, 0.99)])
+                                                  ("staggered_stems", 2.0, 0.99), ("y_arc_lips", 1.4, 0.8)])
 def test_held_out_kinds_of_branching_face_mesh_well(make, size, at_least):
     mesh = ql.mesh_face(BRANCHES[make](), size=size)
     assert mesh.quality()["min_scaled_jacobian"] >= at_least
+
+
+def test_a_narrow_v_between_two_lips_in_three_layers_is_refused_not_meshed_wrong():
+    with pytest.raises(ql.InvertedElementError, match="round a junction do not fit"):
+        ql.mesh_face(BRANCHES["y_arc_lips"](), size=0.5, layers=3)

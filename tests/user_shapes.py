@@ -195,11 +195,20 @@ def staggered_stems():
     return bd.Rectangle(40, 2) + bd.Pos(-5, 8) * bd.Rectangle(2, 14) + bd.Pos(5, -8) * bd.Rectangle(2, 14)
 
 
+def y_arc_lips():
+    """A stem 1.4 wide with two arc-shaped lips leaving its top 50° apart (offset_2d of arcs, sharp crotch)."""
+    def lip(start: float, sweep: float):
+        centre = (10 * np.cos(np.radians(start + 180)), 10 * np.sin(np.radians(start + 180)))
+        arc = bd.Wire([bd.CenterArc(centre, 10, start, sweep)])
+        return bd.Face(arc.offset_2d(0.7, side=bd.Side.BOTH, kind=bd.Kind.INTERSECTION))
+    return (bd.Pos(0, -6) * bd.Rectangle(1.4, 12) + lip(0, 50) + lip(180, -50)).face()
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
             "y_thick_arm": y_thick_arm, "bracket_with_stiffener": bracket_with_stiffener, "stepped_t": stepped_t,
-            "staggered_stems": staggered_stems}
+            "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -29,14 +29,20 @@ _M_ON_BOUNDARY = 4
 stepping an arm to one more layer at its cut (so that M_k sits inside the cut)."""
 
 T_DEGREES = 150.0
-"""Two arms whose directions from the junction are this far apart or more run on into each other (a T's bar)."""
+"""Two arms whose directions from the junction are this far apart or more run on into each other (a T's bar) ..."""
+STEM_DEGREES = 60.0
+"""... and the third is a T's stem if it leaves at this angle or more to both (else the mapped patch would lean too
+far: the junction is a Y's)."""
 
 
 def is_t(directions: np.ndarray) -> int | None:
-    """The stem of a T (0, 1 or 2) for the arms' unit directions (3, 2) from the junction, or None (a Y)."""
+    """The stem of a T (0, 1 or 2) for the arms' unit directions (3, 2) from the junction, or None (a Y): two arms
+    within T_DEGREES of straight on, and the third at STEM_DEGREES or more to each of them."""
     angles = [np.degrees(np.arccos(np.clip(directions[a] @ directions[b], -1.0, 1.0))) for a, b in ((1, 2), (2, 0), (0, 1))]
     stem = int(np.argmax(angles))
-    return stem if angles[stem] >= T_DEGREES else None
+    if angles[stem] < T_DEGREES or min(angles[(stem + 1) % 3], angles[(stem + 2) % 3]) < STEM_DEGREES:
+        return None
+    return stem
 
 
 def t_block(assembly: Assembly, stem_side: np.ndarray, bar_a: np.ndarray, bottom: np.ndarray, bar_b: np.ndarray) -> np.ndarray:
