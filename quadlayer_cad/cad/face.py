@@ -154,14 +154,15 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
         if checked.cuts:
             raise OptionError("cuts= moves the cuts of a face that branches; this face is one ring and has none")
         return mesh
-    curves = edge_loop(outer_edges(face_in_plane(topods)[0]))  # converted once, for the strip and, if it branches, the pieces
+    local, frame = face_in_plane(topods)
+    curves = edge_loop(outer_edges(local))  # converted once, for the strip and, if it branches, the pieces
     try:
-        sides, frame = _sides(face, ends, name, curves=curves)
+        sides, _ = _sides(face, ends, name, frame, curves)
         mesh = mesh_sides(sides, size, checked, advise=ends is not None)  # the advice's larger sizes only if no branching
     except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
         if ends is not None:
             raise
-        branching = _mesh_if_branching(topods, size, checked, name, exc, [curves])  # a face that branches is no one strip
+        branching = _mesh_if_branching(topods, size, checked, name, exc, [curves], frame)  # a face that branches is no one strip
         if branching is not None:
             return branching
         if isinstance(exc, BranchingError) or "sides" not in locals():
@@ -178,13 +179,13 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
 
 
 def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, refused: Exception,
-                       loops: list | None = None) -> QuadMesh | None:
+                       loops: list | None = None, frame=None) -> QuadMesh | None:
     """The mesh of a face that branches (:mod:`quadlayer_cad.core.branching`), or None if it does not branch.
     Where it branches but cannot be cut into arms, BranchingError saying why if ``refused`` (the strip
     pipeline's error) said it branches; else None (that error says more). ``loops``: its wires' curves in its
-    plane (the outer one's, then the hole's), if already made."""
-    local, frame = face_in_plane(topods)
+    plane (the outer one's, then the hole's) and ``frame`` that plane's, if already made."""
     if loops is None:
+        local, frame = face_in_plane(topods)
         wires = list(ring_edges(local)) if hole_count(local) == 1 else [outer_edges(local)]
         loops = [edge_loop(edges) for edges in wires]
     starts = np.cumsum([0] + [len(curves) for curves in loops])
@@ -299,11 +300,13 @@ def _mesh_ring(topods, size: SizeLike, options: MeshOptions, name: str) -> QuadM
 
 def _sides(face, ends: Sequence | None, name: str, frame=_OWN, curves: list | None = None) -> tuple[StripSides, tuple | None]:
     """The face's StripSides in its plane's coordinates, and that plane's frame (see :func:`face_in_plane`);
-    ``curves``: its outer wire's curves there (:func:`~quadlayer_cad.cad.occ.edge_loop`), if already made."""
+    ``curves``: its outer wire's curves in the plane of ``frame`` (:func:`~quadlayer_cad.cad.occ.edge_loop`), if
+    already made."""
     topods = to_topods_face(face)
     positions = None if ends is None else _end_positions(outer_edges(topods), ends)  # edges given as the face's own
-    local, frame = face_in_plane(topods, frame)
-    curves = edge_loop(outer_edges(local)) if curves is None else curves
+    if curves is None:
+        local, frame = face_in_plane(topods, frame)
+        curves = edge_loop(outer_edges(local))
     names = tuple(f"EDGE_{k}" for k in range(len(curves)))
     return sides_from_loop(curves, list(range(len(curves))), names, positions, face_name=name), frame
 

@@ -20,7 +20,6 @@ from .wires import Wires, distance_on
 
 __all__ = ["crotch", "crotch_point", "arm_cut", "CROTCH_DEGREES", "FILLET_TURN_DEGREES", "FILLET_REACH", "REACH", "SNAP"]
 
-loop_distance = distance_on
 
 CROTCH_DEGREES = 5.0
 """A loop vertex that turns right (re-entrant, on a counter-clockwise loop) by more than this is a sharp crotch."""
@@ -150,7 +149,7 @@ def crotch_point(crotch: tuple[float, float]) -> float:
     elements, as a sharp re-entrant corner does)."""
     a, b = crotch
     w = int(np.floor(a))
-    return w + ((a - w + 0.5 * loop_distance(a, b)) % 1.0)
+    return w + ((a - w + 0.5 * distance_on(a, b)) % 1.0)
 
 
 def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) -> tuple[float, float]:
@@ -196,9 +195,9 @@ def _on_the_way(a: float, b: float, far: float, backwards: bool = False) -> bool
     ``far`` (backwards: the foot a no further back from the crotch b than ``far``); a foot on another wire (across
     a ring's wall) is taken."""
     if backwards:  # the foot is a, the crotch b: from far on to b, a must come no earlier than far
-        d_far, d_foot = loop_distance(far, b), loop_distance(a, b)
+        d_far, d_foot = distance_on(far, b), distance_on(a, b)
     else:
-        d_far, d_foot = loop_distance(a, far), loop_distance(a, b)
+        d_far, d_foot = distance_on(a, far), distance_on(a, b)
     if np.isinf(d_foot):
         return True
     return d_foot <= d_far + 1e-12

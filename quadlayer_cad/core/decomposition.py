@@ -24,13 +24,11 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .axis_graph import AxisGraph
-from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
+from .cuts import FILLET_REACH, arm_cut, crotch
 from .planar import cross, norms
 from .wires import Wires, distance_on
 
-loop_distance = distance_on  #: along one wire (inf across wires), as the walk and the cuts measure it
-
-__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts", "loop_distance", "crotch_point"]
+__all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts"]
 
 WIDE_RATIO = 3.0
 """The default ``hub_ratio``: a triangle whose circumcircle is this many times as wide as the arms is part of a
@@ -256,7 +254,7 @@ def _along_boundary(wires: Wires, start: float, end: float) -> bool:
     between them: a cut along a side or round a corner, not across an arm."""
     chord = float(norms(np.subtract(*wires.point(np.array([start, end])))))
     chain, _, _ = wires.chain(start)
-    return min(loop_distance(start, end), loop_distance(end, start)) * chain.length <= STUB * chord + 1e-12 * wires.length
+    return min(distance_on(start, end), distance_on(end, start)) * chain.length <= STUB * chord + 1e-12 * wires.length
 
 
 def _check_cuts(wires: Wires, cuts: list[Cut]) -> None:
@@ -282,7 +280,7 @@ def _check_cuts(wires: Wires, cuts: list[Cut]) -> None:
 def _next_end(start: float, end: float) -> float:
     """How far on from a cut's start another cut's end lies, for the walk: along its wire, past 0 (an end at the
     start itself is the farthest); inf on another wire."""
-    d = loop_distance(start, end)
+    d = distance_on(start, end)
     return d if d > 1e-12 else 1.0 + d
 
 

@@ -15,10 +15,12 @@ from ..errors import NotNarrowError
 from .assembly import Assembly, Rim
 from .bends import side_corners, side_piece
 from .curve import Curve, CurveChain
-from .decomposition import Decomposition, Run, crotch_point, loop_distance
+from .cuts import crotch_point
+from .decomposition import Decomposition, Run
 from .junctions import T_DEGREES, arm_direction, is_t, t_block, y_block, y_counts
 from .patch import quad_patch
 from .sizing import SizeField, Stations
+from .wires import distance_on
 
 __all__ = ["run_members", "run_curve", "run_count", "junction_plan", "mesh_junction", "mesh_patch"]
 
@@ -118,7 +120,7 @@ def _corner_on(run: Run, corner: float | None) -> str | float | None:
         return "start"
     if abs(run.end - corner) < 1e-12:
         return "end"
-    along, total = loop_distance(run.start, corner), loop_distance(run.start, run.end)
+    along, total = distance_on(run.start, corner), distance_on(run.start, run.end)
     return along / total if 0.0 < along < total else None
 
 

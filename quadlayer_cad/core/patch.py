@@ -45,15 +45,14 @@ def quad_patch(assembly: Assembly, loop: np.ndarray, length: float) -> np.ndarra
     triangles[clockwise] = triangles[clockwise][:, ::-1]
     sides = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
     unique, where = np.unique(sides, axis=0, return_inverse=True)
-    middle = np.full(len(unique), -1, np.int64)
-    boundary = {(min(k, (k + 1) % m), max(k, (k + 1) % m)): middles[k] for k in range(m)}
-    inner = []
-    for e, (a, b) in enumerate(unique):
-        if (a, b) in boundary:
-            middle[e] = boundary[(a, b)]
-        else:
-            inner.append(e)
-    if inner:
+    ring = np.sort(np.column_stack([np.arange(m), np.roll(np.arange(m), -1)]), axis=1)  # boundary side k: corners k, k + 1
+    code, ring_code = unique[:, 0] * len(vertices) + unique[:, 1], ring[:, 0] * len(vertices) + ring[:, 1]
+    on_boundary = np.isin(code, ring_code)
+    middle = np.empty(len(unique), np.int64)
+    order = np.argsort(ring_code)
+    middle[on_boundary] = middles[order[np.searchsorted(ring_code[order], code[on_boundary])]]
+    inner = np.flatnonzero(~on_boundary)
+    if len(inner):
         middle[inner] = assembly.add_nodes(0.5 * (assembly.nodes[ids[unique[inner, 0]]] + assembly.nodes[ids[unique[inner, 1]]]))
     t = len(triangles)
     mid = middle[where.reshape(3, t).T]  # (t, 3): the middles of sides 01, 12, 20
