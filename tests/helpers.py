@@ -187,10 +187,10 @@ def _dense_wires(face, samples: int = 4_000) -> list[tuple[np.ndarray, np.ndarra
     from OCP.BRepAdaptor import BRepAdaptor_Curve
     from OCP.GCPnts import GCPnts_AbscissaPoint
 
-    from quadlayer_cad.cad.occ import hole_count, outer_edges, ring_edges
+    from quadlayer_cad.cad.occ import wire_edges_of
 
     topods = _local_face(face)
-    wires = list(ring_edges(topods)) if hole_count(topods) else [outer_edges(topods)]
+    wires = wire_edges_of(topods)
     total = sum(GCPnts_AbscissaPoint.Length_s(BRepAdaptor_Curve(e)) for w in wires for e in w)
     out = []
     for k, edges in enumerate(wires):

@@ -41,6 +41,16 @@ def test_right_angled_t_junctions_are_mapped_with_no_singular_node_and_square_el
     assert np.all(_valences(mesh)[inner] == 4)
 
 
+@pytest.mark.parametrize("name, arms, junctions", [("window_frame", 3, 2), ("ring_with_bar", 3, 2), ("ladder", 6, 4)])
+def test_faces_with_several_holes_whose_walls_are_narrow_are_networks_of_arms(name, arms, junctions):
+    face = BRANCHES[name]()
+    mesh = ql.mesh_face(face, size=1.0)
+    pieces = [n for n in mesh.element_sets if n != "FACE"]
+    assert sum("_ARM_" in n for n in pieces) == arms and sum("_JUNCTION_" in n for n in pieces) == junctions
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.99
+    assert len(ql.face_edges(face)) == len([n for n in mesh.node_sets if n.startswith("EDGE_")])  # every wire's edges
+
+
 def test_a_symmetric_y_has_one_valence_3_node_in_its_junction_and_good_kites():
     mesh = ql.mesh_face(y_joint(), size=1.5)
     junction = mesh.element_sets["FACE_JUNCTION_0"]

@@ -80,7 +80,7 @@ def test_faces_with_holes_that_are_not_narrow_rings_are_refused_saying_why():
         ql.mesh_face(bd.Circle(30) - bd.Circle(5), size=1.0)
     with pytest.raises(ql.NotNarrowError, match="2 hole"):
         ql.mesh_face(bd.Rectangle(60, 20) - bd.Pos(-15, 0) * bd.Circle(3) - bd.Pos(15, 0) * bd.Circle(3), size=1.0)
-    with pytest.raises(ql.OptionError, match="a ring .* has none"):
+    with pytest.raises(ql.OptionError, match="a face with holes has none"):
         ql.mesh_face(annulus(), size=1.0, ends=(0, 1))
 
 

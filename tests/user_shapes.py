@@ -204,11 +204,38 @@ def y_arc_lips():
     return (bd.Pos(0, -6) * bd.Rectangle(1.4, 12) + lip(0, 50) + lip(180, -50)).face()
 
 
+def window_frame():
+    """A 30 x 20 frame of 2-wide walls with a 2-wide bar down its middle: two holes, two T's."""
+    return bd.Rectangle(30, 20) - bd.Pos(-7.5, 0) * bd.Rectangle(11, 16) - bd.Pos(7.5, 0) * bd.Rectangle(11, 16)
+
+
+def ladder():
+    """Two 1.5-wide rails and four 1.5-wide rungs: three holes, a network of arms and T's."""
+    face = bd.Rectangle(40, 10)
+    for x in (-12.75, 0.0, 12.75):
+        face -= bd.Pos(x, 0) * bd.Rectangle(11.25, 7)
+    return face
+
+
+def spoked_wheel():
+    """A rim 1.5 thick, a hub of radius 2.5 and three spokes 1.5 wide: three holes."""
+    face = bd.Circle(12) - bd.Circle(10.5) + bd.Circle(2.5)
+    for angle in (0, 120, 240):
+        face += bd.Rot(0, 0, angle) * bd.Pos(6.5, 0) * bd.Rectangle(9, 1.5)
+    return face
+
+
+def ring_with_bar():
+    """A ring 1.5 thick with a 1.5-wide bar across it: two holes, two T's whose bars are arcs."""
+    return bd.Circle(12) - bd.Circle(10.5) + bd.Rectangle(21.5, 1.5)
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
             "y_thick_arm": y_thick_arm, "bracket_with_stiffener": bracket_with_stiffener, "stepped_t": stepped_t,
-            "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips}
+            "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
+            "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -25,7 +25,7 @@ from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import mesh_sides
 from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError
-from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates
+from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates, wire_edges_of
 
 __all__ = ["mesh_face", "mesh_faces", "axis_graph", "face_loops", "face_sides", "ring_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
 
@@ -90,13 +90,9 @@ def pick_face(obj, index: int | None):
 
 
 def face_edges(face) -> list:
-    """The outer-wire edges (TopoDS_Edge) of a face, in the order the mesh numbers them (for a ring, a
-    face with one hole: the outer wire's, then the inner wire's)."""
-    topods = to_topods_face(face)
-    if hole_count(topods) == 1:
-        outer, inner = ring_edges(topods)
-        return outer + inner
-    return outer_edges(topods)
+    """The edges (TopoDS_Edge) of a face, in the order the mesh numbers them: the outer wire's, then (a face
+    with holes: a ring, a frame) each inner wire's."""
+    return [edge for wire in wire_edges_of(to_topods_face(face)) for edge in wire]
 
 
 def _end_positions(edges: list, ends: Sequence) -> tuple:
@@ -143,7 +139,17 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     topods = to_topods_face(face)
     if hole_count(topods):
         if ends is not None:
-            raise OptionError("ends= names a strip's two short ends; a ring (a face with one hole) has none")
+            raise OptionError("ends= names a strip's two short ends; a face with holes has none")
+        if hole_count(topods) > 1:  # a frame, a ladder, a wheel with spokes: only as a network of arms
+            refused = (f"the face has {hole_count(topods)} holes; a face with more than one is meshed only where its pieces "
+                       "are narrow arms between branch points (a frame, a wheel with spokes)")
+            try:
+                branching = _mesh_if_branching(topods, size, checked, name, BranchingError(refused))
+            except BranchingError as exc:
+                raise BranchingError(f"{refused}; here {exc}") from None
+            if branching is None:
+                raise NotNarrowError(refused)
+            return branching
         try:
             mesh = _mesh_ring(topods, size, checked, name)
         except NotNarrowError as exc:  # a ring with branches (a seal's bulb with fins)?
@@ -186,8 +192,7 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
     plane (the outer one's, then the hole's) and ``frame`` that plane's, if already made."""
     if loops is None:
         local, frame = face_in_plane(topods)
-        wires = list(ring_edges(local)) if hole_count(local) == 1 else [outer_edges(local)]
-        loops = [edge_loop(edges) for edges in wires]
+        loops = [edge_loop(edges) for edges in wire_edges_of(local)]
     starts = np.cumsum([0] + [len(curves) for curves in loops])
     names = tuple(f"EDGE_{k}" for k in range(int(starts[-1])))
     try:

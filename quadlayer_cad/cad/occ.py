@@ -18,7 +18,7 @@ from ..core.spline_path import SplinePath
 from ..core.tolerance import MODEL_TOLERANCE
 from ..errors import GeometryError, NotNarrowError
 
-__all__ = ["OccEdgeCurve", "edge_curves", "outer_edges", "sub_shapes", "edge_loop", "face_frame", "to_plane_coordinates",
+__all__ = ["OccEdgeCurve", "edge_curves", "outer_edges", "wire_edges_of", "sub_shapes", "edge_loop", "face_frame", "to_plane_coordinates",
            "face_from_wire", "vertex_distance"]
 
 _PLANE_TOLERANCE = 1e-9
@@ -289,19 +289,25 @@ def outer_edges(face) -> list:
     return wire_edges(BRepTools.OuterWire_s(face), face)
 
 
-def ring_edges(face) -> tuple[list, list]:
-    """Edges (TopoDS_Edge) of the outer wire and of the one inner wire of a face with one hole, each in connected order."""
+def wire_edges_of(face) -> list[list]:
+    """Edges (TopoDS_Edge) of each wire of the face, each in connected order: the outer wire's, then each hole's."""
     from OCP.BRepTools import BRepTools
     from OCP.TopAbs import TopAbs_WIRE
     from OCP.TopoDS import TopoDS
 
     outer = BRepTools.OuterWire_s(face)
     inner = [TopoDS.Wire_s(w) for w in sub_shapes(face, TopAbs_WIRE) if not w.IsSame(outer)]
-    if len(inner) != 1:
+    return [wire_edges(w, face) for w in [outer] + inner]
+
+
+def ring_edges(face) -> tuple[list, list]:
+    """Edges (TopoDS_Edge) of the outer wire and of the one inner wire of a face with one hole, each in connected order."""
+    wires = wire_edges_of(face)
+    if len(wires) != 2:
         raise NotNarrowError(
-            f"the face has {len(inner)} hole(s); a ring is a face with one hole (faces with more are not meshed yet)"
+            f"the face has {len(wires) - 1} hole(s); a ring is a face with one hole (faces with more are meshed where they branch)"
         )
-    return wire_edges(outer, face), wire_edges(inner[0], face)
+    return wires[0], wires[1]
 
 
 def _homogeneous(poles: np.ndarray, weights: np.ndarray) -> np.ndarray:

@@ -219,7 +219,7 @@ def _junction_cuts(wires: Wires, corners: np.ndarray) -> tuple[list[tuple[float,
 
 def _share_a_cut(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> bool:
     """Whether two junctions' cuts (loop positions) have one in common, either way round."""
-    close = lambda x, y: min(abs(x - y), 1.0 - abs(x - y)) < 1e-9  # noqa: E731
+    close = lambda x, y: min(distance_on(x, y), distance_on(y, x)) < 1e-9  # noqa: E731  (on one wire, either way round)
     return any((close(p, r) and close(q, u)) or (close(p, u) and close(q, r)) for p, q in a for r, u in b)
 
 
