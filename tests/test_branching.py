@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import build123d as bd
 import numpy as np
 import pytest
 from helpers import assert_conforming, assert_counter_clockwise, coverage_problems
@@ -15,11 +16,7 @@ def _valences(mesh) -> np.ndarray:
     return np.bincount(mesh.quads.ravel(), minlength=len(mesh.nodes))
 
 
-NOT_IN_LAYERS = {"y_arc_lips"}  #: its narrow V between the lips does not take 3 layers yet (see the test below)
-
-
-@pytest.mark.parametrize("name, layers", [(name, layers) for layers in (1, 3) for name in sorted(BRANCHES)
-                                          if layers == 1 or name not in NOT_IN_LAYERS])
+@pytest.mark.parametrize("name, layers", [(name, layers) for layers in (1, 3) for name in sorted(BRANCHES)])
 def test_branching_faces_mesh_covering_the_face_all_quad_and_conforming(name, layers):
     face = BRANCHES[name]()
     mesh = ql.mesh_face(face, size=1.0 if layers == 1 else 0.5, layers=layers)
@@ -173,6 +170,22 @@ def test_held_out_kinds_of_branching_face_mesh_well(make, size, at_least):
     assert mesh.quality()["min_scaled_jacobian"] >= at_least
 
 
-def test_a_narrow_v_between_two_lips_in_three_layers_is_refused_not_meshed_wrong():
-    with pytest.raises(ql.InvertedElementError, match="round a junction do not fit"):
-        ql.mesh_face(BRANCHES["y_arc_lips"](), size=0.5, layers=3)
+@pytest.mark.parametrize("angle", [30, 45, 60, 65, 75, 90])
+def test_an_oblique_stem_takes_the_corners_its_angles_suit(angle):
+    """A stem at 30° to 65° is a triangle on the bar's far corners and the stem's (a valence-3 node: 0.866);
+    steeper, the mapped patch; the crotches are never its corners where they would be too sharp or too flat."""
+    face = bd.Rectangle(40, 2) + bd.Rot(0, 0, angle) * bd.Pos(8, 0) * bd.Rectangle(16, 2)
+    for size, layers in ((1.0, 1), (0.75, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert mesh.quality()["min_scaled_jacobian"] >= (0.86 if angle <= 65 else np.sin(np.radians(angle)) - 1e-9)
+
+
+def test_a_narrow_v_between_two_lips_takes_three_layers():
+    face = BRANCHES["y_arc_lips"]()
+    mesh = ql.mesh_face(face, size=0.5, layers=3)
+    assert coverage_problems(mesh, face) == []
+    from quadlayer_cad.core.quality import scaled_jacobian
+
+    junction = mesh.element_sets["FACE_JUNCTION_0"]
+    assert scaled_jacobian(mesh.nodes, mesh.quads[junction]).min() >= 0.85

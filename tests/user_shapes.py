@@ -206,7 +206,7 @@ def y_arc_lips():
 
 def window_frame():
     """A 30 x 20 frame of 2-wide walls with a 2-wide bar down its middle: two holes, two T's."""
-    return bd.Rectangle(30, 20) - bd.Pos(-7.5, 0) * bd.Rectangle(11, 16) - bd.Pos(7.5, 0) * bd.Rectangle(11, 16)
+    return bd.Rectangle(30, 20) - bd.Pos(-7, 0) * bd.Rectangle(12, 16) - bd.Pos(7, 0) * bd.Rectangle(12, 16)
 
 
 def ladder():

@@ -1,7 +1,8 @@
 """The junctions and wide patches of a branching face: their node counts, and their quads between the arms' cuts.
 
-A plan (:func:`junction_plan`) picks a junction's template (:mod:`quadlayer_cad.core.junctions`: a T's mapped
-patch, a Y's triangle primitive, a cross's mapped patch) and settles the counts on its cuts (raising them in
+A plan (:func:`junction_plan`) picks a junction's template (a T, upright or oblique: corners chosen by its angles,
+:mod:`quadlayer_cad.core.junction_corners`; a Y: the triangle primitive of :mod:`quadlayer_cad.core.junctions`; a cross:
+a mapped patch) and settles the counts on its cuts (raising them in
 place where the template needs it; the arms then step to them) and on its crotch runs, the stretches of the
 face's boundary between its cuts. :func:`mesh_junction` and :func:`mesh_patch` put the quads in an
 :class:`~quadlayer_cad.core.assembly.Assembly` that already holds the arms, whose cut nodes they share.
@@ -17,8 +18,10 @@ from .bends import side_corners, side_piece
 from .curve import Curve, CurveChain
 from .cuts import crotch_point
 from .decomposition import Decomposition, Run
-from .junctions import T_DEGREES, arm_direction, is_t, t_block, y_block, y_counts
+from .junction_corners import choose_corners, vertex_angles
+from .junctions import T_DEGREES, arm_direction, y_block, y_counts
 from .patch import quad_patch
+from .planar import units
 from .sizing import SizeField, Stations
 from .wires import distance_on
 
@@ -95,12 +98,8 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     if m != 3:
         x, y = junction.centre
         raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three arms, and of four as a cross, are meshed")
-    stem = is_t(directions)
-    if stem is not None:
-        a, b = cuts[(stem + 1) % 3], cuts[(stem + 2) % 3]
-        count[a] = count[b] = max(count[a], count[b])
-        return {"kind": "T", "stem": stem, "runs": runs,
-                "run_counts": [run_count(decomposition, edges, r, field) for r in runs]}
+    if None in junction.crotches:  # a T, upright or oblique: a run with no crotch (the bar's far side)
+        return _corner_plan(decomposition, junction, runs, edges, count, field)
     natural = np.array([run_count(decomposition, edges, r, field) for r in runs])
     free = np.array([run_curve(decomposition, edges, r) is not None for r in runs])
     corners = [None if crotch is None else crotch_point(crotch) for crotch in junction.crotches[1:] + junction.crotches[:1]]
@@ -110,6 +109,42 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     for k, value in zip(cuts, c):
         count[k] = int(value)
     return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split], "corner_at": corner_at}
+
+
+def _piece_tangents(decomposition: Decomposition, cuts: list[int], runs: list[Run], edges) -> list:
+    """The unit directions (2, 2) at the start and end of each piece of a junction's loop (cut 0, run 0, cut 1, ...),
+    None for an empty run."""
+    out = []
+    for k, run in zip(cuts, runs):
+        start, end = decomposition.cut_points(k)
+        out.append(np.array([units(end - start)] * 2))
+        made = run_curve(decomposition, edges, run)
+        out.append(None if made is None else units(made[0].tangent(np.array([0.0, 1.0]))))
+    return out
+
+
+def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges, count: dict, field: SizeField) -> dict:
+    """A junction's plan by :func:`~quadlayer_cad.core.junction_corners.choose_corners`: its corners among the
+    vertices of its loop, and the counts of its cuts (raised in ``count``) and runs."""
+    cuts = list(junction.cuts)
+    tangents = _piece_tangents(decomposition, cuts, runs, edges)
+    pieces = len(tangents)
+    vertex_of = np.zeros(pieces, np.int64)
+    made = [i for i in range(pieces) if tangents[i] is not None]
+    for v, i in enumerate(made):
+        vertex_of[i] = v
+    for i in range(pieces):
+        if tangents[i] is None:
+            vertex_of[i] = vertex_of[(i + 1) % pieces]  # an empty run starts where the next cut does
+    arriving = np.array([tangents[made[v - 1]][1] for v in range(len(made))])
+    leaving = np.array([tangents[i][0] for i in made])
+    counts = np.array([x for k, run in zip(cuts, runs) for x in (count[k], run_count(decomposition, edges, run, field))])
+    is_cut = np.arange(pieces) % 2 == 0
+    free = np.array([t is not None for t in tangents]) & ~is_cut
+    corners, chosen, _ = choose_corners(vertex_angles(arriving, leaving), vertex_of, counts, is_cut, free)
+    for k, value in zip(cuts, chosen[0::2]):
+        count[k] = int(value)
+    return {"kind": "C", "runs": runs, "corners": corners, "run_counts": [int(x) for x in chosen[1::2]]}
 
 
 def _corner_on(run: Run, corner: float | None) -> str | float | None:
@@ -174,21 +209,8 @@ def mesh_junction(assembly: Assembly, decomposition: Decomposition, j: int, plan
     cuts = list(decomposition.junctions[j].cuts)
     runs = plan["runs"]
     along = [cut_nodes[k] for k in cuts]  # each from the cut's start to its end
-    if plan["kind"] == "T":
-        s = plan["stem"]
-        a, b = (s + 1) % 3, (s + 2) % 3
-        before = _run_nodes(assembly, decomposition, runs[b], plan["run_counts"][b], along[b][-1], along[s][0], edges, names)
-        after = _run_nodes(assembly, decomposition, runs[s], plan["run_counts"][s], along[s][-1], along[a][0], edges, names)
-        stem_side = np.concatenate([before, along[s][1:-1], after])
-        stem_side = assembly.alias[stem_side]
-        curve = run_curve(decomposition, edges, runs[a])[0]
-        u = curve.locate(assembly.nodes[stem_side[::-1]])
-        u[0], u[-1] = 0.0, 1.0
-        u = np.maximum.accumulate(u)
-        if (np.diff(u) <= 1e-9).any():
-            u = np.linspace(0.0, 1.0, len(u))
-        bottom = _run_nodes(assembly, decomposition, runs[a], len(u) - 1, along[a][-1], along[b][0], edges, names, u)
-        return t_block(assembly, stem_side, assembly.alias[along[a]], bottom, assembly.alias[along[b]])
+    if plan["kind"] == "C":
+        return _corner_block(assembly, decomposition, plan, along, edges, names)
     if plan["kind"] == "X":
         sides = []
         for k in range(4):
@@ -211,3 +233,43 @@ def mesh_junction(assembly: Assembly, decomposition: Decomposition, j: int, plan
         side = np.concatenate([run_in[split_in:], assembly.alias[along[k][1:-1]], run_out[: split_out + 1]])
         sides.append(assembly.alias[side])
     return y_block(assembly, sides)
+
+
+def _corner_block(assembly: Assembly, decomposition: Decomposition, plan: dict, along: list, edges, names) -> np.ndarray:
+    """Quads of a junction planned by :func:`_corner_plan`: a mapped patch on four corners (a side that is one run
+    takes its nodes across from the opposite side's), or the triangle primitive on three."""
+    runs, corners, m = plan["runs"], list(plan["corners"]), len(along)
+    pieces = 2 * m
+    side_of = (np.searchsorted(corners, np.arange(pieces), side="right") - 1) % len(corners)
+    counts = [len(along[i // 2]) - 1 if i % 2 == 0 else plan["run_counts"][i // 2] for i in range(pieces)]
+    whole = [k for k in range(len(corners)) if len(corners) == 4 and [i for i in range(pieces) if side_of[i] == k and counts[i]]
+             in ([i] for i in range(1, pieces, 2))]  # sides that are one run ...
+    whole = [k for k in whole if (k + 2) % 4 not in whole]  # ... across from one that is not
+    nodes: list = [None] * pieces
+    for i in range(pieces):
+        nodes[i] = assembly.alias[along[i // 2]] if i % 2 == 0 else None
+
+    def side_nodes(k: int) -> np.ndarray:
+        ids = [i for i in np.roll(np.arange(pieces), -corners[k]) if side_of[i] == k]
+        return assembly.alias[np.concatenate([nodes[ids[0]][:1]] + [nodes[i][1:] for i in ids])]
+
+    def make_run(i: int, u=None) -> None:
+        k = i // 2
+        made = _run_nodes(assembly, decomposition, runs[k], counts[i], along[k][-1], along[(k + 1) % m][0], edges, names, u)
+        nodes[i] = assembly.alias[made]
+
+    for i in range(1, pieces, 2):
+        if not any(side_of[i] == k and counts[i] for k in whole):
+            make_run(i)
+    for k in whole:
+        i = next(i for i in range(1, pieces, 2) if side_of[i] == k and counts[i])
+        opposite = side_nodes((k + 2) % 4)
+        curve = run_curve(decomposition, edges, runs[i // 2])[0]
+        u = curve.locate(assembly.nodes[opposite[::-1]])
+        u[0], u[-1] = 0.0, 1.0
+        u = np.maximum.accumulate(u)
+        make_run(i, None if (np.diff(u) <= 1e-9).any() else u)
+    sides = [side_nodes(k) for k in range(len(corners))]
+    if len(corners) == 3:
+        return y_block(assembly, sides)
+    return assembly.patch(sides[0], sides[1], sides[2][::-1], sides[3][::-1])

@@ -1,13 +1,10 @@
 """All-quad meshes of a branch point's junction piece, between the cuts of its three arms.
 
 Counting first: an all-quad mesh of a disc has Σ_interior (4 − valence) + Σ_boundary (2 − quads at
-the node) = 4. Where two arms run on into each other (a T: the bar's two arms, within
-:data:`T_DEGREES` of straight on), the junction is four-sided and mapped, with no singular node:
-the bar's cuts are opposite sides (they take one count), the stem's cut with the crotches either side
-of it is the top, the bar's far side the bottom (as many nodes, under the top's). Otherwise (a Y)
-the junction is the triangle primitive: its corners V_k in the crotches, three patches round one
-valence-3 node C, spoke k from a node M_k on side k to C with s_k = N / 2 − n_k segments (side k
-has n_k, all N; N even and every s_k ≥ 1, which :func:`y_counts` arranges).
+the node) = 4. A Y (three crotches) is the triangle primitive: its corners V_k in the crotches, three
+patches round one valence-3 node C, spoke k from a node M_k on side k to C with s_k = N / 2 − n_k
+segments (side k has n_k, all N; N even and every s_k ≥ 1, which :func:`y_counts` arranges). A T,
+upright or oblique, picks its corners by its angles (:mod:`quadlayer_cad.core.junction_corners`).
 
 Sides are given as node index arrays of an :class:`~quadlayer_cad.core.assembly.Assembly`, in the
 junction's counter-clockwise order.
@@ -22,34 +19,14 @@ import numpy as np
 from .assembly import Assembly
 from .planar import units
 
-__all__ = ["T_DEGREES", "is_t", "arm_direction", "t_block", "y_counts", "y_block"]
+__all__ = ["T_DEGREES", "arm_direction", "y_counts", "y_block"]
 
 _M_ON_BOUNDARY = 4
 """The cost of a spoke's foot M_k on the boundary (three elements share its 180°: at most 0.707) against 3 for
 stepping an arm to one more layer at its cut (so that M_k sits inside the cut)."""
 
 T_DEGREES = 150.0
-"""Two arms whose directions from the junction are this far apart or more run on into each other (a T's bar) ..."""
-STEM_DEGREES = 60.0
-"""... and the third is a T's stem if it leaves at this angle or more to both (else the mapped patch would lean too
-far: the junction is a Y's)."""
-
-
-def is_t(directions: np.ndarray) -> int | None:
-    """The stem of a T (0, 1 or 2) for the arms' unit directions (3, 2) from the junction, or None (a Y): two arms
-    within T_DEGREES of straight on, and the third at STEM_DEGREES or more to each of them."""
-    angles = [np.degrees(np.arccos(np.clip(directions[a] @ directions[b], -1.0, 1.0))) for a, b in ((1, 2), (2, 0), (0, 1))]
-    stem = int(np.argmax(angles))
-    if angles[stem] < T_DEGREES or min(angles[(stem + 1) % 3], angles[(stem + 2) % 3]) < STEM_DEGREES:
-        return None
-    return stem
-
-
-def t_block(assembly: Assembly, stem_side: np.ndarray, bar_a: np.ndarray, bottom: np.ndarray, bar_b: np.ndarray) -> np.ndarray:
-    """Quads of a T's mapped junction: ``stem_side`` the nodes from bar B's top corner round the stem's cut to bar
-    A's top corner (counter-clockwise), ``bar_a`` A's cut from there down to the bottom, ``bottom`` the far side
-    from A's bottom corner to B's (all its nodes, as many as the stem side's), ``bar_b`` B's cut from there up."""
-    return assembly.patch(bottom, bar_b, stem_side[::-1], bar_a[::-1])
+"""Two arms whose directions from the junction are this far apart or more run on into each other (a cross's pairs)."""
 
 
 def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_at: list) -> tuple[np.ndarray, ...]:

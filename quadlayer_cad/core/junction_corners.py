@@ -1,0 +1,103 @@
+"""A junction's template chosen from its own corners: which boundary vertices are the corners of its patches.
+
+A junction's boundary is a loop of pieces, its arms' cuts and the crotch runs between them (a run may be
+empty: two cuts from one sharp crotch). The vertices between the pieces have interior angles α. An all-quad
+mesh gives each boundary node some number q of elements: a patch corner has q = 1 (its element takes all
+of α: at best sin α), a node along a side q = 2 (α / 2 each: sin(α / 2)). With Σ (2 − q) = 4 over the
+boundary (a disc) the piece is one mapped patch on four corners; with three corners it needs one inner
+node of valence 3 (the triangle primitive: three patches round it, at best sin 120° = 0.866).
+
+:func:`choose_corners` tries every set of three or four vertices as the corners, estimates the worst
+element from the angles, and, for the best, the least change of the pieces' counts that makes it fit: a
+mapped patch's opposite sides equal, the triangle's total even with every side under half of it. A cut's
+count only rises (its arm steps to more layers there, costing :data:`STEP_COST` a segment); a run's may
+fall to one segment or rise by two (1 a segment). So an oblique T (a stem at 45°) is a triangle whose corners
+are the bar's far corners and the stem's, not its crotches, and a right-angled T is the mapped patch.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+__all__ = ["STEP_COST", "vertex_angles", "choose_corners"]
+
+STEP_COST = 3
+"""The cost of one more segment on a cut (its arm steps to one more layer there), against 1 for moving a run's."""
+_TRIANGLE_BOUND = np.sin(np.radians(120.0))  #: no element round a valence-3 node can be better
+_RUN_FEWER, _RUN_MORE = 9, 2  #: how many segments fewer (down to one) or more than its natural count a run may take
+_CUT_STEPS = (0, 1, 2)  #: how many segments a cut's count may rise
+_LEVEL = 0.02  #: estimated qualities this close are one level: the cheaper counts win
+
+
+def vertex_angles(directions_in: np.ndarray, directions_out: np.ndarray) -> np.ndarray:
+    """Interior angles (n,) in degrees of a counter-clockwise loop at its vertices, from the direction (n, 2) the
+    boundary arrives in and the direction (n, 2) it leaves in (a left turn of θ: 180° − θ)."""
+    a, b = directions_in, directions_out
+    turn = np.degrees(np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], (a * b).sum(axis=1)))
+    return 180.0 - turn
+
+
+def _estimate(angles: np.ndarray, corners: tuple[int, ...]) -> float:
+    """The worst element's scaled Jacobian as the angles allow (vertices (n,), corners among them)."""
+    is_corner = np.zeros(len(angles), bool)
+    is_corner[list(corners)] = True
+    shares = np.where(is_corner, angles, angles / 2.0)
+    quality = np.where(shares < 180.0, np.sin(np.radians(np.clip(shares, 0.0, 180.0))), 0.0)
+    worst = float(quality.min())
+    return min(worst, _TRIANGLE_BOUND) if len(corners) == 3 else worst
+
+
+def _count_options(counts: np.ndarray, is_cut: np.ndarray, free: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every allowed set of piece counts (k, p) and its cost (k,)."""
+    moves = [(_CUT_STEPS if cut else tuple(range(max(1 - n, -_RUN_FEWER), _RUN_MORE + 1)) if ok else (0,))
+             for n, cut, ok in zip(counts, is_cut, free)]
+    delta = np.array(list(itertools.product(*moves)), dtype=np.int64).reshape(-1, len(counts))
+    options = counts[None] + delta
+    allowed = ((options >= 1) | ~free[None]).all(axis=1) & (options >= 0).all(axis=1)
+    cost = np.where(is_cut[None], STEP_COST * delta, np.abs(delta)).sum(axis=1)
+    return options[allowed], cost[allowed]
+
+
+def _fits(sides: np.ndarray, corners: int) -> np.ndarray:
+    """Which side counts (k, corners) a template takes: four sides, opposite ones equal; three, an even total
+    with every side under half of it."""
+    if corners == 4:
+        return (sides[:, 0] == sides[:, 2]) & (sides[:, 1] == sides[:, 3]) & (sides > 0).all(axis=1)
+    total = sides.sum(axis=1)
+    return (total % 2 == 0) & (sides <= total[:, None] // 2 - 1).all(axis=1) & (sides > 0).all(axis=1)
+
+
+def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray, is_cut: np.ndarray,
+                   free: np.ndarray) -> tuple[tuple[int, ...], np.ndarray, float]:
+    """The best corners and counts of a junction whose loop has p pieces: ``vertex_of`` (p,) the vertex each piece
+    starts at (an empty run starts where the next piece does), ``angles`` (n,) the interior angles of the
+    vertices, ``counts`` (p,) the pieces' natural counts (0 for an empty run), ``is_cut`` (p,) and ``free`` (p,)
+    (a run of some length) say which may change and how. Returns the corners (the pieces that start at them,
+    in loop order), the counts (p,) and the estimated worst scaled Jacobian; ValueError if no set fits."""
+    pieces = len(counts)
+    starts = [int(np.flatnonzero(vertex_of == v)[0]) for v in range(len(angles))]  # a vertex's first piece
+    options, cost = _count_options(counts, is_cut, free)
+    best, best_key = None, None
+    for size in (4, 3):
+        for corners in itertools.combinations(range(len(angles)), size):
+            estimate = _estimate(angles, corners)
+            if best_key is not None and -round(estimate / _LEVEL) > best_key[0]:
+                continue
+            first = sorted(starts[v] for v in corners)
+            side_of = np.searchsorted(first, np.arange(pieces), side="right") - 1  # -1: before the first corner
+            side_of[side_of < 0] = size - 1
+            sides = np.zeros((len(options), size), np.int64)
+            for k in range(size):
+                sides[:, k] = options[:, side_of == k].sum(axis=1)
+            fits = _fits(sides, size)
+            if not fits.any():
+                continue
+            pick = int(np.flatnonzero(fits)[np.argmin(cost[fits])])
+            key = (-round(estimate / _LEVEL), int(cost[pick]), size == 3)
+            if best_key is None or key < best_key:
+                best, best_key = (tuple(first), options[pick], estimate), key
+    if best is None:
+        raise ValueError("no corners of the junction fit its counts")
+    return best
