@@ -189,3 +189,17 @@ def test_a_narrow_v_between_two_lips_takes_three_layers():
 
     junction = mesh.element_sets["FACE_JUNCTION_0"]
     assert scaled_jacobian(mesh.nodes, mesh.quads[junction]).min() >= 0.85
+
+
+def test_five_arms_meet_round_one_valence_5_node_and_a_k_is_one_junction_of_four():
+    from quadlayer_cad.core.quality import scaled_jacobian
+
+    star = ql.mesh_face(BRANCHES["star_of_five"](), size=1.5)
+    junction = star.quads[star.element_sets["FACE_JUNCTION_0"]]
+    valence = np.bincount(junction.ravel(), minlength=len(star.nodes))
+    assert len(junction) == 5 and (valence == 5).sum() == 1
+    assert scaled_jacobian(star.nodes, junction).min() > 0.9  # sin 72° = 0.951 at best round the centre
+    assert star.quality()["min_scaled_jacobian"] >= 0.85
+    k = ql.mesh_face(BRANCHES["k_joint"](), size=1.5)
+    assert sum("_JUNCTION_" in n for n in k.element_sets) == 1 and sum("_ARM_" in n for n in k.element_sets) == 4
+    assert k.quality()["min_scaled_jacobian"] >= 0.69  # the crotch between the arms is a side node of 270°: 0.707 at best

@@ -230,12 +230,33 @@ def ring_with_bar():
     return bd.Circle(12) - bd.Circle(10.5) + bd.Rectangle(21.5, 1.5)
 
 
+def star_of_five():
+    """Five 1.5-wide arms 72° apart, 16 long, from one point: a junction of five arms."""
+    arm = bd.Rectangle(16, 1.5, align=(bd.Align.MIN, bd.Align.CENTER))
+    face = arm
+    for angle in range(72, 360, 72):
+        face += bd.Rot(0, 0, angle) * arm
+    return face
+
+
+def k_joint():
+    """A 2-wide upright with two 1.5-wide arms leaving its right side at one place, ±45° (a K): four arms, no cross."""
+    arm = bd.Pos(8, 0) * bd.Rectangle(16, 1.5)
+    return bd.Rectangle(2, 30) + bd.Rot(0, 0, 45) * arm + bd.Rot(0, 0, -45) * arm
+
+
+def oblique_t():
+    """A 2-wide stem leaving a 2-wide bar at 45°."""
+    return bd.Rectangle(40, 2) + bd.Rot(0, 0, 45) * bd.Pos(8, 0) * bd.Rectangle(16, 2)
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
             "y_thick_arm": y_thick_arm, "bracket_with_stiffener": bracket_with_stiffener, "stepped_t": stepped_t,
             "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
-            "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar}
+            "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
+            "oblique_t": oblique_t}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -236,7 +236,7 @@ def _touching(corners: np.ndarray) -> list[list[int]]:
     for a in range(len(corners)):
         for b in range(a + 1, len(corners)):
             shared = (norms(corners[a][:, None, :] - corners[b][None, :, :]) < 1e-9 * (1.0 + float(np.abs(corners).max()))).sum()
-            if shared >= 2:
+            if shared >= 1:
                 group[root(b)] = root(a)
     groups: dict[int, list[int]] = {}
     for i in range(len(corners)):

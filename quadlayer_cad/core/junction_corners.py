@@ -5,9 +5,10 @@ empty: two cuts from one sharp crotch). The vertices between the pieces have int
 mesh gives each boundary node some number q of elements: a patch corner has q = 1 (its element takes all
 of α: at best sin α), a node along a side q = 2 (α / 2 each: sin(α / 2)). With Σ (2 − q) = 4 over the
 boundary (a disc) the piece is one mapped patch on four corners; with three corners it needs one inner
-node of valence 3 (the triangle primitive: three patches round it, at best sin 120° = 0.866).
+node of valence 3 (the triangle primitive: three patches round it, at best sin 120° = 0.866); with five, one of
+valence 5 (five patches: sin 72° = 0.951, a star of five arms).
 
-:func:`choose_corners` tries every set of three or four vertices as the corners, estimates the worst
+:func:`choose_corners` tries every set of three, four or five vertices as the corners, estimates the worst
 element from the angles, and, for the best, the least change of the pieces' counts that makes it fit: a
 mapped patch's opposite sides equal, the triangle's total even with every side under half of it. A cut's
 count only rises (its arm steps to more layers there, costing :data:`STEP_COST` a segment); a run's may
@@ -21,13 +22,15 @@ import itertools
 
 import numpy as np
 
+from .junctions import spoke_counts
+
 __all__ = ["STEP_COST", "vertex_angles", "choose_corners"]
 
 STEP_COST = 3
 """The cost of one more segment on a cut (its arm steps to one more layer there), against 1 for moving a run's."""
-_TRIANGLE_BOUND = np.sin(np.radians(120.0))  #: no element round a valence-3 node can be better
 _RUN_FEWER, _RUN_MORE = 9, 2  #: how many segments fewer (down to one) or more than its natural count a run may take
 _CUT_STEPS = (0, 1, 2)  #: how many segments a cut's count may rise
+_MOST_OPTIONS = 50_000  #: count sets tried at most (narrower ranges beyond)
 _LEVEL = 0.02  #: estimated qualities this close are one level: the cheaper counts win
 
 
@@ -46,13 +49,18 @@ def _estimate(angles: np.ndarray, corners: tuple[int, ...]) -> float:
     shares = np.where(is_corner, angles, angles / 2.0)
     quality = np.where(shares < 180.0, np.sin(np.radians(np.clip(shares, 0.0, 180.0))), 0.0)
     worst = float(quality.min())
-    return min(worst, _TRIANGLE_BOUND) if len(corners) == 3 else worst
+    return worst if len(corners) == 4 else min(worst, float(np.sin(np.radians(360.0 / len(corners)))))  # round the centre
 
 
 def _count_options(counts: np.ndarray, is_cut: np.ndarray, free: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Every allowed set of piece counts (k, p) and its cost (k,)."""
-    moves = [(_CUT_STEPS if cut else tuple(range(max(1 - n, -_RUN_FEWER), _RUN_MORE + 1)) if ok else (0,))
-             for n, cut, ok in zip(counts, is_cut, free)]
+    fewer, steps = _RUN_FEWER, _CUT_STEPS
+    while True:  # narrower ranges where many pieces may move (a junction of five arms)
+        moves = [(steps if cut else tuple(range(max(1 - n, -fewer), _RUN_MORE + 1)) if ok else (0,))
+                 for n, cut, ok in zip(counts, is_cut, free)]
+        if np.prod([len(m) for m in moves]) <= _MOST_OPTIONS or fewer == 0:
+            break
+        fewer, steps = fewer // 2, steps[:2]
     delta = np.array(list(itertools.product(*moves)), dtype=np.int64).reshape(-1, len(counts))
     options = counts[None] + delta
     allowed = ((options >= 1) | ~free[None]).all(axis=1) & (options >= 0).all(axis=1)
@@ -61,12 +69,11 @@ def _count_options(counts: np.ndarray, is_cut: np.ndarray, free: np.ndarray) -> 
 
 
 def _fits(sides: np.ndarray, corners: int) -> np.ndarray:
-    """Which side counts (k, corners) a template takes: four sides, opposite ones equal; three, an even total
-    with every side under half of it."""
+    """Which side counts (k, corners) a template takes: four sides, opposite ones equal; three or five, a polygon
+    primitive's (:func:`~quadlayer_cad.core.junctions.spoke_counts`: every spoke one segment or more)."""
     if corners == 4:
         return (sides[:, 0] == sides[:, 2]) & (sides[:, 1] == sides[:, 3]) & (sides > 0).all(axis=1)
-    total = sides.sum(axis=1)
-    return (total % 2 == 0) & (sides <= total[:, None] // 2 - 1).all(axis=1) & (sides > 0).all(axis=1)
+    return (spoke_counts(sides) >= 1).all(axis=1)
 
 
 def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray, is_cut: np.ndarray,
@@ -80,7 +87,7 @@ def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray
     starts = [int(np.flatnonzero(vertex_of == v)[0]) for v in range(len(angles))]  # a vertex's first piece
     options, cost = _count_options(counts, is_cut, free)
     best, best_key = None, None
-    for size in (4, 3):
+    for size in (4, 3, 5):
         for corners in itertools.combinations(range(len(angles)), size):
             estimate = _estimate(angles, corners)
             if best_key is not None and -round(estimate / _LEVEL) > best_key[0]:

@@ -93,11 +93,13 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     m = len(cuts)
     runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
     directions = np.array([arm_direction(decomposition.cut_points(c)) for c in cuts])
-    if m == 4:
+    if m == 4 and _is_cross(directions):
         return _cross_plan(decomposition, junction, runs, directions, edges, count, field)
-    if m != 3:
+    if m > 5:
         x, y = junction.centre
-        raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three arms, and of four as a cross, are meshed")
+        raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three to five arms are meshed")
+    if m != 3:  # four arms that are no cross (a K), five (a star)
+        return _corner_plan(decomposition, junction, runs, edges, count, field)
     if None in junction.crotches:  # a T, upright or oblique: a run with no crotch (the bar's far side)
         return _corner_plan(decomposition, junction, runs, edges, count, field)
     natural = np.array([run_count(decomposition, edges, r, field) for r in runs])
@@ -111,40 +113,55 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split], "corner_at": corner_at}
 
 
-def _piece_tangents(decomposition: Decomposition, cuts: list[int], runs: list[Run], edges) -> list:
-    """The unit directions (2, 2) at the start and end of each piece of a junction's loop (cut 0, run 0, cut 1, ...),
-    None for an empty run."""
-    out = []
-    for k, run in zip(cuts, runs):
-        start, end = decomposition.cut_points(k)
-        out.append(np.array([units(end - start)] * 2))
+def _loop_pieces(decomposition: Decomposition, cuts: list[int], runs: list[Run], edges, count: dict, field: SizeField) -> list[dict]:
+    """A junction's loop as pieces: cut 0, the parts of run 0 between its sharp corners, cut 1, ... Each piece:
+    its ``cut`` (or None) or ``run`` index with the run parameters ``lo``, ``hi`` of the part, its natural ``count``
+    and unit ``tangents`` (2, 2) at its start and end (None for an empty run)."""
+    pieces = []
+    for k, (cut, run) in enumerate(zip(cuts, runs)):
+        start, end = decomposition.cut_points(cut)
+        pieces.append({"cut": cut, "run": None, "count": count[cut], "tangents": np.array([units(end - start)] * 2)})
         made = run_curve(decomposition, edges, run)
-        out.append(None if made is None else units(made[0].tangent(np.array([0.0, 1.0]))))
-    return out
+        if made is None:
+            pieces.append({"cut": None, "run": k, "lo": 0.0, "hi": 0.0, "count": 0, "tangents": None})
+            continue
+        curve = made[0]
+        bounds = np.concatenate([[0.0], side_corners(curve)[0], [1.0]])
+        for lo, hi in zip(bounds[:-1], bounds[1:]):
+            middle = curve.point(np.array([0.5 * (lo + hi)]))
+            length = float(field.checked_lengths(Stations(middle, np.array([curve.length]), np.zeros(1)))[0])
+            step = 1e-9 * (hi - lo)
+            pieces.append({"cut": None, "run": k, "lo": float(lo), "hi": float(hi),
+                           "count": max(1, int(round((hi - lo) * curve.length / length))),
+                           "tangents": units(curve.tangent(np.array([lo + step, hi - step])))})
+    return pieces
 
 
 def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges, count: dict, field: SizeField) -> dict:
     """A junction's plan by :func:`~quadlayer_cad.core.junction_corners.choose_corners`: its corners among the
-    vertices of its loop, and the counts of its cuts (raised in ``count``) and runs."""
+    vertices of its loop (the cuts' ends and the sharp corners of its runs), and the counts of its cuts (raised in
+    ``count``) and of the pieces of its runs."""
     cuts = list(junction.cuts)
-    tangents = _piece_tangents(decomposition, cuts, runs, edges)
-    pieces = len(tangents)
-    vertex_of = np.zeros(pieces, np.int64)
-    made = [i for i in range(pieces) if tangents[i] is not None]
+    pieces = _loop_pieces(decomposition, cuts, runs, edges, count, field)
+    tangents = [piece["tangents"] for piece in pieces]
+    vertex_of = np.zeros(len(pieces), np.int64)
+    made = [i for i, t in enumerate(tangents) if t is not None]
     for v, i in enumerate(made):
         vertex_of[i] = v
-    for i in range(pieces):
+    for i in range(len(pieces)):
         if tangents[i] is None:
-            vertex_of[i] = vertex_of[(i + 1) % pieces]  # an empty run starts where the next cut does
+            vertex_of[i] = vertex_of[(i + 1) % len(pieces)]  # an empty run starts where the next cut does
     arriving = np.array([tangents[made[v - 1]][1] for v in range(len(made))])
     leaving = np.array([tangents[i][0] for i in made])
-    counts = np.array([x for k, run in zip(cuts, runs) for x in (count[k], run_count(decomposition, edges, run, field))])
-    is_cut = np.arange(pieces) % 2 == 0
+    is_cut = np.array([piece["cut"] is not None for piece in pieces])
     free = np.array([t is not None for t in tangents]) & ~is_cut
-    corners, chosen, _ = choose_corners(vertex_angles(arriving, leaving), vertex_of, counts, is_cut, free)
-    for k, value in zip(cuts, chosen[0::2]):
-        count[k] = int(value)
-    return {"kind": "C", "runs": runs, "corners": corners, "run_counts": [int(x) for x in chosen[1::2]]}
+    corners, chosen, _ = choose_corners(vertex_angles(arriving, leaving), vertex_of, np.array([piece["count"] for piece in pieces]),
+                                        is_cut, free)
+    for piece, value in zip(pieces, chosen):
+        piece["count"] = int(value)
+        if piece["cut"] is not None:
+            count[piece["cut"]] = int(value)
+    return {"kind": "C", "runs": runs, "corners": corners, "pieces": pieces}
 
 
 def _corner_on(run: Run, corner: float | None) -> str | float | None:
@@ -159,16 +176,18 @@ def _corner_on(run: Run, corner: float | None) -> str | float | None:
     return along / total if 0.0 < along < total else None
 
 
+def _is_cross(directions: np.ndarray) -> bool:
+    """Whether four arms (unit directions (4, 2), in order round the junction) are two pairs running on into each
+    other, within 180° − T_DEGREES of straight."""
+    opposite = [float(np.degrees(np.arccos(np.clip(directions[k] @ directions[k + 2], -1.0, 1.0)))) for k in (0, 1)]
+    return min(opposite) >= T_DEGREES
+
+
 def _cross_plan(decomposition: Decomposition, junction, runs: list[Run], directions: np.ndarray, edges, count: dict,
                 field: SizeField) -> dict:
     """A cross's plan: its four arms in two pairs running on into each other, a mapped patch whose sides are the
     cuts (each with the crotch run after it); opposite sides made equal by stepping the arm with fewer."""
     cuts = list(junction.cuts)
-    opposite = [float(np.degrees(np.arccos(np.clip(directions[k] @ directions[k + 2], -1.0, 1.0)))) for k in (0, 1)]
-    if min(opposite) < T_DEGREES:
-        x, y = junction.centre
-        raise NotNarrowError(f"four arms meet near ({x:.6g}, {y:.6g}) but not as a cross (two pairs running on into each other, "
-                             f"within {180 - T_DEGREES:g}° of straight); their directions are {_degrees(directions)}°")
     run_counts = [run_count(decomposition, edges, r, field) for r in runs]
     for k in (0, 1):
         a, b = cuts[k], cuts[k + 2]
@@ -236,40 +255,56 @@ def mesh_junction(assembly: Assembly, decomposition: Decomposition, j: int, plan
 
 
 def _corner_block(assembly: Assembly, decomposition: Decomposition, plan: dict, along: list, edges, names) -> np.ndarray:
-    """Quads of a junction planned by :func:`_corner_plan`: a mapped patch on four corners (a side that is one run
-    takes its nodes across from the opposite side's), or the triangle primitive on three."""
-    runs, corners, m = plan["runs"], list(plan["corners"]), len(along)
-    pieces = 2 * m
-    side_of = (np.searchsorted(corners, np.arange(pieces), side="right") - 1) % len(corners)
-    counts = [len(along[i // 2]) - 1 if i % 2 == 0 else plan["run_counts"][i // 2] for i in range(pieces)]
-    whole = [k for k in range(len(corners)) if len(corners) == 4 and [i for i in range(pieces) if side_of[i] == k and counts[i]]
-             in ([i] for i in range(1, pieces, 2))]  # sides that are one run ...
-    whole = [k for k in whole if (k + 2) % 4 not in whole]  # ... across from one that is not
-    nodes: list = [None] * pieces
-    for i in range(pieces):
-        nodes[i] = assembly.alias[along[i // 2]] if i % 2 == 0 else None
+    """Quads of a junction planned by :func:`_corner_plan`: a mapped patch on four corners (a side that is a whole
+    run takes its nodes across from the opposite side's), or the polygon primitive on three or five."""
+    runs, corners, pieces = plan["runs"], list(plan["corners"]), plan["pieces"]
+    order = [k for k, piece in enumerate(pieces) if piece["cut"] is not None]
+    along_of = {i: along[n] for n, i in enumerate(order)}  # the cut pieces' nodes, from start to end
+    side_of = (np.searchsorted(corners, np.arange(len(pieces)), side="right") - 1) % len(corners)
+    parts = {}  # run k: its pieces
+    for i, piece in enumerate(pieces):
+        if piece["cut"] is None:
+            parts.setdefault(piece["run"], []).append(i)
+    whole = {}  # side: the run that is all of it (one piece), for a mapped patch
+    if len(corners) == 4:
+        for k in range(4):
+            mine = [i for i in range(len(pieces)) if side_of[i] == k and pieces[i]["count"]]
+            if len(mine) == 1 and pieces[mine[0]]["cut"] is None and len(parts[pieces[mine[0]]["run"]]) == 1:
+                whole[k] = mine[0]
+        whole = {k: i for k, i in whole.items() if (k + 2) % 4 not in whole}  # across from a side that is not one
+    nodes: dict = {}
 
     def side_nodes(k: int) -> np.ndarray:
-        ids = [i for i in np.roll(np.arange(pieces), -corners[k]) if side_of[i] == k]
+        ids = [i for i in np.roll(np.arange(len(pieces)), -corners[k]) if side_of[i] == k]
         return assembly.alias[np.concatenate([nodes[ids[0]][:1]] + [nodes[i][1:] for i in ids])]
 
-    def make_run(i: int, u=None) -> None:
-        k = i // 2
-        made = _run_nodes(assembly, decomposition, runs[k], counts[i], along[k][-1], along[(k + 1) % m][0], edges, names, u)
-        nodes[i] = assembly.alias[made]
+    def make_run(r: int, u=None) -> None:
+        mine = parts[r]
+        first, last = along_of[(mine[0] - 1) % len(pieces)][-1], along_of[(mine[-1] + 1) % len(pieces)][0]
+        if u is None:
+            u = np.concatenate([[0.0]] + [np.linspace(pieces[i]["lo"], pieces[i]["hi"], pieces[i]["count"] + 1)[1:] for i in mine])
+        made = _run_nodes(assembly, decomposition, runs[r], len(u) - 1, first, last, edges, names, u)
+        made = assembly.alias[made]  # (the nodes made first: they lengthen the alias array)
+        at = np.cumsum([0] + [pieces[i]["count"] for i in mine])
+        for i, a, b in zip(mine, at[:-1], at[1:]):
+            nodes[i] = made[a:b + 1]
 
-    for i in range(1, pieces, 2):
-        if not any(side_of[i] == k and counts[i] for k in whole):
-            make_run(i)
-    for k in whole:
-        i = next(i for i in range(1, pieces, 2) if side_of[i] == k and counts[i])
+    for i in order:
+        nodes[i] = assembly.alias[along_of[i]]
+    late = {pieces[i]["run"] for i in whole.values()}
+    for r in parts:
+        if r not in late:
+            make_run(r)
+    for k, i in whole.items():
         opposite = side_nodes((k + 2) % 4)
-        curve = run_curve(decomposition, edges, runs[i // 2])[0]
+        curve = run_curve(decomposition, edges, runs[pieces[i]["run"]])[0]
         u = curve.locate(assembly.nodes[opposite[::-1]])
         u[0], u[-1] = 0.0, 1.0
         u = np.maximum.accumulate(u)
-        make_run(i, None if (np.diff(u) <= 1e-9).any() else u)
+        make_run(pieces[i]["run"], None if (np.diff(u) <= 1e-9).any() else u)
+    for i in order:  # the cut ends may have been aliased onto an empty run's far node
+        nodes[i] = assembly.alias[nodes[i]]
     sides = [side_nodes(k) for k in range(len(corners))]
-    if len(corners) == 3:
+    if len(corners) != 4:
         return y_block(assembly, sides)
     return assembly.patch(sides[0], sides[1], sides[2][::-1], sides[3][::-1])

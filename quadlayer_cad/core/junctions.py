@@ -19,7 +19,7 @@ import numpy as np
 from .assembly import Assembly
 from .planar import units
 
-__all__ = ["T_DEGREES", "arm_direction", "y_counts", "y_block"]
+__all__ = ["T_DEGREES", "arm_direction", "y_counts", "spoke_counts", "y_block"]
 
 _M_ON_BOUNDARY = 4
 """The cost of a spoke's foot M_k on the boundary (three elements share its 180°: at most 0.707) against 3 for
@@ -65,18 +65,29 @@ def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_a
     return best
 
 
+def spoke_counts(sides: np.ndarray) -> np.ndarray:
+    """The spokes' segment counts (k, n) of a polygon primitive whose n sides (n = 3 or 5) have ``sides`` (k, n)
+    segments: n patches round one centre node, spoke j to side j, side j as long as spokes j - 1 and j + 1
+    together (n_j = s_(j-1) + s_(j+1)); a row with no whole solution gets zeros."""
+    n = sides.shape[1]
+    a = np.roll(np.eye(n), 1, axis=1) + np.roll(np.eye(n), -1, axis=1)
+    spokes = np.linalg.solve(a, sides.T.astype(float)).T
+    whole = np.round(spokes)
+    return np.where(np.abs(spokes - whole).max(axis=1, keepdims=True) < 1e-9, whole, 0.0).astype(np.int64)
+
+
 def y_block(assembly: Assembly, sides: list[np.ndarray]) -> np.ndarray:
-    """Quads of a Y's junction: ``sides`` the node indices of its three sides (3 arrays), counter-clockwise, side k
-    from corner V_k to V_{k+1} (each ending where the next begins); three patches round a new centre node."""
+    """Quads of a polygon primitive (a Y's junction: three sides; five arms' five): ``sides`` the node indices of
+    its sides (3 or 5 arrays), counter-clockwise, side k from corner V_k to V_{k+1} (each ending where the next
+    begins); a patch round each corner, all round one new centre node (:func:`spoke_counts`)."""
     n = np.array([len(s) - 1 for s in sides])
-    half = int(n.sum()) // 2
-    spokes = half - n  # s_k, from M_k on side k to the centre
-    at = spokes[np.arange(-1, 2)]  # M_k is s_{k-1} segments along side k
+    spokes = spoke_counts(n[None])[0]  # s_k, from M_k on side k to the centre
+    at = np.roll(spokes, 1)  # M_k is s_{k-1} segments along side k
     middles = [side[a] for side, a in zip(sides, at)]
     centre = assembly.add_nodes(assembly.nodes[[s[0] for s in sides] + middles].mean(axis=0)[None])[0]
     spoke = [assembly.spoke(m, centre, int(s)) for m, s in zip(middles, spokes)]
     quads = []
-    for k in range(3):
+    for k in range(len(sides)):
         before = sides[k - 1]
         quads.append(assembly.patch(sides[k][: at[k] + 1], spoke[k], spoke[k - 1], before[at[k - 1]:][::-1]))
     return np.concatenate(quads)
