@@ -224,8 +224,9 @@ def _share_a_cut(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> 
 
 
 def _touching(corners: np.ndarray) -> list[list[int]]:
-    """Junction triangles (corners (b, 3, 2)) grouped where they share a side: two side by side are one junction
-    of four arms (a cross), or of three and a fan along a side (a T whose crotches are filleted)."""
+    """Junction triangles (corners (b, 3, 2)) grouped where they share a corner: two side by side are one junction
+    of four arms (a cross), or of three and a fan along a side (a T whose crotches are filleted); two meeting at a
+    crotch are one of four (a K: two arms leaving a bar at one place)."""
     group = list(range(len(corners)))
 
     def root(i: int) -> int:

@@ -94,7 +94,7 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
     directions = np.array([arm_direction(decomposition.cut_points(c)) for c in cuts])
     if m == 4 and _is_cross(directions):
-        return _cross_plan(decomposition, junction, runs, directions, edges, count, field)
+        return _cross_plan(decomposition, junction, runs, edges, count, field)
     if m > 5:
         x, y = junction.centre
         raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three to five arms are meshed")
@@ -183,8 +183,7 @@ def _is_cross(directions: np.ndarray) -> bool:
     return min(opposite) >= T_DEGREES
 
 
-def _cross_plan(decomposition: Decomposition, junction, runs: list[Run], directions: np.ndarray, edges, count: dict,
-                field: SizeField) -> dict:
+def _cross_plan(decomposition: Decomposition, junction, runs: list[Run], edges, count: dict, field: SizeField) -> dict:
     """A cross's plan: its four arms in two pairs running on into each other, a mapped patch whose sides are the
     cuts (each with the crotch run after it); opposite sides made equal by stepping the arm with fewer."""
     cuts = list(junction.cuts)
@@ -194,11 +193,6 @@ def _cross_plan(decomposition: Decomposition, junction, runs: list[Run], directi
         total = max(count[a] + run_counts[k], count[b] + run_counts[k + 2])
         count[a], count[b] = total - run_counts[k], total - run_counts[k + 2]
     return {"kind": "X", "runs": runs, "run_counts": run_counts}
-
-
-def _degrees(directions: np.ndarray) -> list[float]:
-    """The directions (k, 2) as angles in degrees from the x axis, for messages."""
-    return np.round(np.degrees(np.arctan2(directions[:, 1], directions[:, 0])), 1).tolist()
 
 
 def _run_nodes(assembly: Assembly, decomposition: Decomposition, run: Run, segments: int, first: int, last: int,
