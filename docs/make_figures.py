@@ -61,6 +61,7 @@ def main(folder: Path) -> list[Path]:
     paths.append(ring_figure(folder / "rings.png", models))
     paths.append(axis_graph_figure(folder / "axis_graph.png"))
     paths.append(branching_figure(folder / "branching.png", models))
+    paths.append(corners_figure(folder / "junction_corners.png"))
     return paths
 
 
@@ -69,10 +70,6 @@ def branching_figure(path: Path, models: Path) -> Path:
     import runpy
 
     import build123d as bd
-    from matplotlib.collections import PolyCollection
-
-    import quadlayer_cad as ql
-    from quadlayer_cad.io.plot import pyplot, save_figure
 
     t_joint = runpy.run_path(str(models / "t_joint.py"), run_name="docs")["model"]
     y_seal = runpy.run_path(str(models / "y_seal.py"), run_name="docs")["face"]
@@ -92,6 +89,37 @@ def branching_figure(path: Path, models: Path) -> Path:
         ("a hub: a wide patch", hub, dict(size=1.0)),
         ("models/weatherstrip.py: a ring with branches", weatherstrip, dict(size=1.2)),
     ]
+    return _piece_panels(path, panels)
+
+
+def corners_figure(path: Path) -> Path:
+    """Junctions that choose their corners, and faces with several holes (docs/pipeline.md), coloured by piece."""
+    import build123d as bd
+
+    arm = bd.Rectangle(10, 1.5, align=(bd.Align.MIN, bd.Align.CENTER))
+    star = arm
+    for angle in range(72, 360, 72):
+        star += bd.Rot(0, 0, angle) * arm
+    k_arm = bd.Pos(8, 0) * bd.Rectangle(16, 1.5)
+    frame = bd.Rectangle(30, 20) - bd.Pos(-7, 0) * bd.Rectangle(12, 16) - bd.Pos(7, 0) * bd.Rectangle(12, 16)
+    panels = [
+        ("a stem at 45°: a triangle on the far corners", bd.Rectangle(24, 2) + bd.Rot(0, 0, 45) * bd.Pos(6, 0) * bd.Rectangle(12, 2),
+         dict(size=1.0)),
+        ("a K: four arms, no cross", bd.Rectangle(2, 20) + bd.Rot(0, 0, 45) * k_arm + bd.Rot(0, 0, -45) * k_arm, dict(size=1.5)),
+        ("five arms round one node", star, dict(size=1.5)),
+        ("a window frame: two holes", frame, dict(size=1.0)),
+    ]
+    return _piece_panels(path, panels)
+
+
+def _piece_panels(path: Path, panels: list) -> Path:
+    """One row of meshes, each (title, face, mesh_face options), coloured by piece: arms blue, junctions orange,
+    wide patches green."""
+    from matplotlib.collections import PolyCollection
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.io.plot import pyplot, save_figure
+
     colours = {"ARM": "#cfe0f3", "JUNCTION": "#f6c48f", "PATCH": "#bfe3b4"}
     plt = pyplot()
     fig, axes = plt.subplots(1, len(panels), figsize=(3.6 * len(panels), 4.0), dpi=100)
