@@ -95,9 +95,7 @@ def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray
             first = sorted(starts[v] for v in corners)
             side_of = np.searchsorted(first, np.arange(pieces), side="right") - 1  # -1: before the first corner
             side_of[side_of < 0] = size - 1
-            sides = np.zeros((len(options), size), np.int64)
-            for k in range(size):
-                sides[:, k] = options[:, side_of == k].sum(axis=1)
+            sides = options @ np.eye(size, dtype=np.int64)[side_of]  # (k, size): each side's pieces summed
             fits = _fits(sides, size)
             if not fits.any():
                 continue
