@@ -5,8 +5,10 @@ Laplacian smoothing settles a structured grid, but round a singular node (a junc
 centre, a layer transition) the best shape is not the mean of the neighbours, and moving one node
 at a time stalls where several elements tie for the worst. Here the nodes move together: maximise
 t subject to q_e(x) >= t for every element e touching them (q: :func:`~quadlayer_cad.core.smoothing.smoothing_quality`,
-the scaled Jacobian guarded against tapering), by SLSQP (scipy), from where the nodes are. The result
-is kept only if its worst element is better: quality never drops.
+the scaled Jacobian guarded against tapering), by SLSQP (scipy), from where the nodes are, with the
+constraints' derivatives in closed form (:func:`quality_gradient`: the worst corner's, by the chain rule
+through the nodes each variable moves). The result is kept only if its worst element is better:
+quality never drops.
 """
 
 from __future__ import annotations
@@ -14,12 +16,12 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .planar import units
-from .smoothing import smoothing_quality
+from .planar import cross, norms, units
+from .smoothing import TAPER, smoothing_quality
 
-__all__ = ["raise_worst", "neighbourhood"]
+__all__ = ["raise_worst", "neighbourhood", "quality_gradient"]
 
-_ITERATIONS = 25
+_ITERATIONS = 60
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 
 
@@ -64,27 +66,18 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     if start >= _GOOD:
         return nodes, s
     x0 = np.concatenate([nodes[inner].ravel(), np.zeros(len(slide)), [start]])
-    var_node = np.concatenate([np.repeat(inner, 2), slide])
-    var_direction = np.concatenate([np.tile(np.eye(2), (len(inner), 1)), tangents])
-    rounds = _rounds(local, var_node, np.concatenate([np.tile([0, 1], len(inner)), np.zeros(len(slide), np.int64)]))
-    step = 1e-7 * float(np.ptp(nodes[local.ravel()], axis=0).max())
+    variables = np.zeros((len(nodes), 2, len(x0)))  # how each node moves with each variable (dP / dz)
+    variables[inner, :, np.arange(0, n, 2)] = [1.0, 0.0]
+    variables[inner, :, np.arange(1, n, 2)] = [0.0, 1.0]
+    variables[slide, :, n + np.arange(len(slide))] = tangents
+    moves = variables[local]  # (E, 4, 2, variables)
 
     def quality(z: np.ndarray) -> np.ndarray:
         return smoothing_quality(placed(z[:-1]), local) - z[-1]
 
-    def jacobian(z: np.ndarray) -> np.ndarray:  # (E, variables): each element sees one node of a round
-        p, q = placed(z[:-1]), smoothing_quality(placed(z[:-1]), local)
-        out = np.zeros((len(local), len(z)))
+    def jacobian(z: np.ndarray) -> np.ndarray:  # (E, variables): the chain rule through each element's corners
+        out = np.einsum("ekc,ekcv->ev", quality_gradient(placed(z[:-1]), local), moves)
         out[:, -1] = -1.0
-        for chosen in rounds:
-            moved = p.copy()
-            moved[var_node[chosen]] += step * var_direction[chosen]
-            change = (smoothing_quality(moved, local) - q) / step
-            var_of = np.full(len(p), -1)
-            var_of[var_node[chosen]] = chosen
-            touched = var_of[local].max(axis=1)
-            hit = touched >= 0
-            out[np.flatnonzero(hit), touched[hit]] = change[hit]
         return out
 
     result = minimize(lambda z: -z[-1], x0, jac=lambda z: np.concatenate([np.zeros(len(z) - 1), [-1.0]]), method="SLSQP",
@@ -101,18 +94,36 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     return moved, s
 
 
-def _rounds(quads: np.ndarray, var_node: np.ndarray, component: np.ndarray) -> list[np.ndarray]:
-    """Variables (indices into var_node) grouped so that no element holds two nodes of one group: the nodes
-    coloured greedily (neighbours: sharing an element), one group per colour and coordinate."""
-    nodes = np.unique(var_node)
-    colour = {}
-    around: dict[int, set] = {int(i): set() for i in nodes}
-    for quad in quads:
-        for a in quad:
-            if int(a) in around:
-                around[int(a)].update(int(b) for b in quad if b != a)
-    for i in nodes:
-        used = {colour[j] for j in around[int(i)] if j in colour}
-        colour[int(i)] = next(c for c in range(len(used) + 1) if c not in used)
-    key = np.array([colour[int(i)] for i in var_node]) * 2 + component
-    return [np.flatnonzero(key == k) for k in np.unique(key)]
+def quality_gradient(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """The gradient (M, 4, 2) of :func:`~quadlayer_cad.core.smoothing.smoothing_quality` of each quad with respect
+    to its four corner nodes: of its worst corner's scaled Jacobian (e_(i-1) x e_i) / (|e_(i-1)| |e_i|), or, where
+    the quad tapers, of its opposite-edge ratio / TAPER."""
+    p = nodes[quads]
+    e = p[:, [1, 2, 3, 0]] - p  # edge i from corner i to i + 1
+    length = np.maximum(norms(e), 1e-300)
+    before = e[:, [3, 0, 1, 2]]
+    lb = length[:, [3, 0, 1, 2]]
+    jac = cross(before, e) / (lb * length)
+    rows = np.arange(len(quads))
+    c = np.argmin(jac, axis=1)  # the worst corner
+    a, b, la, lb_, f = before[rows, c], e[rows, c], lb[rows, c], length[rows, c], jac[rows, c]
+    da = np.stack([b[:, 1], -b[:, 0]], axis=1) / (la * lb_)[:, None] - (f / la**2)[:, None] * a  # d f / d a
+    db = np.stack([-a[:, 1], a[:, 0]], axis=1) / (la * lb_)[:, None] - (f / lb_**2)[:, None] * b
+    out = np.zeros((len(quads), 4, 2))
+    out[rows, (c - 1) % 4] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
+    out[rows, c] += da - db
+    out[rows, (c + 1) % 4] += db
+    near, far = length[:, :2], length[:, 2:]
+    ratio = np.minimum(near, far) / np.maximum(near, far)  # (M, 2): edges 0 and 2, 1 and 3
+    pair = np.argmin(ratio, axis=1)
+    taper = ratio[rows, pair] / TAPER < np.minimum(f, 1.0)
+    for m in np.flatnonzero(taper):  # a quad folding into a triangle: its edge ratio is what binds (rare)
+        i, j = pair[m], pair[m] + 2
+        small, big = (i, j) if length[m, i] <= length[m, j] else (j, i)
+        grad = np.zeros((4, 2))
+        for edge, sign in ((small, 1.0 / length[m, big]), (big, -length[m, small] / length[m, big] ** 2)):
+            unit = e[m, edge] / length[m, edge]
+            grad[(edge + 1) % 4] += sign * unit
+            grad[edge] -= sign * unit
+        out[m] = grad / TAPER
+    return out

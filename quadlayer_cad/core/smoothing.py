@@ -75,7 +75,7 @@ def _neighbour_gaps(node_curve: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, 
     return back, ahead
 
 
-_TAPER = 0.1
+TAPER = 0.1
 """Below this ratio of opposite edge lengths a quad counts as collapsing: the scaled Jacobian alone
 is blind to an edge shrinking to nothing (the corner angles stay right), so smoothing would
 happily fold a quad into a triangle on a tight inner bend."""
@@ -83,8 +83,8 @@ happily fold a quad into a triangle on a tight inner bend."""
 
 def smoothing_quality(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """What smoothing maximises (M,): the scaled Jacobian, lowered for quads tapering into triangles
-    (min(SJ, opposite-edge ratio / _TAPER)); thin but even quads are not penalised."""
-    return np.minimum(scaled_jacobian(nodes, quads), opposite_edge_ratio(nodes, quads) / _TAPER)
+    (min(SJ, opposite-edge ratio / TAPER)); thin but even quads are not penalised."""
+    return np.minimum(scaled_jacobian(nodes, quads), opposite_edge_ratio(nodes, quads) / TAPER)
 
 
 def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
