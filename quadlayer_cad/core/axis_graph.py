@@ -22,7 +22,8 @@ import numpy as np
 from ..errors import BranchingError
 from .planar import cross, norms
 
-__all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph"]
+__all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph", "loops_triangulation",
+           "branch_triangles"]
 
 _NEXT = np.array([1, 2, 0])
 
@@ -127,8 +128,7 @@ class AxisGraph:
         sleeve: the axis runs on through it."""
         neighbours = triangle_neighbours(triangles)
         interior = (neighbours >= 0).sum(axis=1)
-        junctions = [int(j) for j in np.flatnonzero(interior == 3)
-                     if all(_arm_is_long(vertices, triangles, neighbours, int(j), slot, to_junction=True) for slot in range(3))]
+        junctions = _junction_triangles(vertices, triangles, neighbours)
         centres = vertices[triangles[junctions]].mean(axis=1).reshape(len(junctions), 2)
         node_of = {j: k for k, j in enumerate(junctions)}
         tips, arms, arm_nodes = [], [], []
@@ -179,10 +179,30 @@ class AxisGraph:
             slot = int(np.argmax(neighbours[t] >= 0))
             if not seen[t, slot]:
                 walk(int(t), slot, -1, np.zeros(2))
-        corners = vertices[triangles[junctions]].reshape(len(junctions), 3, 2)
-        clockwise = cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]) < 0
-        corners[clockwise] = corners[clockwise][:, ::-1]
+        corners = _counter_clockwise(vertices[triangles[junctions]].reshape(len(junctions), 3, 2))
         return cls(centres, np.array(tips).reshape(len(tips), 2), tuple(arms), np.array(arm_nodes, np.int64).reshape(len(arms), 2), corners)
+
+
+def _junction_triangles(vertices: np.ndarray, triangles: np.ndarray, neighbours: np.ndarray) -> list[int]:
+    """The triangles with three interior edges whose arms are all long (not a fan into a sharp corner)."""
+    interior = (neighbours >= 0).sum(axis=1)
+    return [int(j) for j in np.flatnonzero(interior == 3)
+            if all(_arm_is_long(vertices, triangles, neighbours, int(j), slot, to_junction=True) for slot in range(3))]
+
+
+def _counter_clockwise(corners: np.ndarray) -> np.ndarray:
+    """Triangles' corners (k, 3, 2), each triangle's turned counter-clockwise."""
+    clockwise = cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]) < 0
+    corners[clockwise] = corners[clockwise][:, ::-1]
+    return corners
+
+
+def branch_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The branch points of a triangulation (:meth:`AxisGraph.of_triangulation`'s, without walking its arms): their
+    centres (b, 2) and their junction triangles' corners (b, 3, 2), counter-clockwise."""
+    junctions = _junction_triangles(vertices, triangles, triangle_neighbours(triangles))
+    corners = vertices[triangles[junctions]].reshape(len(junctions), 3, 2)
+    return corners.mean(axis=1), _counter_clockwise(corners)
 
 
 def _straightest(vertices, triangles, here: int, back: int, onward: list[int]) -> int:
@@ -196,6 +216,13 @@ def loops_graph(loops: list[np.ndarray]) -> tuple[AxisGraph, np.ndarray, np.ndar
     """The axis graph of the face bounded by closed polygons ``loops`` (the outer one first, then the holes;
     each (n, 2), counter-clockwise or not, its first point not repeated): the graph, and the constrained
     Delaunay triangulation it was read from (vertices (N, 2), triangles (t, 3))."""
+    vertices, triangles = loops_triangulation(loops)
+    return AxisGraph.of_triangulation(vertices, triangles), vertices, triangles
+
+
+def loops_triangulation(loops: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The constrained Delaunay triangulation (vertices (N, 2), triangles (t, 3)) of the face bounded by closed
+    polygons ``loops`` (as :func:`loops_graph` takes them), holes left out."""
     import triangle
 
     vertices = np.concatenate(loops)
@@ -206,8 +233,7 @@ def loops_graph(loops: list[np.ndarray]) -> tuple[AxisGraph, np.ndarray, np.ndar
     if holes:
         data["holes"] = np.array(holes)
     result = triangle.triangulate(data, "pQ")
-    triangles = np.asarray(result["triangles"], dtype=np.int64)
-    return AxisGraph.of_triangulation(vertices, triangles), vertices, triangles
+    return vertices, np.asarray(result["triangles"], dtype=np.int64)
 
 
 def _inside(polygon: np.ndarray) -> np.ndarray:

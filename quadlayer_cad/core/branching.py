@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .assembly import Assembly
-from .axis_graph import loops_graph
+from .axis_graph import loops_triangulation
 from .bends import find_bends
 from .boundary import FaceBoundary
 from .curve import Curve, CurveChain, PolylineCurve
@@ -71,7 +71,7 @@ def face_decomposition(loops: list[list[Curve]], hub_ratio: float = WIDE_RATIO) 
     wires = Wires([CurveChain(curves) for curves in loops])
     spacing = wires.length / 200.0
     polygons = [_polygon(curves, spacing) for curves in loops]
-    graph, vertices, triangles = loops_graph(polygons)
+    vertices, triangles = loops_triangulation(polygons)
     starts = np.concatenate([[0], np.cumsum([len(p) for p in polygons])])
     wire_of = np.repeat(np.arange(len(polygons)), np.diff(starts))
     edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
@@ -82,8 +82,8 @@ def face_decomposition(loops: list[list[Curve]], hub_ratio: float = WIDE_RATIO) 
     narrowest = float(np.percentile(lengths, 5)) if len(lengths) else spacing
     typical = float(np.median(lengths)) if len(lengths) else spacing  # most edges across span an arm
     if narrowest / _SAMPLES_PER_WIDTH < spacing:
-        graph, vertices, triangles = loops_graph([_polygon(curves, narrowest / _SAMPLES_PER_WIDTH) for curves in loops])
-    return decompose(wires, graph, vertices, triangles, typical, hub_ratio)
+        vertices, triangles = loops_triangulation([_polygon(curves, narrowest / _SAMPLES_PER_WIDTH) for curves in loops])
+    return decompose(wires, vertices, triangles, typical, hub_ratio)
 
 
 def _arm_sides(decomposition: Decomposition, boundary, edges, names: tuple[str, ...], real: int,

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import NotNarrowError
-from .axis_graph import AxisGraph
+from .axis_graph import branch_triangles, triangle_neighbours
 from .cuts import FILLET_REACH, arm_cut, crotch
 from .planar import cross, norms
 from .wires import Wires, distance_on
@@ -96,15 +96,15 @@ class Decomposition:
         return self.wires.point(np.array([cut.start, cut.end]))
 
 
-def decompose(wires: Wires, graph: AxisGraph, vertices: np.ndarray | None = None, triangles: np.ndarray | None = None,
-              width: float = np.inf, hub_ratio: float = WIDE_RATIO) -> Decomposition:
-    """The cuts at ``graph``'s branch points across the face bounded by the counter-clockwise ``loop``, and the
-    arms between them. With the triangulation the graph was read from (vertices (n, 2), triangles (t, 3)) and the
-    arms' ``width``, triangles whose circumradius passes ``hub_ratio`` / 2 times the width make wide patches,
+def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: float = np.inf,
+              hub_ratio: float = WIDE_RATIO) -> Decomposition:
+    """The cuts at the branch points of the triangulation (vertices (n, 2), triangles (t, 3)) of the face bounded by
+    ``wires``, and the arms between them. With the arms' ``width``, triangles whose circumradius passes ``hub_ratio`` / 2 times the width make wide patches,
     cut off where narrow arms leave them; their branch points are not junctions. NotNarrowError where the cuts
     cross or a walk finds no arm (branch points too close)."""
     cuts, patches = [], []
-    wide = np.zeros(0, bool) if triangles is None else _circumradii(vertices[triangles]) > 0.5 * hub_ratio * width
+    branch_points, junction_corners = branch_triangles(vertices, triangles)
+    wide = _circumradii(vertices[triangles]) > 0.5 * hub_ratio * width
     for mouths in _wide_regions(triangles, wide) if wide.any() else []:
         if not mouths:  # the whole face is wide: not narrow anywhere
             continue
@@ -116,10 +116,10 @@ def decompose(wires: Wires, graph: AxisGraph, vertices: np.ndarray | None = None
             crotches = tuple(crotch(wires, float(x), reach) for x in t)
             cuts.append(Cut(*arm_cut(wires, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
         patches.append(Patch(tuple(sorted(range(first, len(cuts)), key=lambda k: cuts[k].start))))
-    narrow = [j for j, corners in enumerate(graph.junction_corners) if _circumradii(corners[None])[0] <= 0.5 * hub_ratio * width]
-    groups = [[narrow[k] for k in group] for group in _touching(graph.junction_corners[narrow])]
+    narrow = [j for j, corners in enumerate(junction_corners) if _circumradii(corners[None])[0] <= 0.5 * hub_ratio * width]
+    groups = [[narrow[k] for k in group] for group in _touching(junction_corners[narrow])]
     while True:  # junctions that cut an arm in the same place are one (a cross whose crotches are filleted)
-        made = [_junction_cuts(wires, np.concatenate([graph.junction_corners[j] for j in group])) for group in groups]
+        made = [_junction_cuts(wires, np.concatenate([junction_corners[j] for j in group])) for group in groups]
         pair = next(((a, b) for a in range(len(groups)) for b in range(a + 1, len(groups)) if _share_a_cut(made[a][0], made[b][0])), None)
         if pair is None:
             break
@@ -130,7 +130,7 @@ def decompose(wires: Wires, graph: AxisGraph, vertices: np.ndarray | None = None
             continue
         first = len(cuts)
         cuts += [Cut(start, end, len(junctions), i) for i, (start, end) in enumerate(kept)]
-        centre = graph.branch_points[list(group)].mean(axis=0)
+        centre = branch_points[list(group)].mean(axis=0)
         junctions.append(Junction(centre, tuple(range(first, first + len(kept))), crotches))
     _check_cuts(wires, cuts)
     return Decomposition(wires, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
@@ -173,8 +173,6 @@ def _circumradii(corners: np.ndarray) -> np.ndarray:
 def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> list[list[tuple[int, int]]]:
     """The wide triangles joined into regions; for each, its mouths: the sides (a, b) (vertex indices, as the wide
     triangle runs, so the arm beyond is the loop from a on to b) it shares with a narrow triangle."""
-    from .axis_graph import triangle_neighbours
-
     neighbours = triangle_neighbours(triangles)
     region = np.full(len(triangles), -1)
     regions = []
