@@ -57,7 +57,7 @@ def test_the_advice_for_a_sharp_bend_works_when_followed():
     assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.9
 
 
-@pytest.mark.parametrize("layers", [2, 4, 5])
+@pytest.mark.parametrize("layers", [2, 3, 4, 5])
 def test_a_round_cap_with_layers_has_its_nodes_spread_along_the_arc_and_good_elements(layers):
     mesh = ql.mesh_face(round_cap(), size=1.0, layers=layers)
     assert coverage_problems(mesh, round_cap()) == []
@@ -72,7 +72,7 @@ def test_a_round_cap_with_layers_has_its_nodes_spread_along_the_arc_and_good_ele
         angle = np.sort(np.abs(np.arctan2(d0[0] * d[:, 1] - d0[1] * d[:, 0], d @ d0)))  # from one corner, 0 to π
         gaps = np.diff(angle)
         assert angle[-1] == pytest.approx(np.pi) and gaps.max() < 2.5 * gaps.min()  # not piled on the corners
-    assert mesh.quality()["min_scaled_jacobian"] > (0.7 if layers == 2 else 0.8)
+    assert mesh.quality()["min_scaled_jacobian"] > (0.7 if layers == 2 else 0.86 if layers == 3 else 0.8)  # 3: the polar cap
 
 
 @pytest.mark.parametrize("make, ends", [(z_sharp, (0, 4)), (z_purlin, (0, 6)), (hat_sharp, (0, 6))])

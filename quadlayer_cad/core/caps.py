@@ -12,6 +12,11 @@ with its corner R at c::
        .--+--.            quarter 1: c, A and the cap from A to T
      /    |    \\          quarter 2: c, T and the cap from T to B
     A --- c --- B   (the chord: the strip's end column, k segments)
+
+With an odd k there is no middle node c, and the quarters are uneven; a *polar* cap is tried as well: the
+strip's outer layers wrap round the middle of the chord's middle segment as rings, crossed by three (or
+five) rays to the rim, and the middle layer ends in a half-disc of trapezoids. Three rays give elements
+of 60° sectors (sin 60° = 0.866; a 3-layer slot's cap was 0.445 as two quarters); the better cap is kept.
 """
 
 from __future__ import annotations
@@ -23,13 +28,18 @@ from .bends import side_corners
 from .corner_blocks import round_block
 from .curve import Curve, CurveChain
 from .intersect import intersect_lines
-from .planar import norms, turn_degrees, units
+from .planar import cross, norms, turn_degrees, units
+from .quality import scaled_jacobian
 from .sides import StripSides
 
 __all__ = ["CAP_DEGREES", "is_cap", "cap_block"]
 
 CAP_DEGREES = 30.0
 """An end that leaves its corners at this angle or more to its chord, smoothly, is a round cap."""
+
+
+_POLAR_RAYS = (3, 5)  #: rim segments a polar cap may take (more leave thin trapezoids at its core)
+_POLAR_STRETCH = 2.0  #: a polar cap's rim segments are at most this many layers thick long
 
 
 def _end_curve(sides: StripSides, end: int) -> tuple[Curve, tuple[int, ...]]:
@@ -51,9 +61,33 @@ def is_cap(sides: StripSides, end: int) -> bool:
 
 def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarray, gap: int) -> None:
     """Mesh the cap of Π1 (end 1) or Π2 (end 2) beyond the straight column (k + 1,) of node indices from
-    its Γ1 corner A to its Γ2 corner B, k >= 2, into ``assembly``; its quads lie in the column gap ``gap``."""
+    its Γ1 corner A to its Γ2 corner B, k >= 2, into ``assembly``; its quads lie in the column gap ``gap``.
+    An odd k also tries the polar caps (:func:`_polar_cap`; three or five rim segments, where they are at most
+    :data:`_POLAR_STRETCH` layers thick) and keeps whichever cap has the best worst element."""
     curve, edges = _end_curve(sides, end)
     rim = Rim(curve, edges, sides.edge_names, "PI1" if end == 1 else "PI2")
+    k = len(column) - 1
+    assembly.add_to_set(sides.edge_names[edges[0]], column[:1])
+    assembly.add_to_set(sides.edge_names[edges[-1]], column[-1:])
+    assembly.add_to_set(rim.side_set, column[[0, -1]])
+    makers = [lambda made: _quarter_cap(made, rim, column)]
+    if k % 2:
+        thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
+        makers += [lambda made, n=n: _polar_cap(made, rim, column, n) for n in _POLAR_RAYS
+                   if curve.length / n <= _POLAR_STRETCH * thickness]
+    tries = [assembly.copy() for _ in makers]
+    made = [make(twin) for make, twin in zip(makers, tries)]
+    best = int(np.argmax([scaled_jacobian(twin.nodes, quads).min() for twin, quads in zip(tries, made)]))
+    assembly.__dict__.update(tries[best].__dict__)
+    quads = made[best]
+    a, b = assembly.nodes[column[[0, -1]]]
+    along = (assembly.nodes[quads].mean(axis=1) - a) @ (b - a) / ((b - a) @ (b - a))
+    assembly.add_quads(quads, gap, np.clip((k * along).astype(np.int64), 0, k - 1))  # the layer across the strip it faces
+
+
+def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
+    """Quads of a cap as two quarter blocks either side of the line from the column's middle node normal to it."""
+    curve = rim.curve
     k = len(column) - 1
     half = k // 2
     middle, a, b = assembly.nodes[column[[half, 0, -1]]]
@@ -64,14 +98,40 @@ def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarra
     u_t, ok = intersect_lines(curve, middle[None], normal[None], guess)
     u_t = u_t if ok[0] else np.array([0.5])
     top = assembly.rim_nodes(rim, u_t)[0]
-    assembly.add_to_set(sides.edge_names[edges[0]], column[:1])
-    assembly.add_to_set(sides.edge_names[edges[-1]], column[-1:])
-    assembly.add_to_set(rim.side_set, column[[0, -1]])
     rise = assembly.spoke(column[half], top, max(half, k - half))
     u_t = float(u_t[0])
-    quads = np.concatenate([
+    return np.concatenate([
         round_block(assembly, rim, column[half::-1], rise, 0.0, u_t, 0.5 * u_t),
         round_block(assembly, rim, rise, column[half:], u_t, 1.0, 0.5 * (u_t + 1.0)),
     ])
-    along = (assembly.nodes[quads].mean(axis=1) - a) @ (b - a) / ((b - a) @ (b - a))
-    assembly.add_quads(quads, gap, np.clip((k * along).astype(np.int64), 0, k - 1))  # the layer across the strip it faces
+
+
+def _polar_cap(assembly: Assembly, rim: Rim, column: np.ndarray, n: int) -> np.ndarray:
+    """Quads of a cap beyond a column of an odd number k of segments: the strip's outer layers wrapped round the
+    middle of the chord's middle segment as rings (each ray from there to the rim crosses them at the fractions
+    the column's nodes have, blended from A's half to B's), the middle layer ending in a half-disc of trapezoids,
+    rung by rung across it (n odd: the rim's segments, one a ray; a half-disc of n segments and its chord takes
+    (n - 1) / 2 trapezoids)."""
+    k = len(column) - 1
+    lo, hi = k // 2, k // 2 + 1
+    points = assembly.nodes[column]
+    centre = 0.5 * (points[lo] + points[hi])
+    to_a = norms(points[lo::-1] - centre) / norms(points[0] - centre)  # (m + 1,): from the middle segment's end to 1
+    to_b = norms(points[hi:] - centre) / norms(points[-1] - centre)
+    u = np.linspace(0.0, 1.0, n + 1)
+    rays = np.empty((n + 1, len(to_a)), np.int64)  # ray j: its ring nodes from the innermost to the rim
+    rays[0], rays[-1] = column[lo::-1], column[hi:]
+    tips = assembly.rim_nodes(rim, u[1:-1])
+    rim_points = assembly.nodes[tips]
+    fractions = (1.0 - u[1:-1, None]) * to_a[None, :-1] + u[1:-1, None] * to_b[None, :-1]  # (n - 1, m)
+    inner = centre + fractions[..., None] * (rim_points - centre)[:, None, :]
+    rays[1:-1, :-1] = assembly.add_nodes(inner.reshape(-1, 2)).reshape(n - 1, -1)
+    rays[1:-1, -1] = tips
+    rings = [np.column_stack([rays[:-1, i], rays[1:, i], rays[1:, i + 1], rays[:-1, i + 1]]) for i in range(len(to_a) - 1)]
+    core = rays[:, 0]  # the innermost ring, from the middle segment's A end round to its B end
+    half = n // 2
+    rungs = [np.array([core[j], core[j + 1], core[n - j - 1], core[n - j]]) for j in range(half)]
+    quads = np.concatenate(rings + [np.array(rungs).reshape(-1, 4)])
+    corners = assembly.nodes[quads]
+    area = cross(corners[:, 0], corners[:, 1]) + cross(corners[:, 1], corners[:, 2]) + cross(corners[:, 2], corners[:, 3]) + cross(corners[:, 3], corners[:, 0])
+    return np.where((area < 0)[:, None], quads[:, ::-1], quads)
