@@ -114,7 +114,7 @@ def _crotch_at(wires: Wires, p: float, reach: float) -> tuple[float, float] | No
     while concave((last + 1) % m) and (last + 1) % m != first and _smooth_at(loop, (last + 1) % m):
         last = (last + 1) % m
     span = [(first + i) % m for i in range((last - first) % m + 1)]
-    if sum(loop.curves[k].length for k in span) > reach:  # a long concave side (a hole's wall, a bend's inside): no crotch
+    if len(span) == m or sum(loop.curves[k].length for k in span) > reach:  # a whole hole, a long concave side: no crotch
         return None
     return (wires.wrapped(w, float(bounds[first])), wires.wrapped(w, float(bounds[last + 1])))
 

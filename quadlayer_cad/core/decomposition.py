@@ -24,7 +24,7 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .axis_graph import branch_triangles, triangle_neighbours
-from .cuts import FILLET_REACH, arm_cut, crotch
+from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
 from .planar import cross, norms
 from .wires import Wires, distance_on
 
@@ -117,7 +117,8 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
             cuts.append(Cut(*arm_cut(wires, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
         patches.append(Patch(tuple(sorted(range(first, len(cuts)), key=lambda k: cuts[k].start))))
     narrow = [j for j, corners in enumerate(junction_corners) if _circumradii(corners[None])[0] <= 0.5 * hub_ratio * width]
-    groups = [[narrow[k] for k in group] for group in _touching(junction_corners[narrow])]
+    crotch_sets = [_near_crotches(wires, junction_corners[j]) for j in narrow]
+    groups = [[narrow[k] for k in group] for group in _touching(junction_corners[narrow], crotch_sets)]
     while True:  # junctions that cut an arm in the same place are one (a cross whose crotches are filleted)
         made = [_junction_cuts(wires, np.concatenate([junction_corners[j] for j in group])) for group in groups]
         pair = next(((a, b) for a in range(len(groups)) for b in range(a + 1, len(groups)) if _share_a_cut(made[a][0], made[b][0])), None)
@@ -201,18 +202,34 @@ def _junction_cuts(wires: Wires, corners: np.ndarray) -> tuple[list[tuple[float,
     """The cuts (start, end) of the arms of the junction whose triangles have ``corners`` (k, 2) (repeats allowed),
     fans along a side left out, and the crotch where each kept arm starts."""
     corners = np.unique(corners.round(12), axis=0)
-    t = wires.located(corners)
     centre = corners.mean(axis=0)
     order = np.argsort(np.arctan2(corners[:, 1] - centre[1], corners[:, 0] - centre[0]))  # counter-clockwise round it
-    order = np.roll(order, -int(np.argmin(t[order])))  # from the first along the wires (as the outer wire runs)
-    corners, t = corners[order], t[order]
-    reach = FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
-    crotches = tuple(crotch(wires, float(x), reach) for x in t)
+    t, crotches = _corner_crotches(wires, corners[order])
+    first = int(np.argmin(t))  # from the first along the wires (as the outer wire runs)
+    corners, t, crotches = np.roll(corners[order], -first, axis=0), np.roll(t, -first), crotches[first:] + crotches[:first]
     made = [arm_cut(wires, corners, t, crotches, k) for k in range(len(t))]
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
     return [made[k] for k in kept], tuple(crotches[k] for k in kept)
+
+
+def _corner_crotches(wires: Wires, corners: np.ndarray) -> tuple[np.ndarray, tuple]:
+    """The wire positions (k,) of a junction's corners (k, 2), in their order round it, and the crotch each lies in
+    ((a, b) positions, or None), looked for within the junction's size."""
+    t = wires.located(corners)
+    reach = FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
+    return t, tuple(crotch(wires, float(x), reach) for x in t)
+
+
+def _near_crotches(wires: Wires, corners: np.ndarray) -> set:
+    """The crotches a junction triangle's corners (3, 2) lie in whose cut-from point is within the triangle's size
+    of it (a K's two triangles share theirs; a hole's far side is no crotch of the triangle beyond it)."""
+    _, crotches = _corner_crotches(wires, corners)
+    reach = FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
+    found = [c for c in crotches if c is not None]
+    points = wires.point(np.array([crotch_point(c) for c in found])) if found else np.zeros((0, 2))
+    return {c for c, p in zip(found, points) if norms(corners - p).min() <= reach}
 
 
 def _share_a_cut(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> bool:
@@ -221,10 +238,11 @@ def _share_a_cut(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> 
     return any((close(p, r) and close(q, u)) or (close(p, u) and close(q, r)) for p, q in a for r, u in b)
 
 
-def _touching(corners: np.ndarray) -> list[list[int]]:
-    """Junction triangles (corners (b, 3, 2)) grouped where they share a corner: two side by side are one junction
-    of four arms (a cross), or of three and a fan along a side (a T whose crotches are filleted); two meeting at a
-    crotch are one of four (a K: two arms leaving a bar at one place)."""
+def _touching(corners: np.ndarray, crotch_sets: list[set]) -> list[list[int]]:
+    """Junction triangles (corners (b, 3, 2), and the crotches their corners lie in) grouped where they share a
+    corner or a crotch: two side by side are one junction of four arms (a cross), or of three and a fan along a side
+    (a T whose crotches are filleted); two at one crotch are one of four (a K: two arms leaving a bar at one
+    place)."""
     group = list(range(len(corners)))
 
     def root(i: int) -> int:
@@ -235,7 +253,7 @@ def _touching(corners: np.ndarray) -> list[list[int]]:
     for a in range(len(corners)):
         for b in range(a + 1, len(corners)):
             shared = (norms(corners[a][:, None, :] - corners[b][None, :, :]) < 1e-9 * (1.0 + float(np.abs(corners).max()))).sum()
-            if shared >= 1:
+            if shared >= 1 or crotch_sets[a] & crotch_sets[b]:
                 group[root(b)] = root(a)
     groups: dict[int, list[int]] = {}
     for i in range(len(corners)):
