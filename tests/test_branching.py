@@ -5,7 +5,7 @@ from __future__ import annotations
 import build123d as bd
 import numpy as np
 import pytest
-from helpers import assert_conforming, assert_counter_clockwise, coverage_problems
+from helpers import assert_conforming, assert_counter_clockwise, coverage_problems, load_model
 from user_shapes import BRANCHES, cross, cross_welded, disc_with_arms, i_beam, stiffened_panel, t_joint, t_joint_welded, y_joint, y_joint_filleted
 
 import quadlayer_cad as ql
@@ -108,6 +108,9 @@ def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     assert sj[arms].min() >= 0.9
     core = mesh.nodes[np.unique(mesh.quads[mesh.element_sets["FACE_PATCH_0"]])]
     assert np.linalg.norm(core, axis=1).max() < 5.0 + 1e-9  # the patch is the disc, the arms start at its rim
+    hook = load_model("hook")
+    layered = ql.mesh_face(hook["face"], size=hook["SIZE"] / 4, layers=4)  # a patch of hundreds of quads: searched round by round
+    assert scaled_jacobian(layered.nodes, layered.quads[layered.element_sets["FACE_PATCH_0"]]).min() >= 0.69
 
 
 def test_a_cut_given_moves_the_cut_of_the_arm_it_crosses_and_bad_ones_are_refused():

@@ -42,7 +42,8 @@ __all__ = ["mesh_branching", "face_decomposition", "loop_decomposition"]
 
 _SAMPLES_PER_WIDTH = 3  #: boundary samples across the narrowest arm, for the axis graph
 _SEARCHED = 40  #: a piece of more elements than this (a wide patch) has the search run round ...
-_WORST = 8  #: ... its this many worst elements only
+_WORST = 8  #: ... its this many worst elements only, ...
+_ROUNDS = 3  #: ... again while that raises its worst element, this many times at most
 
 
 
@@ -213,15 +214,19 @@ def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> 
     their edges: nodes (N, 2) and their edge parameters (N,)."""
     nodes = smooth_interior(mesh.nodes, mesh.quads, mesh.node_edge < 0)
     parameters = mesh.node_parameter.copy()
-    for elements in junctions:
-        if len(elements) > _SEARCHED:  # a wide patch: round its worst elements only
-            elements = elements[np.argsort(smoothing_quality(nodes, mesh.quads[elements]))[:_WORST]]
-        ids = neighbourhood(mesh.quads, elements)
-        curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
-        nodes, s = raise_worst(nodes, mesh.quads, ids, curves)
-        for i, curve, u in zip(ids, curves, s):
-            if curve is not None:
-                parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+    searches = [(elements, 1 if len(elements) <= _SEARCHED else _ROUNDS) for elements in junctions]
+    for piece, rounds in searches:
+        for _ in range(rounds):  # a wide patch: round its worst elements, again while that raises its worst
+            elements = piece if rounds == 1 else piece[np.argsort(smoothing_quality(nodes, mesh.quads[piece]))[:_WORST]]
+            before = smoothing_quality(nodes, mesh.quads[piece]).min()
+            ids = neighbourhood(mesh.quads, elements)
+            curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
+            nodes, s = raise_worst(nodes, mesh.quads, ids, curves)
+            for i, curve, u in zip(ids, curves, s):
+                if curve is not None:
+                    parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+            if smoothing_quality(nodes, mesh.quads[piece]).min() <= before + 1e-6:
+                break
     return nodes, parameters
 
 
