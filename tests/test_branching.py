@@ -113,6 +113,13 @@ def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     assert scaled_jacobian(layered.nodes, layered.quads[layered.element_sets["FACE_PATCH_0"]]).min() >= 0.69
 
 
+def test_a_thick_stem_on_a_thin_bar_is_an_arm_not_a_hub():
+    face = BRANCHES["t_thick_stem"]()
+    mesh = ql.mesh_face(face, size=1.0)
+    assert not [n for n in mesh.element_sets if "_PATCH_" in n]
+    assert sum("_ARM_" in n for n in mesh.element_sets) == 3 and mesh.quality()["min_scaled_jacobian"] > 0.95
+
+
 def test_a_cut_given_moves_the_cut_of_the_arm_it_crosses_and_bad_ones_are_refused():
     mesh = ql.mesh_face(t_joint(), size=2.0, cuts=[((-3.0, -1.0), (-3.0, 1.0))])
     junction = mesh.nodes[np.unique(mesh.quads[mesh.element_sets["FACE_JUNCTION_0"]])]

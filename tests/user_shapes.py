@@ -250,13 +250,24 @@ def oblique_t():
     return bd.Rectangle(40, 2) + bd.Rot(0, 0, 45) * bd.Pos(8, 0) * bd.Rectangle(16, 2)
 
 
+def t_thick_stem():
+    """A 1-thick bar on a 4-wide stem 16 long: the stem is wide against the bar, but an arm, not a hub."""
+    return bd.Rectangle(40, 1) + bd.Pos(0, -8.5) * bd.Rectangle(4, 16)
+
+
+def y_unequal_widths():
+    """A Y whose arms, 120° apart, are 2, 1 and 1.5 wide."""
+    arms = [bd.Rot(0, 0, a) * bd.Rectangle(16, w, align=(bd.Align.MIN, bd.Align.CENTER)) for a, w in ((0, 2.0), (120, 1.0), (240, 1.5))]
+    return arms[0] + arms[1] + arms[2]
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
             "y_thick_arm": y_thick_arm, "bracket_with_stiffener": bracket_with_stiffener, "stepped_t": stepped_t,
             "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
-            "oblique_t": oblique_t}
+            "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -197,12 +197,12 @@ def _counter_clockwise(corners: np.ndarray) -> np.ndarray:
     return corners
 
 
-def branch_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def branch_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The branch points of a triangulation (:meth:`AxisGraph.of_triangulation`'s, without walking its arms): their
-    centres (b, 2) and their junction triangles' corners (b, 3, 2), counter-clockwise."""
+    centres (b, 2), their junction triangles' corners (b, 3, 2), counter-clockwise, and those triangles (b,)."""
     junctions = _junction_triangles(vertices, triangles, triangle_neighbours(triangles))
     corners = vertices[triangles[junctions]].reshape(len(junctions), 3, 2)
-    return corners.mean(axis=1), _counter_clockwise(corners)
+    return corners.mean(axis=1), _counter_clockwise(corners), np.array(junctions, np.int64)
 
 
 def _straightest(vertices, triangles, here: int, back: int, onward: list[int]) -> int:

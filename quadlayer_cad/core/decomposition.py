@@ -30,6 +30,8 @@ from .wires import Wires, distance_on
 
 __all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts"]
 
+_ELONGATED = 2.0
+"""A wide region longer than this many times its widest triangle's circumcircle is a thick arm, not a hub."""
 WIDE_RATIO = 3.0
 """The default ``hub_ratio``: a triangle whose circumcircle is this many times as wide as the arms is part of a
 wide piece (a hub, a blob): the paper's width threshold (§8.3)."""
@@ -103,9 +105,16 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
     cut off where narrow arms leave them; their branch points are not junctions. NotNarrowError where the cuts
     cross or a walk finds no arm (branch points too close)."""
     cuts, patches = [], []
-    branch_points, junction_corners = branch_triangles(vertices, triangles)
-    wide = _circumradii(vertices[triangles]) > 0.5 * hub_ratio * width
-    for mouths in _wide_regions(triangles, wide) if wide.any() else []:
+    branch_points, junction_corners, junction_triangles = branch_triangles(vertices, triangles)
+    radii = _circumradii(vertices[triangles])
+    wide = radii > 0.5 * hub_ratio * width
+    region, _ = _wide_regions(triangles, wide)
+    for r in range(int(region.max()) + 1):  # a wide region much longer than its widest circle is a thick arm, no hub
+        mine = region == r
+        points = vertices[np.unique(triangles[mine])]
+        if _extent(points) > _ELONGATED * 2.0 * radii[mine].max():
+            wide[mine] = False
+    for mouths in _wide_regions(triangles, wide)[1] if wide.any() else []:
         if not mouths:  # the whole face is wide: not narrow anywhere
             continue
         first = len(cuts)
@@ -116,7 +125,7 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
             crotches = tuple(crotch(wires, float(x), reach) for x in t)
             cuts.append(Cut(*arm_cut(wires, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
         patches.append(Patch(tuple(sorted(range(first, len(cuts)), key=lambda k: cuts[k].start))))
-    narrow = [j for j, corners in enumerate(junction_corners) if _circumradii(corners[None])[0] <= 0.5 * hub_ratio * width]
+    narrow = [j for j, t in enumerate(junction_triangles) if not wide[t]]
     crotch_sets = [_near_crotches(wires, junction_corners[j]) for j in narrow]
     groups = [[narrow[k] for k in group] for group in _touching(junction_corners[narrow], crotch_sets)]
     while True:  # junctions that cut an arm in the same place are one (a cross whose crotches are filleted)
@@ -171,9 +180,17 @@ def _circumradii(corners: np.ndarray) -> np.ndarray:
     return a * b * c / np.maximum(2.0 * twice_area, 1e-300)
 
 
-def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> list[list[tuple[int, int]]]:
-    """The wide triangles joined into regions; for each, its mouths: the sides (a, b) (vertex indices, as the wide
-    triangle runs, so the arm beyond is the loop from a on to b) it shares with a narrow triangle."""
+def _extent(points: np.ndarray) -> float:
+    """How long a cloud of points (n, 2) is: its spread along its principal axis."""
+    centred = points - points.mean(axis=0)
+    axis = np.linalg.svd(centred, full_matrices=False)[2][0]
+    return float(np.ptp(centred @ axis))
+
+
+def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> tuple[np.ndarray, list[list[tuple[int, int]]]]:
+    """The wide triangles joined into regions: each triangle's region (t,) (-1: narrow) and, for each region, its
+    mouths: the sides (a, b) (vertex indices, as the wide triangle runs, so the arm beyond is the loop from a on
+    to b) it shares with a narrow triangle."""
     neighbours = triangle_neighbours(triangles)
     region = np.full(len(triangles), -1)
     regions = []
@@ -195,7 +212,7 @@ def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> list[list[tuple[in
                 else:
                     mouths.append((int(triangles[here, j]), int(triangles[here, (j + 1) % 3])))
         regions.append(mouths)
-    return regions
+    return region, regions
 
 
 def _junction_cuts(wires: Wires, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
