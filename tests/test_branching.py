@@ -212,8 +212,8 @@ def test_five_arms_meet_round_one_valence_5_node_and_a_k_is_one_junction_of_four
     assert star.quality()["min_scaled_jacobian"] >= 0.85
     short_arm = bd.Pos(6, 0) * bd.Rectangle(12, 1.5)  # its branch points' triangles meet only at the crotch, not at a corner
     short_k = bd.Rectangle(2, 20) + bd.Rot(0, 0, 45) * short_arm + bd.Rot(0, 0, -45) * short_arm
-    for face in (BRANCHES["k_joint"](), short_k):
-        k = ql.mesh_face(face, size=1.5)
+    for face, size, good in ((BRANCHES["k_joint"](), 1.5, 0.69), (short_k, 1.5, 0.69), (BRANCHES["k_wide_arms"](), 1.47, 0.9)):
+        k = ql.mesh_face(face, size=size)
         assert sum("_JUNCTION_" in n for n in k.element_sets) == 1 and sum("_ARM_" in n for n in k.element_sets) == 4
         assert coverage_problems(k, face) == []
-        assert k.quality()["min_scaled_jacobian"] >= 0.69  # the crotch between the arms is a side node of 270°: 0.707 at best
+        assert k.quality()["min_scaled_jacobian"] >= good  # a sharp crotch between the arms is a side node of 270°: 0.707 at best

@@ -261,13 +261,21 @@ def y_unequal_widths():
     return arms[0] + arms[1] + arms[2]
 
 
+def k_wide_arms():
+    """A 2.57-wide upright with two 2.16-wide arms leaving it at 57.4° and -64° from one point: its two branch points
+    lie a sliver (0.18) apart, one junction."""
+    arm = bd.Rectangle(14, 2.16, align=(bd.Align.MIN, bd.Align.CENTER))
+    return bd.Rectangle(2.57, 30) + bd.Rot(0, 0, 57.4) * arm + bd.Rot(0, 0, -64.0) * arm
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
             "y_thick_arm": y_thick_arm, "bracket_with_stiffener": bracket_with_stiffener, "stepped_t": stepped_t,
             "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
-            "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths}
+            "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
+            "k_wide_arms": k_wide_arms}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

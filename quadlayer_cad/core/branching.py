@@ -172,6 +172,11 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
                 ids = mesh.node_sets[end_set] + assembly.offsets[k]
                 start = decomposition.cut_points(cut)[0]
                 cut_nodes[cut] = ids[np.argsort(norms(assembly.nodes[ids] - start))]
+    for k, ids in cut_nodes.items():  # an arm too short to step to what its junctions need
+        if len(ids) != count[k] + 1:
+            (x0, y0), (x1, y1) = decomposition.cut_points(k)
+            raise NotNarrowError(f"the arm beyond the cut from ({x0:.6g}, {y0:.6g}) to ({x1:.6g}, {y1:.6g}) is too short to step to the "
+                                 f"{count[k]} layers its junction needs there (it has {len(ids) - 1}); use fewer layers or a smaller size")
     first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
     pieces = {f"{face_name}_ARM_{a}": np.arange(first_quad[k], first_quad[k + 1]) for k, a in enumerate(narrow)}
     for j, plan in plans.items():

@@ -130,7 +130,8 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
     groups = [[narrow[k] for k in group] for group in _touching(junction_corners[narrow], crotch_sets)]
     while True:  # junctions that cut an arm in the same place are one (a cross whose crotches are filleted)
         made = [_junction_cuts(wires, np.concatenate([junction_corners[j] for j in group])) for group in groups]
-        pair = next(((a, b) for a in range(len(groups)) for b in range(a + 1, len(groups)) if _share_a_cut(made[a][0], made[b][0])), None)
+        pair = next(((a, b) for a in range(len(groups)) for b in range(a + 1, len(groups))
+                     if _share_a_cut(made[a][0], made[b][0]) or _close_cuts(wires, made[a][0], made[b][0])), None)
         if pair is None:
             break
         groups[pair[0]] = groups[pair[0]] + groups.pop(pair[1])
@@ -253,6 +254,23 @@ def _share_a_cut(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> 
     """Whether two junctions' cuts (loop positions) have one in common, either way round."""
     close = lambda x, y: min(distance_on(x, y), distance_on(y, x)) < 1e-9  # noqa: E731  (on one wire, either way round)
     return any((close(p, r) and close(q, u)) or (close(p, u) and close(q, r)) for p, q in a for r, u in b)
+
+
+CLOSE = 0.5
+"""Two junctions whose cuts of one arm lie closer than this many times the cut's length are one: the arm between
+them would be a sliver."""
+
+
+def _close_cuts(wires: Wires, a: list[tuple[float, float]], b: list[tuple[float, float]]) -> bool:
+    """Whether a cut of one junction and a cut of the other (loop positions) lie within CLOSE times their length of
+    each other (their middles), across one arm."""
+    if not a or not b:
+        return False
+    ends_a = wires.point(np.array(a).ravel()).reshape(-1, 2, 2)
+    ends_b = wires.point(np.array(b).ravel()).reshape(-1, 2, 2)
+    middles_a, middles_b = ends_a.mean(axis=1), ends_b.mean(axis=1)
+    lengths = np.minimum(norms(ends_a[:, 1] - ends_a[:, 0])[:, None], norms(ends_b[:, 1] - ends_b[:, 0])[None, :])
+    return bool((norms(middles_a[:, None] - middles_b[None]) < CLOSE * lengths).any())
 
 
 def _touching(corners: np.ndarray, crotch_sets: list[set]) -> list[list[int]]:
