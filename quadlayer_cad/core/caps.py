@@ -25,11 +25,11 @@ import numpy as np
 
 from .assembly import Assembly, Rim
 from .bends import side_corners
-from .corner_blocks import round_block
+from .corner_blocks import best_block, round_block
 from .curve import Curve, CurveChain
 from .intersect import intersect_lines
-from .planar import cross, norms, turn_degrees, units
-from .quality import scaled_jacobian
+from .planar import norms, turn_degrees, units
+from .quality import signed_area
 from .sides import StripSides
 
 __all__ = ["CAP_DEGREES", "is_cap", "cap_block"]
@@ -75,11 +75,7 @@ def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarra
         thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
         makers += [lambda made, n=n: _polar_cap(made, rim, column, n) for n in _POLAR_RAYS
                    if curve.length / n <= _POLAR_STRETCH * thickness]
-    tries = [assembly.copy() for _ in makers]
-    made = [make(twin) for make, twin in zip(makers, tries)]
-    best = int(np.argmax([scaled_jacobian(twin.nodes, quads).min() for twin, quads in zip(tries, made)]))
-    assembly.__dict__.update(tries[best].__dict__)
-    quads = made[best]
+    quads = best_block(assembly, makers)
     a, b = assembly.nodes[column[[0, -1]]]
     along = (assembly.nodes[quads].mean(axis=1) - a) @ (b - a) / ((b - a) @ (b - a))
     assembly.add_quads(quads, gap, np.clip((k * along).astype(np.int64), 0, k - 1))  # the layer across the strip it faces
@@ -132,6 +128,4 @@ def _polar_cap(assembly: Assembly, rim: Rim, column: np.ndarray, n: int) -> np.n
     half = n // 2
     rungs = [np.array([core[j], core[j + 1], core[n - j - 1], core[n - j]]) for j in range(half)]
     quads = np.concatenate(rings + [np.array(rungs).reshape(-1, 4)])
-    corners = assembly.nodes[quads]
-    area = cross(corners[:, 0], corners[:, 1]) + cross(corners[:, 1], corners[:, 2]) + cross(corners[:, 2], corners[:, 3]) + cross(corners[:, 3], corners[:, 0])
-    return np.where((area < 0)[:, None], quads[:, ::-1], quads)
+    return np.where((signed_area(assembly.nodes, quads) < 0)[:, None], quads[:, ::-1], quads)

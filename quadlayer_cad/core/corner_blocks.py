@@ -24,7 +24,7 @@ from .intersect import intersect_lines
 from .planar import norms
 from .quality import scaled_jacobian
 
-__all__ = ["grid_block", "grid_block_ids", "three_sided_block", "round_block", "fillet_corner_block"]
+__all__ = ["grid_block", "grid_block_ids", "three_sided_block", "round_block", "best_block", "fillet_corner_block"]
 
 
 def _fractions(points: np.ndarray) -> np.ndarray:
@@ -78,9 +78,16 @@ def round_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a:
     segment. Its quads; ``assembly`` takes the nodes of the one chosen."""
     if min(len(a), len(b)) < 3:
         return grid_block(assembly, rim, a, b, u_a, u_b, u_x)
-    tries = [assembly.copy(), assembly.copy()]
-    made = [grid_block(tries[0], rim, a, b, u_a, u_b, u_x), three_sided_block(tries[1], rim, a, b, u_a, u_b)]
-    best = int(np.argmax([scaled_jacobian(t.nodes, q).min() for t, q in zip(tries, made)]))
+    return best_block(assembly, [lambda twin: grid_block(twin, rim, a, b, u_a, u_b, u_x),
+                                 lambda twin: three_sided_block(twin, rim, a, b, u_a, u_b)])
+
+
+def best_block(assembly: Assembly, makers: list) -> np.ndarray:
+    """The quads of whichever template (each a function of an assembly, returning its quads) has the best worst
+    element, each tried on a copy of ``assembly``; ``assembly`` takes the nodes and sets of the one chosen."""
+    tries = [assembly.copy() for _ in makers]
+    made = [make(twin) for make, twin in zip(makers, tries)]
+    best = int(np.argmax([scaled_jacobian(twin.nodes, quads).min() for twin, quads in zip(tries, made)]))
     assembly.__dict__.update(tries[best].__dict__)
     return made[best]
 
