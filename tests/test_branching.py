@@ -113,6 +113,12 @@ def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     assert scaled_jacobian(layered.nodes, layered.quads[layered.element_sets["FACE_PATCH_0"]]).min() >= 0.69
 
 
+def test_a_nub_in_a_y_junction_takes_its_corners():
+    face = BRANCHES["arrow_head"]()  # the bar's end stands past the barbs: two convex corners inside a crotch run
+    mesh = ql.mesh_face(face, size=1.5)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.9
+
+
 def test_a_thick_stem_on_a_thin_bar_is_an_arm_not_a_hub():
     face = BRANCHES["t_thick_stem"]()
     mesh = ql.mesh_face(face, size=1.0)

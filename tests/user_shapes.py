@@ -268,6 +268,12 @@ def k_wide_arms():
     return bd.Rectangle(2.57, 30) + bd.Rot(0, 0, 57.4) * arm + bd.Rot(0, 0, -64.0) * arm
 
 
+def arrow_head():
+    """A 2-wide bar whose end stands 1 past two 2-wide barbs leaving it at ±150°: a Y with a nub in its junction."""
+    barb = bd.Pos(9, 0) * bd.Rot(0, 0, 150) * bd.Pos(4, 0) * bd.Rectangle(8, 2)
+    return bd.Rectangle(20, 2) + barb + bd.Pos(9, 0) * bd.Rot(0, 0, 210) * bd.Pos(4, 0) * bd.Rectangle(8, 2)
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -275,7 +281,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
-            "k_wide_arms": k_wide_arms}
+            "k_wide_arms": k_wide_arms, "arrow_head": arrow_head}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -100,8 +100,8 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
         raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three to five arms are meshed")
     if m != 3:  # four arms that are no cross (a K), five (a star)
         return _corner_plan(decomposition, junction, runs, edges, count, field)
-    if None in junction.crotches:  # a T, upright or oblique: a run with no crotch (the bar's far side)
-        return _corner_plan(decomposition, junction, runs, edges, count, field)
+    if None in junction.crotches or any(_has_corners(decomposition, edges, r) for r in runs):
+        return _corner_plan(decomposition, junction, runs, edges, count, field)  # a T, upright or oblique; a nub at a Y
     natural = np.array([run_count(decomposition, edges, r, field) for r in runs])
     free = np.array([run_curve(decomposition, edges, r) is not None for r in runs])
     corners = [None if crotch is None else crotch_point(crotch) for crotch in junction.crotches[1:] + junction.crotches[:1]]
@@ -111,6 +111,12 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     for k, value in zip(cuts, c):
         count[k] = int(value)
     return {"kind": "Y", "runs": runs, "run_counts": [int(x) for x in r], "split": [int(x) for x in split], "corner_at": corner_at}
+
+
+def _has_corners(decomposition: Decomposition, edges, run: Run) -> bool:
+    """Whether a run has sharp corners inside it (a bar's end standing past a Y's crotch: a nub)."""
+    made = run_curve(decomposition, edges, run)
+    return made is not None and len(side_corners(made[0])[0]) > 0
 
 
 def _loop_pieces(decomposition: Decomposition, cuts: list[int], runs: list[Run], edges, count: dict, field: SizeField) -> list[dict]:
