@@ -80,6 +80,6 @@ def plot_mesh(mesh: QuadMesh, path: str | os.PathLike, *, axis: bool = True, bub
         ax.plot(mesh.stations[:, 0], mesh.stations[:, 1], "o", ms=3, mfc="none", mec="orange", label="axis bubbles")
     if bubbles and mesh.boundary_bubbles is not None:
         ax.plot(mesh.boundary_bubbles[:, 0], mesh.boundary_bubbles[:, 1], ".", ms=2, color="grey", label="boundary bubbles")
-    if axis or bubbles:
+    if ax.get_legend_handles_labels()[0]:  # a face with no axis drawn (one that branches) has nothing to label
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=3, fontsize=8, frameon=False)
     save_figure(fig, path)
