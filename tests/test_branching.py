@@ -38,7 +38,7 @@ def test_right_angled_t_junctions_are_mapped_with_no_singular_node_and_square_el
     assert np.all(_valences(mesh)[inner] == 4)
 
 
-@pytest.mark.parametrize("name, arms, junctions", [("window_frame", 3, 2), ("ring_with_bar", 3, 2), ("ladder", 6, 4)])
+@pytest.mark.parametrize("name, arms, junctions", [("window_frame", 3, 2), ("ring_with_bar", 3, 2), ("ladder", 6, 4), ("cell_grid", 8, 5)])
 def test_faces_with_several_holes_whose_walls_are_narrow_are_networks_of_arms(name, arms, junctions):
     face = BRANCHES[name]()
     mesh = ql.mesh_face(face, size=1.0)

@@ -274,6 +274,24 @@ def arrow_head():
     return bd.Rectangle(20, 2) + barb + bd.Pos(9, 0) * bd.Rot(0, 0, 210) * bd.Pos(4, 0) * bd.Rectangle(8, 2)
 
 
+def cell_grid():
+    """A 30 x 30 extrusion of four square cells, walls 1.5 thick: a cross in the middle, T's round it."""
+    face = bd.Rectangle(30, 30)
+    for x in (-7.25, 7.25):
+        for y in (-7.25, 7.25):
+            face -= bd.Pos(x, y) * bd.Rectangle(12.5, 12.5)
+    return face
+
+
+def filleted_cells():
+    """A 40 x 20 extrusion of two 17 x 17 cells whose corners are filleted (r = 1.5)."""
+    face = bd.Rectangle(40, 20)
+    for x in (-10, 10):
+        cell = bd.Pos(x, 0) * bd.Rectangle(17, 17)
+        face -= cell.face().fillet_2d(1.5, cell.vertices())
+    return face
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -281,7 +299,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
-            "k_wide_arms": k_wide_arms, "arrow_head": arrow_head}
+            "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)
