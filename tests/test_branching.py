@@ -124,6 +124,8 @@ def test_a_thick_stem_on_a_thin_bar_is_an_arm_not_a_hub():
     mesh = ql.mesh_face(face, size=1.0)
     assert not [n for n in mesh.element_sets if "_PATCH_" in n]
     assert sum("_ARM_" in n for n in mesh.element_sets) == 3 and mesh.quality()["min_scaled_jacobian"] > 0.95
+    layered = ql.mesh_face(face, size=0.25, layers=4)  # the junction's far side takes the stem's 4 segments, not its 16
+    assert layered.quality()["min_scaled_jacobian"] > 0.95
 
 
 def test_a_cut_given_moves_the_cut_of_the_arm_it_crosses_and_bad_ones_are_refused():

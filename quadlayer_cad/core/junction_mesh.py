@@ -161,8 +161,13 @@ def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges,
     leaving = np.array([tangents[i][0] for i in made])
     is_cut = np.array([piece["cut"] is not None for piece in pieces])
     free = np.array([t is not None for t in tangents]) & ~is_cut
-    corners, chosen, _ = choose_corners(vertex_angles(arriving, leaving), vertex_of, np.array([piece["count"] for piece in pieces]),
-                                        is_cut, free)
+    try:
+        corners, chosen, _ = choose_corners(vertex_angles(arriving, leaving), vertex_of,
+                                            np.array([piece["count"] for piece in pieces]), is_cut, free)
+    except ValueError:
+        x, y = junction.centre
+        raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has no corners whose sides its counts fit; use another "
+                             "number of layers or another size") from None
     for piece, value in zip(pieces, chosen):
         piece["count"] = int(value)
         if piece["cut"] is not None:
