@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from quadlayer_cad.core.node_search import quality_gradient
+from quadlayer_cad import BSplineCurve
+from quadlayer_cad.core.node_search import quality_gradient, raise_worst
+from quadlayer_cad.core.planar import norms
 from quadlayer_cad.core.quality import scaled_jacobian
 from quadlayer_cad.core.smoothing import smoothing_quality
 
@@ -25,3 +27,39 @@ def test_the_quality_gradient_is_the_finite_difference_of_the_smoothing_quality(
                 moved[k, c] += step
                 numeric[k, c] = (smoothing_quality(moved, quads)[0] - smoothing_quality(nodes, quads)[0]) / step
         assert np.abs(analytic - numeric).max() < 1e-4
+
+
+def _arc_strip(bulge: float = 0.0):
+    """Two rows of quads under a quarter circle of radius 2 (its inner row ends on the x and y axes): nodes (15, 2),
+    quads (8, 4), the arc as a curve and which nodes lie on it; ``bulge`` pushes the middle nodes off centre."""
+    angles = np.linspace(0.0, np.pi / 2, 5)
+    rings = [0.8, 1.4, 2.0]
+    nodes = np.array([[r * np.cos(a), r * np.sin(a)] for r in rings for a in angles])
+    nodes[5:10] += bulge * np.array([1.0, -0.6])
+    quads = np.array([[r * 5 + k, (r + 1) * 5 + k, (r + 1) * 5 + k + 1, r * 5 + k + 1] for r in range(2) for k in range(4)])  # counter-clockwise
+    arc = BSplineCurve.interpolate(2.0 * np.column_stack([np.cos(t := np.linspace(0.0, np.pi / 2, 200)), np.sin(t)]))
+    return nodes, quads, arc, np.arange(10, 15)
+
+
+def test_the_search_raises_the_worst_element_and_keeps_sliding_nodes_on_their_curve():
+    nodes, quads, arc, on_arc = _arc_strip(bulge=0.25)
+    ids = np.arange(5, 15)
+    curves = [None] * 5 + [arc] * 5
+    before = smoothing_quality(nodes, quads).min()
+    moved, s = raise_worst(nodes, quads, ids, curves)
+    assert smoothing_quality(moved, quads).min() > before + 0.05
+    np.testing.assert_allclose(norms(moved[on_arc]), 2.0, atol=1e-9)  # on the arc, exactly: not on its tangents
+    np.testing.assert_allclose(moved[on_arc[[0, -1]]], nodes[on_arc[[0, -1]]], atol=1e-12)  # its end nodes stay
+    np.testing.assert_allclose(arc.point(s[5:]), moved[on_arc], atol=1e-9)
+
+
+def test_the_search_keeps_the_kept_elements_worst():
+    nodes, quads, arc, _ = _arc_strip(bulge=0.25)
+    ids = np.arange(5, 15)
+    curves = [None] * 5 + [arc] * 5
+    kept = np.zeros(len(quads), bool)
+    kept[:4] = True  # the inner row: not to fall below its worst while the outer row rises
+    floor = smoothing_quality(nodes, quads[kept]).min()
+    moved, _ = raise_worst(nodes, quads, ids, curves, kept=kept)
+    assert smoothing_quality(moved, quads[kept]).min() >= floor - 1e-12
+    assert smoothing_quality(moved, quads[~kept]).min() > smoothing_quality(nodes, quads[~kept]).min()

@@ -44,6 +44,8 @@ _SAMPLES_PER_WIDTH = 3  #: boundary samples across the narrowest arm, for the ax
 _SEARCHED = 40  #: a piece of more elements than this (a wide patch) has the search run round ...
 _WORST = 8  #: ... its this many worst elements only, ...
 _ROUNDS = 3  #: ... again while that raises its worst element, this many times at most
+_ARM_GOOD = 0.9  #: arm elements beside a piece worse than this ...
+_CLEARLY = 0.05  #: ... and by this much than the piece's worst are raised after it, the piece's worst kept
 
 
 
@@ -216,22 +218,40 @@ def _edge_sets(nodes: np.ndarray, node_edge: np.ndarray, edge_ids: list[int], cu
 def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> tuple[np.ndarray, np.ndarray]:
     """The inner nodes smoothed (guarded Laplacian), then the nodes round each junction's elements (a list of
     index arrays) placed by a search that raises the worst element there, those on the boundary sliding along
-    their edges: nodes (N, 2) and their edge parameters (N,)."""
+    their edges; then the arm elements beside a junction that are clearly worse than it raised with its worst kept, and, if that
+    moved them, the junctions searched once more: nodes (N, 2) and their edge parameters (N,)."""
     nodes = smooth_interior(mesh.nodes, mesh.quads, mesh.node_edge < 0)
     parameters = mesh.node_parameter.copy()
-    searches = [(elements, 1 if len(elements) <= _SEARCHED else _ROUNDS) for elements in junctions]
-    for piece, rounds in searches:
+
+    def search(ids: np.ndarray, kept: np.ndarray | None = None) -> None:
+        nonlocal nodes
+        curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
+        nodes, s = raise_worst(nodes, mesh.quads, ids, curves, kept)
+        for i, curve, u in zip(ids, curves, s):
+            if curve is not None:
+                parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+
+    def raise_piece(piece: np.ndarray, rounds: int) -> None:
         for _ in range(rounds):  # a wide patch: round its worst elements, again while that raises its worst
             elements = piece if rounds == 1 else piece[np.argsort(smoothing_quality(nodes, mesh.quads[piece]))[:_WORST]]
             before = smoothing_quality(nodes, mesh.quads[piece]).min()
-            ids = neighbourhood(mesh.quads, elements)
-            curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
-            nodes, s = raise_worst(nodes, mesh.quads, ids, curves)
-            for i, curve, u in zip(ids, curves, s):
-                if curve is not None:
-                    parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+            search(neighbourhood(mesh.quads, elements))
             if smoothing_quality(nodes, mesh.quads[piece]).min() <= before + 1e-6:
                 break
+
+    for piece in junctions:
+        raise_piece(piece, 1 if len(piece) <= _SEARCHED else _ROUNDS)
+    pieces = np.zeros(len(mesh.quads), bool)
+    pieces[np.concatenate(junctions)] = True
+    for piece in junctions:  # the arms' elements beside each piece clearly worse than it (a layer step into it), its worst kept
+        beside = np.flatnonzero(np.isin(mesh.quads, mesh.quads[piece]).any(axis=1) & ~pieces)
+        worst = min(_ARM_GOOD, float(smoothing_quality(nodes, mesh.quads[piece]).min()) - _CLEARLY)
+        poor = beside[smoothing_quality(nodes, mesh.quads[beside]) < worst]
+        if len(poor):
+            settled = nodes
+            search(neighbourhood(mesh.quads, poor, rings=1), kept=pieces)
+            if not np.array_equal(nodes, settled):  # the arm moved: the piece may now rise further
+                raise_piece(piece, 1)
     return nodes, parameters
 
 

@@ -196,13 +196,31 @@ def project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarr
     return grid[i] + t * (grid[i + 1] - grid[i])
 
 
+_BRUTE_FORCE = 4096
+"""Up to this many (point, segment) pairs, every segment is checked against every point (no search trees)."""
+
+
+def closest_on_segments(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Parameters (n,) of the closest points of the polyline (vertices (m, 2) at parameters grid (m,)) to a few points
+    (n, 2): every segment against every point at once."""
+    a, ab = vertices[:-1], np.diff(vertices, axis=0)  # (m - 1, 2)
+    offset = points[:, None, :] - a[None]  # (n, m - 1, 2)
+    f = np.clip(np.einsum("nmi,mi->nm", offset, ab) / np.maximum(np.einsum("mi,mi->m", ab, ab), 1e-300), 0.0, 1.0)
+    k = norms(offset - f[..., None] * ab[None]).argmin(axis=1)
+    rows = np.arange(len(points))
+    return grid[k] + f[rows, k] * (grid[k + 1] - grid[k])
+
+
 def _closest_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
     """Parameter (n,) of the closest polyline point to each of ``points`` (n, 2), exactly.
 
-    vertices (m, 2) at parameters grid (m,). The nearest vertex, at distance r,
-    bounds the answer; every segment that could hold a closer point has its
+    vertices (m, 2) at parameters grid (m,). For a few points on a short polyline, every
+    segment is checked (:func:`closest_on_segments`). Otherwise the nearest vertex, at
+    distance r, bounds the answer; every segment that could hold a closer point has its
     midpoint within r + (longest segment) / 2, and all of those are checked.
     """
+    if len(points) * len(vertices) <= _BRUTE_FORCE:
+        return closest_on_segments(vertices, grid, points)
     vertices, grid = _evenly_split(vertices, grid)
     a, b = vertices[:-1], vertices[1:]
     reach = cKDTree(vertices).query(points, k=1)[0] + 0.5 * float(norms(b - a).max()) * (1 + 1e-9)

@@ -57,12 +57,6 @@ def _tangent(wires: Wires, p: float, after: bool) -> np.ndarray:
     return _chain_tangent(chain, t, after)
 
 
-def _member_turn(curve) -> float:
-    """Signed turn in degrees along one edge (> 0 turning left)."""
-    tangents = curve.tangent(np.linspace(0.0, 1.0, 17))
-    return float(turn_degrees(tangents[:-1], tangents[1:]).sum())
-
-
 def crotch(wires: Wires, p: float, reach: float) -> tuple[float, float] | None:
     """The crotch (a, b) about the corner at position p, or the nearest one within ``reach`` / FILLET_REACH of it
     along its wire (the triangulation's corner may sit just beside it, on an arm's side): a re-entrant vertex
@@ -90,7 +84,7 @@ def _crotch_at(wires: Wires, p: float, reach: float) -> tuple[float, float] | No
     bounds, m = loop.bounds, len(loop.curves)
     vertex = np.abs(bounds[:-1] - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
     vertex[0] |= abs(1.0 - t % 1.0) * loop.length < 1e-9 * loop.length + 1e-12
-    turns = [_member_turn(c) for c in loop.curves]
+    turns = wires.edge_turns(w)
 
     def concave(k: int) -> bool:
         return turns[k] < -FILLET_TURN_DEGREES

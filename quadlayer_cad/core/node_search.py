@@ -7,8 +7,14 @@ at a time stalls where several elements tie for the worst. Here the nodes move t
 t subject to q_e(x) >= t for every element e touching them (q: :func:`~quadlayer_cad.core.smoothing.smoothing_quality`,
 the scaled Jacobian guarded against tapering), by SLSQP (scipy), from where the nodes are, with the
 constraints' derivatives in closed form (:func:`quality_gradient`: the worst corner's, by the chain rule
-through the nodes each variable moves). The result is kept only if its worst element is better:
-quality never drops.
+through the nodes each variable moves). A boundary node's variable is its distance along its curve;
+during the search it moves on the curve's osculating circle there (bounded short of the curve's
+ends), and at the end it is put on the curve exactly. SLSQP's last point is not always its best (it
+may end just outside the constraints): the best point it visited is taken; it is started again from
+there where it stopped at a kink of the min while still rising, and stopped once the worst element
+has stopped rising (_PATIENCE). Elements may be *kept*: not raised, only held above their worst (a
+junction while the arm elements beside it rise). The result is kept only if its worst element is
+better: quality never drops.
 """
 
 from __future__ import annotations
@@ -17,11 +23,19 @@ import numpy as np
 
 from .curve import Curve
 from .planar import cross, norms, units
+from .quality import corner_jacobians_of_edges
 from .smoothing import TAPER, smoothing_quality
 
 __all__ = ["raise_worst", "neighbourhood", "quality_gradient"]
 
 _ITERATIONS = 60
+_PATIENCE = 10  #: the search stops after this many iterations in which its worst element rose by less than _RISE
+_RISE = 1e-4
+_MARGIN = 0.005  #: how far above their floor the kept elements are aimed
+_END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come to its curve's end
+_NEXT = np.array([1, 2, 3, 0])  #: corner i + 1
+_LEFT = np.array([1.0, -1.0])  #: (y, x) * _LEFT = (y, -x)
+_RIGHT = np.array([-1.0, 1.0])  #: (y, x) * _RIGHT = (-y, x)
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 
 
@@ -34,10 +48,12 @@ def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np
     return nodes
 
 
-def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: list[Curve | None]) -> tuple[np.ndarray, np.ndarray]:
+def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: list[Curve | None],
+                kept: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Nodes (N, 2) moved to raise the worst element round ``ids`` (k,), and the curve parameters (k,) of those on a
     curve (NaN inside): ``curves[i]`` is the curve node ids[i] slides on (None: it moves freely; a node at a
-    curve's end stays)."""
+    curve's end stays). ``kept`` (M,) bool: elements that are not raised but must not fall below the worst of
+    them now (a junction already searched, while the arm elements beside it are raised)."""
     from scipy.optimize import minimize
 
     nodes = np.array(nodes, dtype=float)
@@ -50,19 +66,29 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     elements = np.flatnonzero(np.isin(quads, ids[free | sliding]).any(axis=1))
     if not len(elements):
         return nodes, s
+    if kept is not None:
+        floor = np.where(kept[elements], smoothing_quality(nodes, quads[elements[kept[elements]]]).min(initial=1.0), -np.inf)
+        raised = ~kept[elements]
+        if not raised.any():
+            return nodes, s
+    else:
+        floor, raised = np.full(len(elements), -np.inf), np.ones(len(elements), bool)
     local = quads[elements]
     inner, slide = ids[free], ids[sliding]
     slide_curves = [c for c, on in zip(curves, sliding) if on]
     tangents = np.array([units(c.tangent(np.array([u]))[0]) for c, u in zip(slide_curves, s[sliding])]).reshape(-1, 2)
+    curvatures = np.array([float(c.curvature(np.array([u]))[0]) for c, u in zip(slide_curves, s[sliding])])
+    bends = curvatures[:, None] * tangents @ np.array([[0.0, 1.0], [-1.0, 0.0]])  # (k, 2): κ times the left normal
     n = 2 * len(inner)
 
-    def placed(x: np.ndarray) -> np.ndarray:  # boundary nodes along their tangents: numpy only, for the search
+    def placed(x: np.ndarray) -> np.ndarray:  # boundary nodes along their osculating circles: numpy only, for the search
         p = nodes.copy()
         p[inner] = x[:n].reshape(-1, 2)
-        p[slide] = nodes[slide] + x[n:, None] * tangents
+        along = x[n:, None]
+        p[slide] = nodes[slide] + along * tangents + 0.5 * along**2 * bends
         return p
 
-    start = smoothing_quality(nodes, local).min()
+    start = smoothing_quality(nodes, local[raised]).min()
     if start >= _GOOD:
         return nodes, s
     x0 = np.concatenate([nodes[inner].ravel(), np.zeros(len(slide)), [start]])
@@ -71,24 +97,55 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     variables[inner, :, np.arange(1, n, 2)] = [0.0, 1.0]
     variables[slide, :, n + np.arange(len(slide))] = tangents
     moves = variables[local]  # (E, 4, 2, variables)
+    turning = np.zeros_like(variables)  # how that changes with each sliding node's own move (its curvature)
+    turning[slide, :, n + np.arange(len(slide))] = bends
+    turns = turning[local]
+    best = {"x": x0, "worst": start, "rose": start, "since": 0}
 
-    def quality(z: np.ndarray) -> np.ndarray:
-        return smoothing_quality(placed(z[:-1]), local) - z[-1]
+    def quality(z: np.ndarray) -> np.ndarray:  # q_e - t for the raised elements, q_e - floor for the kept ones
+        q = smoothing_quality(placed(z[:-1]), local)
+        worst = float(q[raised].min())
+        if worst > best["worst"] and (q[~raised] >= floor[~raised]).all():  # SLSQP's last point need not be its best
+            best.update(x=z.copy(), worst=worst)
+        return q - np.where(raised, z[-1], floor + _MARGIN)  # aimed a little inside the floor: SLSQP ends near its constraints
 
     def jacobian(z: np.ndarray) -> np.ndarray:  # (E, variables): the chain rule through each element's corners
-        out = np.einsum("ekc,ekcv->ev", quality_gradient(placed(z[:-1]), local), moves)
-        out[:, -1] = -1.0
+        gradient = quality_gradient(placed(z[:-1]), local)
+        along = np.concatenate([np.zeros(n), z[n:-1], [0.0]])
+        out = np.einsum("ekc,ekcv->ev", gradient, moves) + np.einsum("ekc,ekcv->ev", gradient, turns) * along
+        out[:, -1] = np.where(raised, -1.0, 0.0)
         return out
 
-    result = minimize(lambda z: -z[-1], x0, jac=lambda z: np.concatenate([np.zeros(len(z) - 1), [-1.0]]), method="SLSQP",
-                      constraints=[{"type": "ineq", "fun": quality, "jac": jacobian}], options={"maxiter": _ITERATIONS})
-    moved = placed(result.x[:-1])
-    along = s[sliding] + result.x[n:-1] / np.array([c.length for c in slide_curves])
+    def stalled(_) -> None:  # stop once the worst element has not risen by _RISE for _PATIENCE iterations
+        best["since"] += 1
+        if best["worst"] > best["rose"] + _RISE:
+            best.update(rose=best["worst"], since=0)
+        if best["since"] >= _PATIENCE:
+            raise StopIteration
+
+    lengths = np.array([c.length for c in slide_curves])
+    bounds = [(None, None)] * n + list(zip((_END - s[sliding]) * lengths, (1.0 - _END - s[sliding]) * lengths)) + [(None, None)]
+    spent = 0
+    while spent < _ITERATIONS:  # SLSQP may stop at a kink of the min short of the best: again from the best, while it rises
+        before = best["worst"]
+        z0 = best["x"].copy()
+        z0[-1] = before
+        result = minimize(lambda z: -z[-1], z0, jac=lambda z: np.concatenate([np.zeros(len(z) - 1), [-1.0]]), method="SLSQP",
+                          bounds=bounds, constraints=[{"type": "ineq", "fun": quality, "jac": jacobian}],
+                          options={"maxiter": _ITERATIONS - spent}, callback=stalled)
+        spent += max(int(result.nit), 1)
+        if not result.success or best["worst"] <= before + _RISE:
+            break
+        best["since"] = 0
+    x = best["x"]
+    moved = placed(x[:-1])
+    along = s[sliding] + x[n:-1] / lengths
     if ((along <= 0.0) | (along >= 1.0)).any():
         return nodes, s
     for i, curve, u in zip(slide, slide_curves, along):  # onto the curves, exactly
         moved[i] = curve.point(np.array([u]))[0]
-    if smoothing_quality(moved, local).min() <= start + 1e-9:
+    q = smoothing_quality(moved, local)
+    if q[raised].min() <= start + 1e-9 or (q[~raised] < floor[~raised]).any():
         return nodes, s
     s[sliding] = along
     return moved, s
@@ -99,25 +156,23 @@ def quality_gradient(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     to its four corner nodes: of its worst corner's scaled Jacobian (e_(i-1) x e_i) / (|e_(i-1)| |e_i|), or, where
     the quad tapers, of its opposite-edge ratio / TAPER."""
     p = nodes[quads]
-    e = p[:, [1, 2, 3, 0]] - p  # edge i from corner i to i + 1
+    e = p[:, _NEXT] - p  # edge i from corner i to i + 1
     length = np.maximum(norms(e), 1e-300)
-    before = e[:, [3, 0, 1, 2]]
-    lb = length[:, [3, 0, 1, 2]]
-    jac = cross(before, e) / (lb * length)
     rows = np.arange(len(quads))
-    c = np.argmin(jac, axis=1)  # the worst corner
-    a, b, la, lb_, f = before[rows, c], e[rows, c], lb[rows, c], length[rows, c], jac[rows, c]
-    da = np.stack([b[:, 1], -b[:, 0]], axis=1) / (la * lb_)[:, None] - (f / la**2)[:, None] * a  # d f / d a
-    db = np.stack([-a[:, 1], a[:, 0]], axis=1) / (la * lb_)[:, None] - (f / lb_**2)[:, None] * b
+    c = np.argmin(corner_jacobians_of_edges(e), axis=1)  # the worst corner, between edges a = e_(c-1) and b = e_c
+    before = (c - 1) % 4
+    a, b, la, lb = e[rows, before], e[rows, c], length[rows, before], length[rows, c]
+    f = cross(a, b) / (la * lb)
+    da = (b[:, ::-1] * _LEFT) / (la * lb)[:, None] - (f / la**2)[:, None] * a  # d f / d a
+    db = (a[:, ::-1] * _RIGHT) / (la * lb)[:, None] - (f / lb**2)[:, None] * b
     out = np.zeros((len(quads), 4, 2))
-    out[rows, (c - 1) % 4] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
+    out[rows, before] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
     out[rows, c] += da - db
     out[rows, (c + 1) % 4] += db
     near, far = length[:, :2], length[:, 2:]
     ratio = np.minimum(near, far) / np.maximum(near, far)  # (M, 2): edges 0 and 2, 1 and 3
     pair = np.argmin(ratio, axis=1)
-    taper = ratio[rows, pair] / TAPER < np.minimum(f, 1.0)
-    for m in np.flatnonzero(taper):  # a quad folding into a triangle: its edge ratio is what binds (rare)
+    for m in np.flatnonzero(ratio[rows, pair] / TAPER < np.minimum(f, 1.0)):  # a quad folding into a triangle: its edge ratio binds (rare)
         i, j = pair[m], pair[m] + 2
         small, big = (i, j) if length[m, i] <= length[m, j] else (j, i)
         grad = np.zeros((4, 2))

@@ -31,6 +31,7 @@ __all__ = [
     "corner_jacobian_ratio",
     "corner_jacobians",
     "corner_jacobians_and_areas",
+    "corner_jacobians_of_edges",
 ]
 
 _COLLAPSED = 1e-9  #: an edge this much shorter than its quad's longest has collapsed
@@ -51,16 +52,16 @@ def corner_jacobians(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     A corner with an edge shorter than 1e-9 of its quad's longest edge is
     degenerate (the quad has collapsed to a triangle there) and scores 0.
     """
-    return _corner_jacobians(_edges(nodes, quads)[1])
+    return corner_jacobians_of_edges(_edges(nodes, quads)[1])
 
 
 def corner_jacobians_and_areas(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """:func:`corner_jacobians` (M, 4) and :func:`signed_area` (M,) from one pass over the corners."""
     p, e = _edges(nodes, quads)
-    return _corner_jacobians(e), 0.5 * cross(p, p[:, _NEXT]).sum(axis=1)
+    return corner_jacobians_of_edges(e), 0.5 * cross(p, p[:, _NEXT]).sum(axis=1)
 
 
-def _corner_jacobians(e: np.ndarray) -> np.ndarray:
+def corner_jacobians_of_edges(e: np.ndarray) -> np.ndarray:
     """Scaled corner Jacobians (M, 4) of quads with edges e (M, 4, 2) (see :func:`corner_jacobians`)."""
     before = e[:, _PREV]
     length = norms(e)

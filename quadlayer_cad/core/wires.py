@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .curve import CurveChain
-from .planar import norms
+from .curve import CurveChain, closest_on_segments
+from .planar import norms, turn_degrees
 
 __all__ = ["Wires", "distance_on"]
 
@@ -23,23 +23,21 @@ def distance_on(a: float, b: float) -> float:
     return (b - a) % 1.0
 
 
-def _closest_on_segments(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Parameters (n,) of the closest points of the polyline (vertices (m, 2) at parameters grid (m,)) to a few points
-    (n, 2): every segment against every point at once (the few corners and feet of a decomposition)."""
-    a, ab = vertices[:-1], np.diff(vertices, axis=0)  # (m - 1, 2)
-    offset = points[:, None, :] - a[None]  # (n, m - 1, 2)
-    f = np.clip(np.einsum("nmi,mi->nm", offset, ab) / np.maximum(np.einsum("mi,mi->m", ab, ab), 1e-300), 0.0, 1.0)
-    k = norms(offset - f[..., None] * ab[None]).argmin(axis=1)
-    rows = np.arange(len(points))
-    return grid[k] + f[rows, k] * (grid[k + 1] - grid[k])
-
-
 class Wires:
     """The chains (closed CurveChains, the face on the left of each; the outer one first)."""
 
     def __init__(self, chains: list[CurveChain]):
         self.chains = list(chains)
         self.length = self.chains[0].length  #: the outer wire's length: the scale of tolerances
+        self._turns: dict[int, np.ndarray] = {}
+
+    def edge_turns(self, w: int) -> np.ndarray:
+        """Signed turn in degrees (m,) along each of wire w's m edges (> 0 turning left), worked out once per wire."""
+        if w not in self._turns:
+            samples = np.linspace(0.0, 1.0, 17)
+            tangents = [curve.tangent(samples) for curve in self.chains[w].curves]
+            self._turns[w] = np.array([turn_degrees(t[:-1], t[1:]).sum() for t in tangents])
+        return self._turns[w]
 
     def split(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Wire index (n,) and parameter t (n,) of positions p (n,)."""
@@ -82,7 +80,7 @@ class Wires:
         points = np.atleast_2d(np.asarray(points, dtype=float))
         best, distance = np.zeros(len(points)), np.full(len(points), np.inf)
         for w, chain in enumerate(self.chains):
-            t = _closest_on_segments(chain.polyline(), chain.sample_parameters(), points)
+            t = closest_on_segments(chain.polyline(), chain.sample_parameters(), points)
             for _ in range(4):
                 d = chain.tangent(t)
                 t = np.clip(t + np.einsum("ij,ij->i", points - chain.point(t), d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
