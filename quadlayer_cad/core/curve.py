@@ -84,11 +84,12 @@ class Curve(ABC):
         return self.point(s), self.tangent(s)
 
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
-        """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1."""
-        if self.path is not None:
-            return self.path.ends()
-        s = np.array([0.0, 1.0])
-        return self.point(s), self.tangent(s)
+        """Points (2, 2) and tangents dC/ds (2, 2) at s = 0 and s = 1 (computed once: a curve does not change)."""
+        cached = self.__dict__.get("_ends")
+        if cached is None:
+            s = np.array([0.0, 1.0])
+            cached = self.__dict__["_ends"] = self.path.ends() if self.path is not None else (self.point(s), self.tangent(s))
+        return cached
 
     def swept_area(self) -> float:
         """½∫(x dy − y dx) along the curve: a closed loop of curves encloses the sum of theirs
@@ -375,12 +376,6 @@ class TrimmedCurve(Curve):
 
     def _outer(self, s) -> np.ndarray:
         return self.start + _as_parameters(s) * (self.end - self.start)
-
-    def ends(self):
-        cached = self.__dict__.get("_ends")
-        if cached is None:
-            cached = self.__dict__["_ends"] = super().ends()
-        return cached
 
     def swept_area(self) -> float:
         cached = self.__dict__.get("_swept")

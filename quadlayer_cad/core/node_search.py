@@ -31,6 +31,7 @@ __all__ = ["raise_worst", "neighbourhood", "quality_gradient"]
 _ITERATIONS = 60
 _PATIENCE = 10  #: the search stops after this many iterations in which its worst element rose by less than _RISE
 _RISE = 1e-4
+_NEAR = 5e-4  #: ... or once it is this close to the bound the inner nodes' valences set (:func:`_attainable`)
 _MARGIN = 0.005  #: how far above their floor the kept elements are aimed
 _END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come to its curve's end
 _NEXT = np.array([1, 2, 3, 0])  #: corner i + 1
@@ -92,14 +93,13 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     if start >= _GOOD:
         return nodes, s
     x0 = np.concatenate([nodes[inner].ravel(), np.zeros(len(slide)), [start]])
-    variables = np.zeros((len(nodes), 2, len(x0)))  # how each node moves with each variable (dP / dz)
-    variables[inner, :, np.arange(0, n, 2)] = [1.0, 0.0]
-    variables[inner, :, np.arange(1, n, 2)] = [0.0, 1.0]
-    variables[slide, :, n + np.arange(len(slide))] = tangents
-    moves = variables[local]  # (E, 4, 2, variables)
-    turning = np.zeros_like(variables)  # how that changes with each sliding node's own move (its curvature)
-    turning[slide, :, n + np.arange(len(slide))] = bends
-    turns = turning[local]
+    position = np.full(len(nodes), -1)  # each moving node's place among the inner or the sliding ones
+    position[inner], position[slide] = np.arange(len(inner)), np.arange(len(slide))
+    is_inner = np.isin(local, inner)
+    inner_e, inner_k = np.nonzero(is_inner)  # the corners (element, corner) that are inner nodes ...
+    inner_column = 2 * position[local[inner_e, inner_k]]  # ... and their x variable (y: the next)
+    slide_e, slide_k = np.nonzero(np.isin(local, slide) & ~is_inner)  # the corners that slide ...
+    slide_at = position[local[slide_e, slide_k]]  # ... and which sliding node each is
     best = {"x": x0, "worst": start, "rose": start, "since": 0}
 
     def quality(z: np.ndarray) -> np.ndarray:  # q_e - t for the raised elements, q_e - floor for the kept ones
@@ -110,17 +110,22 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return q - np.where(raised, z[-1], floor + _MARGIN)  # aimed a little inside the floor: SLSQP ends near its constraints
 
     def jacobian(z: np.ndarray) -> np.ndarray:  # (E, variables): the chain rule through each element's corners
-        gradient = quality_gradient(placed(z[:-1]), local)
-        along = np.concatenate([np.zeros(n), z[n:-1], [0.0]])
-        out = np.einsum("ekc,ekcv->ev", gradient, moves) + np.einsum("ekc,ekcv->ev", gradient, turns) * along
+        gradient = quality_gradient(placed(z[:-1]), local)  # (E, 4, 2)
+        out = np.zeros((len(local), len(z)))  # a node is one corner of an element at most: no (element, variable) twice
+        out[inner_e, inner_column] = gradient[inner_e, inner_k, 0]
+        out[inner_e, inner_column + 1] = gradient[inner_e, inner_k, 1]
+        direction = tangents[slide_at] + z[n + slide_at, None] * bends[slide_at]  # d P / d (distance along), on the circle
+        out[slide_e, n + slide_at] = np.einsum("ij,ij->i", gradient[slide_e, slide_k], direction)
         out[:, -1] = np.where(raised, -1.0, 0.0)
         return out
 
-    def stalled(_) -> None:  # stop once the worst element has not risen by _RISE for _PATIENCE iterations
+    bound = _attainable(quads, inner)
+
+    def stalled(_) -> None:  # stop at the bound, or once the worst element has not risen by _RISE for _PATIENCE iterations
         best["since"] += 1
         if best["worst"] > best["rose"] + _RISE:
             best.update(rose=best["worst"], since=0)
-        if best["since"] >= _PATIENCE:
+        if best["since"] >= _PATIENCE or best["worst"] >= bound - _NEAR:
             raise StopIteration
 
     lengths = np.array([c.length for c in slide_curves])
@@ -149,6 +154,15 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return nodes, s
     s[sliding] = along
     return moved, s
+
+
+def _attainable(quads: np.ndarray, inner: np.ndarray) -> float:
+    """An upper bound on the worst scaled Jacobian round inner nodes ``inner`` (k,): the angles at a node of v quads
+    sum to 360°, so one is at least 360° / v and one at most that, and that quad's scaled Jacobian is at most
+    sin(360° / v) (0.866 round a valence-3 node, 0.951 round a valence-5 one)."""
+    valence = np.bincount(quads.ravel(), minlength=int(quads.max()) + 1)[inner]
+    valence = valence[valence >= 3]
+    return float(np.sin(2.0 * np.pi / valence).min(initial=1.0))
 
 
 def quality_gradient(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
