@@ -182,7 +182,8 @@ def test_layer_options_and_size_fields_work_across_a_branching_face(options):
 
 
 @pytest.mark.parametrize("make, size, at_least", [("i_beam_rolled", 1.0, 0.95), ("y_thick_arm", 1.5, 0.84), ("bracket_with_stiffener", 2.0, 0.9),
-                                                  ("staggered_stems", 2.0, 0.99), ("y_arc_lips", 1.4, 0.8)])
+                                                  ("staggered_stems", 2.0, 0.99), ("y_arc_lips", 1.4, 0.8), ("y_thick_arm", 1.0, 0.7),
+                                                  ("y_unequal_widths", 1.0, 0.75), ("ply_split", 1.0, 0.85)])
 def test_held_out_kinds_of_branching_face_mesh_well(make, size, at_least):
     mesh = ql.mesh_face(BRANCHES[make](), size=size)
     assert mesh.quality()["min_scaled_jacobian"] >= at_least
@@ -225,3 +226,24 @@ def test_five_arms_meet_round_one_valence_5_node_and_a_k_is_one_junction_of_four
         assert sum("_JUNCTION_" in n for n in k.element_sets) == 1 and sum("_ARM_" in n for n in k.element_sets) == 4
         assert coverage_problems(k, face) == []
         assert k.quality()["min_scaled_jacobian"] >= good  # a sharp crotch between the arms is a side node of 270°: 0.707 at best
+
+
+@pytest.mark.parametrize("make, step", [("y_stepped_foot", (0.0, 0.0)), ("ply_split", (15.0, 0.0))])
+def test_a_wider_arms_end_standing_out_is_a_step_in_its_end(make, step):
+    """Where narrower arms meet a wider one's end, the wider arm's end is its cut with a step either side: a node
+    at each of the step's four corners (the wider arm's and where the narrower ones meet it)."""
+    face = BRANCHES[make]()
+    mesh = ql.mesh_face(face, size=1.0)
+    assert coverage_problems(mesh, face) == []
+    vertices = np.array([[v.X, v.Y] for v in face.vertices()])
+    at_step = vertices[np.linalg.norm(vertices - step, axis=1) < 1.2]
+    assert len(at_step) == 4
+    assert (np.linalg.norm(mesh.nodes[:, None, :] - at_step[None], axis=2).min(axis=0) < 1e-9).all()
+    assert mesh.quality()["min_scaled_jacobian"] > 0.8
+
+
+def test_the_round_end_of_an_arm_is_its_end_not_a_bend_of_its_sides():
+    """An arm cut from its crotches' fillet middles meets its sides at 135°: its tip is still found as the end that
+    turns by 180° (the flat and its two fillets), not the flat alone with the fillets as bends of the sides."""
+    mesh = ql.mesh_face(BRANCHES["t_all_corners_filleted_xz"](), size=1.0)
+    assert mesh.quality()["min_scaled_jacobian"] > 0.95

@@ -292,6 +292,35 @@ def filleted_cells():
     return face
 
 
+def y_stepped_foot():
+    """A seal drawn as a union: a 2-wide foot and two 1.6-wide lips, offset_2d of splines with round caps, starting
+    on the foot's top: the foot's corners stand out past the lips (a step either side)."""
+    foot = bd.Pos(0, -6) * bd.Rectangle(2, 12)
+    lips = []
+    for side in (-1, 1):
+        middle = bd.Wire([bd.Edge.make_spline([bd.Vector(0, 0), bd.Vector(3 * side, 5), bd.Vector(9 * side, 8)])])
+        lips.append(bd.Face(middle.offset_2d(0.8, kind=bd.Kind.ARC, side=bd.Side.BOTH)))
+    return (foot + lips[0] + lips[1]).face()
+
+
+def ply_split():
+    """A 2-thick ply whose end splits into two 1.2-thick plies at ±20° (a bead's turn-up): their union leaves the
+    thick ply's end standing out past the thin ones."""
+    main = bd.Rectangle(30, 2)
+    plies = [bd.Pos(15, 0) * bd.Rot(0, 0, a) * bd.Pos(8, 0) * bd.Rectangle(16, 1.2) for a in (20, -20)]
+    return (main + plies[0] + plies[1]).face()
+
+
+def t_all_corners_filleted_xz():
+    """A T drawn on Plane.XZ with every corner near the stem filleted (r = 0.6): its crotches and the stem's end."""
+    with bd.BuildSketch(bd.Plane.XZ) as sketch:
+        bd.Rectangle(40, 2)
+        with bd.Locations((0, -8)):
+            bd.Rectangle(2, 16)
+        bd.fillet(sketch.vertices().filter_by_position(bd.Axis.X, -1.5, 1.5), 0.6)
+    return sketch.sketch.face()
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -299,7 +328,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
-            "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells}
+            "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells,
+            "y_stepped_foot": y_stepped_foot, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -21,7 +21,7 @@ from ..errors import NotNarrowError, OptionError
 from .assembly import Assembly
 from .axis_graph import loops_triangulation
 from .bends import find_bends
-from .boundary import FaceBoundary
+from .boundary import CORNER_DEGREES, FaceBoundary
 from .curve import Curve, CurveChain, PolylineCurve
 from .decomposition import WIDE_RATIO, Crossing, Decomposition, Run, decompose, with_cuts
 from .guard import check_mesh
@@ -31,7 +31,7 @@ from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst
 from .options import MeshOptions
 from .pieces import mesh_pieces
-from .planar import norms
+from .planar import norms, turn_degrees
 from .sides import StripSides, find_ends, loop_is_counter_clockwise, sides_from_loop
 from .sizing import SizeLike, as_size_field
 from .smoothing import smooth_interior, smoothing_quality
@@ -45,6 +45,7 @@ _SEARCHED = 40  #: a piece of more elements than this (a wide patch) has the sea
 _WORST = 8  #: ... its this many worst elements only, ...
 _ROUNDS = 3  #: ... again while that raises its worst element, this many times at most
 _ARM_GOOD = 0.9  #: arm elements beside a piece worse than this ...
+_POOR = 0.7  #: the worst element of the mesh, if below this, is searched round last
 _CLEARLY = 0.05  #: ... and by this much than the piece's worst are raised after it, the piece's worst kept
 
 
@@ -105,17 +106,59 @@ def _arm_sides(decomposition: Decomposition, boundary, edges, names: tuple[str, 
             ids.append(real + part.cut)
     if len(cut_at) > 2:
         raise NotNarrowError(f"a piece of the face lies between {len(cut_at)} branch points' cuts; expected arms between at most two")
+    cut_ends = [_with_steps(curves, k, decomposition.cut_points(cut)) for k, cut in cut_at]
     if len(cut_at) == 2:
-        ends = (cut_at[0][0], cut_at[1][0])
+        ends = tuple(cut_ends)
     else:
         found = find_ends(curves, fixed=cut_at[0][0])
-        ends = tuple(tuple((first + i) % len(curves) for i in range(count)) for first, count in found)
+        ends = tuple(cut_ends[0] if cut_at[0][0] in run else run
+                     for run in (tuple((first + i) % len(curves) for i in range(count)) for first, count in found))
     sides = sides_from_loop(curves, ids, names, ends, face_name)
     which = []
     for end_edges in (sides.pi1_edges, sides.pi2_edges):
         cut = [e - real for e in end_edges if e >= real]
-        which.append(cut[0] if len(end_edges) == 1 and cut else None)
+        which.append(cut[0] if cut else None)
     return sides, which
+
+
+def _end_count(sides: StripSides, end: int, cut_count: int) -> int:
+    """The segments of an arm's end column (end 1 or 2) whose cut takes ``cut_count``: as many, and on each step
+    beside the cut (:func:`_with_steps`) as many as its length takes at the cut's spacing, at least one."""
+    members, edges = sides.end_members(end)
+    lengths = np.array([c.length for c in members])
+    cut = np.array([sides.edge_names[e].startswith("CUT_") for e in edges])
+    spacing = lengths[cut].sum() / cut_count
+    return cut_count + int(np.maximum(np.round(lengths[~cut] / spacing), 1).sum())
+
+
+def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Which of ``points`` (n, 2) lie on the segment from a to b (to 1e-9 of its length): (n,) bool."""
+    d = b - a
+    f = np.clip((points - a) @ d / (d @ d), 0.0, 1.0)
+    return norms(points - (a + f[:, None] * d)) <= 1e-9 * float(norms(d))
+
+
+STEP = 0.5
+"""An edge beside a cut, in line with it (to STEP_DEGREES) and shorter than this many times the cut, that runs to a
+corner of the arm is a step: the end of a wider arm standing out past the narrower ones it meets. It belongs to the
+arm's end, with the cut."""
+STEP_DEGREES = 20.0
+
+
+def _with_steps(curves: list[Curve], k: int, cut: np.ndarray) -> tuple[int, ...]:
+    """The loop positions of the arm's end at the cut at loop position k (its ends ``cut`` (2, 2)): the cut, and a
+    step either side of it if there is one."""
+    m, length = len(curves), float(norms(cut[1] - cut[0]))
+
+    def turn(a: int, b: int) -> float:  # at the vertex where the curve at loop position a runs into the next, b
+        return abs(float(turn_degrees(curves[a % m].ends()[1][1][None], curves[b % m].ends()[1][0][None])[0]))
+
+    def step(i: int, inside: int, outside: int) -> bool:  # curve i, between the cut's vertex and the arm's corner
+        return m > 5 and curves[i % m].length < STEP * length and turn(*inside) <= STEP_DEGREES and turn(*outside) >= CORNER_DEGREES
+
+    before = (k - 1, (k - 1, k), (k - 2, k - 1))
+    after = (k + 1, (k, k + 1), (k + 1, k + 2))
+    return tuple(i % m for i in ([k - 1] if step(*before) else []) + [k] + ([k + 1] if step(*after) else []))
 
 
 def _narrow_arm(decomposition: Decomposition, boundary, edges, names, real: int, face_name: str):
@@ -163,8 +206,8 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     plans = {j: junction_plan(decomposition, j, edges, count, field) for j in range(len(decomposition.junctions))}
     meshes, narrow = [], list(range(len(arms)))
     for a in narrow:
-        sides, (first, last) = arms[a]
-        counts = (None if first is None else count[first], None if last is None else count[last])
+        sides, cuts_at = arms[a]
+        counts = tuple(None if cut is None else _end_count(sides, end, count[cut]) for end, cut in zip((1, 2), cuts_at))
         meshes.append(mesh_pieces(sides, find_bends(sides, lengths_at(sides, field)), field, options, counts))
     assembly = Assembly(meshes)
     cut_nodes = {}
@@ -172,7 +215,8 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         for cut, end_set in zip(arms[a][1], ("PI1", "PI2")):
             if cut is not None:
                 ids = mesh.node_sets[end_set] + assembly.offsets[k]
-                start = decomposition.cut_points(cut)[0]
+                start, end = decomposition.cut_points(cut)
+                ids = ids[_on_segment(assembly.nodes[ids], start, end)]  # (an end with steps has nodes beside the cut)
                 cut_nodes[cut] = ids[np.argsort(norms(assembly.nodes[ids] - start))]
     for k, ids in cut_nodes.items():  # an arm too short to step to what its junctions need
         if len(ids) != count[k] + 1:
@@ -252,6 +296,10 @@ def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> 
             search(neighbourhood(mesh.quads, poor, rings=1), kept=pieces)
             if not np.array_equal(nodes, settled):  # the arm moved: the piece may now rise further
                 raise_piece(piece, 1)
+    quality = smoothing_quality(nodes, mesh.quads)
+    worst = int(np.argmin(quality))
+    if quality[worst] < _POOR:  # the worst element anywhere (a layer step in an arm), if poor
+        search(neighbourhood(mesh.quads, np.array([worst])))
     return nodes, parameters
 
 

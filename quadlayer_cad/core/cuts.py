@@ -32,11 +32,13 @@ REACH = 2.5
 """A cut longer than this many times the junction triangle's side it replaces runs out of its arm (through a
 neck into the next piece): not taken."""
 SNAP = 0.3
+"""A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
 SKEW_DEGREES = 25.0
 """A cut from crotch to crotch leaning this far from square across its arm is taken rather than leave the
 other crotch inside a junction's side (a thick arm beside a thin one puts its two crotches out of line)."""
-"""A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
-
+STEP = 0.5
+"""An edge beyond a crotch shorter than this many times the junction triangle's side, ending in a convex corner,
+is a step (a wider arm's end standing out past the ones it meets): the arm's side is the one past the step."""
 
 
 def _chain_tangent(chain: CurveChain, t: float, after: bool) -> np.ndarray:
@@ -54,6 +56,24 @@ def _chain_tangent(chain: CurveChain, t: float, after: bool) -> np.ndarray:
 def _tangent(wires: Wires, p: float, after: bool) -> np.ndarray:
     """The unit tangent (2,) just after (or before) position p."""
     chain, _, t = wires.chain(p)
+    return _chain_tangent(chain, t, after)
+
+
+def _side_tangent(wires: Wires, p: float, after: bool, short: float) -> np.ndarray:
+    """The unit tangent (2,) of the arm's side just after (or before) the crotch end at position p: past a step (an
+    edge shorter than ``short`` from p to a convex corner), the tangent beyond that corner."""
+    chain, _, t = wires.chain(p)
+    k, u = chain.member(np.array([t % 1.0]))
+    k, m = int(k[0]), len(chain.curves)
+    if after and u[0] >= 1.0 - 1e-9:
+        k = (k + 1) % m
+    elif not after and u[0] <= 1e-9:
+        k = (k - 1) % m
+    if chain.curves[k].length < short:
+        corner = chain.bounds[k + 1] if after else chain.bounds[k]
+        turn = float(turn_degrees(_chain_tangent(chain, corner, False)[None], _chain_tangent(chain, corner, True)[None])[0])
+        if turn > CROTCH_DEGREES:
+            return _chain_tangent(chain, corner, after)
     return _chain_tangent(chain, t, after)
 
 
@@ -151,23 +171,23 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
     corners in loop order)."""
     here, there = k, (k + 1) % len(t)
     turn = np.array([[0.0, 1.0], [-1.0, 0.0]])  # a direction turned a right angle to the left
+    side = float(norms(corners[there] - corners[here]))
     options = []
 
     if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
         start = crotch_point(crotches[here])
-        normal = _tangent(wires, crotches[here][1], True) @ turn
+        normal = _side_tangent(wires, crotches[here][1], True, STEP * side) @ turn
         foot = _ray_hit(wires, wires.point(np.array([start]))[0], normal)
         far = t[there] if crotches[there] is None else crotches[there][1]
         if foot is not None and _on_the_way(start, foot, far):
             options.append((start, foot, there))
     if crotches[there] is not None:  # or from the crotch on the end side
         end = crotch_point(crotches[there])
-        normal = _tangent(wires, crotches[there][0], False) @ turn
+        normal = _side_tangent(wires, crotches[there][0], False, STEP * side) @ turn
         foot = _ray_hit(wires, wires.point(np.array([end]))[0], normal)
         far = t[here] if crotches[here] is None else crotches[here][0]
         if foot is not None and _on_the_way(foot, end, far, backwards=True):
             options.append((foot, end, here))
-    side = float(norms(corners[there] - corners[here]))
     options = [o for o in options if float(norms(np.subtract(*wires.point(np.array(o[:2]))))) <= REACH * side]
     if not options:
         return float(t[here]), float(t[there])

@@ -219,7 +219,7 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
             c1, c2, s1, s2 = pairs
             kept = ((s1 == fixed) & (c1 == 1)) | ((s2 == fixed) & (c2 == 1))
             pairs = tuple(a[kept] for a in pairs)
-        scored = _scored(pairs, sums, length.sum(), orientation, m)
+        scored = _scored(pairs, sums, length.sum(), orientation, m, fixed)
         tiers = [scored[3] & (scored[4] <= _ROUND_DEGREES), scored[3] & (scored[4] <= _ROUGHLY_ROUND_DEGREES), scored[3]]
         if tiers[0].any() or longest == _LONGEST_END:
             break
@@ -243,17 +243,24 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     return (int(s1[first]), int(c1[first])), (int(s2[first]), int(c2[first]))
 
 
-def _scored(pairs, sums, perimeter: float, orientation: float, m: int) -> tuple[np.ndarray, ...]:
+def _scored(pairs, sums, perimeter: float, orientation: float, m: int, fixed: int | None = None) -> tuple[np.ndarray, ...]:
     """For pairs of ends (c1, c2, s1, s2): the slenderness bound from the end lengths, the two sides'
-    lengths, whether it is slender enough, and how far from 360° the two ends with their corners turn."""
+    lengths, whether it is slender enough, and how far from 360° the two ends with their corners turn
+    (with a ``fixed`` end, an arm's cut, how far from 180° the other end does: a cut from a fillet's middle
+    meets the sides at less than a right angle, its corners' turn no measure of the arm's)."""
     c1, c2, s1, s2 = pairs
     lengths, along, at_vertex = sums
     end1, end2 = _run_sums(lengths, s1, c1), _run_sums(lengths, s2, c2)
     chain1 = _run_sums(lengths, (s1 + c1) % m, (s2 - s1 - c1) % m)
     chain2 = perimeter - end1 - end2 - chain1
     bound = np.minimum(chain1, chain2) / np.maximum(end1, end2)
-    turn = _run_sums(along, s1, c1) + _run_sums(at_vertex, s1, c1 + 1) + _run_sums(along, s2, c2) + _run_sums(at_vertex, s2, c2 + 1)
-    return bound, chain1, chain2, bound >= MIN_SLENDERNESS, np.abs(orientation * turn - 360.0)
+    turn1 = _run_sums(along, s1, c1) + _run_sums(at_vertex, s1, c1 + 1)
+    turn2 = _run_sums(along, s2, c2) + _run_sums(at_vertex, s2, c2 + 1)
+    if fixed is None:
+        off = np.abs(orientation * (turn1 + turn2) - 360.0)
+    else:
+        off = np.abs(orientation * np.where((s1 == fixed) & (c1 == 1), turn2, turn1) - 180.0)
+    return bound, chain1, chain2, bound >= MIN_SLENDERNESS, off
 
 
 def _edges_of(start: int, count: int, m: int) -> str:

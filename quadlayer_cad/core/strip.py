@@ -332,20 +332,26 @@ def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndar
     members, edges = sides.end_members(end)
     curve = CurveChain(members)  # an end of several edges: along it by arc length as along the column,
     t = norms(nodes[ids] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
-    _on_corners(curve, t, sides, end)  # and a node at each corner inside it
+    cut = np.array([sides.edge_names[e].startswith("CUT_") for e in edges])  # a branching face's cut, with steps beside it
+    _on_corners(curve, t, sides, end, cut)  # and a node at each corner inside it
     nodes[inner] = curve.point(t[1:-1])
     e, p, masks = edge_tags(curve, edges, t)
+    for v in np.flatnonzero(cut[:-1] != cut[1:]):  # where a cut meets an edge of the face, the node is on the edge's end
+        real = v + int(cut[v])
+        at = np.abs(t - curve.bounds[v + 1]) <= 1e-12
+        e[at], p[at] = edges[real], members[real].native_parameter(np.array([0.0 if real > v else 1.0]))[0]
     node_edge[inner], node_parameter[inner] = e[1:-1], p[1:-1]
     return {edge: ids[mask] for edge, mask in zip(edges, masks)}
 
 
-def _on_corners(chain: CurveChain, t: np.ndarray, sides: StripSides, end: int) -> None:
-    """Move, in place, the nearest of the column's fractions t (c + 1,) along an end of several edges
-    onto each vertex inside it where the end turns (a chamfered end's corners), or OptionError
-    saying how many layers it needs."""
+def _on_corners(chain: CurveChain, t: np.ndarray, sides: StripSides, end: int, cut: np.ndarray) -> None:
+    """Move, in place, the nearest of the column's fractions t (c + 1,) along an end of several edges onto each vertex
+    inside it where the end turns (a chamfered end's corners) or a cut begins (``cut`` (k,): which of the chain's
+    members are cuts; a piece of a branching face meets the strip there), or OptionError saying how many layers it
+    needs."""
     tangents = np.array([c.ends()[1] for c in chain.curves])  # (k, 2, 2)
     turn = turn_degrees(tangents[:-1, 1], tangents[1:, 0])  # at each vertex inside the end
-    corners = chain.bounds[1:-1][np.abs(turn) >= CORNER_DEGREES]
+    corners = chain.bounds[1:-1][(np.abs(turn) >= CORNER_DEGREES) | cut[:-1] | cut[1:]]
     if not len(corners):
         return
     if len(t) - 2 < len(corners):
