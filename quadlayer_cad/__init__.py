@@ -31,6 +31,7 @@ from .errors import (
     SizeFieldError,
     TooManyElementsError,
 )
+from .parametric import full_grid, latin_hypercube, sweep
 
 try:
     __version__ = _metadata.version("quadlayer_cad")  # the one version, pyproject.toml's
@@ -41,6 +42,9 @@ __all__ = [
     "mesh_face",
     "mesh_faces",
     "mesh_strip",
+    "sweep",
+    "full_grid",
+    "latin_hypercube",
     "face_edges",
     "axis_graph",
     "pick_face",

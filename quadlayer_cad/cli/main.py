@@ -14,6 +14,7 @@ import traceback
 
 from ..errors import QuadLayerError
 from . import mesh as mesh_command
+from . import sweep as sweep_command
 
 __all__ = ["main", "EXIT_OK", "EXIT_USER_ERROR", "EXIT_INTERNAL_ERROR"]
 
@@ -36,6 +37,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"quadlayer_cad {__version__}")
     commands = parser.add_subparsers(dest="command", parser_class=_Parser, required=True)
     mesh_command.add_parser(commands)
+    sweep_command.add_parser(commands)
     return parser
 
 

@@ -14,7 +14,7 @@ from ..core.options import MeshOptions
 from ..errors import MeshIOError, OptionError, SizeFieldError
 from ..io.export import FORMATS, check_format
 
-__all__ = ["add_parser", "run"]
+__all__ = ["add_parser", "add_mesh_options", "mesh_options", "run"]
 
 
 def parse_size(text: str):
@@ -68,6 +68,16 @@ def _default(name: str) -> str:
 def add_parser(commands) -> None:
     p = commands.add_parser("mesh", help="mesh one face of a model script or STEP/BREP file")
     p.add_argument("model", help="a build123d/cadquery script defining `face` or `model()`, or a .step/.brep file")
+    add_mesh_options(p)
+    p.add_argument("--face", type=int, metavar="N",
+                   help="which face of a STEP/BREP file (or of a shape) holding several to mesh, from 0")
+    p.add_argument("-o", "--output", help=f"mesh file to write: {', '.join(sorted(FORMATS))} (by extension)")
+    p.add_argument("--plot", help="PNG picture of the mesh to write")
+    p.set_defaults(run=run)
+
+
+def add_mesh_options(p: argparse.ArgumentParser) -> None:
+    """The meshing options ``quadlayer mesh`` and ``quadlayer sweep`` share."""
     p.add_argument("--size", type=parse_size,
                    help="element length: a number, aspect:RATIO or curvature:MIN:MAX[:DEGREES]; default: the script's SIZE")
     p.add_argument("--size-points", metavar="CSV", help="element lengths at points: rows of x, y, length (interpolated)")
@@ -85,15 +95,10 @@ def add_parser(commands) -> None:
                    help=f"where a face branches, a piece this many times as wide as its arms is one patch (default {_default('hub_ratio')})")
     p.add_argument("--cut", type=float, nargs=4, action="append", metavar=("X0", "Y0", "X1", "Y1"),
                    help="where a face that branches is cut across an arm: two points on its boundary (repeat for more cuts)")
-    p.add_argument("--face", type=int, metavar="N",
-                   help="which face of a STEP/BREP file (or of a shape) holding several to mesh, from 0")
-    p.add_argument("-o", "--output", help=f"mesh file to write: {', '.join(sorted(FORMATS))} (by extension)")
-    p.add_argument("--plot", help="PNG picture of the mesh to write")
     p.add_argument("--element-type", default=None, help="Abaqus element type for .inp (default CPS4)")
-    p.set_defaults(run=run)
 
 
-def _options(args: argparse.Namespace) -> dict:
+def mesh_options(args: argparse.Namespace) -> dict:
     """The meshing options given on the command line (the others keep MeshOptions' defaults)."""
     given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading", "hub_ratio")}
     if args.cut:
@@ -119,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
         size = args.size if args.size is not None else namespace.get("SIZE")
     if size is None:
         raise SizeFieldError(f"no element length: give --size (the model {args.model} defines no SIZE)")
-    options = _options(args)
+    options = mesh_options(args)
     if isinstance(face, list):  # a stack of plies
         if args.ends is not None or args.face is not None:
             raise OptionError(f"--{'ends' if args.ends is not None else 'face'} picks from one face; {args.model} is a stack of plies")

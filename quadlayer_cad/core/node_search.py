@@ -8,11 +8,12 @@ t subject to q_e(x) >= t for every element e touching them (q: :func:`~quadlayer
 the scaled Jacobian guarded against tapering), by SLSQP (scipy), from where the nodes are, with the
 constraints' derivatives in closed form (:func:`quality_gradient`: the worst corner's, by the chain rule
 through the nodes each variable moves). A boundary node's variable is its distance along its curve;
-during the search it moves on the curve's osculating circle there (bounded short of the curve's
-ends), and at the end it is put on the curve exactly. SLSQP's last point is not always its best (it
-may end just outside the constraints): the best point it visited is taken; it is started again from
-there where it stopped at a kink of the min while still rising, and stopped once the worst element
-has stopped rising (_PATIENCE). Elements may be *kept*: not raised, only held above their worst (a
+during the search it moves on the curve's osculating circle there, at most three quarters of the way
+to its neighbours on the boundary and short of the curve's ends, and at the end it is put on the
+curve exactly. SLSQP's last point is not always its best (it may end just outside the constraints):
+the best point it visited is taken; it is started again from there where it stopped at a kink of the
+min while still rising, and stopped at the bound the inner nodes' valences set or once the worst
+element has stopped rising (_PATIENCE). Elements may be *kept*: not raised, only held above their worst (a
 junction while the arm elements beside it rise). The result is kept only if its worst element is
 better: quality never drops.
 """
@@ -33,7 +34,8 @@ _PATIENCE = 10  #: the search stops after this many iterations in which its wors
 _RISE = 1e-4
 _NEAR = 5e-4  #: ... or once it is this close to the bound the inner nodes' valences set (:func:`_attainable`)
 _MARGIN = 0.005  #: how far above their floor the kept elements are aimed
-_END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come to its curve's end
+_END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come to its curve's end ...
+_ROOM = 0.75  #: ... and what part of the way to its neighbours on the boundary it may move
 _NEXT = np.array([1, 2, 3, 0])  #: corner i + 1
 _LEFT = np.array([1.0, -1.0])  #: (y, x) * _LEFT = (y, -x)
 _RIGHT = np.array([-1.0, 1.0])  #: (y, x) * _RIGHT = (-y, x)
@@ -129,7 +131,9 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
             raise StopIteration
 
     lengths = np.array([c.length for c in slide_curves])
-    bounds = [(None, None)] * n + list(zip((_END - s[sliding]) * lengths, (1.0 - _END - s[sliding]) * lengths)) + [(None, None)]
+    back, ahead = _room(nodes, quads, slide, tangents)
+    ends = np.minimum((s[sliding] - _END) * lengths, back), np.minimum((1.0 - _END - s[sliding]) * lengths, ahead)
+    bounds = [(None, None)] * n + list(zip(-ends[0], ends[1])) + [(None, None)]
     spent = 0
     while spent < _ITERATIONS:  # SLSQP may stop at a kink of the min short of the best: again from the best, while it rises
         before = best["worst"]
@@ -154,6 +158,24 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return nodes, s
     s[sliding] = along
     return moved, s
+
+
+def _room(nodes: np.ndarray, quads: np.ndarray, slide: np.ndarray, tangents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """How far (k,), (k,) each sliding node ``slide`` (k,) may move back and ahead along its tangent (k, 2): _ROOM of
+    the way to its neighbours along the boundary (the nodes it shares a boundary edge with): a node never squeezes
+    an element flat against a node it cannot pass (a sliver in a sharp crotch)."""
+    edges = np.sort(np.concatenate([quads[:, [0, 1]], quads[:, [1, 2]], quads[:, [2, 3]], quads[:, [3, 0]]]), axis=1)
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    boundary = unique[counts == 1]  # (b, 2)
+    back, ahead = np.full(len(slide), np.inf), np.full(len(slide), np.inf)
+    for k, i in enumerate(slide):
+        neighbours = boundary[(boundary == i).any(axis=1)].ravel()
+        along = (nodes[neighbours[neighbours != i]] - nodes[i]) @ tangents[k]
+        if (along < 0).any():
+            back[k] = _ROOM * -along[along < 0].max()
+        if (along > 0).any():
+            ahead[k] = _ROOM * along[along > 0].min()
+    return back, ahead
 
 
 def _attainable(quads: np.ndarray, inner: np.ndarray) -> float:
