@@ -3,7 +3,7 @@
     python benchmarks/make_report.py [--out docs] [--repeat 3] [--max-elements 100000] [--models ...]
 
 Runs compare.py (every model: Quad-Layer, gmsh transfinite, gmsh unstructured,
-uniform nodes) and bench_scaling.py, draws each model's meshes side by side
+uniform nodes), bench_scaling.py, stage_times.py and sweep.py, draws each model's meshes side by side
 coloured by scaled Jacobian, and writes the page with the measured numbers,
 saying plainly where quadlayer_cad is not ahead.
 """
@@ -25,6 +25,7 @@ sys.path.insert(0, str(HERE))
 import bench_scaling  # noqa: E402
 import compare  # noqa: E402
 import stage_times  # noqa: E402
+import sweep as sweep_bench  # noqa: E402
 from gmsh_meshes import gmsh_face_quasi_structured, gmsh_face_transfinite, gmsh_face_unstructured, gmsh_ring_transfinite  # noqa: E402
 
 import quadlayer_cad as ql  # noqa: E402
@@ -113,12 +114,14 @@ def main(argv=None) -> Path:
     parser.add_argument("--scaling-repeat", type=int, default=3, help="best of this many runs on the long strip")
     parser.add_argument("--max-elements", type=int, default=100_000)
     parser.add_argument("--models", nargs="*", default=list(compare.MODELS))
+    parser.add_argument("--sweep-cases", type=int, default=200, help="tire variants in the parametric study")
     args = parser.parse_args(argv)
     out = Path(args.out)
     (out / "img").mkdir(parents=True, exist_ok=True)
     rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
     scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
     stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *[m for m in args.models if m in stage_times.MODELS]])
+    sweeps = sweep_bench.main(["--cases", str(args.sweep_cases)])
     pictures = [picture(name, out / "img" / f"bench_{name.replace(':', '_')}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",
@@ -170,6 +173,20 @@ def main(argv=None) -> Path:
         "## Scaling on a long curvy strip (`benchmarks/bench_scaling.py`)",
         "",
         *scale_lines,
+        "",
+        "## A parametric study on dask (`benchmarks/sweep.py`)",
+        "",
+        f"{sweeps[0]['cases']} variants of `models/tire.py` (crown x bead thickness), each built, meshed and written as .inp "
+        "into a fresh result store, on a LocalCluster of 1 worker and of 2 (`ql.sweep`). *startup*: the cluster's start "
+        "and each worker's first import of the CAD kernel; *sweep*: the cases on the warm cluster; *case work*: the "
+        "mean of the cases' own times (face, mesh, file; their records' timings); *overhead*: the workers' time not "
+        "spent in that, per case.",
+        "",
+        sweep_bench.table(sweeps, markdown=True),
+        "",
+        f"- On 2 workers the sweep runs {sweeps[1]['speed-up (sweep)']:.2f}x as fast as on 1 (goal: at least 1.7x), "
+        f"{sweeps[1]['speed-up (end to end)']:.2f}x end to end with the cluster's start; the engine costs "
+        f"{sweeps[1]['overhead ms/case']:.1f} ms a case against {sweeps[1]['case work ms']:.1f} ms of the case's own work.",
         "",
         "## Pictures (coloured by scaled Jacobian)",
         "",

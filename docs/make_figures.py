@@ -62,7 +62,22 @@ def main(folder: Path) -> list[Path]:
     paths.append(axis_graph_figure(folder / "axis_graph.png"))
     paths.append(branching_figure(folder / "branching.png", models))
     paths.append(corners_figure(folder / "junction_corners.png"))
+    paths.append(sweep_figure(folder / "sweep_bracket.png", models))
     return paths
+
+
+def sweep_figure(path: Path, models: Path) -> Path:
+    """A small parametric study of the L bracket (inner bend radius x sheet thickness) on two workers: its sweep.png."""
+    import shutil
+    import tempfile
+
+    import quadlayer_cad as ql
+
+    with tempfile.TemporaryDirectory() as out:
+        grid = {"inner_radius": [0.0, 1.0, 2.0, 3.0], "thickness": [1.5, 2.0, 2.5]}
+        ql.sweep(models / "bracket.py", grid, out, workers=2, layers=2, progress=False)
+        shutil.copy(Path(out) / "sweep.png", path)
+    return path
 
 
 def branching_figure(path: Path, models: Path) -> Path:

@@ -47,6 +47,13 @@ def z_bracket(thickness: float = THICKNESS, flanges=Z_FLANGES, bend_angle: float
     return _sheet(_polyline(flanges, [bend_angle, -bend_angle]), thickness, inner_radius, drawn_sharp)
 
 
+def model(thickness: float = THICKNESS, leg: float = FLANGES[0], flange: float = FLANGES[1], bend_angle: float = BEND_ANGLE,
+          inner_radius: float = INNER_RADIUS):
+    """The L bracket for a parametric study (``quadlayer sweep models/bracket.py --param inner_radius=0:3:4 ...``):
+    its keyword defaults are the nominal design."""
+    return l_bracket(thickness, (leg, flange), bend_angle, inner_radius)
+
+
 face = l_bracket()
 z_face = z_bracket()
 drawn_face = l_bracket(drawn_sharp=True)

@@ -29,6 +29,7 @@ from .errors import (
     OptionError,
     QuadLayerError,
     SizeFieldError,
+    SweepError,
     TooManyElementsError,
 )
 from .parametric import full_grid, latin_hypercube, sweep
@@ -70,6 +71,7 @@ __all__ = [
     "NotNarrowError",
     "BranchingError",
     "SizeFieldError",
+    "SweepError",
     "TooManyElementsError",
     "InvertedElementError",
     "MeshCheckError",

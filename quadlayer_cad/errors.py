@@ -19,6 +19,7 @@ __all__ = [
     "MeshIOError",
     "OptionError",
     "MeshCheckError",
+    "SweepError",
 ]
 
 
@@ -65,3 +66,8 @@ class OptionError(QuadLayerError):
 class MeshCheckError(QuadLayerError):
     """The finished mesh does not cover its face exactly (a part left out, a corner cut off, a node
     off its edge, a hole or an overlap); it is neither returned nor written."""
+
+
+class SweepError(QuadLayerError):
+    """A parametric sweep cannot run: dask is not installed, the scheduler cannot be reached, the result
+    directory cannot be used."""

@@ -26,7 +26,7 @@ def test_docs_figures_are_made_by_the_code(tmp_path):
     for stage in ("boundary_bubbles", "triangulation", "chordal_axis", "axis_bubbles", "quads"):
         assert f"stage_{stage}.png" in names
     assert all(p.stat().st_size > 10_000 for p in paths)
-    text = (ROOT / "docs" / "pipeline.md").read_text() + (ROOT / "docs" / "sizing.md").read_text()
+    text = "".join((ROOT / "docs" / page).read_text() for page in ("pipeline.md", "sizing.md", "sweeps.md"))
     for p in paths:
         assert f"img/{p.name}" in text, f"no page in docs/ shows {p.name}"
     for kind in ("uniform", "aspect", "curvature", "field", "points", "callable"):
@@ -78,13 +78,16 @@ def test_conventional_comparison_shows_quad_layer_ahead():
 
 
 def test_benchmark_report_is_generated(tmp_path):
-    page = _benchmark("make_report")["main"](["--out", str(tmp_path), "--repeat", "1", "--scaling-repeat", "1", "--max-elements", "1000", "--models", "hat"])
+    page = _benchmark("make_report")["main"](["--out", str(tmp_path), "--repeat", "1", "--scaling-repeat", "1", "--max-elements", "1000", "--models", "hat",
+                                              "--sweep-cases", "6"])
     text = page.read_text()
     assert "| hat | quad-layer, 1 layer |" in text and "gmsh transfinite, 4 across" in text
     assert "## Where we are not ahead" in text
     assert "| gmsh geo s |" in text and "time grows as (elements)^" in text
     assert "| hat | " in text.split("## Where our time goes")[1]
     assert (tmp_path / "img" / "bench_hat.png").stat().st_size > 10_000
+    study = text.split("## A parametric study on dask")[1]
+    assert "| 1 | 6 |" in study and "| 2 | 6 |" in study and "as fast as on 1" in study
 
 
 def test_speed_verdicts_tell_a_lead_from_a_tie_and_a_loss():

@@ -141,3 +141,36 @@ def test_a_notebook_sweeps_with_its_own_client_and_a_function_as_the_model(tmp_p
     assert (tmp_path / "sweep.png").is_file()
     record = json.loads(next((tmp_path / "cases").glob("*/record.json")).read_text())
     assert set(record["timings"]) == {"model_s", "mesh_s", "write_s", "total_s"} and record["options"]["layers"] == 2
+
+
+def test_a_sweep_runs_on_a_cluster_given_by_its_scheduler_address(tmp_path):
+    from distributed import LocalCluster
+
+    script = tmp_path / "strip.py"
+    script.write_text(MODEL)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+        result = ql.sweep(script, {"length": [10.0, 12.0]}, tmp_path / "runs", scheduler=cluster.scheduler_address, plots=False)
+    assert result.ran == 2 and result.failed == 0 and [r["elements"] for r in result] == [10, 12]
+
+
+def test_sweep_errors_say_what_was_wrong(tmp_path, monkeypatch, capsys):
+    import quadlayer_cad.parametric.engine as engine
+    from quadlayer_cad.cli.main import main
+
+    monkeypatch.setattr(engine, "_CONNECT_SECONDS", 0.5)
+    script = tmp_path / "strip.py"
+    script.write_text(MODEL)
+    with pytest.raises(ql.SweepError, match="cannot reach the dask scheduler"):
+        ql.sweep(script, {"length": [10.0]}, tmp_path / "runs", scheduler="tcp://127.0.0.1:9")
+    assert main(["sweep", str(script), "--param", "length=10:20", "--out", str(tmp_path / "runs")]) == 1
+    assert "START:STOP:COUNT" in capsys.readouterr().err
+    assert main(["sweep", str(script), "--out", str(tmp_path / "runs")]) == 1
+    assert "--param" in capsys.readouterr().err
+    assert not (tmp_path / "runs").exists()  # nothing written for a sweep that never ran
+
+
+def test_ranges_given_from_python_are_tuples():
+    assert ql.full_grid({"t": (1.0, 2.0, 3), "n": [4]}) == [{"t": 1.0, "n": 4}, {"t": 1.5, "n": 4}, {"t": 2.0, "n": 4}]
+    cases = ql.latin_hypercube({"t": (1.0, 3.0), "plies": [2, 3]}, 8, seed=1)
+    assert len({round(c["t"], 9) for c in cases}) == 8 and all(1.0 <= c["t"] <= 3.0 for c in cases)
+    assert {c["plies"] for c in cases} == {2, 3}

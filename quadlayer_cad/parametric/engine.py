@@ -16,13 +16,15 @@ from contextlib import ExitStack
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
-from ..errors import OptionError
+from ..errors import OptionError, SweepError
 from .case import case_key, model_digest, run_case
 from .grid import full_grid
 from .progress import Progress
 from .store import case_directory, finished_keys, read_record, write_table
 
 __all__ = ["sweep", "SweepResult"]
+
+_CONNECT_SECONDS = 10  #: how long to wait for a scheduler given by its address
 
 
 class SweepResult(list):
@@ -53,7 +55,11 @@ def _client(stack: ExitStack, client, scheduler: str | None, workers: int | None
     if client is not None:
         return client
     if scheduler:
-        return stack.enter_context(Client(scheduler))
+        try:
+            return stack.enter_context(Client(scheduler, timeout=_CONNECT_SECONDS))
+        except (OSError, TimeoutError) as exc:
+            raise SweepError(f"cannot reach the dask scheduler at {scheduler!r} ({exc}); expected the address of a running "
+                             "scheduler, such as tcp://host:8786") from None
     n = workers or os.cpu_count() or 1
     cluster = stack.enter_context(LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                                                silence_logs=logging.ERROR))
@@ -72,8 +78,10 @@ def sweep(model: str | os.PathLike | Callable, grid: Mapping[str, Sequence] | Se
     processes. ``mesh_options``: as :func:`~quadlayer_cad.mesh_face`'s (``size``, ``layers``, ...).
     ``progress``: a live line (default: when stderr is a terminal). Rerunning skips the cases already done.
     """
-    from distributed import as_completed
-
+    try:
+        from distributed import as_completed
+    except ImportError:
+        raise SweepError("parametric sweeps run on dask.distributed, which is not installed: pip install 'quadlayer_cad[sweep]'") from None
     from ..io.export import check_format
 
     check_format(f"mesh.{file_format.lstrip('.')}")

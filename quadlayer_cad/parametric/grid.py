@@ -83,7 +83,9 @@ def _checked(parameters: Sequence[ParameterValues]) -> None:
 
 
 def full_grid(parameters: Sequence[ParameterValues] | Mapping[str, Sequence]) -> list[dict]:
-    """Every combination of the parameters' values, as keyword dicts (the last parameter varying fastest)."""
+    """Every combination of the parameters' values, as keyword dicts (the last parameter varying fastest).
+    ``parameters``: ParameterValues (:func:`parse_parameter`), or a mapping of name -> a list of values or a range
+    tuple (start, stop, count)."""
     parameters = _as_values(parameters)
     _checked(parameters)
     names = [p.name for p in parameters]
@@ -91,8 +93,9 @@ def full_grid(parameters: Sequence[ParameterValues] | Mapping[str, Sequence]) ->
 
 
 def latin_hypercube(parameters: Sequence[ParameterValues] | Mapping[str, Sequence], samples: int, seed: int = 0) -> list[dict]:
-    """``samples`` cases by Latin hypercube sampling (scipy.stats.qmc, seeded): a range parameter is drawn from
-    its span, a list parameter from its values (a parameter of one value keeps it)."""
+    """``samples`` cases by Latin hypercube sampling (scipy.stats.qmc, seeded): a range parameter (``start:stop:count``,
+    or in a mapping a tuple (start, stop)) is drawn from its span, a list parameter from its values (a parameter of
+    one value keeps it)."""
     from scipy.stats import qmc
 
     parameters = _as_values(parameters)
@@ -113,8 +116,16 @@ def latin_hypercube(parameters: Sequence[ParameterValues] | Mapping[str, Sequenc
 
 
 def _as_values(parameters) -> list[ParameterValues]:
-    """ParameterValues from a mapping of name -> values (or a list of them, as given)."""
-    if isinstance(parameters, Mapping):
-        return [ParameterValues(name, list(np.atleast_1d(values).tolist()) if not isinstance(values, (list, tuple)) else list(values))
-                for name, values in parameters.items()]
-    return list(parameters)
+    """ParameterValues from a mapping of name -> values (a list of values; a tuple (start, stop) or (start, stop, count):
+    a range, of its two ends or count values in the grid, its span in a Latin hypercube), or a list of them, as given."""
+    if not isinstance(parameters, Mapping):
+        return list(parameters)
+    made = []
+    for name, values in parameters.items():
+        if isinstance(values, tuple) and len(values) in (2, 3):
+            start, stop = float(values[0]), float(values[1])
+            count = int(values[2]) if len(values) == 3 else 2
+            made.append(ParameterValues(name, [float(v) for v in np.linspace(start, stop, count)], (start, stop)))
+        else:
+            made.append(ParameterValues(name, list(np.atleast_1d(values).tolist()) if not isinstance(values, list) else values))
+    return made
