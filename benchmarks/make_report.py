@@ -121,7 +121,7 @@ def main(argv=None) -> Path:
     rows = compare.main(["--repeat", str(args.repeat), "--models", *args.models])
     scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
     stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *[m for m in args.models if m in stage_times.MODELS]])
-    sweeps = sweep_bench.main(["--cases", str(args.sweep_cases)])
+    sweeps = sweep_bench.in_fresh_process(args.sweep_cases)
     pictures = [picture(name, out / "img" / f"bench_{name.replace(':', '_')}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",

@@ -13,8 +13,10 @@ own work (building the face, meshing, writing: the records' timings), per case:
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -66,6 +68,7 @@ def main(argv=None) -> list[dict]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cases", type=int, default=200)
     parser.add_argument("--markdown", help="also write the table as Markdown to this file")
+    parser.add_argument("--json", help="also write the rows as JSON to this file")
     args = parser.parse_args(argv)
     crowns = max(args.cases // 10, 1)
     cases = ql.full_grid({"crown": [6.0 + 4.0 * k / max(crowns - 1, 1) for k in range(crowns)],
@@ -83,7 +86,18 @@ def main(argv=None) -> list[dict]:
     print(table(rows))
     if args.markdown:
         Path(args.markdown).write_text(table(rows, markdown=True) + "\n")
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows))
     return rows
+
+
+def in_fresh_process(cases: int) -> list[dict]:
+    """:func:`main` run in a process of its own (as ``make bench`` does: nothing an earlier benchmark left behind in
+    this one, a kernel's threads or its memory, shares the two cores with the workers)."""
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "rows.json"
+        subprocess.run([sys.executable, __file__, "--cases", str(cases), "--json", str(out)], check=True, stdout=subprocess.DEVNULL)
+        return json.loads(out.read_text())
 
 
 if __name__ == "__main__":

@@ -38,6 +38,8 @@ MODEL = textwrap.dedent('''
         if marker and length == 16.0 and width == 2.5 and not os.path.exists(marker):
             open(marker, "w").close()
             os.kill(os.getpid(), signal.SIGKILL)
+        if os.environ.get("KILL_ALWAYS") and length == 14.0:  # a case no worker survives
+            os.kill(os.getpid(), signal.SIGKILL)
         return bd.Rectangle(length, width)
 ''')
 
@@ -166,6 +168,10 @@ def test_sweep_errors_say_what_was_wrong(tmp_path, monkeypatch, capsys):
     assert "START:STOP:COUNT" in capsys.readouterr().err
     assert main(["sweep", str(script), "--out", str(tmp_path / "runs")]) == 1
     assert "--param" in capsys.readouterr().err
+    with pytest.raises(ql.OptionError, match="did you mean 'layers'"):
+        ql.sweep(script, {"length": [10.0]}, tmp_path / "runs", layer=2)
+    with pytest.raises(ql.SizeFieldError):
+        ql.sweep(script, {"length": [10.0]}, tmp_path / "runs", size=-1.0)
     assert not (tmp_path / "runs").exists()  # nothing written for a sweep that never ran
 
 
@@ -174,3 +180,42 @@ def test_ranges_given_from_python_are_tuples():
     cases = ql.latin_hypercube({"t": (1.0, 3.0), "plies": [2, 3]}, 8, seed=1)
     assert len({round(c["t"], 9) for c in cases}) == 8 and all(1.0 <= c["t"] <= 3.0 for c in cases)
     assert {c["plies"] for c in cases} == {2, 3}
+
+
+def test_a_case_whose_workers_all_die_is_reported_and_tried_again_next_run(tmp_path, monkeypatch):
+    import dask
+    import distributed  # noqa: F401  (its configuration, allowed-failures among it)
+
+    script = tmp_path / "strip.py"
+    script.write_text(MODEL)
+    grid = {"length": [12.0, 14.0]}
+    monkeypatch.setenv("KILL_ALWAYS", "1")
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):  # dask gives up after the first death
+        result = ql.sweep(script, grid, tmp_path, workers=1, plots=False)
+    lost = [r for r in result if r["error"]]
+    assert len(result) == 2 and len(lost) == 1 and lost[0]["error"]["type"] == "KilledWorker"
+    assert lost[0]["parameters"] == {"length": 14.0} and not (tmp_path / "cases" / lost[0]["key"] / "record.json").exists()
+    assert "KilledWorker" in (tmp_path / "cases.csv").read_text()
+    monkeypatch.delenv("KILL_ALWAYS")
+    again = ql.sweep(script, grid, tmp_path, workers=1, plots=False)
+    assert again.ran == 1 and again.skipped == 1 and again.failed == 0
+
+
+def test_progress_is_live_on_a_terminal_and_quiet_elsewhere():
+    import io
+
+    from quadlayer_cad.parametric.progress import Progress
+
+    quiet = io.StringIO()
+    bar = Progress(4, skipped=2, stream=quiet)
+    for failed in (False, True, False, False):
+        bar.step(failed)
+    bar.close()
+    assert quiet.getvalue() == ""  # not a terminal
+    assert "4/4 done (2 done before), 1 failed" in bar.line() and "/s" in bar.line()
+    live = io.StringIO()
+    bar = Progress(2, stream=live, live=True)
+    bar.step()
+    bar.step(True)
+    bar.close()
+    assert live.getvalue().count("\r") >= 2 and live.getvalue().rstrip().endswith("0 s left") and "2/2 done, 1 failed" in live.getvalue()

@@ -16,6 +16,8 @@ from contextlib import ExitStack
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
+from ..core.options import MeshOptions
+from ..core.sizing import as_size_field
 from ..errors import OptionError, SweepError
 from .case import case_key, model_digest, run_case
 from .grid import full_grid
@@ -90,6 +92,9 @@ def sweep(model: str | os.PathLike | Callable, grid: Mapping[str, Sequence] | Se
     cases = _cases(grid)
     digest = model_digest(model)
     options = {k: v for k, v in mesh_options.items() if v is not None}
+    MeshOptions.from_keywords({k: v for k, v in options.items() if k not in ("size", "ends")}, "sweep")  # a typo fails now, not in every case
+    if "size" in options:
+        as_size_field(options["size"])
     keys = [case_key(digest, case, {**options, "format": file_format, "element_type": element_type}) for case in cases]
     unique = list(dict.fromkeys(keys))  # a case given twice runs once
     by_key = dict(zip(keys, cases))
