@@ -179,14 +179,15 @@ def main(argv=None) -> Path:
         f"{sweeps[0]['cases']} variants of `models/tire.py` (crown x bead thickness), each built, meshed and written as .inp "
         "into a fresh result store, on a LocalCluster of 1 worker and of 2 (`ql.sweep`). *startup*: the cluster's start "
         "and each worker's first import of the CAD kernel; *sweep*: the cases on the warm cluster; *case work*: the "
-        "mean of the cases' own times (face, mesh, file; their records' timings); *overhead*: the workers' time not "
-        "spent in that, per case.",
+        "mean of the cases' own times (face, mesh, file; their records' timings), *of it meshing* the mesh alone; "
+        "*overhead*: the workers' time not spent in the cases' own work, per case.",
         "",
         sweep_bench.table(sweeps, markdown=True),
         "",
         f"- On 2 workers the sweep runs {sweeps[1]['speed-up (sweep)']:.2f}x as fast as on 1 (goal: at least 1.7x), "
         f"{sweeps[1]['speed-up (end to end)']:.2f}x end to end with the cluster's start; the engine costs "
-        f"{sweeps[1]['overhead ms/case']:.1f} ms a case against {sweeps[1]['case work ms']:.1f} ms of the case's own work.",
+        f"{sweeps[1]['overhead ms/case']:.1f} ms a case against {sweeps[1]['case work ms']:.1f} ms of the case's own work "
+        f"({sweeps[1]['of it meshing ms']:.1f} ms of it meshing).",
         "",
         "## Pictures (coloured by scaled Jacobian)",
         "",

@@ -6,7 +6,7 @@ The tire model (models/tire.py) over crown x bead thickness, meshed at its SIZE 
 into a fresh result store each time. For each worker count: the start of the LocalCluster and the
 workers' first import of the CAD kernel (startup), then the sweep itself on the warm cluster, and
 end to end. The engine's overhead per case is the workers' busy time not spent in the cases'
-own work (building the face, meshing, writing: the records' timings), per case:
+own work (building the face, meshing, writing: the records' timings; the meshing alone in its own column), per case:
     overhead = (sweep wall time x workers - sum of the cases' times) / cases.
 """
 
@@ -27,7 +27,8 @@ sys.path.insert(0, str(ROOT))
 
 import quadlayer_cad as ql  # noqa: E402
 
-COLUMNS = ("workers", "cases", "startup s", "sweep s", "end to end s", "case work ms", "overhead ms/case", "speed-up (sweep)", "speed-up (end to end)")
+COLUMNS = ("workers", "cases", "startup s", "sweep s", "end to end s", "case work ms", "of it meshing ms", "overhead ms/case", "speed-up (sweep)",
+           "speed-up (end to end)")
 
 
 def _warm() -> None:  # a worker's first case pays for importing the CAD kernel: pay it before the clock starts
@@ -48,9 +49,11 @@ def run(workers: int, cases: list[dict], out: Path) -> dict:
         finished = time.perf_counter()
     assert result.failed == 0 and result.ran == len(cases), (result.failed, result.ran)
     work = sum(r["timings"]["total_s"] for r in result)
+    meshing = sum(r["timings"]["mesh_s"] for r in result)
     wall = finished - ready
     return {"workers": workers, "cases": len(cases), "startup s": ready - started, "sweep s": wall, "end to end s": finished - started,
-            "case work ms": 1000 * work / len(cases), "overhead ms/case": 1000 * (wall * workers - work) / len(cases)}
+            "case work ms": 1000 * work / len(cases), "of it meshing ms": 1000 * meshing / len(cases),
+            "overhead ms/case": 1000 * (wall * workers - work) / len(cases)}
 
 
 def table(rows: list[dict], markdown: bool = False) -> str:
