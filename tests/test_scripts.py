@@ -115,3 +115,16 @@ def test_readme_example_runs(tmp_path, monkeypatch):
     exec(compile(block, "README.md", "exec"), namespace)
     assert (tmp_path / "part.inp").exists() and (tmp_path / "part.png").exists()
     assert namespace["mesh"].quality()["inverted"] == 0
+
+
+def test_the_models_readme_lists_every_model_with_its_parameters():
+    import inspect
+    import re
+
+    text = (ROOT / "models" / "README.md").read_text()
+    for path in sorted((ROOT / "models").glob("*.py")):
+        row = next((line for line in text.splitlines() if line.startswith(f"| `{path.name}` |")), None)
+        assert row is not None, f"models/README.md does not list {path.name}"
+        listed = re.findall(r"`(\w+)=", row.split("|")[3])
+        model = runpy.run_path(str(path), run_name="readme_check")["model"]
+        assert listed == list(inspect.signature(model).parameters), f"{path.name}: the README's parameters are not model()'s"
