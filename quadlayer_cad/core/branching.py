@@ -23,6 +23,7 @@ from .axis_graph import loops_triangulation
 from .bends import find_bends
 from .boundary import CORNER_DEGREES, FaceBoundary
 from .curve import Curve, CurveChain, PolylineCurve
+from .cuts import STEP
 from .decomposition import WIDE_RATIO, Crossing, Decomposition, Run, decompose, with_cuts
 from .guard import check_mesh
 from .junction_mesh import junction_plan, mesh_junction, mesh_patch, run_members
@@ -45,8 +46,12 @@ _SEARCHED = 40  #: a piece of more elements than this (a wide patch) has the sea
 _WORST = 8  #: ... its this many worst elements only, ...
 _ROUNDS = 3  #: ... again while that raises its worst element, this many times at most
 _ARM_GOOD = 0.9  #: arm elements beside a piece worse than this ...
-_POOR = 0.7  #: the worst element of the mesh, if below this, is searched round last
 _CLEARLY = 0.05  #: ... and by this much than the piece's worst are raised after it, the piece's worst kept
+_POOR = 0.7  #: the worst element of the mesh, if below this, is searched round last
+STEP_DEGREES = 20.0
+"""An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
+times the cut, that runs to a corner of the arm is a step (the end of a wider arm standing out past the narrower ones
+it meets): it belongs to the arm's end, with the cut."""
 
 
 
@@ -136,13 +141,6 @@ def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     d = b - a
     f = np.clip((points - a) @ d / (d @ d), 0.0, 1.0)
     return norms(points - (a + f[:, None] * d)) <= 1e-9 * float(norms(d))
-
-
-STEP = 0.5
-"""An edge beside a cut, in line with it (to STEP_DEGREES) and shorter than this many times the cut, that runs to a
-corner of the arm is a step: the end of a wider arm standing out past the narrower ones it meets. It belongs to the
-arm's end, with the cut."""
-STEP_DEGREES = 20.0
 
 
 def _with_steps(curves: list[Curve], k: int, cut: np.ndarray) -> tuple[int, ...]:
@@ -262,8 +260,9 @@ def _edge_sets(nodes: np.ndarray, node_edge: np.ndarray, edge_ids: list[int], cu
 def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> tuple[np.ndarray, np.ndarray]:
     """The inner nodes smoothed (guarded Laplacian), then the nodes round each junction's elements (a list of
     index arrays) placed by a search that raises the worst element there, those on the boundary sliding along
-    their edges; then the arm elements beside a junction that are clearly worse than it raised with its worst kept, and, if that
-    moved them, the junctions searched once more: nodes (N, 2) and their edge parameters (N,)."""
+    their edges; then the arm elements beside a junction that are clearly worse than it raised with its worst
+    kept (and, if that moved them, the junction searched once more); last, the mesh's worst element searched
+    round if it is poor: nodes (N, 2) and their edge parameters (N,)."""
     nodes = smooth_interior(mesh.nodes, mesh.quads, mesh.node_edge < 0)
     parameters = mesh.node_parameter.copy()
 

@@ -18,7 +18,7 @@ from .curve import CurveChain
 from .planar import cross, norms, turn_degrees, units
 from .wires import Wires, distance_on
 
-__all__ = ["crotch", "crotch_point", "arm_cut", "CROTCH_DEGREES", "FILLET_TURN_DEGREES", "FILLET_REACH", "REACH", "SNAP"]
+__all__ = ["crotch", "crotch_point", "arm_cut", "CROTCH_DEGREES", "FILLET_TURN_DEGREES", "FILLET_REACH", "REACH", "SNAP", "STEP"]
 
 
 CROTCH_DEGREES = 5.0
@@ -37,8 +37,9 @@ SKEW_DEGREES = 25.0
 """A cut from crotch to crotch leaning this far from square across its arm is taken rather than leave the
 other crotch inside a junction's side (a thick arm beside a thin one puts its two crotches out of line)."""
 STEP = 0.5
-"""An edge beyond a crotch shorter than this many times the junction triangle's side, ending in a convex corner,
-is a step (a wider arm's end standing out past the ones it meets): the arm's side is the one past the step."""
+"""An edge beyond a crotch shorter than this many times the junction triangle's side (or, beside a cut, than the
+cut), ending in a convex corner, is a step (a wider arm's end standing out past the ones it meets): the arm's side
+is the one past the step, and the step belongs to the arm's end."""
 
 
 def _chain_tangent(chain: CurveChain, t: float, after: bool) -> np.ndarray:

@@ -40,7 +40,7 @@ from .planar import cross, norms
 from .quality import corner_jacobians_and_areas
 from .tolerance import MODEL_TOLERANCE
 
-__all__ = ["check_mesh", "ON_EDGE", "AREA_TOLERANCE", "DEGENERATE"]
+__all__ = ["check_mesh", "free_edges", "ON_EDGE", "AREA_TOLERANCE", "DEGENERATE"]
 
 ON_EDGE = MODEL_TOLERANCE
 """A boundary node lies on its edge: within this fraction of the model size of its tagged point."""
@@ -77,7 +77,7 @@ def check_mesh(
     nodes, quads = np.asarray(nodes, dtype=float), np.asarray(quads, dtype=np.int64)
     node_edge, node_parameter = np.asarray(node_edge), np.asarray(node_parameter, dtype=float)
     name = (lambda e: edge_names[e] if 0 <= e < len(edge_names) else f"edge {e}")
-    start, end = _free_edges(nodes, quads)
+    start, end = free_edges(nodes, quads)
     tied = (node_edge[start] >= 0) & (node_edge[end] >= 0)
     if not tied.all():
         i = int(np.argmin(tied))
@@ -121,7 +121,7 @@ def _loop_of_edges(loops: list[FaceBoundary], size: int) -> np.ndarray:
     return out
 
 
-def _free_edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def free_edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Start and end nodes (b,), (b,) of the element edges used once, as the elements run them
     (counter-clockwise). Raises where an edge is used three times or twice the same way round,
     or where a node belongs to no element."""

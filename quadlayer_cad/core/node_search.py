@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
+from .guard import free_edges
 from .planar import cross, norms, units
 from .quality import corner_jacobians_of_edges
 from .smoothing import TAPER, smoothing_quality
@@ -164,9 +165,7 @@ def _room(nodes: np.ndarray, quads: np.ndarray, slide: np.ndarray, tangents: np.
     """How far (k,), (k,) each sliding node ``slide`` (k,) may move back and ahead along its tangent (k, 2): _ROOM of
     the way to its neighbours along the boundary (the nodes it shares a boundary edge with): a node never squeezes
     an element flat against a node it cannot pass (a sliver in a sharp crotch)."""
-    edges = np.sort(np.concatenate([quads[:, [0, 1]], quads[:, [1, 2]], quads[:, [2, 3]], quads[:, [3, 0]]]), axis=1)
-    unique, counts = np.unique(edges, axis=0, return_counts=True)
-    boundary = unique[counts == 1]  # (b, 2)
+    boundary = np.column_stack(free_edges(nodes, quads))  # (b, 2)
     back, ahead = np.full(len(slide), np.inf), np.full(len(slide), np.inf)
     for k, i in enumerate(slide):
         neighbours = boundary[(boundary == i).any(axis=1)].ravel()
