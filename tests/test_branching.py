@@ -247,3 +247,16 @@ def test_the_round_end_of_an_arm_is_its_end_not_a_bend_of_its_sides():
     turns by 180° (the flat and its two fillets), not the flat alone with the fillets as bends of the sides."""
     mesh = ql.mesh_face(BRANCHES["t_all_corners_filleted_xz"](), size=1.0)
     assert mesh.quality()["min_scaled_jacobian"] > 0.95
+
+
+@pytest.mark.parametrize("widths, angles", [((2.46, 1.77, 2.09), (0, 145, 235)), ((1.3, 1.07, 1.43), (0, 120, 268)),
+                                            ((2.5, 1.5, 1.5), (0, 130, 230))])
+def test_a_y_of_rectangles_whose_wider_arm_stands_out_on_one_side(widths, angles):
+    """A step on one side of a cut only, or a cut leaning from its step (up to 45°): the step is still the arm's end."""
+    from user_shapes import y_of_rectangles
+
+    face = y_of_rectangles(widths, angles)
+    for size, layers in ((1.0, 1), (0.5, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert mesh.quality()["min_scaled_jacobian"] > 0.75

@@ -311,6 +311,13 @@ def ply_split():
     return (main + plies[0] + plies[1]).face()
 
 
+def y_of_rectangles(widths=(2.46, 1.77, 2.09), angles=(0.0, 145.0, 235.0)):
+    """A Y drawn as three rectangles 15 long from one point, of unequal widths: where a wider arm's end corner is not
+    covered by the arm beside it, it stands out in a short step beside the cut (on one side, or on both)."""
+    arms = [bd.Rot(0, 0, a) * bd.Rectangle(15, w, align=(bd.Align.MIN, bd.Align.CENTER)) for a, w in zip(angles, widths)]
+    return (arms[0] + arms[1] + arms[2]).face()
+
+
 def t_all_corners_filleted_xz():
     """A T drawn on Plane.XZ with every corner near the stem filleted (r = 0.6): its crotches and the stem's end."""
     with bd.BuildSketch(bd.Plane.XZ) as sketch:

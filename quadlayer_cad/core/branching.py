@@ -48,7 +48,7 @@ _ROUNDS = 3  #: ... again while that raises its worst element, this many times a
 _ARM_GOOD = 0.9  #: arm elements beside a piece worse than this ...
 _CLEARLY = 0.05  #: ... and by this much than the piece's worst are raised after it, the piece's worst kept
 _POOR = 0.7  #: the worst element of the mesh, if below this, is searched round last
-STEP_DEGREES = 20.0
+STEP_DEGREES = 45.0
 """An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
 times the cut, that runs to a corner of the arm is a step (the end of a wider arm standing out past the narrower ones
 it meets): it belongs to the arm's end, with the cut."""
@@ -151,12 +151,15 @@ def _with_steps(curves: list[Curve], k: int, cut: np.ndarray) -> tuple[int, ...]
     def turn(a: int, b: int) -> float:  # at the vertex where the curve at loop position a runs into the next, b
         return abs(float(turn_degrees(curves[a % m].ends()[1][1][None], curves[b % m].ends()[1][0][None])[0]))
 
-    def step(i: int, inside: int, outside: int) -> bool:  # curve i, between the cut's vertex and the arm's corner
-        return m > 5 and curves[i % m].length < STEP * length and turn(*inside) <= STEP_DEGREES and turn(*outside) >= CORNER_DEGREES
+    def step(i: int, inside: tuple, outside: tuple) -> bool:  # curve i, between the cut's vertex and the arm's corner
+        return curves[i % m].length < STEP * length and turn(*inside) <= STEP_DEGREES and turn(*outside) >= CORNER_DEGREES
 
-    before = (k - 1, (k - 1, k), (k - 2, k - 1))
-    after = (k + 1, (k, k + 1), (k + 1, k + 2))
-    return tuple(i % m for i in ([k - 1] if step(*before) else []) + [k] + ([k + 1] if step(*after) else []))
+    end = [k]
+    if step(k - 1, (k - 1, k), (k - 2, k - 1)) and m - len(end) > 3:  # (the rest must still be two sides and an end)
+        end.insert(0, k - 1)
+    if step(k + 1, (k, k + 1), (k + 1, k + 2)) and m - len(end) > 3:
+        end.append(k + 1)
+    return tuple(i % m for i in end)
 
 
 def _narrow_arm(decomposition: Decomposition, boundary, edges, names, real: int, face_name: str):
