@@ -168,6 +168,12 @@ def test_sweep_errors_say_what_was_wrong(tmp_path, monkeypatch, capsys):
     assert "START:STOP:COUNT" in capsys.readouterr().err
     assert main(["sweep", str(script), "--out", str(tmp_path / "runs")]) == 1
     assert "--param" in capsys.readouterr().err
+    with pytest.raises(ql.SweepError, match="not a .py script"):
+        ql.sweep(tmp_path / "part.step", {"length": [10.0]}, tmp_path / "runs")
+    plain = tmp_path / "plain.py"
+    plain.write_text("import build123d as bd\nface = bd.Rectangle(10, 1)\nSIZE = 1.0\n")
+    (record,) = ql.sweep(plain, {"length": [10.0]}, tmp_path / "plain_runs", workers=1, plots=False)
+    assert record["error"]["type"] == "ModelError" and "defines no model()" in record["error"]["message"]
     with pytest.raises(ql.OptionError, match="did you mean 'layers'"):
         ql.sweep(script, {"length": [10.0]}, tmp_path / "runs", layer=2)
     with pytest.raises(ql.SizeFieldError):

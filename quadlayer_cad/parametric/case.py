@@ -34,7 +34,7 @@ def model_digest(model: str | os.PathLike | Callable) -> str:
         try:
             source = inspect.getsource(model)
         except (OSError, TypeError):  # defined where its source cannot be read: its bytecode
-            source = repr(getattr(model, "__code__", model).co_code if hasattr(model, "__code__") else model)
+            source = repr(model.__code__.co_code) if hasattr(model, "__code__") else repr(model)
         text = f"{getattr(model, '__module__', '')}.{getattr(model, '__qualname__', '')}\n{source}"
         return hashlib.sha256(text.encode()).hexdigest()
     path = Path(model)
@@ -76,6 +76,8 @@ def _face_and_size(model, parameters: dict, size):
         from ..cad.load import load_model
 
         face, namespace = load_model(model, **parameters)
+        if parameters and not callable(namespace.get("model")):
+            raise ModelError(f"the model script {model} defines no model(); a sweep varies the keyword arguments of model(**params)")
     size = size if size is not None else namespace.get("SIZE")
     if size is None:
         from ..errors import SizeFieldError

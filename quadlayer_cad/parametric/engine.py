@@ -89,6 +89,8 @@ def sweep(model: str | os.PathLike | Callable, grid: Mapping[str, Sequence] | Se
     check_format(f"mesh.{file_format.lstrip('.')}")
     if not callable(model):
         model = str(Path(model).resolve())
+        if Path(model).suffix.lower() != ".py":
+            raise SweepError(f"a sweep varies the parameters of a script's model(**params); got {Path(model).name}, not a .py script")
     cases = _cases(grid)
     digest = model_digest(model)
     options = {k: v for k, v in mesh_options.items() if v is not None}
