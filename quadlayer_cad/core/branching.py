@@ -131,7 +131,7 @@ def _end_count(sides: StripSides, end: int, cut_count: int) -> int:
     beside the cut (:func:`_with_steps`) as many as its length takes at the cut's spacing, at least one."""
     members, edges = sides.end_members(end)
     lengths = np.array([c.length for c in members])
-    cut = np.array([sides.edge_names[e].startswith("CUT_") for e in edges])
+    cut = sides.is_cut(edges)
     spacing = lengths[cut].sum() / cut_count
     return cut_count + int(np.maximum(np.round(lengths[~cut] / spacing), 1).sum())
 

@@ -83,6 +83,11 @@ class StripSides:
             return members, edges
         return [c.reversed() for c in members[::-1]], edges[::-1]
 
+    def is_cut(self, edges: tuple[int, ...]) -> np.ndarray:
+        """Which of ``edges`` (k,) are cuts made by the mesher (named CUT_...: across a branching face's arm, at a
+        bend), not edges of the face: (k,) bool."""
+        return np.array([self.edge_names[e].startswith("CUT_") for e in edges], bool)
+
     def end_curve(self, end: int) -> Curve:
         """Π1 (end 1) or Π2 (end 2) as one curve from its Γ1 corner to its Γ2 corner."""
         members, _ = self.end_members(end)

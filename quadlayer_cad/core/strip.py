@@ -332,7 +332,7 @@ def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndar
     members, edges = sides.end_members(end)
     curve = CurveChain(members)  # an end of several edges: along it by arc length as along the column,
     t = norms(nodes[ids] - nodes[ids[0]]) / norms(nodes[ids[-1]] - nodes[ids[0]])
-    cut = np.array([sides.edge_names[e].startswith("CUT_") for e in edges])  # a branching face's cut, with steps beside it
+    cut = sides.is_cut(edges)  # a branching face's cut, with steps beside it
     _on_corners(curve, t, sides, end, cut)  # and a node at each corner inside it
     nodes[inner] = curve.point(t[1:-1])
     e, p, masks = edge_tags(curve, edges, t)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from ..io.atomic import atomic_path
 
-__all__ = ["case_directory", "write_record", "read_record", "finished_keys", "records", "write_table", "TABLE_COLUMNS"]
+__all__ = ["case_directory", "write_record", "read_record", "finished_keys", "write_table", "TABLE_COLUMNS"]
 
 RECORD = "record.json"
 TABLE_COLUMNS = ("key", "elements", "nodes", "layers", "min_scaled_jacobian", "mean_scaled_jacobian", "max_aspect_ratio", "inverted",
@@ -50,17 +50,14 @@ def finished_keys(out: str | Path) -> set[str]:
     return {p.parent.name for p in folder.glob(f"*/{RECORD}")} if folder.is_dir() else set()
 
 
-def records(out: str | Path, keys: list[str]) -> list[dict]:
-    """The records of ``keys`` that are done, in that order."""
-    found = [read_record(case_directory(out, key)) for key in keys]
-    return [r for r in found if r is not None]
+_TIMINGS = ("model_s", "mesh_s", "write_s", "total_s")
 
 
 def _row(record: dict, names: list[str]) -> dict:
+    """A record as a table row: its parameters ``names``, then :data:`TABLE_COLUMNS`."""
     timings, error = record.get("timings", {}), record.get("error") or {}
     row = {name: record["parameters"].get(name) for name in names}
-    row.update({c: record.get(c) for c in TABLE_COLUMNS if c not in ("model_s", "mesh_s", "write_s", "total_s", "error_type", "error")})
-    row.update({c: timings.get(c) for c in ("model_s", "mesh_s", "write_s", "total_s")})
+    row.update({c: timings.get(c) if c in _TIMINGS else record.get(c) for c in TABLE_COLUMNS})
     row.update(error_type=error.get("type"), error=error.get("message"))
     return row
 
