@@ -113,6 +113,20 @@ def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     assert scaled_jacobian(layered.nodes, layered.quads[layered.element_sets["FACE_PATCH_0"]]).min() >= 0.69
 
 
+@pytest.mark.parametrize("name", ["hook", "spiral_wheel"])
+def test_a_models_hub_is_at_least_0_6_and_its_arms_at_least_0_9(name):
+    from quadlayer_cad.core.quality import scaled_jacobian
+
+    model = load_model(name)
+    mesh = ql.mesh_face(model["face"], size=model["SIZE"])  # one layer, elements as long as the arms are wide
+    sj = scaled_jacobian(mesh.nodes, mesh.quads)
+    hubs = [ids for set_name, ids in mesh.element_sets.items() if "_PATCH_" in set_name]
+    arms = [ids for set_name, ids in mesh.element_sets.items() if "_ARM_" in set_name]
+    assert hubs and arms
+    assert min(sj[ids].min() for ids in hubs) >= 0.6
+    assert min(sj[ids].min() for ids in arms) >= 0.9  # a hub's search may not spoil the arm elements beside it
+
+
 def test_a_nub_in_a_y_junction_takes_its_corners():
     face = BRANCHES["arrow_head"]()  # the bar's end stands past the barbs: two convex corners inside a crotch run
     mesh = ql.mesh_face(face, size=1.5)

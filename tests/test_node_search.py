@@ -53,13 +53,24 @@ def test_the_search_raises_the_worst_element_and_keeps_sliding_nodes_on_their_cu
     np.testing.assert_allclose(arc.point(s[5:]), moved[on_arc], atol=1e-9)
 
 
-def test_the_search_keeps_the_kept_elements_worst():
+def test_the_search_holds_elements_at_their_floors():
     nodes, quads, arc, _ = _arc_strip(bulge=0.25)
     ids = np.arange(5, 15)
     curves = [None] * 5 + [arc] * 5
-    kept = np.zeros(len(quads), bool)
-    kept[:4] = True  # the inner row: not to fall below its worst while the outer row rises
-    floor = smoothing_quality(nodes, quads[kept]).min()
-    moved, _ = raise_worst(nodes, quads, ids, curves, kept=kept)
-    assert smoothing_quality(moved, quads[kept]).min() >= floor - 1e-12
-    assert smoothing_quality(moved, quads[~kept]).min() > smoothing_quality(nodes, quads[~kept]).min()
+    held = np.zeros(len(quads), bool)
+    held[:4] = True  # the inner row: not raised, only held at its worst while the outer row rises
+    worst = smoothing_quality(nodes, quads[held]).min()
+    moved, _ = raise_worst(nodes, quads, ids, curves, raised=~held, floor=np.where(held, worst, np.nan))
+    assert smoothing_quality(moved, quads[held]).min() >= worst - 1e-12
+    assert smoothing_quality(moved, quads[~held]).min() > smoothing_quality(nodes, quads[~held]).min()
+    unheld, _ = raise_worst(nodes, quads, ids, curves, raised=~held)  # the floor binds: without it the inner row falls
+    assert smoothing_quality(unheld, quads[held]).min() < worst - 1e-3
+
+
+def test_a_floor_above_an_elements_quality_holds_it_at_its_own():
+    nodes, quads, arc, _ = _arc_strip(bulge=0.25)
+    ids = np.arange(5, 15)
+    curves = [None] * 5 + [arc] * 5
+    own = smoothing_quality(nodes, quads)
+    moved, _ = raise_worst(nodes, quads, ids, curves, floor=np.full(len(quads), 1.0))  # out of reach: each held at its own
+    assert (smoothing_quality(moved, quads) >= own - 1e-12).all()

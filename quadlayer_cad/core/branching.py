@@ -240,7 +240,8 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     nodes, parameters = mesh.nodes, mesh.node_parameter
     if options.smooth:
         junctions = [ids for name, ids in pieces.items() if "_JUNCTION_" in name or "_PATCH_" in name]
-        nodes, parameters = _smoothed(mesh, junctions, dict(zip(edge_ids, curves)))
+        hubs = ["_PATCH_" in name for name in pieces if "_JUNCTION_" in name or "_PATCH_" in name]
+        nodes, parameters = _smoothed(mesh, junctions, hubs, dict(zip(edge_ids, curves)))
     check_not_inverted(nodes, mesh.quads, "the elements round a junction do not fit: use a smaller size or fewer layers, "
                                           "or move the cut there (cuts=)")
     mesh = replace(mesh, nodes=nodes, node_parameter=parameters, node_sets=_edge_sets(nodes, mesh.node_edge, edge_ids, curves, edge_names),
@@ -260,44 +261,47 @@ def _edge_sets(nodes: np.ndarray, node_edge: np.ndarray, edge_ids: list[int], cu
     return sets
 
 
-def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], edge_curve: dict) -> tuple[np.ndarray, np.ndarray]:
+def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], hubs: list[bool], edge_curve: dict) -> tuple[np.ndarray, np.ndarray]:
     """The inner nodes smoothed (guarded Laplacian), then the nodes round each junction's elements (a list of
     index arrays) placed by a search that raises the worst element there, those on the boundary sliding along
-    their edges; then the arm elements beside a junction that are clearly worse than it raised with its worst
+    their edges (round a wide patch, ``hubs[k]``, the arms' elements held at _ARM_GOOD: a hub's elements are
+    allowed to be worse than its arms'); then the arm elements beside a junction that are clearly worse than it raised with its worst
     kept (and, if that moved them, the junction searched once more); last, the mesh's worst element searched
     round if it is poor: nodes (N, 2) and their edge parameters (N,)."""
     nodes = smooth_interior(mesh.nodes, mesh.quads, mesh.node_edge < 0)
     parameters = mesh.node_parameter.copy()
 
-    def search(ids: np.ndarray, kept: np.ndarray | None = None) -> None:
+    def search(ids: np.ndarray, raised: np.ndarray | None = None, floor: np.ndarray | None = None) -> None:
         nonlocal nodes
         curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
-        nodes, s = raise_worst(nodes, mesh.quads, ids, curves, kept)
+        nodes, s = raise_worst(nodes, mesh.quads, ids, curves, raised, floor)
         for i, curve, u in zip(ids, curves, s):
             if curve is not None:
                 parameters[i] = float(curve.native_parameter(np.array([u]))[0])
 
-    def raise_piece(piece: np.ndarray, rounds: int) -> None:
+    def raise_piece(piece: np.ndarray, hub: bool) -> None:
+        rounds = 1 if len(piece) <= _SEARCHED else _ROUNDS
         for _ in range(rounds):  # a wide patch: round its worst elements, again while that raises its worst
             elements = piece if rounds == 1 else piece[np.argsort(smoothing_quality(nodes, mesh.quads[piece]))[:_WORST]]
             before = smoothing_quality(nodes, mesh.quads[piece]).min()
-            search(neighbourhood(mesh.quads, elements))
+            search(neighbourhood(mesh.quads, elements), floor=arm_floor if hub else None)
             if smoothing_quality(nodes, mesh.quads[piece]).min() <= before + 1e-6:
                 break
 
-    for piece in junctions:
-        raise_piece(piece, 1 if len(piece) <= _SEARCHED else _ROUNDS)
     pieces = np.zeros(len(mesh.quads), bool)
     pieces[np.concatenate(junctions)] = True
-    for piece in junctions:  # the arms' elements beside each piece clearly worse than it (a layer step into it), its worst kept
+    arm_floor = np.where(pieces, np.nan, _ARM_GOOD)  # the arms' elements held at _ARM_GOOD (or their own) while a piece rises
+    for piece, hub in zip(junctions, hubs):
+        raise_piece(piece, hub)
+    for piece, hub in zip(junctions, hubs):  # the arms' elements beside each piece clearly worse than it (a layer step into it), its worst kept
         beside = np.flatnonzero(np.isin(mesh.quads, mesh.quads[piece]).any(axis=1) & ~pieces)
-        worst = min(_ARM_GOOD, float(smoothing_quality(nodes, mesh.quads[piece]).min()) - _CLEARLY)
-        poor = beside[smoothing_quality(nodes, mesh.quads[beside]) < worst]
+        held = float(smoothing_quality(nodes, mesh.quads[piece]).min())
+        poor = beside[smoothing_quality(nodes, mesh.quads[beside]) < min(_ARM_GOOD, held - _CLEARLY)]
         if len(poor):
             settled = nodes
-            search(neighbourhood(mesh.quads, poor, rings=1), kept=pieces)
+            search(neighbourhood(mesh.quads, poor, rings=1), raised=~pieces, floor=np.where(pieces, held, np.nan))
             if not np.array_equal(nodes, settled):  # the arm moved: the piece may now rise further
-                raise_piece(piece, 1)
+                raise_piece(piece, hub)
     quality = smoothing_quality(nodes, mesh.quads)
     worst = int(np.argmin(quality))
     if quality[worst] < _POOR:  # the worst element anywhere (a layer step in an arm), if poor

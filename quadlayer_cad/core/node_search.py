@@ -13,8 +13,8 @@ to its neighbours on the boundary and short of the curve's ends, and at the end 
 curve exactly. SLSQP's last point is not always its best (it may end just outside the constraints):
 the best point it visited is taken; it is started again from there where it stopped at a kink of the
 min while still rising, and stopped at the bound the inner nodes' valences set or once the worst
-element has stopped rising (_PATIENCE). Elements may be *kept*: not raised, only held above their worst (a
-junction while the arm elements beside it rise). The result is kept only if its worst element is
+element has stopped rising (_PATIENCE). Elements may be left out of the max-min and given floors instead
+(a junction held while the arm elements beside it rise), or given floors as well. The result is kept only if its worst element is
 better: quality never drops.
 """
 
@@ -34,7 +34,7 @@ _ITERATIONS = 60
 _PATIENCE = 10  #: the search stops after this many iterations in which its worst element rose by less than _RISE
 _RISE = 1e-4
 _NEAR = 5e-4  #: ... or once it is this close to the bound the inner nodes' valences set (:func:`_attainable`)
-_MARGIN = 0.005  #: how far above their floor the kept elements are aimed
+_MARGIN = 0.005  #: how far above their floors the floored elements are aimed
 _END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come to its curve's end ...
 _ROOM = 0.75  #: ... and what part of the way to its neighbours on the boundary it may move
 _NEXT = np.array([1, 2, 3, 0])  #: corner i + 1
@@ -53,11 +53,13 @@ def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np
 
 
 def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: list[Curve | None],
-                kept: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                raised: np.ndarray | None = None, floor: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Nodes (N, 2) moved to raise the worst element round ``ids`` (k,), and the curve parameters (k,) of those on a
     curve (NaN inside): ``curves[i]`` is the curve node ids[i] slides on (None: it moves freely; a node at a
-    curve's end stays). ``kept`` (M,) bool: elements that are not raised but must not fall below the worst of
-    them now (a junction already searched, while the arm elements beside it are raised)."""
+    curve's end stays). ``raised`` (M,) bool: the elements whose worst is raised (all by default); ``floor``
+    (M,): a quality each element is held at or above (NaN: none; an element already below it is held at its
+    own): a junction already searched while the arm elements beside it rise, good arm elements beside a
+    junction while it rises."""
     from scipy.optimize import minimize
 
     nodes = np.array(nodes, dtype=float)
@@ -68,16 +70,12 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     free = np.array([c is None for c in curves], bool)
     sliding = np.array([c is not None and 1e-9 < u < 1.0 - 1e-9 for c, u in zip(curves, s)], bool)
     elements = np.flatnonzero(np.isin(quads, ids[free | sliding]).any(axis=1))
-    if not len(elements):
+    raised = np.ones(len(elements), bool) if raised is None else raised[elements]
+    if not raised.any():
         return nodes, s
-    if kept is not None:
-        floor = np.where(kept[elements], smoothing_quality(nodes, quads[elements[kept[elements]]]).min(initial=1.0), -np.inf)
-        raised = ~kept[elements]
-        if not raised.any():
-            return nodes, s
-    else:
-        floor, raised = np.full(len(elements), -np.inf), np.ones(len(elements), bool)
     local = quads[elements]
+    floored = np.zeros(len(elements), bool) if floor is None else ~np.isnan(floor[elements])
+    floor = np.minimum(floor[elements[floored]], smoothing_quality(nodes, local[floored])) if floored.any() else np.zeros(0)
     inner, slide = ids[free], ids[sliding]
     slide_curves = [c for c, on in zip(curves, sliding) if on]
     tangents = np.array([units(c.tangent(np.array([u]))[0]) for c, u in zip(slide_curves, s[sliding])]).reshape(-1, 2)
@@ -105,22 +103,23 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     slide_at = position[local[slide_e, slide_k]]  # ... and which sliding node each is
     best = {"x": x0, "worst": start, "rose": start, "since": 0}
 
-    def quality(z: np.ndarray) -> np.ndarray:  # q_e - t for the raised elements, q_e - floor for the kept ones
+    def quality(z: np.ndarray) -> np.ndarray:  # q_e - t for the raised elements, then q_e - floor for the floored ones
         q = smoothing_quality(placed(z[:-1]), local)
         worst = float(q[raised].min())
-        if worst > best["worst"] and (q[~raised] >= floor[~raised]).all():  # SLSQP's last point need not be its best
+        if worst > best["worst"] and (q[floored] >= floor).all():  # SLSQP's last point need not be its best
             best.update(x=z.copy(), worst=worst)
-        return q - np.where(raised, z[-1], floor + _MARGIN)  # aimed a little inside the floor: SLSQP ends near its constraints
+        return np.concatenate([q[raised] - z[-1], q[floored] - (floor + _MARGIN)])  # aimed a little inside the floor: SLSQP ends near it
 
-    def jacobian(z: np.ndarray) -> np.ndarray:  # (E, variables): the chain rule through each element's corners
+    def jacobian(z: np.ndarray) -> np.ndarray:  # (constraints, variables): the chain rule through each element's corners
         gradient = quality_gradient(placed(z[:-1]), local)  # (E, 4, 2)
         out = np.zeros((len(local), len(z)))  # a node is one corner of an element at most: no (element, variable) twice
         out[inner_e, inner_column] = gradient[inner_e, inner_k, 0]
         out[inner_e, inner_column + 1] = gradient[inner_e, inner_k, 1]
         direction = tangents[slide_at] + z[n + slide_at, None] * bends[slide_at]  # d P / d (distance along), on the circle
         out[slide_e, n + slide_at] = np.einsum("ij,ij->i", gradient[slide_e, slide_k], direction)
-        out[:, -1] = np.where(raised, -1.0, 0.0)
-        return out
+        rows = np.concatenate([out[raised], out[floored]])
+        rows[:raised.sum(), -1] = -1.0
+        return rows
 
     bound = _attainable(quads, inner)
 
@@ -155,7 +154,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     for i, curve, u in zip(slide, slide_curves, along):  # onto the curves, exactly
         moved[i] = curve.point(np.array([u]))[0]
     q = smoothing_quality(moved, local)
-    if q[raised].min() <= start + 1e-9 or (q[~raised] < floor[~raised]).any():
+    if q[raised].min() <= start + 1e-9 or (q[floored] < floor).any():
         return nodes, s
     s[sliding] = along
     return moved, s
