@@ -24,9 +24,9 @@ import numpy as np
 
 from .curve import Curve
 from .guard import free_edges
-from .planar import cross, norms, units
-from .quality import corner_jacobians_of_edges
-from .smoothing import TAPER, smoothing_quality
+from .planar import cross, units
+from .quality import edge_terms
+from .smoothing import TAPER, smoothing_quality, smoothing_quality_of_terms
 
 __all__ = ["raise_worst", "neighbourhood", "quality_gradient"]
 
@@ -64,8 +64,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
 
     nodes = np.array(nodes, dtype=float)
     s = np.full(len(ids), np.nan)
-    for curve in {id(c): c for c in curves if c is not None}.values():  # one search per curve
-        on = np.array([c is curve for c in curves])
+    for curve, on in _by_curve(curves):
         s[on] = curve.locate(nodes[ids[on]])
     free = np.array([c is None for c in curves], bool)
     sliding = np.array([c is not None and 1e-9 < u < 1.0 - 1e-9 for c, u in zip(curves, s)], bool)
@@ -78,8 +77,9 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     floor = np.minimum(floor[elements[floored]], smoothing_quality(nodes, local[floored])) if floored.any() else np.zeros(0)
     inner, slide = ids[free], ids[sliding]
     slide_curves = [c for c, on in zip(curves, sliding) if on]
-    tangents = np.array([units(c.tangent(np.array([u]))[0]) for c, u in zip(slide_curves, s[sliding])]).reshape(-1, 2)
-    curvatures = np.array([float(c.curvature(np.array([u]))[0]) for c, u in zip(slide_curves, s[sliding])])
+    tangents, curvatures = np.zeros((len(slide), 2)), np.zeros(len(slide))
+    for curve, on in _by_curve(slide_curves):
+        tangents[on], curvatures[on] = units(curve.tangent(s[sliding][on])), curve.curvature(s[sliding][on])
     bends = curvatures[:, None] * tangents @ np.array([[0.0, 1.0], [-1.0, 0.0]])  # (k, 2): κ times the left normal
     n = 2 * len(inner)
 
@@ -103,15 +103,22 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     slide_at = position[local[slide_e, slide_k]]  # ... and which sliding node each is
     best = {"x": x0, "worst": start, "rose": start, "since": 0}
 
+    last = {}  # the terms at the last point asked for: SLSQP asks for the constraints' gradient where it asked for them
+
+    def terms(z: np.ndarray) -> tuple:
+        if last.get("z") is None or not np.array_equal(last["z"], z):
+            last.update(z=z.copy(), terms=edge_terms(placed(z[:-1]), local))
+        return last["terms"]
+
     def quality(z: np.ndarray) -> np.ndarray:  # q_e - t for the raised elements, then q_e - floor for the floored ones
-        q = smoothing_quality(placed(z[:-1]), local)
+        q = smoothing_quality_of_terms(*terms(z)[1:])
         worst = float(q[raised].min())
         if worst > best["worst"] and (q[floored] >= floor).all():  # SLSQP's last point need not be its best
             best.update(x=z.copy(), worst=worst)
         return np.concatenate([q[raised] - z[-1], q[floored] - (floor + _MARGIN)])  # aimed a little inside the floor: SLSQP ends near it
 
     def jacobian(z: np.ndarray) -> np.ndarray:  # (constraints, variables): the chain rule through each element's corners
-        gradient = quality_gradient(placed(z[:-1]), local)  # (E, 4, 2)
+        gradient = quality_gradient_of_terms(*terms(z))  # (E, 4, 2)
         out = np.zeros((len(local), len(z)))  # a node is one corner of an element at most: no (element, variable) twice
         out[inner_e, inner_column] = gradient[inner_e, inner_k, 0]
         out[inner_e, inner_column + 1] = gradient[inner_e, inner_k, 1]
@@ -151,13 +158,19 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     along = s[sliding] + x[n:-1] / lengths
     if ((along <= 0.0) | (along >= 1.0)).any():
         return nodes, s
-    for i, curve, u in zip(slide, slide_curves, along):  # onto the curves, exactly
-        moved[i] = curve.point(np.array([u]))[0]
+    for curve, on in _by_curve(slide_curves):  # onto the curves, exactly
+        moved[slide[on]] = curve.point(along[on])
     q = smoothing_quality(moved, local)
     if q[raised].min() <= start + 1e-9 or (q[floored] < floor).any():
         return nodes, s
     s[sliding] = along
     return moved, s
+
+
+def _by_curve(curves: list[Curve | None]):
+    """Each curve in ``curves`` (k,) once, with where it stands in them (k,) bool: one evaluation per curve."""
+    for curve in {id(c): c for c in curves if c is not None}.values():
+        yield curve, np.array([c is curve for c in curves])
 
 
 def _room(nodes: np.ndarray, quads: np.ndarray, slide: np.ndarray, tangents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -189,17 +202,21 @@ def quality_gradient(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """The gradient (M, 4, 2) of :func:`~quadlayer_cad.core.smoothing.smoothing_quality` of each quad with respect
     to its four corner nodes: of its worst corner's scaled Jacobian (e_(i-1) x e_i) / (|e_(i-1)| |e_i|), or, where
     the quad tapers, of its opposite-edge ratio / TAPER."""
-    p = nodes[quads]
-    e = p[:, _NEXT] - p  # edge i from corner i to i + 1
-    length = np.maximum(norms(e), 1e-300)
-    rows = np.arange(len(quads))
-    c = np.argmin(corner_jacobians_of_edges(e), axis=1)  # the worst corner, between edges a = e_(c-1) and b = e_c
+    return quality_gradient_of_terms(*edge_terms(nodes, quads))
+
+
+def quality_gradient_of_terms(e: np.ndarray, length: np.ndarray, corners: np.ndarray) -> np.ndarray:
+    """:func:`quality_gradient` (M, 4, 2) from the quads' edges (M, 4, 2), their lengths (M, 4) and their scaled
+    corner Jacobians (M, 4) (:func:`~quadlayer_cad.core.quality.edge_terms`)."""
+    length = np.maximum(length, 1e-300)
+    rows = np.arange(len(e))
+    c = np.argmin(corners, axis=1)  # the worst corner, between edges a = e_(c-1) and b = e_c
     before = (c - 1) % 4
     a, b, la, lb = e[rows, before], e[rows, c], length[rows, before], length[rows, c]
     f = cross(a, b) / (la * lb)
     da = (b[:, ::-1] * _LEFT) / (la * lb)[:, None] - (f / la**2)[:, None] * a  # d f / d a
     db = (a[:, ::-1] * _RIGHT) / (la * lb)[:, None] - (f / lb**2)[:, None] * b
-    out = np.zeros((len(quads), 4, 2))
+    out = np.zeros((len(e), 4, 2))
     out[rows, before] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
     out[rows, c] += da - db
     out[rows, (c + 1) % 4] += db

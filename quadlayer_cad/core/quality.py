@@ -32,6 +32,8 @@ __all__ = [
     "corner_jacobians",
     "corner_jacobians_and_areas",
     "corner_jacobians_of_edges",
+    "opposite_edge_ratio_of_lengths",
+    "edge_terms",
 ]
 
 _COLLAPSED = 1e-9  #: an edge this much shorter than its quad's longest has collapsed
@@ -61,10 +63,11 @@ def corner_jacobians_and_areas(nodes: np.ndarray, quads: np.ndarray) -> tuple[np
     return corner_jacobians_of_edges(e), 0.5 * cross(p, p[:, _NEXT]).sum(axis=1)
 
 
-def corner_jacobians_of_edges(e: np.ndarray) -> np.ndarray:
-    """Scaled corner Jacobians (M, 4) of quads with edges e (M, 4, 2) (see :func:`corner_jacobians`)."""
+def corner_jacobians_of_edges(e: np.ndarray, length: np.ndarray | None = None) -> np.ndarray:
+    """Scaled corner Jacobians (M, 4) of quads with edges e (M, 4, 2) (see :func:`corner_jacobians`); ``length``:
+    the edges' lengths (M, 4), if already known."""
     before = e[:, _PREV]
-    length = norms(e)
+    length = norms(e) if length is None else length
     shortest = np.minimum(length[:, _PREV], length)
     denominator = length[:, _PREV] * length
     j = cross(before, e) / np.maximum(denominator, _TINY)  # where the maximum binds, the corner is degenerate
@@ -94,12 +97,23 @@ def signed_area(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
 def opposite_edge_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """The smaller of the two opposite-edge length ratios (M,), each taken <= 1: 1 for a
     parallelogram, however thin; towards 0 as a quad tapers into a triangle."""
-    _, e = _edges(nodes, quads)
-    length = norms(e)
-    opposite = length[:, [2, 3]]
-    near = length[:, [0, 1]]
+    return opposite_edge_ratio_of_lengths(norms(_edges(nodes, quads)[1]))
+
+
+def opposite_edge_ratio_of_lengths(length: np.ndarray) -> np.ndarray:
+    """:func:`opposite_edge_ratio` (M,) of quads whose edges are ``length`` (M, 4) long."""
+    opposite = length[:, 2:]
+    near = length[:, :2]
     ratio = np.minimum(near, opposite) / np.maximum(np.maximum(near, opposite), _TINY)
     return ratio.min(axis=1)
+
+
+def edge_terms(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Edges e_i (M, 4, 2), their lengths (M, 4) and the scaled corner Jacobians (M, 4), in one pass: what a
+    quality and its gradient share."""
+    _, e = _edges(nodes, quads)
+    length = norms(e)
+    return e, length, corner_jacobians_of_edges(e, length)
 
 
 def aspect_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:

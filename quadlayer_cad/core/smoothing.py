@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .quality import opposite_edge_ratio, scaled_jacobian
+from .quality import edge_terms, opposite_edge_ratio_of_lengths, scaled_jacobian
 
 __all__ = ["untangle", "slide_boundary_nodes", "node_elements"]
 
@@ -84,7 +84,14 @@ happily fold a quad into a triangle on a tight inner bend."""
 def smoothing_quality(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """What smoothing maximises (M,): the scaled Jacobian, lowered for quads tapering into triangles
     (min(SJ, opposite-edge ratio / TAPER)); thin but even quads are not penalised."""
-    return np.minimum(scaled_jacobian(nodes, quads), opposite_edge_ratio(nodes, quads) / TAPER)
+    _, length, corners = edge_terms(nodes, quads)
+    return smoothing_quality_of_terms(length, corners)
+
+
+def smoothing_quality_of_terms(length: np.ndarray, corners: np.ndarray) -> np.ndarray:
+    """:func:`smoothing_quality` (M,) of quads whose edges are ``length`` (M, 4) long and whose scaled corner
+    Jacobians are ``corners`` (M, 4) (:func:`~quadlayer_cad.core.quality.edge_terms`)."""
+    return np.minimum(np.clip(corners.min(axis=1), -1.0, 1.0), opposite_edge_ratio_of_lengths(length) / TAPER)
 
 
 def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
