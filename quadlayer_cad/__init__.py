@@ -32,6 +32,7 @@ from .errors import (
     SweepError,
     TooManyElementsError,
 )
+from .io.element_types import Analysis, ElementType, element_type
 from .parametric import full_grid, latin_hypercube, sweep
 
 try:
@@ -51,6 +52,9 @@ __all__ = [
     "pick_face",
     "MeshOptions",
     "QuadMesh",
+    "Analysis",
+    "ElementType",
+    "element_type",
     "Toward",
     "Curve",
     "PolylineCurve",

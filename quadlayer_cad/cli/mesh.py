@@ -12,6 +12,7 @@ from ..cad.face import mesh_face, mesh_faces, pick_face
 from ..cad.load import load_model
 from ..core.options import MeshOptions
 from ..errors import MeshIOError, OptionError, SizeFieldError
+from ..io.element_types import Analysis, ElementType, element_type
 from ..io.export import FORMATS, check_format
 
 __all__ = ["add_parser", "add_mesh_options", "mesh_options", "run"]
@@ -95,7 +96,23 @@ def add_mesh_options(p: argparse.ArgumentParser) -> None:
                    help=f"where a face branches, a piece this many times as wide as its arms is one patch (default {_default('hub_ratio')})")
     p.add_argument("--cut", type=float, nargs=4, action="append", metavar=("X0", "Y0", "X1", "Y1"),
                    help="where a face that branches is cut across an arm: two points on its boundary (repeat for more cuts)")
-    p.add_argument("--element-type", default=None, help="Abaqus element type for .inp (default CPS4)")
+    p.add_argument("--analysis", choices=[a.value for a in Analysis], default=None,
+                   help="the .inp's element type by analysis (default plane_stress: CPS4); axisymmetric: x is the radius")
+    p.add_argument("--reduced", action="store_true", help="reduced integration (CPE4R, ...)")
+    p.add_argument("--hybrid", action="store_true", help="hybrid elements for incompressible rubber (CPE4H, CAX4H)")
+    p.add_argument("--element-type", default=None, help="the .inp's Abaqus element type by name (CPE4RH, ...), instead of --analysis")
+
+
+def element_name(args: argparse.Namespace) -> str | None:
+    """The .inp element type the command line asks for, by name (--element-type, or --analysis with --reduced and
+    --hybrid), or None (CPS4)."""
+    if args.element_type is not None:
+        if args.analysis is not None or args.reduced or args.hybrid:
+            raise OptionError("give --element-type or --analysis (with --reduced, --hybrid), not both")
+        return ElementType.from_name(args.element_type).name
+    if args.analysis is None and not (args.reduced or args.hybrid):
+        return None
+    return element_type(args.analysis or Analysis.PLANE_STRESS, reduced=args.reduced, hybrid=args.hybrid).name
 
 
 def mesh_options(args: argparse.Namespace) -> dict:
@@ -115,6 +132,7 @@ def run(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     if args.output:
         check_format(args.output)  # before any meshing: a typo costs nothing
+    element = element_name(args)
     if args.plot and Path(args.plot).suffix.lower() != ".png":
         raise MeshIOError(f"--plot writes a PNG picture; got {args.plot!r} (expected a name ending in .png)")
     face, namespace = load_model(args.model)
@@ -132,7 +150,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         mesh = mesh_face(pick_face(face, args.face), size, ends=args.ends, **options)
     if args.output:
-        mesh.write(args.output, element_type=args.element_type)
+        mesh.write(args.output, element_type=element)
     if args.plot:
         mesh.plot(args.plot)
     q = mesh.quality()

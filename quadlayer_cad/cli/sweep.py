@@ -8,7 +8,7 @@ import time
 
 from ..errors import OptionError
 from ..io.export import FORMATS
-from .mesh import add_mesh_options, mesh_options, read_size_points
+from .mesh import add_mesh_options, element_name, mesh_options, read_size_points
 
 __all__ = ["add_parser", "run"]
 
@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
     if args.ends is not None:
         options["ends"] = tuple(args.ends)
     result = sweep(args.model, cases, args.out, scheduler=args.scheduler, workers=args.workers, file_format=args.format,
-                   element_type=args.element_type, plots=not args.no_plots, **options)
+                   element_type=element_name(args), plots=not args.no_plots, **options)
     failed = [r for r in result if r.get("error")]
     print(f"{args.model}: {len(result)} cases: {result.ran} run now, {result.skipped} done before, {len(failed)} failed "
           f"({time.perf_counter() - started:.1f} s) -> {', '.join(str(f) for f in result.files)}", file=sys.stdout)

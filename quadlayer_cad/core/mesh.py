@@ -25,6 +25,7 @@ import numpy as np
 
 from ..errors import GeometryError
 from .quality import angles, aspect_ratio, quality_summary, scaled_jacobian, skew
+from .surfaces import mesh_surfaces
 
 __all__ = ["QuadMesh"]
 
@@ -104,6 +105,14 @@ class QuadMesh:
         faces = {name: _frozen(np.flatnonzero(self.element_face == f), np.int64) for f, name in enumerate(self.face_names)}
         return MappingProxyType({**faces, **self.piece_sets})
 
+    @property
+    def surfaces(self) -> Mapping[str, tuple[np.ndarray, np.ndarray]]:
+        """Node set name -> the element sides on the mesh's boundary along it: elements (k,) and sides (k,),
+        side i joining corners i and i + 1 (Abaqus S(i + 1)); sets with no boundary side are left out. The
+        CAD edges' surfaces share the boundary out, each side to one edge (see :mod:`quadlayer_cad.core.surfaces`)."""
+        found = mesh_surfaces(self.quads, dict(self.node_sets), self.edge_names, self.node_edge)
+        return MappingProxyType({name: (_frozen(e, np.int64), _frozen(s, np.int64)) for name, (e, s) in found.items()})
+
     def model_points(self) -> np.ndarray:
         """The nodes as points (N, 3) in model coordinates (the face's own plane put back)."""
         if self.frame is None:
@@ -153,17 +162,20 @@ class QuadMesh:
         return quality_summary(self.nodes, self.quads)
 
     def write(self, path: str | PathLike, file_format: str | None = None, element_type: str | None = None,
-              local: bool = False) -> None:
+              local: bool = False, *, analysis: str | None = None, reduced: bool = False, hybrid: bool = False) -> None:
         """Write the mesh (.inp, .msh, .vtu by extension) atomically; needs the ``io`` extra.
 
-        ``element_type`` names the Abaqus element (default CPS4; CPE4, CAX4, ...). The nodes go out
-        in model coordinates (:meth:`model_points`; in 2D for a face in the XY plane), or with
-        ``local=True`` as the 2D coordinates in the face's own plane (for a 2D analysis of a
-        profile drawn on another plane).
+        The .inp element: ``analysis`` ("plane_stress", the default, "plane_strain" or "axisymmetric", or a
+        ``ql.Analysis``) with ``reduced`` integration (R) and ``hybrid`` pressure (H: incompressible rubber),
+        or ``element_type`` by its Abaqus name (CPS4, CPE4RH, CAX4H, ...); an .inp's nodes are the face's own
+        2D coordinates (axisymmetric: x the radius, y the axis of revolution, every node at x >= 0), and every
+        node set on the boundary is also an element-based surface SURF_<set> (:attr:`surfaces`). The .msh
+        and .vtu nodes go out in model coordinates (:meth:`model_points`), or with ``local=True`` as the 2D
+        coordinates in the face's own plane.
         """
         from ..io.export import write_mesh
 
-        write_mesh(self, path, file_format, element_type, local)
+        write_mesh(self, path, file_format, element_type, local, analysis, reduced, hybrid)
 
     def plot(self, path: str | PathLike, *, axis: bool = True, bubbles: bool = False, colour_by_quality: bool = True) -> None:
         """Draw the mesh to a PNG (optionally the chordal axis and bubbles); needs the ``plot`` extra."""

@@ -1,12 +1,16 @@
-"""Mesh files via meshio: a small registry of formats by extension.
+"""Mesh files: a small registry of formats by extension.
 
 =========  ===========  ==================================================
 extension  format       what is written
 =========  ===========  ==================================================
-.inp       Abaqus       *NODE, *ELEMENT (CPS4 by default), one *NSET per
-                        boundary edge and side, one *ELSET per face
-.msh       Gmsh 2.2     nodes, quads, physical tag = face index + 1
-.vtu       VTK XML      nodes, quads, face tag, scaled Jacobian, edge tag
+.inp       Abaqus       *NODE (the face's own 2D coordinates), *ELEMENT of
+                        the analysis's type (CPS4 by default; see
+                        :mod:`quadlayer_cad.io.element_types`), one *ELSET
+                        per face and piece, one *NSET per CAD edge and side,
+                        one *SURFACE per boundary set (:mod:`.abaqus`)
+.msh       Gmsh 2.2     nodes, quads, physical tag = face index + 1 (meshio)
+.vtu       VTK XML      nodes, quads, face tag, scaled Jacobian, edge tag,
+                        and a 0/1 array per node set and element set (meshio)
 =========  ===========  ==================================================
 """
 
@@ -20,8 +24,11 @@ import numpy as np
 
 from ..core.mesh import QuadMesh
 from ..core.quality import scaled_jacobian
-from ..errors import MeshIOError
+from ..errors import MeshIOError, OptionError
+from .abaqus import write_abaqus
 from .atomic import atomic_path
+from .element_types import Analysis, ElementType
+from .element_types import element_type as _element_type
 
 __all__ = ["write_mesh", "check_format", "FORMATS"]
 
@@ -34,35 +41,26 @@ def _meshio():
     return meshio
 
 
-def _write_abaqus(mesh: QuadMesh, path: Path, points: np.ndarray, element_type: str = "CPS4") -> None:
-    meshio = _meshio()
-    flat = mesh.frame is None or np.all(points[:, 2] == 0.0)  # a face in the XY plane, or asked for locally
-    out = meshio.Mesh(
-        points[:, :2] if flat else points,
-        [("quad", mesh.quads)],
-        point_sets={name: np.asarray(ids) for name, ids in mesh.node_sets.items()},
-        cell_sets={name: [ids] for name, ids in mesh.element_sets.items()},
-    )
-    out.cells[0].type = element_type
-    meshio.abaqus.write(str(path), out, translate_cell_names=False)
+def _write_abaqus(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
+    write_abaqus(mesh, path, element)
 
 
-def _write_gmsh(mesh: QuadMesh, path: Path, points: np.ndarray, element_type: str | None = None) -> None:
+def _write_gmsh(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
     meshio = _meshio()
     tag = mesh.element_face.astype(np.int32) + 1
     out = meshio.Mesh(points, [("quad", mesh.quads)], cell_data={"gmsh:physical": [tag], "gmsh:geometrical": [tag]})
     meshio.write(str(path), out, file_format="gmsh22", binary=False)
 
 
-def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element_type: str | None = None) -> None:
+def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
     meshio = _meshio()
-    out = meshio.Mesh(
-        points,
-        [("quad", mesh.quads)],
-        point_data={"edge": mesh.node_edge.astype(np.int32)},
-        cell_data={"face": [mesh.element_face.astype(np.int32)], "scaled_jacobian": [scaled_jacobian(mesh.nodes, mesh.quads)]},
-    )
-    meshio.write(str(path), out, file_format="vtu")
+    point_data = {"edge": mesh.node_edge.astype(np.int32)}
+    cell_data = {"face": [mesh.element_face.astype(np.int32)], "scaled_jacobian": [scaled_jacobian(mesh.nodes, mesh.quads)]}
+    for name, ids in mesh.node_sets.items():  # 1 on the set's nodes: ParaView's threshold picks a set out
+        point_data[f"set_{name}"] = np.isin(np.arange(len(mesh.nodes)), ids).astype(np.int32)
+    for name, ids in mesh.element_sets.items():
+        cell_data[f"set_{name}"] = [np.isin(np.arange(len(mesh.quads)), ids).astype(np.int32)]
+    meshio.write(str(path), meshio.Mesh(points, [("quad", mesh.quads)], point_data=point_data, cell_data=cell_data), file_format="vtu")
 
 
 FORMATS: dict[str, Callable[..., None]] = {".inp": _write_abaqus, ".msh": _write_gmsh, ".vtu": _write_vtu}
@@ -79,19 +77,32 @@ def check_format(path: str | os.PathLike, file_format: str | None = None) -> Cal
     return writer
 
 
-def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None = None, element_type: str | None = None,
-               local: bool = False) -> None:
+def _element(element_type: str | ElementType | None, analysis: Analysis | str | None, reduced: bool, hybrid: bool) -> ElementType:
+    """The element type asked for: by name, by analysis, or CPS4."""
+    if isinstance(element_type, ElementType):
+        if analysis is not None or reduced or hybrid:
+            raise OptionError("give the element type or the analysis (with reduced, hybrid), not both")
+        return element_type
+    if element_type is not None:
+        if analysis is not None or reduced or hybrid:
+            raise OptionError(f"give the element type ({element_type!r}) or the analysis (with reduced, hybrid), not both")
+        return _element_type(name=element_type)
+    return _element_type(Analysis.PLANE_STRESS if analysis is None else analysis, reduced=reduced, hybrid=hybrid)
+
+
+def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None = None, element_type: str | ElementType | None = None,
+               local: bool = False, analysis: Analysis | str | None = None, reduced: bool = False, hybrid: bool = False) -> None:
     """Write ``mesh`` to ``path`` atomically; the format comes from ``file_format`` or the extension.
-    The nodes go out in model coordinates, or in the face's own plane with ``local=True``."""
+    The nodes go out in model coordinates, or in the face's own plane with ``local=True`` (.inp: always in
+    the face's own plane, as 2D elements need). The .inp element type: ``element_type`` by name (CPE4H, ...),
+    or ``analysis`` ("plane_stress", "plane_strain", "axisymmetric") with ``reduced`` and ``hybrid``."""
     path = Path(path)
     writer = check_format(path, file_format)
+    element = _element(element_type, analysis, reduced, hybrid)
     points = np.column_stack([mesh.nodes, np.zeros(len(mesh.nodes))]) if local else mesh.model_points()
     try:
         with atomic_path(path) as temporary:
-            if element_type is None:
-                writer(mesh, temporary, points)
-            else:
-                writer(mesh, temporary, points, element_type)
+            writer(mesh, temporary, points, element)
     except MeshIOError:
         raise
     except OSError as exc:

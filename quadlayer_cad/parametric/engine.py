@@ -72,6 +72,7 @@ def sweep(model: str | os.PathLike | Callable, grid: Mapping[str, Sequence] | Se
           client=None, *, scheduler: str | None = None, workers: int | None = None, file_format: str = "inp",
           element_type: str | None = None, progress: bool | None = None, plots: bool = True, **mesh_options) -> SweepResult:
     """Mesh a model for every case of ``grid`` on dask, into the result store ``out``; returns the records.
+    ``element_type``: the .inp's Abaqus element by name (CPS4 by default, CPE4H, CAX4RH, ...).
 
     ``model``: a model script (its ``model(**parameters)`` makes the face; its SIZE is the default size) or a
     function of the parameters returning a face. ``grid``: a mapping of parameter name -> values (the full grid)
@@ -84,6 +85,7 @@ def sweep(model: str | os.PathLike | Callable, grid: Mapping[str, Sequence] | Se
         from distributed import as_completed
     except ImportError:
         raise SweepError("parametric sweeps run on dask.distributed, which is not installed: pip install 'quadlayer_cad[sweep]'") from None
+    from ..io.element_types import ElementType
     from ..io.export import check_format
 
     check_format(f"mesh.{file_format.lstrip('.')}")
@@ -97,6 +99,8 @@ def sweep(model: str | os.PathLike | Callable, grid: Mapping[str, Sequence] | Se
     MeshOptions.from_keywords({k: v for k, v in options.items() if k not in ("size", "ends")}, "sweep")  # a typo fails now, not in every case
     if "size" in options:
         as_size_field(options["size"])
+    if element_type is not None:
+        element_type = ElementType.from_name(element_type).name  # an unknown name fails now; CPE4h and CPE4H are one case
     keys = [case_key(digest, case, {**options, "format": file_format, "element_type": element_type}) for case in cases]
     unique = list(dict.fromkeys(keys))  # a case given twice runs once
     by_key = dict(zip(keys, cases))
