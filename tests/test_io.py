@@ -86,3 +86,46 @@ def test_written_files_get_ordinary_permissions(tmp_path, hat_mesh):
     os.chmod(path, 0o640)
     hat_mesh.write(path)
     assert stat.S_IMODE(path.stat().st_mode) == 0o640
+
+
+@pytest.mark.parametrize("name", ["hat", "t_joint", "tube"])
+def test_gmsh_reads_our_msh_with_a_named_physical_group_for_every_edge_side_face_and_piece(tmp_path, name):
+    import gmsh
+
+    model = load_model(name)
+    mesh = ql.mesh_face(model["face"], size=model["SIZE"])
+    mesh.write(tmp_path / "m.msh")
+    gmsh.initialize(["-noenv"])
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(str(tmp_path / "m.msh"))
+        groups = {gmsh.model.getPhysicalName(d, t): (d, t) for d, t in gmsh.model.getPhysicalGroups()}
+        tags, coordinates, _ = gmsh.model.mesh.getNodes()
+        points = np.empty((len(tags), 3))
+        points[tags.astype(int) - 1] = coordinates.reshape(-1, 3)
+
+        def elements(group: str) -> np.ndarray:  # the group's elements' nodes (0-based), sorted within each
+            dim, tag = groups[group]
+            found = [gmsh.model.mesh.getElements(dim, e)[2][0] for e in gmsh.model.getEntitiesForPhysicalGroup(dim, tag)]
+            return np.concatenate(found).astype(int).reshape(-1, 2 if dim == 1 else 4) - 1
+
+        np.testing.assert_allclose(points, mesh.model_points(), atol=0)
+        surfaces = mesh.surfaces
+        assert set(groups) == set(surfaces) | set(mesh.element_sets)
+        for set_name, (e, s) in surfaces.items():  # each edge and side: its boundary sides, as line elements
+            sides = np.sort(np.column_stack([mesh.quads[e, s], mesh.quads[e, (s + 1) % 4]]), axis=1)
+            got = np.sort(elements(set_name), axis=1)
+            assert sorted(map(tuple, got.tolist())) == sorted(map(tuple, sides.tolist()))
+        for set_name, ids in mesh.element_sets.items():  # each face and piece: its quads, corners in order
+            np.testing.assert_array_equal(np.sort(elements(set_name), axis=0), np.sort(mesh.quads[ids], axis=0))
+    finally:
+        gmsh.finalize()
+
+
+def test_vtu_carries_every_node_set_and_element_set(tmp_path, hat_mesh):
+    hat_mesh.write(tmp_path / "hat.vtu")
+    back = meshio.read(tmp_path / "hat.vtu")
+    for name, ids in hat_mesh.node_sets.items():
+        np.testing.assert_array_equal(np.flatnonzero(back.point_data[f"set_{name}"]), np.sort(ids))
+    for name, ids in hat_mesh.element_sets.items():
+        np.testing.assert_array_equal(np.flatnonzero(back.cell_data[f"set_{name}"][0]), np.sort(ids))

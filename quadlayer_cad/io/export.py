@@ -8,7 +8,9 @@ extension  format       what is written
                         :mod:`quadlayer_cad.io.element_types`), one *ELSET
                         per face and piece, one *NSET per CAD edge and side,
                         one *SURFACE per boundary set (:mod:`.abaqus`)
-.msh       Gmsh 2.2     nodes, quads, physical tag = face index + 1 (meshio)
+.msh       Gmsh 4.1     nodes, quads per face or piece, line elements per
+                        CAD edge, named physical groups for every edge, side,
+                        face and piece (:mod:`.gmsh`)
 .vtu       VTK XML      nodes, quads, face tag, scaled Jacobian, edge tag,
                         and a 0/1 array per node set and element set (meshio)
 =========  ===========  ==================================================
@@ -29,6 +31,7 @@ from .abaqus import write_abaqus
 from .atomic import atomic_path
 from .element_types import Analysis, ElementType
 from .element_types import element_type as _element_type
+from .gmsh import write_gmsh41
 
 __all__ = ["write_mesh", "check_format", "FORMATS"]
 
@@ -46,10 +49,7 @@ def _write_abaqus(mesh: QuadMesh, path: Path, points: np.ndarray, element: Eleme
 
 
 def _write_gmsh(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
-    meshio = _meshio()
-    tag = mesh.element_face.astype(np.int32) + 1
-    out = meshio.Mesh(points, [("quad", mesh.quads)], cell_data={"gmsh:physical": [tag], "gmsh:geometrical": [tag]})
-    meshio.write(str(path), out, file_format="gmsh22", binary=False)
+    write_gmsh41(mesh, path, points)
 
 
 def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
