@@ -17,6 +17,7 @@ from .core.layers import Toward
 from .core.mesh import QuadMesh
 from .core.options import MeshOptions
 from .core.sizing import CurvatureBased, FromField, FromPoints, SizeField, Stations, Uniform, UniformAspect
+from .core.solid_mesh import SolidMesh
 from .core.strip import mesh_strip
 from .errors import (
     BranchingError,
@@ -52,6 +53,7 @@ __all__ = [
     "pick_face",
     "MeshOptions",
     "QuadMesh",
+    "SolidMesh",
     "Analysis",
     "ElementType",
     "element_type",

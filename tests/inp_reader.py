@@ -11,8 +11,9 @@ import numpy as np
 @dataclass
 class Inp:
     nodes: np.ndarray  # (N, d)
-    elements: np.ndarray  # (M, 4), 0-based node indices
-    element_type: str
+    elements: np.ndarray  # (M, k), 0-based node indices: the first *ELEMENT block's
+    element_type: str  # the first block's
+    blocks: list[tuple[str, np.ndarray]] = field(default_factory=list)  # every *ELEMENT block: type, (m, k) 0-based
     node_sets: dict[str, np.ndarray] = field(default_factory=dict)
     element_sets: dict[str, np.ndarray] = field(default_factory=dict)
     surfaces: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)  # elements (k,), side 0..3 (k,)
@@ -38,7 +39,7 @@ def read_inp(path) -> Inp:
             blocks.append((*_keyword(line), []))
         else:
             blocks[-1][2].append(line)
-    node_ids, coordinates, element_ids, connectivity, element_type = [], [], [], [], None
+    node_ids, coordinates, element_ids, element_blocks = [], [], [], []
     for keyword, options, data in blocks:
         if keyword == "NODE":
             for row in data:
@@ -46,15 +47,13 @@ def read_inp(path) -> Inp:
                 node_ids.append(int(values[0]))
                 coordinates.append([float(v) for v in values[1:]])
         elif keyword == "ELEMENT":
-            assert element_type is None, "one *ELEMENT block expected"
-            element_type = options["TYPE"]
-            for row in data:
-                values = [int(v) for v in row.split(",")]
-                element_ids.append(values[0])
-                connectivity.append(values[1:])
+            rows = [[int(v) for v in row.split(",")] for row in data]
+            element_ids += [r[0] for r in rows]
+            element_blocks.append((options["TYPE"], np.array([r[1:] for r in rows])))
     node_index = {n: i for i, n in enumerate(node_ids)}
     element_index = {m: i for i, m in enumerate(element_ids)}
-    out = Inp(np.array(coordinates), np.vectorize(node_index.get)(np.array(connectivity)), element_type,
+    typed = [(kind, np.vectorize(node_index.get)(connectivity)) for kind, connectivity in element_blocks]
+    out = Inp(np.array(coordinates), typed[0][1], typed[0][0], typed,
               heading=next((d[0] for k, _, d in blocks if k == "HEADING" and d), ""))
     for keyword, options, data in blocks:
         if keyword in ("NSET", "ELSET"):

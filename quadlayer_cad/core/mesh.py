@@ -19,13 +19,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from os import PathLike
 from types import MappingProxyType
-from typing import Mapping
+from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 
 from ..errors import GeometryError
 from .quality import angles, aspect_ratio, quality_summary, scaled_jacobian, skew
 from .surfaces import mesh_surfaces
+
+if TYPE_CHECKING:
+    from .solid_mesh import SolidMesh
 
 __all__ = ["QuadMesh"]
 
@@ -176,6 +179,21 @@ class QuadMesh:
         from ..io.export import write_mesh
 
         write_mesh(self, path, file_format, element_type, local, analysis, reduced, hybrid)
+
+    def extrude(self, length: float, layers: int) -> "SolidMesh":
+        """The mesh extruded ``length`` along its plane's normal in ``layers`` steps: hexahedra, with every set and
+        surface carried over, and START and END surfaces (:mod:`quadlayer_cad.core.extrusion`)."""
+        from .extrusion import extrude
+
+        return extrude(self, length, layers)
+
+    def revolve(self, angle: float = 360.0, segments: int = 36, axis=((0.0, 0.0), (0.0, 1.0))) -> "SolidMesh":
+        """The mesh revolved ``angle`` degrees in ``segments`` steps about ``axis`` (two points in the section's own
+        plane; by default its y axis, x being the radius): hexahedra, wedges where a quad has a side on the axis,
+        every set and surface carried over (:mod:`quadlayer_cad.core.revolution`)."""
+        from .revolution import revolve
+
+        return revolve(self, angle, segments, axis)
 
     def plot(self, path: str | PathLike, *, axis: bool = True, bubbles: bool = False, colour_by_quality: bool = True) -> None:
         """Draw the mesh to a PNG (optionally the chordal axis and bubbles); needs the ``plot`` extra."""

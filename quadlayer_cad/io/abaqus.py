@@ -22,10 +22,11 @@ from pathlib import Path
 import numpy as np
 
 from ..core.mesh import QuadMesh
+from ..core.solid_mesh import SolidMesh
 from ..errors import MeshIOError
 from .element_types import Analysis, ElementType
 
-__all__ = ["write_abaqus", "SURFACE_PREFIX"]
+__all__ = ["write_abaqus", "write_abaqus_solid", "SURFACE_PREFIX"]
 
 SURFACE_PREFIX = "SURF_"
 """A node set's surface is named SURF_ and the set's name (EDGE_3 -> SURF_EDGE_3)."""
@@ -74,15 +75,43 @@ def write_abaqus(mesh: QuadMesh, path: Path, element: ElementType) -> None:
     lines = ["*HEADING", f"quadlayer_cad mesh of {', '.join(mesh.face_names)}: {element.analysis.value}, {element.name}; "
              f"nodes in the face's own plane (x, y){axis}", "*NODE"]
     lines += [f"{i + 1}, {x!r}, {y!r}" for i, (x, y) in enumerate(points.tolist())]
-    lines.append(f"*ELEMENT, TYPE={element.name}")
-    lines += [f"{m + 1}, {a + 1}, {b + 1}, {c + 1}, {d + 1}" for m, (a, b, c, d) in enumerate(mesh.quads.tolist())]
-    for name, ids in mesh.element_sets.items():
+    lines += _elements(element.name, mesh.quads, 0)
+    lines += _sets_and_surfaces(mesh.element_sets, mesh.node_sets, surfaces)
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _elements(name: str, connectivity: np.ndarray, first: int) -> list[str]:
+    """An *ELEMENT block of elements numbered from ``first`` + 1."""
+    if not len(connectivity):
+        return []
+    rows = (connectivity + 1).tolist()
+    return [f"*ELEMENT, TYPE={name}"] + [", ".join(map(str, [first + m + 1, *row])) for m, row in enumerate(rows)]
+
+
+def _sets_and_surfaces(element_sets, node_sets, surfaces) -> list[str]:
+    """The *ELSET, *NSET and *SURFACE blocks (0-based ids in, 1-based out; a face f is S(f + 1))."""
+    lines = []
+    for name, ids in element_sets.items():
         lines.append(f"*ELSET, ELSET={name}")
         lines += _id_lines(ids)
-    for name, ids in mesh.node_sets.items():
+    for name, ids in node_sets.items():
         lines.append(f"*NSET, NSET={name}")
         lines += _id_lines(np.sort(ids))
-    for name, (elements, sides) in surfaces.items():
+    for name, (elements, faces) in surfaces.items():
         lines.append(f"*SURFACE, TYPE=ELEMENT, NAME={SURFACE_PREFIX}{name}")
-        lines += [f"{m + 1}, S{s + 1}" for m, s in zip(elements.tolist(), sides.tolist())]
+        lines += [f"{m + 1}, S{f + 1}" for m, f in zip(elements.tolist(), faces.tolist())]
+    return lines
+
+
+def write_abaqus_solid(mesh: SolidMesh, path: Path, hex_type: str, wedge_type: str) -> None:
+    """Write a 3D ``mesh`` to ``path``: its hexahedra as ``hex_type`` (C3D8, ...), its wedges as ``wedge_type``, every set
+    and surface."""
+    for name in [*mesh.element_sets, *mesh.node_sets]:
+        _check_name(name, "set")
+    for name in mesh.surfaces:
+        _check_name(SURFACE_PREFIX + name, "surface")
+    lines = ["*HEADING", f"quadlayer_cad solid mesh: {len(mesh.hexes)} {hex_type}, {len(mesh.wedges)} {wedge_type}", "*NODE"]
+    lines += [f"{i + 1}, {x!r}, {y!r}, {z!r}" for i, (x, y, z) in enumerate(mesh.nodes.tolist())]
+    lines += _elements(hex_type, mesh.hexes, 0) + _elements(wedge_type, mesh.wedges, len(mesh.hexes))
+    lines += _sets_and_surfaces(mesh.element_sets, mesh.node_sets, mesh.surfaces)
     path.write_text("\n".join(lines) + "\n")
