@@ -21,6 +21,7 @@ from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
 from ..core.ring import RingSides, mesh_ring
 from ..core.ring_stack import mesh_ring_stack
+from ..core.second_order import check_second_order, midside_nodes
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import mesh_sides
@@ -137,6 +138,23 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     checked = MeshOptions.from_keywords(options, "mesh_face")
     _check_name(name, "name")
     topods = to_topods_face(face)
+    mesh = _first_order(face, topods, size, ends, name, checked)
+    return mesh if checked.order == 1 else _second_order(mesh, topods)
+
+
+def _second_order(mesh: QuadMesh, topods) -> QuadMesh:
+    """``mesh`` with a midside node on every side, on the face's exact edges along its boundary, checked at the
+    Gauss points (:mod:`quadlayer_cad.core.second_order`)."""
+    local, _ = face_in_plane(topods)
+    loops = [edge_loop(edges) for edges in wire_edges_of(local)]
+    starts = np.cumsum([0] + [len(curves) for curves in loops])
+    midside = midside_nodes(mesh.nodes, mesh.quads, loops, [list(range(a, b)) for a, b in zip(starts[:-1], starts[1:])])
+    check_second_order(mesh.nodes[mesh.quads], midside.points[midside.of_element])
+    return replace(mesh, midside=midside)
+
+
+def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOptions) -> QuadMesh:
+    """:func:`mesh_face`'s 4-node mesh."""
     if hole_count(topods):
         if ends is not None:
             raise OptionError("ends= names a strip's two short ends; a face with holes has none")

@@ -28,6 +28,7 @@ from .quality import angles, aspect_ratio, quality_summary, scaled_jacobian, ske
 from .surfaces import mesh_surfaces
 
 if TYPE_CHECKING:
+    from .second_order import Midside
     from .solid_mesh import SolidMesh
 
 __all__ = ["QuadMesh"]
@@ -56,7 +57,8 @@ class QuadMesh:
     the nodes are 2D coordinates in, (origin (3,), x axis (3,), y axis (3,)), so that
     node (x, y) is the model point origin + x X + y Y; None for the XY plane;
     piece_sets: name -> element indices of each piece of a face meshed piece by piece where it branches
-    (``FACE_ARM_0``, ``FACE_JUNCTION_0``, ...), element sets beside the faces'.
+    (``FACE_ARM_0``, ``FACE_JUNCTION_0``, ...), element sets beside the faces'; midside: a second-order mesh's
+    midside nodes (:class:`~quadlayer_cad.core.second_order.Midside`), None for 4-node quads.
     """
 
     nodes: np.ndarray
@@ -77,6 +79,7 @@ class QuadMesh:
     element_column: np.ndarray | None = None
     element_layer: np.ndarray | None = None
     piece_sets: Mapping[str, np.ndarray] = field(default_factory=dict)
+    midside: "Midside | None" = None
 
     def __post_init__(self) -> None:
         setter = object.__setattr__
@@ -97,10 +100,31 @@ class QuadMesh:
                 setter(self, name, _frozen(value, np.float64))
         if self.frame is not None:
             setter(self, "frame", tuple(_frozen(v, np.float64) for v in self.frame))
+        if self.midside is not None:
+            m = self.midside
+            setter(self, "midside", type(m)(_frozen(m.points, np.float64), _frozen(m.of_element, np.int64), _frozen(m.edge, np.int64),
+                                            _frozen(m.parameter, np.float64)))
         if self.nodes.ndim != 2 or self.nodes.shape[1] != 2:
             raise GeometryError(f"a QuadMesh's nodes must be (N, 2); got {self.nodes.shape}")
         if self.quads.ndim != 2 or self.quads.shape[1] != 4:
             raise GeometryError(f"a QuadMesh's quads must be (M, 4); got {self.quads.shape}")
+
+    @property
+    def order(self) -> int:
+        """1 for 4-node quads; 2 for 8-node quads (:attr:`midside` holds their midside nodes)."""
+        return 1 if self.midside is None else 2
+
+    def element_nodes(self) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        """The nodes (N + S, 2), the elements (M, 4) or (M, 8) (corners, then the midside node of side i) and the node
+        sets of the mesh as written: for a second-order mesh, the midside nodes after the corners, each in the sets
+        whose surfaces hold its side."""
+        if self.midside is None:
+            return self.nodes, self.quads, dict(self.node_sets)
+        n, m = len(self.nodes), self.midside
+        sets = dict(self.node_sets)
+        for name, (elements, sides) in self.surfaces.items():
+            sets[name] = np.concatenate([sets[name], n + np.unique(m.of_element[elements, sides])])
+        return np.concatenate([self.nodes, m.points]), np.concatenate([self.quads, n + m.of_element], axis=1), sets
 
     @property
     def element_sets(self) -> Mapping[str, np.ndarray]:
@@ -116,12 +140,14 @@ class QuadMesh:
         found = mesh_surfaces(self.quads, dict(self.node_sets), self.edge_names, self.node_edge)
         return MappingProxyType({name: (_frozen(e, np.int64), _frozen(s, np.int64)) for name, (e, s) in found.items()})
 
-    def model_points(self) -> np.ndarray:
-        """The nodes as points (N, 3) in model coordinates (the face's own plane put back)."""
+    def model_points(self, points: np.ndarray | None = None) -> np.ndarray:
+        """The nodes (or ``points`` (n, 2) in the face's plane) as points (N, 3) in model coordinates (the face's own
+        plane put back)."""
+        points = self.nodes if points is None else np.asarray(points, dtype=float)
         if self.frame is None:
-            return np.column_stack([self.nodes, np.zeros(len(self.nodes))])
+            return np.column_stack([points, np.zeros(len(points))])
         origin, x_axis, y_axis = self.frame
-        return origin + self.nodes[:, :1] * x_axis + self.nodes[:, 1:] * y_axis
+        return origin + points[:, :1] * x_axis + points[:, 1:] * y_axis
 
     def element_quality(self) -> dict[str, np.ndarray]:
         """Per-element metrics, each (M,): scaled_jacobian, aspect_ratio, skew, min_angle, max_angle."""

@@ -51,6 +51,7 @@ class MeshOptions:
                                     "as one all-quad patch, not as arms")
     cuts: tuple = _option((), "where a face that branches is cut across an arm: ((x0, y0), (x1, y1)) pairs of points on its boundary, "
                                "each moving the cut of the arm it crosses there")
+    order: int = _option(1, "1: 4-node quads; 2: 8-node quads, their midside nodes on the exact CAD edges (mesh_face only)")
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -73,6 +74,8 @@ class MeshOptions:
         if isinstance(self.hub_ratio, bool) or not isinstance(self.hub_ratio, (int, float)) or not (math.isfinite(self.hub_ratio) and self.hub_ratio > 1):
             raise OptionError(f"hub_ratio must be a number above 1 (a hub this many times as wide as its arms); got {self.hub_ratio!r}")
         set_(self, "hub_ratio", float(self.hub_ratio))
+        if isinstance(self.order, bool) or self.order not in (1, 2):
+            raise OptionError(f"order must be 1 (4-node quads) or 2 (8-node quads); got {self.order!r}")
         if not isinstance(self.settings, BubbleSettings):
             raise OptionError(f"settings must be a quadlayer_cad.BubbleSettings; got {type(self.settings).__name__}")
 

@@ -4,7 +4,7 @@
 
     *HEADING
     *NODE                                    1-based, in the face's own plane (x, y)
-    *ELEMENT, TYPE=CPE4H                     corners counter-clockwise
+    *ELEMENT, TYPE=CPE4H                     corners counter-clockwise (CPE8H: then the midside nodes)
     *ELSET, ELSET=FACE                       one per face, and per piece of a face that branches
     *NSET, NSET=EDGE_3                       one per CAD edge and per side (GAMMA1, PI1, OUTER, ...)
     *SURFACE, TYPE=ELEMENT, NAME=SURF_EDGE_3 one per node set on the boundary: element, S1..S4 lines
@@ -63,7 +63,8 @@ def _id_lines(ids: np.ndarray) -> list[str]:
 
 def write_abaqus(mesh: QuadMesh, path: Path, element: ElementType) -> None:
     """Write ``mesh`` to ``path`` as an Abaqus input file of ``element`` quads, nodes in the face's own 2D coordinates."""
-    points = mesh.nodes.copy()
+    points, elements, node_sets = mesh.element_nodes()
+    points = points.copy()
     if element.analysis is Analysis.AXISYMMETRIC:
         points[:, 0] = _radii(points)
     for name in [*mesh.element_sets, *mesh.node_sets]:
@@ -75,8 +76,8 @@ def write_abaqus(mesh: QuadMesh, path: Path, element: ElementType) -> None:
     lines = ["*HEADING", f"quadlayer_cad mesh of {', '.join(mesh.face_names)}: {element.analysis.value}, {element.name}; "
              f"nodes in the face's own plane (x, y){axis}", "*NODE"]
     lines += [f"{i + 1}, {x!r}, {y!r}" for i, (x, y) in enumerate(points.tolist())]
-    lines += _elements(element.name, mesh.quads, 0)
-    lines += _sets_and_surfaces(mesh.element_sets, mesh.node_sets, surfaces)
+    lines += _elements(element.name, elements, 0)
+    lines += _sets_and_surfaces(mesh.element_sets, node_sets, surfaces)
     path.write_text("\n".join(lines) + "\n")
 
 

@@ -9,6 +9,9 @@ axisymmetric   CAX4, CAX4R, CAX4H, CAX4RH        rubber); plane stress has none 
                                                  strain takes up the volume change)
 =============  =============================  =====================================================
 
+A second-order mesh (``order=2``) is written with the 8-node elements of the same names: CPS8, CPE8RH,
+CAX8H, ...
+
 The nodes of a 2D analysis are written in the face's own plane (x, y). Axisymmetric: x is the radius r
 and y the axis of revolution, so every node must lie at x >= 0 (a section drawn on build123d's Plane.XZ
 has x = X and y = Z).
@@ -34,16 +37,17 @@ class Analysis(Enum):
 
 
 _PREFIX = {Analysis.PLANE_STRESS: "CPS", Analysis.PLANE_STRAIN: "CPE", Analysis.AXISYMMETRIC: "CAX"}
-_NAME = re.compile(r"^(CPS|CPE|CAX)4(R?)(H?)$")
+_NAME = re.compile(r"^(CPS|CPE|CAX)([48])(R?)(H?)$")
 
 
 @dataclass(frozen=True)
 class ElementType:
-    """An Abaqus 4-node continuum element: its analysis, reduced integration (R), hybrid (H)."""
+    """An Abaqus continuum quad: its analysis, reduced integration (R), hybrid (H), order (1: 4 nodes, 2: 8 nodes)."""
 
     analysis: Analysis = Analysis.PLANE_STRESS
     reduced: bool = False
     hybrid: bool = False
+    order: int = 1
 
     def __post_init__(self) -> None:
         if self.hybrid and self.analysis is Analysis.PLANE_STRESS:
@@ -53,17 +57,18 @@ class ElementType:
     @property
     def name(self) -> str:
         """The Abaqus name: CPS4, CPE4RH, CAX4H, ..."""
-        return f"{_PREFIX[self.analysis]}4{'R' if self.reduced else ''}{'H' if self.hybrid else ''}"
+        return f"{_PREFIX[self.analysis]}{4 * self.order}{'R' if self.reduced else ''}{'H' if self.hybrid else ''}"
 
     @classmethod
     def from_name(cls, name: str) -> "ElementType":
         """The element type an Abaqus name stands for; OptionError for a name that is not one of the table's."""
         match = _NAME.match(str(name).strip().upper()) if isinstance(name, str) else None
         if match is None:
-            raise OptionError(f"unknown element type {name!r}; expected one of {', '.join(_ALL_NAMES)} (4-node quads)")
-        prefix, reduced, hybrid = match.groups()
+            raise OptionError(f"unknown element type {name!r}; expected one of {', '.join(_ALL_NAMES)} (or their 8-node forms, "
+                              "CPS8, ...)")
+        prefix, nodes, reduced, hybrid = match.groups()
         analysis = next(a for a, p in _PREFIX.items() if p == prefix)
-        return cls(analysis, bool(reduced), bool(hybrid))
+        return cls(analysis, bool(reduced), bool(hybrid), int(nodes) // 4)
 
 
 def element_type(analysis: Analysis | str = Analysis.PLANE_STRESS, *, reduced: bool = False, hybrid: bool = False,

@@ -19,6 +19,7 @@ extension  format       what is written
 from __future__ import annotations
 
 import os
+from dataclasses import replace
 from pathlib import Path
 from typing import Callable
 
@@ -54,13 +55,15 @@ def _write_gmsh(mesh: QuadMesh, path: Path, points: np.ndarray, element: Element
 
 def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
     meshio = _meshio()
-    point_data = {"edge": mesh.node_edge.astype(np.int32)}
+    _, elements, node_sets = mesh.element_nodes()
+    point_data = {"edge": np.concatenate([mesh.node_edge, [] if mesh.midside is None else mesh.midside.edge]).astype(np.int32)}
     cell_data = {"face": [mesh.element_face.astype(np.int32)], "scaled_jacobian": [scaled_jacobian(mesh.nodes, mesh.quads)]}
-    for name, ids in mesh.node_sets.items():  # 1 on the set's nodes: ParaView's threshold picks a set out
-        point_data[f"set_{name}"] = np.isin(np.arange(len(mesh.nodes)), ids).astype(np.int32)
+    for name, ids in node_sets.items():  # 1 on the set's nodes: ParaView's threshold picks a set out
+        point_data[f"set_{name}"] = np.isin(np.arange(len(points)), ids).astype(np.int32)
     for name, ids in mesh.element_sets.items():
         cell_data[f"set_{name}"] = [np.isin(np.arange(len(mesh.quads)), ids).astype(np.int32)]
-    meshio.write(str(path), meshio.Mesh(points, [("quad", mesh.quads)], point_data=point_data, cell_data=cell_data), file_format="vtu")
+    kind = "quad" if mesh.order == 1 else "quad8"
+    meshio.write(str(path), meshio.Mesh(points, [(kind, elements)], point_data=point_data, cell_data=cell_data), file_format="vtu")
 
 
 FORMATS: dict[str, Callable[..., None]] = {".inp": _write_abaqus, ".msh": _write_gmsh, ".vtu": _write_vtu}
@@ -99,7 +102,13 @@ def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None 
     path = Path(path)
     writer = check_format(path, file_format)
     element = _element(element_type, analysis, reduced, hybrid)
-    points = np.column_stack([mesh.nodes, np.zeros(len(mesh.nodes))]) if local else mesh.model_points()
+    if element.order != mesh.order:
+        if element_type is not None:
+            raise OptionError(f"the element type {element.name} has {4 * element.order} nodes; the mesh's quads have {4 * mesh.order} "
+                              f"({replace(element, order=mesh.order).name})")
+        element = replace(element, order=mesh.order)
+    flat = mesh.element_nodes()[0]
+    points = np.column_stack([flat, np.zeros(len(flat))]) if local else mesh.model_points(flat)
     try:
         with atomic_path(path) as temporary:
             writer(mesh, temporary, points, element)

@@ -18,7 +18,7 @@ from ..core.mesh import QuadMesh
 
 __all__ = ["write_gmsh41"]
 
-_LINE, _QUAD = 1, 3
+_LINE, _QUAD = {1: 1, 2: 8}, {1: 3, 2: 16}  #: gmsh's element types by order: 2- and 3-node lines, 4- and 8-node quads
 
 
 def _pieces(mesh: QuadMesh) -> list[tuple[str, np.ndarray]]:
@@ -39,8 +39,11 @@ def _bounds(points: np.ndarray) -> str:
 
 
 def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
-    """Write ``mesh`` with nodes ``points`` (N, 3) to ``path`` as Gmsh 4.1 ASCII with named physical groups."""
+    """Write ``mesh`` with nodes ``points`` (N, 3; a second-order mesh's midside nodes after them) to ``path`` as Gmsh
+    4.1 ASCII with named physical groups."""
     surfaces = mesh.surfaces
+    _, elements, _ = mesh.element_nodes()
+    middle = None if mesh.midside is None else len(mesh.nodes) + mesh.midside.of_element
     curves = [(name, surfaces[name]) for name in mesh.edge_names if name in surfaces]  # curve entity k + 1
     pieces = _pieces(mesh)  # surface entity k + 1
     groups = []  # (dim, name, entity tags)
@@ -82,12 +85,13 @@ def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
     lines += ["$EndNodes", "$Elements", f"{len(curves) + len(pieces)} {total} 1 {total}"]
     tag = len(mesh.quads)
     for k, (_, (e, s)) in enumerate(curves):
-        lines.append(f"1 {k + 1} {_LINE} {len(e)}")
-        for a, b in zip((mesh.quads[e, s] + 1).tolist(), (mesh.quads[e, (s + 1) % 4] + 1).tolist()):
+        lines.append(f"1 {k + 1} {_LINE[mesh.order]} {len(e)}")
+        ends = [mesh.quads[e, s], mesh.quads[e, (s + 1) % 4]] + ([] if middle is None else [middle[e, s]])
+        for row in (np.column_stack(ends) + 1).tolist():
             tag += 1
-            lines.append(f"{tag} {a} {b}")
+            lines.append(" ".join(map(str, [tag, *row])))
     for k, (_, ids) in enumerate(pieces):
-        lines.append(f"2 {k + 1} {_QUAD} {len(ids)}")
-        lines += [f"{m + 1} {a + 1} {b + 1} {c + 1} {d + 1}" for m, (a, b, c, d) in zip(ids.tolist(), mesh.quads[ids].tolist())]
+        lines.append(f"2 {k + 1} {_QUAD[mesh.order]} {len(ids)}")
+        lines += [" ".join(map(str, [m + 1, *row])) for m, row in zip(ids.tolist(), (elements[ids] + 1).tolist())]
     lines.append("$EndElements")
     path.write_text("\n".join(lines) + "\n")
