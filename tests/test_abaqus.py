@@ -109,36 +109,72 @@ def test_a_face_drawn_on_xz_is_written_in_its_own_plane(tmp_path):
     np.testing.assert_allclose(mesh.model_points()[:, [0, 2]], mesh.nodes, atol=1e-12)
 
 
-@pytest.mark.parametrize("layers", [1, 3])
-def test_scikit_fem_solves_a_bar_pulled_by_the_traction_on_its_end_surface(tmp_path, layers):
-    """A bar in plane strain, held at PI1 (x only, and one node in y), pulled by a traction p on SURF_PI2: the
-    stress is uniform, which bilinear quads represent exactly, so its end moves by L (1 - nu^2) p / E."""
-    from skfem import Basis, ElementQuad1, ElementVector, FacetBasis, LinearForm, MeshQuad1, asm, condense, solve
-    from skfem.models.elasticity import lame_parameters, linear_elasticity
+def _solve(inp, analysis: str, young: float, poisson: float, traction: float) -> np.ndarray:
+    """Displacements (N, 2) of the section in ``inp`` held at PI1 (along its length, and one node across) and pulled by
+    ``traction`` on SURF_PI2, by scikit-fem: plane stress, plane strain or axisymmetric (x the radius, 2 pi r dA)."""
+    from skfem import Basis, BilinearForm, ElementQuad1, ElementVector, FacetBasis, LinearForm, MeshQuad1, asm, condense, solve
+    from skfem.helpers import grad
 
-    mesh = ql.mesh_face(bd.Rectangle(20, 1.5).face(), size=0.5, layers=layers)
-    mesh.write(tmp_path / "bar.inp", analysis="plane_strain")
-    inp = read_inp(tmp_path / "bar.inp")
-    fe_mesh = MeshQuad1(inp.nodes.T.copy(), inp.elements.T.copy())
+    mesh = MeshQuad1(inp.nodes.T.copy(), inp.elements.T.copy())
     element = ElementVector(ElementQuad1())
-    basis = Basis(fe_mesh, element)
-    young, poisson, p = 1000.0, 0.3, 2.0
-    stiffness = asm(linear_elasticity(*lame_parameters(young, poisson)), basis)
-    facet_of = {tuple(f): k for k, f in enumerate(fe_mesh.facets.T.tolist())}
+    basis = Basis(mesh, element)
+    lam, mu = young * poisson / ((1 + poisson) * (1 - 2 * poisson)), young / (2 * (1 + poisson))
+    if analysis == "plane_stress":
+        lam = 2 * lam * mu / (lam + 2 * mu)
+    weight = (lambda x: 2 * np.pi * x[0]) if analysis == "axisymmetric" else (lambda x: 1.0 + 0.0 * x[0])
+
+    def strains(u, x):  # xx, yy, hoop (axisymmetric: u_r / r), shear
+        du = grad(u)
+        hoop = u[0] / x[0] if analysis == "axisymmetric" else 0.0 * u[0]
+        return du[0, 0], du[1, 1], hoop, du[0, 1] + du[1, 0]
+
+    @BilinearForm
+    def stiffness(u, v, w):
+        a, b = strains(u, w.x), strains(v, w.x)
+        return (lam * (a[0] + a[1] + a[2]) * (b[0] + b[1] + b[2]) + 2 * mu * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+                + mu * a[3] * b[3]) * weight(w.x)
+
+    facet_of = {tuple(f): k for k, f in enumerate(mesh.facets.T.tolist())}
     elements, sides = inp.surfaces["SURF_PI2"]
     a, b = inp.elements[elements, sides], inp.elements[elements, (sides + 1) % 4]
-    end = FacetBasis(fe_mesh, element, facets=np.array([facet_of[(min(i, j), max(i, j))] for i, j in zip(a, b)]))
+    end = FacetBasis(mesh, element, facets=np.array([facet_of[(min(i, j), max(i, j))] for i, j in zip(a, b)]))
 
     @LinearForm
-    def traction(v, w):
-        return p * (w.n[0] * v[0] + w.n[1] * v[1])
+    def pull(v, w):
+        return traction * (w.n[0] * v[0] + w.n[1] * v[1]) * weight(w.x)
 
     held = inp.node_sets["PI1"]
-    fixed = np.concatenate([basis.get_dofs(nodes=held).nodal["u^1"], basis.get_dofs(nodes=held[:1]).nodal["u^2"]])
-    u = solve(*condense(stiffness, asm(traction, end), D=fixed))
-    length = np.ptp(inp.nodes[:, 0])
-    stretch = u[basis.nodal_dofs[0]][inp.node_sets["PI2"]] * np.sign(inp.nodes[inp.node_sets["PI2"], 0].mean())
-    np.testing.assert_allclose(stretch, length * (1 - poisson**2) * p / young, rtol=1e-9)
+    along = "u^2" if analysis == "axisymmetric" else "u^1"  # the length runs along y (the axis) or x
+    across = "u^1" if along == "u^2" else "u^2"
+    fixed = [basis.get_dofs(nodes=held).nodal[along]]
+    if analysis != "axisymmetric":  # a node held across too (axisymmetric: the hoop strain holds it)
+        fixed.append(basis.get_dofs(nodes=held[:1]).nodal[across])
+    u = solve(*condense(asm(stiffness, basis), asm(pull, end), D=np.concatenate(fixed)))
+    return np.column_stack([u[basis.nodal_dofs[0]], u[basis.nodal_dofs[1]]])
+
+
+@pytest.mark.parametrize("analysis, layers", [("plane_stress", 1), ("plane_strain", 3), ("axisymmetric", 2)])
+def test_scikit_fem_solves_a_bar_pulled_by_the_traction_on_its_end_surface(tmp_path, analysis, layers):
+    """A bar (a tube's wall, axisymmetric), held at PI1 along its length and pulled by a traction p on SURF_PI2: the
+    stress is uniform, which bilinear quads represent exactly, so the end moves by L p / E' (E' = E plane stress,
+    E / (1 - nu^2) plane strain, E axisymmetric) and, axisymmetric, the wall thins by nu p r / E."""
+    if analysis == "axisymmetric":
+        face = bd.Pos(1.5, 5.0) * bd.Rectangle(1.0, 10.0).face()  # r from 1 to 2, z from 0 to 10
+    else:
+        face = bd.Rectangle(20, 1.5).face()
+    mesh = ql.mesh_face(face, size=0.5, layers=layers)
+    mesh.write(tmp_path / "bar.inp", analysis=analysis)
+    inp = read_inp(tmp_path / "bar.inp")
+    young, poisson, p = 1000.0, 0.3, 2.0
+    u = _solve(inp, analysis, young, poisson, p)
+    along = 1 if analysis == "axisymmetric" else 0
+    length = np.ptp(inp.nodes[:, along])
+    modulus = young / (1 - poisson**2) if analysis == "plane_strain" else young
+    end = inp.node_sets["PI2"]
+    stretch = u[end, along] * np.sign(inp.nodes[end, along].mean() - inp.nodes[inp.node_sets["PI1"], along].mean())
+    np.testing.assert_allclose(stretch, length * p / modulus, rtol=1e-9)
+    if analysis == "axisymmetric":
+        np.testing.assert_allclose(u[:, 0], -poisson * p * inp.nodes[:, 0] / young, atol=1e-12)
 
 
 def test_the_command_line_writes_the_analysis_element_type(tmp_path):
