@@ -53,7 +53,9 @@ def test_the_named_element_type_is_taken_and_bad_ones_are_refused(tmp_path, mesh
         mesh.write(tmp_path / "b.inp", analysis="plane_stress", hybrid=True)
     with pytest.raises(ql.OptionError, match="unknown analysis 'plane strian'; expected one of plane_stress"):
         mesh.write(tmp_path / "b.inp", analysis="plane strian")
-    with pytest.raises(ql.OptionError, match="unknown element type 'CPE8'; expected one of CPS4, CPS4R, CPE4"):
+    with pytest.raises(ql.OptionError, match="unknown element type 'CPE6'; expected one of CPS4, CPS4R, CPE4"):
+        mesh.write(tmp_path / "b.inp", element_type="CPE6")
+    with pytest.raises(ql.OptionError, match=r"the element type CPE8 has 8 nodes; the mesh's quads have 4 \(CPE4\)"):
         mesh.write(tmp_path / "b.inp", element_type="CPE8")
     with pytest.raises(ql.OptionError, match="not both"):
         mesh.write(tmp_path / "b.inp", element_type="CPE4", hybrid=True)
@@ -185,3 +187,23 @@ def test_the_command_line_writes_the_analysis_element_type(tmp_path):
     assert read_inp(out).element_type == "CAX4H" and "SURF_GAMMA1" in read_inp(out).surfaces
     assert main(["mesh", hat, "--size", "1.5", "--analysis", "plane_stress", "--hybrid", "-o", str(tmp_path / "x.inp")]) == EXIT_USER_ERROR
     assert not (tmp_path / "x.inp").exists()
+
+
+def test_two_plies_meet_in_a_pair_of_surfaces_one_on_each(tmp_path):
+    model = load_model("laminate")
+    mesh = ql.mesh_faces(model["faces"], size=model["SIZE"], layers=2)
+    mesh.write(tmp_path / "stack.inp", analysis="plane_strain")
+    inp = read_inp(tmp_path / "stack.inp")
+    lower, upper = inp.surfaces["SURF_FACE_0_EDGE_2"], inp.surfaces["SURF_FACE_1_EDGE_0"]  # the interface of plies 0 and 1
+    assert (mesh.element_face[lower[0]] == 0).all() and (mesh.element_face[upper[0]] == 1).all()
+
+    def pairs(surface):
+        elements, sides = surface
+        return sorted(tuple(sorted(p)) for p in zip(inp.elements[elements, sides].tolist(), inp.elements[elements, (sides + 1) % 4].tolist()))
+
+    assert pairs(lower) == pairs(upper) and len(pairs(lower)) > 10  # side by side: a tie or contact pair
+    n_lower = outward_normals(mesh.nodes, mesh.quads, *lower)
+    n_upper = outward_normals(mesh.nodes, mesh.quads, *upper)
+    centre = lambda s: 0.5 * (mesh.nodes[mesh.quads[s[0], s[1]]] + mesh.nodes[mesh.quads[s[0], (s[1] + 1) % 4]])  # noqa: E731
+    order_l, order_u = np.lexsort(centre(lower).T), np.lexsort(centre(upper).T)
+    np.testing.assert_allclose(n_lower[order_l], -n_upper[order_u], atol=1e-9)  # each facing the other ply

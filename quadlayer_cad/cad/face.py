@@ -363,7 +363,7 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
             plies.append(replace(ring, outer_edges=tuple(e + shift for e in ring.outer_edges),
                                  inner_edges=tuple(e + shift for e in ring.inner_edges)))
         mesh = mesh_ring_stack([replace(ply, edge_names=tuple(edge_names)) for ply in plies], size, checked)
-        return mesh if frame is None else replace(mesh, frame=frame)
+        return replace(mesh, frame=frame, edge_face=_edge_faces(mesh, [len(ply.edge_names) for ply in plies]))
     for face, name in zip(faces, names):
         sides, _ = _sides(face, None, name, frame)
         shift = len(edge_names)
@@ -375,9 +375,16 @@ def mesh_faces(faces: Sequence, size: SizeLike, *, names: Sequence[str] | None =
             pi1_edges=tuple(e + shift for e in sides.pi1_edges),
             pi2_edges=tuple(e + shift for e in sides.pi2_edges),
         ))
+    counts = [len(ply.edge_names) for ply in plies]
     plies = [replace(ply, edge_names=tuple(edge_names)) for ply in plies]
     mesh = mesh_stack(plies, size, checked)
-    return mesh if frame is None else replace(mesh, frame=frame)
+    return replace(mesh, frame=frame, edge_face=_edge_faces(mesh, counts))
+
+
+def _edge_faces(mesh: QuadMesh, counts: list[int]) -> np.ndarray:
+    """Each edge's ply (E,), the plies having ``counts`` edges each, numbered in order: an edge between two plies has a
+    surface on each, its own ply's element sides (:func:`~quadlayer_cad.core.surfaces.mesh_surfaces`)."""
+    return np.repeat(np.arange(len(counts)), counts)
 
 
 with_options(mesh_face)

@@ -58,7 +58,9 @@ class QuadMesh:
     node (x, y) is the model point origin + x X + y Y; None for the XY plane;
     piece_sets: name -> element indices of each piece of a face meshed piece by piece where it branches
     (``FACE_ARM_0``, ``FACE_JUNCTION_0``, ...), element sets beside the faces'; midside: a second-order mesh's
-    midside nodes (:class:`~quadlayer_cad.core.second_order.Midside`), None for 4-node quads.
+    midside nodes (:class:`~quadlayer_cad.core.second_order.Midside`), None for 4-node quads; edge_face (E,): the
+    face each edge bounds where the mesh is of several faces (a stack of plies; -1: the edge is on the outside), so
+    that an edge between two plies has a surface on each: its own ply's element sides.
     """
 
     nodes: np.ndarray
@@ -80,6 +82,7 @@ class QuadMesh:
     element_layer: np.ndarray | None = None
     piece_sets: Mapping[str, np.ndarray] = field(default_factory=dict)
     midside: "Midside | None" = None
+    edge_face: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         setter = object.__setattr__
@@ -100,6 +103,7 @@ class QuadMesh:
                 setter(self, name, _frozen(value, np.float64))
         if self.frame is not None:
             setter(self, "frame", tuple(_frozen(v, np.float64) for v in self.frame))
+        setter(self, "edge_face", _frozen(np.full(len(self.edge_names), -1) if self.edge_face is None else self.edge_face, np.int64))
         if self.midside is not None:
             m = self.midside
             setter(self, "midside", type(m)(_frozen(m.points, np.float64), _frozen(m.of_element, np.int64), _frozen(m.edge, np.int64),
@@ -137,7 +141,7 @@ class QuadMesh:
         """Node set name -> the element sides on the mesh's boundary along it: elements (k,) and sides (k,),
         side i joining corners i and i + 1 (Abaqus S(i + 1)); sets with no boundary side are left out. The
         CAD edges' surfaces share the boundary out, each side to one edge (see :mod:`quadlayer_cad.core.surfaces`)."""
-        found = mesh_surfaces(self.quads, dict(self.node_sets), self.edge_names, self.node_edge)
+        found = mesh_surfaces(self.quads, dict(self.node_sets), self.edge_names, self.node_edge, self.element_face, self.edge_face)
         return MappingProxyType({name: (_frozen(e, np.int64), _frozen(s, np.int64)) for name, (e, s) in found.items()})
 
     def model_points(self, points: np.ndarray | None = None) -> np.ndarray:

@@ -6,14 +6,16 @@ edge e = P(i+1) - P(i). A surface of a node set is every side on the mesh's boun
 whose two nodes are both in the set: a CAD edge's nodes give that edge's sides, corners included. Where the
 mesh has no node at a smooth vertex (a fillet running on tangent into a line), one side spans it: it
 belongs to the CAD edge its first node lies on (counter-clockwise), so that the CAD edges' surfaces share
-the boundary out, each side to one edge.
+the boundary out, each side to one edge. In a stack of plies, an edge between two plies is each ply's own:
+its surface is that ply's element sides along it (FACE_0_EDGE_2 on ply 0, FACE_1_EDGE_0 on ply 1), the two
+surfaces a tie or a contact pairs.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["boundary_sides", "set_sides", "mesh_surfaces", "outward_normals"]
+__all__ = ["boundary_sides", "interface_sides", "set_sides", "mesh_surfaces", "outward_normals"]
 
 _NEXT = np.array([1, 2, 3, 0])
 
@@ -39,12 +41,37 @@ def set_sides(quads: np.ndarray, node_ids: np.ndarray, boundary: tuple[np.ndarra
     return elements[on], sides[on]
 
 
-def mesh_surfaces(quads: np.ndarray, node_sets: dict, edge_names: tuple[str, ...], node_edge: np.ndarray) -> dict:
-    """Each node set's surface, name -> (elements (k,), sides (k,)), sets with no boundary side left out; the sides
-    across a smooth vertex (no edge set holds both their nodes) go to the CAD edge ``node_edge`` gives their first
-    node (``edge_names[node_edge[i]]``)."""
+def interface_sides(quads: np.ndarray, element_face: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The element sides (element (k,), side (k,)) between elements of two different faces (each from both sides)."""
+    n = int(quads.max()) + 1 if len(quads) else 0
+    a, b = quads.ravel(), quads[:, _NEXT].ravel()
+    key = np.minimum(a, b) * n + np.maximum(a, b)
+    order = np.argsort(key, kind="stable")
+    twice = np.flatnonzero(key[order][1:] == key[order][:-1])
+    first, second = order[twice], order[twice + 1]
+    differ = element_face[first // 4] != element_face[second // 4]
+    both = np.concatenate([first[differ], second[differ]])
+    return both // 4, both % 4
+
+
+def mesh_surfaces(quads: np.ndarray, node_sets: dict, edge_names: tuple[str, ...], node_edge: np.ndarray,
+                  element_face: np.ndarray | None = None, edge_face: np.ndarray | None = None) -> dict:
+    """Each node set's surface, name -> (elements (k,), sides (k,)), sets with no side left out: the boundary's sides
+    in it, and for an edge between two faces of the mesh (``edge_face[k]`` >= 0: the face edge k bounds, a ply of a
+    stack) the sides of that face's elements along it. The sides across a smooth vertex (no edge set holds both
+    their nodes) go to the CAD edge ``node_edge`` gives their first node (``edge_names[node_edge[i]]``)."""
     boundary = boundary_sides(quads)
     found = {name: set_sides(quads, ids, boundary) for name, ids in node_sets.items()}
+    if element_face is not None and edge_face is not None and (edge_face >= 0).any():
+        between = interface_sides(quads, element_face)
+        for k in np.flatnonzero(edge_face >= 0):
+            name = edge_names[k]
+            if name in node_sets:
+                mine = element_face[between[0]] == edge_face[k]
+                e, s = set_sides(quads, node_sets[name], (between[0][mine], between[1][mine]))
+                e, s = np.concatenate([found[name][0], e]), np.concatenate([found[name][1], s])
+                order = np.argsort(e * 4 + s)
+                found[name] = (e[order], s[order])
     edges = [name for name in edge_names if name in found]
     if edges:
         covered = np.zeros(len(boundary[0]), bool)
