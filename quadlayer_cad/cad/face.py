@@ -17,6 +17,7 @@ import numpy as np
 
 from ..core.branching import face_decomposition, mesh_branching
 from ..core.laminate import mesh_stack
+from ..core.layers import Toward
 from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
 from ..core.ring import RingSides, mesh_ring
@@ -317,7 +318,8 @@ def _ring_sides(topods, name: str, frame=_OWN) -> tuple[RingSides, tuple | None]
 def _mesh_ring(topods, size: SizeLike, options: MeshOptions, name: str) -> QuadMesh:
     """The mesh of a face with one hole, as a closed strip (:mod:`quadlayer_cad.core.ring`), in its own plane."""
     ring, frame = _ring_sides(topods, name)
-    mesh = mesh_ring(ring, size, options)
+    wall = {Toward.INNER: Toward.GAMMA2, Toward.OUTER: Toward.GAMMA1}  # a ring's GAMMA2 is its hole's wire, INNER
+    mesh = mesh_ring(ring, size, options.but(toward=wall.get(options.toward, options.toward)))
     return mesh if frame is None else replace(mesh, frame=frame)
 
 

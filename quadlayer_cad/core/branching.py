@@ -27,7 +27,7 @@ from .cuts import STEP
 from .decomposition import WIDE_RATIO, Crossing, Decomposition, Run, decompose, with_cuts
 from .guard import check_mesh
 from .junction_mesh import junction_plan, mesh_junction, mesh_patch, run_members
-from .layers import layer_counts
+from .layers import Toward, layer_counts
 from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst
 from .options import MeshOptions
@@ -188,6 +188,9 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     branches; checked against the face (the guard). ``decomposition``: :func:`face_decomposition` of the loops, if
     already made."""
     field = as_size_field(size)
+    if options.toward in (Toward.INNER, Toward.OUTER):
+        raise OptionError(f"toward={options.toward.value!r} names a bent strip's {options.toward.value} side; a face that branches has none: "
+                          "use toward='gamma1', 'gamma2' or 'both'")
     loop_edges = [list(ids) for ids in loop_edges]
     boundary = FaceBoundary.from_loop(loops[0], loop_edges[0])
     holes = [FaceBoundary.from_loop(curves, ids, hole=True) for curves, ids in zip(loops[1:], loop_edges[1:])]

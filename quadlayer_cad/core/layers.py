@@ -39,11 +39,14 @@ __all__ = ["Toward", "check_layers", "check_width_threshold", "check_bias", "lay
 
 
 class Toward(Enum):
-    """Which side gets the thinnest layers when layers are biased."""
+    """Which side gets the thinnest layers when layers are biased: Γ1, Γ2, both, or a bent strip's inner side (on
+    the inside of its bends, taken together) or outer side (a ring's: its hole's wire and its outer wire)."""
 
     GAMMA1 = "gamma1"
     GAMMA2 = "gamma2"
     BOTH = "both"
+    INNER = "inner"
+    OUTER = "outer"
 
 
 def check_layers(layers) -> int:
@@ -77,7 +80,7 @@ def check_bias(bias, toward) -> tuple[float, Toward]:
     try:
         side = toward if isinstance(toward, Toward) else Toward(str(toward).lower())
     except ValueError:
-        raise OptionError(f"toward must be one of gamma1, gamma2, both; got {toward!r}") from None
+        raise OptionError(f"toward must be one of {', '.join(t.value for t in Toward)}; got {toward!r}") from None
     return ratio, side
 
 
@@ -86,6 +89,8 @@ def layer_fractions(layers: int, ratio: float = 1.0, toward: Toward = Toward.GAM
 
     Each layer is ``ratio`` times as thick as its neighbour nearer the ``toward`` side.
     """
+    if toward in (Toward.INNER, Toward.OUTER):
+        raise OptionError(f"toward={toward.value!r} must be resolved to gamma1 or gamma2 for the strip first (see sides.inner_side)")
     if toward is Toward.BOTH:
         half = np.arange(layers) - (layers - 1) / 2.0
         thickness = ratio ** (np.abs(half).max() - np.abs(half))

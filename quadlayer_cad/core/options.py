@@ -41,7 +41,7 @@ class MeshOptions:
     )
     max_layers: int = _option(2, "the most layers a column gets with width_threshold")
     bias: float = _option(1.0, "each layer is this many times as thick as its neighbour nearer `toward` (1: even layers)")
-    toward: Toward = _option(Toward.GAMMA1, "the side the thinnest layers are at: Toward.GAMMA1, GAMMA2 or BOTH (or 'gamma1', ...)")
+    toward: Toward = _option(Toward.GAMMA1, "the side the thinnest layers are at: Toward.GAMMA1, GAMMA2, BOTH, INNER or OUTER (or 'inner', ...)")
     grading: float = _option(DEFAULT_GRADING, "neighbouring elements differ in length by at most this ratio")
     fraction: float = _option(1 / 3, "stage-1 bubble diameter over the local width, 1/10 to 1/3 (paper §6)")
     max_elements: int = _option(DEFAULT_MAX_ELEMENTS, "a size field asking for more elements than this is refused")

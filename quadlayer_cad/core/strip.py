@@ -21,12 +21,13 @@ A piece-by-piece mesher (or ``benchmarks/stage_times.py``) calls the same stages
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..errors import InvertedElementError, NotNarrowError, OptionError, QuadLayerError, TooManyElementsError
 from .axis_graph import check_not_branching
+from .bend_sense import inner_side, resolved_toward
 from .bends import find_bends
 from .boundary import CORNER_DEGREES
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
@@ -66,9 +67,17 @@ def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOpt
     ``size``: element length d(x) along the axis (number, SizeField, callable);
     ``options``: see :class:`~quadlayer_cad.core.options.MeshOptions`. Where the columns cannot
     be untangled, the error names a larger size that meshes (2 or 4 times a number size, tried;
-    not with ``advise=False``).
+    not with ``advise=False``). A strip that bends (:mod:`quadlayer_cad.core.bend_sense`) also has
+    node sets INNER and OUTER, its long sides on the inside and the outside of its bends.
     """
-    return _mesh_sides(sides, size, options, advise=advise)
+    options = options.but(toward=resolved_toward(sides, options.toward))
+    mesh = _mesh_sides(sides, size, options, advise=advise)
+    inner = inner_side(sides)
+    if inner is None:
+        return mesh
+    sets = dict(mesh.node_sets)
+    sets["INNER"], sets["OUTER"] = sets[f"GAMMA{inner}"], sets[f"GAMMA{3 - inner}"]
+    return replace(mesh, node_sets=sets)
 
 
 def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool) -> QuadMesh:

@@ -1,0 +1,52 @@
+"""Which long side of a bent strip is its inner side: the one on the inside of its bends, taken together.
+
+The strip's net turn is how far Γ1's direction turns from Π1 to Π2 (its polyline's direction, unwrapped): a
+U-shaped tire section turns by about 180°, a roll-formed C by 270°, a hat channel or an S by about 0°. Where
+it turns by BENT_DEGREES or more, the side on the inside of that turn is INNER, the other OUTER (node sets,
+and ``toward="inner"`` for layer bias); a strip that turns less has no inner side.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import OptionError
+from .layers import Toward
+from .quads import gamma1_is_left
+from .sides import StripSides
+
+__all__ = ["BENT_DEGREES", "net_turn_degrees", "inner_side", "resolved_toward"]
+
+BENT_DEGREES = 30.0
+"""A strip whose direction turns by at least this much from end to end has an inner and an outer side."""
+
+
+def net_turn_degrees(sides: StripSides) -> float:
+    """How far the strip's direction turns from Π1 to Π2 (degrees, > 0 turning left), along Γ1."""
+    points = sides.gamma1.polyline()
+    step = np.diff(points, axis=0)
+    step = step[np.hypot(step[:, 0], step[:, 1]) > 0.0]
+    angle = np.unwrap(np.arctan2(step[:, 1], step[:, 0]))
+    return float(np.degrees(angle[-1] - angle[0])) if len(angle) else 0.0
+
+
+def inner_side(sides: StripSides) -> int | None:
+    """1 if Γ1 is the strip's inner side, 2 if Γ2 is, None if it turns by less than BENT_DEGREES."""
+    turn = net_turn_degrees(sides)
+    if abs(turn) < BENT_DEGREES:
+        return None
+    left = gamma1_is_left(sides.gamma1, sides.gamma2)
+    return 1 if (turn > 0) == left else 2
+
+
+def resolved_toward(sides: StripSides, toward: Toward) -> Toward:
+    """``toward`` with INNER and OUTER put as GAMMA1 or GAMMA2 for this strip; OptionError where it has no inner side."""
+    if toward not in (Toward.INNER, Toward.OUTER):
+        return toward
+    inner = inner_side(sides)
+    if inner is None:
+        raise OptionError(f"toward={toward.value!r} names a bent strip's {toward.value} side; this strip turns by only "
+                          f"{net_turn_degrees(sides):.0f}° from end to end (at least {BENT_DEGREES:g}° makes one side the inner): "
+                          "use toward='gamma1' or 'gamma2'")
+    side = inner if toward is Toward.INNER else 3 - inner
+    return Toward.GAMMA1 if side == 1 else Toward.GAMMA2
