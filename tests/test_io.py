@@ -129,3 +129,33 @@ def test_vtu_carries_every_node_set_and_element_set(tmp_path, hat_mesh):
         np.testing.assert_array_equal(np.flatnonzero(back.point_data[f"set_{name}"]), np.sort(ids))
     for name, ids in hat_mesh.element_sets.items():
         np.testing.assert_array_equal(np.flatnonzero(back.cell_data[f"set_{name}"][0]), np.sort(ids))
+
+
+def test_a_picture_can_show_the_cad_outline_any_metric_and_close_ups(tmp_path):
+    import build123d as bd
+
+    roof = bd.Rectangle(600, 0.7).face()  # 850 times as long as wide: close-ups of the worst elements by default
+    mesh = ql.mesh_face(roof, size=0.7)
+    for metric in ("scaled_jacobian", "aspect_ratio", "skew", "min_angle", "max_angle"):
+        path = tmp_path / f"roof_{metric}.png"
+        mesh.plot(path, outline=roof, colour_by=metric)
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    plain, zoomed = tmp_path / "plain.png", tmp_path / "zoomed.png"
+    mesh.plot(plain, insets=0)
+    mesh.plot(zoomed, insets=2)
+    from matplotlib.image import imread
+
+    assert imread(zoomed).shape[0] > 2 * imread(plain).shape[0]  # the close-ups take room below the strip
+    with pytest.raises(MeshIOError, match="colour_by must be one of scaled_jacobian, aspect_ratio"):
+        mesh.plot(tmp_path / "x.png", colour_by="jacobian")
+    assert not (tmp_path / "x.png").exists()
+
+
+def test_a_mesh_shows_in_build123d_as_one_face_per_element(hat_mesh):
+    compound = hat_mesh.to_build123d()
+    faces = compound.faces()
+    assert len(faces) == len(hat_mesh.quads)
+    p = hat_mesh.nodes[hat_mesh.quads]
+    area = 0.5 * np.abs((p[..., 0] * np.roll(p[..., 1], -1, axis=1) - np.roll(p[..., 0], -1, axis=1) * p[..., 1]).sum(axis=1)).sum()
+    assert sum(f.area for f in faces) == pytest.approx(area, rel=1e-9)
+    assert "FACE" in compound.label

@@ -225,11 +225,31 @@ class QuadMesh:
 
         return revolve(self, angle, segments, axis)
 
-    def plot(self, path: str | PathLike, *, axis: bool = True, bubbles: bool = False, colour_by_quality: bool = True) -> None:
-        """Draw the mesh to a PNG (optionally the chordal axis and bubbles); needs the ``plot`` extra."""
+    def plot(self, path: str | PathLike, *, axis: bool = True, bubbles: bool = False, colour_by_quality: bool = True,
+             colour_by: str = "scaled_jacobian", outline=None, insets: int | None = None) -> None:
+        """Draw the mesh to a PNG; needs the ``plot`` extra. ``colour_by``: scaled_jacobian, aspect_ratio, skew, min_angle
+        or max_angle; ``outline``: the CAD face, drawn over the mesh in magenta (a corner cut off would show); ``insets``:
+        close-ups of the worst elements (3 by default for a mesh over 8 times as long as wide); optionally the
+        chordal axis and the bubbles."""
         from ..io.plot import plot_mesh
 
-        plot_mesh(self, path, axis=axis, bubbles=bubbles, colour_by_quality=colour_by_quality)
+        plot_mesh(self, path, axis=axis, bubbles=bubbles, colour_by_quality=colour_by_quality, colour_by=colour_by, outline=outline,
+                  insets=insets)
+
+    def to_build123d(self):
+        """The mesh as a build123d Compound of planar faces, one per element, in model coordinates (labelled by face),
+        to show beside the CAD model (ocp_vscode's ``show``); needs the ``cad`` extra."""
+        import build123d as bd
+
+        points, polygons = self.nodes, self.quads
+        if self.midside is not None:
+            points, elements, _ = self.element_nodes()
+            polygons = elements[:, [0, 4, 1, 5, 2, 6, 3, 7]]
+        model = self.model_points(points)
+        faces = [bd.Face(bd.Wire.make_polygon([tuple(p) for p in model[row]], close=True)) for row in polygons.tolist()]
+        compound = bd.Compound(faces)
+        compound.label = f"{', '.join(self.face_names)}: {len(faces)} quads"
+        return compound
 
     def __repr__(self) -> str:
         q = self.quality()
