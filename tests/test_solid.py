@@ -110,3 +110,20 @@ def test_revolving_across_the_axis_or_with_a_bad_angle_is_refused(tire):
     left = float(tilted.nodes[:, 0].min())  # a corner of the strip: the axis through it touches one quad at one corner
     with pytest.raises(ql.GeometryError, match="touches the axis of revolution at .* with 1 corner"):
         tilted.revolve(90.0, 4, axis=((left, 0.0), (left, 1.0)))
+
+
+def test_the_command_line_writes_a_revolved_or_extruded_section(tmp_path):
+    from helpers import ROOT
+
+    from quadlayer_cad.cli.main import EXIT_OK, EXIT_USER_ERROR, main
+
+    tire = str(ROOT / "models" / "tire.py")
+    out = tmp_path / "tire3d.inp"
+    assert main(["mesh", tire, "--size", "6", "--revolve", "90", "6", "--axis", "0", "-300", "1", "-300", "--hybrid", "-o", str(out)]) == EXIT_OK
+    inp = read_inp(out)
+    assert inp.element_type == "C3D8H" and len(inp.elements) == 6 * 66 and {"SURF_START", "SURF_END", "SURF_INNER"} <= set(inp.surfaces)
+    assert main(["mesh", tire, "--size", "6", "--extrude", "10", "2", "-o", str(tmp_path / "tire3d.msh")]) == EXIT_USER_ERROR
+    assert main(["mesh", tire, "--size", "6", "--order", "2", "--analysis", "axisymmetric", "-o", str(tmp_path / "t8.inp")]) == EXIT_USER_ERROR
+    assert not (tmp_path / "t8.inp").exists()  # the tire section spans x < 0: refused, nothing written
+    assert main(["mesh", tire, "--size", "6", "--order", "2", "--analysis", "plane_strain", "-o", str(tmp_path / "t8.inp")]) == EXIT_OK
+    assert read_inp(tmp_path / "t8.inp").element_type == "CPE8"

@@ -6,6 +6,7 @@ import argparse
 import math
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from ..cad.face import mesh_face, mesh_faces, pick_face
@@ -14,6 +15,7 @@ from ..core.options import MeshOptions
 from ..errors import MeshIOError, OptionError, SizeFieldError
 from ..io.element_types import Analysis, ElementType, element_type
 from ..io.export import FORMATS, check_format
+from ..io.solid_export import FORMATS as SOLID_FORMATS
 
 __all__ = ["add_parser", "add_mesh_options", "mesh_options", "run"]
 
@@ -72,8 +74,14 @@ def add_parser(commands) -> None:
     add_mesh_options(p)
     p.add_argument("--face", type=int, metavar="N",
                    help="which face of a STEP/BREP file (or of a shape) holding several to mesh, from 0")
-    p.add_argument("-o", "--output", help=f"mesh file to write: {', '.join(sorted(FORMATS))} (by extension)")
-    p.add_argument("--plot", help="PNG picture of the mesh to write")
+    p.add_argument("-o", "--output", help=f"mesh file to write: {', '.join(sorted(FORMATS))} (by extension; 3D: .inp, .vtu)")
+    p.add_argument("--plot", help="PNG picture of the mesh to write (the CAD face drawn over it)")
+    p.add_argument("--extrude", type=float, nargs=2, metavar=("LENGTH", "LAYERS"),
+                   help="write the section extruded LENGTH along its plane's normal in LAYERS steps: hexahedra (C3D8)")
+    p.add_argument("--revolve", type=float, nargs=2, metavar=("DEGREES", "SEGMENTS"),
+                   help="write the section revolved about --axis (default: its y axis, x the radius): hexahedra, wedges on the axis")
+    p.add_argument("--axis", type=float, nargs=4, metavar=("X0", "Y0", "X1", "Y1"), default=(0.0, 0.0, 0.0, 1.0),
+                   help="the axis of --revolve: two points in the section's plane")
     p.set_defaults(run=run)
 
 
@@ -101,6 +109,7 @@ def add_mesh_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--reduced", action="store_true", help="reduced integration (CPE4R, ...)")
     p.add_argument("--hybrid", action="store_true", help="hybrid elements for incompressible rubber (CPE4H, CAX4H)")
     p.add_argument("--element-type", default=None, help="the .inp's Abaqus element type by name (CPE4RH, ...), instead of --analysis")
+    p.add_argument("--order", type=int, choices=(1, 2), help="2: 8-node quads, their midside nodes on the exact CAD edges (default 1)")
 
 
 def element_name(args: argparse.Namespace) -> str | None:
@@ -110,14 +119,22 @@ def element_name(args: argparse.Namespace) -> str | None:
         if args.analysis is not None or args.reduced or args.hybrid:
             raise OptionError("give --element-type or --analysis (with --reduced, --hybrid), not both")
         return ElementType.from_name(args.element_type).name
-    if args.analysis is None and not (args.reduced or args.hybrid):
+    if args.analysis is None and not (args.reduced or args.hybrid) and args.order != 2:
         return None
-    return element_type(args.analysis or Analysis.PLANE_STRESS, reduced=args.reduced, hybrid=args.hybrid).name
+    chosen = element_type(args.analysis or Analysis.PLANE_STRESS, reduced=args.reduced, hybrid=args.hybrid)
+    return replace(chosen, order=args.order or 1).name
+
+
+def _whole(value: float, option: str) -> int:
+    """A count given on the command line as a whole number, or OptionError."""
+    if value != int(value) or value < 1:
+        raise OptionError(f"{option} must be a whole number >= 1; got {value:g}")
+    return int(value)
 
 
 def mesh_options(args: argparse.Namespace) -> dict:
     """The meshing options given on the command line (the others keep MeshOptions' defaults)."""
-    given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading", "hub_ratio")}
+    given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading", "hub_ratio", "order")}
     if args.cut:
         given["cuts"] = [((x0, y0), (x1, y1)) for x0, y0, x1, y1 in args.cut]
     if args.bias is not None:
@@ -132,7 +149,9 @@ def run(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     if args.output:
         check_format(args.output)  # before any meshing: a typo costs nothing
-    element = element_name(args)
+        if (args.extrude or args.revolve) and Path(args.output).suffix.lower() not in SOLID_FORMATS:
+            raise MeshIOError(f"a 3D mesh is written as {' or '.join(sorted(SOLID_FORMATS))}; got {args.output!r}")
+    element = element_name(args) if not (args.extrude or args.revolve) else None  # 3D: --reduced, --hybrid name the hexahedra
     if args.plot and Path(args.plot).suffix.lower() != ".png":
         raise MeshIOError(f"--plot writes a PNG picture; got {args.plot!r} (expected a name ending in .png)")
     face, namespace = load_model(args.model)
@@ -149,15 +168,28 @@ def run(args: argparse.Namespace) -> int:
         mesh = mesh_faces(face, size, **options)
     else:
         mesh = mesh_face(pick_face(face, args.face), size, ends=args.ends, **options)
-    if args.output:
+    if args.extrude and args.revolve:
+        raise OptionError("give --extrude or --revolve, not both")
+    solid = None
+    if args.extrude:
+        length, layers = args.extrude
+        solid = mesh.extrude(length, _whole(layers, "--extrude LAYERS"))
+    elif args.revolve:
+        angle, segments = args.revolve
+        x0, y0, x1, y1 = args.axis
+        solid = mesh.revolve(angle, _whole(segments, "--revolve SEGMENTS"), axis=((x0, y0), (x1, y1)))
+    if args.output and solid is not None:
+        solid.write(args.output, reduced=args.reduced, hybrid=args.hybrid)
+    elif args.output:
         mesh.write(args.output, element_type=element)
     if args.plot:
-        mesh.plot(args.plot)
+        mesh.plot(args.plot, outline=None if isinstance(face, list) else pick_face(face, args.face))
     q = mesh.quality()
     print(
         f"{args.model}: {q['elements']} quads, {len(mesh.nodes)} nodes, "
         f"min scaled Jacobian {q['min_scaled_jacobian']:.3f}, max aspect ratio {q['max_aspect_ratio']:.2f} "
         f"({time.perf_counter() - started:.2f} s)"
+        + (f"; 3D: {solid.element_count} elements" if solid is not None else "")
         + (f" -> {args.output}" if args.output else "")
         + (f", {args.plot}" if args.plot else ""),
         file=sys.stdout,
