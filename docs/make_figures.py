@@ -63,7 +63,78 @@ def main(folder: Path) -> list[Path]:
     paths.append(branching_figure(folder / "branching.png", models))
     paths.append(corners_figure(folder / "junction_corners.png"))
     paths.append(sweep_figure(folder / "sweep_bracket.png", models))
+    paths.append(surfaces_figure(folder / "fe_surfaces.png", models))
+    paths.append(solid_figure(folder / "tire_3d.png", models))
     return paths
+
+
+def surfaces_figure(path: Path, models: Path) -> Path:
+    """The tire section's element-based surfaces (INNER, OUTER, PI1, PI2), each side with its outward normal, over its
+    second-order mesh (curved sides through their midside nodes)."""
+    import runpy
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.core.surfaces import outward_normals
+    from quadlayer_cad.io.plot import draw_quads, new_figure, save_figure
+
+    tire = runpy.run_path(str(models / "tire.py"), run_name="docs")
+    mesh = ql.mesh_face(tire["face"], size=tire["SIZE"], layers=2, order=2)
+    points, elements, _ = mesh.element_nodes()
+    fig, ax = new_figure(mesh.nodes, "element-based surfaces of the tire section (8-node quads): SURF_INNER, SURF_OUTER, SURF_PI1, SURF_PI2")
+    draw_quads(ax, points, elements[:, [0, 4, 1, 5, 2, 6, 3, 7]])
+    colours = {"INNER": "tab:red", "OUTER": "tab:blue", "PI1": "tab:green", "PI2": "tab:orange"}
+    span = float(np.ptp(mesh.nodes, axis=0).max())
+    for name, colour in colours.items():
+        e, s = mesh.surfaces[name]
+        a, b = mesh.nodes[mesh.quads[e, s]], mesh.nodes[mesh.quads[e, (s + 1) % 4]]
+        middle = points[len(mesh.nodes) + mesh.midside.of_element[e, s]]
+        for p, q, m in zip(a, b, middle):
+            ax.plot([p[0], m[0], q[0]], [p[1], m[1], q[1]], "-", color=colour, lw=2.5)
+        normal = outward_normals(mesh.nodes, mesh.quads, e, s)
+        ax.quiver(middle[:, 0], middle[:, 1], normal[:, 0], normal[:, 1], color=colour, scale=40, width=0.002)
+        ax.plot([], [], "-", color=colour, lw=2.5, label=f"SURF_{name} ({len(e)} sides)")
+    ax.legend(loc="center", fontsize=8, frameon=False)
+    ax.set_xlim(mesh.nodes[:, 0].min() - 0.05 * span, mesh.nodes[:, 0].max() + 0.05 * span)
+    save_figure(fig, path)
+    return path
+
+
+def solid_figure(path: Path, models: Path) -> Path:
+    """The tire section revolved by 120 degrees in 24 steps about an axis 300 mm below it: the hexahedra's faces on the
+    inner and outer surfaces and the section at the start, shaded by their normals."""
+    import runpy
+
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    import quadlayer_cad as ql
+    from quadlayer_cad.core.solid_mesh import HEX_FACES
+    from quadlayer_cad.io.plot import pyplot, save_figure
+
+    tire = runpy.run_path(str(models / "tire.py"), run_name="docs")
+    mesh = ql.mesh_face(tire["face"], size=tire["SIZE"], layers=2)
+    solid = mesh.revolve(120.0, 24, axis=((0.0, -300.0), (1.0, -300.0)))
+    plt = pyplot()
+    fig = plt.figure(figsize=(9, 7), dpi=110)
+    ax = fig.add_subplot(projection="3d")
+    light = np.array([0.4, -0.5, 0.8]) / np.linalg.norm([0.4, -0.5, 0.8])
+    for name, base in (("OUTER", np.array([0.35, 0.45, 0.6])), ("INNER", np.array([0.7, 0.55, 0.35])), ("START", np.array([0.5, 0.75, 0.5]))):
+        elements, faces = solid.surfaces[name]
+        quads = np.array([solid.hexes[m][list(HEX_FACES[f])] for m, f in zip(elements, faces)])
+        corners = solid.nodes[quads]
+        normal = np.cross(corners[:, 2] - corners[:, 0], corners[:, 3] - corners[:, 1])
+        normal /= np.linalg.norm(normal, axis=1)[:, None]
+        shade = 0.35 + 0.65 * np.abs(normal @ light)[:, None]
+        ax.add_collection3d(Poly3DCollection(corners, facecolors=np.clip(base * shade, 0, 1), edgecolors="k", linewidths=0.15))
+    low, high = solid.nodes.min(axis=0), solid.nodes.max(axis=0)
+    ax.set_xlim(low[0], high[0])
+    ax.set_ylim(low[1], high[1])
+    ax.set_zlim(low[2], high[2])
+    ax.set_box_aspect(tuple(high - low), zoom=1.3)
+    ax.view_init(elev=20, azim=-50)
+    ax.set_axis_off()
+    ax.set_title(f"models/tire.py revolved 120° in 24 steps: {len(solid.hexes)} hexahedra, all positively oriented")
+    save_figure(fig, path)
+    return path
 
 
 def sweep_figure(path: Path, models: Path) -> Path:

@@ -26,7 +26,7 @@ def test_docs_figures_are_made_by_the_code(tmp_path):
     for stage in ("boundary_bubbles", "triangulation", "chordal_axis", "axis_bubbles", "quads"):
         assert f"stage_{stage}.png" in names
     assert all(p.stat().st_size > 10_000 for p in paths)
-    text = "".join((ROOT / "docs" / page).read_text() for page in ("pipeline.md", "sizing.md", "sweeps.md"))
+    text = "".join((ROOT / "docs" / page).read_text() for page in ("pipeline.md", "sizing.md", "sweeps.md", "fe_output.md"))
     for p in paths:
         assert f"img/{p.name}" in text, f"no page in docs/ shows {p.name}"
     for kind in ("uniform", "aspect", "curvature", "field", "points", "callable"):
