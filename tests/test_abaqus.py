@@ -207,3 +207,16 @@ def test_two_plies_meet_in_a_pair_of_surfaces_one_on_each(tmp_path):
     centre = lambda s: 0.5 * (mesh.nodes[mesh.quads[s[0], s[1]]] + mesh.nodes[mesh.quads[s[0], (s[1] + 1) % 4]])  # noqa: E731
     order_l, order_u = np.lexsort(centre(lower).T), np.lexsort(centre(upper).T)
     np.testing.assert_allclose(n_lower[order_l], -n_upper[order_u], atol=1e-9)  # each facing the other ply
+
+
+def test_calculix_takes_the_same_file_but_no_hybrid_elements(tmp_path, meshes):
+    mesh = meshes["hat"]
+    mesh.write(tmp_path / "c.inp", analysis="axisymmetric", reduced=True, solver="calculix")
+    assert read_inp(tmp_path / "c.inp").element_type == "CAX4R"
+    with pytest.raises(ql.OptionError, match=r"CalculiX has no hybrid elements \(CPE4H\)"):
+        mesh.write(tmp_path / "h.inp", analysis="plane_strain", hybrid=True, solver="calculix")
+    with pytest.raises(ql.OptionError, match="unknown solver 'ansys'; expected one of abaqus, calculix"):
+        mesh.write(tmp_path / "h.inp", solver="ansys")
+    with pytest.raises(ql.OptionError, match=r"CalculiX has no hybrid elements \(C3D8H\)"):
+        mesh.extrude(5.0, 2).write(tmp_path / "h.inp", hybrid=True, solver="calculix")
+    assert not (tmp_path / "h.inp").exists()

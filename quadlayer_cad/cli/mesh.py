@@ -82,6 +82,8 @@ def add_parser(commands) -> None:
                    help="write the section revolved about --axis (default: its y axis, x the radius): hexahedra, wedges on the axis")
     p.add_argument("--axis", type=float, nargs=4, metavar=("X0", "Y0", "X1", "Y1"), default=(0.0, 0.0, 0.0, 1.0),
                    help="the axis of --revolve: two points in the section's plane")
+    p.add_argument("--solver", choices=("abaqus", "calculix"), default="abaqus",
+                   help="the .inp's FE code (the same file; calculix has no hybrid elements)")
     p.set_defaults(run=run)
 
 
@@ -179,9 +181,9 @@ def run(args: argparse.Namespace) -> int:
         x0, y0, x1, y1 = args.axis
         solid = mesh.revolve(angle, _whole(segments, "--revolve SEGMENTS"), axis=((x0, y0), (x1, y1)))
     if args.output and solid is not None:
-        solid.write(args.output, reduced=args.reduced, hybrid=args.hybrid)
+        solid.write(args.output, reduced=args.reduced, hybrid=args.hybrid, solver=args.solver)
     elif args.output:
-        mesh.write(args.output, element_type=element)
+        mesh.write(args.output, element_type=element, solver=args.solver)
     if args.plot:
         mesh.plot(args.plot, outline=None if isinstance(face, list) else pick_face(face, args.face))
     q = mesh.quality()

@@ -195,20 +195,22 @@ class QuadMesh:
         return quality_summary(self.nodes, self.quads)
 
     def write(self, path: str | PathLike, file_format: str | None = None, element_type: str | None = None,
-              local: bool = False, *, analysis: str | None = None, reduced: bool = False, hybrid: bool = False) -> None:
+              local: bool = False, *, analysis: str | None = None, reduced: bool = False, hybrid: bool = False,
+              solver: str = "abaqus") -> None:
         """Write the mesh (.inp, .msh, .vtu by extension) atomically; needs the ``io`` extra.
 
         The .inp element: ``analysis`` ("plane_stress", the default, "plane_strain" or "axisymmetric", or a
         ``ql.Analysis``) with ``reduced`` integration (R) and ``hybrid`` pressure (H: incompressible rubber),
         or ``element_type`` by its Abaqus name (CPS4, CPE4RH, CAX4H, ...); an .inp's nodes are the face's own
         2D coordinates (axisymmetric: x the radius, y the axis of revolution, every node at x >= 0), and every
-        node set on the boundary is also an element-based surface SURF_<set> (:attr:`surfaces`). The .msh
+        node set on the boundary is also an element-based surface SURF_<set> (:attr:`surfaces`); ``solver``:
+        "abaqus" or "calculix" (the same file; CalculiX has no hybrid elements). The .msh
         and .vtu nodes go out in model coordinates (:meth:`model_points`), or with ``local=True`` as the 2D
         coordinates in the face's own plane.
         """
         from ..io.export import write_mesh
 
-        write_mesh(self, path, file_format, element_type, local, analysis, reduced, hybrid)
+        write_mesh(self, path, file_format, element_type, local, analysis, reduced, hybrid, solver)
 
     def extrude(self, length: float, layers: int) -> "SolidMesh":
         """The mesh extruded ``length`` along its plane's normal in ``layers`` steps: hexahedra, with every set and

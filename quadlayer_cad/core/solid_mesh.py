@@ -77,12 +77,14 @@ class SolidMesh:
         in the corner's right-handed order); > 0 everywhere for a positively oriented hex."""
         return hex_corner_jacobians(self.nodes, self.hexes)
 
-    def write(self, path: str | PathLike, element_type: str | None = None, *, reduced: bool = False, hybrid: bool = False) -> None:
+    def write(self, path: str | PathLike, element_type: str | None = None, *, reduced: bool = False, hybrid: bool = False,
+              solver: str = "abaqus") -> None:
         """Write the mesh (.inp, .vtu by extension) atomically: Abaqus C3D8 (C3D8R, C3D8H, C3D8RH with ``reduced``,
-        ``hybrid``, or ``element_type`` by name) and C3D6 wedges, every set and surface; VTK with the sets as arrays."""
+        ``hybrid``, or ``element_type`` by name) and C3D6 wedges, every set and surface; VTK with the sets as arrays.
+        ``solver="calculix"``: the same .inp, refused with hybrid elements (CalculiX has none)."""
         from ..io.solid_export import write_solid
 
-        write_solid(self, path, element_type, reduced, hybrid)
+        write_solid(self, path, element_type, reduced, hybrid, solver)
 
     def __repr__(self) -> str:
         return f"SolidMesh({len(self.nodes)} nodes, {len(self.hexes)} hexahedra, {len(self.wedges)} wedges)"

@@ -12,6 +12,10 @@ axisymmetric   CAX4, CAX4R, CAX4H, CAX4RH        rubber); plane stress has none 
 A second-order mesh (``order=2``) is written with the 8-node elements of the same names: CPS8, CPE8RH,
 CAX8H, ...
 
+CalculiX reads the same file (``solver="calculix"``): it has these elements but the hybrid ones (it asks for
+a slightly compressible rubber instead), and numbers a quad's faces, a hexahedron's and a wedge's as
+Abaqus does (its manual, "*DFLUX"/"*DLOAD": face 1 = nodes 1-2, ... 4 = 4-1).
+
 The nodes of a 2D analysis are written in the face's own plane (x, y). Axisymmetric: x is the radius r
 and y the axis of revolution, so every node must lie at x >= 0 (a section drawn on build123d's Plane.XZ
 has x = X and y = Z).
@@ -25,7 +29,7 @@ from enum import Enum
 
 from ..errors import OptionError
 
-__all__ = ["Analysis", "ElementType", "element_type"]
+__all__ = ["Analysis", "Solver", "ElementType", "element_type", "for_solver"]
 
 
 class Analysis(Enum):
@@ -34,6 +38,25 @@ class Analysis(Enum):
     PLANE_STRESS = "plane_stress"
     PLANE_STRAIN = "plane_strain"
     AXISYMMETRIC = "axisymmetric"
+
+
+class Solver(Enum):
+    """The FE code an .inp file is written for."""
+
+    ABAQUS = "abaqus"
+    CALCULIX = "calculix"
+
+
+def for_solver(name: str, hybrid: bool, solver: "Solver | str") -> Solver:
+    """``solver`` as a :class:`Solver`, or OptionError for an unknown one or an element type ``name`` it does not have."""
+    try:
+        chosen = solver if isinstance(solver, Solver) else Solver(str(solver).strip().lower())
+    except ValueError:
+        raise OptionError(f"unknown solver {solver!r}; expected one of {', '.join(s.value for s in Solver)}") from None
+    if chosen is Solver.CALCULIX and hybrid:
+        raise OptionError(f"CalculiX has no hybrid elements ({name}); it takes rubber as slightly compressible instead: write "
+                          "hybrid=False for CalculiX, or solver='abaqus'")
+    return chosen
 
 
 _PREFIX = {Analysis.PLANE_STRESS: "CPS", Analysis.PLANE_STRAIN: "CPE", Analysis.AXISYMMETRIC: "CAX"}

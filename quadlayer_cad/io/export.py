@@ -30,7 +30,7 @@ from ..core.quality import scaled_jacobian
 from ..errors import MeshIOError, OptionError
 from .abaqus import write_abaqus
 from .atomic import atomic_path
-from .element_types import Analysis, ElementType
+from .element_types import Analysis, ElementType, for_solver
 from .element_types import element_type as _element_type
 from .gmsh import write_gmsh41
 
@@ -94,11 +94,13 @@ def _element(element_type: str | ElementType | None, analysis: Analysis | str | 
 
 
 def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None = None, element_type: str | ElementType | None = None,
-               local: bool = False, analysis: Analysis | str | None = None, reduced: bool = False, hybrid: bool = False) -> None:
+               local: bool = False, analysis: Analysis | str | None = None, reduced: bool = False, hybrid: bool = False,
+               solver: str = "abaqus") -> None:
     """Write ``mesh`` to ``path`` atomically; the format comes from ``file_format`` or the extension.
     The nodes go out in model coordinates, or in the face's own plane with ``local=True`` (.inp: always in
     the face's own plane, as 2D elements need). The .inp element type: ``element_type`` by name (CPE4H, ...),
-    or ``analysis`` ("plane_stress", "plane_strain", "axisymmetric") with ``reduced`` and ``hybrid``."""
+    or ``analysis`` ("plane_stress", "plane_strain", "axisymmetric") with ``reduced`` and ``hybrid``; ``solver``:
+    "abaqus" or "calculix" (which has no hybrid elements)."""
     path = Path(path)
     writer = check_format(path, file_format)
     element = _element(element_type, analysis, reduced, hybrid)
@@ -107,6 +109,7 @@ def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None 
             raise OptionError(f"the element type {element.name} has {4 * element.order} nodes; the mesh's quads have {4 * mesh.order} "
                               f"({replace(element, order=mesh.order).name})")
         element = replace(element, order=mesh.order)
+    for_solver(element.name, element.hybrid, solver)
     flat = mesh.element_nodes()[0]
     points = np.column_stack([flat, np.zeros(len(flat))]) if local else mesh.model_points(flat)
     try:

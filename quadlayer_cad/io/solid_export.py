@@ -21,6 +21,7 @@ from ..core.solid_mesh import SolidMesh
 from ..errors import MeshIOError, OptionError
 from .abaqus import write_abaqus_solid
 from .atomic import atomic_path
+from .element_types import for_solver
 
 __all__ = ["write_solid", "solid_element_types"]
 
@@ -61,13 +62,14 @@ FORMATS = {".inp": _write_inp, ".vtu": _write_vtu}
 
 
 def write_solid(mesh: SolidMesh, path: str | os.PathLike, element_type: str | None = None, reduced: bool = False,
-                hybrid: bool = False) -> None:
+                hybrid: bool = False, solver: str = "abaqus") -> None:
     """Write a 3D ``mesh`` to ``path`` (.inp or .vtu, by extension) atomically: a failure leaves no half file."""
     path = Path(path)
     writer = FORMATS.get(path.suffix.lower())
     if writer is None:
         raise MeshIOError(f"unknown 3D mesh format {path.suffix!r} for {path.name}; expected one of {', '.join(sorted(FORMATS))}")
     hex_type, wedge_type = solid_element_types(element_type, reduced, hybrid)
+    for_solver(hex_type, hex_type.endswith("H"), solver)
     try:
         with atomic_path(path) as temporary:
             writer(mesh, temporary, hex_type, wedge_type)
