@@ -159,3 +159,29 @@ def test_a_mesh_shows_in_build123d_as_one_face_per_element(hat_mesh):
     area = 0.5 * np.abs((p[..., 0] * np.roll(p[..., 1], -1, axis=1) - np.roll(p[..., 0], -1, axis=1) * p[..., 1]).sum(axis=1)).sum()
     assert sum(f.area for f in faces) == pytest.approx(area, rel=1e-9)
     assert "FACE" in compound.label
+
+
+@pytest.mark.parametrize("name, order", [("hat", 1), ("t_joint", 2)])
+def test_med_holds_every_set_as_a_group(tmp_path, name, order):
+    model = load_model(name)
+    mesh = ql.mesh_face(model["face"], size=model["SIZE"], order=order)
+    mesh.write(tmp_path / "m.med")
+    back = meshio.read(tmp_path / "m.med")
+    points, elements, node_sets = mesh.element_nodes()
+    np.testing.assert_allclose(back.points[:, :2], points, atol=0)
+    node_family = back.point_data["point_tags"]
+    for set_name, ids in node_sets.items():
+        families = [f for f, groups in back.point_tags.items() if set_name in groups]
+        np.testing.assert_array_equal(np.flatnonzero(np.isin(node_family, families)), np.unique(ids))
+    blocks = {c.type: (c.data, tags) for c, tags in zip(back.cells, back.cell_data["cell_tags"])}
+    quads, quad_family = blocks["quad" if order == 1 else "quad8"]
+    np.testing.assert_array_equal(quads, elements)
+    for set_name, ids in mesh.element_sets.items():
+        families = [f for f, groups in back.cell_tags.items() if set_name in groups]
+        np.testing.assert_array_equal(np.flatnonzero(np.isin(quad_family, families)), np.sort(ids))
+    lines, line_family = blocks["line" if order == 1 else "line3"]
+    for set_name, (e, s) in mesh.surfaces.items():  # each edge and side: its boundary sides, as line elements
+        families = [f for f, groups in back.cell_tags.items() if set_name in groups]
+        got = np.sort(lines[np.isin(line_family, families), :2], axis=1)
+        want = np.sort(np.column_stack([mesh.quads[e, s], mesh.quads[e, (s + 1) % 4]]), axis=1)
+        assert sorted(map(tuple, got.tolist())) == sorted(map(tuple, want.tolist()))

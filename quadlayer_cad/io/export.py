@@ -13,6 +13,9 @@ extension  format       what is written
                         face and piece (:mod:`.gmsh`)
 .vtu       VTK XML      nodes, quads, face tag, scaled Jacobian, edge tag,
                         and a 0/1 array per node set and element set (meshio)
+.med       MED          Salome / Code_Aster: node groups per set, element
+                        groups per face and piece (quads) and per edge and
+                        side (boundary lines), as families (:mod:`.med`)
 =========  ===========  ==================================================
 """
 
@@ -33,6 +36,7 @@ from .atomic import atomic_path
 from .element_types import Analysis, ElementType, for_solver
 from .element_types import element_type as _element_type
 from .gmsh import write_gmsh41
+from .med import write_med
 
 __all__ = ["write_mesh", "check_format", "FORMATS"]
 
@@ -66,7 +70,11 @@ def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementT
     meshio.write(str(path), meshio.Mesh(points, [(kind, elements)], point_data=point_data, cell_data=cell_data), file_format="vtu")
 
 
-FORMATS: dict[str, Callable[..., None]] = {".inp": _write_abaqus, ".msh": _write_gmsh, ".vtu": _write_vtu}
+def _write_med(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
+    write_med(mesh, path, points)
+
+
+FORMATS: dict[str, Callable[..., None]] = {".inp": _write_abaqus, ".msh": _write_gmsh, ".vtu": _write_vtu, ".med": _write_med}
 
 
 def check_format(path: str | os.PathLike, file_format: str | None = None) -> Callable[..., None]:
