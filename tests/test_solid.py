@@ -127,3 +127,37 @@ def test_the_command_line_writes_a_revolved_or_extruded_section(tmp_path):
     assert not (tmp_path / "t8.inp").exists()  # the tire section spans x < 0: refused, nothing written
     assert main(["mesh", tire, "--size", "6", "--order", "2", "--analysis", "plane_strain", "-o", str(tmp_path / "t8.inp")]) == EXIT_OK
     assert read_inp(tmp_path / "t8.inp").element_type == "CPE8"
+
+
+def _edges(elements: np.ndarray, table: np.ndarray) -> np.ndarray:
+    """Each element edge's two corners and its midside node (e * edges, 3): the midside nodes follow the corners (8 or 6)."""
+    corners = elements.shape[1] - len(table)
+    return np.stack([elements[:, table[:, 0]], elements[:, table[:, 1]], elements[:, corners:]], axis=-1).reshape(-1, 3)
+
+
+def test_a_second_order_section_grows_20_node_hexahedra_and_15_node_wedges(tmp_path):
+    from quadlayer_cad.core.quadratic_solid import HEX_EDGES, WEDGE_EDGES
+
+    section = ql.mesh_face(bd.Pos(1.0, 5.0) * bd.Rectangle(2.0, 10.0).face(), size=1.0, layers=2, order=2)
+    for solid, circle in ((section.extrude(4.0, 3), False), (section.revolve(90.0, 6), True)):
+        assert solid.order == 2 and solid.hexes.shape[1] == 20 and (not len(solid.wedges) or solid.wedges.shape[1] == 15)
+        assert (hex_corner_jacobians(solid.nodes, solid.hexes) > 0).all()
+        edges = np.concatenate([_edges(solid.hexes, HEX_EDGES)] + ([_edges(solid.wedges, WEDGE_EDGES)] if len(solid.wedges) else []))
+        corners = np.sort(edges[:, :2], axis=1)
+        unique_edges = np.unique(corners, axis=0)
+        assert len(np.unique(edges[:, 2])) == len(unique_edges)  # one midside node per edge, shared by the elements round it
+        a, b, m = (solid.nodes[edges[:, k]] for k in range(3))
+        np.testing.assert_allclose(np.linalg.norm(m - a, axis=1), np.linalg.norm(m - b, axis=1), rtol=1e-9, atol=1e-12)  # halfway
+        if circle:  # about the y axis: a midside node is as far from it as its corners (on their circle, or on the section)
+            radius = lambda p: np.hypot(p[:, 0], p[:, 2])  # noqa: E731
+            swept = np.isclose(a[:, 1], b[:, 1]) & np.isclose(radius(a), radius(b)) & (radius(a) > 0)
+            np.testing.assert_allclose(radius(m[swept]), radius(a[swept]), rtol=1e-12)
+        ids = solid.node_sets["GAMMA2"]  # a set holds the midside nodes of its edges
+        inside = np.isin(edges[:, 0], ids) & np.isin(edges[:, 1], ids)
+        assert np.isin(edges[inside, 2], ids).all()
+    part = section.revolve(90.0, 6)
+    part.write(tmp_path / "part.inp", reduced=True)
+    inp = read_inp(tmp_path / "part.inp")
+    assert [(kind, c.shape[1]) for kind, c in inp.blocks] == [("C3D20R", 20), ("C3D15", 15)]
+    part.write(tmp_path / "part.vtu")
+    assert {c.type for c in meshio.read(tmp_path / "part.vtu").cells} == {"hexahedron20", "wedge15"}

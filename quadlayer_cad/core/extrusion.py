@@ -5,7 +5,8 @@ XY), node k of step j being node k + j N. Hex m + j M is quad m's between steps 
 its quad at step j, 4-7 at step j + 1, so it is positively oriented as the quad runs counter-clockwise.
 Sets carry over: a node set is every step's copy of its nodes, a face's or piece's element set every step's
 hexes, an edge's or side's surface (:attr:`~quadlayer_cad.core.mesh.QuadMesh.surfaces`) the hex faces its
-sides sweep (side i -> face 2 + i); START and END are the section's faces at the two ends.
+sides sweep (side i -> face 2 + i); START and END are the section's faces at the two ends. A second-order
+section gives 20-node hexahedra (:mod:`.quadratic_solid`).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import numpy as np
 
 from ..errors import OptionError
 from .mesh import QuadMesh
+from .quadratic_solid import with_midside_nodes
 from .solid_mesh import SolidMesh
 
 __all__ = ["extrude"]
@@ -58,4 +60,12 @@ def extrude(mesh: QuadMesh, length: float, layers: int) -> SolidMesh:
     node_sets, element_sets, surfaces = stacked_sets(mesh, layers, N)
     surfaces["START"] = (np.arange(M), np.zeros(M, np.int64))
     surfaces["END"] = (np.arange(M) + M * (layers - 1), np.ones(M, np.int64))
-    return SolidMesh(nodes, hexes, node_sets=node_sets, element_sets=element_sets, surfaces=surfaces)
+    solid = SolidMesh(nodes, hexes, node_sets=node_sets, element_sets=element_sets, surfaces=surfaces)
+    if mesh.order == 1:
+        return solid
+    index = np.arange(len(nodes))
+
+    def place(points: np.ndarray, at: np.ndarray) -> np.ndarray:
+        return mesh.model_points(points) + (at * length / layers)[:, None] * normal
+
+    return with_midside_nodes(solid, mesh, index % N, index // N, np.arange(len(hexes)) // M, place)

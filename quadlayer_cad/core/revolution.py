@@ -8,7 +8,8 @@ hexes (corners 0-3 the quad at θ_j, 4-7 at θ_j+1) are positively oriented. A f
 itself. A node on the axis is one node for every angle: a quad with a side on the axis sweeps a wedge
 (C3D6) instead of a hexahedron; a quad touching the axis at one corner only is refused.
 Sets carry over as for :mod:`.extrusion`; START and END (not for a full turn) are the section's faces
-at the first and last angle.
+at the first and last angle. A second-order section gives 20-node hexahedra and 15-node wedges, their
+midside nodes on the exact circles (:mod:`.quadratic_solid`).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 from ..errors import GeometryError, OptionError
 from .extrusion import _check_steps
 from .mesh import QuadMesh
+from .quadratic_solid import with_midside_nodes
 from .solid_mesh import SolidMesh, hex_corner_jacobians, wedge_volumes
 
 __all__ = ["revolve"]
@@ -133,4 +135,15 @@ def revolve(mesh: QuadMesh, angle: float = 360.0, segments: int = 36, axis=((0.0
             last_face[wedge_quads] = np.where(flip[-1, wedge_at[wedge_quads]], 2, 4)
         surfaces["START"] = (element[0], first_face)
         surfaces["END"] = (element[-1], last_face)
-    return SolidMesh(solid_nodes, hexes, wedges, node_sets=node_sets, element_sets=element_sets, surfaces=surfaces)
+    solid = SolidMesh(solid_nodes, hexes, wedges, node_sets=node_sets, element_sets=element_sets, surfaces=surfaces)
+    if mesh.order == 1:
+        return solid
+
+    def place(points: np.ndarray, at: np.ndarray) -> np.ndarray:  # section points at fractional steps, on their circles
+        offset = points - a
+        along, away = offset @ u, np.maximum(offset @ v, 0.0)
+        turn = np.radians(angle) * at / segments
+        return A + along[:, None] * U + away[:, None] * (np.cos(turn)[:, None] * V + np.sin(turn)[:, None] * N)
+
+    steps = np.concatenate([np.repeat(np.arange(segments), len(hex_quads)), np.repeat(np.arange(segments), len(wedge_quads))])
+    return with_midside_nodes(solid, mesh, kept % count, kept // count, steps, place)

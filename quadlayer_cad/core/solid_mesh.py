@@ -44,7 +44,8 @@ def _frozen(a, dtype) -> np.ndarray:
 class SolidMesh:
     """A 3D mesh of hexahedra and wedges.
 
-    nodes (N, 3); hexes (H, 8) and wedges (W, 6), node indices (see the module for their order); elements
+    nodes (N, 3); hexes (H, 8) and wedges (W, 6), node indices (see the module for their order), or, second order,
+    (H, 20) and (W, 15): the corners, then a midside node per edge (:mod:`.quadratic_solid`); elements
     are numbered hexes first, then wedges (element k < H is hexes[k], else wedges[k - H]). node_sets and
     element_sets: name -> indices; surfaces: name -> (elements (k,), faces (k,)), a face as in
     :data:`HEX_FACES` or :data:`WEDGE_FACES` (Abaqus S(face + 1)).
@@ -60,8 +61,9 @@ class SolidMesh:
     def __post_init__(self) -> None:
         setter = object.__setattr__
         setter(self, "nodes", _frozen(self.nodes, np.float64))
-        setter(self, "hexes", _frozen(np.reshape(self.hexes, (-1, 8)), np.int64))
-        setter(self, "wedges", _frozen(np.reshape(self.wedges, (-1, 6)), np.int64))
+        hexes, wedges = np.asarray(self.hexes), np.asarray(self.wedges)
+        setter(self, "hexes", _frozen(hexes if hexes.ndim == 2 else hexes.reshape(-1, 8), np.int64))
+        setter(self, "wedges", _frozen(wedges if wedges.ndim == 2 else wedges.reshape(-1, 6), np.int64))
         setter(self, "node_sets", MappingProxyType({k: _frozen(v, np.int64) for k, v in self.node_sets.items()}))
         setter(self, "element_sets", MappingProxyType({k: _frozen(v, np.int64) for k, v in self.element_sets.items()}))
         setter(self, "surfaces", MappingProxyType({k: (_frozen(e, np.int64), _frozen(f, np.int64)) for k, (e, f) in self.surfaces.items()}))
@@ -71,6 +73,11 @@ class SolidMesh:
     @property
     def element_count(self) -> int:
         return len(self.hexes) + len(self.wedges)
+
+    @property
+    def order(self) -> int:
+        """1 for 8-node hexahedra (6-node wedges), 2 for 20-node ones (15-node wedges)."""
+        return 2 if self.hexes.shape[1] == 20 or self.wedges.shape[1] == 15 else 1
 
     def corner_jacobians(self) -> np.ndarray:
         """The Jacobian determinant at each hexahedron corner (H, 8) (the triple product of its three edges there,
@@ -96,14 +103,14 @@ _CORNER_EDGES = np.array([[1, 3, 4], [2, 0, 5], [3, 1, 6], [0, 2, 7], [7, 5, 0],
 
 def hex_corner_jacobians(nodes: np.ndarray, hexes: np.ndarray) -> np.ndarray:
     """Triple products (H, 8) of the three edges at each corner of hexes (H, 8): all > 0 when positively oriented."""
-    p = nodes[hexes]  # (H, 8, 3)
+    p = nodes[hexes[:, :8]]  # (H, 8, 3): the corners
     a, b, c = (p[:, _CORNER_EDGES[:, k]] - p for k in range(3))
     return np.einsum("hki,hki->hk", np.cross(a, b), c)
 
 
 def wedge_volumes(nodes: np.ndarray, wedges: np.ndarray) -> np.ndarray:
     """Signed volumes (W,) of wedges (W, 6) (three tetrahedra each): > 0 when positively oriented."""
-    p = nodes[wedges]
+    p = nodes[wedges[:, :6]]
     total = np.zeros(len(wedges))
     for a, b, c, d in ((0, 1, 2, 3), (1, 2, 3, 4), (2, 3, 4, 5)):
         total += np.einsum("wi,wi->w", np.cross(p[:, b] - p[:, a], p[:, c] - p[:, a]), p[:, d] - p[:, a]) / 6.0
@@ -116,7 +123,7 @@ _GAUSS = np.array([-1.0, 1.0]) / np.sqrt(3.0)
 def hex_volumes(nodes: np.ndarray, hexes: np.ndarray) -> np.ndarray:
     """Volumes (H,) of trilinear hexahedra (H, 8), by 2 x 2 x 2 Gauss points (exact: the Jacobian's determinant is of
     degree 2 at most in each direction); < 0 for an inverted one."""
-    p = nodes[hexes]  # (H, 8, 3)
+    p = nodes[hexes[:, :8]]  # (H, 8, 3): the corners
     signs = np.array([[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1], [-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]], float)
     total = np.zeros(len(hexes))
     for xi in _GAUSS:
