@@ -122,7 +122,7 @@ def test_the_command_line_writes_a_revolved_or_extruded_section(tmp_path):
     assert main(["mesh", tire, "--size", "6", "--revolve", "90", "6", "--axis", "0", "-300", "1", "-300", "--hybrid", "-o", str(out)]) == EXIT_OK
     inp = read_inp(out)
     assert inp.element_type == "C3D8H" and len(inp.elements) == 6 * 66 and {"SURF_START", "SURF_END", "SURF_INNER"} <= set(inp.surfaces)
-    assert main(["mesh", tire, "--size", "6", "--extrude", "10", "2", "-o", str(tmp_path / "tire3d.msh")]) == EXIT_USER_ERROR
+    assert main(["mesh", tire, "--size", "6", "--extrude", "10", "2", "-o", str(tmp_path / "tire3d.med")]) == EXIT_USER_ERROR
     assert main(["mesh", tire, "--size", "6", "--order", "2", "--analysis", "axisymmetric", "-o", str(tmp_path / "t8.inp")]) == EXIT_USER_ERROR
     assert not (tmp_path / "t8.inp").exists()  # the tire section spans x < 0: refused, nothing written
     assert main(["mesh", tire, "--size", "6", "--order", "2", "--analysis", "plane_strain", "-o", str(tmp_path / "t8.inp")]) == EXIT_OK
@@ -161,3 +161,28 @@ def test_a_second_order_section_grows_20_node_hexahedra_and_15_node_wedges(tmp_p
     assert [(kind, c.shape[1]) for kind, c in inp.blocks] == [("C3D20R", 20), ("C3D15", 15)]
     part.write(tmp_path / "part.vtu")
     assert {c.type for c in meshio.read(tmp_path / "part.vtu").cells} == {"hexahedron20", "wedge15"}
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_gmsh_reads_a_solid_with_every_set_and_surface_and_finds_it_positive(tmp_path, order):
+    import gmsh
+
+    section = ql.mesh_face(bd.Pos(1.0, 5.0) * bd.Rectangle(2.0, 10.0).face(), size=1.0, layers=2, order=order)
+    solid = section.revolve(90.0, 6)  # hexahedra and, on the axis, wedges (prisms)
+    solid.write(tmp_path / "part.msh")
+    gmsh.initialize(["-noenv"])
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(str(tmp_path / "part.msh"))
+        groups = {gmsh.model.getPhysicalName(d, t): (d, t) for d, t in gmsh.model.getPhysicalGroups()}
+        assert set(groups) == set(solid.element_sets) | set(solid.surfaces)
+        types, tags, _ = gmsh.model.mesh.getElements(3)
+        assert sorted(types) == ([5, 6] if order == 1 else [17, 18]) and sum(len(t) for t in tags) == solid.element_count
+        quality = gmsh.model.mesh.getElementQualities(np.concatenate(tags).astype(np.uint64), "minSJ")
+        assert (quality > 0).all()  # gmsh's own scaled Jacobian: every element positively oriented, none folded
+        for name, (elements, _) in solid.surfaces.items():
+            dim, tag = groups[name]
+            found = sum(len(t) for e in gmsh.model.getEntitiesForPhysicalGroup(dim, tag) for t in gmsh.model.mesh.getElements(dim, e)[1])
+            assert dim == 2 and found == len(elements)
+    finally:
+        gmsh.finalize()

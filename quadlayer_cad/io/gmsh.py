@@ -10,13 +10,15 @@ nodes are written in one block (on the first surface entity).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..core.mesh import QuadMesh
+from ..core.solid_mesh import SolidMesh
 
-__all__ = ["write_gmsh41"]
+__all__ = ["write_gmsh41", "write_gmsh41_solid"]
 
 _LINE, _QUAD = {1: 1, 2: 8}, {1: 3, 2: 16}  #: gmsh's element types by order: 2- and 3-node lines, 4- and 8-node quads
 
@@ -38,6 +40,49 @@ def _bounds(points: np.ndarray) -> str:
     return " ".join(repr(float(v)) for v in (*low, *high))
 
 
+@dataclass
+class _Entity:
+    """A gmsh entity (a curve, surface or volume) and its elements: blocks of (gmsh type, tags (k,), nodes (k, n)), 0-based."""
+
+    dim: int
+    blocks: list
+
+
+def _write_msh(path: Path, points: np.ndarray, entities: list[_Entity], groups: list[tuple[int, str, list[int]]]) -> None:
+    """Gmsh 4.1 ASCII: ``points`` (N, 3) in one node block, ``entities``, named physical ``groups`` (dim, name, entity
+    numbers from 1 within that dim)."""
+    group_tag = {(dim, name): k + 1 for k, (dim, name, _) in enumerate(groups)}
+    entity_groups = {}
+    for dim, name, tags in groups:
+        for tag in tags:
+            entity_groups.setdefault((dim, tag), []).append(group_tag[(dim, name)])
+    lines = ["$MeshFormat", "4.1 0 8", "$EndMeshFormat", "$PhysicalNames", str(len(groups))]
+    lines += [f'{dim} {group_tag[(dim, name)]} "{name}"' for dim, name, _ in groups]
+    counts = [sum(e.dim == d for e in entities) for d in range(4)]
+    lines += ["$EndPhysicalNames", "$Entities", " ".join(map(str, counts))]
+    number = {}  # each entity's tag within its dim
+    for d in range(1, 4):
+        for entity in (e for e in entities if e.dim == d):
+            number[id(entity)] = tag = sum(1 for e in entities if e.dim == d and id(e) in number) + 1
+            used = np.unique(np.concatenate([nodes.ravel() for _, _, nodes in entity.blocks])) if entity.blocks else np.zeros(1, int)
+            physical = entity_groups.get((d, tag), [])
+            lines.append(" ".join(map(str, [tag, _bounds(points[used]), len(physical), *physical, 0])))
+    n = len(points)
+    surface = next(e for e in entities if e.dim == max(e.dim for e in entities))
+    lines += ["$EndEntities", "$Nodes", f"1 {n} 1 {n}", f"{surface.dim} {number[id(surface)]} 0 {n}"]
+    lines += [str(i + 1) for i in range(n)]
+    lines += [" ".join(repr(float(v)) for v in p) for p in points]
+    blocks = [(entity, block) for entity in entities for block in entity.blocks]
+    total = sum(len(tags) for _, (_, tags, _) in blocks)
+    highest = max((int(tags.max()) for _, (_, tags, _) in blocks if len(tags)), default=0)
+    lines += ["$EndNodes", "$Elements", f"{len(blocks)} {total} 1 {highest}"]
+    for entity, (kind, tags, nodes) in blocks:
+        lines.append(f"{entity.dim} {number[id(entity)]} {kind} {len(tags)}")
+        lines += [" ".join(map(str, row)) for row in np.column_stack([tags, nodes + 1]).tolist()]
+    lines.append("$EndElements")
+    path.write_text("\n".join(lines) + "\n")
+
+
 def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
     """Write ``mesh`` with nodes ``points`` (N, 3; a second-order mesh's midside nodes after them) to ``path`` as Gmsh
     4.1 ASCII with named physical groups."""
@@ -46,8 +91,7 @@ def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
     middle = None if mesh.midside is None else len(mesh.nodes) + mesh.midside.of_element
     curves = [(name, surfaces[name]) for name in mesh.edge_names if name in surfaces]  # curve entity k + 1
     pieces = _pieces(mesh)  # surface entity k + 1
-    groups = []  # (dim, name, entity tags)
-    groups += [(1, name, [k + 1]) for k, (name, _) in enumerate(curves)]
+    groups = [(1, name, [k + 1]) for k, (name, _) in enumerate(curves)]
     edge_keys = [set((e * 4 + s).tolist()) for _, (e, s) in curves]
     for name, (e, s) in surfaces.items():  # a side or wall: the CAD edges it is made of, if it is a union of them
         if name in mesh.edge_names:
@@ -59,39 +103,73 @@ def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
     for f, name in enumerate(mesh.face_names):  # a face: the entities of its elements (itself, or its pieces)
         groups.append((2, name, [k + 1 for k, (_, ids) in enumerate(pieces) if len(ids) and (mesh.element_face[ids] == f).all()]))
     groups += [(2, name, [k + 1]) for k, (name, _) in enumerate(pieces) if name in mesh.piece_sets]
-    group_tag = {(dim, name): k + 1 for k, (dim, name, _) in enumerate(groups)}
-    entity_groups = {}
-    for dim, name, tags in groups:
-        for tag in tags:
-            entity_groups.setdefault((dim, tag), []).append(group_tag[(dim, name)])
-
-    lines = ["$MeshFormat", "4.1 0 8", "$EndMeshFormat", "$PhysicalNames", str(len(groups))]
-    lines += [f'{dim} {group_tag[(dim, name)]} "{name}"' for dim, name, _ in groups]
-    lines += ["$EndPhysicalNames", "$Entities", f"0 {len(curves)} {len(pieces)} 0"]
-    for k, (_, (e, s)) in enumerate(curves):
-        ends = mesh.quads[e, s], mesh.quads[e, (s + 1) % 4]
-        tags = entity_groups.get((1, k + 1), [])
-        lines.append(f"{k + 1} {_bounds(points[np.concatenate(ends)])} {len(tags)} {' '.join(map(str, tags))} 0".replace("  ", " "))
-    for k, (_, ids) in enumerate(pieces):
-        tags = entity_groups.get((2, k + 1), [])
-        corner = points[np.unique(mesh.quads[ids])] if len(ids) else points[:1]
-        lines.append(f"{k + 1} {_bounds(corner)} {len(tags)} {' '.join(map(str, tags))} 0".replace("  ", " "))
-    n = len(points)
-    lines += ["$EndEntities", "$Nodes", f"1 {n} 1 {n}", f"2 1 0 {n}"]
-    lines += [str(i + 1) for i in range(n)]
-    lines += [" ".join(repr(float(v)) for v in p) for p in points]
-    line_count = sum(len(e) for _, (e, _) in curves)
-    total = len(mesh.quads) + line_count
-    lines += ["$EndNodes", "$Elements", f"{len(curves) + len(pieces)} {total} 1 {total}"]
-    tag = len(mesh.quads)
-    for k, (_, (e, s)) in enumerate(curves):
-        lines.append(f"1 {k + 1} {_LINE[mesh.order]} {len(e)}")
+    entities, tag = [], len(mesh.quads)  # quad k is element k + 1; the line elements follow
+    for _, (e, s) in curves:
         ends = [mesh.quads[e, s], mesh.quads[e, (s + 1) % 4]] + ([] if middle is None else [middle[e, s]])
-        for row in (np.column_stack(ends) + 1).tolist():
-            tag += 1
-            lines.append(" ".join(map(str, [tag, *row])))
-    for k, (_, ids) in enumerate(pieces):
-        lines.append(f"2 {k + 1} {_QUAD[mesh.order]} {len(ids)}")
-        lines += [" ".join(map(str, [m + 1, *row])) for m, row in zip(ids.tolist(), (elements[ids] + 1).tolist())]
-    lines.append("$EndElements")
-    path.write_text("\n".join(lines) + "\n")
+        entities.append(_Entity(1, [(_LINE[mesh.order], tag + 1 + np.arange(len(e)), np.column_stack(ends))]))
+        tag += len(e)
+    entities += [_Entity(2, [(_QUAD[mesh.order], ids + 1, elements[ids])]) for _, ids in pieces]
+    _write_msh(path, points, entities, groups)
+
+
+_GMSH_HEX_EDGES = [(0, 1), (0, 3), (0, 4), (1, 2), (1, 5), (2, 3), (2, 6), (3, 7), (4, 5), (4, 7), (5, 6), (6, 7)]
+_GMSH_PRISM_EDGES = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 4), (2, 5), (3, 4), (3, 5), (4, 5)]
+
+
+def _gmsh_order(ours: np.ndarray, theirs: list[tuple[int, int]], corners: int) -> np.ndarray:
+    """The column order that puts our second-order element's nodes (corners, then edges as ``ours``) in gmsh's."""
+    position = {tuple(sorted(map(int, edge))): corners + k for k, edge in enumerate(ours)}
+    return np.array(list(range(corners)) + [position[tuple(sorted(edge))] for edge in theirs])
+
+
+def write_gmsh41_solid(mesh: SolidMesh, path: Path) -> None:
+    """Write a 3D ``mesh`` to ``path`` as Gmsh 4.1 ASCII: a volume per element set (hexahedra and prisms), a surface per
+    surface (its faces as quads and triangles), each a named physical group."""
+    from ..core.quadratic_solid import HEX_EDGES, WEDGE_EDGES
+    from ..core.solid_mesh import HEX_FACES, WEDGE_FACES
+
+    second = mesh.order == 2
+    hexes, wedges = mesh.hexes, mesh.wedges
+    if second:
+        hexes = hexes[:, _gmsh_order(HEX_EDGES, _GMSH_HEX_EDGES, 8)]
+        wedges = wedges[:, _gmsh_order(WEDGE_EDGES, _GMSH_PRISM_EDGES, 6)] if len(wedges) else wedges
+    hex_type, prism_type = (17, 18) if second else (5, 6)
+    H = len(mesh.hexes)
+    total = mesh.element_count
+    owner = np.full(total, -1)  # each element's volume entity: its first element set
+    volumes = []
+    for name, ids in mesh.element_sets.items():
+        mine = ids[owner[ids] < 0]
+        owner[mine] = len(volumes)
+        volumes.append(mine)
+    if (owner < 0).any():
+        volumes.append(np.flatnonzero(owner < 0))
+    entities, groups = [], []
+    for v, ids in enumerate(volumes):
+        ids = np.sort(ids)
+        h, w = ids[ids < H], ids[ids >= H] - H
+        blocks = ([(hex_type, h + 1, hexes[h])] if len(h) else []) + ([(prism_type, H + w + 1, wedges[w])] if len(w) else [])
+        entities.append(_Entity(3, blocks))
+    for name, ids in mesh.element_sets.items():
+        groups.append((3, name, sorted({int(owner[i]) + 1 for i in ids})))
+    tag = total
+    for name, (elements, faces) in mesh.surfaces.items():
+        quads, triangles = [], []
+        for m, f in zip(elements.tolist(), faces.tolist()):
+            corners = mesh.hexes[m] if m < H else mesh.wedges[m - H]
+            face = (HEX_FACES if m < H else WEDGE_FACES)[f]
+            table = HEX_EDGES if m < H else WEDGE_EDGES
+            start = 8 if m < H else 6
+            nodes = [int(corners[i]) for i in face]
+            if second:  # the face's edges' midside nodes, in gmsh's order (after the corners, edge by edge)
+                where = {tuple(sorted(map(int, e))): start + k for k, e in enumerate(table)}
+                nodes += [int(corners[where[tuple(sorted((face[i], face[(i + 1) % len(face)])))]]) for i in range(len(face))]
+            (quads if len(face) == 4 else triangles).append(nodes)
+        blocks = []
+        for kind, rows in (((16 if second else 3), quads), ((9 if second else 2), triangles)):
+            if rows:
+                blocks.append((kind, tag + 1 + np.arange(len(rows)), np.array(rows)))
+                tag += len(rows)
+        entities.append(_Entity(2, blocks))
+        groups.append((2, name, [sum(e.dim == 2 for e in entities)]))
+    _write_msh(path, mesh.nodes, entities, groups)

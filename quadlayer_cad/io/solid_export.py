@@ -6,6 +6,8 @@ extension   what is written
 .inp        *NODE, *ELEMENT blocks (hexahedra C3D8, C3D8R, C3D8H, C3D8RH;
             wedges C3D6, C3D6H; second order C3D20..., C3D15...), every
             *NSET, *ELSET, and *SURFACE (S1..S6)
+.msh        Gmsh 4.1: a volume per element set, a surface per surface (its faces
+            as quads and triangles), each a named physical group
 .vtu        hexahedra and wedges, a 0/1 array per node set and element set
 ==========  ================================================================
 """
@@ -23,6 +25,7 @@ from ..errors import MeshIOError, OptionError
 from .abaqus import write_abaqus_solid
 from .atomic import atomic_path
 from .element_types import for_solver
+from .gmsh import write_gmsh41_solid
 
 __all__ = ["write_solid", "solid_element_types"]
 
@@ -65,7 +68,11 @@ def _write_inp(mesh: SolidMesh, path: Path, hex_type: str, wedge_type: str) -> N
     write_abaqus_solid(mesh, path, hex_type, wedge_type)
 
 
-FORMATS = {".inp": _write_inp, ".vtu": _write_vtu}
+def _write_msh(mesh: SolidMesh, path: Path, hex_type: str, wedge_type: str) -> None:
+    write_gmsh41_solid(mesh, path)
+
+
+FORMATS = {".inp": _write_inp, ".msh": _write_msh, ".vtu": _write_vtu}
 
 
 def write_solid(mesh: SolidMesh, path: str | os.PathLike, element_type: str | None = None, reduced: bool = False,
