@@ -48,7 +48,7 @@ def test_failed_write_keeps_the_earlier_file_and_leaves_no_part(tmp_path, hat_me
     path = tmp_path / "hat.inp"
     path.write_text("earlier result")
 
-    def broken(mesh, target, points, element):
+    def broken(mesh, target, points, element, nine):
         target.write_text("half a mesh")
         raise RuntimeError("disk full")
 

@@ -100,3 +100,38 @@ def test_order_is_checked_and_not_taken_by_a_stack():
     plies = load_model("laminate")
     with pytest.raises(ql.OptionError, match="cannot use the option 'order'"):
         ql.mesh_faces(plies["faces"], size=plies["SIZE"], order=2)
+
+
+def test_nine_node_quads_for_the_formats_that_have_them(tmp_path):
+    from skfem import MeshQuad2
+
+    _, mesh = _face_and_mesh("tube")
+    points, elements, _ = mesh.element_nodes(nine=True)
+    assert elements.shape == (len(mesh.quads), 9)
+    corners, middles = mesh.nodes[mesh.quads], mesh.midside.points[mesh.midside.of_element]
+    np.testing.assert_allclose(points[elements[:, 8]], 0.5 * middles.sum(axis=1) - 0.25 * corners.sum(axis=1))
+    mesh.write(tmp_path / "t.vtu", nine_nodes=True)
+    assert meshio.read(tmp_path / "t.vtu").cells[0].type == "quad9"
+    mesh.write(tmp_path / "t.med", nine_nodes=True)
+    assert {c.type for c in meshio.read(tmp_path / "t.med").cells} == {"quad9", "line3"}
+    mesh.write(tmp_path / "t.msh", nine_nodes=True)
+    gmsh.initialize(["-noenv"])
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(str(tmp_path / "t.msh"))
+        types, tags, _ = gmsh.model.mesh.getElements(2)
+        assert list(types) == [10]
+        assert (gmsh.model.mesh.getElementQualities(np.concatenate(tags).astype(np.uint64), "minSJ") > 0).all()
+    finally:
+        gmsh.finalize()
+    # scikit-fem's second-order quad mesh takes them: its area is the face's (an annulus) to the curved sides' accuracy
+    fe = MeshQuad2(np.ascontiguousarray(points[: elements.max() + 1].T), np.ascontiguousarray(elements.T))
+    from skfem import Basis, ElementQuad2, Functional, asm
+
+    area = asm(Functional(lambda w: 1.0 + 0.0 * w.x[0]), Basis(fe, ElementQuad2()))
+    outer, inner = np.linalg.norm(mesh.nodes, axis=1).max(), np.linalg.norm(mesh.nodes, axis=1).min()
+    assert area == pytest.approx(np.pi * (outer**2 - inner**2), rel=1e-4)
+    with pytest.raises(ql.OptionError, match="Abaqus and CalculiX have no 9-node plane elements"):
+        mesh.write(tmp_path / "t.inp", nine_nodes=True)
+    with pytest.raises(ql.OptionError, match="this mesh has 4-node quads"):
+        ql.mesh_face(load_model("tube")["face"], size=load_model("tube")["SIZE"]).write(tmp_path / "t4.vtu", nine_nodes=True)

@@ -118,17 +118,24 @@ class QuadMesh:
         """1 for 4-node quads; 2 for 8-node quads (:attr:`midside` holds their midside nodes)."""
         return 1 if self.midside is None else 2
 
-    def element_nodes(self) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+    def element_nodes(self, nine: bool = False) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
         """The nodes (N + S, 2), the elements (M, 4) or (M, 8) (corners, then the midside node of side i) and the node
         sets of the mesh as written: for a second-order mesh, the midside nodes after the corners, each in the sets
-        whose surfaces hold its side."""
+        whose surfaces hold its side. ``nine``: 9-node quads (M, 9), a centre node after the midside ones (where the
+        8-node element maps its centre: half the midside nodes' sum less a quarter of the corners')."""
         if self.midside is None:
             return self.nodes, self.quads, dict(self.node_sets)
         n, m = len(self.nodes), self.midside
         sets = dict(self.node_sets)
         for name, (elements, sides) in self.surfaces.items():
             sets[name] = np.concatenate([sets[name], n + np.unique(m.of_element[elements, sides])])
-        return np.concatenate([self.nodes, m.points]), np.concatenate([self.quads, n + m.of_element], axis=1), sets
+        points = np.concatenate([self.nodes, m.points])
+        elements = np.concatenate([self.quads, n + m.of_element], axis=1)
+        if nine:
+            centres = 0.5 * m.points[m.of_element].sum(axis=1) - 0.25 * self.nodes[self.quads].sum(axis=1)
+            elements = np.column_stack([elements, len(points) + np.arange(len(self.quads))])
+            points = np.concatenate([points, centres])
+        return points, elements, sets
 
     @property
     def element_sets(self) -> Mapping[str, np.ndarray]:
@@ -196,7 +203,7 @@ class QuadMesh:
 
     def write(self, path: str | PathLike, file_format: str | None = None, element_type: str | None = None,
               local: bool = False, *, analysis: str | None = None, reduced: bool = False, hybrid: bool = False,
-              solver: str = "abaqus") -> None:
+              solver: str = "abaqus", nine_nodes: bool = False) -> None:
         """Write the mesh (.inp, .msh, .vtu by extension) atomically; needs the ``io`` extra.
 
         The .inp element: ``analysis`` ("plane_stress", the default, "plane_strain" or "axisymmetric", or a
@@ -204,13 +211,14 @@ class QuadMesh:
         or ``element_type`` by its Abaqus name (CPS4, CPE4RH, CAX4H, ...); an .inp's nodes are the face's own
         2D coordinates (axisymmetric: x the radius, y the axis of revolution, every node at x >= 0), and every
         node set on the boundary is also an element-based surface SURF_<set> (:attr:`surfaces`); ``solver``:
-        "abaqus" or "calculix" (the same file; CalculiX has no hybrid elements). The .msh
+        "abaqus" or "calculix" (the same file; CalculiX has no hybrid elements). ``nine_nodes``: a second-order
+        mesh as 9-node quads, a centre node in each (.msh, .vtu, .med; Abaqus has none). The .msh
         and .vtu nodes go out in model coordinates (:meth:`model_points`), or with ``local=True`` as the 2D
         coordinates in the face's own plane.
         """
         from ..io.export import write_mesh
 
-        write_mesh(self, path, file_format, element_type, local, analysis, reduced, hybrid, solver)
+        write_mesh(self, path, file_format, element_type, local, analysis, reduced, hybrid, solver, nine_nodes)
 
     def extrude(self, length: float, layers: int) -> "SolidMesh":
         """The mesh extruded ``length`` along its plane's normal in ``layers`` steps: hexahedra, with every set and

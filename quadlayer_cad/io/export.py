@@ -49,29 +49,33 @@ def _meshio():
     return meshio
 
 
-def _write_abaqus(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
+def _write_abaqus(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType, nine: bool) -> None:
+    if nine:
+        raise OptionError("Abaqus and CalculiX have no 9-node plane elements (their second-order quads are CPE8 & co.): write "
+                          "nine_nodes=False for an .inp, or a .msh, .vtu or .med file")
     write_abaqus(mesh, path, element)
 
 
-def _write_gmsh(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
-    write_gmsh41(mesh, path, points)
+def _write_gmsh(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType, nine: bool) -> None:
+    write_gmsh41(mesh, path, points, nine)
 
 
-def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
+def _write_vtu(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType, nine: bool) -> None:
     meshio = _meshio()
-    _, elements, node_sets = mesh.element_nodes()
-    point_data = {"edge": np.concatenate([mesh.node_edge, [] if mesh.midside is None else mesh.midside.edge]).astype(np.int32)}
+    _, elements, node_sets = mesh.element_nodes(nine)
+    edge = np.concatenate([mesh.node_edge, [] if mesh.midside is None else mesh.midside.edge, np.full(len(mesh.quads) if nine else 0, -1)])
+    point_data = {"edge": edge.astype(np.int32)}
     cell_data = {"face": [mesh.element_face.astype(np.int32)], "scaled_jacobian": [scaled_jacobian(mesh.nodes, mesh.quads)]}
     for name, ids in node_sets.items():  # 1 on the set's nodes: ParaView's threshold picks a set out
         point_data[f"set_{name}"] = np.isin(np.arange(len(points)), ids).astype(np.int32)
     for name, ids in mesh.element_sets.items():
         cell_data[f"set_{name}"] = [np.isin(np.arange(len(mesh.quads)), ids).astype(np.int32)]
-    kind = "quad" if mesh.order == 1 else "quad8"
+    kind = "quad" if mesh.order == 1 else ("quad9" if nine else "quad8")
     meshio.write(str(path), meshio.Mesh(points, [(kind, elements)], point_data=point_data, cell_data=cell_data), file_format="vtu")
 
 
-def _write_med(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType) -> None:
-    write_med(mesh, path, points)
+def _write_med(mesh: QuadMesh, path: Path, points: np.ndarray, element: ElementType, nine: bool) -> None:
+    write_med(mesh, path, points, nine)
 
 
 FORMATS: dict[str, Callable[..., None]] = {".inp": _write_abaqus, ".msh": _write_gmsh, ".vtu": _write_vtu, ".med": _write_med}
@@ -103,7 +107,7 @@ def _element(element_type: str | ElementType | None, analysis: Analysis | str | 
 
 def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None = None, element_type: str | ElementType | None = None,
                local: bool = False, analysis: Analysis | str | None = None, reduced: bool = False, hybrid: bool = False,
-               solver: str = "abaqus") -> None:
+               solver: str = "abaqus", nine_nodes: bool = False) -> None:
     """Write ``mesh`` to ``path`` atomically; the format comes from ``file_format`` or the extension.
     The nodes go out in model coordinates, or in the face's own plane with ``local=True`` (.inp: always in
     the face's own plane, as 2D elements need). The .inp element type: ``element_type`` by name (CPE4H, ...),
@@ -118,11 +122,13 @@ def write_mesh(mesh: QuadMesh, path: str | os.PathLike, file_format: str | None 
                               f"({replace(element, order=mesh.order).name})")
         element = replace(element, order=mesh.order)
     for_solver(element.name, element.hybrid, solver)
-    flat = mesh.element_nodes()[0]
+    if nine_nodes and mesh.order != 2:
+        raise OptionError("nine_nodes=True writes a second-order mesh's quads with 9 nodes; this mesh has 4-node quads (mesh it with order=2)")
+    flat = mesh.element_nodes(nine_nodes)[0]
     points = np.column_stack([flat, np.zeros(len(flat))]) if local else mesh.model_points(flat)
     try:
         with atomic_path(path) as temporary:
-            writer(mesh, temporary, points, element)
+            writer(mesh, temporary, points, element, nine_nodes)
     except MeshIOError:
         raise
     except OSError as exc:

@@ -83,11 +83,11 @@ def _write_msh(path: Path, points: np.ndarray, entities: list[_Entity], groups: 
     path.write_text("\n".join(lines) + "\n")
 
 
-def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
-    """Write ``mesh`` with nodes ``points`` (N, 3; a second-order mesh's midside nodes after them) to ``path`` as Gmsh
-    4.1 ASCII with named physical groups."""
+def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray, nine: bool = False) -> None:
+    """Write ``mesh`` with nodes ``points`` (N, 3; a second-order mesh's midside nodes after them, ``nine``: and centre
+    nodes, for 9-node quads) to ``path`` as Gmsh 4.1 ASCII with named physical groups."""
     surfaces = mesh.surfaces
-    _, elements, _ = mesh.element_nodes()
+    _, elements, _ = mesh.element_nodes(nine)
     middle = None if mesh.midside is None else len(mesh.nodes) + mesh.midside.of_element
     curves = [(name, surfaces[name]) for name in mesh.edge_names if name in surfaces]  # curve entity k + 1
     pieces = _pieces(mesh)  # surface entity k + 1
@@ -108,7 +108,8 @@ def write_gmsh41(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
         ends = [mesh.quads[e, s], mesh.quads[e, (s + 1) % 4]] + ([] if middle is None else [middle[e, s]])
         entities.append(_Entity(1, [(_LINE[mesh.order], tag + 1 + np.arange(len(e)), np.column_stack(ends))]))
         tag += len(e)
-    entities += [_Entity(2, [(_QUAD[mesh.order], ids + 1, elements[ids])]) for _, ids in pieces]
+    kind = 10 if nine else _QUAD[mesh.order]  # 10: gmsh's 9-node quad
+    entities += [_Entity(2, [(kind, ids + 1, elements[ids])]) for _, ids in pieces]
     _write_msh(path, points, entities, groups)
 
 

@@ -35,14 +35,19 @@ def _families(membership: np.ndarray, names: list[str], sign: int) -> tuple[np.n
     return ids[number], families
 
 
-def write_med(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
-    """Write ``mesh`` with nodes ``points`` (N, 3) to ``path`` as MED with its node and element groups (meshio, h5py)."""
+def write_med(mesh: QuadMesh, path: Path, points: np.ndarray, nine: bool = False) -> None:
+    """Write ``mesh`` with nodes ``points`` (N, 3) to ``path`` as MED with its node and element groups (meshio, h5py);
+    ``nine``: a second-order mesh's quads with 9 nodes."""
     try:
         import h5py  # noqa: F401  (meshio's MED writer needs it)
         import meshio
     except ImportError:  # pragma: no cover - exercised only without the extra
         raise MeshIOError("writing .med files needs meshio and h5py: pip install 'quadlayer_cad[io]'") from None
-    _, elements, node_sets = mesh.element_nodes()
+    from meshio.med import _med
+
+    _med.meshio_to_med_type.setdefault("quad9", "QU9")  # MED has 9-node quads (corners, sides, centre); meshio 5.3's tables not
+    _med.med_to_meshio_type.setdefault("QU9", "quad9")
+    _, elements, node_sets = mesh.element_nodes(nine)
     node_names = list(node_sets)
     in_node_set = np.zeros((len(points), len(node_names)), bool)
     for g, name in enumerate(node_names):
@@ -72,7 +77,7 @@ def write_med(mesh: QuadMesh, path: Path, points: np.ndarray) -> None:
     if mesh.midside is not None:
         ends.append(len(mesh.nodes) + mesh.midside.of_element[sides[0], sides[1]])
     lines = np.column_stack(ends)
-    kinds = ("line", "quad") if mesh.midside is None else ("line3", "quad8")
+    kinds = ("line", "quad") if mesh.midside is None else ("line3", "quad9" if nine else "quad8")
     out = meshio.Mesh(points, [(kinds[0], lines), (kinds[1], elements)],
                       point_data={"point_tags": node_family},
                       cell_data={"cell_tags": [element_family[: len(key)], element_family[len(key):]]})
