@@ -45,6 +45,7 @@ def test_every_boundary_midside_node_is_on_its_cad_edge(name, options):
     on_inner = inside[middle.of_element]
     np.testing.assert_allclose(middle.points[middle.of_element][on_inner], halfway[on_inner], atol=1e-12)  # straight inside
     assert (gauss_jacobians(corners, middle.points[middle.of_element]) > 0).all()
+    assert 0.0 < mesh.quality()["min_gauss_jacobian_ratio"] <= 1.0
 
 
 def test_a_midside_node_on_an_arc_is_halfway_along_it():

@@ -198,8 +198,16 @@ class QuadMesh:
         return np.linalg.norm(b - a, axis=1)
 
     def quality(self) -> dict[str, float]:
-        """Summary: min/mean scaled Jacobian, inverted count, max aspect ratio, skew, angles."""
-        return quality_summary(self.nodes, self.quads)
+        """Summary: min/mean scaled Jacobian, inverted count, max aspect ratio, skew, angles (of the corners' quads); for
+        a second-order mesh also ``min_gauss_jacobian_ratio``: the least, over the elements, of the smallest Jacobian
+        determinant at the 3 x 3 Gauss points over the largest (1 for a parallelogram, <= 0 folded)."""
+        summary = quality_summary(self.nodes, self.quads)
+        if self.midside is not None:
+            from .second_order import gauss_jacobians
+
+            det = gauss_jacobians(self.nodes[self.quads], self.midside.points[self.midside.of_element])
+            summary["min_gauss_jacobian_ratio"] = float((det.min(axis=1) / det.max(axis=1)).min())
+        return summary
 
     def write(self, path: str | PathLike, file_format: str | None = None, element_type: str | None = None,
               local: bool = False, *, analysis: str | None = None, reduced: bool = False, hybrid: bool = False,
