@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import runpy
+from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
 
@@ -305,3 +306,17 @@ def _on_wire(nodes: np.ndarray, loop: np.ndarray) -> tuple[np.ndarray, np.ndarra
     rows = np.arange(len(nodes))
     seg = segments[rows, best]
     return gap[rows, best], arc[seg] + t[rows, best] * np.linalg.norm(ab[rows, best], axis=1)
+
+
+@contextmanager
+def opened_in_gmsh(path):
+    """gmsh with the mesh file ``path`` open, and its named physical groups (name -> (dim, tag)); finalized after."""
+    import gmsh
+
+    gmsh.initialize(["-noenv"])
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(str(path))
+        yield gmsh, {gmsh.model.getPhysicalName(d, t): (d, t) for d, t in gmsh.model.getPhysicalGroups()}
+    finally:
+        gmsh.finalize()

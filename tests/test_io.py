@@ -1,7 +1,7 @@
 import meshio
 import numpy as np
 import pytest
-from helpers import load_model, straight_strip
+from helpers import load_model, opened_in_gmsh, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import MeshIOError
@@ -90,16 +90,10 @@ def test_written_files_get_ordinary_permissions(tmp_path, hat_mesh):
 
 @pytest.mark.parametrize("name", ["hat", "t_joint", "tube"])
 def test_gmsh_reads_our_msh_with_a_named_physical_group_for_every_edge_side_face_and_piece(tmp_path, name):
-    import gmsh
-
     model = load_model(name)
     mesh = ql.mesh_face(model["face"], size=model["SIZE"])
     mesh.write(tmp_path / "m.msh")
-    gmsh.initialize(["-noenv"])
-    try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.open(str(tmp_path / "m.msh"))
-        groups = {gmsh.model.getPhysicalName(d, t): (d, t) for d, t in gmsh.model.getPhysicalGroups()}
+    with opened_in_gmsh(tmp_path / "m.msh") as (gmsh, groups):
         tags, coordinates, _ = gmsh.model.mesh.getNodes()
         points = np.empty((len(tags), 3))
         points[tags.astype(int) - 1] = coordinates.reshape(-1, 3)
@@ -118,8 +112,6 @@ def test_gmsh_reads_our_msh_with_a_named_physical_group_for_every_edge_side_face
             assert sorted(map(tuple, got.tolist())) == sorted(map(tuple, sides.tolist()))
         for set_name, ids in mesh.element_sets.items():  # each face and piece: its quads, corners in order
             np.testing.assert_array_equal(np.sort(elements(set_name), axis=0), np.sort(mesh.quads[ids], axis=0))
-    finally:
-        gmsh.finalize()
 
 
 def test_vtu_carries_every_node_set_and_element_set(tmp_path, hat_mesh):

@@ -1,10 +1,9 @@
 """8-node quads (order=2): midside nodes on the exact CAD edges, checked at the Gauss points, written as CPE8 & co."""
 
-import gmsh
 import meshio
 import numpy as np
 import pytest
-from helpers import cad_edge_distances, load_model, model_size
+from helpers import cad_edge_distances, load_model, model_size, opened_in_gmsh
 from inp_reader import read_inp
 
 import quadlayer_cad as ql
@@ -86,13 +85,8 @@ def test_second_order_files_hold_8_node_elements_with_the_midside_nodes_in_the_s
     mesh.write(tmp_path / "hat.vtu")
     assert meshio.read(tmp_path / "hat.vtu").cells[0].type == "quad8"
     mesh.write(tmp_path / "hat.msh")
-    gmsh.initialize(["-noenv"])
-    try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.open(str(tmp_path / "hat.msh"))
+    with opened_in_gmsh(tmp_path / "hat.msh") as (gmsh, _):
         assert sorted(gmsh.model.mesh.getElementTypes()) == [8, 16]  # 3-node lines on the edges, 8-node quads
-    finally:
-        gmsh.finalize()
 
 
 def test_order_is_checked_and_not_taken_by_a_stack():
@@ -116,15 +110,10 @@ def test_nine_node_quads_for_the_formats_that_have_them(tmp_path):
     mesh.write(tmp_path / "t.med", nine_nodes=True)
     assert {c.type for c in meshio.read(tmp_path / "t.med").cells} == {"quad9", "line3"}
     mesh.write(tmp_path / "t.msh", nine_nodes=True)
-    gmsh.initialize(["-noenv"])
-    try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.open(str(tmp_path / "t.msh"))
+    with opened_in_gmsh(tmp_path / "t.msh") as (gmsh, _):
         types, tags, _ = gmsh.model.mesh.getElements(2)
         assert list(types) == [10]
         assert (gmsh.model.mesh.getElementQualities(np.concatenate(tags).astype(np.uint64), "minSJ") > 0).all()
-    finally:
-        gmsh.finalize()
     # scikit-fem's second-order quad mesh takes them: its area is the face's (an annulus) to the curved sides' accuracy
     fe = MeshQuad2(np.ascontiguousarray(points[: elements.max() + 1].T), np.ascontiguousarray(elements.T))
     from skfem import Basis, ElementQuad2, Functional, asm

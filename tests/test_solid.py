@@ -5,7 +5,7 @@ import build123d as bd
 import meshio
 import numpy as np
 import pytest
-from helpers import load_model, mesh_area
+from helpers import load_model, mesh_area, opened_in_gmsh
 from inp_reader import read_inp
 
 import quadlayer_cad as ql
@@ -165,16 +165,10 @@ def test_a_second_order_section_grows_20_node_hexahedra_and_15_node_wedges(tmp_p
 
 @pytest.mark.parametrize("order", [1, 2])
 def test_gmsh_reads_a_solid_with_every_set_and_surface_and_finds_it_positive(tmp_path, order):
-    import gmsh
-
     section = ql.mesh_face(bd.Pos(1.0, 5.0) * bd.Rectangle(2.0, 10.0).face(), size=1.0, layers=2, order=order)
     solid = section.revolve(90.0, 6)  # hexahedra and, on the axis, wedges (prisms)
     solid.write(tmp_path / "part.msh")
-    gmsh.initialize(["-noenv"])
-    try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.open(str(tmp_path / "part.msh"))
-        groups = {gmsh.model.getPhysicalName(d, t): (d, t) for d, t in gmsh.model.getPhysicalGroups()}
+    with opened_in_gmsh(tmp_path / "part.msh") as (gmsh, groups):
         assert set(groups) == set(solid.element_sets) | set(solid.surfaces)
         types, tags, _ = gmsh.model.mesh.getElements(3)
         assert sorted(types) == ([5, 6] if order == 1 else [17, 18]) and sum(len(t) for t in tags) == solid.element_count
@@ -184,5 +178,3 @@ def test_gmsh_reads_a_solid_with_every_set_and_surface_and_finds_it_positive(tmp
             dim, tag = groups[name]
             found = sum(len(t) for e in gmsh.model.getEntitiesForPhysicalGroup(dim, tag) for t in gmsh.model.mesh.getElements(dim, e)[1])
             assert dim == 2 and found == len(elements)
-    finally:
-        gmsh.finalize()

@@ -13,18 +13,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import OptionError
+from .checks import positive_number, whole_number
 from .mesh import QuadMesh
 from .quadratic_solid import with_midside_nodes
 from .solid_mesh import SolidMesh
 
 __all__ = ["extrude"]
-
-
-def _check_steps(value, name: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-        raise OptionError(f"{name} must be a whole number >= 1; got {value!r}")
-    return int(value)
 
 
 def stacked_sets(mesh: QuadMesh, steps: int, node_count: int, closed: bool = False) -> tuple[dict, dict, dict]:
@@ -43,13 +37,8 @@ def stacked_sets(mesh: QuadMesh, steps: int, node_count: int, closed: bool = Fal
 def extrude(mesh: QuadMesh, length: float, layers: int) -> SolidMesh:
     """``mesh`` extruded ``length`` along its plane's normal in ``layers`` even steps: hexahedra (layers M, 8), nodes in
     model coordinates (N (layers + 1), 3)."""
-    layers = _check_steps(layers, "layers")
-    try:
-        length = float(length)
-    except (TypeError, ValueError):
-        raise OptionError(f"length must be a number > 0; got {length!r}") from None
-    if not np.isfinite(length) or length <= 0.0:
-        raise OptionError(f"length must be a number > 0; got {length!r}")
+    layers = whole_number(layers, "layers")
+    length = positive_number(length, "length must be a number > 0; got {value!r}")
     base = mesh.model_points()
     normal = np.array([0.0, 0.0, 1.0]) if mesh.frame is None else np.cross(mesh.frame[1], mesh.frame[2])
     steps = np.linspace(0.0, length, layers + 1)

@@ -33,6 +33,7 @@ from enum import Enum
 import numpy as np
 
 from ..errors import OptionError
+from .checks import positive_number, whole_number
 
 __all__ = ["Toward", "check_layers", "check_width_threshold", "check_bias", "layer_counts", "stepped_counts", "layer_fractions",
            "LayeredColumns", "build_layers"]
@@ -51,22 +52,14 @@ class Toward(Enum):
 
 def check_layers(layers) -> int:
     """``layers`` as an int >= 1, or OptionError naming the bad value."""
-    if isinstance(layers, bool) or not isinstance(layers, (int, np.integer)) or layers < 1:
-        raise OptionError(f"layers must be a whole number >= 1; got {layers!r}")
-    return int(layers)
+    return whole_number(layers, "layers")
 
 
 def check_width_threshold(width_threshold) -> float | None:
     """``width_threshold`` as a positive float (None: no threshold), or OptionError."""
     if width_threshold is None:
         return None
-    try:
-        value = float(width_threshold)
-    except (TypeError, ValueError):
-        raise OptionError(f"width_threshold must be a positive length; got {width_threshold!r}") from None
-    if not math.isfinite(value) or value <= 0:
-        raise OptionError(f"width_threshold must be a positive length; got {width_threshold!r}")
-    return value
+    return positive_number(width_threshold, "width_threshold must be a positive length; got {value!r}")
 
 
 def check_bias(bias, toward) -> tuple[float, Toward]:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import GeometryError, OptionError
-from .extrusion import _check_steps
+from .checks import whole_number
 from .mesh import QuadMesh
 from .quadratic_solid import with_midside_nodes
 from .solid_mesh import SolidMesh, hex_corner_jacobians, wedge_volumes
@@ -57,7 +57,7 @@ def revolve(mesh: QuadMesh, angle: float = 360.0, segments: int = 36, axis=((0.0
     """``mesh`` revolved by ``angle`` degrees (0 < angle <= 360) in ``segments`` even steps about ``axis`` (two points
     in the section's own 2D coordinates): hexahedra, and wedges where a quad has a side on the axis; nodes in model
     coordinates."""
-    segments = _check_steps(segments, "segments")
+    segments = whole_number(segments, "segments")
     try:
         angle = float(angle)
     except (TypeError, ValueError):

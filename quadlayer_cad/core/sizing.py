@@ -31,6 +31,7 @@ from typing import Callable, Mapping, Union
 import numpy as np
 
 from ..errors import SizeFieldError
+from .checks import positive_number
 
 __all__ = [
     "Stations",
@@ -63,12 +64,10 @@ class Stations:
 
 def _positive(name: str, value) -> float:
     try:
-        value = float(value)
+        float(value)
     except (TypeError, ValueError):
         raise SizeFieldError(f"{name} must be a number; got {value!r}") from None
-    if not math.isfinite(value) or value <= 0:
-        raise SizeFieldError(f"{name} must be positive and finite; got {name}={value!r}")
-    return value
+    return positive_number(value, f"{name} must be positive and finite; got {name}={{value!r}}", SizeFieldError)
 
 
 class SizeField:
