@@ -8,7 +8,7 @@
 
 from importlib import metadata as _metadata
 
-from .cad.face import axis_graph, face_edges, mesh_face, mesh_faces, pick_face
+from .cad.face import axis_graph, face_edges, face_sides, mesh_face, mesh_faces, pick_face
 from .core.bspline import BSplineCurve
 from .core.bubbles import BubbleSettings, Integrator
 from .core.conventional import uniform_node_mesh
@@ -49,6 +49,7 @@ __all__ = [
     "full_grid",
     "latin_hypercube",
     "face_edges",
+    "face_sides",
     "axis_graph",
     "pick_face",
     "MeshOptions",

@@ -112,6 +112,7 @@ def add_mesh_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--hybrid", action="store_true", help="hybrid elements for incompressible rubber (CPE4H, CAX4H)")
     p.add_argument("--element-type", default=None, help="the .inp's Abaqus element type by name (CPE4RH, ...), instead of --analysis")
     p.add_argument("--order", type=int, choices=(1, 2), help="2: 8-node quads, their midside nodes on the exact CAD edges (default 1)")
+    p.add_argument("--columns", type=int, help="exactly this many columns along a strip, spread as the size asks (convergence studies)")
 
 
 def element_name(args: argparse.Namespace) -> str | None:
@@ -136,7 +137,7 @@ def _whole(value: float, option: str) -> int:
 
 def mesh_options(args: argparse.Namespace) -> dict:
     """The meshing options given on the command line (the others keep MeshOptions' defaults)."""
-    given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading", "hub_ratio", "order")}
+    given = {name: getattr(args, name) for name in ("layers", "width_threshold", "max_layers", "grading", "hub_ratio", "order", "columns")}
     if args.cut:
         given["cuts"] = [((x0, y0), (x1, y1)) for x0, y0, x1, y1 in args.cut]
     if args.bias is not None:

@@ -188,6 +188,8 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     branches; checked against the face (the guard). ``decomposition``: :func:`face_decomposition` of the loops, if
     already made."""
     field = as_size_field(size)
+    if options.columns is not None:
+        raise OptionError(f"columns={options.columns} counts the columns along one strip; a face that branches has several arms: give size= alone")
     if options.toward in (Toward.INNER, Toward.OUTER):
         raise OptionError(f"toward={options.toward.value!r} names a bent strip's {options.toward.value} side; a face that branches has none: "
                           "use toward='gamma1', 'gamma2' or 'both'")

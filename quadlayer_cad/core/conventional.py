@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import OptionError
+from .checks import whole_number
 from .curve import as_curve
 from .layers import build_layers
 from .quads import gamma1_is_left
@@ -18,11 +18,13 @@ from .quads import gamma1_is_left
 __all__ = ["uniform_node_mesh"]
 
 
-def uniform_node_mesh(gamma1, gamma2, elements: int) -> tuple[np.ndarray, np.ndarray]:
-    """Nodes (2(n+1), 2) and counter-clockwise quads (n, 4) of the uniform-node method."""
-    if isinstance(elements, bool) or not isinstance(elements, (int, np.integer)) or elements < 1:
-        raise OptionError(f"elements must be a whole number >= 1; got {elements!r}")
+def uniform_node_mesh(gamma1, gamma2, elements: int, layers: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes ((n+1)(k+1), 2) and counter-clockwise quads (n k, 4) of the uniform-node method: ``elements`` (n) columns
+    between nodes spread evenly by arc length along each long side, each split evenly into ``layers`` (k) along its
+    straight line across (the conventional layered mesh an FE comparison sets against ours: same columns, same
+    layers)."""
+    elements, layers = whole_number(elements, "elements"), whole_number(layers, "layers")
     g1, g2 = as_curve(gamma1), as_curve(gamma2)
-    s = np.linspace(0.0, 1.0, int(elements) + 1)
-    built = build_layers(g1.point(s), g2.point(s), np.ones(len(s), np.int64), None, gamma1_is_left(g1, g2))
+    s = np.linspace(0.0, 1.0, elements + 1)
+    built = build_layers(g1.point(s), g2.point(s), np.full(len(s), layers, np.int64), None, gamma1_is_left(g1, g2))
     return built.nodes, built.quads

@@ -17,6 +17,7 @@ from typing import Callable, Iterable
 
 from ..errors import OptionError
 from .bubbles import BubbleSettings
+from .checks import whole_number
 from .decomposition import WIDE_RATIO
 from .layers import Toward, check_bias, check_layers, check_width_threshold
 from .sizing import DEFAULT_GRADING, check_grading
@@ -52,6 +53,8 @@ class MeshOptions:
     cuts: tuple = _option((), "where a face that branches is cut across an arm: ((x0, y0), (x1, y1)) pairs of points on its boundary, "
                                "each moving the cut of the arm it crosses there")
     order: int = _option(1, "1: 4-node quads; 2: 8-node quads, their midside nodes on the exact CAD edges (mesh_face only)")
+    columns: int | None = _option(None, "exactly this many columns along a strip (n elements along, spread as the size asks), for "
+                                        "convergence studies; None: as many as the size asks")
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -74,6 +77,8 @@ class MeshOptions:
         if isinstance(self.hub_ratio, bool) or not isinstance(self.hub_ratio, (int, float)) or not (math.isfinite(self.hub_ratio) and self.hub_ratio > 1):
             raise OptionError(f"hub_ratio must be a number above 1 (a hub this many times as wide as its arms); got {self.hub_ratio!r}")
         set_(self, "hub_ratio", float(self.hub_ratio))
+        if self.columns is not None:
+            set_(self, "columns", whole_number(self.columns, "columns"))
         if isinstance(self.order, bool) or self.order not in (1, 2):
             raise OptionError(f"order must be 1 (4-node quads) or 2 (8-node quads); got {self.order!r}")
         if not isinstance(self.settings, BubbleSettings):

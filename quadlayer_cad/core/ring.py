@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import GeometryError, NotNarrowError
+from ..errors import GeometryError, NotNarrowError, OptionError
 from .assembly import dropped_aliases
 from .bends import side_corners
 from .boundary import FaceBoundary
@@ -133,6 +133,9 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
     """
     from .ring_bends import loop_corners, mesh_bent_ring  # (it meshes the opened ring with the strip's pieces)
 
+    if options.columns is not None:
+        raise OptionError(f"columns={options.columns} counts the columns along a strip with two ends; a ring's are as the size asks: "
+                          "give size= alone")
     if len(loop_corners(ring.outer)[0]) or len(loop_corners(ring.inner)[0]):
         _narrow_widths(ring)
         return mesh_bent_ring(ring, size, options)

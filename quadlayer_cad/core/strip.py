@@ -92,6 +92,9 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
         triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
         check_not_branching(triangulation.vertices, triangulation.triangles)
         raise
+    if options.columns is not None and (bends or needs_pieces(sides, bends, options)):
+        raise OptionError(f"columns={options.columns} counts the columns along one strip's axis; this one is meshed piece by piece "
+                          "(it has sharp bends, or round caps with layers), each piece as the size asks: give size= alone")
     if bends:  # each arm is triangulated where it needs it; the guard checks how they fit together
         check_simple(sides.gamma1, sides.gamma2)
         mesh = mesh_pieces(sides, bends, field, options)
@@ -183,6 +186,8 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
         grid = merged_parameters(grid, extra)
         lengths = ask(grid)
     lengths = graded(grid * axis.length, lengths, options.grading)
+    if options.columns is not None:
+        return _counted_stations(axis, grid, lengths, options.columns)
 
     def diameter(s: np.ndarray) -> np.ndarray:
         return np.interp(s, grid, lengths)
@@ -192,6 +197,17 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
     except TooManyElementsError:
         _too_many(options.max_elements, axis.length)
     return pack_bubbles(axis, diameter, options.settings, periodic=False, initial=start)
+
+
+def _counted_stations(axis: Curve, grid: np.ndarray, lengths: np.ndarray, columns: int) -> BubblePacking:
+    """``columns`` + 1 stations on the axis spread as the element lengths (p,) at parameters grid (p,) ask: equal steps
+    of the count of elements they ask for, integral of ds / d(s) (where a bubble packing would put them, its
+    diameters all scaled by one factor so that exactly that many fit)."""
+    density = 1.0 / lengths
+    count = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(grid) * axis.length)])
+    s = np.interp(np.linspace(0.0, count[-1], columns + 1), count, grid)
+    s[0], s[-1] = 0.0, 1.0
+    return BubblePacking(s, axis.point(s), np.interp(s, grid, lengths) * count[-1] / columns, 0, True)
 
 
 def _too_many(max_elements: int, length: float):
