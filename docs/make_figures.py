@@ -65,7 +65,16 @@ def main(folder: Path) -> list[Path]:
     paths.append(sweep_figure(folder / "sweep_bracket.png", models))
     paths.append(surfaces_figure(folder / "fe_surfaces.png", models))
     paths.append(solid_figure(folder / "tire_3d.png", models))
+    paths.append(inflation_figure(folder / "tire_inflation.png"))
     return paths
+
+
+def inflation_figure(path: Path) -> Path:
+    """The load case of docs/examples/tire_inflation.py: the tire section inflated, solved by scikit-fem."""
+    import runpy
+
+    runpy.run_path(str(HERE / "examples" / "tire_inflation.py"), run_name="docs")["main"](str(path))
+    return path
 
 
 def surfaces_figure(path: Path, models: Path) -> Path:

@@ -4,7 +4,7 @@ import runpy
 import sys
 
 import pytest
-from helpers import MODEL_NAMES, ROOT
+from helpers import MODEL_NAMES, ROOT, load_model
 
 
 @pytest.mark.parametrize("name", MODEL_NAMES)
@@ -128,3 +128,19 @@ def test_the_models_readme_lists_every_model_with_its_parameters():
         listed = re.findall(r"`(\w+)=", row.split("|")[3])
         model = runpy.run_path(str(path), run_name="readme_check")["model"]
         assert listed == list(inspect.signature(model).parameters), f"{path.name}: the README's parameters are not model()'s"
+
+
+def test_the_docs_load_case_runs_and_balances(tmp_path, capsys):
+    import numpy as np
+
+    example = runpy.run_path(str(ROOT / "docs" / "examples" / "tire_inflation.py"), run_name="docs_example")
+    result = example["main"](str(tmp_path / "inflation.png"))
+    assert (tmp_path / "inflation.png").stat().st_size > 10_000
+    np.testing.assert_allclose(result["reaction"], -result["load"], atol=1e-9 * np.abs(result["load"]).max())  # in equilibrium
+    tire = load_model("tire")  # the pressure's resultant is p times the chord between the inner surface's ends
+    mesh = example["ql"].mesh_face(tire["face"], size=tire["SIZE"] / 2, layers=4)
+    inner = mesh.nodes[mesh.node_sets["INNER"]]
+    ends = [inner[np.isin(mesh.node_sets["INNER"], mesh.node_sets[end])][0] for end in ("PI1", "PI2")]
+    assert np.linalg.norm(result["load"]) == pytest.approx(example["PRESSURE"] * np.linalg.norm(ends[1] - ends[0]), rel=1e-9)
+    assert 0 < np.abs(result["u"]).max() < 0.2 * 200  # it moves, and by less than a fifth of the section's width
+    assert "reactions at the beads" in capsys.readouterr().out
