@@ -161,6 +161,9 @@ def main(argv=None) -> Path:
         *verdicts(rows),
         *scaling_verdicts(scaling),
         "",
+        "FE accuracy on these meshes against the conventional mesh (large strain, felupe) is on its own page, "
+        "docs/fe_accuracy.md (`benchmarks/fea_accuracy.py`).",
+        "",
         "## Where our time goes (`benchmarks/stage_times.py`)",
         "",
         "Wall time in ms of each stage of our single-layer mesh (the fastest of "

@@ -144,3 +144,12 @@ def test_the_docs_load_case_runs_and_balances(tmp_path, capsys):
     assert np.linalg.norm(result["load"]) == pytest.approx(example["PRESSURE"] * np.linalg.norm(ends[1] - ends[0]), rel=1e-9)
     assert 0 < np.abs(result["u"]).max() < 0.2 * 200  # it moves, and by less than a fifth of the section's width
     assert "reactions at the beads" in capsys.readouterr().out
+
+
+def test_fea_accuracy_benchmark_runs_small():
+    rows = _benchmark("fea_accuracy")["main"](["--quick"])
+    by = {r["mesh"].split(",")[0]: r for r in rows}
+    assert set(by) == {"reference (4x columns", "quad-layer", "quad-layer biased", "conventional"}
+    assert all(r["converged"] and r["det"] > 0 for r in rows)
+    assert abs(by["quad-layer"]["force err %"]) < abs(by["conventional"]["force err %"])  # the conventional mesh is stiffer
+    assert by["reference (4x columns"]["ref change %"] < 15.0

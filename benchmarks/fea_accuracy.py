@@ -1,0 +1,219 @@
+"""FE accuracy: Quad-Layer meshes against the conventional mesh (paper Fig. 2: nodes spread evenly along both long
+sides, the same columns and layers) on bent strips under large deformation, each against a converged reference.
+
+    python benchmarks/fea_accuracy.py [--quick] [--markdown FILE]
+
+The solver is felupe (the ``fea`` extra: made for rubber, quads and large strain; total Lagrangian, plane strain,
+compressible Neo-Hooke mu = 1, bulk = 10, i.e. nu = 0.45; full 2 x 2 integration): each strip is held at its PI1 end
+and its PI2 end is moved (in steps, Newton's method in each). Per mesh: the reaction force at PI2 at the end, the
+strain energy (the work of that force along the path), the RMS and the peak von Mises stress (element means, the
+peak away from the ends: the middle 80 % of the strip's columns) and the least det F. The reference is our mesh at
+4 times the columns and 6 layers, checked against 8 times the columns and 8 layers (*ref change %*: the most any
+measure changes between the two). Errors
+are relative to the reference; the verdicts say on how many of the four measures our error is the smaller. Our
+meshes come twice: even layers (the default) and layers biased towards both surfaces (bias 2, toward both).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import quadlayer_cad as ql  # noqa: E402
+from quadlayer_cad.cad.profiles import bent_strip  # noqa: E402
+
+MU, BULK = 1.0, 10.0
+STEPS = 8
+BIAS = 2.0
+"""The biased variant's layers: each twice as thick as its neighbour nearer a surface, the thinnest at both
+(``bias=2, toward="both"``): where bending stress peaks, at the outer fibres."""
+
+
+def arch():
+    """An inverted U of thickness 1 with two tight bends (inner radius 1), legs 8 long, 8 apart: its feet are squeezed
+    together by half the span."""
+    face = bent_strip(np.array([[0.0, 0.0], [0.0, 8.0], [8.0, 8.0], [8.0, 0.0]]), 1.5, 1.0)
+    return face, np.array([-4.0, 0.0])
+
+
+def hem():
+    """models/hem.py: a sheet folded back on itself (inner radius 0.5): the flap's end is pulled up and back, opening
+    the fold."""
+    sys.path.insert(0, str(ROOT / "models"))
+    from hem import model
+
+    return model(length=12.0, flap=8.0), np.array([-2.0, 4.0])
+
+
+def hat():
+    """A hat channel of thickness 1 (bends of inner radius 1): its flange's end is pulled out by 4."""
+    points = np.array([[0.0, 0.0], [5.0, 0.0], [5.0, 6.0], [13.0, 6.0], [13.0, 0.0], [18.0, 0.0]])
+    return bent_strip(points, 1.5, 1.0), np.array([4.0, 0.0])
+
+
+SHAPES = {"arch squeezed": arch, "hem opened": hem, "hat pulled": hat}
+
+
+def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray, middle: np.ndarray, move: np.ndarray) -> dict:
+    """Plane-strain Neo-Hooke by felupe: PI1 held, PI2 moved by ``move`` (2,) in STEPS steps. ``middle`` (M,) bool: the
+    elements away from the ends (for the peak stress). The reaction (2,), the energy, RMS and peak von Mises, least det F."""
+    import felupe as fem
+
+    mesh = fem.Mesh(nodes, quads, "quad")
+    region = fem.RegionQuad(mesh)
+    field = fem.FieldContainer([fem.FieldPlaneStrain(region, dim=2)])
+    solid = fem.SolidBody(fem.NeoHooke(mu=MU, bulk=BULK), field)
+    held = np.zeros(len(nodes), bool)
+    held[pi1] = True
+    moved = np.zeros(len(nodes), bool)
+    moved[pi2] = True
+    boundaries = {"held": fem.Boundary(field[0], mask=held), "x": fem.Boundary(field[0], mask=moved, skip=(0, 1)),
+                  "y": fem.Boundary(field[0], mask=moved, skip=(1, 0))}
+    ramp = {boundaries["x"]: move[0] * np.linspace(0.0, 1.0, STEPS + 1)[1:], boundaries["y"]: move[1] * np.linspace(0.0, 1.0, STEPS + 1)[1:]}
+    forces, converged = [np.zeros(2)], []
+
+    def record(step, substep, result):
+        forces.append(np.asarray(solid.results.force.toarray()).reshape(-1, 2)[pi2].sum(axis=0))
+        converged.append(bool(result.success))
+
+    step = fem.Step(items=[solid], ramp=ramp, boundaries=boundaries)
+    fem.Job(steps=[step], callback=record).evaluate(verbose=0, tol=1e-8, maxiter=30)
+    forces = np.array(forces)
+    work = float((0.5 * (forces[1:] + forces[:-1]) @ (move / STEPS)).sum())
+    cauchy = solid.evaluate.cauchy_stress()  # (3, 3, q, cells)
+    s = cauchy.mean(axis=2)
+    deviator = s - np.trace(s)[None, None] / 3.0 * np.eye(3)[:, :, None]
+    mises = np.sqrt(1.5 * np.einsum("ijc,ijc->c", deviator, deviator))
+    area = np.abs(_areas(nodes, quads))
+    F = field[0].extract(grad=True, add_identity=True)  # (2, 2, q, cells)
+    det = F[0, 0] * F[1, 1] - F[0, 1] * F[1, 0]
+    return {"force": float(np.linalg.norm(forces[-1])), "energy": work, "rms": float(np.sqrt((mises**2 * area).sum() / area.sum())),
+            "peak": float(mises[middle].max()), "det": float(det.min()), "converged": all(converged)}
+
+
+def _areas(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    p = nodes[quads]
+    return 0.5 * (p[..., 0] * np.roll(p[..., 1], -1, axis=1) - np.roll(p[..., 0], -1, axis=1) * p[..., 1]).sum(axis=1)
+
+
+def ours(face, columns: int, layers: int, **options) -> tuple:
+    mesh = ql.mesh_face(face, size=1.0, columns=columns, layers=layers, **options)
+    column = mesh.element_column
+    middle = (column >= 0.1 * columns) & (column < 0.9 * columns)
+    return mesh.nodes, mesh.quads, mesh.node_sets["PI1"], mesh.node_sets["PI2"], middle
+
+
+def conventional(face, columns: int, layers: int) -> tuple:
+    sides = ql.face_sides(face)
+    nodes, quads = ql.uniform_node_mesh(sides.gamma1, sides.gamma2, columns, layers)
+    k = layers + 1
+    column = np.repeat(np.arange(columns), layers)  # the quads run column by column
+    middle = (column >= 0.1 * columns) & (column < 0.9 * columns)
+    return nodes, quads, np.arange(k), np.arange(columns * k, (columns + 1) * k), middle
+
+
+def rows_for(name: str, layer_counts, column_counts) -> list[dict]:
+    face, move = SHAPES[name]()
+    length = ql.face_sides(face).gamma1.length
+    base = int(round(length))  # about one element per unit of length (the thickness) along
+    started = time.perf_counter()
+    reference = solve(*ours(face, 4 * base, 6), move=move)
+    finer = solve(*ours(face, 8 * base, 8), move=move)
+    rows = [{"shape": name, "mesh": "reference (4x columns, 6 layers)", **reference,
+             "ref change %": 100.0 * max(abs(finer[k] / reference[k] - 1.0) for k in ("force", "energy", "rms", "peak"))}]
+    for layers in layer_counts:
+        for factor in column_counts:
+            columns = max(4, int(round(factor * base)))
+            makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=BIAS, toward="both")),
+                      ("conventional", conventional))
+            for label, maker in makers:
+                result = solve(*maker(face, columns, layers), move=move)
+                errors = {f"{k} err %": 100.0 * (result[k] / reference[k] - 1.0) for k in ("force", "energy", "rms", "peak")}
+                rows.append({"shape": name, "mesh": f"{label}, {columns} x {layers}", **result, **errors})
+    print(f"{name}: {time.perf_counter() - started:.1f} s", file=sys.stderr)
+    return rows
+
+
+COLUMNS = ("shape", "mesh", "force", "energy", "rms", "peak", "det", "converged", "force err %", "energy err %", "rms err %", "peak err %",
+           "ref change %")
+
+
+def table(rows: list[dict], markdown: bool = False) -> str:
+    def cell(v):
+        if v is None or v == "":
+            return ""
+        return f"{v:.4g}" if isinstance(v, float) else str(v)
+
+    body = [[cell(r.get(c)) for c in COLUMNS] for r in rows]
+    if markdown:
+        return "\n".join(["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)] + ["| " + " | ".join(b) + " |" for b in body])
+    widths = [max(len(c), *(len(b[i]) for b in body)) for i, c in enumerate(COLUMNS)]
+    return "\n".join(["  ".join(c.ljust(w) for c, w in zip(COLUMNS, widths))] + ["  ".join(v.ljust(w) for v, w in zip(b, widths)) for b in body])
+
+
+def verdicts(rows: list[dict]) -> list[str]:
+    """Per shape and mesh size, how many of the four measures ours has the smaller error on."""
+    lines = []
+    for r in (r for r in rows if r["mesh"].startswith("quad-layer")):
+        label, size = r["mesh"].split(", ")
+        other = next(o for o in rows if o["shape"] == r["shape"] and o["mesh"] == f"conventional, {size}")
+        better = [k for k in ("force", "energy", "rms", "peak") if abs(r[f"{k} err %"]) < abs(other[f"{k} err %"])]
+        lines.append(f"- {r['shape']}, {size}, {label}: closer than the conventional mesh on {len(better)} of 4 "
+                     f"({', '.join(better) or 'none'}); peak error {r['peak err %']:+.1f} % against {other['peak err %']:+.1f} %")
+    for label in ("quad-layer", "quad-layer biased"):
+        mine = [r for r in rows if r["mesh"].split(", ")[0] == label]
+        if not mine:
+            continue
+        others = [next(o for o in rows if o["shape"] == r["shape"] and o["mesh"] == "conventional, " + r["mesh"].split(", ")[1]) for r in mine]
+        counts = {k: sum(abs(r[f"{k} err %"]) < abs(o[f"{k} err %"]) for r, o in zip(mine, others)) for k in ("force", "energy", "rms", "peak")}
+        lines.append(f"- **{label}**: closer than the conventional mesh on force in {counts['force']} of {len(mine)} cases, energy "
+                     f"{counts['energy']}, RMS stress {counts['rms']}, peak stress {counts['peak']}; median |peak error| "
+                     f"{np.median([abs(r['peak err %']) for r in mine]):.1f} % (conventional "
+                     f"{np.median([abs(o['peak err %']) for o in others]):.1f} %)")
+    return lines
+
+
+def main(argv=None) -> list[dict]:
+    parser = argparse.ArgumentParser(description="FE accuracy of Quad-Layer meshes against the conventional mesh")
+    parser.add_argument("--quick", action="store_true", help="one shape, 2 layers, one element length (a test)")
+    parser.add_argument("--shapes", nargs="*", default=list(SHAPES))
+    parser.add_argument("--markdown", help="also write the table as Markdown to this file")
+    args = parser.parse_args(argv)
+    shapes = args.shapes[:1] if args.quick else args.shapes
+    layers, columns = ((2,), (1.0,)) if args.quick else ((2, 3, 4), (1.0, 2.0))
+    rows = []
+    for name in shapes:
+        rows += rows_for(name, layers, columns)
+    print(table(rows))
+    print("\n".join(verdicts(rows)))
+    if args.markdown:
+        Path(args.markdown).write_text(page(rows))
+    return rows
+
+
+def page(rows: list[dict]) -> str:
+    """docs/fe_accuracy.md: what was run, the table, the verdicts."""
+    intro = __doc__.split("\n\n", 2)[2].replace("\n", " ").replace("  ", " ").strip()
+    return "\n".join([
+        "# FE accuracy: Quad-Layer against the conventional mesh (`benchmarks/fea_accuracy.py`)", "",
+        "Bent strips under large deformation, each meshed by us and by the conventional method (paper Fig. 2: nodes spread "
+        "evenly along both long sides) with the same columns and layers, solved alike and compared with a reference.", "",
+        intro, "", "Shapes: " + "; ".join(f"*{name}*: {' '.join(maker.__doc__.split())}" for name, maker in SHAPES.items()), "",
+        table(rows, markdown=True), "", "## Verdict", "", *verdicts(rows)[-2:], "", "Case by case:", "", *verdicts(rows)[:-2], "",
+        "Where we lose: the peak stress. With even layers our meshes under-predict the peak at a tight bend more than the "
+        "conventional mesh does (its columns lean across the bend, which puts an element's centre nearer the surface, and its "
+        "over-stiffness raises the stresses): closer in few cases. Layers biased to both surfaces fix much of it at 3 and 4 "
+        "layers (at 2 layers a symmetric bias changes nothing) at a small cost in force error. Both meshes are far too stiff "
+        "in bending at 2 layers (full-integration bilinear quads lock); that is the element, not the mesh.", "",
+        "Regenerate: `python benchmarks/fea_accuracy.py --markdown docs/fe_accuracy.md` (about 30 s; the `fea` extra).", ""])
+
+
+if __name__ == "__main__":
+    main()
