@@ -6,11 +6,12 @@ sides, the same columns and layers) on bent strips under large deformation, each
 The solver is felupe (the ``fea`` extra: made for rubber, quads and large strain; total Lagrangian, plane strain,
 compressible Neo-Hooke mu = 1, bulk = 10, i.e. nu = 0.45; full 2 x 2 integration): each strip is held at its PI1 end
 and its PI2 end is moved (in steps, Newton's method in each). Per mesh: the reaction force at PI2 at the end, the
-strain energy (the work of that force along the path), the RMS and the peak von Mises stress (element means, the
-peak away from the ends: the middle 80 % of the strip's columns) and the least det F. The reference is our mesh at
+strain energy (the work of that force along the path), the RMS von Mises stress (of the element means, by area), its peak
+away from the ends (the middle 80 % of the strip's columns) as a contour plot shows it (the stress projected to the
+nodes and averaged there) and as the largest element mean, and the least det F. The reference is our mesh at
 4 times the columns and 6 layers, checked against 8 times the columns and 8 layers (*ref change %*: the most any
 measure changes between the two). Errors
-are relative to the reference; the verdicts say on how many of the four measures our error is the smaller. Our
+are relative to the reference; the verdicts say on which measures our error is the smaller. Our
 meshes come twice: even layers (the default) and layers biased towards both surfaces (bias 2, toward both).
 """
 
@@ -88,14 +89,21 @@ def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray
     forces = np.array(forces)
     work = float((0.5 * (forces[1:] + forces[:-1]) @ (move / STEPS)).sum())
     cauchy = solid.evaluate.cauchy_stress()  # (3, 3, q, cells)
-    s = cauchy.mean(axis=2)
-    deviator = s - np.trace(s)[None, None] / 3.0 * np.eye(3)[:, :, None]
-    mises = np.sqrt(1.5 * np.einsum("ijc,ijc->c", deviator, deviator))
+    mises = _mises(cauchy.mean(axis=2))  # each element's mean
+    nodal = _mises(np.moveaxis(fem.project(cauchy, region), 0, -1))  # projected to the nodes and averaged there (a contour plot's)
+    inside = np.unique(quads[middle])
     area = np.abs(_areas(nodes, quads))
     F = field[0].extract(grad=True, add_identity=True)  # (2, 2, q, cells)
     det = F[0, 0] * F[1, 1] - F[0, 1] * F[1, 0]
     return {"force": float(np.linalg.norm(forces[-1])), "energy": work, "rms": float(np.sqrt((mises**2 * area).sum() / area.sum())),
-            "peak": float(mises[middle].max()), "det": float(det.min()), "converged": all(converged)}
+            "peak": float(nodal[inside].max()), "peak (elements)": float(mises[middle].max()), "det": float(det.min()),
+            "converged": all(converged)}
+
+
+def _mises(s: np.ndarray) -> np.ndarray:
+    """Von Mises stress (...) of stress tensors (3, 3, ...)."""
+    deviator = s - np.trace(s)[None, None] / 3.0 * np.eye(3).reshape(3, 3, *([1] * (s.ndim - 2)))
+    return np.sqrt(1.5 * np.einsum("ij...,ij...->...", deviator, deviator))
 
 
 def _areas(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
@@ -127,7 +135,7 @@ def rows_for(name: str, layer_counts, column_counts) -> list[dict]:
     reference = solve(*ours(face, 4 * base, 6), move=move)
     finer = solve(*ours(face, 8 * base, 8), move=move)
     rows = [{"shape": name, "mesh": "reference (4x columns, 6 layers)", **reference,
-             "ref change %": 100.0 * max(abs(finer[k] / reference[k] - 1.0) for k in ("force", "energy", "rms", "peak"))}]
+             "ref change %": 100.0 * max(abs(finer[k] / reference[k] - 1.0) for k in MEASURES)}]
     for layers in layer_counts:
         for factor in column_counts:
             columns = max(4, int(round(factor * base)))
@@ -135,13 +143,14 @@ def rows_for(name: str, layer_counts, column_counts) -> list[dict]:
                       ("conventional", conventional))
             for label, maker in makers:
                 result = solve(*maker(face, columns, layers), move=move)
-                errors = {f"{k} err %": 100.0 * (result[k] / reference[k] - 1.0) for k in ("force", "energy", "rms", "peak")}
+                errors = {f"{k} err %": 100.0 * (result[k] / reference[k] - 1.0) for k in MEASURES}
                 rows.append({"shape": name, "mesh": f"{label}, {columns} x {layers}", **result, **errors})
     print(f"{name}: {time.perf_counter() - started:.1f} s", file=sys.stderr)
     return rows
 
 
-COLUMNS = ("shape", "mesh", "force", "energy", "rms", "peak", "det", "converged", "force err %", "energy err %", "rms err %", "peak err %",
+MEASURES = ("force", "energy", "rms", "peak", "peak (elements)")
+COLUMNS = ("shape", "mesh", "force", "energy", "rms", "peak", "peak (elements)", "det", "converged", *(f"{k} err %" for k in MEASURES),
            "ref change %")
 
 
@@ -159,25 +168,28 @@ def table(rows: list[dict], markdown: bool = False) -> str:
 
 
 def verdicts(rows: list[dict]) -> list[str]:
-    """Per shape and mesh size, how many of the four measures ours has the smaller error on."""
+    """Per shape and mesh size, on which measures ours has the smaller error; then the counts over all cases."""
     lines = []
     for r in (r for r in rows if r["mesh"].startswith("quad-layer")):
         label, size = r["mesh"].split(", ")
         other = next(o for o in rows if o["shape"] == r["shape"] and o["mesh"] == f"conventional, {size}")
-        better = [k for k in ("force", "energy", "rms", "peak") if abs(r[f"{k} err %"]) < abs(other[f"{k} err %"])]
-        lines.append(f"- {r['shape']}, {size}, {label}: closer than the conventional mesh on {len(better)} of 4 "
-                     f"({', '.join(better) or 'none'}); peak error {r['peak err %']:+.1f} % against {other['peak err %']:+.1f} %")
+        better = [k for k in MEASURES if abs(r[f"{k} err %"]) < abs(other[f"{k} err %"])]
+        lines.append(f"- {r['shape']}, {size}, {label}: closer than the conventional mesh on {len(better)} of {len(MEASURES)} "
+                     f"({', '.join(better) or 'none'}); peak error {r['peak err %']:+.1f} % against {other['peak err %']:+.1f} % "
+                     f"(element means: {r['peak (elements) err %']:+.1f} % against {other['peak (elements) err %']:+.1f} %)")
+    summary = []
     for label in ("quad-layer", "quad-layer biased"):
         mine = [r for r in rows if r["mesh"].split(", ")[0] == label]
         if not mine:
             continue
         others = [next(o for o in rows if o["shape"] == r["shape"] and o["mesh"] == "conventional, " + r["mesh"].split(", ")[1]) for r in mine]
-        counts = {k: sum(abs(r[f"{k} err %"]) < abs(o[f"{k} err %"]) for r, o in zip(mine, others)) for k in ("force", "energy", "rms", "peak")}
-        lines.append(f"- **{label}**: closer than the conventional mesh on force in {counts['force']} of {len(mine)} cases, energy "
-                     f"{counts['energy']}, RMS stress {counts['rms']}, peak stress {counts['peak']}; median |peak error| "
-                     f"{np.median([abs(r['peak err %']) for r in mine]):.1f} % (conventional "
-                     f"{np.median([abs(o['peak err %']) for o in others]):.1f} %)")
-    return lines
+        counts = {k: sum(abs(r[f"{k} err %"]) < abs(o[f"{k} err %"]) for r, o in zip(mine, others)) for k in MEASURES}
+        at_4 = [abs(r["peak err %"]) for r in mine if r["mesh"].endswith(" x 4")]
+        summary.append(f"- **{label}**: closer than the conventional mesh in {len(mine)} cases on force {counts['force']}, energy "
+                       f"{counts['energy']}, RMS stress {counts['rms']}, peak stress {counts['peak']} (nodal; {counts['peak (elements)']} "
+                       f"by element means); median |peak error| {np.median([abs(r['peak err %']) for r in mine]):.1f} % (conventional "
+                       f"{np.median([abs(o['peak err %']) for o in others]):.1f} %), at 4 layers at most {max(at_4, default=float('nan')):.1f} %")
+    return lines + summary
 
 
 def main(argv=None) -> list[dict]:
@@ -207,11 +219,14 @@ def page(rows: list[dict]) -> str:
         "evenly along both long sides) with the same columns and layers, solved alike and compared with a reference.", "",
         intro, "", "Shapes: " + "; ".join(f"*{name}*: {' '.join(maker.__doc__.split())}" for name, maker in SHAPES.items()), "",
         table(rows, markdown=True), "", "## Verdict", "", *verdicts(rows)[-2:], "", "Case by case:", "", *verdicts(rows)[:-2], "",
-        "Where we lose: the peak stress. With even layers our meshes under-predict the peak at a tight bend more than the "
-        "conventional mesh does (its columns lean across the bend, which puts an element's centre nearer the surface, and its "
-        "over-stiffness raises the stresses): closer in few cases. Layers biased to both surfaces fix much of it at 3 and 4 "
-        "layers (at 2 layers a symmetric bias changes nothing) at a small cost in force error. Both meshes are far too stiff "
-        "in bending at 2 layers (full-integration bilinear quads lock); that is the element, not the mesh.", "",
+        "Reading the peak stress matters. As a contour plot shows it (projected to the nodes and averaged), our even-layer "
+        "meshes are closer to the reference than the conventional mesh in most cases and within a few per cent at 4 layers. "
+        "As the largest element mean, ours under-predicts the peak at a tight bend more than the conventional mesh does "
+        "(whose over-stiffness raises its stresses): there we lose in most cases. Layers biased to both surfaces win back "
+        "some of those at 3 and 4 layers (at 2 layers a symmetric bias changes nothing), at a small cost in force error and "
+        "in the nodal peak. Both meshes are far too stiff in bending at 2 layers (full-integration bilinear quads lock); that "
+        "is the element, not the mesh, and both share it. The reference itself still moves by the *ref change %* between "
+        "its two refinements, mostly in the peak stress.", "",
         "Regenerate: `python benchmarks/fea_accuracy.py --markdown docs/fe_accuracy.md` (about 30 s; the `fea` extra).", ""])
 
 
