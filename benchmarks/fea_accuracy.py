@@ -5,14 +5,14 @@ sides, the same columns and layers) on bent strips under large deformation, each
 
 The solver is felupe (the ``fea`` extra: made for rubber, quads and large strain; total Lagrangian, plane strain,
 compressible Neo-Hooke mu = 1, bulk = 10, i.e. nu = 0.45; full 2 x 2 integration): each strip is held at its PI1 end
-and its PI2 end is moved (in steps, Newton's method in each). Per mesh: the reaction force at PI2 at the end, the
-strain energy (the work of that force along the path), the RMS von Mises stress (of the element means, by area), its peak
-away from the ends (the middle 80 % of the strip's columns) as a contour plot shows it (the stress projected to the
-nodes and averaged there) and as the largest element mean, and the least det F. The reference is our mesh at
-4 times the columns and 6 layers, checked against 8 times the columns and 8 layers (*ref change %*: the most any
-measure changes between the two). Errors
-are relative to the reference; the verdicts say on which measures our error is the smaller. Our
-meshes come twice: even layers (the default) and layers biased towards both surfaces (bias 2, toward both).
+and its PI2 end is moved (the tire: both beads held, its crown pushed), in steps, Newton's method in each. Per mesh:
+the reaction force where it is moved, the strain energy (the work of that force along the path), the RMS von Mises
+stress (of the element means, by area), its peak away from the ends (the middle 80 % of the strip's columns, and two
+thicknesses from any node held or moved) as a contour plot shows it (the stress projected to the nodes and averaged
+there) and as the largest element mean, and the least det F. The reference is our mesh at 4 times the columns and 6
+layers, checked against 8 times the columns and 8 layers (*ref change %*: the most any measure changes between the
+two). Errors are relative to the reference; the verdicts say on which measures our error is the smaller. Our meshes
+come twice: even layers (the default) and layers biased towards both surfaces (bias 2, toward both).
 """
 
 from __future__ import annotations
@@ -33,6 +33,8 @@ from quadlayer_cad.cad.profiles import bent_strip  # noqa: E402
 MU, BULK = 1.0, 10.0
 STEPS = 8
 BIAS = 2.0
+AWAY = 2.0
+"""The peak stress is read in elements at least this far (twice the thickness) from the nodes held or moved."""
 """The biased variant's layers: each twice as thick as its neighbour nearer a surface, the thinnest at both
 (``bias=2, toward="both"``): where bending stress peaks, at the outer fibres."""
 
@@ -59,13 +61,38 @@ def hat():
     return bent_strip(points, 1.5, 1.0), np.array([4.0, 0.0])
 
 
-SHAPES = {"arch squeezed": arch, "hem opened": hem, "hat pulled": hat}
+def tire():
+    """models/tire.py at a tenth of its size (20 wide, 12 high, 0.8 to 1.2 thick): both beads held, the crown's outer
+    surface pushed down by 2 over its middle 4 (a footprint)."""
+    sys.path.insert(0, str(ROOT / "models"))
+    from tire import model
+
+    return model(bead=1.2, crown=0.8, width=20.0, height=12.0), np.array([0.0, -2.0])
 
 
-def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray, middle: np.ndarray, move: np.ndarray) -> dict:
-    """Plane-strain Neo-Hooke by felupe: PI1 held, PI2 moved by ``move`` (2,) in STEPS steps. ``middle`` (M,) bool: the
-    elements away from the ends (for the peak stress). The reaction (2,), the energy, RMS and peak von Mises, least det F."""
+def _footprint(nodes: np.ndarray, pi1: np.ndarray, pi2: np.ndarray, outer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The tire's supports: both beads held; moved, the outer surface's nodes within 2 of the crown's middle."""
+    crown = outer[np.abs(nodes[outer, 0]) <= 2.0]
+    return np.concatenate([pi1, pi2]), crown
+
+
+SHAPES = {"arch squeezed": arch, "hem opened": hem, "hat pulled": hat, "tire footprint": tire}
+SUPPORTS = {"tire footprint": _footprint}
+"""A shape's supports other than PI1 held and PI2 moved: (nodes, PI1, PI2, outer side's nodes) -> (held, moved)."""
+
+
+def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray, outer: np.ndarray, middle: np.ndarray,
+          move: np.ndarray, supports=None) -> dict:
+    """Plane-strain Neo-Hooke by felupe: PI1 held, PI2 moved by ``move`` (2,) in STEPS steps (or the nodes ``supports(nodes,
+    pi1, pi2, outer)`` gives). ``middle`` (M,) bool: the elements away from the ends (for the peak stress). The reaction
+    (2,), the energy, RMS and peak von Mises, least det F."""
     import felupe as fem
+
+    if supports is not None:
+        pi1, pi2 = supports(nodes, pi1, pi2, outer)
+    centres = nodes[quads].mean(axis=1)  # the peak is read away from where the strip is held or moved (stress concentrates there)
+    near = np.min(np.linalg.norm(centres[:, None, :] - nodes[np.concatenate([pi1, pi2])][None], axis=2), axis=1)
+    middle = middle & (near > AWAY)
 
     mesh = fem.Mesh(nodes, quads, "quad")
     region = fem.RegionQuad(mesh)
@@ -112,28 +139,35 @@ def _areas(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
 
 
 def ours(face, columns: int, layers: int, **options) -> tuple:
+    """Our mesh: nodes, quads, PI1's and PI2's nodes, the outer side's (or Γ2's) nodes, the elements away from the ends."""
     mesh = ql.mesh_face(face, size=1.0, columns=columns, layers=layers, **options)
     column = mesh.element_column
     middle = (column >= 0.1 * columns) & (column < 0.9 * columns)
-    return mesh.nodes, mesh.quads, mesh.node_sets["PI1"], mesh.node_sets["PI2"], middle
+    return mesh.nodes, mesh.quads, mesh.node_sets["PI1"], mesh.node_sets["PI2"], mesh.node_sets.get("OUTER", mesh.node_sets["GAMMA2"]), middle
 
 
 def conventional(face, columns: int, layers: int) -> tuple:
+    """The conventional mesh, as :func:`ours` gives it."""
+    from quadlayer_cad.core.bend_sense import inner_side
+
     sides = ql.face_sides(face)
     nodes, quads = ql.uniform_node_mesh(sides.gamma1, sides.gamma2, columns, layers)
     k = layers + 1
     column = np.repeat(np.arange(columns), layers)  # the quads run column by column
     middle = (column >= 0.1 * columns) & (column < 0.9 * columns)
-    return nodes, quads, np.arange(k), np.arange(columns * k, (columns + 1) * k), middle
+    outer_row = 0 if inner_side(sides) == 2 else layers  # node j k + i is column j's i-th from Γ1
+    outer = np.arange(columns + 1) * k + outer_row
+    return nodes, quads, np.arange(k), np.arange(columns * k, (columns + 1) * k), outer, middle
 
 
 def rows_for(name: str, layer_counts, column_counts) -> list[dict]:
     face, move = SHAPES[name]()
+    supports = SUPPORTS.get(name)
     length = ql.face_sides(face).gamma1.length
     base = int(round(length))  # about one element per unit of length (the thickness) along
     started = time.perf_counter()
-    reference = solve(*ours(face, 4 * base, 6), move=move)
-    finer = solve(*ours(face, 8 * base, 8), move=move)
+    reference = solve(*ours(face, 4 * base, 6), move=move, supports=supports)
+    finer = solve(*ours(face, 8 * base, 8), move=move, supports=supports)
     rows = [{"shape": name, "mesh": "reference (4x columns, 6 layers)", **reference,
              "ref change %": 100.0 * max(abs(finer[k] / reference[k] - 1.0) for k in MEASURES)}]
     for layers in layer_counts:
@@ -142,7 +176,7 @@ def rows_for(name: str, layer_counts, column_counts) -> list[dict]:
             makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=BIAS, toward="both")),
                       ("conventional", conventional))
             for label, maker in makers:
-                result = solve(*maker(face, columns, layers), move=move)
+                result = solve(*maker(face, columns, layers), move=move, supports=supports)
                 errors = {f"{k} err %": 100.0 * (result[k] / reference[k] - 1.0) for k in MEASURES}
                 rows.append({"shape": name, "mesh": f"{label}, {columns} x {layers}", **result, **errors})
     print(f"{name}: {time.perf_counter() - started:.1f} s", file=sys.stderr)
