@@ -160,7 +160,7 @@ def conventional(face, columns: int, layers: int) -> tuple:
     return nodes, quads, np.arange(k), np.arange(columns * k, (columns + 1) * k), outer, middle
 
 
-def rows_for(name: str, layer_counts, column_counts) -> list[dict]:
+def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS) -> list[dict]:
     face, move = SHAPES[name]()
     supports = SUPPORTS.get(name)
     length = ql.face_sides(face).gamma1.length
@@ -173,7 +173,7 @@ def rows_for(name: str, layer_counts, column_counts) -> list[dict]:
     for layers in layer_counts:
         for factor in column_counts:
             columns = max(4, int(round(factor * base)))
-            makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=BIAS, toward="both")),
+            makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward="both")),
                       ("conventional", conventional))
             for label, maker in makers:
                 result = solve(*maker(face, columns, layers), move=move, supports=supports)
@@ -231,12 +231,13 @@ def main(argv=None) -> list[dict]:
     parser.add_argument("--quick", action="store_true", help="one shape, 2 layers, one element length (a test)")
     parser.add_argument("--shapes", nargs="*", default=list(SHAPES))
     parser.add_argument("--markdown", help="also write the table as Markdown to this file")
+    parser.add_argument("--bias", type=float, default=BIAS, help=f"the biased variant's layer growth ratio (default {BIAS:g})")
     args = parser.parse_args(argv)
     shapes = args.shapes[:1] if args.quick else args.shapes
     layers, columns = ((2,), (1.0,)) if args.quick else ((2, 3, 4), (1.0, 2.0))
     rows = []
     for name in shapes:
-        rows += rows_for(name, layers, columns)
+        rows += rows_for(name, layers, columns, args.bias)
     print(table(rows))
     print("\n".join(verdicts(rows)))
     if args.markdown:
