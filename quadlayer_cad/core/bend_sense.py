@@ -21,9 +21,13 @@ BENT_DEGREES = 30.0
 """A strip whose direction turns by at least this much from end to end has an inner and an outer side."""
 
 
+_SAMPLES = 513  #: Γ1's points the turn is read from: a chord between two of them turns by less than 180° but at a hairpin
+
+
 def net_turn_degrees(sides: StripSides) -> float:
-    """How far the strip's direction turns from Π1 to Π2 (degrees, > 0 turning left), along Γ1."""
-    points = sides.gamma1.polyline()
+    """How far the strip's direction turns from Π1 to Π2 (degrees, > 0 turning left), along Γ1 (the chords between
+    _SAMPLES points evenly spaced along it)."""
+    points = sides.gamma1.point(np.linspace(0.0, 1.0, _SAMPLES))
     step = np.diff(points, axis=0)
     step = step[np.hypot(step[:, 0], step[:, 1]) > 0.0]
     angle = np.unwrap(np.arctan2(step[:, 1], step[:, 0]))
