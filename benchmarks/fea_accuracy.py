@@ -107,12 +107,12 @@ def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray
     ramp = {boundaries["x"]: move[0] * np.linspace(0.0, 1.0, STEPS + 1)[1:], boundaries["y"]: move[1] * np.linspace(0.0, 1.0, STEPS + 1)[1:]}
     forces, converged = [np.zeros(2)], []
 
-    def record(step, substep, result):
+    def record(context, state):  # after each load step
         forces.append(np.asarray(solid.results.force.toarray()).reshape(-1, 2)[pi2].sum(axis=0))
-        converged.append(bool(result.success))
+        converged.append(bool(context.substep.success))
 
     step = fem.Step(items=[solid], ramp=ramp, boundaries=boundaries)
-    fem.Job(steps=[step], callback=record).evaluate(verbose=0, tol=1e-8, maxiter=30)
+    fem.Job(steps=[step], plugins=[record]).evaluate(verbose=0, tol=1e-8, maxiter=30)
     forces = np.array(forces)
     work = float((0.5 * (forces[1:] + forces[:-1]) @ (move / STEPS)).sum())
     cauchy = solid.evaluate.cauchy_stress()  # (3, 3, q, cells)
@@ -222,7 +222,7 @@ def verdicts(rows: list[dict]) -> list[str]:
         summary.append(f"- **{label}**: closer than the conventional mesh in {len(mine)} cases on force {counts['force']}, energy "
                        f"{counts['energy']}, RMS stress {counts['rms']}, peak stress {counts['peak']} (nodal; {counts['peak (elements)']} "
                        f"by element means); median |peak error| {np.median([abs(r['peak err %']) for r in mine]):.1f} % (conventional "
-                       f"{np.median([abs(o['peak err %']) for o in others]):.1f} %), at 4 layers at most {max(at_4, default=float('nan')):.1f} %")
+                       f"{np.median([abs(o['peak err %']) for o in others]):.1f} %)" + (f", at 4 layers at most {max(at_4):.1f} %" if at_4 else ""))
     return lines + summary
 
 
