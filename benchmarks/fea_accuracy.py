@@ -12,7 +12,8 @@ thicknesses from any node held or moved) as a contour plot shows it (the stress 
 there) and as the largest element mean, and the least det F. The reference is our mesh at 4 times the columns and 6
 layers, checked against 8 times the columns and 8 layers (*ref change %*: the most any measure changes between the
 two). Errors are relative to the reference; the verdicts say on which measures our error is the smaller. Our meshes
-come twice: even layers (the default) and layers biased towards both surfaces (bias 2, toward both).
+come three times: even layers (the default), layers biased towards both surfaces (bias 2, toward both), and 8-node
+quads (``order=2``: the same elements, midside nodes on the exact edges; more nodes).
 """
 
 from __future__ import annotations
@@ -90,12 +91,12 @@ def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray
 
     if supports is not None:
         pi1, pi2 = supports(nodes, pi1, pi2, outer)
-    centres = nodes[quads].mean(axis=1)  # the peak is read away from where the strip is held or moved (stress concentrates there)
+    centres = nodes[quads[:, :4]].mean(axis=1)  # the peak is read away from where the strip is held or moved (stress concentrates there)
     near = np.min(np.linalg.norm(centres[:, None, :] - nodes[np.concatenate([pi1, pi2])][None], axis=2), axis=1)
     middle = middle & (near > AWAY)
 
-    mesh = fem.Mesh(nodes, quads, "quad")
-    region = fem.RegionQuad(mesh)
+    mesh = fem.Mesh(nodes, quads, "quad" if quads.shape[1] == 4 else "quad8")
+    region = fem.RegionQuad(mesh) if quads.shape[1] == 4 else fem.RegionQuadraticQuad(mesh)
     field = fem.FieldContainer([fem.FieldPlaneStrain(region, dim=2)])
     solid = fem.SolidBody(fem.NeoHooke(mu=MU, bulk=BULK), field)
     held = np.zeros(len(nodes), bool)
@@ -119,7 +120,7 @@ def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray
     mises = _mises(cauchy.mean(axis=2))  # each element's mean
     nodal = _mises(np.moveaxis(fem.project(cauchy, region), 0, -1))  # projected to the nodes and averaged there (a contour plot's)
     inside = np.unique(quads[middle])
-    area = np.abs(_areas(nodes, quads))
+    area = np.abs(_areas(nodes, quads[:, :4]))
     F = field[0].extract(grad=True, add_identity=True)  # (2, 2, q, cells)
     det = F[0, 0] * F[1, 1] - F[0, 1] * F[1, 0]
     return {"force": float(np.linalg.norm(forces[-1])), "energy": work, "rms": float(np.sqrt((mises**2 * area).sum() / area.sum())),
@@ -139,11 +140,13 @@ def _areas(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
 
 
 def ours(face, columns: int, layers: int, **options) -> tuple:
-    """Our mesh: nodes, quads, PI1's and PI2's nodes, the outer side's (or Γ2's) nodes, the elements away from the ends."""
+    """Our mesh: nodes, quads (8-node ones with ``order=2``), PI1's and PI2's nodes, the outer side's (or Γ2's) nodes,
+    the elements away from the ends."""
     mesh = ql.mesh_face(face, size=1.0, columns=columns, layers=layers, **options)
     column = mesh.element_column
     middle = (column >= 0.1 * columns) & (column < 0.9 * columns)
-    return mesh.nodes, mesh.quads, mesh.node_sets["PI1"], mesh.node_sets["PI2"], mesh.node_sets.get("OUTER", mesh.node_sets["GAMMA2"]), middle
+    nodes, quads, sets = mesh.element_nodes()
+    return nodes, quads, sets["PI1"], sets["PI2"], sets.get("OUTER", sets["GAMMA2"]), middle
 
 
 def conventional(face, columns: int, layers: int) -> tuple:
@@ -174,7 +177,7 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS) -> list
         for factor in column_counts:
             columns = max(4, int(round(factor * base)))
             makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward="both")),
-                      ("conventional", conventional))
+                      ("quad-layer 8-node", lambda f, c, k: ours(f, c, k, order=2)), ("conventional", conventional))
             for label, maker in makers:
                 result = solve(*maker(face, columns, layers), move=move, supports=supports)
                 errors = {f"{k} err %": 100.0 * (result[k] / reference[k] - 1.0) for k in MEASURES}
@@ -212,7 +215,7 @@ def verdicts(rows: list[dict]) -> list[str]:
                      f"({', '.join(better) or 'none'}); peak error {r['peak err %']:+.1f} % against {other['peak err %']:+.1f} % "
                      f"(element means: {r['peak (elements) err %']:+.1f} % against {other['peak (elements) err %']:+.1f} %)")
     summary = []
-    for label in ("quad-layer", "quad-layer biased"):
+    for label in ("quad-layer", "quad-layer biased", "quad-layer 8-node"):
         mine = [r for r in rows if r["mesh"].split(", ")[0] == label]
         if not mine:
             continue
@@ -221,7 +224,9 @@ def verdicts(rows: list[dict]) -> list[str]:
         at_4 = [abs(r["peak err %"]) for r in mine if r["mesh"].endswith(" x 4")]
         summary.append(f"- **{label}**: closer than the conventional mesh in {len(mine)} cases on force {counts['force']}, energy "
                        f"{counts['energy']}, RMS stress {counts['rms']}, peak stress {counts['peak']} (nodal; {counts['peak (elements)']} "
-                       f"by element means); median |peak error| {np.median([abs(r['peak err %']) for r in mine]):.1f} % (conventional "
+                       f"by element means); median |force error| {np.median([abs(r['force err %']) for r in mine]):.1f} % (conventional "
+                       f"{np.median([abs(o['force err %']) for o in others]):.1f} %), "
+                       f"median |peak error| {np.median([abs(r['peak err %']) for r in mine]):.1f} % (conventional "
                        f"{np.median([abs(o['peak err %']) for o in others]):.1f} %)" + (f", at 4 layers at most {max(at_4):.1f} %" if at_4 else ""))
     return lines + summary
 
@@ -253,15 +258,16 @@ def page(rows: list[dict]) -> str:
         "Bent strips under large deformation, each meshed by us and by the conventional method (paper Fig. 2: nodes spread "
         "evenly along both long sides) with the same columns and layers, solved alike and compared with a reference.", "",
         intro, "", "Shapes: " + "; ".join(f"*{name}*: {' '.join(maker.__doc__.split())}" for name, maker in SHAPES.items()), "",
-        table(rows, markdown=True), "", "## Verdict", "", *verdicts(rows)[-2:], "", "Case by case:", "", *verdicts(rows)[:-2], "",
+        table(rows, markdown=True), "", "## Verdict", "", *verdicts(rows)[-3:], "", "Case by case:", "", *verdicts(rows)[:-3], "",
         "Reading the peak stress matters. As a contour plot shows it (projected to the nodes and averaged), our even-layer "
         "meshes are closer to the reference than the conventional mesh in most cases and within a few per cent at 4 layers. "
         "As the largest element mean, ours under-predicts the peak at a tight bend more than the conventional mesh does "
         "(whose over-stiffness raises its stresses): there we lose in most cases. Layers biased to both surfaces win back "
         "some of those at 3 and 4 layers (at 2 layers a symmetric bias changes nothing), at a small cost in force error and "
         "in the nodal peak. Both meshes are far too stiff in bending at 2 layers (full-integration bilinear quads lock); that "
-        "is the element, not the mesh, and both share it. The reference itself still moves by the *ref change %* between "
-        "its two refinements, mostly in the peak stress.", "",
+        "is the element, not the mesh, and both share it: 8-node quads with their midside nodes on the exact edges "
+        "(``order=2``, the same elements, more nodes) take the force error from tens of per cent to a few. The reference "
+        "itself still moves by the *ref change %* between its two refinements, mostly in the peak stress.", "",
         "Regenerate: `python benchmarks/fea_accuracy.py --markdown docs/fe_accuracy.md` (about 30 s; the `fea` extra).", ""])
 
 
