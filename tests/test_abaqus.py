@@ -220,3 +220,11 @@ def test_calculix_takes_the_same_file_but_no_hybrid_elements(tmp_path, meshes):
     with pytest.raises(ql.OptionError, match=r"CalculiX has no hybrid elements \(C3D8H\)"):
         mesh.extrude(5.0, 2).write(tmp_path / "h.inp", hybrid=True, solver="calculix")
     assert not (tmp_path / "h.inp").exists()
+
+
+def test_a_name_an_inp_cannot_hold_is_refused_before_anything_is_written(tmp_path):
+    mesh = ql.mesh_face(bd.Rectangle(20, 1).face(), size=0.5, name="my strip")
+    with pytest.raises(ql.MeshIOError, match="the set name 'my strip' cannot go into an .inp file; expected a letter, then"):
+        mesh.write(tmp_path / "s.inp")
+    assert list(tmp_path.iterdir()) == []
+    mesh.write(tmp_path / "s.vtu")  # other formats take any name

@@ -41,6 +41,14 @@ def _check_name(name: str, what: str) -> None:
                           "underscores (80 at most)")
 
 
+def _check_names(element_sets, node_sets, surfaces) -> None:
+    """MeshIOError for a set's or surface's name an .inp cannot hold."""
+    for name in [*element_sets, *node_sets]:
+        _check_name(name, "set")
+    for name in surfaces:
+        _check_name(SURFACE_PREFIX + name, "surface")
+
+
 def _radii(points: np.ndarray) -> np.ndarray:
     """The x coordinates (N,) of an axisymmetric mesh, those within _ON_AXIS of 0 put on it; MeshIOError for a node at
     negative radius."""
@@ -67,11 +75,8 @@ def write_abaqus(mesh: QuadMesh, path: Path, element: ElementType) -> None:
     points = points.copy()
     if element.analysis is Analysis.AXISYMMETRIC:
         points[:, 0] = _radii(points)
-    for name in [*mesh.element_sets, *mesh.node_sets]:
-        _check_name(name, "set")
     surfaces = mesh.surfaces
-    for name in surfaces:
-        _check_name(SURFACE_PREFIX + name, "surface")
+    _check_names(mesh.element_sets, mesh.node_sets, surfaces)
     axis = "; x is the radius, y the axis of revolution" if element.analysis is Analysis.AXISYMMETRIC else ""
     lines = ["*HEADING", f"quadlayer_cad mesh of {', '.join(mesh.face_names)}: {element.analysis.value}, {element.name}; "
              f"nodes in the face's own plane (x, y){axis}", "*NODE"]
@@ -107,10 +112,7 @@ def _sets_and_surfaces(element_sets, node_sets, surfaces) -> list[str]:
 def write_abaqus_solid(mesh: SolidMesh, path: Path, hex_type: str, wedge_type: str) -> None:
     """Write a 3D ``mesh`` to ``path``: its hexahedra as ``hex_type`` (C3D8, ...), its wedges as ``wedge_type``, every set
     and surface."""
-    for name in [*mesh.element_sets, *mesh.node_sets]:
-        _check_name(name, "set")
-    for name in mesh.surfaces:
-        _check_name(SURFACE_PREFIX + name, "surface")
+    _check_names(mesh.element_sets, mesh.node_sets, mesh.surfaces)
     lines = ["*HEADING", f"quadlayer_cad solid mesh: {len(mesh.hexes)} {hex_type}, {len(mesh.wedges)} {wedge_type}", "*NODE"]
     lines += [f"{i + 1}, {x!r}, {y!r}, {z!r}" for i, (x, y, z) in enumerate(mesh.nodes.tolist())]
     lines += _elements(hex_type, mesh.hexes, 0) + _elements(wedge_type, mesh.wedges, len(mesh.hexes))
