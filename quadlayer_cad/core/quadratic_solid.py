@@ -33,11 +33,10 @@ def with_midside_nodes(solid: SolidMesh, section: QuadMesh, source: np.ndarray, 
     ``place(points (k, 2), steps (k,))``: section points carried to (fractional) steps, in model coordinates (k, 3)."""
     n_corners = len(section.nodes)
     midside = section.midside
-    side_of = {}  # (section node, section node) -> the section's midside node on that side
-    for m, row in enumerate(section.quads.tolist()):
-        for i in range(4):
-            a, b = row[i], row[(i + 1) % 4]
-            side_of[(min(a, b), max(a, b))] = int(midside.of_element[m, i])
+    first_corner, second_corner = section.quads, section.quads[:, [1, 2, 3, 0]]  # each section side, keyed by its corners
+    side_keys = (np.minimum(first_corner, second_corner) * n_corners + np.maximum(first_corner, second_corner)).ravel()
+    side_keys, at_key = np.unique(side_keys, return_index=True)
+    side_midside = midside.of_element.ravel()[at_key]  # the section's midside node on each keyed side
     keys = []  # per element edge: (kind, id, step x 2), kind 0: a node's path, 1: a section side
     for elements, table, first in ((solid.hexes, HEX_EDGES, 0), (solid.wedges, WEDGE_EDGES, len(solid.hexes))):
         if not len(elements):
@@ -48,7 +47,9 @@ def with_midside_nodes(solid: SolidMesh, section: QuadMesh, source: np.ndarray, 
         path = sa == sb
         at = np.maximum(step[a], step[b])  # a side's step: an axis node's is 0, the other's counts
         both_on_axis = (step[a] == 0) & (step[b] == 0)
-        side = np.array([side_of.get((min(x, y), max(x, y)), -1) for x, y in zip(sa.ravel().tolist(), sb.ravel().tolist())]).reshape(a.shape)
+        key = np.minimum(sa, sb) * n_corners + np.maximum(sa, sb)
+        where = np.clip(np.searchsorted(side_keys, key), 0, len(side_keys) - 1)
+        side = np.where(side_keys[where] == key, side_midside[where], -1)  # a path (sa == sb) is no side: -1, unused
         kind = np.where(path, 0, 1)
         ident = np.where(path, sa, side)
         twice = np.where(path, 2 * own_step + 1, np.where(both_on_axis, 0, 2 * at))  # the step, doubled: a path's is j + 1/2

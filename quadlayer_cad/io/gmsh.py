@@ -123,6 +123,16 @@ def _gmsh_order(ours: np.ndarray, theirs: list[tuple[int, int]], corners: int) -
     return np.array(list(range(corners)) + [position[tuple(sorted(edge))] for edge in theirs])
 
 
+def _face_columns(face: tuple, table: np.ndarray, corners: int, second: bool) -> list[int]:
+    """The element's node columns of one face: its corners and, second order, the midside nodes of its edges in turn
+    (gmsh's order for a face: corners, then edge by edge)."""
+    picked = list(face)
+    if second:
+        where = {tuple(sorted(map(int, e))): corners + k for k, e in enumerate(table)}
+        picked += [where[tuple(sorted((face[i], face[(i + 1) % len(face)])))] for i in range(len(face))]
+    return picked
+
+
 def write_gmsh41_solid(mesh: SolidMesh, path: Path) -> None:
     """Write a 3D ``mesh`` to ``path`` as Gmsh 4.1 ASCII: a volume per element set (hexahedra and prisms), a surface per
     surface (its faces as quads and triangles), each a named physical group."""
@@ -154,22 +164,22 @@ def write_gmsh41_solid(mesh: SolidMesh, path: Path) -> None:
     for name, ids in mesh.element_sets.items():
         groups.append((3, name, sorted({int(owner[i]) + 1 for i in ids})))
     tag = total
+    columns = {(solid, f): _face_columns(face, table, corners, second)  # each face's columns of its element's nodes
+               for solid, faces, table, corners in ((0, HEX_FACES, HEX_EDGES, 8), (1, WEDGE_FACES, WEDGE_EDGES, 6))
+               for f, face in enumerate(faces)}
     for name, (elements, faces) in mesh.surfaces.items():
         quads, triangles = [], []
-        for m, f in zip(elements.tolist(), faces.tolist()):
-            corners = mesh.hexes[m] if m < H else mesh.wedges[m - H]
-            face = (HEX_FACES if m < H else WEDGE_FACES)[f]
-            table = HEX_EDGES if m < H else WEDGE_EDGES
-            start = 8 if m < H else 6
-            nodes = [int(corners[i]) for i in face]
-            if second:  # the face's edges' midside nodes, in gmsh's order (after the corners, edge by edge)
-                where = {tuple(sorted(map(int, e))): start + k for k, e in enumerate(table)}
-                nodes += [int(corners[where[tuple(sorted((face[i], face[(i + 1) % len(face)])))]]) for i in range(len(face))]
-            (quads if len(face) == 4 else triangles).append(nodes)
+        for (solid, f), picked in columns.items():
+            mine = (elements >= H) == bool(solid)
+            mine &= faces == f
+            if mine.any():
+                rows = (mesh.hexes[elements[mine]] if not solid else mesh.wedges[elements[mine] - H])[:, picked]
+                (quads if len(picked) in (4, 8) else triangles).append(rows)
         blocks = []
         for kind, rows in (((16 if second else 3), quads), ((9 if second else 2), triangles)):
             if rows:
-                blocks.append((kind, tag + 1 + np.arange(len(rows)), np.array(rows)))
+                rows = np.concatenate(rows)
+                blocks.append((kind, tag + 1 + np.arange(len(rows)), rows))
                 tag += len(rows)
         entities.append(_Entity(2, blocks))
         groups.append((2, name, [sum(e.dim == 2 for e in entities)]))
