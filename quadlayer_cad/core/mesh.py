@@ -17,6 +17,7 @@ of each edge, corners included. ``element_face[m]`` is the face tag of element m
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from os import PathLike
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Mapping
@@ -143,11 +144,12 @@ class QuadMesh:
         faces = {name: _frozen(np.flatnonzero(self.element_face == f), np.int64) for f, name in enumerate(self.face_names)}
         return MappingProxyType({**faces, **self.piece_sets})
 
-    @property
+    @cached_property
     def surfaces(self) -> Mapping[str, tuple[np.ndarray, np.ndarray]]:
         """Node set name -> the element sides on the mesh's boundary along it: elements (k,) and sides (k,),
         side i joining corners i and i + 1 (Abaqus S(i + 1)); sets with no boundary side are left out. The
-        CAD edges' surfaces share the boundary out, each side to one edge (see :mod:`quadlayer_cad.core.surfaces`)."""
+        CAD edges' surfaces share the boundary out, each side to one edge (see :mod:`quadlayer_cad.core.surfaces`).
+        Found once per mesh (the writers and element_nodes ask for it several times)."""
         found = mesh_surfaces(self.quads, dict(self.node_sets), self.edge_names, self.node_edge, self.element_face, self.edge_face)
         return MappingProxyType({name: (_frozen(e, np.int64), _frozen(s, np.int64)) for name, (e, s) in found.items()})
 
