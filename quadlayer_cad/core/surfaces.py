@@ -20,12 +20,16 @@ __all__ = ["boundary_sides", "interface_sides", "set_sides", "mesh_surfaces", "o
 _NEXT = np.array([1, 2, 3, 0])
 
 
-def boundary_sides(quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The element sides (element (b,), side 0..3 (b,)) that no other element shares: the mesh's boundary."""
+def _side_keys(quads: np.ndarray) -> np.ndarray:
+    """A key (4 M,) per element side (element * 4 + side order), the same for the two elements sharing a side."""
     n = int(quads.max()) + 1 if len(quads) else 0
     a, b = quads.ravel(), quads[:, _NEXT].ravel()
-    key = np.minimum(a, b) * n + np.maximum(a, b)
-    _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    return np.minimum(a, b) * n + np.maximum(a, b)
+
+
+def boundary_sides(quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The element sides (element (b,), side 0..3 (b,)) that no other element shares: the mesh's boundary."""
+    _, inverse, counts = np.unique(_side_keys(quads), return_inverse=True, return_counts=True)
     once = np.flatnonzero(counts[inverse] == 1)
     return once // 4, once % 4
 
@@ -43,9 +47,7 @@ def set_sides(quads: np.ndarray, node_ids: np.ndarray, boundary: tuple[np.ndarra
 
 def interface_sides(quads: np.ndarray, element_face: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The element sides (element (k,), side (k,)) between elements of two different faces (each from both sides)."""
-    n = int(quads.max()) + 1 if len(quads) else 0
-    a, b = quads.ravel(), quads[:, _NEXT].ravel()
-    key = np.minimum(a, b) * n + np.maximum(a, b)
+    key = _side_keys(quads)
     order = np.argsort(key, kind="stable")
     twice = np.flatnonzero(key[order][1:] == key[order][:-1])
     first, second = order[twice], order[twice + 1]
