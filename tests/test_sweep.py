@@ -197,7 +197,8 @@ def test_a_case_whose_workers_all_die_is_reported_and_tried_again_next_run(tmp_p
     grid = {"length": [12.0, 14.0]}
     monkeypatch.setenv("KILL_ALWAYS", "1")
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}):  # dask gives up after the first death
-        result = ql.sweep(script, grid, tmp_path, workers=1, plots=False)
+        # two workers, a case each: on one worker the other case, queued behind the dying one, would die with it
+        result = ql.sweep(script, grid, tmp_path, workers=2, plots=False)
     lost = [r for r in result if r["error"]]
     assert len(result) == 2 and len(lost) == 1 and lost[0]["error"]["type"] == "KilledWorker"
     assert lost[0]["parameters"] == {"length": 14.0} and not (tmp_path / "cases" / lost[0]["key"] / "record.json").exists()
