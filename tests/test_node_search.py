@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from quadlayer_cad import BSplineCurve
-from quadlayer_cad.core.node_search import quality_gradient, raise_worst
+from quadlayer_cad.core.node_search import corner_terms, quality_gradient, raise_worst, term_gradients
 from quadlayer_cad.core.planar import norms
-from quadlayer_cad.core.quality import scaled_jacobian
+from quadlayer_cad.core.quality import edge_terms, scaled_jacobian
 from quadlayer_cad.core.smoothing import smoothing_quality
 
 
@@ -26,6 +26,24 @@ def test_the_quality_gradient_is_the_finite_difference_of_the_smoothing_quality(
                 moved = nodes.copy()
                 moved[k, c] += step
                 numeric[k, c] = (smoothing_quality(moved, quads)[0] - smoothing_quality(nodes, quads)[0]) / step
+        assert np.abs(analytic - numeric).max() < 1e-4
+
+
+def test_each_terms_gradient_is_its_finite_difference_and_the_least_term_is_the_smoothing_quality():
+    rng = np.random.default_rng(3)
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    quads = np.array([[0, 1, 2, 3]])
+    for nodes in [square + 0.2 * rng.standard_normal((4, 2)) for _ in range(30)]:
+        terms = corner_terms(*edge_terms(nodes, quads)[1:])[0]  # (6,)
+        assert terms.min() == smoothing_quality(nodes, quads)[0]
+        analytic = term_gradients(*edge_terms(nodes, quads)[:2], np.zeros(6, np.int64), np.arange(6))  # (6, 4, 2)
+        step = 1e-7
+        numeric = np.zeros((6, 4, 2))
+        for k in range(4):
+            for c in range(2):
+                moved = nodes.copy()
+                moved[k, c] += step
+                numeric[:, k, c] = (corner_terms(*edge_terms(moved, quads)[1:])[0] - terms) / step
         assert np.abs(analytic - numeric).max() < 1e-4
 
 

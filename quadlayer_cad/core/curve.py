@@ -142,6 +142,14 @@ class Curve(ABC):
             self.__dict__["_polyline"] = cached
         return cached
 
+    def _polyline_index(self) -> "PolylineIndex":
+        """The closest-point search on :meth:`polyline` (made once)."""
+        cached = self.__dict__.get("_index")
+        if cached is None:
+            cached = PolylineIndex(self.polyline(), self.sample_parameters())
+            self.__dict__["_index"] = cached
+        return cached
+
     def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         """Parameter (n,) of the closest curve point to each of ``points`` (n, 2).
 
@@ -151,7 +159,7 @@ class Curve(ABC):
         points = np.atleast_2d(np.asarray(points, dtype=float))
         grid = self.sample_parameters()
         polyline = self.polyline()
-        s = _closest_on_polyline(polyline, grid, points) if refine else project_on_polyline(polyline, grid, points, 1)
+        s = self._polyline_index().closest(points) if refine else project_on_polyline(polyline, grid, points, 1)
         for _ in range(_LOCATE_NEWTON_STEPS if refine else 0):
             d = self.tangent(s)
             r = points - self.point(s)
@@ -161,7 +169,7 @@ class Curve(ABC):
 
 def _evenly_split(vertices: np.ndarray, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The polyline with its long segments split so that none is over twice the median length
-    (so that the search radius of :func:`_closest_on_polyline`, which grows with the longest
+    (so that the search radius of :class:`PolylineIndex`, which grows with the longest
     segment, stays small)."""
     length = norms(vertices[1:] - vertices[:-1])
     if len(length) == 0:
@@ -182,7 +190,7 @@ def project_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarr
     vertices (m, 2) at parameters grid (m,); points (n, 2) -> (n,).
     The closest point is searched on the segments next to the ``neighbours`` nearest
     vertices: fast, but where the polyline comes back close to itself the true closest
-    segment can be missed; :func:`_closest_on_polyline` is exact.
+    segment can be missed; :class:`PolylineIndex` is exact.
     """
     m = len(vertices)
     k = min(neighbours, m)
@@ -212,30 +220,43 @@ def closest_on_segments(vertices: np.ndarray, grid: np.ndarray, points: np.ndarr
     return grid[k] + f[rows, k] * (grid[k + 1] - grid[k])
 
 
-def _closest_on_polyline(vertices: np.ndarray, grid: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Parameter (n,) of the closest polyline point to each of ``points`` (n, 2), exactly.
+class PolylineIndex:
+    """The closest-point search on a polyline, its search trees built once (a curve keeps one for its sample polyline).
 
-    vertices (m, 2) at parameters grid (m,). For a few points on a short polyline, every
-    segment is checked (:func:`closest_on_segments`). Otherwise the nearest vertex, at
-    distance r, bounds the answer; every segment that could hold a closer point has its
-    midpoint within r + (longest segment) / 2, and all of those are checked.
+    vertices (m, 2) at parameters grid (m,). For a few points on a short polyline, every segment is checked
+    (:func:`closest_on_segments`). Otherwise the nearest vertex, at distance r, bounds the answer; every
+    segment that could hold a closer point has its midpoint within r + (longest segment) / 2, and all of
+    those are checked.
     """
-    if len(points) * len(vertices) <= _BRUTE_FORCE:
-        return closest_on_segments(vertices, grid, points)
-    vertices, grid = _evenly_split(vertices, grid)
-    a, b = vertices[:-1], vertices[1:]
-    reach = cKDTree(vertices).query(points, k=1)[0] + 0.5 * float(norms(b - a).max()) * (1 + 1e-9)
-    candidates = cKDTree(0.5 * (a + b)).query_ball_point(points, reach)
-    counts = np.fromiter(map(len, candidates), np.int64, len(points))
-    segment = np.fromiter(chain.from_iterable(candidates), np.int64, int(counts.sum()))
-    owner = np.repeat(np.arange(len(points)), counts)
-    ab = b[segment] - a[segment]
-    offset = points[owner] - a[segment]
-    t = np.clip(np.einsum("ij,ij->i", offset, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
-    distance = norms(offset - t[:, None] * ab)
-    order = np.lexsort((distance, owner))
-    first = order[np.concatenate([[0], np.cumsum(counts)[:-1]])]
-    return grid[segment[first]] + t[first] * (grid[segment[first] + 1] - grid[segment[first]])
+
+    def __init__(self, vertices: np.ndarray, grid: np.ndarray):
+        self.vertices, self.grid = vertices, grid
+        self._trees = None
+
+    def _built(self) -> tuple:
+        if self._trees is None:
+            vertices, grid = _evenly_split(self.vertices, self.grid)
+            a, b = vertices[:-1], vertices[1:]
+            self._trees = (grid, a, b, cKDTree(vertices), cKDTree(0.5 * (a + b)), 0.5 * float(norms(b - a).max()) * (1 + 1e-9))
+        return self._trees
+
+    def closest(self, points: np.ndarray) -> np.ndarray:
+        """Parameter (n,) of the closest polyline point to each of ``points`` (n, 2)."""
+        if len(points) * len(self.vertices) <= _BRUTE_FORCE:
+            return closest_on_segments(self.vertices, self.grid, points)
+        grid, a, b, vertex_tree, middle_tree, half = self._built()
+        reach = vertex_tree.query(points, k=1)[0] + half
+        candidates = middle_tree.query_ball_point(points, reach)
+        counts = np.fromiter(map(len, candidates), np.int64, len(points))
+        segment = np.fromiter(chain.from_iterable(candidates), np.int64, int(counts.sum()))
+        owner = np.repeat(np.arange(len(points)), counts)
+        ab = b[segment] - a[segment]
+        offset = points[owner] - a[segment]
+        t = np.clip(np.einsum("ij,ij->i", offset, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
+        distance = norms(offset - t[:, None] * ab)
+        order = np.lexsort((distance, owner))
+        first = order[np.concatenate([[0], np.cumsum(counts)[:-1]])]
+        return grid[segment[first]] + t[first] * (grid[segment[first] + 1] - grid[segment[first]])
 
 
 class PolylineCurve(Curve):
@@ -278,7 +299,7 @@ class PolylineCurve(Curve):
 
     def locate(self, points: np.ndarray, refine: bool = True) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))
-        return _closest_on_polyline(self.points, self._s, points) if refine else project_on_polyline(self.points, self._s, points, 1)
+        return self._polyline_index().closest(points) if refine else project_on_polyline(self.points, self._s, points, 1)
 
     def kinks(self, degrees: float) -> tuple[np.ndarray, np.ndarray]:
         """The vertices that turn by ``degrees`` or more and either by :data:`SHARP_DEGREES` or more or

@@ -6,8 +6,11 @@ centre, a layer transition) the best shape is not the mean of the neighbours, an
 at a time stalls where several elements tie for the worst. Here the nodes move together: maximise
 t subject to q_e(x) >= t for every element e touching them (q: :func:`~quadlayer_cad.core.smoothing.smoothing_quality`,
 the scaled Jacobian guarded against tapering), by SLSQP (scipy), from where the nodes are, with the
-constraints' derivatives in closed form (:func:`quality_gradient`: the worst corner's, by the chain rule
-through the nodes each variable moves). A boundary node's variable is its distance along its curve;
+constraints' derivatives in closed form (:func:`term_gradients`, by the chain rule through the nodes each
+variable moves). q_e is the least of six smooth terms (:func:`corner_terms`: four corners' scaled Jacobians,
+two opposite-edge ratios), and min is not smooth where two tie: in a small search every term is a constraint
+of its own (SLSQP then converges in about half the steps: the Y seal's junction 16 against 34), in a large one
+(over _CORNERWISE elements) each element's worst term is, which is cheaper per step. A boundary node's variable is its distance along its curve;
 during the search it moves on the curve's osculating circle there, at most three quarters of the way
 to its neighbours on the boundary and short of the curve's ends, and at the end it is put on the
 curve exactly. SLSQP's last point is not always its best (it may end just outside the constraints):
@@ -26,9 +29,9 @@ from .curve import Curve
 from .guard import free_edges
 from .planar import cross, units
 from .quality import edge_terms
-from .smoothing import TAPER, smoothing_quality, smoothing_quality_of_terms
+from .smoothing import TAPER, smoothing_quality
 
-__all__ = ["raise_worst", "neighbourhood", "quality_gradient"]
+__all__ = ["raise_worst", "neighbourhood", "quality_gradient", "corner_terms", "term_gradients"]
 
 _ITERATIONS = 60
 _PATIENCE = 10  #: the search stops after this many iterations in which its worst element rose by less than _RISE
@@ -38,8 +41,10 @@ _MARGIN = 0.005  #: how far above their floors the floored elements are aimed
 _END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come to its curve's end ...
 _ROOM = 0.75  #: ... and what part of the way to its neighbours on the boundary it may move
 _NEXT = np.array([1, 2, 3, 0])  #: corner i + 1
+_PREV = np.array([3, 0, 1, 2])  #: corner i - 1
 _LEFT = np.array([1.0, -1.0])  #: (y, x) * _LEFT = (y, -x)
 _RIGHT = np.array([-1.0, 1.0])  #: (y, x) * _RIGHT = (-y, x)
+_CORNERWISE = 40  #: a search round up to this many elements constrains each corner; a larger one each element's worst
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 
 
@@ -102,7 +107,16 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     slide_e, slide_k = np.nonzero(np.isin(local, slide) & ~is_inner)  # the corners that slide ...
     slide_at = position[local[slide_e, slide_k]]  # ... and which sliding node each is
     best = {"x": x0, "worst": start, "rose": start, "since": 0}
-
+    column = np.full((len(local), 4), -1)  # each corner's first variable: x of an inner node, or a sliding node's distance
+    column[inner_e, inner_k] = inner_column
+    column[slide_e, slide_k] = n + slide_at
+    moves = column >= 0
+    moves = moves | moves[:, _PREV] | moves[:, _NEXT]  # (E, 4): the corners with a moving node (a corner's terms: its own and its two neighbours)
+    aim = np.full(len(local), -np.inf)
+    aim[floored] = floor + _MARGIN  # aimed a little inside the floor: SLSQP ends near it
+    cap = corner_terms(*edge_terms(nodes, local)[1:])[:, :4][raised][~moves[raised]]
+    cap = float(cap.min()) if len(cap) else None  # a corner none of whose nodes moves bounds the worst
+    rows = _constrained_terms(moves, raised, aim, column, n)
     last = {}  # the terms at the last point asked for: SLSQP asks for the constraints' gradient where it asked for them
 
     def terms(z: np.ndarray) -> tuple:
@@ -110,23 +124,27 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
             last.update(z=z.copy(), terms=edge_terms(placed(z[:-1]), local))
         return last["terms"]
 
-    def quality(z: np.ndarray) -> np.ndarray:  # q_e - t for the raised elements, then q_e - floor for the floored ones
-        q = smoothing_quality_of_terms(*terms(z)[1:])
+    def quality(z: np.ndarray) -> np.ndarray:  # each constrained term - t for the raised elements, - floor for the floored ones
+        values = corner_terms(*terms(z)[1:])  # (E, 6)
+        q = values.min(axis=1)
         worst = float(q[raised].min())
         if worst > best["worst"] and (q[floored] >= floor).all():  # SLSQP's last point need not be its best
             best.update(x=z.copy(), worst=worst)
-        return np.concatenate([q[raised] - z[-1], q[floored] - (floor + _MARGIN)])  # aimed a little inside the floor: SLSQP ends near it
+        out = values[rows["e"], _chosen(values, rows)] - rows["aim"]
+        out[:rows["raised"]] -= z[-1]
+        return out
 
     def jacobian(z: np.ndarray) -> np.ndarray:  # (constraints, variables): the chain rule through each element's corners
-        gradient = quality_gradient_of_terms(*terms(z))  # (E, 4, 2)
-        out = np.zeros((len(local), len(z)))  # a node is one corner of an element at most: no (element, variable) twice
-        out[inner_e, inner_column] = gradient[inner_e, inner_k, 0]
-        out[inner_e, inner_column + 1] = gradient[inner_e, inner_k, 1]
-        direction = tangents[slide_at] + z[n + slide_at, None] * bends[slide_at]  # d P / d (distance along), on the circle
-        out[slide_e, n + slide_at] = np.einsum("ij,ij->i", gradient[slide_e, slide_k], direction)
-        rows = np.concatenate([out[raised], out[floored]])
-        rows[:raised.sum(), -1] = -1.0
-        return rows
+        x_row, x_at, x_slot, along_row, along_slot, sliding = (rows[k] for k in _ROW_KEYS)
+        e, length, corners = terms(z)
+        gradient = term_gradients(e, length, rows["e"], _chosen(corner_terms(length, corners), rows))  # (R, 4, 2)
+        out = np.zeros((len(rows["e"]), len(z)))  # a node is one corner of an element at most: no (row, variable) twice
+        out[x_row, x_at] = gradient[x_row, x_slot, 0]
+        out[x_row, x_at + 1] = gradient[x_row, x_slot, 1]
+        direction = tangents[sliding] + z[n + sliding, None] * bends[sliding]  # d P / d (distance along), on the circle
+        out[along_row, n + sliding] = np.einsum("ij,ij->i", gradient[along_row, along_slot], direction)
+        out[:rows["raised"], -1] = -1.0
+        return out
 
     bound = _attainable(quads, inner)
 
@@ -140,7 +158,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     lengths = np.array([c.length for c in slide_curves])
     back, ahead = _room(nodes, quads, slide, tangents)
     ends = np.minimum((s[sliding] - _END) * lengths, back), np.minimum((1.0 - _END - s[sliding]) * lengths, ahead)
-    bounds = [(None, None)] * n + list(zip(-ends[0], ends[1])) + [(None, None)]
+    bounds = [(None, None)] * n + list(zip(-ends[0], ends[1])) + [(None, cap)]
     spent = 0
     while spent < _ITERATIONS:  # SLSQP may stop at a kink of the min short of the best: again from the best, while it rises
         before = best["worst"]
@@ -165,6 +183,81 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return nodes, s
     s[sliding] = along
     return moved, s
+
+
+def corner_terms(length: np.ndarray, corners: np.ndarray) -> np.ndarray:
+    """The terms (M, 6) whose least is :func:`~quadlayer_cad.core.smoothing.smoothing_quality`: the four scaled corner
+    Jacobians, then the two opposite-edge ratios (edges 0 and 2, 1 and 3) over TAPER; each is smooth where the
+    quality's min over them is not."""
+    near, far = length[:, :2], length[:, 2:]
+    ratio = np.minimum(near, far) / np.maximum(np.maximum(near, far), 1e-300)
+    return np.concatenate([np.clip(corners, -1.0, 1.0), ratio / TAPER], axis=1)
+
+
+def term_gradients(e: np.ndarray, length: np.ndarray, element: np.ndarray, term: np.ndarray) -> np.ndarray:
+    """The gradient (R, 4, 2) of term ``term[r]`` (of :func:`corner_terms`) of quad ``element[r]`` with respect to its four
+    corner nodes, for quads with edges ``e`` (M, 4, 2) ``length`` (M, 4) long."""
+    length = np.maximum(length, 1e-300)
+    out = np.zeros((len(element), 4, 2))
+    r = np.flatnonzero(term < 4)  # a corner c, between edges a = e_(c-1) and b = e_c
+    m, c = element[r], term[r]
+    before = _PREV[c]
+    a, b, la, lb = e[m, before], e[m, c], length[m, before], length[m, c]
+    f = cross(a, b) / (la * lb)
+    da = (b[:, ::-1] * _LEFT) / (la * lb)[:, None] - (f / la**2)[:, None] * a  # d f / d a
+    db = (a[:, ::-1] * _RIGHT) / (la * lb)[:, None] - (f / lb**2)[:, None] * b
+    out[r, before] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
+    out[r, c] += da - db
+    out[r, _NEXT[c]] += db
+    r = np.flatnonzero(term >= 4)  # an opposite-edge ratio: the shorter edge of the pair over the longer
+    if len(r):
+        m, i = element[r], term[r] - 4
+        j = i + 2
+        small = np.where(length[m, i] <= length[m, j], i, j)
+        big = i + j - small
+        ls, lg = length[m, small], length[m, big]
+        for edge, weight in ((small, 1.0 / lg), (big, -ls / lg**2)):  # d |e_k| / d P_(k+1) = e_k / |e_k|, / d P_k its negative
+            g = (weight / (TAPER * length[m, edge]))[:, None] * e[m, edge]
+            out[r, _NEXT[edge]] += g
+            out[r, edge] -= g
+    return out
+
+
+_ROW_KEYS = ("x_row", "x_at", "x_slot", "along_row", "along_slot", "sliding")
+"""Where each row's gradient goes: (row, variable, corner) of the corners that are inner nodes (x; y the next variable), and
+(row, corner, which sliding node) of those that slide."""
+
+
+def _constrained_terms(moves: np.ndarray, raised: np.ndarray, aim: np.ndarray, column: np.ndarray, n: int) -> dict:
+    """Which terms of :func:`corner_terms` the search constrains, and how their gradients map onto the variables.
+
+    In a small search (up to _CORNERWISE elements) every term that moves (``moves`` (E, 4): a corner whose own
+    node or a neighbour moves; an opposite-edge ratio always) is a constraint of its own: each is smooth, and
+    the search sees where the worst corner of an element changes. In a larger one (a hub with several layers)
+    each element has one, on its worst term (t = -1: chosen where it is evaluated), which is cheaper per step.
+    Rows of the ``raised`` (E,) elements (held to the worst) come first, then those of the floored ones (held to
+    ``aim`` (E,); -inf: none). ``column`` (E, 4): each corner's first variable (-1: fixed), the sliding nodes' from
+    ``n`` on. Returns the rows (element "e", term "t", held to "aim"), how many are the raised elements' ("raised"),
+    and the (row, corner) pairs of :data:`_ROW_KEYS`."""
+    held = [raised, aim > -np.inf]
+    if len(moves) <= _CORNERWISE:
+        terms = np.concatenate([moves, np.ones((len(moves), 2), bool)], axis=1)
+        pairs = [np.nonzero(terms & h[:, None]) for h in held]
+    else:
+        pairs = [(np.flatnonzero(h), np.full(int(h.sum()), -1)) for h in held]
+    (e_r, t_r), (e_f, t_f) = pairs
+    e, t = np.concatenate([e_r, e_f]), np.concatenate([t_r, t_f])
+    row, slot = np.nonzero(column[e] >= 0)
+    at = column[e][row, slot]
+    x, along = at < n, at >= n
+    return {"e": e, "t": t, "aim": np.concatenate([np.zeros(len(e_r)), aim[e_f]]), "raised": len(e_r),
+            "x_row": row[x], "x_at": at[x], "x_slot": slot[x], "along_row": row[along], "along_slot": slot[along], "sliding": at[along] - n}
+
+
+def _chosen(values: np.ndarray, rows: dict) -> np.ndarray:
+    """The term (R,) of each row: its own, or its element's worst where it has none (t = -1)."""
+    t = rows["t"]
+    return np.where(t < 0, np.argmin(values[rows["e"]], axis=1), t)
 
 
 def _by_curve(curves: list[Curve | None]):
@@ -200,36 +293,7 @@ def _attainable(quads: np.ndarray, inner: np.ndarray) -> float:
 
 def quality_gradient(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """The gradient (M, 4, 2) of :func:`~quadlayer_cad.core.smoothing.smoothing_quality` of each quad with respect
-    to its four corner nodes: of its worst corner's scaled Jacobian (e_(i-1) x e_i) / (|e_(i-1)| |e_i|), or, where
-    the quad tapers, of its opposite-edge ratio / TAPER."""
-    return quality_gradient_of_terms(*edge_terms(nodes, quads))
-
-
-def quality_gradient_of_terms(e: np.ndarray, length: np.ndarray, corners: np.ndarray) -> np.ndarray:
-    """:func:`quality_gradient` (M, 4, 2) from the quads' edges (M, 4, 2), their lengths (M, 4) and their scaled
-    corner Jacobians (M, 4) (:func:`~quadlayer_cad.core.quality.edge_terms`)."""
-    length = np.maximum(length, 1e-300)
-    rows = np.arange(len(e))
-    c = np.argmin(corners, axis=1)  # the worst corner, between edges a = e_(c-1) and b = e_c
-    before = (c - 1) % 4
-    a, b, la, lb = e[rows, before], e[rows, c], length[rows, before], length[rows, c]
-    f = cross(a, b) / (la * lb)
-    da = (b[:, ::-1] * _LEFT) / (la * lb)[:, None] - (f / la**2)[:, None] * a  # d f / d a
-    db = (a[:, ::-1] * _RIGHT) / (la * lb)[:, None] - (f / lb**2)[:, None] * b
-    out = np.zeros((len(e), 4, 2))
-    out[rows, before] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
-    out[rows, c] += da - db
-    out[rows, (c + 1) % 4] += db
-    near, far = length[:, :2], length[:, 2:]
-    ratio = np.minimum(near, far) / np.maximum(near, far)  # (M, 2): edges 0 and 2, 1 and 3
-    pair = np.argmin(ratio, axis=1)
-    for m in np.flatnonzero(ratio[rows, pair] / TAPER < np.minimum(f, 1.0)):  # a quad folding into a triangle: its edge ratio binds (rare)
-        i, j = pair[m], pair[m] + 2
-        small, big = (i, j) if length[m, i] <= length[m, j] else (j, i)
-        grad = np.zeros((4, 2))
-        for edge, sign in ((small, 1.0 / length[m, big]), (big, -length[m, small] / length[m, big] ** 2)):
-            unit = e[m, edge] / length[m, edge]
-            grad[(edge + 1) % 4] += sign * unit
-            grad[edge] -= sign * unit
-        out[m] = grad / TAPER
-    return out
+    to its four corner nodes: that of its worst term (:func:`corner_terms`: a corner's scaled Jacobian
+    (e_(i-1) x e_i) / (|e_(i-1)| |e_i|), or, where the quad tapers, an opposite-edge ratio / TAPER)."""
+    e, length, corners = edge_terms(nodes, quads)
+    return term_gradients(e, length, np.arange(len(quads)), np.argmin(corner_terms(length, corners), axis=1))
