@@ -97,6 +97,10 @@ class Curve(ABC):
         the polyline through the sample parameters and 65 even ones (exact for a polyline)."""
         if self.path is not None:
             return self.path.swept_area
+        return self._polyline_swept_area()
+
+    def _polyline_swept_area(self) -> float:
+        """:meth:`swept_area` of the polyline through the sample parameters and 65 even ones."""
         p = self.point(merged_parameters(self.sample_parameters(), np.linspace(0.0, 1.0, 65)))
         return 0.5 * float(np.sum(p[:-1, 0] * p[1:, 1] - p[1:, 0] * p[:-1, 1]))
 
@@ -394,6 +398,25 @@ class TrimmedCurve(Curve):
             raise GeometryError(f"a trimmed curve needs 0 <= start < end <= 1; got start={start!r}, end={end!r}")
         self.curve, self.start, self.end = curve, float(start), float(end)
         self.length = curve.length * (self.end - self.start)
+        self._path: SplinePath | None = None
+
+    @property
+    def path(self) -> SplinePath | None:
+        """The trimmed path of ``curve`` (made when first asked for, as a chain of trimmed curves joins their
+        paths into one); the piece itself is evaluated on ``curve``."""
+        if self._path is None and self.curve.path is not None:
+            self._path = self.curve.path.trimmed(self.start, self.end)
+        return self._path
+
+    def point_and_tangent(self, s):
+        return self.point(s), self.tangent(s)
+
+    def ends(self):
+        cached = self.__dict__.get("_ends")
+        if cached is None:
+            s = np.array([0.0, 1.0])
+            cached = self.__dict__["_ends"] = (self.point(s), self.tangent(s))
+        return cached
 
     def _outer(self, s) -> np.ndarray:
         return self.start + _as_parameters(s) * (self.end - self.start)
@@ -405,7 +428,7 @@ class TrimmedCurve(Curve):
                 (x0, y0), (x1, y1) = self.ends()[0]
                 cached = 0.5 * (x0 * y1 - x1 * y0)
             else:
-                cached = super().swept_area()
+                cached = self._polyline_swept_area()
             self.__dict__["_swept"] = cached
         return cached
 

@@ -232,7 +232,8 @@ def _constrained_terms(moves: np.ndarray, raised: np.ndarray, aim: np.ndarray, c
     """Which terms of :func:`corner_terms` the search constrains, and how their gradients map onto the variables.
 
     In a small search (up to _CORNERWISE elements) every term that moves (``moves`` (E, 4): a corner whose own
-    node or a neighbour moves; an opposite-edge ratio always) is a constraint of its own: each is smooth, and
+    node or a neighbour moves; an opposite-edge ratio always: left out where it is far from binding, the search
+    does worse) is a constraint of its own: each is smooth, and
     the search sees where the worst corner of an element changes. In a larger one (a hub with several layers)
     each element has one, on its worst term (t = -1: chosen where it is evaluated), which is cheaper per step.
     Rows of the ``raised`` (E,) elements (held to the worst) come first, then those of the floored ones (held to

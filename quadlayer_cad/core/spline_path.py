@@ -245,6 +245,37 @@ class SplinePath:
         speed = np.maximum(norms(d1), 1e-300)
         return (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / speed**3
 
+    def trimmed(self, start: float, end: float) -> "SplinePath":
+        """The piece between arc-length parameters ``start`` < ``end``, run from ``start``, as a path of its own:
+        the spans it crosses (the first re-expanded about where it starts), and the arc-length table cut at
+        its ends, so that its point(s) is this path's point(start + s (end - start))."""
+        v0, v1 = self.parameter(np.array([start, end]))
+        last = len(self.breaks) - 2
+        first_span = min(max(int(self.breaks.searchsorted(v0, side="right")) - 1, 0), last)
+        last_span = min(max(int(self.breaks.searchsorted(v1, side="left")) - 1, first_span), last)
+        coefficients = self.coefficients[:, first_span:last_span + 1].copy()
+        shift = v0 - self.breaks[first_span]
+        if shift != 0.0:  # the first span in powers of (v - v0)
+            taylor = _taylor_at_right_ends(coefficients[:, :1], np.array([shift]))
+            coefficients[:, 0] = np.stack([taylor[j][0] for j in range(self.degree, -1, -1)])
+        breaks = np.concatenate([[v0], self.breaks[first_span + 1:last_span + 1], [v1]])
+        inside = (self.s_table > start) & (self.s_table < end)
+        s = (np.concatenate([[start], self.s_table[inside], [end]]) - start) / (end - start)
+        s[-1] = 1.0
+        v = np.concatenate([[v0], self.v_table[inside], [v1]])
+        piece = SplinePath(breaks, coefficients, s, v, self.length * (end - start), 0.0, self.polynomial)
+        piece.swept_area = piece._table_swept_area()
+        return piece
+
+    def _table_swept_area(self) -> float:
+        """½∫(x dy − y dx) along the path, by three Gauss-Legendre points on each piece of its arc-length table."""
+        v = self.v_table
+        middle, half = 0.5 * (v[1:] + v[:-1]), 0.5 * (v[1:] - v[:-1])
+        at = (middle[:, None] + half[:, None] * _GAUSS_X[None]).ravel()
+        c, d = self.derivatives_at(at, 1)
+        integrand = (c[:, 0] * d[:, 1] - c[:, 1] * d[:, 0]).reshape(-1, len(_GAUSS_X))
+        return float(0.5 * np.sum(half * (integrand @ _GAUSS_W)))
+
     def reversed(self) -> "SplinePath":
         """The same curve run backwards, in the parameter v' = -v."""
         return SplinePath.join([self], [True])

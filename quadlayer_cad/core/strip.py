@@ -89,7 +89,8 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     try:
         bends = find_bends(sides, lengths_at(sides, field))
     except NotNarrowError:  # a corner that is no bend's: say so, unless the face branches there
-        triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
+        unsettled = replace(options.settings, max_iterations=0)  # (the bubbles as first spaced: only the topology counts)
+        triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, unsettled)
         check_not_branching(triangulation.vertices, triangulation.triangles)
         raise
     if options.columns is not None and (bends or needs_pieces(sides, bends, options)):
