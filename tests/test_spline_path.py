@@ -3,6 +3,7 @@ with member-by-member evaluation."""
 
 import numpy as np
 import pytest
+from scipy.integrate import quad
 from scipy.interpolate import BSpline
 
 from quadlayer_cad import BSplineCurve, CurveChain
@@ -178,3 +179,34 @@ def test_polynomial_paths_skip_the_division_by_w_and_give_the_same_numbers():
     np.testing.assert_array_equal(alone.s_table, mixed[0].s_table)
     assert alone.length == mixed[0].length and alone.swept_area == mixed[0].swept_area
     assert not SplinePath.join([mixed[0], mixed[1]]).polynomial and SplinePath.join([alone, alone], [False, True]).polynomial
+
+
+@pytest.mark.parametrize("start, end", [(0.0, 1.0), (0.13, 0.87), (0.4, 0.41), (0.0, 0.5), (0.6, 1.0)])
+def test_a_trimmed_path_is_the_piece_of_the_path_and_joins_a_chain_as_its_members_evaluate(start, end):
+    from quadlayer_cad.core.curve import TrimmedCurve
+
+    rng = np.random.default_rng(11)
+    knots, homogeneous, breaks = bezier_form_spline(3, 5, rng)
+    curve = BSplineCurve(knots, homogeneous[:, :2] / homogeneous[:, 2:], 3, homogeneous[:, 2])
+    piece = curve.path.trimmed(start, end)
+    s = np.linspace(0.0, 1.0, 201)
+    outer = start + s * (end - start)
+    np.testing.assert_allclose(piece.point(s), curve.point(outer), atol=1e-12)
+    np.testing.assert_allclose(piece.tangent(s), curve.tangent(outer) * (end - start), rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(piece.curvature(s), curve.curvature(outer), rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(piece.length, curve.length * (end - start), rtol=1e-12)
+    v0, v1 = curve.path.parameter(np.array([start, end]))
+    spline = BSpline(knots, homogeneous, 3)
+
+    def integrand(v):  # x y' - y x' of the spline itself
+        h, dh = spline(v), spline(v, nu=1)
+        c = h[:2] / h[2]
+        d = (dh[:2] - c * dh[2]) / h[2]
+        return c[0] * d[1] - c[1] * d[0]
+
+    cuts = np.concatenate([[v0], breaks[(breaks > v0) & (breaks < v1)], [v1]])  # span by span (the spline is C0 at its knots)
+    area = sum(0.5 * quad(integrand, a, b)[0] for a, b in zip(cuts[:-1], cuts[1:]))
+    np.testing.assert_allclose(piece.swept_area, area, rtol=1e-9, atol=1e-12)
+    chain = CurveChain([TrimmedCurve(curve, 0.0, start), TrimmedCurve(curve, start, end)] if start > 0 else [TrimmedCurve(curve, start, end)])
+    assert chain.path is not None
+    np.testing.assert_allclose(chain.point(s), chain._each_member(s, lambda j, t: chain.curves[j].point(t)), atol=1e-12)
