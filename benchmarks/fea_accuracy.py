@@ -9,11 +9,16 @@ and its PI2 end is moved (the tire: both beads held, its crown pushed), in steps
 the reaction force where it is moved, the strain energy (the work of that force along the path), the RMS von Mises
 stress (of the element means, by area), its peak away from the ends (the middle 80 % of the strip's columns, and two
 thicknesses from any node held or moved) as a contour plot shows it (the stress projected to the nodes and averaged
-there) and as the largest element mean, and the least det F. The reference is our mesh at 4 times the columns and 6
-layers, checked against 8 times the columns and 8 layers (*ref change %*: the most any measure changes between the
-two). Errors are relative to the reference; the verdicts say on which measures our error is the smaller. Our meshes
-come three times: even layers (the default), layers biased towards both surfaces (bias 2, toward both), and 8-node
-quads (``order=2``: the same elements, midside nodes on the exact edges; more nodes).
+there) and as the largest element mean, and the least det F. The reference is our mesh of 8-node quads at 8 times
+the columns and 8 layers, checked against 4 times the columns and 6 layers (*ref change %*: the most force, energy,
+RMS or nodal peak changes between the two; a bilinear reference is no reference: at 4 times the columns and 6 layers
+it is still 10 % too stiff). Errors are relative to the reference; the verdicts say on which measures our error is the
+smaller. The peak stress is judged as the nodal value: the largest element mean is not a value the mesh converges to
+but the mean over an element beside the surface, lower the thicker that element (the reference's own moves by
+*ref change (element peak) %* between its two refinements). Our meshes come four times: even layers (the default),
+layers biased towards both surfaces (bias 2, toward both), columns closer where the sides curve (a CurvatureBased size
+field, lengths 1/2 to 1, the same number of columns), and 8-node quads (``order=2``: the same elements, midside nodes
+on the exact edges; more nodes).
 """
 
 from __future__ import annotations
@@ -34,10 +39,12 @@ from quadlayer_cad.cad.profiles import bent_strip  # noqa: E402
 MU, BULK = 1.0, 10.0
 STEPS = 8
 BIAS = 2.0
-AWAY = 2.0
-"""The peak stress is read in elements at least this far (twice the thickness) from the nodes held or moved."""
 """The biased variant's layers: each twice as thick as its neighbour nearer a surface, the thinnest at both
 (``bias=2, toward="both"``): where bending stress peaks, at the outer fibres."""
+BEND_DENSE = ql.CurvatureBased(0.5, 1.0)
+"""The bend-dense variant's size field: where a side curves, elements down to half as long (at the same column count)."""
+AWAY = 2.0
+"""The peak stress is read in elements at least this far (twice the thickness) from the nodes held or moved."""
 
 
 def arch():
@@ -139,10 +146,10 @@ def _areas(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     return 0.5 * (p[..., 0] * np.roll(p[..., 1], -1, axis=1) - np.roll(p[..., 0], -1, axis=1) * p[..., 1]).sum(axis=1)
 
 
-def ours(face, columns: int, layers: int, **options) -> tuple:
+def ours(face, columns: int, layers: int, size=1.0, **options) -> tuple:
     """Our mesh: nodes, quads (8-node ones with ``order=2``), PI1's and PI2's nodes, the outer side's (or Γ2's) nodes,
     the elements away from the ends."""
-    mesh = ql.mesh_face(face, size=1.0, columns=columns, layers=layers, **options)
+    mesh = ql.mesh_face(face, size=size, columns=columns, layers=layers, **options)
     column = mesh.element_column
     middle = (column >= 0.1 * columns) & (column < 0.9 * columns)
     nodes, quads, sets = mesh.element_nodes()
@@ -169,14 +176,16 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS) -> list
     length = ql.face_sides(face).gamma1.length
     base = int(round(length))  # about one element per unit of length (the thickness) along
     started = time.perf_counter()
-    reference = solve(*ours(face, 4 * base, 6), move=move, supports=supports)
-    finer = solve(*ours(face, 8 * base, 8), move=move, supports=supports)
-    rows = [{"shape": name, "mesh": "reference (4x columns, 6 layers)", **reference,
-             "ref change %": 100.0 * max(abs(finer[k] / reference[k] - 1.0) for k in MEASURES)}]
+    reference = solve(*ours(face, 8 * base, 8, order=2), move=move, supports=supports)
+    coarser = solve(*ours(face, 4 * base, 6, order=2), move=move, supports=supports)
+    rows = [{"shape": name, "mesh": "reference (8-node, 8x columns, 8 layers)", **reference,
+             "ref change %": 100.0 * max(abs(coarser[k] / reference[k] - 1.0) for k in CONVERGED),
+             "ref change (element peak) %": 100.0 * abs(coarser["peak (elements)"] / reference["peak (elements)"] - 1.0)}]
     for layers in layer_counts:
         for factor in column_counts:
             columns = max(4, int(round(factor * base)))
             makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward="both")),
+                      ("quad-layer bend-dense", lambda f, c, k: ours(f, c, k, size=BEND_DENSE)),
                       ("quad-layer 8-node", lambda f, c, k: ours(f, c, k, order=2)), ("conventional", conventional))
             for label, maker in makers:
                 result = solve(*maker(face, columns, layers), move=move, supports=supports)
@@ -187,8 +196,11 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS) -> list
 
 
 MEASURES = ("force", "energy", "rms", "peak", "peak (elements)")
+CONVERGED = ("force", "energy", "rms", "peak")
+"""The measures a refined mesh converges to (the largest element mean does not: see the module's docstring)."""
+VARIANTS = ("quad-layer", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node")
 COLUMNS = ("shape", "mesh", "force", "energy", "rms", "peak", "peak (elements)", "det", "converged", *(f"{k} err %" for k in MEASURES),
-           "ref change %")
+           "ref change %", "ref change (element peak) %")
 
 
 def table(rows: list[dict], markdown: bool = False) -> str:
@@ -204,6 +216,21 @@ def table(rows: list[dict], markdown: bool = False) -> str:
     return "\n".join(["  ".join(c.ljust(w) for c, w in zip(COLUMNS, widths))] + ["  ".join(v.ljust(w) for v, w in zip(b, widths)) for b in body])
 
 
+def summary_table(rows: list[dict]) -> str:
+    """Markdown: per mesh kind, the median |error| (%) on each measure over all cases, and the cases it is closer than
+    the conventional mesh on the nodal peak."""
+    kinds = [*VARIANTS, "conventional"]
+    lines = ["| mesh | " + " | ".join(f"median {k} err %" for k in MEASURES) + " | closer on the peak |", "|---|" + "---|" * (len(MEASURES) + 1)]
+    for label in kinds:
+        mine = [r for r in rows if r["mesh"].split(", ")[0] == label]
+        if not mine:
+            continue
+        others = [next(o for o in rows if o["shape"] == r["shape"] and o["mesh"] == "conventional, " + r["mesh"].split(", ")[1]) for r in mine]
+        closer = "" if label == "conventional" else f"{sum(abs(r['peak err %']) < abs(o['peak err %']) for r, o in zip(mine, others))} of {len(mine)}"
+        lines.append(f"| {label} | " + " | ".join(f"{np.median([abs(r[f'{k} err %']) for r in mine]):.1f}" for k in MEASURES) + f" | {closer} |")
+    return "\n".join(lines)
+
+
 def verdicts(rows: list[dict]) -> list[str]:
     """Per shape and mesh size, on which measures ours has the smaller error; then the counts over all cases."""
     lines = []
@@ -215,19 +242,28 @@ def verdicts(rows: list[dict]) -> list[str]:
                      f"({', '.join(better) or 'none'}); peak error {r['peak err %']:+.1f} % against {other['peak err %']:+.1f} % "
                      f"(element means: {r['peak (elements) err %']:+.1f} % against {other['peak (elements) err %']:+.1f} %)")
     summary = []
-    for label in ("quad-layer", "quad-layer biased", "quad-layer 8-node"):
+    for label in VARIANTS:
         mine = [r for r in rows if r["mesh"].split(", ")[0] == label]
         if not mine:
             continue
         others = [next(o for o in rows if o["shape"] == r["shape"] and o["mesh"] == "conventional, " + r["mesh"].split(", ")[1]) for r in mine]
         counts = {k: sum(abs(r[f"{k} err %"]) < abs(o[f"{k} err %"]) for r, o in zip(mine, others)) for k in MEASURES}
         at_4 = [abs(r["peak err %"]) for r in mine if r["mesh"].endswith(" x 4")]
+        by_layers = {}
+        for r, o in zip(mine, others):
+            layers = r["mesh"].split(" x ")[-1]
+            won, cases = by_layers.get(layers, (0, 0))
+            by_layers[layers] = (won + (abs(r["peak err %"]) < abs(o["peak err %"])), cases + 1)
+        layered = ", ".join(f"{k} layers {w} of {n}" for k, (w, n) in by_layers.items())
+
+        def median(which, key):
+            return np.median([abs(r[f"{key} err %"]) for r in which])
+
         summary.append(f"- **{label}**: closer than the conventional mesh in {len(mine)} cases on force {counts['force']}, energy "
-                       f"{counts['energy']}, RMS stress {counts['rms']}, peak stress {counts['peak']} (nodal; {counts['peak (elements)']} "
-                       f"by element means); median |force error| {np.median([abs(r['force err %']) for r in mine]):.1f} % (conventional "
-                       f"{np.median([abs(o['force err %']) for o in others]):.1f} %), "
-                       f"median |peak error| {np.median([abs(r['peak err %']) for r in mine]):.1f} % (conventional "
-                       f"{np.median([abs(o['peak err %']) for o in others]):.1f} %)" + (f", at 4 layers at most {max(at_4):.1f} %" if at_4 else ""))
+                       f"{counts['energy']}, RMS stress {counts['rms']}, peak stress {counts['peak']} (nodal; at {layered}; "
+                       f"{counts['peak (elements)']} by element means); median |force error| {median(mine, 'force'):.1f} % "
+                       f"(conventional {median(others, 'force'):.1f} %), median |peak error| {median(mine, 'peak'):.1f} % "
+                       f"(conventional {median(others, 'peak'):.1f} %)" + (f", at 4 layers at most {max(at_4):.1f} %" if at_4 else ""))
     return lines + summary
 
 
@@ -250,6 +286,24 @@ def main(argv=None) -> list[dict]:
     return rows
 
 
+VERDICT = (
+    "Both 4-node meshes are far too stiff in bending (full-integration bilinear quads lock: the force "
+    "errors of tens of per cent), ours less so in every case. The peak stress they show is part locking artefact: "
+    "refining the columns at fixed layers moves it *away* from the reference for both. On the peak our even layers "
+    "lose to the conventional mesh, whose larger parasitic stresses lift its peak nearer the true one. Layers "
+    "biased to both surfaces (thinnest where bending stress peaks) win back many of those at 3 and more at 4 layers "
+    "(at 2 layers a symmetric bias changes nothing); a stronger bias (`--bias 3`) wins 13 of 24 on the peak with a "
+    "median peak error of 4.5 % against the conventional 5.9 % and at most 6.8 % at 4 layers, but then loses 3 of 24 on "
+    "force. Columns closer where the sides curve do not help. What does help is the element: 8-node quads with their "
+    "midside nodes on the exact edges (`order=2`: the same elements, more nodes) are within 7 % on force and energy "
+    "in every case and on the peak within 4 % at 4 layers (up to 12 % at 2), closer than the conventional mesh on the "
+    "peak in 18 of 24. That is "
+    "the recommendation for stress at bends; the default stays 4-node (what explicit solvers and many users "
+    "want), with even layers (measured 2026-12-18)."
+)
+"""The plain verdict of the last run (docs/fe_accuracy.md and docs/benchmarks.md say it)."""
+
+
 def page(rows: list[dict]) -> str:
     """docs/fe_accuracy.md: what was run, the table, the verdicts."""
     intro = __doc__.split("\n\n", 2)[2].replace("\n", " ").replace("  ", " ").strip()
@@ -258,17 +312,10 @@ def page(rows: list[dict]) -> str:
         "Bent strips under large deformation, each meshed by us and by the conventional method (paper Fig. 2: nodes spread "
         "evenly along both long sides) with the same columns and layers, solved alike and compared with a reference.", "",
         intro, "", "Shapes: " + "; ".join(f"*{name}*: {' '.join(maker.__doc__.split())}" for name, maker in SHAPES.items()), "",
-        table(rows, markdown=True), "", "## Verdict", "", *verdicts(rows)[-3:], "", "Case by case:", "", *verdicts(rows)[:-3], "",
-        "Reading the peak stress matters. As a contour plot shows it (projected to the nodes and averaged), our even-layer "
-        "meshes are closer to the reference than the conventional mesh in most cases and within a few per cent at 4 layers. "
-        "As the largest element mean, ours under-predicts the peak at a tight bend more than the conventional mesh does "
-        "(whose over-stiffness raises its stresses): there we lose in most cases. Layers biased to both surfaces win back "
-        "some of those at 3 and 4 layers (at 2 layers a symmetric bias changes nothing), at a small cost in force error and "
-        "in the nodal peak. Both meshes are far too stiff in bending at 2 layers (full-integration bilinear quads lock); that "
-        "is the element, not the mesh, and both share it: 8-node quads with their midside nodes on the exact edges "
-        "(``order=2``, the same elements, more nodes) take the force error from tens of per cent to a few. The reference "
-        "itself still moves by the *ref change %* between its two refinements, mostly in the peak stress.", "",
-        "Regenerate: `python benchmarks/fea_accuracy.py --markdown docs/fe_accuracy.md` (about 30 s; the `fea` extra).", ""])
+        table(rows, markdown=True), "", "## Verdict", "", summary_table(rows), "", *verdicts(rows)[-len(VARIANTS):], "", "Case by case:", "",
+        *verdicts(rows)[:-len(VARIANTS)], "",
+        "**What this says.** " + VERDICT, "",
+        "Regenerate: `python benchmarks/fea_accuracy.py --markdown docs/fe_accuracy.md` (about a minute; the `fea` extra).", ""])
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
     python benchmarks/make_report.py [--out docs] [--repeat 3] [--max-elements 100000] [--models ...]
 
 Runs compare.py (every model: Quad-Layer, gmsh transfinite, gmsh unstructured,
-uniform nodes), bench_scaling.py, stage_times.py and sweep.py, draws each model's meshes side by side
+uniform nodes), bench_scaling.py, stage_times.py, sweep.py and fea_accuracy.py (which also rewrites
+docs/fe_accuracy.md, the whole FE table), draws each model's meshes side by side
 coloured by scaled Jacobian, and writes the page with the measured numbers,
 saying plainly where quadlayer_cad is not ahead.
 """
@@ -24,6 +25,7 @@ than this is called a tie."""
 sys.path.insert(0, str(HERE))
 import bench_scaling  # noqa: E402
 import compare  # noqa: E402
+import fea_accuracy  # noqa: E402
 import stage_times  # noqa: E402
 import sweep as sweep_bench  # noqa: E402
 from gmsh_meshes import gmsh_face_quasi_structured, gmsh_face_transfinite, gmsh_face_unstructured, gmsh_ring_transfinite  # noqa: E402
@@ -122,6 +124,7 @@ def main(argv=None) -> Path:
     scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
     stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *[m for m in args.models if m in stage_times.MODELS]])
     sweeps = sweep_bench.in_fresh_process(args.sweep_cases)
+    fea = fea_accuracy.main(["--markdown", str(out / "fe_accuracy.md")])
     pictures = [picture(name, out / "img" / f"bench_{name.replace(':', '_')}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",
@@ -161,8 +164,18 @@ def main(argv=None) -> Path:
         *verdicts(rows),
         *scaling_verdicts(scaling),
         "",
-        "FE accuracy on these meshes against the conventional mesh (large strain, felupe) is on its own page, "
-        "docs/fe_accuracy.md (`benchmarks/fea_accuracy.py`).",
+        "## FE accuracy against the conventional mesh (`benchmarks/fea_accuracy.py`)",
+        "",
+        "Four bent strips under large deformation (felupe, plane-strain Neo-Hooke), each meshed by us and by the "
+        "conventional method with the same columns and layers (2, 3, 4 layers; two element lengths: 24 cases), "
+        "against a converged 8-node reference. The whole table and the case-by-case verdicts are on "
+        "docs/fe_accuracy.md.",
+        "",
+        fea_accuracy.summary_table(fea),
+        "",
+        *fea_accuracy.verdicts(fea)[-len(fea_accuracy.VARIANTS):],
+        "",
+        "**Where we lose, and what to use.** " + fea_accuracy.VERDICT,
         "",
         "## Where our time goes (`benchmarks/stage_times.py`)",
         "",
