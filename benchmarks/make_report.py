@@ -1,6 +1,6 @@
 """Regenerate docs/benchmarks.md from one run of the benchmarks (``make bench``).
 
-    python benchmarks/make_report.py [--out docs] [--repeat 3] [--max-elements 100000] [--models ...]
+    python benchmarks/make_report.py [--out docs] [--repeat 3] [--max-elements 100000] [--models ...] [--fea-quick]
 
 Runs compare.py (every model: Quad-Layer, gmsh transfinite, gmsh unstructured,
 uniform nodes), bench_scaling.py, stage_times.py, sweep.py and fea_accuracy.py (which also rewrites
@@ -117,6 +117,7 @@ def main(argv=None) -> Path:
     parser.add_argument("--max-elements", type=int, default=100_000)
     parser.add_argument("--models", nargs="*", default=list(compare.MODELS))
     parser.add_argument("--sweep-cases", type=int, default=200, help="tire variants in the parametric study")
+    parser.add_argument("--fea-quick", action="store_true", help="the FE accuracy benchmark on one shape at 2 layers (a test)")
     args = parser.parse_args(argv)
     out = Path(args.out)
     (out / "img").mkdir(parents=True, exist_ok=True)
@@ -124,7 +125,7 @@ def main(argv=None) -> Path:
     scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
     stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *[m for m in args.models if m in stage_times.MODELS]])
     sweeps = sweep_bench.in_fresh_process(args.sweep_cases)
-    fea = fea_accuracy.main(["--markdown", str(out / "fe_accuracy.md")])
+    fea = fea_accuracy.main(["--markdown", str(out / "fe_accuracy.md")] + (["--quick"] if args.fea_quick else []))
     pictures = [picture(name, out / "img" / f"bench_{name.replace(':', '_')}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",

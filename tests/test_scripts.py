@@ -79,7 +79,7 @@ def test_conventional_comparison_shows_quad_layer_ahead():
 
 def test_benchmark_report_is_generated(tmp_path):
     page = _benchmark("make_report")["main"](["--out", str(tmp_path), "--repeat", "1", "--scaling-repeat", "1", "--max-elements", "1000", "--models", "hat",
-                                              "--sweep-cases", "6"])
+                                              "--sweep-cases", "6", "--fea-quick"])
     text = page.read_text()
     assert "| hat | quad-layer, 1 layer |" in text and "gmsh transfinite, 4 across" in text
     assert "## Where we are not ahead" in text
@@ -88,6 +88,9 @@ def test_benchmark_report_is_generated(tmp_path):
     assert (tmp_path / "img" / "bench_hat.png").stat().st_size > 10_000
     study = text.split("## A parametric study on dask")[1]
     assert "| 1 | 6 |" in study and "| 2 | 6 |" in study and "as fast as on 1" in study
+    fea = text.split("## FE accuracy against the conventional mesh")[1].split("## ")[0]
+    assert "| quad-layer 8-node |" in fea and "**Where we lose, and what to use.**" in fea
+    assert "arch squeezed" in (tmp_path / "fe_accuracy.md").read_text()
 
 
 def test_speed_verdicts_tell_a_lead_from_a_tie_and_a_loss():
