@@ -77,6 +77,17 @@ def test_conventional_comparison_shows_quad_layer_ahead():
         assert by[(model, "quad-layer")]["min_scaled_jacobian"] > by[(model, "uniform nodes")]["min_scaled_jacobian"]
 
 
+def test_a_branching_faces_stages_are_timed_within_its_total_and_leave_its_mesh_alone():
+    stages = _benchmark("branching_stages")
+    (row,) = stages["main"](["--repeat", "1", "--models", "y_seal"])
+    assert 0 < row["of it: node search"] <= row["smoothing + node search"] < row["total"]
+    assert 0 < row["of them: chordal axes"] < row["arms' strip pipelines"] < row["total"]
+    assert row["strip attempt"] + row["decomposition"] + row["arms' strip pipelines"] + row["smoothing + node search"] < row["total"]
+    import quadlayer_cad.core.node_search as node_search
+
+    assert node_search.raise_worst.__module__ == "quadlayer_cad.core.node_search" and not hasattr(node_search.raise_worst, "__wrapped__")
+
+
 def test_benchmark_report_is_generated(tmp_path):
     page = _benchmark("make_report")["main"](["--out", str(tmp_path), "--repeat", "1", "--scaling-repeat", "1", "--max-elements", "1000", "--models", "hat",
                                               "--sweep-cases", "6", "--fea-quick"])
