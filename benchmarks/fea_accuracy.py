@@ -170,7 +170,7 @@ def conventional(face, columns: int, layers: int) -> tuple:
     return nodes, quads, np.arange(k), np.arange(columns * k, (columns + 1) * k), outer, middle
 
 
-def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS) -> list[dict]:
+def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS, toward: str = "both") -> list[dict]:
     face, move = SHAPES[name]()
     supports = SUPPORTS.get(name)
     length = ql.face_sides(face).gamma1.length
@@ -184,7 +184,7 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS) -> list
     for layers in layer_counts:
         for factor in column_counts:
             columns = max(4, int(round(factor * base)))
-            makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward="both")),
+            makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward=toward)),
                       ("quad-layer bend-dense", lambda f, c, k: ours(f, c, k, size=BEND_DENSE)),
                       ("quad-layer 8-node", lambda f, c, k: ours(f, c, k, order=2)), ("conventional", conventional))
             for label, maker in makers:
@@ -273,12 +273,14 @@ def main(argv=None) -> list[dict]:
     parser.add_argument("--shapes", nargs="*", default=list(SHAPES))
     parser.add_argument("--markdown", help="also write the table as Markdown to this file")
     parser.add_argument("--bias", type=float, default=BIAS, help=f"the biased variant's layer growth ratio (default {BIAS:g})")
+    parser.add_argument("--toward", default="both", help="the side the biased variant's layers thin toward: both (default), inner "
+                        "(refused for a strip whose bends turn both ways, as the hat's), outer, gamma1, gamma2")
     args = parser.parse_args(argv)
     shapes = args.shapes[:1] if args.quick else args.shapes
     layers, columns = ((2,), (1.0,)) if args.quick else ((2, 3, 4), (1.0, 2.0))
     rows = []
     for name in shapes:
-        rows += rows_for(name, layers, columns, args.bias)
+        rows += rows_for(name, layers, columns, args.bias, args.toward)
     print(table(rows))
     print("\n".join(verdicts(rows)))
     if args.markdown:
@@ -294,7 +296,11 @@ VERDICT = (
     "biased to both surfaces (thinnest where bending stress peaks) win back many of those at 3 and more at 4 layers "
     "(at 2 layers a symmetric bias changes nothing); a stronger bias (`--bias 3`) wins 13 of 24 on the peak with a "
     "median peak error of 4.5 % against the conventional 5.9 % and at most 6.8 % at 4 layers, but then loses 3 of 24 on "
-    "force. Columns closer where the sides curve do not help. What does help is the element: 8-node quads with their "
+    "force. Layers thinning toward the inner side of the bends do better: on the three shapes that bend one way "
+    "(`--toward inner --bias 1.5 --shapes \"arch squeezed\" \"hem opened\" \"tire footprint\"`) they win 12 of 18 on the "
+    "peak (2 of 6 at 2 layers, 4 at 3, 6 at 4), at most 5.0 % off at 4 layers, and keep every force and energy win; the "
+    "hat's bends turn both ways, so it has no one inner side (that needs the side chosen bend by bend, which the "
+    "library does not do yet). Columns closer where the sides curve do not help. What does help most is the element: 8-node quads with their "
     "midside nodes on the exact edges (`order=2`: the same elements, more nodes) are within 7 % on force and energy "
     "in every case and on the peak within 4 % at 4 layers (up to 12 % at 2), closer than the conventional mesh on the "
     "peak in 18 of 24. That is "
