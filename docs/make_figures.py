@@ -52,6 +52,7 @@ def main(folder: Path) -> list[Path]:
         path = folder / f"model_widening_{name}.png"
         ql.mesh_face(widening["face"], size=1.0, **options).plot(path, axis=False)
         paths.append(path)
+    paths.append(transitions_figure(folder / "transitions.png"))
     laminate = runpy.run_path(str(models / "laminate.py"), run_name="docs")
     path = folder / "model_laminate.png"
     ql.mesh_faces(laminate["faces"], size=2.0, layers=2, names=["INNER", "CORE", "OUTER"]).plot(path, axis=False)
@@ -185,6 +186,18 @@ def branching_figure(path: Path, models: Path) -> Path:
         ("models/weatherstrip.py: a ring with branches", weatherstrip, dict(size=1.2)),
     ]
     return _piece_panels(path, panels)
+
+
+def transitions_figure(path: Path) -> Path:
+    """A straight taper (width 1 to 6) at width_threshold=1.5: layers step from 1 to 4, each step a transition template
+    placed by the max-min search; close-ups of the worst elements below (docs/pipeline.md)."""
+    import build123d as bd
+
+    import quadlayer_cad as ql
+
+    taper = bd.Face(bd.Wire.make_polygon([(0.0, 0.0), (40.0, 0.0), (40.0, 6.0), (0.0, 1.0)], close=True))
+    ql.mesh_face(taper, size=1.0, width_threshold=1.5, max_layers=5).plot(path, axis=False, insets=3)
+    return path
 
 
 def corners_figure(path: Path) -> Path:

@@ -113,3 +113,43 @@ def test_node_and_element_sets_are_read_only(widening):
         mesh.element_sets["FACE"] = np.array([0])
     with pytest.raises(ValueError):
         mesh.node_sets["EDGE_0"][0] = 5
+
+
+def _lens():
+    """A strip 1 wide at both ends and 4 in the middle (straight bottom, arched top): layers step up and back down."""
+    import build123d as bd
+
+    x = np.linspace(0.0, 40.0, 41)
+    top = bd.Edge.make_spline([bd.Vector(float(v), 1.0 + 3.0 * np.sin(np.pi * v / 40.0)) for v in x[::-1]])
+    bottom = bd.Edge.make_line((0.0, 0.0), (40.0, 0.0))
+    return bd.Face(bd.Wire([bottom, bd.Edge.make_line((40.0, 0.0), (40.0, 1.0)), top, bd.Edge.make_line((0.0, 1.0), (0.0, 0.0))]))
+
+
+def _taper():
+    import build123d as bd
+
+    return bd.Face(bd.Wire.make_polygon([(0.0, 0.0), (40.0, 0.0), (40.0, 6.0), (0.0, 1.0)], close=True))
+
+
+@pytest.mark.parametrize("make, size, threshold, max_layers", [(_taper, 1.0, 2.0, 4), (_taper, 1.0, 1.5, 5), (_lens, 1.0, 1.5, 3),
+                                                               (lambda: load_model("widening")["face"], 1.0, 1.2, 6),
+                                                               (lambda: load_model("tire")["face"], 3.0, 5.5, 6)])
+def test_a_transition_is_as_good_as_its_valence_allows_straight_or_bent_up_or_down(make, size, threshold, max_layers):
+    face = make()
+    mesh = ql.mesh_face(face, size=size, width_threshold=threshold, max_layers=max_layers)
+    q, transition = check_valid(mesh, face)
+    counts = np.bincount(mesh.element_column)  # elements per column gap: the layers change along the strip
+    assert transition.any() and len(np.unique(counts)) >= 3
+    assert q[transition].min() >= 0.85  # a template's valence-3 node allows sin 120 = 0.866; as first placed: 0.45 to 0.65
+    assert q.min() >= 0.85
+    if make is _lens:  # up and back down: templates on both sides of the middle
+        centres = mesh.nodes[mesh.quads[mesh.transition_elements]].mean(axis=1)
+        assert (centres[:, 0] < 15.0).any() and (centres[:, 0] > 25.0).any()
+
+
+def test_a_rings_transitions_are_placed_as_a_strips():
+    face = load_model("tube")["eccentric"]
+    mesh = ql.mesh_face(face, size=0.5, width_threshold=1.2, max_layers=4)
+    q = mesh.element_quality()["scaled_jacobian"]
+    assert len(mesh.transition_elements) and q[mesh.transition_elements].min() >= 0.85
+    assert cad_edge_distances(mesh, face)[mesh.node_edge >= 0].max() <= 1e-9 * model_size(face)

@@ -30,6 +30,7 @@ from .planar import cross, norms, units
 from .sizing import SizeLike, Stations, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior
 from .strip import check_not_inverted, edge_tags
+from .transitions import raised_transitions
 from .width import local_widths
 
 __all__ = ["RingSides", "mesh_ring", "ring_columns", "outer_is_left", "closed_columns", "closing_column_dropped", "RING_SLENDERNESS"]
@@ -302,6 +303,9 @@ def _ring_mesh(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.nda
             sets[ring.edge_names[edge]] = ids[mask]
     if counts.max() > 1 and options.bias == 1.0:
         nodes = smooth_interior(nodes, quads, node_edge < 0)
+    if len(built.templates):
+        nodes = raised_transitions(nodes, quads, built.templates, node_edge, node_parameter,
+                                   [(outer, ids1, u1[column[ids1]]), (inner, ids2, params2)])
     check_not_inverted(nodes, quads, "the ring's columns cross there: use a larger size or fewer layers")
     boundary, hole = ring.boundaries()
     check_mesh(nodes, quads, node_edge, node_parameter, boundary, ring.edge_names, holes=[hole])

@@ -43,6 +43,7 @@ from .quality import scaled_jacobian
 from .sides import StripSides, check_ends
 from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
+from .transitions import raised_transitions
 
 __all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "lengths_at", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
            "edge_tags", "place_end_nodes", "check_not_inverted"]
@@ -308,6 +309,8 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
     if counts.max() > 1:  # one layer: these are the quads single_layer smoothed and checked
         if ratio == 1.0:  # smoothing would undo a deliberate bias
             nodes = smooth_interior(nodes, built.quads, node_edge < 0)
+        if len(built.templates):
+            nodes = raised_transitions(nodes, built.quads, built.templates, node_edge, node_parameter, [(g1, ids1, u1), (g2, ids2, params2)])
         check_not_inverted(nodes, built.quads, "the layers do not fit there: use fewer layers, a larger width_threshold or a larger size")
     return QuadMesh(
         nodes=nodes,
