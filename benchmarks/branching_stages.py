@@ -25,6 +25,8 @@ import quadlayer_cad as ql
 
 ROOT = Path(__file__).resolve().parents[1]
 MODELS = ("y_seal", "t_joint", "stiffened_panel", "hook", "weatherstrip")
+"""(The node search runs round the junctions and round each layer transition, the arms' steps to the layers a junction
+needs among them: *node search (all)* is both.)"""
 STAGES = {
     "strip attempt": ("core.strip", "mesh_sides"),
     "decomposition": ("core.branching", "face_decomposition"),
@@ -35,8 +37,9 @@ STAGES = {
     "arm sides": ("core.branching", "_narrow_arm"),
     "junction plans": ("core.junction_mesh", "junction_plan"),
     "junction templates": ("core.junction_mesh", "mesh_junction"),
-    "smoothing + node search": ("core.branching", "_smoothed"),
-    "of it: node search": ("core.node_search", "raise_worst"),
+    "smoothing + junction search": ("core.branching", "_smoothed"),
+    "transition search": ("core.transitions", "raised_transitions"),
+    "node search (all)": ("core.node_search", "raise_worst"),
     "guard": ("core.branching", "check_mesh"),
 }
 """Stage name: (module under quadlayer_cad, function), the function wrapped where the modules that call it look it up."""

@@ -80,9 +80,10 @@ def test_conventional_comparison_shows_quad_layer_ahead():
 def test_a_branching_faces_stages_are_timed_within_its_total_and_leave_its_mesh_alone():
     stages = _benchmark("branching_stages")
     (row,) = stages["main"](["--repeat", "1", "--models", "y_seal"])
-    assert 0 < row["of it: node search"] <= row["smoothing + node search"] < row["total"]
+    assert 0 < row["node search (all)"] <= row["smoothing + junction search"] + row["transition search"] < row["total"]
+    assert 0 < row["transition search"] < row["arms' strip pipelines"]  # the arms step to the two layers the Y's junction takes
     assert 0 < row["of them: chordal axes"] < row["arms' strip pipelines"] < row["total"]
-    assert row["strip attempt"] + row["decomposition"] + row["arms' strip pipelines"] + row["smoothing + node search"] < row["total"]
+    assert row["strip attempt"] + row["decomposition"] + row["arms' strip pipelines"] + row["smoothing + junction search"] < row["total"]
     import quadlayer_cad.core.node_search as node_search
 
     assert node_search.raise_worst.__module__ == "quadlayer_cad.core.node_search" and not hasattr(node_search.raise_worst, "__wrapped__")
