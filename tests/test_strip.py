@@ -117,3 +117,15 @@ def test_element_lengths_of_a_straight_strip():
     np.testing.assert_allclose(a[:, 1], 0.5)
     np.testing.assert_allclose(np.abs(b[:, 0] - a[:, 0]), 1.0)
     np.testing.assert_allclose(ql.mesh_strip(g1, g2, size=1.0, layers=3).element_lengths(), 1.0)
+
+
+def test_a_strip_of_four_straight_edges_is_meshed_in_closed_form_as_the_general_pipeline_meshes_it():
+    import build123d as bd
+
+    taper = bd.Face(bd.Wire.make_polygon([(0.0, 0.0), (40.0, 0.0), (40.0, 3.0), (0.0, 1.0)], close=True))
+    closed_form = ql.mesh_face(taper, size=1.0, layers=3)
+    general = ql.mesh_face(taper, size=lambda p: np.ones(len(p)), layers=3)  # a callable size takes the bubbles' way
+    assert len(closed_form.quads) == len(general.quads) == 3 * 40
+    assert np.abs(closed_form.nodes - general.nodes).max() < 0.01  # the bubbles settle to even stations, to within this
+    assert closed_form.quality()["min_scaled_jacobian"] >= general.quality()["min_scaled_jacobian"] - 1e-9
+    assert int(ql.mesh_face(taper, size=1.0, columns=17).element_column.max()) + 1 == 17

@@ -20,16 +20,15 @@ import numpy as np
 from .assembly import Assembly, Rim
 from .bends import Bend, arm_sides
 from .caps import cap_block, is_cap
-from .chordal import MIN_SLENDERNESS, ChordalAxis, arm_axis, is_straight, straight_axis
+from .chordal import MIN_SLENDERNESS, arm_axis, is_straight
 from .corner_blocks import fillet_corner_block, grid_block, round_block
 from .layers import stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
-from .planar import cross, norms
-from .quads import station_directions
+from .planar import norms
 from .sides import StripSides
 from .sizing import SizeField, Stations, Uniform
-from .strip import SingleLayer, axis_stations, layered_mesh, layers_per_column, single_layer
+from .strip import SingleLayer, axis_stations, layered_mesh, layers_per_column, single_layer, straight_columns
 
 __all__ = ["mesh_pieces", "needs_pieces", "FILLET_STEP_DEGREES"]
 
@@ -69,30 +68,13 @@ def _short_arm(arm: StripSides, field: SizeField) -> tuple[SingleLayer, None, np
     return SingleLayer(u, u.copy(), row1, row2), None, 0.5 * (row1 + row2)
 
 
-def _flange(arm: StripSides, length: float) -> tuple[SingleLayer, ChordalAxis, np.ndarray]:
-    """The columns of a flange (an arm whose sides are straight) at elements ``length`` long: stations evenly
-    spaced on its straight axis (what bubbles of one diameter settle to), each station line (the axis
-    normal, turned towards the end near each end) meeting the two sides in closed form."""
-    chordal = straight_axis(arm.gamma1, arm.gamma2)
-    axis = chordal.curve
-    s = np.linspace(0.0, 1.0, max(1, int(round(axis.length / length))) + 1)
-    x, d = axis.point(s), station_directions(axis, arm.gamma1, arm.gamma2, s)
-    u = []
-    for side in (arm.gamma1, arm.gamma2):
-        a, b = side.ends()[0]
-        t = cross(x - a, d) / cross(np.broadcast_to(b - a, d.shape), d)  # a + t (b - a) on the station line
-        t[0], t[-1] = 0.0, 1.0
-        u.append(t.clip(0.0, 1.0))
-    return SingleLayer(u[0], u[1], arm.gamma1.point(u[0]), arm.gamma2.point(u[1])), chordal, x
-
-
 def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
     """The single-layer columns of an arm, its chordal axis (None for a short arm) and stations (n, 2)."""
     if _is_short(arm):
         return _short_arm(arm, field)
     straight = is_straight(arm.gamma1) and is_straight(arm.gamma2)
     if straight and isinstance(field, Uniform):
-        return _flange(arm, field.length)
+        return straight_columns(arm, field.length)
     chordal = arm_axis(arm.gamma1, arm.gamma2, options.fraction, options.settings)
     stations = axis_stations(arm, chordal, field, options)
     return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points

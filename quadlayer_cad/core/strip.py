@@ -31,22 +31,22 @@ from .bend_sense import inner_side, resolved_toward
 from .bends import find_bends
 from .boundary import CORNER_DEGREES
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
-from .chordal import ChordalAxis, axis_of, check_simple, triangulate_boundary
+from .chordal import ChordalAxis, axis_of, check_simple, is_straight, straight_axis, triangulate_boundary
 from .curve import Curve, CurveChain, merged_parameters
 from .guard import check_mesh
 from .layers import build_layers, layer_counts
 from .mesh import QuadMesh
 from .options import MeshOptions, with_options
-from .planar import norms, turn_degrees
-from .quads import column_widths, gamma1_is_left, station_columns
+from .planar import cross, norms, turn_degrees
+from .quads import column_widths, gamma1_is_left, station_columns, station_directions
 from .quality import scaled_jacobian
 from .sides import StripSides, check_ends
-from .sizing import SizeField, SizeLike, Stations, as_size_field, graded
+from .sizing import SizeField, SizeLike, Stations, Uniform, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 from .transitions import raised_transitions
 
 __all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "lengths_at", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
-           "edge_tags", "place_end_nodes", "check_not_inverted"]
+           "edge_tags", "place_end_nodes", "check_not_inverted", "straight_columns"]
 
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
 
@@ -102,6 +102,11 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
         mesh = mesh_pieces(sides, bends, field, options)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
         return mesh
+    if isinstance(field, Uniform) and all(is_straight(c) for c in (sides.gamma1, sides.gamma2, sides.end_curve(1), sides.end_curve(2))):
+        single, chordal, points = straight_columns(sides, field.length, options.columns)  # four straight edges: in closed form
+        mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, points, options)
+        check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
+        return mesh
     triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
     if needs_pieces(sides, bends, options):
@@ -146,6 +151,24 @@ class SingleLayer:
     u2: np.ndarray
     row1: np.ndarray
     row2: np.ndarray
+
+
+def straight_columns(sides: StripSides, length: float, count: int | None = None) -> tuple[SingleLayer, ChordalAxis, np.ndarray]:
+    """The columns of a strip whose long sides are straight (a flange: a sheet-metal arm, a taper) at elements
+    ``length`` long (or ``count`` of them): stations evenly spaced on its straight axis (what bubbles of one diameter
+    settle to), each station line (the axis normal, turned towards the end near each end) meeting the two sides in
+    closed form. Returns the columns, the axis and the stations (n, 2)."""
+    chordal = straight_axis(sides.gamma1, sides.gamma2)
+    axis = chordal.curve
+    s = np.linspace(0.0, 1.0, (count or max(1, int(round(axis.length / length)))) + 1)
+    x, d = axis.point(s), station_directions(axis, sides.gamma1, sides.gamma2, s)
+    u = []
+    for side in (sides.gamma1, sides.gamma2):
+        a, b = side.ends()[0]
+        t = cross(x - a, d) / cross(np.broadcast_to(b - a, d.shape), d)  # a + t (b - a) on the station line
+        t[0], t[-1] = 0.0, 1.0
+        u.append(t.clip(0.0, 1.0))
+    return SingleLayer(u[0], u[1], sides.gamma1.point(u[0]), sides.gamma2.point(u[1])), chordal, x
 
 
 def layers_per_column(single: SingleLayer, options: MeshOptions) -> np.ndarray:
