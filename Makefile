@@ -1,5 +1,5 @@
 # make demo: .venv, install, mesh models/tire.py -> tire.inp + tire.png
-# make test: .venv, install with the test extras, check the style (ruff), run the whole suite
+# make test: .venv, install with the test extras, check the style (ruff), run the whole suite (on up to 4 cores)
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 BIN := $(VENV)/bin
@@ -23,7 +23,7 @@ demo: $(VENV)/.demo
 
 test: $(VENV)/.test
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto --maxprocesses 4
 
 bench: $(VENV)/.test
 	$(BIN)/python benchmarks/make_report.py

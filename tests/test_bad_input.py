@@ -31,6 +31,18 @@ def test_self_intersecting_face():
         ql.mesh_face(bowtie, size=1.0)
 
 
+def test_a_self_intersecting_straight_taper_and_a_crossing_loop_are_refused_as_such():
+    # four straight edges are meshed in closed form, with no triangulation to notice the crossing: checked first
+    for size in (1.0, 0.5):
+        with pytest.raises(GeometryError, match="intersects itself"):
+            ql.mesh_strip(np.array([[0.0, 0.0], [20.0, 1.0]]), np.array([[0.0, 1.0], [20.0, 0.0]]), size=size)
+    # the face decomposition's triangulation adds a point where the loop crosses: refused, not an index out of range
+    from quadlayer_cad.core.axis_graph import loops_triangulation
+
+    with pytest.raises(GeometryError, match="intersects itself.* near \\(10, 0.5\\)"):
+        loops_triangulation([np.array([[0.0, 0.0], [20.0, 1.0], [20.0, 0.0], [0.0, 1.0]])])
+
+
 def test_degenerate_side():
     with pytest.raises(GeometryError, match="zero length"):
         ql.mesh_strip(np.zeros((5, 2)), np.array([[0, 1.0], [10, 1.0]]), size=1.0)

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import BranchingError
+from .cdt import check_no_steiner_points
 from .planar import cross, norms
 
 __all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph", "loops_triangulation",
@@ -233,6 +234,7 @@ def loops_triangulation(loops: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray
     if holes:
         data["holes"] = np.array(holes)
     result = triangle.triangulate(data, "pQ")
+    check_no_steiner_points(vertices, result)
     return vertices, np.asarray(result["triangles"], dtype=np.int64)
 
 

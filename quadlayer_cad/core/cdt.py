@@ -19,6 +19,19 @@ CHUNK_NODES = 4000  #: Γ1 nodes per chunk; strips with fewer nodes in all are t
 _OVERLAP = 96  #: nodes each chunk reaches past its core on either side (about 30 widths)
 
 
+def check_no_steiner_points(vertices: np.ndarray, result: dict) -> None:
+    """Raise GeometryError if ``triangle``'s ``result`` has vertices besides the given ones (n, 2): it added a
+    Steiner point where two boundary segments cross (the boundary crosses itself)."""
+    out = result.get("vertices", np.empty((0, 2)))
+    if len(out) != len(vertices):
+        extra = out[len(vertices):] if len(out) > len(vertices) else out[:1]
+        x, y = extra[0] if len(extra) else (np.nan, np.nan)
+        raise GeometryError(
+            f"the profile intersects itself (or its two long sides touch) near ({x:.6g}, {y:.6g}); "
+            "expected a simple closed boundary"
+        )
+
+
 def _triangulate_polygon(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Triangles (t, 3) and edges (e, 2) of the polygon Γ1, Π2, Γ2 reversed, Π1; indices into [p1; p2]."""
     import triangle
@@ -30,14 +43,7 @@ def _triangulate_polygon(p1: np.ndarray, p2: np.ndarray) -> tuple[np.ndarray, np
         [np.column_stack([i1[:-1], i1[1:]]), np.column_stack([i2[:-1], i2[1:]]), [[i1[0], i2[0]], [i1[-1], i2[-1]]]]
     )
     result = triangle.triangulate({"vertices": vertices, "segments": segments}, "pQe")
-    out = result.get("vertices", np.empty((0, 2)))
-    if len(out) != len(vertices):
-        extra = out[len(vertices):] if len(out) > len(vertices) else out[:1]
-        x, y = extra[0] if len(extra) else (np.nan, np.nan)
-        raise GeometryError(
-            f"the profile intersects itself (or its two long sides touch) near ({x:.6g}, {y:.6g}); "
-            "expected a simple closed boundary"
-        )
+    check_no_steiner_points(vertices, result)
     return np.asarray(result["triangles"], dtype=np.int64), np.asarray(result["edges"], dtype=np.int64)
 
 

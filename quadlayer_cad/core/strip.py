@@ -103,6 +103,7 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
         return mesh
     if isinstance(field, Uniform) and all(is_straight(c) for c in (sides.gamma1, sides.gamma2, sides.end_curve(1), sides.end_curve(2))):
+        check_simple(sides.gamma1, sides.gamma2)
         single, chordal, points = straight_columns(sides, field.length, options.columns)  # four straight edges: in closed form
         mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, points, options)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
