@@ -58,18 +58,20 @@ def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np
 
 
 def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: list[Curve | None],
-                raised: np.ndarray | None = None, floor: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                raised: np.ndarray | None = None, floor: np.ndarray | None = None,
+                parameters: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Nodes (N, 2) moved to raise the worst element round ``ids`` (k,), and the curve parameters (k,) of those on a
     curve (NaN inside): ``curves[i]`` is the curve node ids[i] slides on (None: it moves freely; a node at a
     curve's end stays). ``raised`` (M,) bool: the elements whose worst is raised (all by default); ``floor``
     (M,): a quality each element is held at or above (NaN: none; an element already below it is held at its
     own): a junction already searched while the arm elements beside it rise, good arm elements beside a
-    junction while it rises."""
+    junction while it rises. ``parameters`` (k,): the nodes' parameters on their curves where the caller knows them
+    (the nodes are at those points; NaN inside), else each is located on its curve."""
     from scipy.optimize import minimize
 
     nodes = np.array(nodes, dtype=float)
-    s = np.full(len(ids), np.nan)
-    for curve, on in _by_curve(curves):
+    s = np.full(len(ids), np.nan) if parameters is None else np.array(parameters, dtype=float)
+    for curve, on in _by_curve(curves) if parameters is None else ():
         s[on] = curve.locate(nodes[ids[on]])
     free = np.array([c is None for c in curves], bool)
     sliding = np.array([c is not None and 1e-9 < u < 1.0 - 1e-9 for c, u in zip(curves, s)], bool)
@@ -134,10 +136,15 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         out[:rows["raised"]] -= z[-1]
         return out
 
+    fixed_terms = TermGradients(rows["e"], rows["t"]) if (rows["t"] >= 0).all() else None  # (a small search's)
+
     def jacobian(z: np.ndarray) -> np.ndarray:  # (constraints, variables): the chain rule through each element's corners
         x_row, x_at, x_slot, along_row, along_slot, sliding = (rows[k] for k in _ROW_KEYS)
         e, length, corners = terms(z)
-        gradient = term_gradients(e, length, rows["e"], _chosen(corner_terms(length, corners), rows))  # (R, 4, 2)
+        if fixed_terms is not None:
+            gradient = fixed_terms(e, length)  # (R, 4, 2)
+        else:
+            gradient = term_gradients(e, length, rows["e"], _chosen(corner_terms(length, corners), rows))
         out = np.zeros((len(rows["e"]), len(z)))  # a node is one corner of an element at most: no (row, variable) twice
         out[x_row, x_at] = gradient[x_row, x_slot, 0]
         out[x_row, x_at + 1] = gradient[x_row, x_slot, 1]
@@ -197,30 +204,44 @@ def corner_terms(length: np.ndarray, corners: np.ndarray) -> np.ndarray:
 def term_gradients(e: np.ndarray, length: np.ndarray, element: np.ndarray, term: np.ndarray) -> np.ndarray:
     """The gradient (R, 4, 2) of term ``term[r]`` (of :func:`corner_terms`) of quad ``element[r]`` with respect to its four
     corner nodes, for quads with edges ``e`` (M, 4, 2) ``length`` (M, 4) long."""
-    length = np.maximum(length, 1e-300)
-    out = np.zeros((len(element), 4, 2))
-    r = np.flatnonzero(term < 4)  # a corner c, between edges a = e_(c-1) and b = e_c
-    m, c = element[r], term[r]
-    before = _PREV[c]
-    a, b, la, lb = e[m, before], e[m, c], length[m, before], length[m, c]
-    f = cross(a, b) / (la * lb)
-    da = (b[:, ::-1] * _LEFT) / (la * lb)[:, None] - (f / la**2)[:, None] * a  # d f / d a
-    db = (a[:, ::-1] * _RIGHT) / (la * lb)[:, None] - (f / lb**2)[:, None] * b
-    out[r, before] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
-    out[r, c] += da - db
-    out[r, _NEXT[c]] += db
-    r = np.flatnonzero(term >= 4)  # an opposite-edge ratio: the shorter edge of the pair over the longer
-    if len(r):
-        m, i = element[r], term[r] - 4
-        j = i + 2
-        small = np.where(length[m, i] <= length[m, j], i, j)
-        big = i + j - small
-        ls, lg = length[m, small], length[m, big]
-        for edge, weight in ((small, 1.0 / lg), (big, -ls / lg**2)):  # d |e_k| / d P_(k+1) = e_k / |e_k|, / d P_k its negative
-            g = (weight / (TAPER * length[m, edge]))[:, None] * e[m, edge]
-            out[r, _NEXT[edge]] += g
-            out[r, edge] -= g
-    return out
+    return TermGradients(element, term)(e, length)
+
+
+class TermGradients:
+    """:func:`term_gradients` of fixed terms ``term`` (R,) of quads ``element`` (R,), for edges given at each call: which
+    rows are corners and which edge ratios, and the corners' edges, worked out once (a search asks at every step)."""
+
+    def __init__(self, element: np.ndarray, term: np.ndarray):
+        self.rows = len(term)
+        self.corner = np.flatnonzero(term < 4)  # a corner c, between edges a = e_(c-1) and b = e_c
+        self.corner_element, c = element[self.corner], term[self.corner]
+        self.c, self.before, self.after = c, _PREV[c], _NEXT[c]
+        self.ratio = np.flatnonzero(term >= 4)  # an opposite-edge ratio: the shorter edge of the pair over the longer
+        self.ratio_element, self.i = element[self.ratio], term[self.ratio] - 4
+
+    def __call__(self, e: np.ndarray, length: np.ndarray) -> np.ndarray:
+        length = np.maximum(length, 1e-300)
+        out = np.zeros((self.rows, 4, 2))
+        r, m, c, before = self.corner, self.corner_element, self.c, self.before
+        a, b, la, lb = e[m, before], e[m, c], length[m, before], length[m, c]
+        lab = la * lb
+        f = cross(a, b) / lab
+        da = (b[:, ::-1] * _LEFT) / lab[:, None] - (f / la**2)[:, None] * a  # d f / d a
+        db = (a[:, ::-1] * _RIGHT) / lab[:, None] - (f / lb**2)[:, None] * b
+        out[r, before] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
+        out[r, c] += da - db
+        out[r, self.after] += db
+        if len(self.ratio):
+            r, m, i = self.ratio, self.ratio_element, self.i
+            j = i + 2
+            small = np.where(length[m, i] <= length[m, j], i, j)
+            big = i + j - small
+            ls, lg = length[m, small], length[m, big]
+            for edge, weight in ((small, 1.0 / lg), (big, -ls / lg**2)):  # d |e_k| / d P_(k+1) = e_k / |e_k|, / d P_k its negative
+                g = (weight / (TAPER * length[m, edge]))[:, None] * e[m, edge]
+                out[r, _NEXT[edge]] += g
+                out[r, edge] -= g
+        return out
 
 
 _ROW_KEYS = ("x_row", "x_at", "x_slot", "along_row", "along_slot", "sliding")

@@ -25,18 +25,20 @@ def raised_transitions(nodes: np.ndarray, quads: np.ndarray, templates: np.ndarr
     T + t and 2T + t) move freely, the nodes on the long sides slide along their own edge (a face vertex stays), the
     end columns' nodes stay. ``sides``: (side curve, its nodes' ids (k,), their parameters on it (k,)) for each long
     side (a strip's two, a ring's two loops). ``node_parameter`` (N,) is updated in place for the nodes that slid."""
-    edge_curves, curve_of = [], np.full(len(nodes), -1)  # each long side's node: the curve of its own edge
+    edge_curves, curve_of = [], np.full(len(nodes), -1)  # each long side's node: the curve of its own edge ...
+    on_curve = np.full(len(nodes), np.nan)  # ... and its parameter there
     for gamma, ids, u in sides:
         members = gamma.curves if isinstance(gamma, CurveChain) else [gamma]
-        member = gamma.member(u)[0] if isinstance(gamma, CurveChain) else np.zeros(len(ids), np.int64)
-        curve_of[ids] = len(edge_curves) + member
+        member, local = gamma.member(u) if isinstance(gamma, CurveChain) else (np.zeros(len(ids), np.int64), u)
+        curve_of[ids], on_curve[ids] = len(edge_curves) + member, local
         edge_curves += members
     count = len(templates) // 3
     for t in range(count):
         ids = neighbourhood(quads, templates[[t, count + t, 2 * count + t]])
         ids = ids[(node_edge[ids] < 0) | (curve_of[ids] >= 0)]  # not the end columns' (on PI1 or PI2)
         curves = [None if node_edge[i] < 0 else edge_curves[curve_of[i]] for i in ids]
-        nodes, s = raise_worst(nodes, quads, ids, curves)
+        nodes, s = raise_worst(nodes, quads, ids, curves, parameters=np.where(node_edge[ids] < 0, np.nan, on_curve[ids]))
+        on_curve[ids] = np.where(np.isnan(s), on_curve[ids], s)
         for i, curve, v in zip(ids, curves, s):
             if curve is not None:
                 node_parameter[i] = float(curve.native_parameter(np.array([v]))[0])
