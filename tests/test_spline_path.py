@@ -82,8 +82,11 @@ def test_the_fast_evaluator_gives_what_ppoly_gives():
     v = np.linspace(path.breaks[0], path.breaks[-1], 77)
     fast = path._homogeneous(v, 2)
     reference = PPoly(path.coefficients, path.breaks)
+    assert path.polynomial and fast.shape == (3, 77, 2)  # w = 1 on a polynomial path: (X, Y) alone
     for nu in range(3):
-        np.testing.assert_array_equal(fast[nu], reference(v, nu=nu))
+        np.testing.assert_array_equal(fast[nu], reference(v, nu=nu)[:, :2])
+    np.testing.assert_array_equal(path._homogeneous(v, 2, lowest=1), fast[1:])  # the lower orders skipped, the rest as they were
+    np.testing.assert_array_equal(path.tangent(np.linspace(0, 1, 9)), path.point_and_tangent(np.linspace(0, 1, 9))[1])
 
 
 def test_ends_come_from_the_end_spans_and_match_evaluation():

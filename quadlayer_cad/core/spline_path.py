@@ -120,6 +120,7 @@ class SplinePath:
         self.breaks = np.ascontiguousarray(breaks, dtype=float)
         self.coefficients = np.ascontiguousarray(coefficients, dtype=float)  # else PPoly copies it every call
         self._evaluator: PPoly | None = None  # the evaluator of (wX, wY, w), made when first asked for
+        self._evaluated: np.ndarray | None = None  # the coefficients evaluated: (X, Y) alone where w = 1
         self.s_table = s_table
         self.v_table = v_table
         self.length = length
@@ -167,16 +168,20 @@ class SplinePath:
             p._ends = (point, tangent)
         return paths
 
-    def _homogeneous(self, v: np.ndarray, order: int) -> np.ndarray:
-        """(wX, wY, w) at v (n,) and its derivatives up to ``order``: (order + 1, n, 3)."""
+    def _homogeneous(self, v: np.ndarray, order: int, lowest: int = 0) -> np.ndarray:
+        """(wX, wY, w) at v (n,) and its derivatives from the ``lowest`` up to the ``order``-th: (order + 1 - lowest, n, 3);
+        (X, Y) alone, (order + 1 - lowest, n, 2), for a polynomial path (w = 1: not evaluated)."""
         v = np.ascontiguousarray(v, dtype=float)
+        if self._evaluated is None:
+            self._evaluated = np.ascontiguousarray(self.coefficients[..., :2]) if self.polynomial else self.coefficients
+        coefficients = self._evaluated
         if _evaluate is None:  # the public route, for a scipy without PPoly's kernel at the usual place
             if self._evaluator is None:
-                self._evaluator = PPoly(self.coefficients, self.breaks)
-            return np.stack([self._evaluator(v, nu=j) for j in range(order + 1)])
-        out = np.empty((order + 1, len(v), 3))
-        for j in range(order + 1):
-            _evaluate(self.coefficients, self.breaks, v, j, True, out[j])
+                self._evaluator = PPoly(coefficients, self.breaks)
+            return np.stack([self._evaluator(v, nu=j) for j in range(lowest, order + 1)])
+        out = np.empty((order + 1 - lowest, len(v), coefficients.shape[2]))
+        for j in range(lowest, order + 1):
+            _evaluate(coefficients, self.breaks, v, j, True, out[j - lowest])
         return out
 
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
@@ -194,7 +199,7 @@ class SplinePath:
         """C(v) and its derivatives dC/dv, d²C/dv² up to ``order`` (≤ 2): a list of (n, 2) arrays."""
         h = self._homogeneous(v, order)
         if self.polynomial:  # w = 1, w' = w'' = 0: the rational quotient rule below gives these, bit for bit
-            return [h[j][:, :2] for j in range(order + 1)]
+            return list(h)
         w = h[0][:, 2:]
         c = h[0][:, :2] / w
         out = [c]
@@ -228,6 +233,8 @@ class SplinePath:
     def tangent(self, s) -> np.ndarray:
         """dC/ds (n, 2) at s (n,)."""
         v, slope = self._locate(s)
+        if self.polynomial:  # dC/dv alone
+            return self._homogeneous(v, 1, lowest=1)[0] * slope[:, None]
         return self.derivatives_at(v, 1)[1] * slope[:, None]
 
     def point_and_tangent(self, s) -> tuple[np.ndarray, np.ndarray]:
