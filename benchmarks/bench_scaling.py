@@ -2,6 +2,8 @@
 
     python benchmarks/bench_scaling.py [--max-elements N] [--repeat R] [--memory] [--gmsh-occ-max-elements N]
 
+Counts 1e2, 1e3, 1e4, 1e5 and, with ``--max-elements 1000000``, 1e6 (run once: it takes about a minute).
+
 Side by side, in one run, on the same B-spline strip (width 1, d = 1):
 quadlayer_cad's mesh_strip (curves in, quads out), the naive uniform-node
 method of paper Fig. 2 with the same element count, and gmsh 4 transfinite +
@@ -31,10 +33,18 @@ KERNELS = (("geo", "gmsh geo"), ("occ", "gmsh occ"))
 """gmsh transfinite with the sides as splines of its built-in kernel, and of its OCC kernel."""
 
 
+COUNTS = (100, 1_000, 10_000, 100_000, 1_000_000)
+"""The element counts run (up to ``--max-elements``)."""
+FITTED_UP_TO = 200_000
+"""The exponent is fitted from 1e3 to 1e5 elements (the goal's range); 1e6 is reported, not fitted."""
+LARGE = 100_000
+"""Counts above this are run once (a 1e6 mesh takes about a minute)."""
+
+
 def fitted_exponent(rows: list[dict], key: str) -> tuple[float, dict, dict] | None:
-    """(exponent of rows[key] against element count, first row, last row), fitted from 1e3 elements up
+    """(exponent of rows[key] against element count, first row, last row), fitted from 1e3 elements up to 1e5
     (from the smallest count when fewer than two runs reach 1e3); None with fewer than two runs."""
-    timed = [r for r in rows if key in r]
+    timed = [r for r in rows if key in r and r["elements"] <= FITTED_UP_TO]
     large = [r for r in timed if r["elements"] >= 900]
     timed = large if len(large) >= 2 else timed
     if len(timed) < 2:
@@ -59,7 +69,7 @@ def main(argv=None) -> list[dict]:
     except ImportError:
         kernels = ()
     limit = {"geo": args.max_elements, "occ": args.gmsh_occ_max_elements}
-    counts = [c for c in (100, 1_000, 10_000, 100_000) if c <= args.max_elements]
+    counts = [c for c in COUNTS if c <= args.max_elements]
     rows = []
     header = f"{'target':>8} {'elements':>9} {'ours s':>8} {'min SJ':>7} {'naive s':>8} {'naive SJ':>8}"
     header += "".join(f" {label + ' s':>11} {'SJ':>6}" for _, label in kernels)
@@ -69,9 +79,10 @@ def main(argv=None) -> list[dict]:
     print(header)
     for target in counts:
         g1, g2 = curvy_strip(target)
-        seconds, mesh = best_time(lambda: ql.mesh_strip(g1, g2, size=1.0), args.repeat)
+        repeat = args.repeat if target <= LARGE else 1
+        seconds, mesh = best_time(lambda: ql.mesh_strip(g1, g2, size=1.0), repeat)
         n = len(mesh.quads)
-        naive_seconds, naive = best_time(lambda: ql.uniform_node_mesh(g1, g2, n), args.repeat)
+        naive_seconds, naive = best_time(lambda: ql.uniform_node_mesh(g1, g2, n), repeat)
         row = {
             "target": target,
             "elements": n,
@@ -86,7 +97,7 @@ def main(argv=None) -> list[dict]:
             if target > limit[kernel]:
                 line += f" {'not run':>11} {'':>6}"
                 continue
-            t, (nodes, quads) = best_time(lambda: gmsh_transfinite(g1, g2, n, gmsh_samples(target), kernel), args.repeat)
+            t, (nodes, quads) = best_time(lambda: gmsh_transfinite(g1, g2, n, gmsh_samples(target), kernel), repeat)
             row[f"gmsh_{kernel}_seconds"] = t
             row[f"gmsh_{kernel}_min_sj"] = quality_summary(nodes, quads)["min_scaled_jacobian"]
             line += f" {t:>11.3f} {row[f'gmsh_{kernel}_min_sj']:>6.3f}"

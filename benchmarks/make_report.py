@@ -84,6 +84,10 @@ def verdicts(rows: list[dict]) -> list[str]:
                      f"of gmsh transfinite's, and our single layer is more than {SPREAD:.0%} faster than gmsh's unstructured quads."]
 
 
+LONG_STRIP_GOAL = (100_000, 1.5)
+"""The long strip's goal: this many elements in at most this many seconds, in no more memory than gmsh."""
+
+
 def scaling_verdicts(scaling: list[dict]) -> list[str]:
     """Where gmsh transfinite is faster than us on the long strip, and by how much."""
     lines = []
@@ -93,6 +97,10 @@ def scaling_verdicts(scaling: list[dict]) -> list[str]:
             if theirs is not None and theirs < r["seconds"]:
                 lines.append(f"- **long strip, {r['elements']} elements**: gmsh transfinite ({kernel} kernel) takes "
                              f"{theirs:.3f} s, we take {r['seconds']:.3f} s ({r['seconds'] / theirs:.1f}x).")
+        ours_mb, theirs_mb = r.get("memory_mb"), r.get("gmsh_geo_memory_mb")
+        if r["target"] == LONG_STRIP_GOAL[0] and (r["seconds"] > LONG_STRIP_GOAL[1] or (theirs_mb and ours_mb > theirs_mb)):
+            lines.append(f"- **long strip, {r['elements']} elements**: the goal is at most {LONG_STRIP_GOAL[1]} s and no more "
+                         f"memory than gmsh; we take {r['seconds']:.2f} s and {ours_mb:.0f} MB (gmsh geo {theirs_mb:.0f} MB).")
     return lines
 
 
@@ -105,7 +113,7 @@ def fitted_exponents(scaling: list[dict]) -> list[str]:
         if fit is not None:
             exponent, first, last = fit
             lines.append(f"- {label}: time grows as (elements)^{exponent:.2f} from {first['elements']} to "
-                         f"{last['elements']} elements" + (" (goal: exponent <= 1.1)." if key == "seconds" else "."))
+                         f"{last['elements']} elements" + (" (goal: exponent <= 1.05)." if key == "seconds" else "."))
     return lines
 
 
@@ -114,7 +122,7 @@ def main(argv=None) -> Path:
     parser.add_argument("--out", default=str(ROOT / "docs"))
     parser.add_argument("--repeat", type=int, default=15, help="best of this many rounds on each model")
     parser.add_argument("--scaling-repeat", type=int, default=3, help="best of this many runs on the long strip")
-    parser.add_argument("--max-elements", type=int, default=100_000)
+    parser.add_argument("--max-elements", type=int, default=1_000_000, help="the long strip's largest count (1e6 is run once)")
     parser.add_argument("--models", nargs="*", default=list(compare.MODELS))
     parser.add_argument("--sweep-cases", type=int, default=200, help="tire variants in the parametric study")
     parser.add_argument("--fea-quick", action="store_true", help="the FE accuracy benchmark on one shape at 2 layers (a test)")
@@ -153,7 +161,7 @@ def main(argv=None) -> Path:
         "All meshes are rated by the same function (`quadlayer_cad.core.quality`, Verdict definitions). "
         "gmsh gets each face through `export_brep` and `occ.importShapes`, inside its timing; times are the best of "
         f"{args.repeat} rounds in one process, each round running every mesher of a model once in turn so that the "
-        f"machine's drift slows them alike ({args.scaling_repeat} runs on the long strip); *vs gmsh* divides our time by "
+        f"machine's drift slows them alike ({args.scaling_repeat} runs on the long strip, one at 1e6 elements); *vs gmsh* divides our time by "
         "gmsh transfinite's with as many elements across.",
         "",
         "## Quality and speed on the models (element length = the model's minimum width)",
