@@ -37,7 +37,7 @@ from quadlayer_cad.core.quality import quality_summary  # noqa: E402
 
 MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "bracket", "bracket:z_face", "bracket:drawn_face", "purlin", "tube",
           "tube:eccentric", "seal_bulb", "t_joint", "t_joint:welded_face", "stiffened_panel", "y_seal", "hook",
-          "weatherstrip", "spiral_wheel")
+          "weatherstrip", "spiral_wheel", "taper", "sector")
 """Models by file name in models/; "file:variable" takes another face the file makes (its ``face`` by default)."""
 
 
@@ -62,6 +62,11 @@ def ring_cuts(mesh: ql.QuadMesh) -> np.ndarray:
     return np.array(cuts)
 
 
+def is_ring(mesh: ql.QuadMesh) -> bool:
+    """Whether the mesh is of a ring (no ends: a strip's mesh has its PI1 and PI2; both have OUTER, INNER)."""
+    return "OUTER" in mesh.node_sets and "PI1" not in mesh.node_sets
+
+
 def is_branching(mesh: ql.QuadMesh) -> bool:
     """Whether the mesh is of a face that branches (it has junction or patch pieces)."""
     return any("_JUNCTION_" in set_name or "_PATCH_" in set_name for set_name in mesh.element_sets)
@@ -71,7 +76,7 @@ def rows_for(name: str, repeat: int) -> list[dict]:
     face, d = load_face(name)
     single = ql.mesh_face(face, size=d)
     n = len(single.quads)
-    ring = "OUTER" in single.node_sets
+    ring = is_ring(single)
     branching = is_branching(single)
     if branching:  # no two long sides: gmsh's transfinite would need the face cut by hand into patches
         transfinite = {across: (None, across) for across in (1, 4)}

@@ -42,7 +42,7 @@ def picture(name: str, path: Path) -> Path:
     if compare.is_branching(ours):  # no transfinite to compare with: gmsh's quasi-structured quads instead
         second = ("gmsh quasi-structured (alg 11)", *gmsh_face_quasi_structured(face, d)[:2])
     else:
-        second = ("gmsh transfinite", *(gmsh_ring_transfinite(face, compare.ring_cuts(ours), len(ours.quads)) if "OUTER" in ours.node_sets
+        second = ("gmsh transfinite", *(gmsh_ring_transfinite(face, compare.ring_cuts(ours), len(ours.quads)) if compare.is_ring(ours)
                                         else gmsh_face_transfinite(face, face_sides(face), len(ours.quads)))[:2])
     meshes = [("quadlayer_cad", ours.nodes, ours.quads), second, ("gmsh quads (full-quad)", *gmsh_face_unstructured(face, d, True)[:2])]
     plt = pyplot()

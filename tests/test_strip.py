@@ -1,9 +1,14 @@
+from pathlib import Path
+
 import numpy as np
 import pytest
-from helpers import assert_conforming, assert_counter_clockwise, element_lengths, sine_strip, straight_strip
+from helpers import assert_conforming, assert_counter_clockwise, element_lengths, mesh_area, sine_strip, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import InvertedElementError, SizeFieldError
+from quadlayer_cad.core.planar import norms
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_straight_strip_gives_unit_squares():
@@ -129,3 +134,49 @@ def test_a_strip_of_four_straight_edges_is_meshed_in_closed_form_as_the_general_
     assert np.abs(closed_form.nodes - general.nodes).max() < 0.01  # the bubbles settle to even stations, to within this
     assert closed_form.quality()["min_scaled_jacobian"] >= general.quality()["min_scaled_jacobian"] - 1e-9
     assert int(ql.mesh_face(taper, size=1.0, columns=17).element_column.max()) + 1 == 17
+
+
+@pytest.mark.parametrize("angle, layers", [(90.0, 1), (90.0, 3), (200.0, 2)])
+def test_an_annular_sector_is_meshed_in_closed_form_with_radial_columns_dividing_both_arcs_alike(angle, layers):
+    import runpy
+
+    sector = runpy.run_path(str(ROOT / "models" / "sector.py"))["model"](angle=angle)
+    closed_form = ql.mesh_face(sector, size=1.0, layers=layers)
+    general = ql.mesh_face(sector, size=lambda p: np.ones(len(p)), layers=layers)  # a callable size takes the bubbles' way
+    assert len(closed_form.quads) == len(general.quads)
+    assert np.abs(closed_form.nodes - general.nodes).max() < 0.1  # the bubbles settle to nearly even stations
+    assert closed_form.quality()["min_scaled_jacobian"] >= general.quality()["min_scaled_jacobian"] - 1e-9
+    radius = norms(closed_form.nodes)
+    angles = np.arctan2(closed_form.nodes[:, 1], closed_form.nodes[:, 0])
+    for column in range(int(closed_form.node_column.max()) + 1):  # each column radial, the columns evenly spaced round
+        on = closed_form.node_column == column
+        assert np.ptp(np.unwrap(angles[on])) < 1e-9
+    outer = closed_form.node_sets["GAMMA1"] if radius[closed_form.node_sets["GAMMA1"]].mean() > 11 else closed_form.node_sets["GAMMA2"]
+    step = np.diff(np.unwrap(np.sort(np.mod(angles[outer], 2 * np.pi))))
+    np.testing.assert_allclose(step, step.mean(), rtol=1e-6)
+    np.testing.assert_allclose(radius[outer], 12.0, rtol=1e-12)
+    gaps, phi = len(step), np.radians(angle) / len(step)  # the elements' chords cut off equal segments of each arc
+    segment = 0.5 * phi - 0.5 * np.sin(phi)
+    exact = np.radians(angle) / 2 * (12.0**2 - 10.0**2) - gaps * segment * (12.0**2 - 10.0**2)
+    assert mesh_area(closed_form) == pytest.approx(exact, rel=1e-9)
+
+
+def test_a_sector_whose_ends_are_not_radial_is_not_taken_for_one():
+    import runpy
+
+    import build123d as bd
+
+    from quadlayer_cad.cad.face import face_sides
+    from quadlayer_cad.core.closed_form import is_sector
+
+    with bd.BuildSketch() as sketch:
+        with bd.BuildLine():
+            outer = bd.CenterArc((0, 0), 12, 0, 90)
+            inner = bd.CenterArc((0, 0), 10, 5, 80)  # its ends 5 degrees in from the outer arc's
+            bd.Line(outer @ 0, inner @ 0)
+            bd.Line(outer @ 1, inner @ 1)
+        bd.make_face()
+    skew = sketch.sketch.faces()[0]
+    assert not is_sector(face_sides(skew))
+    assert is_sector(face_sides(runpy.run_path(str(ROOT / "models" / "sector.py"))["face"]))
+    assert ql.mesh_face(skew, size=1.0).quality()["min_scaled_jacobian"] > 0.8  # meshed the bubbles' way

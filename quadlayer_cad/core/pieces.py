@@ -21,14 +21,16 @@ from .assembly import Assembly, Rim
 from .bends import Bend, arm_sides
 from .caps import cap_block, is_cap
 from .chordal import MIN_SLENDERNESS, arm_axis, is_straight
+from .closed_form import straight_columns
 from .corner_blocks import fillet_corner_block, grid_block, round_block
 from .layers import stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
 from .planar import norms
+from .quads import SingleLayer
 from .sides import StripSides
 from .sizing import SizeField, Stations, Uniform
-from .strip import SingleLayer, axis_stations, layered_mesh, layers_per_column, single_layer, straight_columns
+from .strip import axis_stations, layered_mesh, layers_per_column, single_layer
 
 __all__ = ["mesh_pieces", "needs_pieces", "FILLET_STEP_DEGREES"]
 

@@ -26,7 +26,18 @@ from .curve import Curve
 from .intersect import intersect_lines
 from .planar import norms, units
 
-__all__ = ["Columns", "station_columns", "column_widths", "station_directions", "gamma1_is_left"]
+__all__ = ["Columns", "SingleLayer", "station_columns", "column_widths", "station_directions", "gamma1_is_left"]
+
+
+@dataclass(frozen=True)
+class SingleLayer:
+    """The single-layer columns: parameters u1 (n,) on Γ1 and u2 (n,) on Γ2, and the column ends
+    there, row1 = Γ1.point(u1) (n, 2) and row2 = Γ2.point(u2) (n, 2), exactly."""
+
+    u1: np.ndarray
+    u2: np.ndarray
+    row1: np.ndarray
+    row2: np.ndarray
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,7 @@ A piece-by-piece mesher (or ``benchmarks/stage_times.py``) calls the same stages
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
@@ -31,14 +31,15 @@ from .bend_sense import inner_side, resolved_toward
 from .bends import find_bends
 from .boundary import CORNER_DEGREES
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
-from .chordal import ChordalAxis, axis_of, check_simple, is_straight, straight_axis, triangulate_boundary
+from .chordal import ChordalAxis, axis_of, check_simple, triangulate_boundary
+from .closed_form import closed_form_columns
 from .curve import Curve, CurveChain, merged_parameters
 from .guard import check_mesh
 from .layers import build_layers, layer_counts
 from .mesh import QuadMesh
 from .options import MeshOptions, with_options
-from .planar import cross, norms, turn_degrees
-from .quads import column_widths, gamma1_is_left, station_columns, station_directions
+from .planar import norms, turn_degrees
+from .quads import SingleLayer, column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sides import StripSides, check_ends
 from .sizing import SizeField, SizeLike, Stations, Uniform, as_size_field, graded
@@ -46,7 +47,7 @@ from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 from .transitions import raised_transitions
 
 __all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "lengths_at", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
-           "edge_tags", "place_end_nodes", "check_not_inverted", "straight_columns"]
+           "edge_tags", "place_end_nodes", "check_not_inverted"]
 
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
 
@@ -102,10 +103,11 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
         mesh = mesh_pieces(sides, bends, field, options)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
         return mesh
-    if isinstance(field, Uniform) and all(is_straight(c) for c in (sides.gamma1, sides.gamma2, sides.end_curve(1), sides.end_curve(2))):
+    closed = closed_form_columns(sides, field.length, options.columns) if isinstance(field, Uniform) else None
+    if closed is not None:  # four straight edges, or an annular sector: the columns in closed form
         check_simple(sides.gamma1, sides.gamma2)
-        single, chordal, points = straight_columns(sides, field.length, options.columns)  # four straight edges: in closed form
-        mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, points, options)
+        single, chordal, points = closed
+        mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, points, options, smooth=False)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
         return mesh
     triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
@@ -141,35 +143,6 @@ def lengths_at(sides: StripSides, field: SizeField):
         return field.checked_lengths(Stations(points, width, bend))
 
     return lengths
-
-
-@dataclass(frozen=True)
-class SingleLayer:
-    """The single-layer columns: parameters u1 (n,) on Γ1 and u2 (n,) on Γ2, and the column ends
-    there, row1 = Γ1.point(u1) (n, 2) and row2 = Γ2.point(u2) (n, 2), exactly."""
-
-    u1: np.ndarray
-    u2: np.ndarray
-    row1: np.ndarray
-    row2: np.ndarray
-
-
-def straight_columns(sides: StripSides, length: float, count: int | None = None) -> tuple[SingleLayer, ChordalAxis, np.ndarray]:
-    """The columns of a strip whose long sides are straight (a flange: a sheet-metal arm, a taper) at elements
-    ``length`` long (or ``count`` of them): stations evenly spaced on its straight axis (what bubbles of one diameter
-    settle to), each station line (the axis normal, turned towards the end near each end) meeting the two sides in
-    closed form. Returns the columns, the axis and the stations (n, 2)."""
-    chordal = straight_axis(sides.gamma1, sides.gamma2)
-    axis = chordal.curve
-    s = np.linspace(0.0, 1.0, (count or max(1, int(round(axis.length / length)))) + 1)
-    x, d = axis.point(s), station_directions(axis, sides.gamma1, sides.gamma2, s)
-    u = []
-    for side in (sides.gamma1, sides.gamma2):
-        a, b = side.ends()[0]
-        t = cross(x - a, d) / cross(np.broadcast_to(b - a, d.shape), d)  # a + t (b - a) on the station line
-        t[0], t[-1] = 0.0, 1.0
-        u.append(t.clip(0.0, 1.0))
-    return SingleLayer(u[0], u[1], sides.gamma1.point(u[0]), sides.gamma2.point(u[1])), chordal, x
 
 
 def layers_per_column(single: SingleLayer, options: MeshOptions) -> np.ndarray:
@@ -296,12 +269,13 @@ def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> Non
 
 
 def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, chordal: ChordalAxis | None, stations: np.ndarray,
-                 options: MeshOptions = MeshOptions()) -> QuadMesh:
+                 options: MeshOptions = MeshOptions(), smooth: bool = True) -> QuadMesh:
     """The QuadMesh of the single-layer columns split into counts[j] layers (n,) (paper §7), graded by
     ``options.bias`` towards ``options.toward``, the inner nodes smoothed (unless biased), and every
     boundary node tagged with its edge and parameter (:func:`edge_tags`, :func:`place_end_nodes`).
     ``stations`` (n, 2): the axis bubble centres, and ``chordal`` the axis (None: none was made, as for
-    a short arm between two bends), kept in the mesh for pictures."""
+    a short arm between two bends), kept in the mesh for pictures. ``smooth=False`` leaves the inner nodes where the
+    layers put them (columns in closed form: straight, split evenly, already what smoothing settles to)."""
     u1, u2, row1, row2, ratio = single.u1, single.u2, single.row1, single.row2, options.bias
     g1, g2 = sides.gamma1, sides.gamma2
     u_mid = 0.5 * (u2[:-1] + u2[1:])
@@ -331,7 +305,7 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
             node_sets[sides.edge_names[edge]] = members
         node_sets[name] = ids
     if counts.max() > 1:  # one layer: these are the quads single_layer smoothed and checked
-        if ratio == 1.0:  # smoothing would undo a deliberate bias
+        if ratio == 1.0 and smooth:  # smoothing would undo a deliberate bias
             nodes = smooth_interior(nodes, built.quads, node_edge < 0)
         if len(built.templates):
             nodes = raised_transitions(nodes, built.quads, built.templates, node_edge, node_parameter, [(g1, ids1, u1), (g2, ids2, params2)])
