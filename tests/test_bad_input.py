@@ -168,3 +168,19 @@ def test_every_catalogue_error_is_a_user_error_on_the_command_line(tmp_path, cap
     path.write_text("import build123d as bd\nface = bd.Face(bd.Wire.make_polygon([(0,0),(5,0),(5,5),(0,5)]))\n")
     assert main(["mesh", str(path), "--size", "1"]) == EXIT_USER_ERROR
     assert "not a narrow strip" in capsys.readouterr().err
+
+
+def test_a_long_wavy_strip_is_not_taken_for_a_self_intersecting_one_and_a_crossing_on_it_is_found():
+    # 300,000 long, 1 wide, waves 20 long: samples spaced for a short strip's cost would be 15 apart, and their chords
+    # cross where the sides do not (this was refused); the check samples finer where its chords stray from the sides
+    from quadlayer_cad.core.chordal import check_simple
+    from quadlayer_cad.core.curve import as_curve
+
+    x = np.linspace(0.0, 3e5, 150_000)
+    k = 2 * np.pi / 20
+    centre = np.column_stack([x, 3 * np.sin(k * x)])
+    normal = np.column_stack([-3 * k * np.cos(k * x), np.ones_like(x)]) / np.hypot(1.0, 3 * k * np.cos(k * x))[:, None]
+    check_simple(as_curve(centre + 0.5 * normal), as_curve(centre - 0.5 * normal))
+    bump = 1.5 * np.exp(-(((x - 1.5e5) / 3.0) ** 2))[:, None] * normal  # the lower side pushed through the upper, 10 long
+    with pytest.raises(GeometryError, match="intersects itself"):
+        check_simple(as_curve(centre + 0.5 * normal), as_curve(centre - 0.5 * normal + bump))

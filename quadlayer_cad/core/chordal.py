@@ -73,12 +73,20 @@ def check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     """Raise GeometryError if the boundary Γ1, Π2, Γ2 reversed, Π1 crosses itself.
 
     Both sides are sampled evenly in arc length, an eighth of the shorter end
-    apart (finer than the stage-1 bubbles, at most ``most`` points a side), and
-    the ends are cut to the same spacing, so the crossing test is O(n).
+    apart (finer than the stage-1 bubbles), or, on a long strip, ``most`` points a side
+    where that is fine enough: where the samples' chords stray from the sides by over a
+    sixteenth of the end (they would cross where the sides do not), finer, down to the
+    eighth. The ends are cut to the same spacing, so the crossing test is O(n).
     """
     shortest_end = float(norms(gamma1.ends()[0] - gamma2.ends()[0]).min())
-    spacing = max((gamma1.length + gamma2.length) / (2 * most), shortest_end / 8)
-    sides = [curve.point(even_grid(0.0, 1.0, int(min(max(curve.length / spacing, 16), most)))) for curve in (gamma1, gamma2)]
+    finest = shortest_end / 8
+    spacing = max((gamma1.length + gamma2.length) / (2 * most), finest)
+    while True:
+        sides = [curve.point(even_grid(0.0, 1.0, int(max(curve.length / spacing, 16)))) for curve in (gamma1, gamma2)]
+        stray = max(_chord_sagitta(p) for p in sides)
+        if stray <= shortest_end / 16 or spacing <= finest:
+            break
+        spacing = max(finest, 0.9 * spacing * np.sqrt(shortest_end / 16 / stray))  # a sagitta goes as the spacing squared
     p1, p2 = sides
     ends = []
     for a, b in ((p1[-1], p2[-1]), (p2[0], p1[0])):
@@ -91,6 +99,16 @@ def check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
             f"the profile intersects itself (or its two long sides touch) near ({crossing[0]:.6g}, {crossing[1]:.6g}); "
             "expected a simple closed boundary"
         )
+
+
+def _chord_sagitta(points: np.ndarray) -> float:
+    """How far (about) the chords of the evenly spaced samples (m, 2) of a curve may stray from it: a chord h long
+    across a turn of θ stands off the curve by about h θ / 8 (κ h² / 8 on a circle)."""
+    d = np.diff(points, axis=0)
+    if len(d) < 2:
+        return 0.0
+    turn = np.abs(np.diff(np.unwrap(np.arctan2(d[:, 1], d[:, 0]))))
+    return float((turn * norms(d[1:])).max()) / 8
 
 
 def _ordered_chords(edges: np.ndarray, n1: int) -> np.ndarray:
