@@ -1,4 +1,4 @@
-"""Mesh time (and peak memory) against element count on a long curvy strip, 1e2 to 1e5 elements.
+"""Mesh time (and peak memory) against element count on a long curvy strip, 1e2 to 1e6 elements.
 
     python benchmarks/bench_scaling.py [--max-elements N] [--repeat R] [--memory] [--gmsh-occ-max-elements N]
 
@@ -9,8 +9,8 @@ quadlayer_cad's mesh_strip (curves in, quads out), the naive uniform-node
 method of paper Fig. 2 with the same element count, and gmsh 4 transfinite +
 recombine (if the `bench` extra is installed) with the sides as splines through
 one point every 5 elements, in gmsh's built-in kernel (all counts) and in its
-OCC kernel (up to ``--gmsh-occ-max-elements``). Target: 100× the elements in at
-most 130× the time, and 1e5 elements in under 3 s end to end. ``--memory``
+OCC kernel (up to ``--gmsh-occ-max-elements``). Goal: time growing at most as
+(elements)^1.05 from 1e3 to 1e5, and 1e5 elements in at most 1.5 s in no more memory than gmsh. ``--memory``
 adds the growth of peak resident memory of each mesher, measured in a fresh
 process per run.
 """
@@ -121,7 +121,7 @@ def main(argv=None) -> list[dict]:
             exponent, first, last = fit
             print(f"{label:>9}: {last['elements'] / first['elements']:.0f}x the elements took "
                   f"{last[key] / first[key]:.0f}x the time; fitted exponent from {first['elements']} elements up: "
-                  f"{exponent:.2f}" + (" (goal <= 1.1)" if label == "ours" else ""))
+                  f"{exponent:.2f}" + (" (goal <= 1.05)" if label == "ours" else ""))
     return rows
 
 
