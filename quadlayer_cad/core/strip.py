@@ -271,7 +271,8 @@ def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> Non
 def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, chordal: ChordalAxis | None, stations: np.ndarray,
                  options: MeshOptions = MeshOptions(), smooth: bool = True) -> QuadMesh:
     """The QuadMesh of the single-layer columns split into counts[j] layers (n,) (paper §7), graded by
-    ``options.bias`` towards ``options.toward``, the inner nodes smoothed (unless biased), and every
+    ``options.bias`` towards ``options.toward``, the inner nodes smoothed where a layer transition is (even layers of
+    straight columns are what smoothing settles to: it raised no model's worst or mean element; not if biased), and every
     boundary node tagged with its edge and parameter (:func:`edge_tags`, :func:`place_end_nodes`).
     ``stations`` (n, 2): the axis bubble centres, and ``chordal`` the axis (None: none was made, as for
     a short arm between two bends), kept in the mesh for pictures. ``smooth=False`` leaves the inner nodes where the
@@ -305,7 +306,7 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
             node_sets[sides.edge_names[edge]] = members
         node_sets[name] = ids
     if counts.max() > 1:  # one layer: these are the quads single_layer smoothed and checked
-        if ratio == 1.0 and smooth:  # smoothing would undo a deliberate bias
+        if ratio == 1.0 and smooth and len(built.templates):  # the templates' nodes (smoothing would undo a bias)
             nodes = smooth_interior(nodes, built.quads, node_edge < 0)
         if len(built.templates):
             nodes = raised_transitions(nodes, built.quads, built.templates, node_edge, node_parameter, [(g1, ids1, u1), (g2, ids2, params2)])
