@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import build123d as bd
 import numpy as np
 import pytest
@@ -205,3 +207,23 @@ def test_rings_and_bent_profiles_drawn_on_other_planes_mesh_in_their_own_plane()
         points = mesh.model_points()
         normal = np.cross(mesh.frame[1], mesh.frame[2])
         assert np.abs((points - mesh.frame[0]) @ normal).max() < 1e-9  # the nodes in the face's plane
+
+
+@pytest.mark.parametrize("layers", [1, 3])
+def test_a_tube_wall_of_concentric_circles_gets_radial_columns_at_even_angles_in_closed_form(layers):
+    import runpy
+
+    model = runpy.run_path(str(Path(__file__).resolve().parents[1] / "models" / "tube.py"))["model"]
+    mesh = ql.mesh_face(model(), size=1.5, layers=layers)
+    general = ql.mesh_face(model(), size=lambda p: np.full(len(p), 1.5), layers=layers)  # a callable size: the bubbles' way
+    assert len(mesh.quads) == len(general.quads)
+    assert mesh.quality()["min_scaled_jacobian"] >= general.quality()["min_scaled_jacobian"] - 1e-9
+    angles = np.arctan2(mesh.nodes[:, 1], mesh.nodes[:, 0])
+    for column in np.unique(mesh.node_column[mesh.node_column >= 0]):
+        assert np.ptp(np.unwrap(angles[mesh.node_column == column])) < 1e-9  # radial
+    outer = mesh.node_sets["OUTER"]
+    np.testing.assert_allclose(np.linalg.norm(mesh.nodes[outer], axis=1), 11.5, rtol=1e-12)
+    step = np.diff(np.sort(np.mod(angles[outer], 2 * np.pi)))
+    np.testing.assert_allclose(step, 2 * np.pi / len(outer), rtol=1e-9)
+    with pytest.raises(ql.NotNarrowError, match="not a narrow ring"):  # concentric but wide: refused, not meshed in closed form
+        ql.mesh_face(model(inner_radius=1.0, wall=9.0), size=1.0)

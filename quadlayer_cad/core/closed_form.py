@@ -1,6 +1,6 @@
 """Columns in closed form, for the strips whose bubbles' outcome is known beforehand: four straight edges (a
-taper, a flange: a sheet-metal arm) and an annular sector (two arcs about one centre, radial ends: a bend's
-section, a segment of a ring), at one element length.
+taper, a flange: a sheet-metal arm), an annular sector (two arcs about one centre, radial ends: a bend's
+section, a segment of a ring) and a ring between two concentric circles (a tube wall), at one element length.
 
 Bubbles of one diameter settle evenly spaced along the axis (paper §6), and the axis of such a strip is
 known: the segment between the ends' midpoints, or the arc of the mean radius. So the stations are evenly
@@ -20,7 +20,7 @@ from .planar import cross, norms
 from .quads import SingleLayer, station_directions
 from .sides import StripSides
 
-__all__ = ["closed_form_columns", "straight_columns", "sector_columns", "is_sector"]
+__all__ = ["closed_form_columns", "straight_columns", "sector_columns", "is_sector", "concentric_ring_columns"]
 
 _CONCENTRIC = 1e-9
 """How far apart (as a fraction of the outer radius) two centres, or a corner and its end's radial line, may be."""
@@ -111,3 +111,27 @@ def sector_columns(sides: StripSides, length: float, count: int | None = None) -
                           BubblePacking(u[1], row2, np.full(n, spacing[1]), 0, True), np.concatenate([row1, row2]),
                           triangles, np.column_stack([np.arange(n), n + np.arange(n)]), stations, fraction)
     return SingleLayer(u[0], u[1], row1, row2), chordal, stations
+
+
+def concentric_ring_columns(outer: Curve, inner: Curve, length: float, most: int) -> tuple | None:
+    """The columns of the ring between two whole circles about one centre (a tube wall) at elements ``length`` long:
+    radial, at even angles from the outer loop's start (the points located on each circle), or None for any other
+    ring (or one of over ``most`` columns: the general path says why). Returns u1 (n,) on the outer loop, u2 (n,) on
+    the inner one, the stations (n, 2) and the axis (the closed polyline through them), as ring_columns does."""
+    circles = [_circle(c) for c in (outer, inner)]
+    if any(c is None for c in circles):
+        return None
+    (centre, r1), (c2, r2) = circles
+    whole = all(norms(c.ends()[0][0] - c.ends()[0][1]) <= _CONCENTRIC * r1 for c in (outer, inner))
+    if not whole or norms(centre - c2) > _CONCENTRIC * r1:
+        return None
+    n = max(3, int(round(0.5 * (outer.length + inner.length) / length)))
+    if n > most:
+        return None
+    start = outer.ends()[0][0] - centre
+    angle = np.arctan2(start[1], start[0]) + 2 * np.pi * np.arange(n) / n  # both loops run counter-clockwise
+    direction = np.column_stack([np.cos(angle), np.sin(angle)])
+    u1, u2 = (c.locate(centre + r * direction) for c, r in ((outer, r1), (inner, r2)))
+    u1[0] = 0.0
+    stations = 0.5 * (outer.point(u1) + inner.point(u2))
+    return u1, u2, stations, PolylineCurve(np.concatenate([stations, stations[:1]]))

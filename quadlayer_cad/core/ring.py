@@ -20,6 +20,7 @@ from .assembly import dropped_aliases
 from .bends import side_corners
 from .boundary import FaceBoundary
 from .bubbles import initial_guess, pack_bubbles
+from .closed_form import concentric_ring_columns
 from .curve import Curve, CurveChain, PolylineCurve
 from .guard import check_mesh
 from .intersect import intersect_lines
@@ -27,7 +28,7 @@ from .layers import build_layers, layer_counts, stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
 from .planar import cross, norms, units
-from .sizing import SizeLike, Stations, as_size_field, graded
+from .sizing import SizeLike, Stations, Uniform, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior
 from .strip import check_not_inverted, edge_tags
 from .transitions import raised_transitions
@@ -140,6 +141,12 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
     if len(loop_corners(ring.outer)[0]) or len(loop_corners(ring.inner)[0]):
         _narrow_widths(ring)
         return mesh_bent_ring(ring, size, options)
+    field = as_size_field(size)
+    if isinstance(field, Uniform):  # two concentric circles: the columns in closed form, once the ring is known to be narrow
+        _narrow_widths(ring)
+        closed = concentric_ring_columns(ring.outer, ring.inner, field.length, options.max_elements)
+        if closed is not None:
+            return _ring_mesh(ring, *closed, options)
     return _ring_mesh(ring, *ring_columns(ring, size, options), options)
 
 
@@ -301,7 +308,7 @@ def _ring_mesh(ring: RingSides, u1: np.ndarray, u2: np.ndarray, stations: np.nda
         sets[loop_name] = sets["GAMMA1" if loop_name == "OUTER" else "GAMMA2"] = ids
         for edge, mask in zip(edges, masks):
             sets[ring.edge_names[edge]] = ids[mask]
-    if counts.max() > 1 and options.bias == 1.0:
+    if counts.max() > 1 and options.bias == 1.0 and len(built.templates):  # (as a strip's: round the transitions alone)
         nodes = smooth_interior(nodes, quads, node_edge < 0)
     if len(built.templates):
         nodes = raised_transitions(nodes, quads, built.templates, node_edge, node_parameter,
