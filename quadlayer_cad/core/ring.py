@@ -142,11 +142,10 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
         _narrow_widths(ring)
         return mesh_bent_ring(ring, size, options)
     field = as_size_field(size)
-    if isinstance(field, Uniform):  # two concentric circles: the columns in closed form, once the ring is known to be narrow
+    closed = concentric_ring_columns(ring.outer, ring.inner, field.length, options.max_elements) if isinstance(field, Uniform) else None
+    if closed is not None:  # two concentric circles: the columns in closed form, once the ring is known to be narrow
         _narrow_widths(ring)
-        closed = concentric_ring_columns(ring.outer, ring.inner, field.length, options.max_elements)
-        if closed is not None:
-            return _ring_mesh(ring, *closed, options)
+        return _ring_mesh(ring, *closed, options)
     return _ring_mesh(ring, *ring_columns(ring, size, options), options)
 
 
