@@ -69,6 +69,13 @@ def _circle(curve: Curve) -> tuple[np.ndarray, float] | None:
     return np.asarray(form[1], dtype=float)[:2], float(form[4])
 
 
+def _at_angles(arcs: tuple[Curve, ...], centre: np.ndarray, angle: np.ndarray) -> list[np.ndarray]:
+    """The parameters (n,) on each of ``arcs`` (circles about ``centre``) of their points at ``angle`` (n,), located
+    (an arc's parameter is its arc length only nearly, so the angles are not taken as parameters)."""
+    direction = np.column_stack([np.cos(angle), np.sin(angle)])
+    return [arc.locate(centre + _circle(arc)[1] * direction) for arc in arcs]
+
+
 def is_sector(sides: StripSides) -> bool:
     """Whether Γ1 and Γ2 are arcs of circles about one centre, of different radii, whose ends lie on common radial
     lines (Π1 and Π2 straight and radial): an annular sector."""
@@ -89,19 +96,15 @@ def sector_columns(sides: StripSides, length: float, count: int | None = None) -
     divided alike, in equal arcs (the points at even angles, located on the arcs). Returns the columns, the axis
     (the arc as a polyline through the stations, the columns its chords) and the stations (n, 2)."""
     g1, g2 = sides.gamma1, sides.gamma2
-    (centre, radius), _ = _circle(g1), _circle(g2)
+    centre, radius = _circle(g1)
     start = g1.ends()[0][0] - centre
     sweep = g1.length / radius * np.sign(cross(start, g1.ends()[1][0]))  # signed: counter-clockwise > 0
     fraction = np.linspace(0.0, 1.0, _count(0.5 * (g1.length + g2.length), length, count) + 1)
     angle = np.arctan2(start[1], start[0]) + sweep * fraction
-    direction = np.column_stack([np.cos(angle), np.sin(angle)])
-    u, rows = [], []
-    for side in (g1, g2):  # the points at those angles, located on each arc (its parameter is arc length only nearly)
-        at = side.locate(centre + _circle(side)[1] * direction)
+    u = _at_angles((g1, g2), centre, angle)
+    for at in u:
         at[0], at[-1] = 0.0, 1.0
-        u.append(at)
-        rows.append(side.point(at))
-    row1, row2 = rows
+    row1, row2 = g1.point(u[0]), g2.point(u[1])
     stations = 0.5 * (row1 + row2)
     n = len(fraction)
     spacing = norms(row1[1] - row1[0]), norms(row2[1] - row2[0])
@@ -129,9 +132,7 @@ def concentric_ring_columns(outer: Curve, inner: Curve, length: float, most: int
     if n > most:
         return None
     start = outer.ends()[0][0] - centre
-    angle = np.arctan2(start[1], start[0]) + 2 * np.pi * np.arange(n) / n  # both loops run counter-clockwise
-    direction = np.column_stack([np.cos(angle), np.sin(angle)])
-    u1, u2 = (c.locate(centre + r * direction) for c, r in ((outer, r1), (inner, r2)))
+    u1, u2 = _at_angles((outer, inner), centre, np.arctan2(start[1], start[0]) + 2 * np.pi * np.arange(n) / n)  # (both counter-clockwise)
     u1[0] = 0.0
     stations = 0.5 * (outer.point(u1) + inner.point(u2))
     return u1, u2, stations, PolylineCurve(np.concatenate([stations, stations[:1]]))
