@@ -1,14 +1,15 @@
 """Two checkouts of quadlayer_cad side by side on the models: is a change faster?
 
     git worktree add /tmp/before HEAD~3
-    python benchmarks/ab.py /tmp/before . [--models hat hem] [--rounds 200]
+    python benchmarks/ab.py /tmp/before . [--models hat hem] [--rounds 200] [--layers 4]
 
 Both checkouts' packages are copied (as ``ql_before`` and ``ql_after``) and imported into one
 process, and the meshes alternate: before, after, after, before, ... ``--rounds`` times on each
 model. The table shows each one's best time, their ratio, the median ratio of neighbouring
 pairs, and whether the two give the same meshes to the bit (1 and several layers, a width
 threshold, a bias). This machine's speed drifts by ±30 % over tens of seconds; alternating mesh by mesh, the
-drift hits both alike. Two identical checkouts measure within 1 % (2026-12-13: 0.993 and 0.999);
+drift hits both alike. ``--layers K`` times K layers at a K-th of the element length (square elements, the way
+benchmarks/compare.py meshes a face that branches). Two identical checkouts measure within 1 % (2026-12-13: 0.993 and 0.999);
 separate processes, alternated run by run, drifted apart by up to 8 %.
 """
 
@@ -43,15 +44,15 @@ def _import_copies(checkouts: dict[str, Path], into: Path) -> dict:
         sys.path.remove(str(into))
 
 
-def _alternated(libraries: dict, face, size: float, rounds: int) -> dict[str, np.ndarray]:
-    """Single-layer mesh times (rounds,) in seconds of each library, alternating which goes first."""
+def _alternated(libraries: dict, face, size: float, rounds: int, layers: int = 1) -> dict[str, np.ndarray]:
+    """Mesh times (rounds,) in seconds of each library at ``layers`` layers, alternating which goes first."""
     for library in libraries.values():
-        library.mesh_face(face, size=size)  # warm up
+        library.mesh_face(face, size=size, layers=layers)  # warm up
     times = {label: np.empty(rounds) for label in libraries}
     for r in range(rounds):
         for label in (LABELS if r % 2 == 0 else LABELS[::-1]):
             started = time.perf_counter()
-            libraries[label].mesh_face(face, size=size)
+            libraries[label].mesh_face(face, size=size, layers=layers)
             times[label][r] = time.perf_counter() - started
     return times
 
@@ -79,15 +80,17 @@ def main(argv=None) -> dict[str, tuple[float, float, float, bool]]:
     parser.add_argument("after", type=Path)
     parser.add_argument("--models", nargs="*", default=["tire", "hat", "wavy", "hem", "letter_m", "widening"])
     parser.add_argument("--rounds", type=int, default=200)
+    parser.add_argument("--layers", type=int, default=1, help="time K layers at element length MIN_WIDTH / K")
     args = parser.parse_args(argv)
     rows = {}
     with tempfile.TemporaryDirectory() as copies:
         libraries = _import_copies({"before": args.before.resolve(), "after": args.after.resolve()}, Path(copies))
         for name in args.models:
             model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
-            times = _alternated(libraries, model["face"], float(model["MIN_WIDTH"]), args.rounds)
+            size = float(model["MIN_WIDTH"])
+            times = _alternated(libraries, model["face"], size / args.layers, args.rounds, args.layers)
             before, after = times["before"], times["after"]
-            same = identical_meshes(libraries, model["face"], float(model["MIN_WIDTH"]))
+            same = identical_meshes(libraries, model["face"], size)
             rows[name] = (float(before.min()), float(after.min()), float(np.median(after / before)), same)
     print(f"{'model':10s} {'before ms':>10s} {'after ms':>10s} {'after/before':>13s} {'median pair':>12s} {'same meshes':>12s}")
     for name, (before, after, paired, same) in rows.items():

@@ -1,6 +1,6 @@
 """Where the time goes on a face that branches: the inclusive wall time of each stage of ``mesh_face``, best of N runs.
 
-    python benchmarks/branching_stages.py [--repeat 10] [--models y_seal t_joint]
+    python benchmarks/branching_stages.py [--repeat 10] [--models y_seal t_joint] [--layers 4]
 
 A branching face is meshed by many small calls (the strip attempt that finds it branches, the decomposition, each
 arm's strip pipeline, the junction plans and templates, the node search), so its stages are not called here one by one
@@ -75,17 +75,18 @@ def timed_stages(spent: dict):
             setattr(loaded, name, original)
 
 
-def stage_times(name: str, repeat: int) -> dict:
-    """The best time in ms (over ``repeat`` runs) of each stage on model ``name`` at one layer, element length its MIN_WIDTH."""
+def stage_times(name: str, repeat: int, layers: int = 1) -> dict:
+    """The best time in ms (over ``repeat`` runs) of each stage on model ``name`` at ``layers`` layers and element length
+    its MIN_WIDTH / ``layers`` (square elements, as benchmarks/compare.py meshes a branching face)."""
     model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
-    face, size = model["face"], float(model["MIN_WIDTH"])
-    plain = ql.mesh_face(face, size)
+    face, size = model["face"], float(model["MIN_WIDTH"]) / layers
+    plain = ql.mesh_face(face, size, layers=layers)
     best: dict[str, float] = {}
     for _ in range(repeat):
         spent: dict[str, float] = {}
         with timed_stages(spent):
             started = time.perf_counter()
-            mesh = ql.mesh_face(face, size)
+            mesh = ql.mesh_face(face, size, layers=layers)
             spent["total"] = time.perf_counter() - started
         if not (np.array_equal(mesh.nodes, plain.nodes) and np.array_equal(mesh.quads, plain.quads)):
             raise AssertionError(f"{name}: the timed run's mesh is not mesh_face's")
@@ -104,8 +105,9 @@ def main(argv=None) -> list[dict]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=10)
     parser.add_argument("--models", nargs="*", default=list(MODELS))
+    parser.add_argument("--layers", type=int, default=1)
     args = parser.parse_args(argv)
-    rows = [stage_times(name, args.repeat) for name in args.models]
+    rows = [stage_times(name, args.repeat, args.layers) for name in args.models]
     print(table(rows))
     return rows
 

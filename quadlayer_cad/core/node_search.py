@@ -27,7 +27,7 @@ import numpy as np
 
 from .curve import Curve
 from .guard import free_edges
-from .planar import cross, units
+from .planar import cross, row_min, units
 from .quality import edge_terms
 from .smoothing import TAPER, smoothing_quality
 
@@ -128,7 +128,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
 
     def quality(z: np.ndarray) -> np.ndarray:  # each constrained term - t for the raised elements, - floor for the floored ones
         values = corner_terms(*terms(z)[1:])  # (E, 6)
-        q = values.min(axis=1)
+        q = row_min(values)
         worst = float(q[raised].min())
         if worst > best["worst"] and (q[floored] >= floor).all():  # SLSQP's last point need not be its best
             best.update(x=z.copy(), worst=worst)

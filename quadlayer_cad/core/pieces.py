@@ -200,5 +200,6 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         cap_block(assembly, sides, 1, meshes[0].node_sets["PI1"], 0)
     if capped[1]:
         cap_block(assembly, sides, 2, meshes[-1].node_sets["PI2"] + assembly.offsets[last], int(shift[-1] - 2))
-    return assembly.mesh(meshes, sides.edge_names, (sides.face_name,), options.bias == 1.0,
+    joined = bool(bends) or any(capped)  # one arm alone (of a face that branches) is smoothed as layered_mesh decides
+    return assembly.mesh(meshes, sides.edge_names, (sides.face_name,), options.bias == 1.0 and joined,
                          "the layers do not fit round a bend or cap there: use fewer layers or a larger size")

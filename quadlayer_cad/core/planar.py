@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["norms", "units", "cross", "turn_degrees"]
+__all__ = ["norms", "units", "cross", "turn_degrees", "row_min", "row_max"]
 
 
 def norms(v: np.ndarray) -> np.ndarray:
@@ -30,3 +30,20 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def turn_degrees(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Signed angle in degrees (n,) from directions a (n, 2) to b (n, 2), > 0 turning left."""
     return np.degrees(np.arctan2(cross(a, b), np.einsum("ij,ij->i", a, b)))
+
+
+def row_min(a: np.ndarray) -> np.ndarray:
+    """``a.min(axis=1)`` (n,) of a (n, k) with few columns (a quad's four corners), column by column: numpy's
+    reduction along a short last axis is about five times slower than k - 1 elementwise minima."""
+    out = a[:, 0].copy()
+    for k in range(1, a.shape[1]):
+        np.minimum(out, a[:, k], out=out)
+    return out
+
+
+def row_max(a: np.ndarray) -> np.ndarray:
+    """``a.max(axis=1)`` (n,) of a (n, k) with few columns, column by column (see :func:`row_min`)."""
+    out = a[:, 0].copy()
+    for k in range(1, a.shape[1]):
+        np.maximum(out, a[:, k], out=out)
+    return out

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .planar import cross, norms
+from .planar import cross, norms, row_max, row_min
 
 __all__ = [
     "scaled_jacobian",
@@ -31,6 +31,7 @@ __all__ = [
     "corner_jacobian_ratio",
     "corner_jacobians",
     "corner_jacobians_and_areas",
+    "corner_rows",
     "corner_jacobians_of_edges",
     "opposite_edge_ratio_of_lengths",
     "edge_terms",
@@ -71,7 +72,7 @@ def corner_jacobians_of_edges(e: np.ndarray, length: np.ndarray | None = None) -
     shortest = np.minimum(length[:, _PREV], length)
     denominator = length[:, _PREV] * length
     j = cross(before, e) / np.maximum(denominator, _TINY)  # where the maximum binds, the corner is degenerate
-    degenerate = (denominator <= _TINY) | (shortest <= _COLLAPSED * length.max(axis=1, keepdims=True))
+    degenerate = (denominator <= _TINY) | (shortest <= _COLLAPSED * row_max(length)[:, None])
     return np.where(degenerate, 0.0, j)
 
 
@@ -83,9 +84,24 @@ def corner_jacobian_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     return j.min(axis=1) / j.mean(axis=1)
 
 
+def corner_rows(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Edge lengths |e_i| (4, M) and scaled corner Jacobians (4, M) (:func:`corner_jacobians`, transposed), row i
+    for edge e_i and corner P_i: the same numbers, worked out on contiguous rows of one coordinate (about three
+    times faster than the (M, 4, 2) layout on hundreds of quads; what smoothing asks for at every sweep)."""
+    corners = np.asarray(quads).T
+    x, y = nodes[:, 0][corners], nodes[:, 1][corners]
+    ex, ey = x[_NEXT] - x, y[_NEXT] - y
+    length = np.sqrt(ex * ex + ey * ey)
+    before, before_x, before_y = length[_PREV], ex[_PREV], ey[_PREV]
+    denominator = before * length
+    j = (before_x * ey - before_y * ex) / np.maximum(denominator, _TINY)
+    degenerate = (denominator <= _TINY) | (np.minimum(before, length) <= _COLLAPSED * length.max(axis=0))
+    return length, np.where(degenerate, 0.0, j)
+
+
 def scaled_jacobian(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Verdict scaled Jacobian (M,), in [-1, 1]."""
-    return np.clip(corner_jacobians(nodes, quads).min(axis=1), -1.0, 1.0)
+    return np.clip(corner_rows(np.asarray(nodes, dtype=float), quads)[1].min(axis=0), -1.0, 1.0)
 
 
 def signed_area(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
@@ -105,7 +121,7 @@ def opposite_edge_ratio_of_lengths(length: np.ndarray) -> np.ndarray:
     opposite = length[:, 2:]
     near = length[:, :2]
     ratio = np.minimum(near, opposite) / np.maximum(np.maximum(near, opposite), _TINY)
-    return ratio.min(axis=1)
+    return row_min(ratio)
 
 
 def edge_terms(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

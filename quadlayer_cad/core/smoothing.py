@@ -20,10 +20,12 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .quality import edge_terms, opposite_edge_ratio_of_lengths, scaled_jacobian
+from .planar import row_min
+from .quality import corner_rows, scaled_jacobian
 
 __all__ = ["untangle", "slide_boundary_nodes", "node_elements"]
 
+_TINY = np.finfo(float).tiny
 _STEPS = np.array([-0.4, -0.2, -0.08, 0.08, 0.2, 0.4])
 
 
@@ -84,14 +86,10 @@ happily fold a quad into a triangle on a tight inner bend."""
 def smoothing_quality(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """What smoothing maximises (M,): the scaled Jacobian, lowered for quads tapering into triangles
     (min(SJ, opposite-edge ratio / TAPER)); thin but even quads are not penalised."""
-    _, length, corners = edge_terms(nodes, quads)
-    return smoothing_quality_of_terms(length, corners)
-
-
-def smoothing_quality_of_terms(length: np.ndarray, corners: np.ndarray) -> np.ndarray:
-    """:func:`smoothing_quality` (M,) of quads whose edges are ``length`` (M, 4) long and whose scaled corner
-    Jacobians are ``corners`` (M, 4) (:func:`~quadlayer_cad.core.quality.edge_terms`)."""
-    return np.minimum(np.clip(corners.min(axis=1), -1.0, 1.0), opposite_edge_ratio_of_lengths(length) / TAPER)
+    length, corners = corner_rows(np.asarray(nodes, dtype=float), quads)  # (4, M) each
+    near, far = length[:2], length[2:]  # the opposite edges 0 and 2, 1 and 3
+    ratio = np.minimum(near, far) / np.maximum(np.maximum(near, far), _TINY)
+    return np.minimum(np.clip(corners.min(axis=0), -1.0, 1.0), np.minimum(ratio[0], ratio[1]) / TAPER)
 
 
 def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
@@ -105,7 +103,7 @@ def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:
     k, v = elements.shape
     flat = corner.reshape(k * v * 4, 2)
     sj = smoothing_quality(flat, np.arange(k * v * 4).reshape(k * v, 4)).reshape(k, v)
-    return np.where(valid, sj, np.inf).min(axis=1)
+    return row_min(np.where(valid, sj, np.inf))
 
 
 def slide_boundary_nodes(
@@ -136,7 +134,7 @@ def slide_boundary_nodes(
         back, ahead = _neighbour_gaps(node_curve, u)  # once a sweep: only step sizes, every move is checked
         for colour in np.bincount(colours[movable]).nonzero()[0]:  # the colours present, ascending
             ids = (movable & (colours == colour)).nonzero()[0]
-            current = element_sj[around[ids]].min(axis=1)
+            current = row_min(element_sj[around[ids]])
             ids, current = ids[current < target], current[current < target]
             if len(ids) == 0:
                 continue
@@ -182,30 +180,33 @@ def smooth_interior(nodes: np.ndarray, quads: np.ndarray, movable: np.ndarray, s
     node to the mean of its edge neighbours, then puts back each node around
     which the smallest scaled Jacobian fell; a sweep that still lowers the
     mesh's smallest scaled Jacobian is undone. Returns the new nodes (N, 2).
+    The mean is taken quad by quad (each corner's two neighbours in its quad): an interior node's edges are each
+    in two quads, so every neighbour counts twice and the mean is its neighbours' mean.
     """
-    from scipy.sparse import coo_matrix
-
     nodes = np.array(nodes, dtype=float)
     ids = np.flatnonzero(movable)
     if len(ids) == 0:
         return nodes
-    edges = np.concatenate([quads[:, [i, (i + 1) % 4]] for i in range(4)])
     n = len(nodes)
-    rows, columns = np.concatenate([edges[:, 0], edges[:, 1]]), np.concatenate([edges[:, 1], edges[:, 0]])
-    adjacency = coo_matrix((np.ones(2 * len(edges)), (rows, columns)), shape=(n, n)).tocsr()
-    adjacency.data[:] = 1.0  # an edge shared by two quads counts once
-    degree = np.asarray(adjacency.sum(axis=1)).ravel()
+    corner = quads.ravel()
+    neighbours = np.concatenate([quads[:, [1, 2, 3, 0]].ravel(), quads[:, [3, 0, 1, 2]].ravel()])
+    corners_twice = np.concatenate([corner, corner])
+    count = np.bincount(corners_twice, minlength=n)[ids].astype(float)
     around = node_elements(quads, n)
     sj = np.concatenate([scaled_jacobian(nodes, quads), [np.inf]])
     for _ in range(sweeps):
-        before_node = sj[around[ids]].min(axis=1)
+        before_node = row_min(sj[around[ids]])
         trial = nodes.copy()
-        trial[ids] = (adjacency @ nodes)[ids] / degree[ids, None]
+        for axis in (0, 1):
+            trial[ids, axis] = np.bincount(corners_twice, weights=nodes[neighbours, axis], minlength=n)[ids] / count
         trial_sj = np.concatenate([scaled_jacobian(trial, quads), [np.inf]])
-        worse = trial_sj[around[ids]].min(axis=1) < before_node - 1e-12
-        trial[ids[worse]] = nodes[ids[worse]]
-        trial_sj = np.concatenate([scaled_jacobian(trial, quads), [np.inf]])
-        if trial_sj.min() < sj.min() - 1e-12 or np.allclose(trial[ids], nodes[ids], rtol=0, atol=1e-15):
+        worse = row_min(trial_sj[around[ids]]) < before_node - 1e-12
+        if worse.any():  # put back, and rate again the elements round them
+            trial[ids[worse]] = nodes[ids[worse]]
+            touched = np.unique(around[ids[worse]])
+            touched = touched[touched >= 0]
+            trial_sj[touched] = scaled_jacobian(trial, quads[touched])
+        if trial_sj.min() < sj.min() - 1e-12 or (np.abs(trial[ids] - nodes[ids]) <= 1e-15).all():
             break
         nodes, sj = trial, trial_sj
     return nodes
