@@ -76,10 +76,11 @@ def timed_stages(spent: dict):
 
 
 def stage_times(name: str, repeat: int, layers: int = 1) -> dict:
-    """The best time in ms (over ``repeat`` runs) of each stage on model ``name`` at ``layers`` layers and element length
+    """The best time in ms (over ``repeat`` runs) of each stage on model ``name`` (as benchmarks/compare.py names them) at ``layers`` layers and element length
     its MIN_WIDTH / ``layers`` (square elements, as benchmarks/compare.py meshes a branching face)."""
-    model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
-    face, size = model["face"], float(model["MIN_WIDTH"]) / layers
+    file, _, variable = name.partition(":")  # "file:variable": another face the model file makes
+    model = runpy.run_path(str(ROOT / "models" / f"{file}.py"), run_name="benchmark")
+    face, size = model[variable or "face"], float(model["MIN_WIDTH"]) / layers
     plain = ql.mesh_face(face, size, layers=layers)
     best: dict[str, float] = {}
     for _ in range(repeat):

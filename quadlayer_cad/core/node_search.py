@@ -26,7 +26,6 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .guard import free_edges
 from .planar import cross, row_min, units
 from .quality import edge_terms
 from .smoothing import TAPER, smoothing_quality
@@ -163,7 +162,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
             raise StopIteration
 
     lengths = np.array([c.length for c in slide_curves])
-    back, ahead = _room(nodes, quads, slide, tangents)
+    back, ahead = _room(nodes, local, slide, tangents)
     ends = np.minimum((s[sliding] - _END) * lengths, back), np.minimum((1.0 - _END - s[sliding]) * lengths, ahead)
     bounds = [(None, None)] * n + list(zip(-ends[0], ends[1])) + [(None, cap)]
     spent = 0
@@ -209,39 +208,42 @@ def term_gradients(e: np.ndarray, length: np.ndarray, element: np.ndarray, term:
 
 class TermGradients:
     """:func:`term_gradients` of fixed terms ``term`` (R,) of quads ``element`` (R,), for edges given at each call: which
-    rows are corners and which edge ratios, and the corners' edges, worked out once (a search asks at every step)."""
+    rows are corners and which edge ratios, and where in the edges (M * 4 of them) and in the gradient (R * 4 corners)
+    each reads and writes, worked out once (a search asks at every step; all its rows' slots are distinct, so each is
+    set, not added to)."""
 
     def __init__(self, element: np.ndarray, term: np.ndarray):
         self.rows = len(term)
-        self.corner = np.flatnonzero(term < 4)  # a corner c, between edges a = e_(c-1) and b = e_c
-        self.corner_element, c = element[self.corner], term[self.corner]
-        self.c, self.before, self.after = c, _PREV[c], _NEXT[c]
-        self.ratio = np.flatnonzero(term >= 4)  # an opposite-edge ratio: the shorter edge of the pair over the longer
-        self.ratio_element, self.i = element[self.ratio], term[self.ratio] - 4
+        corner = np.flatnonzero(term < 4)  # a corner c, between edges a = e_(c-1) and b = e_c
+        m, c = element[corner], term[corner]
+        self.a, self.b = 4 * m + _PREV[c], 4 * m + c  # the edges a and b among all (M * 4)
+        self.at_before, self.at_c, self.at_after = 4 * corner + _PREV[c], 4 * corner + c, 4 * corner + _NEXT[c]
+        ratio = np.flatnonzero(term >= 4)  # an opposite-edge ratio: the shorter edge of the pair over the longer
+        self.ratio_i = 4 * element[ratio] + term[ratio] - 4  # edge i (of the pair i, i + 2) among all
+        self.ratio_row, self.ratio_edge = 4 * ratio, term[ratio] - 4
 
     def __call__(self, e: np.ndarray, length: np.ndarray) -> np.ndarray:
-        length = np.maximum(length, 1e-300)
-        out = np.zeros((self.rows, 4, 2))
-        r, m, c, before = self.corner, self.corner_element, self.c, self.before
-        a, b, la, lb = e[m, before], e[m, c], length[m, before], length[m, c]
+        edges, length = e.reshape(-1, 2), np.maximum(length, 1e-300).ravel()
+        out = np.zeros((4 * self.rows, 2))
+        a, b, la, lb = edges[self.a], edges[self.b], length[self.a], length[self.b]
         lab = la * lb
         f = cross(a, b) / lab
         da = (b[:, ::-1] * _LEFT) / lab[:, None] - (f / la**2)[:, None] * a  # d f / d a
         db = (a[:, ::-1] * _RIGHT) / lab[:, None] - (f / lb**2)[:, None] * b
-        out[r, before] -= da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
-        out[r, c] += da - db
-        out[r, self.after] += db
-        if len(self.ratio):
-            r, m, i = self.ratio, self.ratio_element, self.i
-            j = i + 2
-            small = np.where(length[m, i] <= length[m, j], i, j)
-            big = i + j - small
-            ls, lg = length[m, small], length[m, big]
-            for edge, weight in ((small, 1.0 / lg), (big, -ls / lg**2)):  # d |e_k| / d P_(k+1) = e_k / |e_k|, / d P_k its negative
-                g = (weight / (TAPER * length[m, edge]))[:, None] * e[m, edge]
-                out[r, _NEXT[edge]] += g
-                out[r, edge] -= g
-        return out
+        out[self.at_before] = 0.0 - da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
+        out[self.at_c] = 0.0 + (da - db)
+        out[self.at_after] = 0.0 + db
+        if len(self.ratio_i):
+            i, j = self.ratio_i, self.ratio_i + 2
+            shorter = length[i] <= length[j]
+            small, big = np.where(shorter, i, j), np.where(shorter, j, i)
+            small_k, big_k = np.where(shorter, self.ratio_edge, self.ratio_edge + 2), np.where(shorter, self.ratio_edge + 2, self.ratio_edge)
+            ls, lg = length[small], length[big]
+            for edge, k, weight in ((small, small_k, 1.0 / lg), (big, big_k, -ls / lg**2)):  # d |e_k| / d P_(k+1) = e_k / |e_k|, / d P_k its negative
+                g = (weight / (TAPER * length[edge]))[:, None] * edges[edge]
+                out[self.ratio_row + _NEXT[k]] = 0.0 + g
+                out[self.ratio_row + k] = 0.0 - g
+        return out.reshape(self.rows, 4, 2)
 
 
 _ROW_KEYS = ("x_row", "x_at", "x_slot", "along_row", "along_slot", "sliding")
@@ -288,20 +290,26 @@ def _by_curve(curves: list[Curve | None]):
         yield curve, np.array([c is curve for c in curves])
 
 
-def _room(nodes: np.ndarray, quads: np.ndarray, slide: np.ndarray, tangents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _room(nodes: np.ndarray, local: np.ndarray, slide: np.ndarray, tangents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """How far (k,), (k,) each sliding node ``slide`` (k,) may move back and ahead along its tangent (k, 2): _ROOM of
     the way to its neighbours along the boundary (the nodes it shares a boundary edge with): a node never squeezes
-    an element flat against a node it cannot pass (a sliver in a sharp crotch)."""
-    boundary = np.column_stack(free_edges(nodes, quads))  # (b, 2)
+    an element flat against a node it cannot pass (a sliver in a sharp crotch). ``local`` (E, 4): the elements round
+    the moving nodes (both elements on an edge of a sliding node are among them, so an edge used once there is a
+    boundary edge of the whole mesh)."""
+    a, b = local.ravel(), local[:, _NEXT].ravel()
+    key = np.minimum(a, b) * len(nodes) + np.maximum(a, b)
+    _, first, count = np.unique(key, return_index=True, return_counts=True)
+    once = first[count == 1]
+    node, neighbour = np.concatenate([a[once], b[once]]), np.concatenate([b[once], a[once]])
+    position = np.full(len(nodes), -1)
+    position[slide] = np.arange(len(slide))
+    k = position[node]
+    node, neighbour, k = node[k >= 0], neighbour[k >= 0], k[k >= 0]
+    along = np.einsum("ij,ij->i", nodes[neighbour] - nodes[node], tangents[k])
     back, ahead = np.full(len(slide), np.inf), np.full(len(slide), np.inf)
-    for k, i in enumerate(slide):
-        neighbours = boundary[(boundary == i).any(axis=1)].ravel()
-        along = (nodes[neighbours[neighbours != i]] - nodes[i]) @ tangents[k]
-        if (along < 0).any():
-            back[k] = _ROOM * -along[along < 0].max()
-        if (along > 0).any():
-            ahead[k] = _ROOM * along[along > 0].min()
-    return back, ahead
+    np.minimum.at(back, k[along < 0], -along[along < 0])
+    np.minimum.at(ahead, k[along > 0], along[along > 0])
+    return _ROOM * back, _ROOM * ahead
 
 
 def _attainable(quads: np.ndarray, inner: np.ndarray) -> float:
