@@ -281,7 +281,7 @@ def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], hubs: list[bool], edg
         curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
         nodes, s = raise_worst(nodes, mesh.quads, ids, curves, raised, floor)
         for i, curve, u in zip(ids, curves, s):
-            if curve is not None:
+            if curve is not None and not np.isnan(u):  # (NaN: not located, not moved)
                 parameters[i] = float(curve.native_parameter(np.array([u]))[0])
 
     def raise_piece(piece: np.ndarray, hub: bool) -> None:

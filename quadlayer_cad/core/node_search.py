@@ -65,11 +65,17 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     (M,): a quality each element is held at or above (NaN: none; an element already below it is held at its
     own): a junction already searched while the arm elements beside it rise, good arm elements beside a
     junction while it rises. ``parameters`` (k,): the nodes' parameters on their curves where the caller knows them
-    (the nodes are at those points; NaN inside), else each is located on its curve."""
+    (the nodes are at those points; NaN inside), else each is located on its curve (and where nothing needs to move,
+    not even that: its parameter is returned NaN, the node unmoved)."""
     from scipy.optimize import minimize
 
     nodes = np.array(nodes, dtype=float)
     s = np.full(len(ids), np.nan) if parameters is None else np.array(parameters, dtype=float)
+    near = np.isin(quads, ids).any(axis=1)  # the elements round all of ids: those round the moving ones among them
+    if raised is not None:
+        near &= raised
+    if not near.any() or smoothing_quality(nodes, quads[near]).min() >= _GOOD:
+        return nodes, s  # (good already: so is every part of it, whichever nodes can move)
     for curve, on in _by_curve(curves) if parameters is None else ():
         s[on] = curve.locate(nodes[ids[on]])
     free = np.array([c is None for c in curves], bool)
