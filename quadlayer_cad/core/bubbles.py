@@ -32,7 +32,7 @@ import numpy as np
 from ..errors import SizeFieldError, TooManyElementsError
 from .curve import Curve, merged_parameters
 from .grid import even_grid
-from .planar import norms, units
+from .planar import next_rows, norms, previous_rows, units
 
 __all__ = ["Integrator", "BubbleSettings", "BubblePacking", "pack_bubbles", "spring_force", "initial_guess"]
 
@@ -145,8 +145,8 @@ class _Packer:
         x = self.curve.point(s)
         d = _checked_diameters(self.diameter, s)
         if self.periodic:
-            delta = np.roll(x, -1, axis=0) - x
-            l0 = 0.5 * (d + np.roll(d, -1))
+            delta = next_rows(x) - x
+            l0 = 0.5 * (d + next_rows(d))
         else:
             delta = x[1:] - x[:-1]
             l0 = 0.5 * (d[1:] + d[:-1])
@@ -169,7 +169,7 @@ class _Packer:
         pair = spring_force(w, self.settings.spring)[:, None] * unit  # force on the later bubble
         total = np.zeros((len(s), 2))
         if self.periodic:
-            total = np.roll(pair, 1, axis=0) - pair
+            total = previous_rows(pair) - pair
         else:
             total[1:] += pair
             total[:-1] -= pair
@@ -217,7 +217,7 @@ class _Packer:
         """Apply a step without letting a bubble pass its neighbour (at most 40 % of a gap)."""
         if self.periodic:
             gap = np.diff(np.concatenate([s, [s[0] + 1.0]]))
-            back = np.roll(gap, 1)
+            back = previous_rows(gap)
         else:
             step = s[1:] - s[:-1]
             gap = np.concatenate([step, [np.inf]])

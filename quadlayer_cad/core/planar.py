@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["norms", "units", "cross", "turn_degrees", "row_min", "row_max"]
+__all__ = ["norms", "units", "cross", "turn_degrees", "row_min", "row_max", "next_rows", "previous_rows"]
 
 
 def norms(v: np.ndarray) -> np.ndarray:
@@ -47,3 +47,13 @@ def row_max(a: np.ndarray) -> np.ndarray:
     for k in range(1, a.shape[1]):
         np.maximum(out, a[:, k], out=out)
     return out
+
+
+def next_rows(a: np.ndarray) -> np.ndarray:
+    """``np.roll(a, -1, axis=0)``: row i + 1 at i, the first row last (round a closed loop), without np.roll's overhead."""
+    return np.concatenate([a[1:], a[:1]])
+
+
+def previous_rows(a: np.ndarray) -> np.ndarray:
+    """``np.roll(a, 1, axis=0)``: row i - 1 at i, the last row first."""
+    return np.concatenate([a[-1:], a[:-1]])

@@ -27,7 +27,7 @@ from .intersect import intersect_lines
 from .layers import build_layers, layer_counts, stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
-from .planar import cross, norms, units
+from .planar import cross, next_rows, norms, previous_rows, units
 from .sizing import SizeLike, Stations, Uniform, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior
 from .strip import check_not_inverted, edge_tags
@@ -77,7 +77,7 @@ class RingSides:
 def _hole_point(points: np.ndarray) -> np.ndarray:
     """A point inside the counter-clockwise polygon points (n, 2): a thousandth of its longest side to the left
     of that side's middle (inside the triangle the hole's triangulation puts there)."""
-    side = np.roll(points, -1, axis=0) - points
+    side = next_rows(points) - points
     k = int(np.argmax(norms(side)))
     return points[k] + 0.5 * side[k] + 1e-3 * np.array([-side[k, 1], side[k, 0]])
 
@@ -115,7 +115,7 @@ def _ring_chords(outer: np.ndarray, inner: np.ndarray) -> np.ndarray:
 def _periodic_smooth(points: np.ndarray, sweeps: int) -> np.ndarray:
     p = points.copy()
     for _ in range(sweeps):
-        p = 0.25 * np.roll(p, 1, axis=0) + 0.5 * p + 0.25 * np.roll(p, -1, axis=0)
+        p = 0.25 * previous_rows(p) + 0.5 * p + 0.25 * next_rows(p)
     return p
 
 
@@ -206,7 +206,7 @@ def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOpt
     start = initial_guess(axis, diameter, max_bubbles=options.max_elements + 1)
     stations = pack_bubbles(axis, diameter, options.settings, periodic=True, initial=start, pinned=False)  # no seam
     x = stations.points  # (n, 2)
-    tangent = np.roll(x, -1, axis=0) - np.roll(x, 1, axis=0)
+    tangent = next_rows(x) - previous_rows(x)
     d = units(np.column_stack([tangent[:, 1], -tangent[:, 0]]))  # the axis normal
     nearest = np.searchsorted(chord_s, stations.s).clip(0, len(chord_s) - 1)
     u1 = _crossings(outer, x, d, s1[nearest])
