@@ -15,6 +15,7 @@ branches only where all three arms are longer than they are wide.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -48,25 +49,28 @@ def _arm_is_long(vertices, triangles, neighbours, junction: int, slot: int, to_j
     length along the edge midpoints from the junction's centre, its width the longest edge of the
     junction triangle or crossed on the way (a fan into a corner is shorter than the junction is wide).
     With ``to_junction``, an arm that reaches another junction counts as long however short it is (two
-    junction triangles side by side are where four arms cross)."""
+    junction triangles side by side are where four arms cross). (A walk of a few steps: in Python floats,
+    which numpy's per-call overhead on 2-vectors would make several times slower.)"""
     corners = vertices[triangles[junction]]
-    point = corners.mean(axis=0)
+    x, y = (float(v) for v in corners.mean(axis=0))
     length, width = 0.0, float(norms(corners - corners[[1, 2, 0]]).max())
     here, across = junction, slot
     for _ in range(len(triangles)):
-        a, b = vertices[triangles[here, across]], vertices[triangles[here, _NEXT[across]]]
-        middle = 0.5 * (a + b)
-        width = max(width, float(norms(b - a)))
-        length += float(norms(middle - point))
-        point = middle
+        (ax, ay), (bx, by) = vertices[triangles[here, across]].tolist(), vertices[triangles[here, _NEXT[across]]].tolist()
+        mx, my = 0.5 * (ax + bx), 0.5 * (ay + by)
+        width = max(width, math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay)))
+        length += math.sqrt((mx - x) * (mx - x) + (my - y) * (my - y))
+        x, y = mx, my
         if length > width:
             return True
         there = int(neighbours[here, across])
-        back = int(np.argmax(neighbours[there] == here))
-        onward = [j for j in range(3) if j != back and neighbours[there, j] >= 0]
+        around = neighbours[there].tolist()
+        back = around.index(here)
+        onward = [j for j in range(3) if j != back and around[j] >= 0]
         if len(onward) != 1:  # a terminal (the arm's tip is its far corner) or another junction
             if not onward:
-                length += float(norms(vertices[triangles[there, (back + 2) % 3]] - point))
+                tx, ty = vertices[triangles[there, (back + 2) % 3]].tolist()
+                length += math.sqrt((tx - x) * (tx - x) + (ty - y) * (ty - y))
             elif to_junction:
                 return True
             return length > width

@@ -126,10 +126,11 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
             cuts.append(Cut(*arm_cut(wires, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
         patches.append(Patch(tuple(sorted(range(first, len(cuts)), key=lambda k: cuts[k].start))))
     narrow = [j for j, t in enumerate(junction_triangles) if not wide[t]]
-    crotch_sets = [_near_crotches(wires, junction_corners[j]) for j in narrow]
+    corner_crotches = _CornerCrotches(wires)
+    crotch_sets = [_near_crotches(corner_crotches, junction_corners[j]) for j in narrow]
     groups = [[narrow[k] for k in group] for group in _touching(junction_corners[narrow], crotch_sets)]
     while True:  # junctions that cut an arm in the same place are one (a cross whose crotches are filleted)
-        made = [_junction_cuts(wires, np.concatenate([junction_corners[j] for j in group])) for group in groups]
+        made = [_junction_cuts(corner_crotches, np.concatenate([junction_corners[j] for j in group])) for group in groups]
         pair = next(((a, b) for a in range(len(groups)) for b in range(a + 1, len(groups))
                      if _share_a_cut(made[a][0], made[b][0]) or _close_cuts(wires, made[a][0], made[b][0])), None)
         if pair is None:
@@ -216,13 +217,14 @@ def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> tuple[np.ndarray, 
     return region, regions
 
 
-def _junction_cuts(wires: Wires, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
+def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
     """The cuts (start, end) of the arms of the junction whose triangles have ``corners`` (k, 2) (repeats allowed),
     fans along a side left out, and the crotch where each kept arm starts."""
-    corners = np.unique(corners.round(12), axis=0)
+    wires = corner_crotches.wires
+    corners = corners[np.unique(corners.round(12), axis=0, return_index=True)[1]]  # (a repeat: the same to 12 digits)
     centre = corners.mean(axis=0)
     order = np.argsort(np.arctan2(corners[:, 1] - centre[1], corners[:, 0] - centre[0]))  # counter-clockwise round it
-    t, crotches = _corner_crotches(wires, corners[order])
+    t, crotches = corner_crotches(corners[order])
     first = int(np.argmin(t))  # from the first along the wires (as the outer wire runs)
     corners, t, crotches = np.roll(corners[order], -first, axis=0), np.roll(t, -first), crotches[first:] + crotches[:first]
     made = [arm_cut(wires, corners, t, crotches, k) for k in range(len(t))]
@@ -232,21 +234,42 @@ def _junction_cuts(wires: Wires, corners: np.ndarray) -> tuple[list[tuple[float,
     return [made[k] for k in kept], tuple(crotches[k] for k in kept)
 
 
-def _corner_crotches(wires: Wires, corners: np.ndarray) -> tuple[np.ndarray, tuple]:
-    """The wire positions (k,) of a junction's corners (k, 2), in their order round it, and the crotch each lies in
-    ((a, b) positions, or None), looked for within the junction's size."""
-    t = wires.located(corners)
-    reach = FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
-    return t, tuple(crotch(wires, float(x), reach) for x in t)
+class _CornerCrotches:
+    """The wire positions of a junction's corners and the crotch each lies in, each worked out once per decomposition
+    (the grouping of the junction triangles asks, then their cuts)."""
+
+    def __init__(self, wires: Wires):
+        self.wires = wires
+        self._position: dict[tuple[float, float], float] = {}
+        self._crotch: dict[tuple[float, float], tuple | None] = {}
+
+    def __call__(self, corners: np.ndarray) -> tuple[np.ndarray, tuple]:
+        """The wire positions (k,) of a junction's corners (k, 2), in their order round it, and the crotch each lies in
+        ((a, b) positions, or None), looked for within the junction's size."""
+        keys = [tuple(c) for c in corners.tolist()]
+        missing = [k for k in dict.fromkeys(keys) if k not in self._position]
+        if missing:
+            self._position.update(zip(missing, self.wires.located(np.array(missing)).tolist()))
+        t = np.array([self._position[k] for k in keys])
+        reach = _corner_reach(corners)
+        for x in t.tolist():
+            if (x, reach) not in self._crotch:
+                self._crotch[x, reach] = crotch(self.wires, x, reach)
+        return t, tuple(self._crotch[x, reach] for x in t.tolist())
 
 
-def _near_crotches(wires: Wires, corners: np.ndarray) -> set:
+def _corner_reach(corners: np.ndarray) -> float:
+    """How far from a junction's corners (k, 2) a crotch is looked for: FILLET_REACH times its longest side."""
+    return FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
+
+
+def _near_crotches(corner_crotches: _CornerCrotches, corners: np.ndarray) -> set:
     """The crotches a junction triangle's corners (3, 2) lie in whose cut-from point is within the triangle's size
     of it (a K's two triangles share theirs; a hole's far side is no crotch of the triangle beyond it)."""
-    _, crotches = _corner_crotches(wires, corners)
-    reach = FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
+    _, crotches = corner_crotches(corners)
+    reach = _corner_reach(corners)
     found = [c for c in crotches if c is not None]
-    points = wires.point(np.array([crotch_point(c) for c in found])) if found else np.zeros((0, 2))
+    points = corner_crotches.wires.point(np.array([crotch_point(c) for c in found])) if found else np.zeros((0, 2))
     return {c for c, p in zip(found, points) if norms(corners - p).min() <= reach}
 
 

@@ -82,8 +82,8 @@ class Wires:
         for w, chain in enumerate(self.chains):
             t = closest_on_segments(chain.polyline(), chain.sample_parameters(), points)
             for _ in range(4):
-                d = chain.tangent(t)
-                t = np.clip(t + np.einsum("ij,ij->i", points - chain.point(t), d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
+                p, d = chain.point_and_tangent(t)
+                t = np.clip(t + np.einsum("ij,ij->i", points - p, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
             gap = norms(chain.point(t) - points)
             closer = gap < distance
             best[closer], distance[closer] = w + (t[closer] % 1.0), gap[closer]
