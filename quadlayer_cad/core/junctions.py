@@ -36,33 +36,34 @@ def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_a
     crotch corner is there, the fraction of the way along it where it is inside (at least one segment either
     side), None: anywhere): the least change (a run's node costs 1, an arm's step 3, a spoke's
     foot on the boundary 4) with N = Σ cuts + Σ runs even and every side under N / 2."""
-    best, best_key = None, None
+    best, best_key = None, None  # (some 5000 candidates, in Python integers: numpy's overhead on 3-vectors was 5 ms)
+    cuts, runs = [int(x) for x in cuts], [int(x) for x in runs]
     for dc in itertools.product(range(3), repeat=3):
         for dr in itertools.product(range(2), repeat=3):
             if any(d and not free for d, free in zip(dr, runs_free)):
                 continue
-            c, r = cuts + np.array(dc), runs + np.array(dr)
-            total = int(c.sum() + r.sum())
+            c, r = [a + d for a, d in zip(cuts, dc)], [a + d for a, d in zip(runs, dr)]
+            total = sum(c) + sum(r)
             if total % 2:
                 continue
-            choices = [[0] if at == "start" else [int(x)] if at == "end"
+            choices = [[0] if at == "start" else [x] if at == "end"
                        else [int(min(max(round(at * x), 1), x - 1))] if isinstance(at, float)
                        else sorted({max(0, min(x, x // 2 + d)) for d in (-1, 0, 1)})
                        for x, at in zip(r, corner_at)]
             for split in itertools.product(*choices):
-                split = np.array(split)
-                sides = r[np.arange(-1, 2)] - split[np.arange(-1, 2)] + c + split  # side k: after V_{k-1}, cut k, up to V_k
-                if (sides > total // 2 - 1).any():
+                sides = [r[k - 1] - split[k - 1] + c[k] + split[k] for k in range(3)]  # side k: after V_{k-1}, cut k, up to V_k
+                if max(sides) > total // 2 - 1:
                     continue
-                before = (r - split)[np.arange(-1, 2)]  # side k's segments before its cut
-                at = (total // 2 - sides)[np.arange(-1, 2)]  # where M_k sits along side k
-                on_boundary = int(((at <= before) | (at >= before + c)).sum())  # M_k not inside the cut: a boundary node with three elements
-                key = (3 * sum(dc) + sum(dr) + _M_ON_BOUNDARY * on_boundary, float(np.ptp(sides)), float(np.abs(r - 2 * split).sum()))
+                before = [r[k - 1] - split[k - 1] for k in range(3)]  # side k's segments before its cut
+                at = [total // 2 - sides[k - 1] for k in range(3)]  # where M_k sits along side k
+                on_boundary = sum(a <= b or a >= b + n for a, b, n in zip(at, before, c))  # M_k not inside the cut: a boundary node with three elements
+                key = (3 * sum(dc) + sum(dr) + _M_ON_BOUNDARY * on_boundary, float(max(sides) - min(sides)),
+                       float(sum(abs(x - 2 * y) for x, y in zip(r, split))))
                 if best_key is None or key < best_key:
                     best, best_key = (c, r, split), key
     if best is None:
         raise ValueError("no even split of the junction found")  # unreachable: raising every cut by two always works
-    return best
+    return tuple(np.array(v, dtype=np.int64) for v in best)
 
 
 def spoke_counts(sides: np.ndarray) -> np.ndarray:
