@@ -256,6 +256,20 @@ def test_a_wider_arms_end_standing_out_is_a_step_in_its_end(make, step):
     assert mesh.quality()["min_scaled_jacobian"] > 0.8
 
 
+@pytest.mark.parametrize("size, layers", [(1.0, 1), (0.5, 2)])
+def test_a_thick_foots_shoulders_beside_two_thin_lips_are_steps_in_its_end(size, layers):
+    """The shoulders of a foot three times as thick as its lips are longer than half the cut between the crotches, yet
+    short beside the foot's sides: they are steps in the foot's end (the face was refused for a sharp corner)."""
+    face = BRANCHES["y_thick_foot"]()
+    mesh = ql.mesh_face(face, size=size, layers=layers)
+    assert coverage_problems(mesh, face) == []
+    shoulders = np.array([[-1.5, 0.0], [1.5, 0.0]])
+    at = np.linalg.norm(mesh.nodes[:, None, :] - shoulders[None], axis=2).argmin(axis=0)
+    assert np.allclose(mesh.nodes[at], shoulders, atol=1e-9)
+    foot = next(n for n in mesh.element_sets if "_ARM_" in n and np.isin(at, mesh.quads[mesh.element_sets[n]]).all())
+    assert foot and mesh.quality()["min_scaled_jacobian"] > 0.85
+
+
 def test_the_round_end_of_an_arm_is_its_end_not_a_bend_of_its_sides():
     """An arm cut from its crotches' fillet middles meets its sides at 135°: its tip is still found as the end that
     turns by 180° (the flat and its two fillets), not the flat alone with the fillets as bends of the sides."""
@@ -274,3 +288,21 @@ def test_a_y_of_rectangles_whose_wider_arm_stands_out_on_one_side(widths, angles
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face) == []
         assert mesh.quality()["min_scaled_jacobian"] > 0.75
+
+
+def test_a_ys_junction_counts_are_even_and_no_side_takes_half():
+    from quadlayer_cad.core.junctions import y_counts
+
+    rng = np.random.default_rng(7)
+    kinds = [(0, False, "start"), (1, True, "start"), (2, True, "end"), (3, True, None), (2, True, 0.3), (4, True, 0.6)]
+    for _ in range(80):  # each crotch run: none (a sharp crotch), a fillet with its corner at an end, anywhere, or inside
+        picked = [kinds[k] for k in rng.integers(0, len(kinds), 3)]
+        cuts = rng.integers(1, 4) + rng.integers(0, 2, 3)  # a Y's arms: about as wide as each other
+        runs, free, corner_at = np.array([p[0] for p in picked]), np.array([p[1] for p in picked]), [p[2] for p in picked]
+        c, r, split = y_counts(cuts, runs, list(free), corner_at)
+        total = int(c.sum() + r.sum())
+        sides = r[[2, 0, 1]] - split[[2, 0, 1]] + c + split  # side k: after corner k - 1, cut k, up to corner k
+        assert total % 2 == 0 and (sides <= total // 2 - 1).all()
+        assert (c >= cuts).all() and (r >= runs).all() and (r[~free] == runs[~free]).all()
+        for k, at in enumerate(corner_at):
+            assert split[k] == {"start": 0, "end": r[k]}.get(at, split[k]) and 0 <= split[k] <= r[k]

@@ -72,3 +72,22 @@ def test_bad_bias(bias, toward, message):
     g1, g2 = straight_strip()
     with pytest.raises(OptionError, match=message):
         ql.mesh_strip(g1, g2, size=1.0, layers=3, bias=bias, toward=toward)
+
+
+def test_laplacian_smoothing_evens_a_jittered_grid_and_never_lowers_its_worst_element():
+    from quadlayer_cad.core.coons import grid_quads
+    from quadlayer_cad.core.quality import scaled_jacobian
+    from quadlayer_cad.core.smoothing import smooth_interior
+
+    ids = np.arange(49).reshape(7, 7)
+    x, y = np.meshgrid(np.arange(7.0), np.arange(7.0), indexing="ij")
+    even = np.column_stack([x.ravel(), y.ravel()])
+    quads = grid_quads(ids)
+    inner = np.zeros(49, bool)
+    inner[ids[1:-1, 1:-1].ravel()] = True
+    jittered = even.copy()
+    jittered[inner] += np.random.default_rng(6).uniform(-0.3, 0.3, (int(inner.sum()), 2))
+    smoothed = smooth_interior(jittered, quads, inner, sweeps=50)
+    assert np.array_equal(smoothed[~inner], jittered[~inner])  # the boundary stays
+    assert scaled_jacobian(smoothed, quads).min() > scaled_jacobian(jittered, quads).min()
+    assert np.abs(smoothed - even).max() < 0.2 * np.abs(jittered - even).max()  # towards the even grid

@@ -303,6 +303,14 @@ def y_stepped_foot():
     return (foot + lips[0] + lips[1]).face()
 
 
+def y_thick_foot():
+    """A lip seal drawn as a union: a 3-wide foot and two 1-wide straight lips leaving its top at ±41°: the foot's
+    shoulders stand out past the lips by most of a lip's width (longer than half the cut between the crotches)."""
+    foot = bd.Pos(0, -6) * bd.Rectangle(3, 12)
+    lips = [bd.Rot(0, 0, 41 * side) * bd.Pos(0, 5) * bd.Rectangle(1, 10) for side in (-1, 1)]
+    return (foot + lips[0] + lips[1]).face()
+
+
 def ply_split():
     """A 2-thick ply whose end splits into two 1.2-thick plies at ±20° (a bead's turn-up): their union leaves the
     thick ply's end standing out past the thin ones."""
@@ -336,7 +344,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
             "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells,
-            "y_stepped_foot": y_stepped_foot, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
+            "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

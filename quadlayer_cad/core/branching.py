@@ -50,8 +50,8 @@ _CLEARLY = 0.05  #: ... and by this much than the piece's worst are raised after
 _POOR = 0.7  #: the worst element of the mesh, if below this, is searched round last
 STEP_DEGREES = 45.0
 """An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
-times the cut, that runs to a corner of the arm is a step (the end of a wider arm standing out past the narrower ones
-it meets): it belongs to the arm's end, with the cut."""
+times the cut or times the arm's side beyond it, that runs to a corner of the arm is a step (the end of a wider arm
+standing out past the narrower ones it meets): it belongs to the arm's end, with the cut."""
 
 
 
@@ -145,19 +145,21 @@ def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _with_steps(curves: list[Curve], k: int, cut: np.ndarray) -> tuple[int, ...]:
     """The loop positions of the arm's end at the cut at loop position k (its ends ``cut`` (2, 2)): the cut, and a
-    step either side of it if there is one."""
+    step either side of it if there is one: an edge in line with the cut, ending in the arm's corner, short beside the
+    cut or beside the arm's side beyond that corner (a thick foot's shoulders under two thin lips)."""
     m, length = len(curves), float(norms(cut[1] - cut[0]))
 
     def turn(a: int, b: int) -> float:  # at the vertex where the curve at loop position a runs into the next, b
         return abs(float(turn_degrees(curves[a % m].ends()[1][1][None], curves[b % m].ends()[1][0][None])[0]))
 
-    def step(i: int, inside: tuple, outside: tuple) -> bool:  # curve i, between the cut's vertex and the arm's corner
-        return curves[i % m].length < STEP * length and turn(*inside) <= STEP_DEGREES and turn(*outside) >= CORNER_DEGREES
+    def step(i: int, inside: tuple, outside: tuple, beyond: int) -> bool:  # curve i, between the cut's vertex and the arm's corner
+        short = curves[i % m].length < STEP * max(length, curves[beyond % m].length)  # (beside the cut, or the side beyond it)
+        return short and turn(*inside) <= STEP_DEGREES and turn(*outside) >= CORNER_DEGREES
 
     end = [k]
-    if step(k - 1, (k - 1, k), (k - 2, k - 1)) and m - len(end) > 3:  # (the rest must still be two sides and an end)
+    if step(k - 1, (k - 1, k), (k - 2, k - 1), k - 2) and m - len(end) > 3:  # (the rest must still be two sides and an end)
         end.insert(0, k - 1)
-    if step(k + 1, (k, k + 1), (k + 1, k + 2)) and m - len(end) > 3:
+    if step(k + 1, (k, k + 1), (k + 1, k + 2), k + 2) and m - len(end) > 3:
         end.append(k + 1)
     return tuple(i % m for i in end)
 
