@@ -270,6 +270,39 @@ def test_a_thick_foots_shoulders_beside_two_thin_lips_are_steps_in_its_end(size,
     assert foot and mesh.quality()["min_scaled_jacobian"] > 0.85
 
 
+@pytest.mark.parametrize("make, size, layers, good", [("t_chamfered", 1.0, 1, 0.8), ("t_chamfered", 0.5, 3, 0.9),
+                                                      ("y_chamfered", 1.0, 1, 0.65), ("y_chamfered", 0.5, 3, 0.85)])
+def test_a_chamfered_crotch_is_the_junctions_whole_and_each_arm_is_cut_from_its_own_end_of_it(make, size, layers, good):
+    """A crotch cut off by a chamfer (a weld drawn as one) was a sharp crotch at one of its corners, the other a
+    corner in an arm's side: the face was refused. Now both of its corners are the junction's, the arms' cuts start
+    there, and no arm has a corner in its sides."""
+    face = BRANCHES[make]()
+    mesh = ql.mesh_face(face, size=size, layers=layers)
+    assert coverage_problems(mesh, face) == []
+    junction = mesh.quads[mesh.element_sets["FACE_JUNCTION_0"]]
+    vertices = np.array([[v.X, v.Y] for v in face.vertices()])
+    near = np.linalg.norm(vertices, axis=1) < 2.0  # (the T's: at (±1.5, -1) and (±1, -1.5))
+    chamfer_ends = vertices[near]  # the chamfers' corners (two a chamfer)
+    assert len(chamfer_ends) == (6 if make == "y_chamfered" else 4)
+    at = np.linalg.norm(mesh.nodes[:, None, :] - chamfer_ends[None], axis=2).argmin(axis=0)
+    assert np.isin(at, junction).all()
+    assert mesh.quality()["min_scaled_jacobian"] >= good
+
+
+def test_a_short_arms_straight_side_between_two_crotches_is_no_chamfer():
+    """The weatherstrip's neck (2 wide, 2.6 high between the base and the bulb): its sides run from crotch to crotch
+    but are an arm's, longer than a chamfer can be."""
+    from quadlayer_cad.cad.face import face_in_plane, to_topods_face
+    from quadlayer_cad.cad.occ import edge_loop, wire_edges_of
+    from quadlayer_cad.core.branching import face_decomposition
+    from quadlayer_cad.core.cuts import Chamfer
+
+    local, _ = face_in_plane(to_topods_face(load_model("weatherstrip")["face"]))
+    decomposition = face_decomposition([edge_loop(edges) for edges in wire_edges_of(local)])
+    crotches = [c for j in decomposition.junctions for c in j.crotches if c is not None]
+    assert crotches and not any(isinstance(c, Chamfer) for c in crotches)
+
+
 def test_the_round_end_of_an_arm_is_its_end_not_a_bend_of_its_sides():
     """An arm cut from its crotches' fillet middles meets its sides at 135°: its tip is still found as the end that
     turns by 180° (the flat and its two fillets), not the flat alone with the fillets as bends of the sides."""

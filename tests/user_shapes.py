@@ -311,6 +311,24 @@ def y_thick_foot():
     return (foot + lips[0] + lips[1]).face()
 
 
+def _chamfered(face, at, distance: float):
+    """``face`` (a Sketch) with its vertices for which ``at(vertex)`` holds chamfered by ``distance`` (build123d's chamfer)."""
+    return bd.chamfer([v for v in face.vertices() if at(v)], distance).face()
+
+
+def t_chamfered():
+    """A T of two 2-thick plates whose crotches are welded with 0.5 chamfers (a fillet weld drawn as a chamfer):
+    each crotch is a straight edge between two re-entrant corners."""
+    t = bd.Rectangle(30, 2) + bd.Pos(0, -8) * bd.Rectangle(2, 14)
+    return _chamfered(t, lambda v: abs(v.Y + 1) < 1e-6 and abs(abs(v.X) - 1) < 1e-6, 0.5)
+
+
+def y_chamfered():
+    """Three 1.5-thick arms, two of them at ±45° from the third's line, their crotches chamfered by 0.3."""
+    arms = [bd.Pos(0, -6) * bd.Rectangle(1.5, 12)] + [bd.Rot(0, 0, a) * bd.Pos(0, 6) * bd.Rectangle(1.5, 12) for a in (45, -45)]
+    return _chamfered(arms[0] + arms[1] + arms[2], lambda v: np.hypot(v.X, v.Y) < 1.2, 0.3)
+
+
 def ply_split():
     """A 2-thick ply whose end splits into two 1.2-thick plies at ±20° (a bead's turn-up): their union leaves the
     thick ply's end standing out past the thin ones."""
@@ -344,7 +362,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
             "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells,
-            "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
+            "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "t_chamfered": t_chamfered,
+            "y_chamfered": y_chamfered, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -18,7 +18,8 @@ from .curve import CurveChain
 from .planar import cross, norms, turn_degrees, units
 from .wires import Wires, distance_on
 
-__all__ = ["crotch", "crotch_point", "arm_cut", "CROTCH_DEGREES", "FILLET_TURN_DEGREES", "FILLET_REACH", "REACH", "SNAP", "STEP"]
+__all__ = ["crotch", "crotch_point", "cut_from", "Chamfer", "arm_cut", "CHAMFER_REACH", "CROTCH_DEGREES", "FILLET_TURN_DEGREES",
+           "FILLET_REACH", "REACH", "SNAP", "STEP"]
 
 
 CROTCH_DEGREES = 5.0
@@ -28,6 +29,10 @@ FILLET_TURN_DEGREES = 10.0
 FILLET_REACH = 2.0
 """... if it is at most this many times as long as the junction triangle's longest side (a longer concave
 edge is an arm's curved side: the crotch is the triangle's corner alone)."""
+CHAMFER_REACH = 0.5
+"""Straight edges between re-entrant vertices are a chamfered crotch if no longer in all than this many times the
+junction triangle's longest side (a weld drawn as a chamfer, a fillet drawn as a polygon; a short arm's straight side
+between two crotches, a neck, is longer)."""
 REACH = 2.5
 """A cut longer than this many times the junction triangle's side it replaces runs out of its arm (through a
 neck into the next piece): not taken."""
@@ -112,15 +117,17 @@ def _crotch_at(wires: Wires, p: float, reach: float) -> tuple[float, float] | No
 
     if vertex.any():
         v = int(np.argmax(vertex))
-        turn = float(turn_degrees(_chain_tangent(loop, bounds[v], False)[None], _chain_tangent(loop, bounds[v], True)[None])[0])
+        turn = float(wires.vertex_turns(w)[v])
         if turn < -CROTCH_DEGREES:
-            return (wires.wrapped(w, bounds[v]),) * 2
+            return _chamfer(wires, w, v, v, reach) or (wires.wrapped(w, bounds[v]),) * 2
         if turn > CROTCH_DEGREES:
             return None
         members = [k for k in ((v - 1) % m, v) if concave(k)]
     else:
         k = int(loop.member(np.array([t]))[0][0])
         members = [k] if concave(k) else []
+        if not members:
+            return _chamfer(wires, w, k, k + 1, reach)
     if not members:  # a smooth vertex or an edge that does not turn in: no crotch
         return None
     first, last = min(members, key=lambda k: (k - members[0]) % m), max(members, key=lambda k: (k - members[0]) % m)
@@ -132,6 +139,43 @@ def _crotch_at(wires: Wires, p: float, reach: float) -> tuple[float, float] | No
     if len(span) == m or sum(loop.curves[k].length for k in span) > reach:  # a whole hole, a long concave side: no crotch
         return None
     return (wires.wrapped(w, float(bounds[first])), wires.wrapped(w, float(bounds[last + 1])))
+
+
+class Chamfer(tuple):
+    """A crotch (a, b) cut off by straight edges: each arm is cut from its own end of it (the end on the arm's side),
+    so that the chamfer is the junction's, whole: a piece of it in an arm would be a corner in the arm's side."""
+
+
+def cut_from(crotch: tuple[float, float], after: bool) -> float:
+    """Where the cut of the arm whose side runs on ``after`` the crotch (or comes before it) starts: a chamfer's end on
+    that side, a sharp crotch's corner, a fillet's middle (:func:`crotch_point`)."""
+    if isinstance(crotch, Chamfer):
+        return crotch[1] if after else crotch[0]
+    return crotch_point(crotch)
+
+
+def _chamfer(wires: Wires, w: int, first: int, after: int, reach: float) -> Chamfer | None:
+    """A crotch cut off by straight edges (a chamfer, a weld drawn as a chamfer, a fillet drawn as a polygon): the run
+    of straight edges through wire w's vertices ``first`` .. ``after`` (one vertex, or the two ends of the edge a
+    corner lies on) whose every vertex turns right by more than CROTCH_DEGREES, no longer in all than CHAMFER_REACH
+    times the junction's size (``reach`` / FILLET_REACH): its ends (a, b); None if there is no such edge."""
+    loop = wires.chains[w]
+    m, turns, corners = len(loop.curves), wires.edge_turns(w), wires.vertex_turns(w)
+    most = CHAMFER_REACH * reach / FILLET_REACH
+    straight = lambda k: abs(turns[k % m]) <= CROTCH_DEGREES  # noqa: E731
+    re_entrant = lambda v: corners[v % m] < -CROTCH_DEGREES  # noqa: E731
+    length = lambda k: loop.curves[k % m].length  # noqa: E731
+    if not all(straight(k) for k in range(first, after)) or not all(re_entrant(v) for v in range(first, after + 1)):
+        return None
+    start, end = first, after  # the run's first vertex and its last
+    total = sum(length(k) for k in range(start, end))
+    while straight(end) and re_entrant(end + 1) and total + length(end) <= most and end - start < m - 2:
+        total, end = total + length(end), end + 1
+    while straight(start - 1) and re_entrant(start - 1) and total + length(start - 1) <= most and end - start < m - 2:
+        total, start = total + length(start - 1), start - 1
+    if end == start or total > most:
+        return None  # (longer, it is a short arm's side between two crotches: a neck)
+    return Chamfer((wires.wrapped(w, float(loop.bounds[start % m])), wires.wrapped(w, float(loop.bounds[end % m]))))
 
 
 def _smooth_at(loop: CurveChain, k: int) -> bool:
@@ -160,9 +204,12 @@ def _ray_hit(wires: Wires, origin: np.ndarray, direction: np.ndarray) -> float |
 
 
 def crotch_point(crotch: tuple[float, float]) -> float:
-    """The position a crotch is cut from: a sharp one's corner, a fillet's middle (which then has three
-    elements, as a sharp re-entrant corner does)."""
+    """The position a crotch is cut from, where a junction's corner sits: a sharp one's corner, a fillet's middle
+    (which then has three elements, as a sharp re-entrant corner does), a chamfer's first end (the middle of a
+    straight edge is no corner; each arm is cut from its own end of it, :func:`cut_from`)."""
     a, b = crotch
+    if isinstance(crotch, Chamfer):
+        return a
     w = int(np.floor(a))
     return w + ((a - w + 0.5 * distance_on(a, b)) % 1.0)
 
@@ -176,14 +223,14 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
     options = []
 
     if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
-        start = crotch_point(crotches[here])
+        start = cut_from(crotches[here], after=True)
         normal = _side_tangent(wires, crotches[here][1], True, STEP * side) @ turn
         foot = _ray_hit(wires, wires.point(np.array([start]))[0], normal)
         far = t[there] if crotches[there] is None else crotches[there][1]
         if foot is not None and _on_the_way(start, foot, far):
             options.append((start, foot, there))
     if crotches[there] is not None:  # or from the crotch on the end side
-        end = crotch_point(crotches[there])
+        end = cut_from(crotches[there], after=False)
         normal = _side_tangent(wires, crotches[there][0], False, STEP * side) @ turn
         foot = _ray_hit(wires, wires.point(np.array([end]))[0], normal)
         far = t[here] if crotches[here] is None else crotches[here][0]
@@ -197,7 +244,7 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
     start, end, other = options[int(np.argmax(reach))]
     length = float(norms(np.subtract(*wires.point(np.array([start, end])))))
     if crotches[other] is not None:  # the foot near the other crotch: onto it, if the cut leans no more than SKEW
-        snap = crotch_point(crotches[other])
+        snap = cut_from(crotches[other], after=other == here)
         foot = end if other == there else start
         miss = float(norms(np.subtract(*wires.point(np.array([foot, snap])))))
         if miss <= SNAP * length or miss <= np.tan(np.radians(SKEW_DEGREES)) * length:

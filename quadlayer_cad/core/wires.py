@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import CurveChain, closest_on_segments
-from .planar import norms, turn_degrees
+from .planar import norms, turn_degrees, units
 
 __all__ = ["Wires", "distance_on"]
 
@@ -30,6 +30,7 @@ class Wires:
         self.chains = list(chains)
         self.length = self.chains[0].length  #: the outer wire's length: the scale of tolerances
         self._turns: dict[int, np.ndarray] = {}
+        self._vertex_turns: dict[int, np.ndarray] = {}
 
     def edge_turns(self, w: int) -> np.ndarray:
         """Signed turn in degrees (m,) along each of wire w's m edges (> 0 turning left), worked out once per wire."""
@@ -38,6 +39,14 @@ class Wires:
             tangents = [curve.tangent(samples) for curve in self.chains[w].curves]
             self._turns[w] = np.array([turn_degrees(t[:-1], t[1:]).sum() for t in tangents])
         return self._turns[w]
+
+    def vertex_turns(self, w: int) -> np.ndarray:
+        """Signed turn in degrees (m,) at each of wire w's m vertices (vertex k: where edge k - 1 runs into edge k; > 0
+        turning left), from the edges' unit tangents at their ends, worked out once per wire."""
+        if w not in self._vertex_turns:
+            ends = np.array([units(curve.tangent(np.array([0.0, 1.0]))) for curve in self.chains[w].curves])  # (m, 2, 2)
+            self._vertex_turns[w] = turn_degrees(np.roll(ends[:, 1], 1, axis=0), ends[:, 0])
+        return self._vertex_turns[w]
 
     def split(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Wire index (n,) and parameter t (n,) of positions p (n,)."""
