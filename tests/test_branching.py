@@ -256,18 +256,20 @@ def test_a_wider_arms_end_standing_out_is_a_step_in_its_end(make, step):
     assert mesh.quality()["min_scaled_jacobian"] > 0.8
 
 
-@pytest.mark.parametrize("size, layers", [(1.0, 1), (0.5, 2)])
-def test_a_thick_foots_shoulders_beside_two_thin_lips_are_steps_in_its_end(size, layers):
+@pytest.mark.parametrize("make, size, layers", [("y_thick_foot", 1.0, 1), ("y_thick_foot", 0.5, 2), ("y_thick_foot_filleted", 1.0, 1),
+                                                ("y_thick_foot_filleted", 0.5, 2)])
+def test_a_thick_foots_shoulders_beside_two_thin_lips_are_steps_in_its_end(make, size, layers):
     """The shoulders of a foot three times as thick as its lips are longer than half the cut between the crotches, yet
-    short beside the foot's sides: they are steps in the foot's end (the face was refused for a sharp corner)."""
-    face = BRANCHES["y_thick_foot"]()
+    short beside the foot's sides: they are steps in the foot's end (the face was refused for a sharp corner); with
+    the crotches filleted, each step is the rest of the fillet and the shoulder it runs into."""
+    face = BRANCHES[make]()
     mesh = ql.mesh_face(face, size=size, layers=layers)
     assert coverage_problems(mesh, face) == []
     shoulders = np.array([[-1.5, 0.0], [1.5, 0.0]])
     at = np.linalg.norm(mesh.nodes[:, None, :] - shoulders[None], axis=2).argmin(axis=0)
     assert np.allclose(mesh.nodes[at], shoulders, atol=1e-9)
     foot = next(n for n in mesh.element_sets if "_ARM_" in n and np.isin(at, mesh.quads[mesh.element_sets[n]]).all())
-    assert foot and mesh.quality()["min_scaled_jacobian"] > 0.85
+    assert foot and mesh.quality()["min_scaled_jacobian"] > (0.85 if make == "y_thick_foot" else 0.8)
 
 
 @pytest.mark.parametrize("make, size, layers, good", [("t_chamfered", 1.0, 1, 0.8), ("t_chamfered", 0.5, 3, 0.9),

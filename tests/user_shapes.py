@@ -311,6 +311,15 @@ def y_thick_foot():
     return (foot + lips[0] + lips[1]).face()
 
 
+def y_thick_foot_filleted():
+    """:func:`y_thick_foot` with its three crotches filleted (radius 0.3): each foot shoulder is the rest of a fillet
+    running smoothly into a short straight edge."""
+    foot = bd.Pos(0, -6) * bd.Rectangle(3, 12)
+    lips = [bd.Rot(0, 0, 41 * side) * bd.Pos(0, 5) * bd.Rectangle(1, 10) for side in (-1, 1)]
+    seal = foot + lips[0] + lips[1]
+    return bd.fillet([v for v in seal.vertices() if abs(v.X) < 1.0 and abs(v.Y) < 1.0], 0.3).face()
+
+
 def _chamfered(face, at, distance: float):
     """``face`` (a Sketch) with its vertices for which ``at(vertex)`` holds chamfered by ``distance`` (build123d's chamfer)."""
     return bd.chamfer([v for v in face.vertices() if at(v)], distance).face()
@@ -362,7 +371,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
             "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells,
-            "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "t_chamfered": t_chamfered,
+            "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "y_thick_foot_filleted": y_thick_foot_filleted, "t_chamfered": t_chamfered,
             "y_chamfered": y_chamfered, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""

@@ -128,12 +128,17 @@ def _arm_sides(decomposition: Decomposition, boundary, edges, names: tuple[str, 
 
 def _end_count(sides: StripSides, end: int, cut_count: int) -> int:
     """The segments of an arm's end column (end 1 or 2) whose cut takes ``cut_count``: as many, and on each step
-    beside the cut (:func:`_with_steps`) as many as its length takes at the cut's spacing, at least one."""
+    beside the cut (:func:`_with_steps`) as many as its length takes at the cut's spacing, at least one (a step of
+    two edges joined smoothly, a fillet's rest and a shoulder, is one: only corners need nodes)."""
     members, edges = sides.end_members(end)
     lengths = np.array([c.length for c in members])
     cut = sides.is_cut(edges)
+    tangents = np.array([c.ends()[1] for c in members])  # (k, 2, 2)
+    corner = np.abs(turn_degrees(tangents[:-1, 1], tangents[1:, 0])) >= CORNER_DEGREES
+    piece = np.concatenate([[0], np.cumsum(corner | cut[:-1] | cut[1:])])  # members between corners and cuts: one piece
+    steps = np.bincount(piece[~cut], weights=lengths[~cut], minlength=piece[-1] + 1)[np.unique(piece[~cut])]
     spacing = lengths[cut].sum() / cut_count
-    return cut_count + int(np.maximum(np.round(lengths[~cut] / spacing), 1).sum())
+    return cut_count + int(np.maximum(np.round(steps / spacing), 1).sum())
 
 
 def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -146,21 +151,36 @@ def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def _with_steps(curves: list[Curve], k: int, cut: np.ndarray) -> tuple[int, ...]:
     """The loop positions of the arm's end at the cut at loop position k (its ends ``cut`` (2, 2)): the cut, and a
     step either side of it if there is one: an edge in line with the cut, ending in the arm's corner, short beside the
-    cut or beside the arm's side beyond that corner (a thick foot's shoulders under two thin lips)."""
+    cut or beside the arm's side beyond that corner (a thick foot's shoulders under two thin lips); or, where the cut
+    starts in a fillet's middle, the rest of the fillet and the edge it runs smoothly into, in line with the cut from
+    there to the corner (those shoulders under filleted crotches)."""
     m, length = len(curves), float(norms(cut[1] - cut[0]))
 
     def turn(a: int, b: int) -> float:  # at the vertex where the curve at loop position a runs into the next, b
         return abs(float(turn_degrees(curves[a % m].ends()[1][1][None], curves[b % m].ends()[1][0][None])[0]))
 
-    def step(i: int, inside: tuple, outside: tuple, beyond: int) -> bool:  # curve i, between the cut's vertex and the arm's corner
-        short = curves[i % m].length < STEP * max(length, curves[beyond % m].length)  # (beside the cut, or the side beyond it)
-        return short and turn(*inside) <= STEP_DEGREES and turn(*outside) >= CORNER_DEGREES
+    def short(pieces: list[int], beyond: int) -> bool:  # (beside the cut, or the side beyond the corner)
+        return sum(curves[i % m].length for i in pieces) < STEP * max(length, curves[beyond % m].length)
+
+    def step(side: int) -> list[int]:  # the curves of the step before the cut (side -1) or after it (+1), nearest first
+        first, second = k + side, k + 2 * side
+        joint = lambda i: turn(i, i + 1) if side > 0 else turn(i - 1, i)  # noqa: E731  (the vertex beyond curve i)
+        inside = turn(k, first) if side > 0 else turn(first, k)
+        if joint(first) >= CORNER_DEGREES:
+            return [first] if short([first], first + side) and inside <= STEP_DEGREES else []
+        if joint(second) < CORNER_DEGREES or not short([first, second], second + side):
+            return []
+        end = 1 if side > 0 else 0  # the cut's end beside the step
+        cut_vertex, along = curves[k % m].ends()[0][end], curves[k % m].ends()[1][end]  # the fillet's middle, the cut's tangent there
+        corner = curves[second % m].ends()[0][end]
+        chord = (corner - cut_vertex) * side  # from the step's far corner to the cut, or on from the cut to it, as the loop runs
+        return [first, second] if abs(float(turn_degrees(chord[None], along[None])[0])) <= STEP_DEGREES else []
 
     end = [k]
-    if step(k - 1, (k - 1, k), (k - 2, k - 1), k - 2) and m - len(end) > 3:  # (the rest must still be two sides and an end)
-        end.insert(0, k - 1)
-    if step(k + 1, (k, k + 1), (k + 1, k + 2), k + 2) and m - len(end) > 3:
-        end.append(k + 1)
+    for side in (-1, 1):
+        pieces = step(side)
+        if pieces and m - len(end) - len(pieces) >= 3:  # (the rest must still be two sides and an end)
+            end = [k + side * j for j in range(len(pieces), 0, -1)] + end if side < 0 else end + pieces
     return tuple(i % m for i in end)
 
 
