@@ -25,6 +25,26 @@ def test_self_intersecting_strip():
         ql.mesh_strip(g1, g2, size=1.0)
 
 
+def test_a_face_whose_wire_is_not_one_closed_loop_is_refused_saying_where():
+    """A face built on a wire whose edges do not join (OCC builds it without a check): it crashed deep in the
+    triangulation (KeyError); now GeometryError says where the wire is open."""
+    from OCP.BRep import BRep_Builder
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace
+    from OCP.gp import gp_Pln, gp_Pnt
+    from OCP.TopoDS import TopoDS_Wire
+
+    corners = [(0, 0), (20, 0), (20, 2.5), (0, 2.5)]
+    edges = [BRepBuilderAPI_MakeEdge(gp_Pnt(*a, 0), gp_Pnt(*b, 0)).Edge() for a, b in zip(corners, corners[1:] + corners[:1])]
+    edges[1] = BRepBuilderAPI_MakeEdge(gp_Pnt(20, 0, 0), gp_Pnt(20, 2, 0)).Edge()  # short of the next edge's start
+    wire, builder = TopoDS_Wire(), BRep_Builder()
+    builder.MakeWire(wire)
+    for edge in edges:
+        builder.Add(wire, edge)
+    face = BRepBuilderAPI_MakeFace(gp_Pln(), wire).Face()
+    with pytest.raises(GeometryError, match="not one closed loop"):
+        ql.mesh_face(face, size=1.0)
+
+
 def test_self_intersecting_face():
     bowtie = bd.Wire.make_polygon([(0, 0), (20, 1), (20, 0), (0, 1)])
     with pytest.raises(GeometryError, match="intersects itself|touch|no planar face"):

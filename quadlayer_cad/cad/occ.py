@@ -14,6 +14,7 @@ import numpy as np
 
 from ..core.bspline import BSplineCurve
 from ..core.curve import Curve
+from ..core.planar import norms
 from ..core.spline_path import SplinePath
 from ..core.tolerance import MODEL_TOLERANCE
 from ..errors import GeometryError, NotNarrowError
@@ -345,10 +346,23 @@ def edge_curves(edges) -> list[OccEdgeCurve]:
 
 
 def edge_loop(edges) -> list[Curve]:
-    """Curves of the wire's edges, each running along the wire (reversed edges flipped)."""
+    """Curves of the wire's edges, each running along the wire (reversed edges flipped); GeometryError where they do not
+    join end to end round it (an invalid face: a wire open, or its edges out of order)."""
     from OCP.TopAbs import TopAbs_REVERSED
 
-    return [c.reversed() if e.Orientation() == TopAbs_REVERSED else c for c, e in zip(edge_curves(edges), edges)]
+    curves = [c.reversed() if e.Orientation() == TopAbs_REVERSED else c for c, e in zip(edge_curves(edges), edges)]
+    ends = np.array([c.ends()[0] for c in curves])  # (m, 2, 2): each curve's start and end
+    gaps = norms(ends[:, 1] - np.roll(ends[:, 0], -1, axis=0))
+    tolerance = 1e-7 * sum(c.length for c in curves)
+    if (gaps > tolerance).any():
+        k = int(np.argmax(gaps))
+        (x0, y0), (x1, y1) = ends[k, 1], ends[(k + 1) % len(curves), 0]
+        raise GeometryError(
+            f"a wire of the face is not one closed loop: its edge {k} ends at ({x0:.6g}, {y0:.6g}), {gaps[k]:.3g} from where "
+            f"the next one starts ({x1:.6g}, {y1:.6g}); expected edges joined end to end round each wire (the face is not "
+            "valid: see its is_valid, or make it again, e.g. with make_face from a closed wire)"
+        )
+    return curves
 
 
 def vertex_distance(edge, points: np.ndarray, z: float = 0.0) -> np.ndarray:
