@@ -325,6 +325,18 @@ def test_a_y_of_rectangles_whose_wider_arm_stands_out_on_one_side(widths, angles
         assert mesh.quality()["min_scaled_jacobian"] > 0.75
 
 
+def test_a_y_with_one_lip_four_times_as_thick_raises_the_thin_arms_cuts_further():
+    """Its cuts take 2, 2 and 8 segments at size 0.5: raising each by two left a side with half the boundary, and
+    the search gave up with a ValueError. Now it raises them further where that finds no split."""
+    from quadlayer_cad.core.junctions import y_counts
+
+    c, r, split = y_counts(np.array([1, 1, 3]), np.array([0, 2, 2]), [False, True, True], ["start", 0.3, "end"])
+    assert (c.sum() + r.sum()) % 2 == 0 and c[:2].sum() > 2
+    face = BRANCHES["y_one_thick_lip"]()
+    mesh = ql.mesh_face(face, size=0.5)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.6
+
+
 def test_a_ys_junction_counts_are_even_and_no_side_takes_half():
     from quadlayer_cad.core.junctions import y_counts
 

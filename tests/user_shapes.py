@@ -320,6 +320,13 @@ def y_thick_foot_filleted():
     return bd.fillet([v for v in seal.vertices() if abs(v.X) < 1.0 and abs(v.Y) < 1.0], 0.3).face()
 
 
+def y_one_thick_lip():
+    """A Y of 16-long arms: a 1-wide foot and lip, and a 4-wide lip at -45°: its cut takes four times the others'."""
+    arms = [bd.Pos(0, -8) * bd.Rectangle(1, 16), bd.Rot(0, 0, 45) * bd.Pos(0, 8) * bd.Rectangle(1, 16),
+            bd.Rot(0, 0, -45) * bd.Pos(0, 8) * bd.Rectangle(4, 16)]
+    return (arms[0] + arms[1] + arms[2]).face()
+
+
 def _chamfered(face, at, distance: float):
     """``face`` (a Sketch) with its vertices for which ``at(vertex)`` holds chamfered by ``distance`` (build123d's chamfer)."""
     return bd.chamfer([v for v in face.vertices() if at(v)], distance).face()
@@ -372,7 +379,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
             "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells,
             "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "y_thick_foot_filleted": y_thick_foot_filleted, "t_chamfered": t_chamfered,
-            "y_chamfered": y_chamfered, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
+            "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

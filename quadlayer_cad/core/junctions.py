@@ -16,6 +16,7 @@ import itertools
 
 import numpy as np
 
+from ..errors import NotNarrowError
 from .assembly import Assembly
 from .planar import units
 
@@ -36,9 +37,28 @@ def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_a
     crotch corner is there, the fraction of the way along it where it is inside (at least one segment either
     side), None: anywhere): the least change (a run's node costs 1, an arm's step 3, a spoke's
     foot on the boundary 4) with N = Σ cuts + Σ runs even and every side under N / 2."""
-    best, best_key = None, None  # (some 5000 candidates, in Python integers: numpy's overhead on 3-vectors was 5 ms)
     cuts, runs = [int(x) for x in cuts], [int(x) for x in runs]
-    for dc in itertools.product(range(3), repeat=3):
+    for most in _CUT_RAISES:  # (arms of unequal width may need their cuts raised further than two)
+        best = _y_counts(cuts, runs, runs_free, corner_at, most)
+        if best is not None:
+            return tuple(np.array(v, dtype=np.int64) for v in best)
+    raise NotNarrowError(
+        f"the arms meeting at a Y junction are too unequal: their cuts take {cuts[0]}, {cuts[1]} and {cuts[2]} segments, and raising "
+        f"each by up to {_CUT_RAISES[-1]} leaves one side of the junction with half its boundary or more; a larger size or "
+        "arms nearer each other's width mesh"
+    )
+
+
+_CUT_RAISES = (2, 4, 6)
+"""How far a Y's cut counts may be raised, tried in turn: two first (about 5000 candidates), further only where that finds
+no even split (a thick arm beside two thin ones)."""
+
+
+def _y_counts(cuts: list[int], runs: list[int], runs_free, corner_at: list, most: int) -> tuple | None:
+    """:func:`y_counts` with each cut raised by at most ``most``, or None where no split is even (in Python integers:
+    numpy's overhead on 3-vectors was 5 ms)."""
+    best, best_key = None, None
+    for dc in itertools.product(range(most + 1), repeat=3):
         for dr in itertools.product(range(2), repeat=3):
             if any(d and not free for d, free in zip(dr, runs_free)):
                 continue
@@ -61,9 +81,7 @@ def y_counts(cuts: np.ndarray, runs: np.ndarray, runs_free: np.ndarray, corner_a
                        float(sum(abs(x - 2 * y) for x, y in zip(r, split))))
                 if best_key is None or key < best_key:
                     best, best_key = (c, r, split), key
-    if best is None:
-        raise ValueError("no even split of the junction found")  # unreachable: raising every cut by two always works
-    return tuple(np.array(v, dtype=np.int64) for v in best)
+    return best
 
 
 def spoke_counts(sides: np.ndarray) -> np.ndarray:
