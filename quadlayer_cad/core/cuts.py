@@ -131,9 +131,10 @@ def _crotch_at(wires: Wires, p: float, reach: float) -> tuple[float, float] | No
     if not members:  # a smooth vertex or an edge that does not turn in: no crotch
         return None
     first, last = min(members, key=lambda k: (k - members[0]) % m), max(members, key=lambda k: (k - members[0]) % m)
-    while concave((first - 1) % m) and (first - 1) % m != last and _smooth_at(loop, first):
+    smooth_at = lambda k: abs(wires.vertex_turns(w)[k % m]) <= CROTCH_DEGREES  # noqa: E731  (runs on smoothly into edge k)
+    while concave((first - 1) % m) and (first - 1) % m != last and smooth_at(first):
         first = (first - 1) % m
-    while concave((last + 1) % m) and (last + 1) % m != first and _smooth_at(loop, (last + 1) % m):
+    while concave((last + 1) % m) and (last + 1) % m != first and smooth_at(last + 1):
         last = (last + 1) % m
     span = [(first + i) % m for i in range((last - first) % m + 1)]
     if len(span) == m or sum(loop.curves[k].length for k in span) > reach:  # a whole hole, a long concave side: no crotch
@@ -176,12 +177,6 @@ def _chamfer(wires: Wires, w: int, first: int, after: int, reach: float) -> Cham
     if end == start or total > most:
         return None  # (longer, it is a short arm's side between two crotches: a neck)
     return Chamfer((wires.wrapped(w, float(loop.bounds[start % m])), wires.wrapped(w, float(loop.bounds[end % m]))))
-
-
-def _smooth_at(loop: CurveChain, k: int) -> bool:
-    """Whether the chain runs on smoothly into edge k from the one before it."""
-    bound = loop.bounds[k]
-    return abs(float(turn_degrees(_chain_tangent(loop, bound, False)[None], _chain_tangent(loop, bound, True)[None])[0])) <= CROTCH_DEGREES
 
 
 def _ray_hit(wires: Wires, origin: np.ndarray, direction: np.ndarray) -> float | None:
