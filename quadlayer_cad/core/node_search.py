@@ -236,7 +236,8 @@ class TermGradients:
         f = cross(a, b) / lab
         da = (b[:, ::-1] * _LEFT) / lab[:, None] - (f / la**2)[:, None] * a  # d f / d a
         db = (a[:, ::-1] * _RIGHT) / lab[:, None] - (f / lb**2)[:, None] * b
-        out[self.at_before] = 0.0 - da  # a = P_c - P_(c-1), b = P_(c+1) - P_c
+        # a = P_c - P_(c-1), b = P_(c+1) - P_c; "0.0 -" and "0.0 +": what adding to the zeros gave, to the bit (a zero's sign)
+        out[self.at_before] = 0.0 - da
         out[self.at_c] = 0.0 + (da - db)
         out[self.at_after] = 0.0 + db
         if len(self.ratio_i):
