@@ -14,7 +14,7 @@ import numpy as np
 
 from ..core.bspline import BSplineCurve
 from ..core.curve import Curve
-from ..core.planar import norms
+from ..core.planar import next_rows, norms
 from ..core.spline_path import SplinePath
 from ..core.tolerance import MODEL_TOLERANCE
 from ..errors import GeometryError, NotNarrowError
@@ -352,7 +352,7 @@ def edge_loop(edges) -> list[Curve]:
 
     curves = [c.reversed() if e.Orientation() == TopAbs_REVERSED else c for c, e in zip(edge_curves(edges), edges)]
     ends = np.array([c.ends()[0] for c in curves])  # (m, 2, 2): each curve's start and end
-    gaps = norms(ends[:, 1] - np.roll(ends[:, 0], -1, axis=0))
+    gaps = norms(ends[:, 1] - next_rows(ends[:, 0]))
     tolerance = 1e-7 * sum(c.length for c in curves)
     if (gaps > tolerance).any():
         k = int(np.argmax(gaps))

@@ -25,7 +25,7 @@ import numpy as np
 from ..errors import NotNarrowError
 from .axis_graph import branch_triangles, triangle_neighbours
 from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
-from .planar import cross, norms
+from .planar import cross, next_rows, norms
 from .wires import Wires, distance_on
 
 __all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts"]
@@ -260,7 +260,7 @@ class _CornerCrotches:
 
 def _corner_reach(corners: np.ndarray) -> float:
     """How far from a junction's corners (k, 2) a crotch is looked for: FILLET_REACH times its longest side."""
-    return FILLET_REACH * float(norms(corners - np.roll(corners, -1, axis=0)).max())
+    return FILLET_REACH * float(norms(corners - next_rows(corners)).max())
 
 
 def _near_crotches(corner_crotches: _CornerCrotches, corners: np.ndarray) -> set:

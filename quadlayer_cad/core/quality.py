@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .planar import cross, norms, row_max, row_min
+from .planar import cross, norms
 
 __all__ = [
     "scaled_jacobian",
@@ -34,6 +34,7 @@ __all__ = [
     "corner_rows",
     "corner_jacobians_of_edges",
     "opposite_edge_ratio_of_lengths",
+    "opposite_edge_ratio_of_rows",
     "edge_terms",
 ]
 
@@ -67,12 +68,16 @@ def corner_jacobians_and_areas(nodes: np.ndarray, quads: np.ndarray) -> tuple[np
 def corner_jacobians_of_edges(e: np.ndarray, length: np.ndarray | None = None) -> np.ndarray:
     """Scaled corner Jacobians (M, 4) of quads with edges e (M, 4, 2) (see :func:`corner_jacobians`); ``length``:
     the edges' lengths (M, 4), if already known."""
-    before = e[:, _PREV]
     length = norms(e) if length is None else length
-    shortest = np.minimum(length[:, _PREV], length)
-    denominator = length[:, _PREV] * length
-    j = cross(before, e) / np.maximum(denominator, _TINY)  # where the maximum binds, the corner is degenerate
-    degenerate = (denominator <= _TINY) | (shortest <= _COLLAPSED * row_max(length)[:, None])
+    return _corner_jacobian_rows(e[:, :, 0].T, e[:, :, 1].T, length.T).T
+
+
+def _corner_jacobian_rows(ex: np.ndarray, ey: np.ndarray, length: np.ndarray) -> np.ndarray:
+    """Scaled corner Jacobians (4, M), row i at corner P_i, of edges e_i = (ex[i], ey[i]) (4, M) of lengths (4, M)."""
+    before = length[_PREV]
+    denominator = before * length
+    j = (ex[_PREV] * ey - ey[_PREV] * ex) / np.maximum(denominator, _TINY)  # where the maximum binds, the corner is degenerate
+    degenerate = (denominator <= _TINY) | (np.minimum(before, length) <= _COLLAPSED * length.max(axis=0))
     return np.where(degenerate, 0.0, j)
 
 
@@ -92,11 +97,7 @@ def corner_rows(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.nd
     x, y = nodes[:, 0][corners], nodes[:, 1][corners]
     ex, ey = x[_NEXT] - x, y[_NEXT] - y
     length = np.sqrt(ex * ex + ey * ey)
-    before, before_x, before_y = length[_PREV], ex[_PREV], ey[_PREV]
-    denominator = before * length
-    j = (before_x * ey - before_y * ex) / np.maximum(denominator, _TINY)
-    degenerate = (denominator <= _TINY) | (np.minimum(before, length) <= _COLLAPSED * length.max(axis=0))
-    return length, np.where(degenerate, 0.0, j)
+    return length, _corner_jacobian_rows(ex, ey, length)
 
 
 def scaled_jacobian(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
@@ -118,10 +119,14 @@ def opposite_edge_ratio(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
 
 def opposite_edge_ratio_of_lengths(length: np.ndarray) -> np.ndarray:
     """:func:`opposite_edge_ratio` (M,) of quads whose edges are ``length`` (M, 4) long."""
-    opposite = length[:, 2:]
-    near = length[:, :2]
-    ratio = np.minimum(near, opposite) / np.maximum(np.maximum(near, opposite), _TINY)
-    return row_min(ratio)
+    return opposite_edge_ratio_of_rows(length.T)
+
+
+def opposite_edge_ratio_of_rows(length: np.ndarray) -> np.ndarray:
+    """:func:`opposite_edge_ratio` (M,) of quads whose edges are ``length`` (4, M) long, a row an edge (:func:`corner_rows`)."""
+    near, far = length[:2], length[2:]  # the opposite edges 0 and 2, 1 and 3
+    ratio = np.minimum(near, far) / np.maximum(np.maximum(near, far), _TINY)
+    return np.minimum(ratio[0], ratio[1])
 
 
 def edge_terms(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

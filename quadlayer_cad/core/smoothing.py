@@ -21,11 +21,10 @@ import numpy as np
 
 from .curve import Curve
 from .planar import row_min
-from .quality import corner_rows, scaled_jacobian
+from .quality import corner_rows, opposite_edge_ratio_of_rows, scaled_jacobian
 
 __all__ = ["untangle", "slide_boundary_nodes", "node_elements"]
 
-_TINY = np.finfo(float).tiny
 _STEPS = np.array([-0.4, -0.2, -0.08, 0.08, 0.2, 0.4])
 
 
@@ -87,9 +86,7 @@ def smoothing_quality(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """What smoothing maximises (M,): the scaled Jacobian, lowered for quads tapering into triangles
     (min(SJ, opposite-edge ratio / TAPER)); thin but even quads are not penalised."""
     length, corners = corner_rows(np.asarray(nodes, dtype=float), quads)  # (4, M) each
-    near, far = length[:2], length[2:]  # the opposite edges 0 and 2, 1 and 3
-    ratio = np.minimum(near, far) / np.maximum(np.maximum(near, far), _TINY)
-    return np.minimum(np.clip(corners.min(axis=0), -1.0, 1.0), np.minimum(ratio[0], ratio[1]) / TAPER)
+    return np.minimum(np.clip(corners.min(axis=0), -1.0, 1.0), opposite_edge_ratio_of_rows(length) / TAPER)
 
 
 def _local_quality(nodes, quads, around, ids, positions) -> np.ndarray:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import CurveChain, closest_on_segments
-from .planar import norms, turn_degrees, units
+from .planar import norms, previous_rows, turn_degrees, units
 
 __all__ = ["Wires", "distance_on"]
 
@@ -45,7 +45,7 @@ class Wires:
         turning left), from the edges' unit tangents at their ends, worked out once per wire."""
         if w not in self._vertex_turns:
             ends = np.array([units(curve.tangent(np.array([0.0, 1.0]))) for curve in self.chains[w].curves])  # (m, 2, 2)
-            self._vertex_turns[w] = turn_degrees(np.roll(ends[:, 1], 1, axis=0), ends[:, 0])
+            self._vertex_turns[w] = turn_degrees(previous_rows(ends[:, 1]), ends[:, 0])
         return self._vertex_turns[w]
 
     def split(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
