@@ -325,6 +325,36 @@ def test_a_y_of_rectangles_whose_wider_arm_stands_out_on_one_side(widths, angles
         assert mesh.quality()["min_scaled_jacobian"] > 0.75
 
 
+@pytest.mark.parametrize("name, size, layers, floor", [("y_thin_arm_off_a_wide_corner", 0.98, 1, 0.55), ("y_wide_arms_far_apart", 1.05, 1, 0.5),
+                                                      ("y_wide_arms_far_apart", 0.525, 3, 0.5), ("cross_of_rectangles", 1.14, 1, 0.8),
+                                                      ("cross_with_a_nub", 0.99, 1, 0.2), ("y_one_thick_lip", 0.5, 3, 0.8)])
+def test_a_junction_whose_best_plan_does_not_fit_is_meshed_by_the_next(name, size, layers, floor):
+    """Arms of very unequal width: the plan the angles rate best left inverted elements (refused) or a poor one (a
+    cross's mapped patch at 0.08, a thick lip at 0.48); the next plans are tried and the best mesh kept. (A corner
+    inside a cross's crotch run makes it a junction whose corners are chosen: the patch had no node for it.)"""
+    face = BRANCHES[name]()
+    mesh = ql.mesh_face(face, size=size, layers=layers)
+    assert coverage_problems(mesh, face) == []
+    assert mesh.quality()["min_scaled_jacobian"] > floor
+
+
+def test_a_templates_shape_rates_it_where_its_angles_do_not():
+    from quadlayer_cad.core.junction_corners import choose_corners, template_quality
+
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    assert template_quality(square, np.array([2, 2, 2, 2]), [0, 1, 2, 3]) == pytest.approx(1.0)
+    triangle = np.array([[0.0, 0.0], [1.0, 0.0], [0.5, np.sqrt(0.75)]])  # three kites round the centroid: 60° at each corner
+    assert template_quality(triangle, np.array([2, 2, 2]), [0, 1, 2]) == pytest.approx(np.sin(np.radians(60.0)), abs=1e-6)
+    long_side = np.array([[0.0, 0.0], [8.0, 0.0], [8.2, 0.3], [0.0, 0.3]])  # a sliver with all its angles near 90°
+    assert template_quality(long_side, np.array([1, 1, 1, 1]), [0, 1, 2, 3]) > template_quality(long_side, np.array([3, 1, 1, 1]), [0, 1, 2])
+    angles, vertex_of = np.full(4, 90.0), np.arange(4)
+    counts, is_cut, free = np.array([1, 1, 1, 1]), np.array([True, False, True, False]), np.array([False, True, False, True])
+    best, second = (choose_corners(angles, vertex_of, counts, is_cut, free, square, rank) for rank in (0, 1))
+    assert best[0] == (0, 1, 2, 3) and second[0] != best[0] and second[2] <= best[2]
+    with pytest.raises(IndexError):
+        choose_corners(angles, vertex_of, counts, is_cut, free, square, 10_000)
+
+
 def test_a_y_with_one_lip_four_times_as_thick_raises_the_thin_arms_cuts_further():
     """Its cuts take 2, 2 and 8 segments at size 0.5: raising each by two left a side with half the boundary, and
     the search gave up with a ValueError. Now it raises them further where that finds no split."""

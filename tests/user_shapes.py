@@ -360,6 +360,29 @@ def y_of_rectangles(widths=(2.46, 1.77, 2.09), angles=(0.0, 145.0, 235.0)):
     return (arms[0] + arms[1] + arms[2]).face()
 
 
+def cross_of_rectangles(widths=(2.58, 1.14, 2.37, 2.66), angles=(0.0, 93.0, 179.0, 293.0)):
+    """Four rectangles 14 long from one point, of unequal widths, not quite at right angles: a cross as it is drawn."""
+    arms = [bd.Rot(0, 0, a) * bd.Rectangle(14, w, align=(bd.Align.MIN, bd.Align.CENTER)) for a, w in zip(angles, widths)]
+    return (arms[0] + arms[1] + arms[2] + arms[3]).face()
+
+
+def y_thin_arm_off_a_wide_corner():
+    """A thin arm (0.98) leaving where two wide ones (2.68, 2.69) meet at 108°: the wide arm's end corner stands past
+    the thin one's side, and the junction's best plan by its angles alone left inverted elements (refused)."""
+    return y_of_rectangles((0.98, 2.68, 2.69), (0.0, 161.0, 269.0))
+
+
+def y_wide_arms_far_apart():
+    """Arms 1.94, 1.05 and 2.17 wide at 0°, 154° and 273°: refused at element length 1 and 0.5 (one layer)."""
+    return y_of_rectangles((1.94, 1.05, 2.17), (0.0, 154.0, 273.0))
+
+
+def cross_with_a_nub():
+    """An uneven cross whose wide arm's end corner stands 0.24 past a thin arm's side beside a crotch: a corner inside
+    a crotch run, which the cross's mapped patch had no node for (the guard refused it: a corner cut off)."""
+    return cross_of_rectangles((2.85, 0.99, 2.66, 1.61), (0.0, 85.0, 202.0, 273.0))
+
+
 def t_all_corners_filleted_xz():
     """A T drawn on Plane.XZ with every corner near the stem filleted (r = 0.6): its crotches and the stem's end."""
     with bd.BuildSketch(bd.Plane.XZ) as sketch:
@@ -379,7 +402,9 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "oblique_t": oblique_t, "t_thick_stem": t_thick_stem, "y_unequal_widths": y_unequal_widths,
             "k_wide_arms": k_wide_arms, "arrow_head": arrow_head, "cell_grid": cell_grid, "filleted_cells": filleted_cells,
             "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "y_thick_foot_filleted": y_thick_foot_filleted, "t_chamfered": t_chamfered,
-            "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz}
+            "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz,
+            "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
+            "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

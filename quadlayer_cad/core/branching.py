@@ -17,7 +17,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..errors import NotNarrowError, OptionError
+from ..errors import InvertedElementError, NotNarrowError, OptionError
 from .assembly import Assembly
 from .axis_graph import loops_triangulation
 from .bends import find_bends
@@ -33,6 +33,7 @@ from .node_search import neighbourhood, raise_worst
 from .options import MeshOptions
 from .pieces import mesh_pieces
 from .planar import norms, turn_degrees
+from .quality import scaled_jacobian
 from .sides import StripSides, find_ends, loop_is_counter_clockwise, sides_from_loop
 from .sizing import SizeLike, as_size_field
 from .smoothing import smooth_interior, smoothing_quality
@@ -48,6 +49,10 @@ _ROUNDS = 3  #: ... again while that raises its worst element, this many times a
 _ARM_GOOD = 0.9  #: arm elements beside a piece worse than this ...
 _CLEARLY = 0.05  #: ... and by this much than the piece's worst are raised after it, the piece's worst kept
 _POOR = 0.7  #: the worst element of the mesh, if below this, is searched round last
+_PLANS = 8
+"""A junction whose plan leaves inverted elements round it, or elements worse than _FAIR, is meshed again by its next
+best plan (and the best mesh kept), up to this many plans in all."""
+_FAIR = 0.6
 STEP_DEGREES = 45.0
 """An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
 times the cut or times the arm's side beyond it, that runs to a corner of the arm is a step (the end of a wider arm
@@ -226,17 +231,72 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     if not decomposition.junctions and not decomposition.patches:
         raise NotNarrowError("the face does not branch; it is meshed as a strip or a ring")
     real = len(edge_names)
-    cuts = decomposition.cuts
-    names = edge_names + tuple(f"CUT_B{k}" for k in range(len(cuts)))
+    names = edge_names + tuple(f"CUT_B{k}" for k in range(len(decomposition.cuts)))
     arms = [_narrow_arm(decomposition, b, edges, names, real, face_name) for b in decomposition.arms]
+    ranks = [0] * len(decomposition.junctions)  # which plan of each junction: the best, or the next where it did not fit
+    best, best_worst, first = None, -np.inf, None  # the best mesh made, its worst element; the best plans' error
+    made = {}  # each arm's mesh by its end counts, for the next plans
+    for _ in range(_PLANS):
+        try:
+            mesh = _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves, made)
+        except _Unfit as unfit:
+            first, junctions = first or unfit.error, unfit.junctions
+        except IndexError:  # (a junction with no next plan)
+            break
+        else:
+            quality = scaled_jacobian(mesh.nodes, mesh.quads)
+            if quality.min() > best_worst:
+                best, best_worst = mesh, float(quality.min())
+            if best_worst >= _FAIR:
+                break
+            junctions = _junctions_at(mesh, decomposition, face_name, quality <= quality.min())
+        if not junctions:
+            break
+        ranks = [r + (j in junctions) for j, r in enumerate(ranks)]
+    if best is None:
+        raise first
+    check_mesh(best.nodes, best.quads, best.node_edge, best.node_parameter, boundary, edge_names, holes)
+    return best
+
+
+def _junctions_at(mesh: QuadMesh, decomposition: Decomposition, face_name: str, elements: np.ndarray) -> list[int]:
+    """The junctions (indices) whose pieces hold or touch any of ``elements`` (M,) bool; where none does, the one whose
+    centre is nearest them."""
+    touching = np.unique(mesh.quads[elements])
+    near = [j for j in range(len(decomposition.junctions))
+            if np.isin(mesh.quads[mesh.piece_sets[f"{face_name}_JUNCTION_{j}"]], touching).any()]
+    if near or not decomposition.junctions:
+        return near
+    centres = np.array([junction.centre for junction in decomposition.junctions])
+    return [int(np.argmin(norms(centres - mesh.nodes[touching].mean(axis=0))))]
+
+
+class _Unfit(Exception):
+    """The plans of ``junctions`` (indices) left inverted elements round them; ``error`` says where."""
+
+    def __init__(self, junctions: list[int], error: InvertedElementError):
+        super().__init__(str(error))
+        self.junctions, self.error = junctions, error
+
+
+def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field, options: MeshOptions, face_name: str,
+               edge_names: tuple[str, ...], names: tuple[str, ...], edges, edge_ids: list[int], curves: list[Curve],
+               made: dict) -> QuadMesh:
+    """The arms meshed with the counts the junctions' plans (the ``ranks[j]``-th best of junction j) ask for at their
+    cuts (or taken from ``made``, by arm and end counts, and kept there), the junctions and patches meshed between
+    them, assembled and smoothed: the face's mesh before the guard. _Unfit, naming the junctions at them, where
+    elements are inverted."""
+    cuts = decomposition.cuts
     patches = decomposition.patches
     count = {k: _natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options) for k in range(len(cuts))}
-    plans = {j: junction_plan(decomposition, j, edges, count, field) for j in range(len(decomposition.junctions))}
+    plans = {j: junction_plan(decomposition, j, edges, count, field, ranks[j]) for j in range(len(decomposition.junctions))}
     meshes, narrow = [], list(range(len(arms)))
     for a in narrow:
         sides, cuts_at = arms[a]
         counts = tuple(None if cut is None else _end_count(sides, end, count[cut]) for end, cut in zip((1, 2), cuts_at))
-        meshes.append(mesh_pieces(sides, find_bends(sides, lengths_at(sides, field)), field, options, counts))
+        if (a, counts) not in made:
+            made[a, counts] = mesh_pieces(sides, find_bends(sides, lengths_at(sides, field)), field, options, counts)
+        meshes.append(made[a, counts])
     assembly = Assembly(meshes)
     cut_nodes = {}
     for k, (a, mesh) in enumerate(zip(narrow, meshes)):
@@ -269,11 +329,13 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         junctions = [ids for name, ids in pieces.items() if "_JUNCTION_" in name or "_PATCH_" in name]
         hubs = ["_PATCH_" in name for name in pieces if "_JUNCTION_" in name or "_PATCH_" in name]
         nodes, parameters = _smoothed(mesh, junctions, hubs, dict(zip(edge_ids, curves)))
-    check_not_inverted(nodes, mesh.quads, "the elements round a junction do not fit: use a smaller size or fewer layers, "
-                                          "or move the cut there (cuts=)")
     mesh = replace(mesh, nodes=nodes, node_parameter=parameters, node_sets=_edge_sets(nodes, mesh.node_edge, edge_ids, curves, edge_names),
                    piece_sets=pieces, axis=None, stations=None)
-    check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
+    try:
+        check_not_inverted(nodes, mesh.quads, "the elements round a junction do not fit: use a smaller size or fewer layers, "
+                                              "or move the cut there (cuts=)")
+    except InvertedElementError as exc:
+        raise _Unfit(_junctions_at(mesh, decomposition, face_name, scaled_jacobian(nodes, mesh.quads) <= 0), exc) from None
     return mesh
 
 

@@ -23,8 +23,9 @@ import itertools
 import numpy as np
 
 from .junctions import spoke_counts
+from .quality import scaled_jacobian
 
-__all__ = ["STEP_COST", "vertex_angles", "choose_corners"]
+__all__ = ["STEP_COST", "vertex_angles", "choose_corners", "template_quality"]
 
 STEP_COST = 3
 """The cost of one more segment on a cut (its arm steps to one more layer there), against 1 for moving a run's."""
@@ -84,31 +85,94 @@ def _fits(sides: np.ndarray, corners: int) -> np.ndarray:
 
 
 def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray, is_cut: np.ndarray,
-                   free: np.ndarray) -> tuple[tuple[int, ...], np.ndarray, float]:
+                   free: np.ndarray, points: np.ndarray | None = None, rank: int = 0) -> tuple[tuple[int, ...], np.ndarray, float]:
     """The best corners and counts of a junction whose loop has p pieces: ``vertex_of`` (p,) the vertex each piece
     starts at (an empty run starts where the next piece does), ``angles`` (n,) the interior angles of the
     vertices, ``counts`` (p,) the pieces' natural counts (0 for an empty run), ``is_cut`` (p,) and ``free`` (p,)
-    (a run of some length) say which may change and how. Returns the corners (the pieces that start at them,
-    in loop order), the counts (p,) and the estimated worst scaled Jacobian; ValueError if no set fits."""
+    (a run of some length) say which may change and how; ``points`` (p, 2): where each piece starts, if the
+    templates' shapes are to be rated as well as their angles (:func:`template_quality`). Returns the corners (the
+    pieces that start at them, in loop order), the counts (p,) and the estimated worst scaled Jacobian of the best
+    set, or with ``rank`` k of the k-th after it (a template that did not fit after all: the next); ValueError if no
+    set fits, IndexError if fewer than k + 1 do."""
     candidates = sorted(((_estimate(angles, corners), corners) for size in (4, 3, 5)
                          for corners in itertools.combinations(range(len(angles)), size)), key=lambda c: -c[0])
     most = max(_FEWEST_OPTIONS, _WORK // max(len(candidates), 1))
-    for _ in range(2):  # again with wider ranges where the narrowed ones fit no corners
-        best = _best_corners(candidates, vertex_of, len(angles), *_count_options(counts, is_cut, free, most))
-        if best is not None:
-            return best
+    found = []
+    for _ in range(2):  # again with wider ranges where the narrowed ones fit no corners (or too few)
+        found = _ranked_corners(candidates, vertex_of, len(angles), *_count_options(counts, is_cut, free, most), points, rank)
+        if len(found) > rank:
+            return found[rank]
         most *= 16
+    if found:
+        raise IndexError(f"only {len(found)} sets of corners of the junction fit its counts")
     raise ValueError("no corners of the junction fit its counts")
 
 
-def _best_corners(candidates: list, vertex_of: np.ndarray, vertices: int, options: np.ndarray, cost: np.ndarray):
+def template_quality(points: np.ndarray, counts: np.ndarray, first: list[int]) -> float:
+    """The worst scaled Jacobian of a junction's template as its shape allows, with its boundary nodes spread evenly
+    along each piece's chord: ``points`` (p, 2) where the loop's pieces start, ``counts`` (p,) their segments,
+    ``first`` the pieces at its corners. On four corners, the mapped patch's elements (transfinite interpolation
+    of its sides); on three or five, the polygon primitive's patches as whole quads (V_k, M_k, C, M_(k-1)), the
+    centre C where it is best (of a grid over the piece). The angles alone do not see a template whose sides are
+    very unequal in length (a wide arm's cut beside a narrow one's): its elements may not fit in between."""
+    p = len(counts)
+    chords = np.roll(points, -1, axis=0) - points
+    sides = []
+    for k, a in enumerate(first):  # side k's nodes, from corner k to corner k + 1
+        b = first[(k + 1) % len(first)]
+        pieces = [(a + i) % p for i in range((b - a) % p or p)]
+        nodes = [points[a]] + [points[i] + (j / counts[i]) * chords[i] for i in pieces for j in range(1, int(counts[i]) + 1)]
+        sides.append(np.array(nodes))
+    if len(first) == 4:
+        return _mapped_quality(sides)
+    n = np.array([len(side) - 1 for side in sides])
+    at = np.roll(spoke_counts(n[None])[0], 1)  # M_k is s_(k-1) segments along side k
+    corner = np.array([side[0] for side in sides])
+    middle = np.array([side[m] for side, m in zip(sides, at)])
+    everything = np.concatenate(sides)
+    lo, hi = everything.min(axis=0), everything.max(axis=0)
+    u = (np.arange(_CENTRES) + 0.5) / _CENTRES
+    grid = lo + np.stack(np.meshgrid(u, u), axis=-1).reshape(-1, 2) * (hi - lo)  # (g, 2)
+    centres = np.concatenate([np.concatenate([corner, middle]).mean(axis=0)[None], grid])
+    g, m = len(centres), len(first)
+    nodes = np.concatenate([corner, middle, centres])  # corners 0..m-1, middles m..2m-1, centres 2m..
+    k = np.arange(m)
+    patch = np.stack([k, m + k, np.zeros(m, np.int64), m + (k - 1) % m], axis=1)  # (m, 4), the centre's slot 0
+    quads = np.repeat(patch[None], g, axis=0)
+    quads[:, :, 2] = 2 * m + np.arange(g)[:, None]
+    quality = scaled_jacobian(nodes, quads.reshape(-1, 4)).reshape(g, m)
+    return float(quality.min(axis=1).max())
+
+
+def _mapped_quality(sides: list[np.ndarray]) -> float:
+    """The worst scaled Jacobian of the mapped patch on four sides (node positions (n + 1, 2), (m + 1, 2), (n + 1, 2),
+    (m + 1, 2), counter-clockwise from corner 0), its inner nodes by transfinite interpolation."""
+    bottom, right, top, left = sides[0], sides[1], sides[2][::-1], sides[3][::-1]  # bottom, top: i = 0..n; left, right: j = 0..m
+    n, m = len(bottom) - 1, len(right) - 1
+    u, v = (np.arange(n + 1) / n)[:, None, None], (np.arange(m + 1) / m)[None, :, None]
+    c00, c10, c11, c01 = bottom[0], bottom[-1], top[-1], top[0]
+    grid = ((1 - v) * bottom[:, None] + v * top[:, None] + (1 - u) * left[None] + u * right[None]
+            - ((1 - u) * (1 - v) * c00 + u * (1 - v) * c10 + u * v * c11 + (1 - u) * v * c01))  # (n + 1, m + 1, 2)
+    index = np.arange((n + 1) * (m + 1)).reshape(n + 1, m + 1)
+    quads = np.stack([index[:-1, :-1], index[1:, :-1], index[1:, 1:], index[:-1, 1:]], axis=-1).reshape(-1, 4)
+    return float(scaled_jacobian(grid.reshape(-1, 2), quads).min())
+
+
+_CENTRES = 9
+"""The grid of centres :func:`template_quality` tries is this many a side."""
+
+
+def _ranked_corners(candidates: list, vertex_of: np.ndarray, vertices: int, options: np.ndarray, cost: np.ndarray,
+                    points: np.ndarray | None = None, rank: int = 0) -> list:
     """:func:`choose_corners` over the count sets ``options`` (k, p) costing ``cost`` (k,), the corner sets
-    ``candidates`` ((estimate, corners), best first); None if none fits."""
+    ``candidates`` ((estimate, corners), best first), a template rated by its shape too where the pieces' start
+    ``points`` (p, 2) are given: the best ``rank`` + 1 (corners, counts, estimate) that fit, best first (fewer if
+    fewer fit)."""
     pieces = options.shape[1]
     starts = [int(np.flatnonzero(vertex_of == v)[0]) for v in range(vertices)]  # a vertex's first piece
-    best, best_key = None, None
+    found = []  # (key, (corners, counts, estimate)), best first
     for estimate, corners in candidates:
-        if best_key is not None and -round(estimate / _LEVEL) > best_key[0]:
+        if len(found) > rank and -round(estimate / _LEVEL) > found[rank][0][0]:
             break  # the rest are worse
         size = len(corners)
         first = sorted(starts[v] for v in corners)
@@ -119,7 +183,9 @@ def _best_corners(candidates: list, vertex_of: np.ndarray, vertices: int, option
         if not fits.any():
             continue
         pick = int(np.flatnonzero(fits)[np.argmin(cost[fits])])
+        if points is not None:  # (never above the angles' estimate: the break above still holds)
+            estimate = min(estimate, template_quality(points, options[pick], first))
         key = (-round(estimate / _LEVEL), int(cost[pick]), size == 3)
-        if best_key is None or key < best_key:
-            best, best_key = (tuple(first), options[pick], estimate), key
-    return best
+        at = next((i for i, (other, _) in enumerate(found) if key < other), len(found))  # after the equal ones: the first found stays first
+        found.insert(at, (key, (tuple(first), options[pick], estimate)))
+    return [made for _, made in found[:rank + 1]]

@@ -85,23 +85,28 @@ def run_count(decomposition: Decomposition, edges, run: Run, field: SizeField) -
     return max(1, int(round(curve.length / length)))
 
 
-def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, field: SizeField) -> dict:
+def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, field: SizeField, rank: int = 0) -> dict:
     """The template of junction j and its counts: the cuts' (in ``count``, raised in place where the template needs
-    it) and its crotch runs'."""
+    it) and its crotch runs'. ``rank`` k > 0: the k-th next best plan, where the best did not fit (a cross's patch or a
+    Y's triangle between its crotches first, then the corners chosen by the angles; IndexError where there is none)."""
     junction = decomposition.junctions[j]
     cuts = list(junction.cuts)
     m = len(cuts)
     runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
     directions = np.array([arm_direction(decomposition.cut_points(c)) for c in cuts])
-    if m == 4 and _is_cross(directions):
+    if m == 4 and _is_cross(directions) and not any(_has_corners(decomposition, edges, r) for r in runs):
+        if rank:  # the cross's patch did not fit: corners chosen by the angles
+            return _corner_plan(decomposition, junction, runs, edges, count, field, rank - 1)
         return _cross_plan(decomposition, junction, runs, edges, count, field)
     if m > 5:
         x, y = junction.centre
         raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three to five arms are meshed")
     if m != 3:  # four arms that are no cross (a K), five (a star)
-        return _corner_plan(decomposition, junction, runs, edges, count, field)
+        return _corner_plan(decomposition, junction, runs, edges, count, field, rank)
     if None in junction.crotches or any(_has_corners(decomposition, edges, r) for r in runs):
-        return _corner_plan(decomposition, junction, runs, edges, count, field)  # a T, upright or oblique; a nub at a Y
+        return _corner_plan(decomposition, junction, runs, edges, count, field, rank)  # a T, upright or oblique; a nub at a Y
+    if rank:  # the Y's triangle between its crotches did not fit: corners chosen by the angles
+        return _corner_plan(decomposition, junction, runs, edges, count, field, rank - 1)
     natural = np.array([run_count(decomposition, edges, r, field) for r in runs])
     free = np.array([run_curve(decomposition, edges, r) is not None for r in runs])
     corners = [None if crotch is None else crotch_point(crotch) for crotch in junction.crotches[1:] + junction.crotches[:1]]
@@ -114,22 +119,23 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
 
 
 def _has_corners(decomposition: Decomposition, edges, run: Run) -> bool:
-    """Whether a run has sharp corners inside it (a bar's end standing past a Y's crotch: a nub)."""
+    """Whether a run has sharp corners inside it (a bar's end standing past a Y's or a cross's crotch: a nub; its
+    corners are then among the junction's vertices, :func:`_corner_plan`)."""
     made = run_curve(decomposition, edges, run)
     return made is not None and len(side_corners(made[0])[0]) > 0
 
 
 def _loop_pieces(decomposition: Decomposition, cuts: list[int], runs: list[Run], edges, count: dict, field: SizeField) -> list[dict]:
     """A junction's loop as pieces: cut 0, the parts of run 0 between its sharp corners, cut 1, ... Each piece:
-    its ``cut`` (or None) or ``run`` index with the run parameters ``lo``, ``hi`` of the part, its natural ``count``
-    and unit ``tangents`` (2, 2) at its start and end (None for an empty run)."""
+    its ``cut`` (or None) or ``run`` index with the run parameters ``lo``, ``hi`` of the part, its natural ``count``,
+    unit ``tangents`` (2, 2) at its start and end (None for an empty run), and its ``start`` point (2,)."""
     pieces = []
     for k, (cut, run) in enumerate(zip(cuts, runs)):
         start, end = decomposition.cut_points(cut)
-        pieces.append({"cut": cut, "run": None, "count": count[cut], "tangents": np.array([units(end - start)] * 2)})
+        pieces.append({"cut": cut, "run": None, "count": count[cut], "tangents": np.array([units(end - start)] * 2), "start": start})
         made = run_curve(decomposition, edges, run)
         if made is None:
-            pieces.append({"cut": None, "run": k, "lo": 0.0, "hi": 0.0, "count": 0, "tangents": None})
+            pieces.append({"cut": None, "run": k, "lo": 0.0, "hi": 0.0, "count": 0, "tangents": None, "start": end})
             continue
         curve = made[0]
         bounds = np.concatenate([[0.0], side_corners(curve)[0], [1.0]])
@@ -139,14 +145,14 @@ def _loop_pieces(decomposition: Decomposition, cuts: list[int], runs: list[Run],
             step = 1e-9 * (hi - lo)
             pieces.append({"cut": None, "run": k, "lo": float(lo), "hi": float(hi),
                            "count": max(1, int(round((hi - lo) * curve.length / length))),
-                           "tangents": units(curve.tangent(np.array([lo + step, hi - step])))})
+                           "tangents": units(curve.tangent(np.array([lo + step, hi - step]))), "start": curve.point(np.array([lo]))[0]})
     return pieces
 
 
-def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges, count: dict, field: SizeField) -> dict:
-    """A junction's plan by :func:`~quadlayer_cad.core.junction_corners.choose_corners`: its corners among the
-    vertices of its loop (the cuts' ends and the sharp corners of its runs), and the counts of its cuts (raised in
-    ``count``) and of the pieces of its runs."""
+def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges, count: dict, field: SizeField, rank: int = 0) -> dict:
+    """A junction's plan by :func:`~quadlayer_cad.core.junction_corners.choose_corners` (its ``rank``-th next best):
+    its corners among the vertices of its loop (the cuts' ends and the sharp corners of its runs), and the counts of
+    its cuts (raised in ``count``) and of the pieces of its runs."""
     cuts = list(junction.cuts)
     pieces = _loop_pieces(decomposition, cuts, runs, edges, count, field)
     tangents = [piece["tangents"] for piece in pieces]
@@ -163,7 +169,8 @@ def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges,
     free = np.array([t is not None for t in tangents]) & ~is_cut
     try:
         corners, chosen, _ = choose_corners(vertex_angles(arriving, leaving), vertex_of,
-                                            np.array([piece["count"] for piece in pieces]), is_cut, free)
+                                            np.array([piece["count"] for piece in pieces]), is_cut, free,
+                                            np.array([piece["start"] for piece in pieces]), rank)
     except ValueError:
         x, y = junction.centre
         raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has no corners whose sides its counts fit; use another "
@@ -217,13 +224,15 @@ def _run_nodes(assembly: Assembly, decomposition: Decomposition, run: Run, segme
     curve, ids = made
     u = np.linspace(0.0, 1.0, segments + 1) if u is None else np.array(u, dtype=float)
     corners, _ = side_corners(curve)
-    for c in corners:  # a sharp corner inside the run is a node: the nearest inner one moves onto it
+    taken = set()
+    for c in corners:  # a sharp corner inside the run is a node: the nearest inner one moves onto it (one corner a node)
         k = 1 + int(np.argmin(np.abs(u[1:-1] - c))) if len(u) > 2 else 0
-        if not k or (u[k - 1] >= c) or (u[k + 1] <= c) or np.isclose(u, c, atol=1e-12).sum() > 1:
+        if not k or k in taken or (u[k - 1] >= c) or (u[k + 1] <= c) or np.isclose(u, c, atol=1e-12).sum() > 1:
             x, y = curve.point(np.array([c]))[0]
             raise NotNarrowError(f"a junction's side has a corner at ({x:.6g}, {y:.6g}) that no node of it can take; give a cut "
                                  "through it (cuts=) or round it")
         u[k] = c
+        taken.add(k)
     inner = assembly.rim_nodes(Rim(curve, ids, names, "JUNCTION_RIM"), u[1:-1]) if len(u) > 2 else np.zeros(0, np.int64)
     return np.concatenate([[first], inner, [last]])
 
