@@ -338,6 +338,16 @@ def test_a_junction_whose_best_plan_does_not_fit_is_meshed_by_the_next(name, siz
     assert mesh.quality()["min_scaled_jacobian"] > floor
 
 
+@pytest.mark.parametrize("name", ["t_stem_near_the_end", "comb_stem_near_the_end"])
+def test_a_bars_stub_past_a_stem_near_its_end_is_an_arm(name):
+    """The piece beyond a cut may be as short as it is wide where its other end turns it round (a strip of its own
+    must be twice as long as wide): the stub is an arm of its own, no refusal."""
+    face = BRANCHES[name]()
+    mesh = ql.mesh_face(face, size=1.0)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.85
+    assert sum("_ARM_" in n for n in mesh.element_sets) == {"t_stem_near_the_end": 3, "comb_stem_near_the_end": 5}[name]
+
+
 def test_a_templates_shape_rates_it_where_its_angles_do_not():
     from quadlayer_cad.core.junction_corners import choose_corners, template_quality
 

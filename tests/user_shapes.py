@@ -383,6 +383,20 @@ def cross_with_a_nub():
     return cross_of_rectangles((2.85, 0.99, 2.66, 1.61), (0.0, 85.0, 202.0, 273.0))
 
 
+def t_stem_near_the_end():
+    """A 2-wide stem whose side is 2 from the end of a 2-thick bar: the bar's stub past it is as long as it is wide
+    (refused before: "not a narrow strip", its long sides only as long as its ends)."""
+    return (bd.Rectangle(40, 2) + bd.Pos(17, -8) * bd.Rectangle(2, 16)).face()
+
+
+def comb_stem_near_the_end():
+    """A bar with two leaning stems, one 3 from the bar's end (its stub 1.85 times as long as wide)."""
+    face = bd.Rectangle(40, 2.13)
+    for x, width, angle in ((0.0, 0.95, 128.0), (15.0, 1.87, 84.0)):
+        face = face + bd.Pos(x, 0) * bd.Rot(0, 0, -angle) * bd.Rectangle(12, width, align=(bd.Align.MIN, bd.Align.CENTER))
+    return face.face()
+
+
 def t_all_corners_filleted_xz():
     """A T drawn on Plane.XZ with every corner near the stem filleted (r = 0.6): its crotches and the stem's end."""
     with bd.BuildSketch(bd.Plane.XZ) as sketch:
@@ -404,7 +418,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "y_thick_foot_filleted": y_thick_foot_filleted, "t_chamfered": t_chamfered,
             "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz,
             "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
-            "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub}
+            "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
+            "comb_stem_near_the_end": comb_stem_near_the_end}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -249,7 +249,7 @@ def axis_graph(face, spacing: float):
     """The chordal axis of a whole face as a graph (:class:`~quadlayer_cad.core.axis_graph.AxisGraph`: branch
     points, arm tips, arms), read from the constrained Delaunay triangulation of its wires sampled about
     ``spacing`` apart (a third of the narrowest width resolves it; :func:`face_loops`), in the face's own
-    plane. Faces that branch (a T, a Y, an I-beam) are not meshed yet; this shows where they would be cut."""
+    plane: where :func:`mesh_face` cuts a face that branches (a T, a Y, an I-beam) into arms."""
     from ..core.axis_graph import loops_graph
 
     return loops_graph(face_loops(face, spacing))[0]

@@ -99,10 +99,10 @@ def check_not_branching(vertices: np.ndarray, triangles: np.ndarray) -> None:
         x, y = centres[0]
         more = f" (and at {len(centres) - 1} more place(s))" if len(centres) > 1 else ""
         raise BranchingError(
-            f"the face branches near ({x:.6g}, {y:.6g}) into 3 arms{more}; the method meshes one strip "
-            "(two long sides joined by two short ends) and branching faces (a T, a Y, a web between flanges) "
-            "are not meshed yet. Faces cut apart at the branch mesh one by one, but their meshes do not share "
-            "nodes along the cut"
+            f"the face branches near ({x:.6g}, {y:.6g}) into 3 arms{more}: it is no one strip (two long sides joined by "
+            "two short ends). ql.mesh_face cuts a face that branches into arms at its branch points and meshes them as "
+            "one; where it says this, one of the arms there is about as short as it is wide (a stub), too short to be "
+            "an arm of its own: lengthen it, or take it off"
         )
 
 

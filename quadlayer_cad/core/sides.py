@@ -23,6 +23,9 @@ from .planar import norms, turn_degrees
 from .tolerance import MODEL_TOLERANCE
 
 _BATCH = 16  #: candidate pairs of ends whose chains are measured at once
+STUB_SLENDERNESS = 0.75
+"""An arm beyond a cut (one end known) whose other end turns it round may be as short as this many times its ends (a
+bar's stub past a stem near its end), where no end makes it MIN_SLENDERNESS times as long."""
 _LONGEST_END = 3  #: edges an end may be made of
 _ROUND_DEGREES = 15.0  #: two ends with their corners that turn by 360° within this turn the strip round ...
 _ROUGHLY_ROUND_DEGREES = 60.0  #: ... and within this, roughly (sides whose end directions differ)
@@ -229,8 +232,11 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
         if tiers[0].any() or longest == _LONGEST_END:
             break
     c1, c2, s1, s2 = pairs
-    bound, chain1, chain2, _, _ = scored
+    bound, chain1, chain2, _, off = scored
     wanted = next((tier for tier in tiers if tier.any()), None)
+    if wanted is None and fixed is not None:  # a stub beyond a cut: its other end as round as above, if less slender
+        stub = bound >= STUB_SLENDERNESS
+        wanted = next((tier for tier in (stub & (off <= _ROUND_DEGREES), stub & (off <= _ROUGHLY_ROUND_DEGREES)) if tier.any()), None)
     if wanted is None and not len(bound):
         raise NotNarrowError(f"the piece's boundary has {m} edges; too few for a strip with edge {fixed} as one end")
     if wanted is None:
@@ -238,7 +244,7 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
         raise NotNarrowError(
             f"the face is not a narrow strip: with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and "
             f"{_edges_of(s2[k], c2[k], m)}) its long sides are only {bound[k]:.3g} times as long as its ends; "
-            f"expected at least {MIN_SLENDERNESS:g}"
+            f"expected at least {MIN_SLENDERNESS:g}" + ("" if fixed is None else f" ({STUB_SLENDERNESS:g} beyond a cut, its other end turning it round)")
         )
     candidates = wanted.nonzero()[0]
     chords = np.array([c.ends()[0] for c in curves])  # (m, 2, 2)
