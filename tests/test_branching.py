@@ -338,6 +338,15 @@ def test_a_junction_whose_best_plan_does_not_fit_is_meshed_by_the_next(name, siz
     assert mesh.quality()["min_scaled_jacobian"] > floor
 
 
+def test_a_short_flanges_stub_past_a_filleted_web_is_no_step():
+    """Beyond the fillet, the stub's underside runs to its end's corner: a step's shape, but beyond that corner is the
+    stub's short end, not a wider arm's side; its cut is square to the underside, not leaning across the web's."""
+    face = BRANCHES["i_beam_short_flange_filleted"]()
+    mesh = ql.mesh_face(face, size=1.0)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.95
+    assert sum("_ARM_" in n for n in mesh.element_sets) == 5 and sum("_JUNCTION_" in n for n in mesh.element_sets) == 2
+
+
 @pytest.mark.parametrize("name", ["t_stem_near_the_end", "comb_stem_near_the_end"])
 def test_a_bars_stub_past_a_stem_near_its_end_is_an_arm(name):
     """The piece beyond a cut may be as short as it is wide where its other end turns it round (a strip of its own

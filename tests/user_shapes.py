@@ -397,6 +397,18 @@ def comb_stem_near_the_end():
     return face.face()
 
 
+def i_beam_short_flange_filleted():
+    """An I-beam whose narrow top flange (5.7 wide, 1.09 thick) stands only 1.3 past its web's side (the web 1.83 thick,
+    0.6 off centre, root fillets r = 0.55): the flange's stub past the fillet was taken for a step, and its cut leant
+    across the web's (refused: "branches twice within one arm's width")."""
+    h, width, thickness, web, off = 19.9, (5.7, 10.1), (1.09, 1.59), 1.83, -0.6
+    face = (bd.Pos(0, h / 2 - thickness[0] / 2) * bd.Rectangle(width[0], thickness[0])
+            + bd.Pos(0, -h / 2 + thickness[1] / 2) * bd.Rectangle(width[1], thickness[1])
+            + bd.Pos(off, 0) * bd.Rectangle(web, h - 0.5 * sum(thickness))).face()
+    roots = [v for v in face.vertices() if abs(v.X - off) < web and abs(abs(v.Y) - (h / 2 - max(thickness))) < 2.1]
+    return face.fillet_2d(0.55, roots)
+
+
 def t_all_corners_filleted_xz():
     """A T drawn on Plane.XZ with every corner near the stem filleted (r = 0.6): its crotches and the stem's end."""
     with bd.BuildSketch(bd.Plane.XZ) as sketch:
@@ -419,7 +431,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz,
             "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
             "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
-            "comb_stem_near_the_end": comb_stem_near_the_end}
+            "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -67,7 +67,8 @@ def _tangent(wires: Wires, p: float, after: bool) -> np.ndarray:
 
 def _side_tangent(wires: Wires, p: float, after: bool, short: float) -> np.ndarray:
     """The unit tangent (2,) of the arm's side just after (or before) the crotch end at position p: past a step (an
-    edge shorter than ``short`` from p to a convex corner), the tangent beyond that corner."""
+    edge shorter than ``short`` from p to a convex corner, beyond which the side runs on at least twice as far), the
+    tangent beyond that corner. (A short flange's stub past a web is no step: beyond its corner is its short end.)"""
     chain, _, t = wires.chain(p)
     k, u = chain.member(np.array([t % 1.0]))
     k, m = int(k[0]), len(chain.curves)
@@ -75,7 +76,7 @@ def _side_tangent(wires: Wires, p: float, after: bool, short: float) -> np.ndarr
         k = (k + 1) % m
     elif not after and u[0] <= 1e-9:
         k = (k - 1) % m
-    if chain.curves[k].length < short:
+    if chain.curves[k].length < short and chain.curves[(k + 1) % m if after else (k - 1) % m].length >= 2.0 * short:
         corner = chain.bounds[k + 1] if after else chain.bounds[k]
         turn = float(turn_degrees(_chain_tangent(chain, corner, False)[None], _chain_tangent(chain, corner, True)[None])[0])
         if turn > CROTCH_DEGREES:
