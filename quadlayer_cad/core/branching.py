@@ -50,9 +50,10 @@ _ARM_GOOD = 0.9  #: arm elements beside a piece worse than this ...
 _CLEARLY = 0.05  #: ... and by this much than the piece's worst are raised after it, the piece's worst kept
 _POOR = 0.7  #: the worst element of the mesh, if below this, is searched round last
 _PLANS = 8
-"""A junction whose plan leaves inverted elements round it, or elements worse than _FAIR, is meshed again by its next
-best plan (and the best mesh kept), up to this many plans in all."""
+"""A junction whose plan leaves inverted elements round it, or its worst element (in or beside it) worse than _FAIR,
+is meshed again by its next best plan (and the best mesh kept), up to this many plans in all."""
 _FAIR = 0.6
+_SAME = 1e-3  #: a next plan whose worst element is the last one's to this: the worst is not the plans' to change, stop
 STEP_DEGREES = 45.0
 """An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
 times the cut or times the arm's side beyond it, that runs to a corner of the arm is a step (the end of a wider arm
@@ -245,11 +246,14 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
             break
         else:
             quality = scaled_jacobian(mesh.nodes, mesh.quads)
-            if quality.min() > best_worst:
-                best, best_worst = mesh, float(quality.min())
+            worst = float(quality.min())
+            if best is not None and abs(worst - best_worst) <= _SAME:
+                break  # (the worst element is not the plans' to change: a face's own corner)
+            if worst > best_worst:
+                best, best_worst = mesh, worst
             if best_worst >= _FAIR:
                 break
-            junctions = _junctions_at(mesh, decomposition, face_name, quality <= quality.min())
+            junctions = _junctions_at(mesh, decomposition, face_name, quality <= worst)
         if not junctions:
             break
         ranks = [r + (j in junctions) for j, r in enumerate(ranks)]
@@ -261,7 +265,7 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
 
 def _junctions_at(mesh: QuadMesh, decomposition: Decomposition, face_name: str, elements: np.ndarray) -> list[int]:
     """The junctions (indices) whose pieces hold or touch any of ``elements`` (M,) bool; where none does, the one whose
-    centre is nearest them."""
+    centre is nearest them (an arm's step to the counts it asks for)."""
     touching = np.unique(mesh.quads[elements])
     near = [j for j in range(len(decomposition.junctions))
             if np.isin(mesh.quads[mesh.piece_sets[f"{face_name}_JUNCTION_{j}"]], touching).any()]
