@@ -1,7 +1,7 @@
 """Two checkouts of quadlayer_cad side by side on the models: is a change faster?
 
     git worktree add /tmp/before HEAD~3
-    python benchmarks/ab.py /tmp/before . [--models hat hem] [--rounds 200] [--layers 4]
+    python benchmarks/ab.py /tmp/before . [--models hat hem t_joint:welded_face] [--rounds 200] [--layers 4]
 
 Both checkouts' packages are copied (as ``ql_before`` and ``ql_after``) and imported into one
 process, and the meshes alternate: before, after, after, before, ... ``--rounds`` times on each
@@ -86,11 +86,12 @@ def main(argv=None) -> dict[str, tuple[float, float, float, bool]]:
     with tempfile.TemporaryDirectory() as copies:
         libraries = _import_copies({"before": args.before.resolve(), "after": args.after.resolve()}, Path(copies))
         for name in args.models:
-            model = runpy.run_path(str(ROOT / "models" / f"{name}.py"), run_name="benchmark")
-            size = float(model["MIN_WIDTH"])
-            times = _alternated(libraries, model["face"], size / args.layers, args.rounds, args.layers)
+            file, _, variable = name.partition(":")  # "file:variable": another face the model file makes
+            model = runpy.run_path(str(ROOT / "models" / f"{file}.py"), run_name="benchmark")
+            size, face = float(model["MIN_WIDTH"]), model[variable or "face"]
+            times = _alternated(libraries, face, size / args.layers, args.rounds, args.layers)
             before, after = times["before"], times["after"]
-            same = identical_meshes(libraries, model["face"], size)
+            same = identical_meshes(libraries, face, size)
             rows[name] = (float(before.min()), float(after.min()), float(np.median(after / before)), same)
     print(f"{'model':10s} {'before ms':>10s} {'after ms':>10s} {'after/before':>13s} {'median pair':>12s} {'same meshes':>12s}")
     for name, (before, after, paired, same) in rows.items():

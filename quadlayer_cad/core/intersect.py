@@ -29,13 +29,19 @@ def intersect_lines(
     scale = tolerance * max(curve.length, 1e-300)
     u = np.asarray(guess, dtype=float).clip(0.0, 1.0)
     active = np.arange(len(u))
+    earlier = np.full(len(u), np.nan)  # each line's u the step before
     for _ in range(_NEWTON_STEPS):
         points, tangents = curve.point_and_tangent(u[active])
         g = cross(directions[active], points - origins[active])
         dg = cross(directions[active], tangents)
         step = np.where(np.abs(dg) > 1e-300, g / np.where(dg == 0, 1.0, dg), 0.0)
-        u[active] = (u[active] - step).clip(0.0, 1.0)
-        active = active[np.abs(step) > 1e-15]
+        before = u[active]
+        u[active] = (before - step).clip(0.0, 1.0)
+        # a u where it was one or two steps ago (held at an end, or thrown from end to end) would go round so: no root
+        # Newton reaches, left to the scan below
+        cycling = (u[active] == before) | (u[active] == earlier[active])
+        earlier[active] = before
+        active = active[(np.abs(step) > 1e-15) & ~cycling]
         if len(active) == 0:
             break
     g = cross(directions, curve.point(u) - origins)
