@@ -170,3 +170,14 @@ def test_fea_accuracy_benchmark_runs_small():
     assert abs(by["quad-layer 8-node"]["force err %"]) < 0.2 * abs(by["quad-layer"]["force err %"])  # 8 nodes: far less locking
     assert by["reference (8-node"]["ref change %"] < 2.0  # converged: force, energy, RMS and nodal peak within 2 % of 4x / 6 layers
     assert by["reference (8-node"]["ref change (element peak) %"] > 3.0  # the largest element mean is not a value it converges to
+
+
+def test_the_random_branching_faces_survey_meshes_every_uneven_cross():
+    """Seed 1 drew three refused crosses and seed 3 worst elements of 0.17 (2026-12-18, before plans were tried in turn
+    and a cross with a corner in its crotch run chose its corners)."""
+    survey = _benchmark("random_branches")
+    for seed, least in ((1, 0.2), (3, 0.6)):
+        results = survey["survey"](["cross"], 4, seed)
+        cells = [c for _, row in results["cross"] for c in row]
+        assert len(cells) == 12 and all(isinstance(c, float) for c in cells) and min(cells) > least
+    assert "| cross | 12 | 0 |" in survey["summary"](results)
