@@ -357,6 +357,24 @@ def test_a_bars_stub_past_a_stem_near_its_end_is_an_arm(name):
     assert sum("_ARM_" in n for n in mesh.element_sets) == {"t_stem_near_the_end": 3, "comb_stem_near_the_end": 5}[name]
 
 
+def test_a_next_plan_that_does_not_mesh_leaves_the_mesh_already_made(monkeypatch):
+    """A poor first mesh (0.48 at three layers) is tried again with the next plan; where that plan cannot be meshed
+    (here: made to fail), the first mesh is returned, not the next plan's error."""
+    import quadlayer_cad.core.branching as branching
+
+    planned = branching.junction_plan
+
+    def failing_next(decomposition, j, edges, count, field, rank=0):
+        if rank:
+            raise ql.NotNarrowError("the next plan does not fit")
+        return planned(decomposition, j, edges, count, field, rank)
+
+    monkeypatch.setattr(branching, "junction_plan", failing_next)
+    face = BRANCHES["y_one_thick_lip"]()
+    mesh = ql.mesh_face(face, size=0.5, layers=3)
+    assert coverage_problems(mesh, face) == [] and 0.4 < mesh.quality()["min_scaled_jacobian"] < 0.6
+
+
 def test_a_templates_shape_rates_it_where_its_angles_do_not():
     from quadlayer_cad.core.junction_corners import choose_corners, template_quality
 

@@ -17,7 +17,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..errors import InvertedElementError, NotNarrowError, OptionError
+from ..errors import InvertedElementError, NotNarrowError, OptionError, QuadLayerError
 from .assembly import Assembly
 from .axis_graph import loops_triangulation
 from .bends import find_bends
@@ -242,7 +242,9 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
             mesh = _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves, made)
         except _Unfit as unfit:
             first, junctions = first or unfit.error, unfit.junctions
-        except IndexError:  # (a junction with no next plan)
+        except (IndexError, QuadLayerError):  # a next plan that is none (IndexError) or does not mesh: what was made stands
+            if best is None and first is None:
+                raise
             break
         else:
             quality = scaled_jacobian(mesh.nodes, mesh.quads)
