@@ -375,6 +375,23 @@ def test_a_next_plan_that_does_not_mesh_leaves_the_mesh_already_made(monkeypatch
     assert coverage_problems(mesh, face) == [] and 0.4 < mesh.quality()["min_scaled_jacobian"] < 0.6
 
 
+def test_no_next_plan_is_tried_where_a_sharp_corner_of_the_face_bounds_the_worst_element():
+    """An element on a convex corner of 30° is at best sin 30° = 0.5 whatever the plans: the tries stop there."""
+    from types import SimpleNamespace
+
+    from quadlayer_cad.core.boundary import FaceBoundary
+    from quadlayer_cad.core.branching import _corner_bound
+    from quadlayer_cad.core.curve import PolylineCurve
+
+    c, s = np.cos(np.radians(30.0)), np.sin(np.radians(30.0))
+    corners = np.array([[0.0, 0.0], [2.0, 0.0], [2.0 + c, s], [c, s]])  # a parallelogram, 30° at the origin
+    boundary = FaceBoundary.from_loop([PolylineCurve(corners[[k, (k + 1) % 4]]) for k in range(4)], [0, 1, 2, 3])
+    mesh = SimpleNamespace(nodes=corners, quads=np.array([[0, 1, 2, 3]]))
+    assert _corner_bound(mesh, np.array([True]), [boundary]) == pytest.approx(0.5)
+    inside = SimpleNamespace(nodes=np.array([[0.5, 0.1], [1.0, 0.1], [1.2, 0.3], [0.7, 0.3]]), quads=np.array([[0, 1, 2, 3]]))
+    assert _corner_bound(inside, np.array([True]), [boundary]) == 1.0  # no node on a corner: nothing bounds it
+
+
 def test_a_templates_shape_rates_it_where_its_angles_do_not():
     from quadlayer_cad.core.junction_corners import choose_corners, template_quality
 

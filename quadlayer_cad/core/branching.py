@@ -54,6 +54,7 @@ _PLANS = 8
 is meshed again by its next best plan (and the best mesh kept), up to this many plans in all."""
 _FAIR = 0.6
 _SAME = 1e-3  #: a next plan whose worst element is the last one's to this: the worst is not the plans' to change, stop
+_CORNER_SLACK = 0.02  #: ... or one this close to what a sharp corner of the face lets its element be
 STEP_DEGREES = 45.0
 """An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
 times the cut or times the arm's side beyond it, that runs to a corner of the arm is a step (the end of a wider arm
@@ -237,24 +238,28 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     ranks = [0] * len(decomposition.junctions)  # which plan of each junction: the best, or the next where it did not fit
     best, best_worst, first = None, -np.inf, None  # the best mesh made, its worst element; the best plans' error
     made = {}  # each arm's mesh by its end counts, for the next plans
+    junctions: list[int] = []  # the junctions whose next plans are tried
     for _ in range(_PLANS):
         try:
             mesh = _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves, made)
         except _Unfit as unfit:
             first, junctions = first or unfit.error, unfit.junctions
-        except (IndexError, QuadLayerError):  # a next plan that is none (IndexError) or does not mesh: what was made stands
+        except IndexError:  # (a junction with no next plan: what was made stands)
             if best is None and first is None:
                 raise
             break
+        except QuadLayerError:  # a next plan that does not mesh (a corner no node of it takes): the one after it
+            if best is None and first is None:
+                raise
         else:
             quality = scaled_jacobian(mesh.nodes, mesh.quads)
             worst = float(quality.min())
             if best is not None and abs(worst - best_worst) <= _SAME:
-                break  # (the worst element is not the plans' to change: a face's own corner)
+                break  # (a next plan that leaves the worst element as it was: it is not the plans' to change)
             if worst > best_worst:
                 best, best_worst = mesh, worst
-            if best_worst >= _FAIR:
-                break
+            if best_worst >= _FAIR or _corner_bound(mesh, quality <= worst, [boundary] + holes) <= worst + _CORNER_SLACK:
+                break  # (good, or as good as a sharp corner of the face lets its element be: no plan does better)
             junctions = _junctions_at(mesh, decomposition, face_name, quality <= worst)
         if not junctions:
             break
@@ -263,6 +268,17 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         raise first
     check_mesh(best.nodes, best.quads, best.node_edge, best.node_parameter, boundary, edge_names, holes)
     return best
+
+
+def _corner_bound(mesh: QuadMesh, elements: np.ndarray, boundaries: list[FaceBoundary]) -> float:
+    """The best scaled Jacobian the face's own convex corners let ``elements`` (M,) bool have: sin of the interior
+    angle of the sharpest corner a node of theirs sits on (1 where none does)."""
+    points = np.concatenate([b.corner_points.reshape(-1, 2) for b in boundaries])
+    angles = 180.0 - np.concatenate([b.turns for b in boundaries])  # interior angles; > 180 at a re-entrant corner
+    nodes = mesh.nodes[np.unique(mesh.quads[elements])]
+    scale = 1e-9 * float(np.ptp(mesh.nodes, axis=0).max())
+    at = (norms(points[:, None] - nodes[None]) <= scale).any(axis=1) & (angles < 90.0)
+    return float(np.sin(np.radians(angles[at])).min(initial=1.0))
 
 
 def _junctions_at(mesh: QuadMesh, decomposition: Decomposition, face_name: str, elements: np.ndarray) -> list[int]:
