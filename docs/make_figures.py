@@ -201,7 +201,8 @@ def transitions_figure(path: Path) -> Path:
 
 
 def corners_figure(path: Path) -> Path:
-    """Junctions that choose their corners, and faces with several holes (docs/pipeline.md), coloured by piece."""
+    """Junctions that choose their corners, faces with several holes, and junctions whose first plan did not fit
+    (docs/pipeline.md), coloured by piece."""
     import build123d as bd
 
     arm = bd.Rectangle(10, 1.5, align=(bd.Align.MIN, bd.Align.CENTER))
@@ -210,12 +211,22 @@ def corners_figure(path: Path) -> Path:
         star += bd.Rot(0, 0, angle) * arm
     k_arm = bd.Pos(8, 0) * bd.Rectangle(16, 1.5)
     frame = bd.Rectangle(30, 20) - bd.Pos(-7, 0) * bd.Rectangle(12, 16) - bd.Pos(7, 0) * bd.Rectangle(12, 16)
+    def rectangles(widths, angles):  # arms 10 long from one point, as a user unions them
+        arms = [bd.Rot(0, 0, a) * bd.Rectangle(10, w, align=(bd.Align.MIN, bd.Align.CENTER)) for a, w in zip(angles, widths)]
+        total = arms[0]
+        for other in arms[1:]:
+            total = total + other
+        return total.face()
+
     panels = [
         ("a stem at 45°: a triangle on the far corners", bd.Rectangle(24, 2) + bd.Rot(0, 0, 45) * bd.Pos(6, 0) * bd.Rectangle(12, 2),
          dict(size=1.0)),
         ("a K: four arms, no cross", bd.Rectangle(2, 20) + bd.Rot(0, 0, 45) * k_arm + bd.Rot(0, 0, -45) * k_arm, dict(size=1.5)),
         ("five arms round one node", star, dict(size=1.5)),
         ("a window frame: two holes", frame, dict(size=1.0)),
+        ("a thin arm off two wide ones:\nthe next plan, the first inverted", rectangles((0.98, 2.68, 2.69), (0.0, 161.0, 269.0)), dict(size=0.98)),
+        ("an uneven cross: corners by its angles\n(its mapped patch left 0.08)", rectangles((2.58, 1.14, 2.37, 2.66), (0.0, 93.0, 179.0, 293.0)),
+         dict(size=1.14)),
     ]
     return _piece_panels(path, panels)
 
