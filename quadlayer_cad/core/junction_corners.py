@@ -22,6 +22,7 @@ import itertools
 
 import numpy as np
 
+from .coons import coons_grid, grid_quads
 from .junctions import spoke_counts
 from .quality import scaled_jacobian
 
@@ -112,7 +113,7 @@ def template_quality(points: np.ndarray, counts: np.ndarray, first: list[int]) -
     """The worst scaled Jacobian of a junction's template as its shape allows, with its boundary nodes spread evenly
     along each piece's chord: ``points`` (p, 2) where the loop's pieces start, ``counts`` (p,) their segments,
     ``first`` the pieces at its corners. On four corners, the mapped patch's elements (transfinite interpolation
-    of its sides); on three or five, the polygon primitive's patches as whole quads (V_k, M_k, C, M_(k-1)), the
+    of its sides, as the patch is made); on three or five, the polygon primitive's patches as whole quads (V_k, M_k, C, M_(k-1)), the
     centre C where it is best (of a grid over the piece). The angles alone do not see a template whose sides are
     very unequal in length (a wide arm's cut beside a narrow one's): its elements may not fit in between."""
     p = len(counts)
@@ -146,16 +147,10 @@ def template_quality(points: np.ndarray, counts: np.ndarray, first: list[int]) -
 
 def _mapped_quality(sides: list[np.ndarray]) -> float:
     """The worst scaled Jacobian of the mapped patch on four sides (node positions (n + 1, 2), (m + 1, 2), (n + 1, 2),
-    (m + 1, 2), counter-clockwise from corner 0), its inner nodes by transfinite interpolation."""
-    bottom, right, top, left = sides[0], sides[1], sides[2][::-1], sides[3][::-1]  # bottom, top: i = 0..n; left, right: j = 0..m
-    n, m = len(bottom) - 1, len(right) - 1
-    u, v = (np.arange(n + 1) / n)[:, None, None], (np.arange(m + 1) / m)[None, :, None]
-    c00, c10, c11, c01 = bottom[0], bottom[-1], top[-1], top[0]
-    grid = ((1 - v) * bottom[:, None] + v * top[:, None] + (1 - u) * left[None] + u * right[None]
-            - ((1 - u) * (1 - v) * c00 + u * (1 - v) * c10 + u * v * c11 + (1 - u) * v * c01))  # (n + 1, m + 1, 2)
-    index = np.arange((n + 1) * (m + 1)).reshape(n + 1, m + 1)
-    quads = np.stack([index[:-1, :-1], index[1:, :-1], index[1:, 1:], index[:-1, 1:]], axis=-1).reshape(-1, 4)
-    return float(scaled_jacobian(grid.reshape(-1, 2), quads).min())
+    (m + 1, 2), counter-clockwise from corner 0), its inner nodes as the patch places them (:func:`~quadlayer_cad.core.coons.coons_grid`)."""
+    grid = coons_grid(sides[0], sides[1], sides[2][::-1], sides[3][::-1])
+    ids = np.arange(grid.shape[0] * grid.shape[1]).reshape(grid.shape[:2])
+    return float(scaled_jacobian(grid.reshape(-1, 2), grid_quads(ids)).min())
 
 
 _CENTRES = 9
