@@ -437,3 +437,39 @@ def test_a_ys_junction_counts_are_even_and_no_side_takes_half():
         assert (c >= cuts).all() and (r >= runs).all() and (r[~free] == runs[~free]).all()
         for k, at in enumerate(corner_at):
             assert split[k] == {"start": 0, "end": r[k]}.get(at, split[k]) and 0 <= split[k] <= r[k]
+
+
+@pytest.mark.parametrize("name, junctions, floor", [("rib_on_a_strip", 1, 0.99), ("trapezoid_rib", 1, 0.8), ("t_stem_at_the_end", 1, 0.99),
+                                                    ("i_beam_offset_web", 2, 0.95), ("ribs_off_both_sides", 1, 0.6)])
+def test_a_stub_lower_than_it_is_wide_is_part_of_its_junction(name, junctions, floor):
+    """A rib on a strip, a bar's end just past a stem, a flange standing a little past a web: the stub is too short for
+    an arm of its own (refused before), so its junction has two cuts and takes the stub's corners among its own."""
+    face = BRANCHES[name]()
+    mesh = ql.mesh_face(face, size=1.0)
+    assert coverage_problems(mesh, face) == []  # (every corner of the stub a node)
+    assert mesh.quality()["min_scaled_jacobian"] > floor
+    assert sum("_JUNCTION_" in n for n in mesh.element_sets) == junctions
+
+
+def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more():
+    """The run between a junction's two arms is a nub's where two or more of its vertices turn by 45° or more, 100° or
+    more together: a bar's end (two of 90°) and a trapezoid rib (two of 56°) are, one bend's outer corner (90°) or a
+    chamfered one (two of 45°) are not."""
+    from quadlayer_cad.core.curve import CurveChain, PolylineCurve
+    from quadlayer_cad.core.decomposition import _is_nub
+    from quadlayer_cad.core.wires import Wires
+
+    def wires(points):
+        points = np.array(points, float)
+        return Wires([CurveChain([PolylineCurve(np.array([a, b])) for a, b in zip(points, np.roll(points, -1, axis=0))])])
+
+    def position(w, point):
+        return float(w.located(np.array([point], float))[0])
+
+    bar = wires([(0, 0), (10, 0), (10, 1), (0, 1)])  # counter-clockwise: its right end turns twice by 90°
+    assert _is_nub(bar, position(bar, (9, 0)), position(bar, (9, 1)))
+    assert not _is_nub(bar, position(bar, (9, 0)), position(bar, (10, 0.5)))  # one corner only
+    trapezoid = wires([(0, 0), (10, 0), (10, 1), (6, 1), (5.6, 1.6), (4.4, 1.6), (4, 1), (0, 1)])
+    assert _is_nub(trapezoid, position(trapezoid, (7, 1)), position(trapezoid, (3, 1)))
+    chamfered = wires([(0, 0), (10, 0), (10, 9.5), (9.5, 10), (0, 10)])  # an outer corner chamfered: two of 45°
+    assert not _is_nub(chamfered, position(chamfered, (10, 5)), position(chamfered, (5, 10)))

@@ -419,6 +419,34 @@ def t_all_corners_filleted_xz():
     return sketch.sketch.face()
 
 
+def rib_on_a_strip():
+    """A 20 x 1.5 strip with a 1 x 0.5 rib on its top side: a stub lower than it is wide (no arm of the axis)."""
+    return (bd.Rectangle(20, 1.5) + bd.Pos(0, 0.99) * bd.Rectangle(1.0, 0.52)).face()
+
+
+def trapezoid_rib():
+    """A strip with a trapezoid rib (a seal's sealing bead drawn as a polygon): its corners turn 56° each."""
+    return (bd.Rectangle(20, 1.5) + bd.Polygon((-1, 0.7), (1, 0.7), (0.6, 1.3), (-0.6, 1.3), align=None)).face()
+
+
+def ribs_off_both_sides():
+    """A strip with a 1 x 0.5 rib on each side, 2 apart along it."""
+    return (bd.Rectangle(20, 1.5) + bd.Pos(-1, 1.0) * bd.Rectangle(1.0, 0.5) + bd.Pos(1, -1.0) * bd.Rectangle(1.0, 0.5)).face()
+
+
+def t_stem_at_the_end():
+    """A 2-wide stem whose side is 0.5 from the end of a 2-thick bar: the bar's end stands past it, lower than wide."""
+    return (bd.Rectangle(20, 2) + bd.Pos(8.5 - 1, -6) * bd.Rectangle(2, 12)).face()
+
+
+def i_beam_offset_web():
+    """An I-beam (h 19.4) whose 1.97-thick web stands 2.4 off the middle: the top flange (8.9 x 1.42) stands only
+    1.07 past the web on one side, a stub lower than the flange is thick."""
+    h, web, off = 19.4, 1.97, -2.4
+    return (bd.Pos(0, h / 2 - 0.71) * bd.Rectangle(8.9, 1.42) + bd.Pos(0, -h / 2 + 0.59) * bd.Rectangle(10.2, 1.18)
+            + bd.Pos(off, 0) * bd.Rectangle(web, h - 1.3)).face()
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -431,7 +459,9 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz,
             "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
             "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
-            "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted}
+            "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted,
+            "rib_on_a_strip": rib_on_a_strip, "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,
+            "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web}
 def notched_strip():
     """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)

@@ -25,7 +25,7 @@ from .cdt import check_no_steiner_points
 from .planar import cross, norms
 
 __all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph", "loops_triangulation",
-           "branch_triangles"]
+           "branch_triangles", "nub_triangles"]
 
 _NEXT = np.array([1, 2, 0])
 
@@ -208,6 +208,17 @@ def branch_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.nd
     junctions = _junction_triangles(vertices, triangles, triangle_neighbours(triangles))
     corners = vertices[triangles[junctions]].reshape(len(junctions), 3, 2)
     return corners.mean(axis=1), _counter_clockwise(corners), np.array(junctions, np.int64)
+
+
+def nub_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The triangles with three interior edges of which exactly one arm is short: where a bar meets a stub shorter
+    than it is wide (a nub, a low rib, a flange standing a little past a web), or a fan into a sharp corner (a
+    bend's); which of the two it is, the caller tells from the face's corners. Returns them (k,) and their corners
+    (k, 3, 2), counter-clockwise."""
+    neighbours = triangle_neighbours(triangles)
+    found = [int(j) for j in np.flatnonzero((neighbours >= 0).all(axis=1))
+             if sum(_arm_is_long(vertices, triangles, neighbours, int(j), slot, to_junction=True) for slot in range(3)) == 2]
+    return np.array(found, np.int64), _counter_clockwise(vertices[triangles[found]].reshape(len(found), 3, 2))
 
 
 def _straightest(vertices, triangles, here: int, back: int, onward: list[int]) -> int:

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import NotNarrowError
-from .axis_graph import branch_triangles, triangle_neighbours
+from .axis_graph import branch_triangles, nub_triangles, triangle_neighbours
 from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
 from .planar import cross, next_rows, norms
 from .wires import Wires, distance_on
@@ -138,12 +138,13 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
         groups[pair[0]] = groups[pair[0]] + groups.pop(pair[1])
     junctions = []
     for group, (kept, crotches) in zip(groups, made):
-        if len(kept) < 3:
+        if len(kept) < 2:
             continue
         first = len(cuts)
         cuts += [Cut(start, end, len(junctions), i) for i, (start, end) in enumerate(kept)]
         centre = branch_points[list(group)].mean(axis=0)
         junctions.append(Junction(centre, tuple(range(first, first + len(kept))), crotches))
+    _add_nub_junctions(wires, vertices, triangles, wide, junction_corners[narrow], corner_crotches, cuts, junctions)
     _check_cuts(wires, cuts)
     return Decomposition(wires, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
 
@@ -217,9 +218,57 @@ def _wide_regions(triangles: np.ndarray, wide: np.ndarray) -> tuple[np.ndarray, 
     return region, regions
 
 
+NUB_CORNER_DEGREES = 45.0
+"""A nub's corners: the face's boundary turns by at least this much (convex) at each ..."""
+NUB_TURN_DEGREES = 100.0
+"""... and by at least this much at all of them together (at least two): a stub turning the boundary round, not the
+fan into one sharp corner (a bend's outer corner, 90°) or a chamfered one (two of 45°)."""
+
+
+def _add_nub_junctions(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, wide: np.ndarray, taken: np.ndarray,
+                       corner_crotches: _CornerCrotches, cuts: list[Cut], junctions: list[Junction]) -> None:
+    """Junctions of two arms and a nub whose triangles have a short arm (:func:`~quadlayer_cad.core.axis_graph.nub_triangles`:
+    a nub too low to be an arm of the axis, a trapezoid's or chamfered rib's halves), added to ``cuts`` and
+    ``junctions``: the triangles side by side are grouped, and a group is a junction where its cuts keep two arms and
+    the run between them is a nub's (:func:`_junction_cuts`). Left out: triangles in a wide patch or touching a
+    junction already found (``taken`` (b, 3, 2): their triangles' corners), and groups whose cuts would cross or
+    repeat another's."""
+    found, corners = nub_triangles(vertices, triangles)
+    keep = ~wide[found] if len(found) else np.zeros(0, bool)
+    scale = 1e-9 * (1.0 + float(np.abs(vertices).max()))
+    if len(taken) and keep.any():
+        keep &= ~(norms(corners[:, :, None, :] - taken.reshape(1, 1, -1, 2)) < scale).any(axis=(1, 2))
+    corners = corners[keep]
+    for group in _touching(corners, [set() for _ in corners]):
+        kept, crotches = _junction_cuts(corner_crotches, corners[group].reshape(-1, 2))
+        if len(kept) != 2 or any(_share_a_cut(kept, [(c.start, c.end)]) for c in cuts):
+            continue
+        made = [Cut(start, end, len(junctions), i) for i, (start, end) in enumerate(kept)]
+        try:
+            _check_cuts(wires, cuts + made)
+        except NotNarrowError:
+            continue
+        cuts += made
+        junctions.append(Junction(corners[group].reshape(-1, 2).mean(axis=0), (len(cuts) - 2, len(cuts) - 1), crotches))
+
+
+def _is_nub(wires: Wires, a: float, b: float) -> bool:
+    """Whether the wire from position a on to b (on one wire) turns round a nub: at least two vertices inside it turn
+    convexly by NUB_CORNER_DEGREES or more, by NUB_TURN_DEGREES or more together."""
+    w = int(np.floor(a))
+    if int(np.floor(b)) != w:
+        return False
+    span = distance_on(a, b)
+    along = (wires.chains[w].bounds[:-1] - (a - w)) % 1.0
+    turns = wires.vertex_turns(w)[(along > 1e-9) & (along < span - 1e-9)]
+    sharp = turns[turns >= NUB_CORNER_DEGREES]
+    return len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES
+
+
 def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
     """The cuts (start, end) of the arms of the junction whose triangles have ``corners`` (k, 2) (repeats allowed),
-    fans along a side left out, and the crotch where each kept arm starts."""
+    fans along a side left out, and the crotch where each kept arm starts. Two arms are kept only where the run
+    between them either way is a nub's (:func:`_is_nub`: the nub is then part of the junction)."""
     wires = corner_crotches.wires
     corners = corners[np.unique(corners.round(12), axis=0, return_index=True)[1]]  # (a repeat: the same to 12 digits)
     centre = corners.mean(axis=0)
@@ -231,6 +280,8 @@ def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tup
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
+    if len(kept) == 2 and not any(_is_nub(wires, float(t[(a + 1) % n]), float(t[b])) for a, b in (kept, kept[::-1])):
+        kept = kept[:1]  # (two arms and fans: an arm running on round a corner, no junction)
     return [made[k] for k in kept], tuple(crotches[k] for k in kept)
 
 

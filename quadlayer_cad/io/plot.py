@@ -156,7 +156,10 @@ def plot_mesh(mesh: QuadMesh, path: str | os.PathLike, *, axis: bool = True, bub
         ax.plot(mesh.boundary_bubbles[:, 0], mesh.boundary_bubbles[:, 1], ".", ms=2, color="grey", label="boundary bubbles")
     if ax.get_legend_handles_labels()[0]:  # a face with no axis drawn (one that branches) has nothing to label
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=3, fontsize=8, frameon=False)
-    for zoom, m in zip(zooms, _worst_places(mesh, values, better_high, len(zooms))):
+    places = _worst_places(mesh, values, better_high, len(zooms))
+    for zoom in zooms[len(places):]:  # fewer places apart than close-ups (a small mesh): the rest left blank
+        zoom.set_axis_off()
+    for zoom, m in zip(zooms, places):
         centre = mesh.nodes[mesh.quads[m]].mean(axis=0)
         reach = 2.5 * float(np.ptp(mesh.nodes[mesh.quads[m]], axis=0).max())
         draw_quads(zoom, points, polygons, values if colour_by_quality else None, label, (low, high), colour_bar=False, cmap=cmap)
