@@ -1,7 +1,7 @@
 """Faces drawn the everyday build123d way, as users draw them (not our own filleted models).
 
 Each function returns a build123d Face or Sketch. ``BRANCHES``, ``SHARP``, ``BENDS`` and
-``MESHES`` say what quadlayer_cad does with each today: mesh it piece by piece where it branches,
+``MESHES`` say what quadlayer_cad does with each today: mesh it piece by piece where it branches or steps in thickness,
 refuse it for a sharp corner inside a long side that is not a bend's, mesh it with sharp bends,
 or mesh it.
 """
@@ -419,6 +419,26 @@ def t_all_corners_filleted_xz():
     return sketch.sketch.face()
 
 
+def notched_strip():
+    """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: two steps in its thickness facing each other."""
+    return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)
+
+
+def stepped_strip():
+    """A strip 2 thick for 10, then 1.5 thick for 10, its bottom side straight: one step in its thickness."""
+    return (bd.Pos(-5, 0) * bd.Rectangle(10, 2) + bd.Pos(5, -0.25) * bd.Rectangle(10, 1.5)).face()
+
+
+def thinned_both_sides():
+    """A strip 2 thick for 10, then 1.2 thick for 10, centred: a step on each side at one place."""
+    return (bd.Pos(-5, 0) * bd.Rectangle(10, 2) + bd.Pos(5, 0) * bd.Rectangle(10, 1.2)).face()
+
+
+def plateau_strip():
+    """A 20 x 1.5 strip 0.5 thicker over 4 of its length: a step up and a step down."""
+    return (bd.Rectangle(20, 1.5) + bd.Pos(0, 1.0) * bd.Rectangle(4.0, 0.5)).face()
+
+
 def rib_on_a_strip():
     """A 20 x 1.5 strip with a 1 x 0.5 rib on its top side: a stub lower than it is wide (no arm of the axis)."""
     return (bd.Rectangle(20, 1.5) + bd.Pos(0, 0.99) * bd.Rectangle(1.0, 0.52)).face()
@@ -461,13 +481,14 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
             "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted,
             "rib_on_a_strip": rib_on_a_strip, "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,
-            "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web}
-def notched_strip():
-    """A 30 x 2 strip with a 2 x 0.5 notch cut into its top side: corners that are no bend's."""
-    return bd.Rectangle(30, 2) - bd.Pos(0, 0.75) * bd.Rectangle(2, 0.5)
+            "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
+            "stepped_strip": stepped_strip, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip}
+def v_grooved_strip():
+    """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: corners that are no bend's nor a step's."""
+    return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)
 
 
-SHARP = {"notched_strip": notched_strip, "polyline_sine": polyline_sine}
+SHARP = {"v_grooved_strip": v_grooved_strip, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
           "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end}

@@ -126,11 +126,29 @@ def _arm_sides(decomposition: Decomposition, boundary, edges, names: tuple[str, 
         ends = tuple(cut_ends[0] if cut_at[0][0] in run else run
                      for run in (tuple((first + i) % len(curves) for i in range(count)) for first, count in found))
     sides = sides_from_loop(curves, ids, names, ends, face_name)
+    if _steps_at_gamma2_only(sides):  # the loop from its other end (Π1 is the end first in it): Γ1 and Γ2 change places
+        r, m = min(ends[1]), len(curves)
+        sides = sides_from_loop(curves[r:] + curves[:r], ids[r:] + ids[:r], names, tuple(tuple((p - r) % m for p in end) for end in ends),
+                                face_name)
     which = []
     for end_edges in (sides.pi1_edges, sides.pi2_edges):
         cut = [e - real for e in end_edges if e >= real]
         which.append(cut[0] if cut else None)
     return sides, which
+
+
+def _steps_at_gamma2_only(sides: StripSides) -> bool:
+    """Whether the arm's ends have steps beside their cuts (:func:`_with_steps`) at their Γ2 corners and none at their
+    Γ1 corners. The layer transition an end column with a step needs is drawn in the band at Γ2 of the column before
+    it (:mod:`~quadlayer_cad.core.layers`), which a step at Γ2 squeezes (a sliver or a 0.75 element where the other
+    way round gives 0.87)."""
+    at = set()
+    for end in (1, 2):
+        _, edges = sides.end_members(end)
+        cut = sides.is_cut(edges)
+        if cut.any() and not cut.all():
+            at |= ({1} if not cut[0] else set()) | ({2} if not cut[-1] else set())
+    return at == {2}
 
 
 def _end_count(sides: StripSides, end: int, cut_count: int) -> int:

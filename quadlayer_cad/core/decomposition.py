@@ -26,6 +26,7 @@ from ..errors import NotNarrowError
 from .axis_graph import branch_triangles, nub_triangles, triangle_neighbours
 from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
 from .planar import cross, next_rows, norms
+from .steps import find_steps, step_blocks
 from .wires import Wires, distance_on
 
 __all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts"]
@@ -145,6 +146,7 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
         centre = branch_points[list(group)].mean(axis=0)
         junctions.append(Junction(centre, tuple(range(first, first + len(kept))), crotches))
     _add_nub_junctions(wires, vertices, triangles, wide, junction_corners[narrow], corner_crotches, cuts, junctions)
+    _add_step_junctions(wires, cuts, junctions)
     _check_cuts(wires, cuts)
     return Decomposition(wires, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
 
@@ -250,6 +252,23 @@ def _add_nub_junctions(wires: Wires, vertices: np.ndarray, triangles: np.ndarray
             continue
         cuts += made
         junctions.append(Junction(corners[group].reshape(-1, 2).mean(axis=0), (len(cuts) - 2, len(cuts) - 1), crotches))
+
+
+def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]) -> None:
+    """The blocks beside the steps in a strip's thickness (:mod:`~quadlayer_cad.core.steps`) as junctions of two cuts,
+    added to ``cuts`` and ``junctions``; a step within its thickness of a cut already made (a step at a branch point
+    is that junction's) and blocks whose cuts would cross another's are left out."""
+    made = np.array([wires.point(np.array([c.start, c.end])) for c in cuts]).reshape(-1, 2)
+    steps = [step for step in find_steps(wires)
+             if not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > step.thickness]
+    for a, b in step_blocks(wires, steps):
+        block = [Cut(*a, len(junctions), 0), Cut(*b, len(junctions), 1)]
+        try:
+            _check_cuts(wires, cuts + block)
+        except NotNarrowError:
+            continue
+        cuts += block
+        junctions.append(Junction(wires.point(np.array([*a, *b])).mean(axis=0), (len(cuts) - 2, len(cuts) - 1), (None, None)))
 
 
 def _is_nub(wires: Wires, a: float, b: float) -> bool:

@@ -1,0 +1,134 @@
+"""Steps in a strip's thickness: where a side turns in at a sharp re-entrant corner R and straight out again at a
+convex one C (a strip stepping from one thickness to another, a plateau, a notch), with the sides either side of
+the step parallel::
+
+        thick side                 the face R C is the step; the thin arm's cut A runs from R square
+    ──────────────── C             across it; a block B of the thin strip, about as long as the strip
+                     |             is thick there, lies between A and a second cut: the thick arm's end
+                     R ─────────   is A with the step beside it (its end column steps to the count that
+                     |  block |    takes), the block is a mapped junction of two cuts, and the thin arm
+    ─────────────────F────────F'   runs on from the second cut.
+
+Two steps facing each other along one thin side closer than three times the thickness (a notch) share one block
+between their cuts; two at one place, either side of the strip, one cut. Steps are looked for only where no branch
+point's cut is near: a step at a junction (a T whose bar is thicker on one side of its stem) is that junction's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .cuts import _ray_hit
+from .planar import norms, turn_degrees, units
+from .wires import Wires
+
+__all__ = ["Step", "find_steps", "step_blocks"]
+
+STEP_CORNER_DEGREES = 60.0
+"""A step's two corners turn by at least this much each (in, at R, and out again, at C)."""
+PARALLEL_DEGREES = 15.0
+"""The sides before and after a step run parallel to one another within this ..."""
+SQUARE_DEGREES = 30.0
+"""... and its face runs square to them within this."""
+RUN_ON = 2.0
+"""The thick side runs on past the step at least this many times as far as the step is high (else the corners are a
+bend's or an end's)."""
+SHARED = 3.0
+"""Two steps facing each other along a thin side shorter than this many times its thickness share one block."""
+
+
+@dataclass(frozen=True)
+class Step:
+    """A step of wire ``wire``: its re-entrant corner R at position ``reflex``, the foot F of the cut from R square
+    across the thin side at position ``foot``, and which way round the loop runs (``face_after``: R, then the face
+    to C; else C, the face, then R); ``thickness`` = |R F|; ``thin_side``: the thin side's edge index."""
+
+    wire: int
+    reflex: float
+    foot: float
+    face_after: bool
+    thickness: float
+    thin_side: int
+
+
+def find_steps(wires: Wires) -> list[Step]:
+    """The steps of every wire (see the module's picture), each with its cut from R across the thin side."""
+    steps = []
+    for w, chain in enumerate(wires.chains):
+        turns, m = wires.vertex_turns(w), len(chain.curves)
+        ends = np.array([units(curve.tangent(np.array([0.0, 1.0]))) for curve in chain.curves])  # (m, 2, 2)
+        for i in np.flatnonzero(turns <= -STEP_CORNER_DEGREES):
+            for face_after in (True, False):
+                face, corner = (i, (i + 1) % m) if face_after else ((i - 1) % m, (i - 1) % m)
+                thin, thick = ((i - 1) % m, (i + 1) % m) if face_after else (i, (i - 2) % m)
+                if turns[corner] < STEP_CORNER_DEGREES or m < 6 or not _straight(ends[face]):
+                    continue
+                if chain.curves[thick].length < RUN_ON * chain.curves[face].length:  # (a bend's leg, a strip's end)
+                    continue
+                along = ends[thin, 1] if face_after else ends[thin, 0]  # the thin side's direction at R
+                beyond = ends[thick, 0] if face_after else ends[thick, 1]  # the thick side's, at C
+                inward = np.array([-along[1], along[0]])  # (the face lies on the left of its wire)
+                outward = ends[face, 0] if face_after else -ends[face, 0]  # from R to C
+                if abs(float(turn_degrees(along[None], beyond[None])[0])) > PARALLEL_DEGREES:
+                    continue
+                if abs(float(turn_degrees(outward[None], -inward[None])[0])) > SQUARE_DEGREES:
+                    continue
+                reflex = w + float(chain.bounds[i])
+                r = wires.point(np.array([reflex]))[0]
+                foot = _ray_hit(wires, r, inward)
+                thickness = None if foot is None else float(norms(wires.point(np.array([foot]))[0] - r))
+                if thickness is None or chain.curves[thin].length < thickness:  # (no strip's side: a short end)
+                    continue
+                steps.append(Step(w, reflex, foot, face_after, thickness, int(thin)))
+    return steps
+
+
+def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    """For each block, its two cuts (start, end) as a junction's: the first the step's (the thick arm on the left of
+    the loop from its start on to its end), the second across the thin side one thickness further along (the thin
+    arm's), or the step's facing it across a notch. Steps whose thin side is too short for a block and an arm beyond
+    are left out."""
+    blocks, paired = [], set()
+    for k, step in enumerate(steps):
+        if k in paired or any(_same_cut(wires, step, other) for other in steps[:k]):
+            continue  # (a step either side at one place, a strip thinning on both sides: one cut, both beside it)
+        chain = wires.chains[step.wire]
+        first = _cut(step.reflex, step.foot, step.face_after)
+        side = chain.curves[step.thin_side].length
+        facing = next((j for j, other in enumerate(steps) if j != k and other.wire == step.wire and other.thin_side == step.thin_side
+                       and other.face_after != step.face_after), None)
+        if facing is not None and side < SHARED * step.thickness:
+            paired.add(facing)
+            other = steps[facing]
+            blocks.append((first, _cut(other.reflex, other.foot, other.face_after)))
+            continue
+        if side < 2.0 * step.thickness:
+            continue
+        away = -1.0 if step.face_after else 1.0  # along the thin side away from the step, in the wire's parameter
+        r = wires.wrapped(step.wire, step.reflex - step.wire + away * step.thickness / chain.length)
+        p = wires.point(np.array([r]))[0]
+        along = units(wires.tangent(np.array([r]))[0])
+        foot = _ray_hit(wires, p, np.array([-along[1], along[0]]))
+        if foot is None:
+            continue
+        blocks.append((first, _cut(r, foot, not step.face_after)))
+    return blocks
+
+
+def _same_cut(wires: Wires, a: Step, b: Step) -> bool:
+    """Whether two steps' cuts join the same two points (each one's foot the other's corner)."""
+    ends = wires.point(np.array([a.reflex, a.foot, b.foot, b.reflex]))
+    return bool(norms(ends[:2] - ends[2:]).max() <= 1e-9 * wires.length)
+
+
+def _cut(on_side: float, foot: float, side_first: bool) -> tuple[float, float]:
+    """A cut between a point on the thin side and its foot across, as (start, end): the piece beyond it (on the left
+    of the loop from start on to end) is the one the loop enters from ``on_side`` forward if ``side_first``."""
+    return (on_side, foot) if side_first else (foot, on_side)
+
+
+def _straight(ends: np.ndarray) -> bool:
+    """Whether an edge whose unit tangents at its two ends are ``ends`` (2, 2) runs straight (a line)."""
+    return abs(float(turn_degrees(ends[:1], ends[1:])[0])) < 1e-6
