@@ -358,8 +358,8 @@ def test_a_bars_stub_past_a_stem_near_its_end_is_an_arm(name):
 
 
 def test_a_next_plan_that_does_not_mesh_leaves_the_mesh_already_made(monkeypatch):
-    """A poor first mesh (0.48 at three layers) is tried again with the next plan; where that plan cannot be meshed
-    (here: made to fail), the first mesh is returned, not the next plan's error."""
+    """A poor first mesh (an uneven cross's mapped patch, 0.08; 0.87 by a next plan) is tried again with the next plan;
+    where that plan cannot be meshed (here: made to fail), the first mesh is returned, not the next plan's error."""
     import quadlayer_cad.core.branching as branching
 
     planned = branching.junction_plan
@@ -370,9 +370,9 @@ def test_a_next_plan_that_does_not_mesh_leaves_the_mesh_already_made(monkeypatch
         return planned(decomposition, j, edges, count, field, rank)
 
     monkeypatch.setattr(branching, "junction_plan", failing_next)
-    face = BRANCHES["y_one_thick_lip"]()
-    mesh = ql.mesh_face(face, size=0.5, layers=3)
-    assert coverage_problems(mesh, face) == [] and 0.4 < mesh.quality()["min_scaled_jacobian"] < 0.6
+    face = BRANCHES["cross_of_rectangles"]()
+    mesh = ql.mesh_face(face, size=1.0)
+    assert coverage_problems(mesh, face) == [] and 0.05 < mesh.quality()["min_scaled_jacobian"] < 0.1
 
 
 def test_no_next_plan_is_tried_where_a_sharp_corner_of_the_face_bounds_the_worst_element():

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
+from user_shapes import BRANCHES
 
+import quadlayer_cad as ql
 from quadlayer_cad import BSplineCurve
 from quadlayer_cad.core.node_search import corner_terms, quality_gradient, raise_worst, term_gradients
 from quadlayer_cad.core.planar import norms
-from quadlayer_cad.core.quality import edge_terms, scaled_jacobian
+from quadlayer_cad.core.quality import aspect_ratio, edge_terms, scaled_jacobian
 from quadlayer_cad.core.smoothing import smoothing_quality
 
 
@@ -92,3 +94,45 @@ def test_a_floor_above_an_elements_quality_holds_it_at_its_own():
     own = smoothing_quality(nodes, quads)
     moved, _ = raise_worst(nodes, quads, ids, curves, floor=np.full(len(quads), 1.0))  # out of reach: each held at its own
     assert (smoothing_quality(moved, quads) >= own - 1e-12).all()
+
+
+def test_the_thinness_rows_derivatives_are_their_finite_differences():
+    """The search's floor on each element's shortest over longest edge: its rows' derivatives with respect to the inner
+    nodes' coordinates and a sliding node's distance along its tangent."""
+    from quadlayer_cad.core.node_search import _Thinness
+
+    rng = np.random.default_rng(3)
+    nodes = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [0.0, 0.3], [1.0, 0.3], [2.0, 0.3]]) + 0.03 * rng.standard_normal((6, 2))
+    local = np.array([[0, 1, 4, 3], [1, 2, 5, 4]])
+    column = np.full((2, 4), -1)
+    column[0, 2] = column[1, 3] = 0  # node 4 moves freely: variables 0, 1
+    column[0, 1] = column[1, 0] = 2  # node 1 slides along its tangent: variable 2 (n = 2)
+    tangent = np.array([[1.0, 0.0]])
+
+    def placed(z):
+        p = nodes.copy()
+        p[4] += z[:2]
+        p[1] += z[2] * tangent[0]
+        return p
+
+    thin = _Thinness(column, 2, edge_terms(nodes, local)[1])
+    z = np.array([0.05, -0.03, 0.02])
+    e, length, _ = edge_terms(placed(z), local)
+    analytic = thin.jacobian(e, length, tangent, 3)
+    numeric = np.zeros((2, 3))
+    for k in range(3):
+        step = np.zeros(3)
+        step[k] = 1e-7
+        numeric[:, k] = (thin.values(edge_terms(placed(z + step), local)[1]) - thin.values(length)) / 1e-7
+    np.testing.assert_allclose(analytic, numeric, atol=1e-5)
+
+
+def test_no_search_leaves_a_sliver_where_arms_step_up_beside_a_step():
+    """Where an arm steps several layers up at its end (a thick foot under two lips, a lip four times as thick as the
+    others), the searches along its layer steps left elements 48 and 202 times as long as wide (their scaled
+    Jacobians 0.84 and 0.71, blind to it); each search now keeps every element's shortest edge at least a tenth of
+    its longest, or as it was."""
+    for name in ("y_thick_foot", "y_one_thick_lip", "stepped_t"):
+        mesh = ql.mesh_face(BRANCHES[name](), size=0.75)
+        assert aspect_ratio(mesh.nodes, mesh.quads).max() < 10.0
+        assert mesh.quality()["min_scaled_jacobian"] > 0.65

@@ -17,8 +17,10 @@ curve exactly. SLSQP's last point is not always its best (it may end just outsid
 the best point it visited is taken; it is started again from there where it stopped at a kink of the
 min while still rising, and stopped at the bound the inner nodes' valences set or once the worst
 element has stopped rising (_PATIENCE). Elements may be left out of the max-min and given floors instead
-(a junction held while the arm elements beside it rise), or given floors as well. The result is kept only if its worst element is
-better: quality never drops.
+(a junction held while the arm elements beside it rise), or given floors as well. Every element is also held at
+least a tenth as wide as long (its shortest edge over its longest), or as wide as it was (:class:`_Thinness`): the
+scaled Jacobian is blind to a thin rectangle, and searches along an arm's layer steps beside a thick foot left
+elements 48 to 202 times as long as wide. The result is kept only if its worst element is better: quality never drops.
 """
 
 from __future__ import annotations
@@ -45,6 +47,7 @@ _LEFT = np.array([1.0, -1.0])  #: (y, x) * _LEFT = (y, -x)
 _RIGHT = np.array([-1.0, 1.0])  #: (y, x) * _RIGHT = (-y, x)
 _CORNERWISE = 40  #: a search round up to this many elements constrains each corner; a larger one each element's worst
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
+SLIVER_ASPECT = 10.0  #: no element is left thinner than this (longest edge over shortest) by a search, or than it was
 
 
 def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np.ndarray:
@@ -139,9 +142,13 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
             best.update(x=z.copy(), worst=worst)
         out = values[rows["e"], _chosen(values, rows)] - rows["aim"]
         out[:rows["raised"]] -= z[-1]
-        return out
+        return np.concatenate([out, thin.values(terms(z)[1])])
 
     fixed_terms = TermGradients(rows["e"], rows["t"]) if (rows["t"] >= 0).all() else None  # (a small search's)
+    thin = _Thinness(column, n, edge_terms(nodes, local)[1])
+
+    def direction_of(z: np.ndarray) -> np.ndarray:  # (k, 2): each sliding node's d P / d (distance along), on its circle
+        return tangents + z[n:-1, None] * bends
 
     def jacobian(z: np.ndarray) -> np.ndarray:  # (constraints, variables): the chain rule through each element's corners
         x_row, x_at, x_slot, along_row, along_slot, sliding = (rows[k] for k in _ROW_KEYS)
@@ -153,10 +160,10 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         out = np.zeros((len(rows["e"]), len(z)))  # a node is one corner of an element at most: no (row, variable) twice
         out[x_row, x_at] = gradient[x_row, x_slot, 0]
         out[x_row, x_at + 1] = gradient[x_row, x_slot, 1]
-        direction = tangents[sliding] + z[n + sliding, None] * bends[sliding]  # d P / d (distance along), on the circle
+        direction = direction_of(z)[sliding]  # d P / d (distance along), on the circle
         out[along_row, n + sliding] = np.einsum("ij,ij->i", gradient[along_row, along_slot], direction)
         out[:rows["raised"], -1] = -1.0
-        return out
+        return np.concatenate([out, thin.jacobian(e, length, direction_of(z), len(z))])
 
     bound = _attainable(quads, inner)
 
@@ -195,6 +202,52 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return nodes, s
     s[sliding] = along
     return moved, s
+
+
+class _Thinness:
+    """The search's floor on each element's thinness, its shortest edge over its longest (the scaled Jacobian it
+    raises is blind to a thin rectangle: a search along a layer step could leave one 200 times as long as wide):
+    at least as thick as it was or 1 / SLIVER_ASPECT, whichever is less (a row per element). ``column`` (E, 4): each
+    corner's first variable (-1: fixed; from ``n`` on, a sliding node's distance), ``length`` (E, 4): the edges'
+    lengths at the start."""
+
+    def __init__(self, column: np.ndarray, n: int, length: np.ndarray):
+        self.n = n
+        self.floor = np.minimum(self._ratio(length)[0], 1.0 / SLIVER_ASPECT)
+        row, corner = np.nonzero(column >= 0)  # the moving corners: their row, corner, first variable
+        at = column[row, corner]
+        inner = at < n
+        self.inner = row[inner], corner[inner], at[inner]
+        self.along = row[~inner], corner[~inner], at[~inner]
+
+    @staticmethod
+    def _ratio(length: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        short, long = np.argmin(length, axis=1), np.argmax(length, axis=1)
+        rows = np.arange(len(length))
+        return length[rows, short] / np.maximum(length[rows, long], 1e-300), short, long
+
+    def values(self, length: np.ndarray) -> np.ndarray:
+        """Each element's thinness over its floor (E,): >= 0 where the constraint holds."""
+        return self._ratio(length)[0] - self.floor
+
+    def jacobian(self, e: np.ndarray, length: np.ndarray, direction: np.ndarray, variables: int) -> np.ndarray:
+        """(E, variables): the rows' derivatives, through edges ``e`` (E, 4, 2) of the shortest edge's and the
+        longest's end nodes; ``direction`` (k, 2): each sliding node's d P / d (its distance along)."""
+        ratio, short, long = self._ratio(length)
+        rows = np.arange(len(e))
+        ls, lg = length[rows, short], np.maximum(length[rows, long], 1e-300)
+        gradient = np.zeros((len(e), 4, 2))  # d ratio / d P_k; edge k runs from P_k to P_(k+1)
+        for edge, weight in ((short, 1.0 / lg), (long, -ls / lg**2)):  # (each row once per statement: += adds)
+            g = (weight / np.maximum(length[rows, edge], 1e-300))[:, None] * e[rows, edge]
+            gradient[rows, _NEXT[edge]] += g
+            gradient[rows, edge] -= g
+        out = np.zeros((len(e), variables))
+        row, corner, at = self.inner
+        out[row, at] = gradient[row, corner, 0]
+        out[row, at + 1] = gradient[row, corner, 1]
+        row, corner, at = self.along
+        out[row, at] = np.einsum("ij,ij->i", gradient[row, corner], direction[at - self.n])
+        return out
 
 
 def corner_terms(length: np.ndarray, corners: np.ndarray) -> np.ndarray:
