@@ -1,6 +1,6 @@
 """Faces that branch as users draw them, at random: how many mesh, how many are refused, how good the worst element is.
 
-    python benchmarks/random_branches.py [--seed 1] [--count 12] [--families y cross comb ibeam hub ring_fins]
+    python benchmarks/random_branches.py [--seed 1] [--count 12] [--families y cross comb ibeam hub ring_fins ribbed]
 
 Each family draws faces the everyday build123d way (rectangles unioned, fillets on the corners near a web), with
 random widths, angles and places; each face is meshed at element length = its narrowest arm's width (one layer), half
@@ -97,7 +97,32 @@ def ring_fins(rng) -> tuple[str, float, Callable]:
             lambda: _union([bd.Circle(radius) - bd.Circle(radius - wall)] + fins))
 
 
-FAMILIES = {"y": y_of_rectangles, "cross": cross, "comb": comb, "ibeam": ibeam, "hub": hub, "ring_fins": ring_fins}
+def ribbed(rng) -> tuple[str, float, Callable]:
+    """A strip with ribs and grooves (rectangles added to or cut from its sides) and perhaps a step in its thickness."""
+    t = float(np.round(rng.uniform(1.0, 2.5), 2))
+    features = []
+    for x in np.sort(rng.choice(np.arange(-12.0, 13.0, 3.0), int(rng.integers(1, 4)), replace=False)):
+        kind, side = str(rng.choice(["rib", "groove"])), float(rng.choice([-1.0, 1.0]))
+        w, h = float(np.round(rng.uniform(0.5, 2.0), 2)), float(np.round(rng.uniform(0.2, 0.45) * t, 2))
+        features.append((kind, float(x), side, w, h))
+    step = float(np.round(rng.uniform(0.2, 0.4) * t, 2)) if rng.random() < 0.4 else 0.0
+
+    def make() -> bd.Face:
+        face = bd.Rectangle(30, t) + (bd.Pos(7.5, t / 2 + step / 2 - 0.01) * bd.Rectangle(15, step + 0.02) if step else bd.Rectangle(30, t))
+        for kind, x, side, w, h in features:
+            if kind == "rib":
+                face = face + bd.Pos(x, side * (t / 2 + h / 2 - 0.01)) * bd.Rectangle(w, h + 0.02)
+            else:  # (into the step's top where it stands on it)
+                top = t / 2 + (step if side > 0 and x - w / 2 > 0 else 0.0)
+                face = face - bd.Pos(x, side * (top - h / 2 + 0.01)) * bd.Rectangle(w, h + 0.02)
+        return face.face()
+
+    label = f"ribbed strip {t:g} thick" + (f", a step of {step:g}" if step else "") + ": " + ", ".join(
+        f"{kind} {w:g} x {h:g} at {x:g} {'up' if side > 0 else 'down'}" for kind, x, side, w, h in features)
+    return label, t, make
+
+
+FAMILIES = {"y": y_of_rectangles, "cross": cross, "comb": comb, "ibeam": ibeam, "hub": hub, "ring_fins": ring_fins, "ribbed": ribbed}
 
 
 def survey(families: list[str], count: int, seed: int) -> dict[str, list]:

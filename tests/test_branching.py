@@ -507,3 +507,16 @@ def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_
     assert find_steps(wires([(0, 0), (20, 0), (20, 1.5), (10, 1.5), (9, 2.5), (0, 2.5)])) == []  # the face leans: no step
     l_bend = wires([(0, 0), (20, 0), (20, 10), (18, 10), (18, 2), (0, 2)])  # a sharp L: its corners turn, but not at once
     assert find_steps(l_bend) == []
+
+
+def test_a_stub_beyond_a_step_to_the_strips_end_keeps_the_layers_of_its_cut():
+    """The stub past a groove near the strip's end takes one layer more at the groove (its cut and the step beside it);
+    stepping back down before its free end put a layer transition into a piece as short as it is thick (0.707). It
+    keeps the count instead: its elements are rectangles."""
+    face = BRANCHES["groove_near_the_end"]()
+    mesh = ql.mesh_face(face, size=1.91)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.85
+    stub = mesh.nodes[mesh.quads].mean(axis=1)[:, 0] > 12.91
+    from quadlayer_cad.core.quality import scaled_jacobian
+
+    assert stub.sum() == 2 and (scaled_jacobian(mesh.nodes, mesh.quads[stub]) > 0.95).all()

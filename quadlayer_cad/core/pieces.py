@@ -177,6 +177,9 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         if count is not None:
             arm_counts[end] = count
             arm_counts[:] = stepped_counts(arm_counts)
+    if len(arms) == 1 and None in end_counts and end_counts != (None, None) and _is_short(arms[0]):
+        raised = max(c for c in end_counts if c is not None)  # a stub to a free end keeps its cut's count: no layer step in it
+        counts[0][:] = np.maximum(counts[0], raised)
     _matched_counts(counts, bends)
     capped = (is_cap(sides, 1) and counts[0][0] > 1, is_cap(sides, 2) and counts[-1][-1] > 1)
     if capped[0]:  # the cap is cut off at its chord: the arm ends there

@@ -35,6 +35,10 @@ SQUARE_DEGREES = 30.0
 RUN_ON = 2.0
 """The thick side runs on past the step at least this many times as far as the step is high (else the corners are a
 bend's or an end's)."""
+MIN_BLOCK = 0.25
+"""A block shorter than this many thicknesses (another corner close beyond the step) is none: the step is left alone."""
+CORNER_DEGREES = 30.0
+"""A vertex turning by this much is a corner the block and the arm beyond must leave room for."""
 SHARED = 3.0
 """Two steps facing each other along a thin side shorter than this many times its thickness share one block."""
 
@@ -79,8 +83,9 @@ def find_steps(wires: Wires) -> list[Step]:
                 r = wires.point(np.array([reflex]))[0]
                 foot = _ray_hit(wires, r, inward)
                 thickness = None if foot is None else float(norms(wires.point(np.array([foot]))[0] - r))
-                if thickness is None or chain.curves[thin].length < thickness:  # (no strip's side: a short end)
-                    continue
+                far = (i - 1) % m if face_after else (i + 1) % m  # the thin side's other end: a notch's other corner?
+                if thickness is None or (chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES):
+                    continue  # (no strip's side, a short end; a notch's floor may be short)
                 steps.append(Step(w, reflex, foot, face_after, thickness, int(thin)))
     return steps
 
@@ -88,8 +93,8 @@ def find_steps(wires: Wires) -> list[Step]:
 def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, float], tuple[float, float]]]:
     """For each block, its two cuts (start, end) as a junction's: the first the step's (the thick arm on the left of
     the loop from its start on to its end), the second across the thin side one thickness further along (the thin
-    arm's), or the step's facing it across a notch. Steps whose thin side is too short for a block and an arm beyond
-    are left out."""
+    arm's), or less where another corner of the face is near (half the way to it: a rib's, a groove's, the strip's
+    end), or the step's facing it across a notch. Steps with no room for a block are left out."""
     blocks, paired = [], set()
     for k, step in enumerate(steps):
         if k in paired or any(_same_cut(wires, step, other) for other in steps[:k]):
@@ -104,10 +109,11 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             other = steps[facing]
             blocks.append((first, _cut(other.reflex, other.foot, other.face_after)))
             continue
-        if side < 2.0 * step.thickness:
-            continue
         away = -1.0 if step.face_after else 1.0  # along the thin side away from the step, in the wire's parameter
-        r = wires.wrapped(step.wire, step.reflex - step.wire + away * step.thickness / chain.length)
+        length = min(step.thickness, 0.5 * min(side, _free_room(wires, step, away)))
+        if length < MIN_BLOCK * step.thickness:
+            continue
+        r = wires.wrapped(step.wire, step.reflex - step.wire + away * length / chain.length)
         p = wires.point(np.array([r]))[0]
         along = units(wires.tangent(np.array([r]))[0])
         foot = _ray_hit(wires, p, np.array([-along[1], along[0]]))
@@ -115,6 +121,22 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             continue
         blocks.append((first, _cut(r, foot, not step.face_after)))
     return blocks
+
+
+def _free_room(wires: Wires, step: Step, away: float) -> float:
+    """How far along the strip from the step's corner R, away from the step, the nearest sharp corner of the face
+    lies within the strip (a rib's, a groove's, the strip's end; inf if none): its block and the arm beyond must fit."""
+    r, foot = wires.point(np.array([step.reflex, step.foot]))
+    direction = away * units(wires.tangent(np.array([step.reflex + away * 1e-9]))[0])  # (the thin side just beside R)
+    across = units(foot - r)
+    nearest = np.inf
+    for w, chain in enumerate(wires.chains):
+        sharp = np.abs(wires.vertex_turns(w)) >= CORNER_DEGREES
+        points = wires.point(w + chain.bounds[:-1][sharp])
+        ahead, side = (points - r) @ direction, (points - r) @ across
+        near = (ahead > 1e-9 * wires.length) & (side > -step.thickness) & (side < 2.0 * step.thickness)
+        nearest = min(nearest, float(ahead[near].min(initial=np.inf)))
+    return nearest
 
 
 def _same_cut(wires: Wires, a: Step, b: Step) -> bool:
