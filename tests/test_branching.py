@@ -475,7 +475,8 @@ def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more():
     assert not _is_nub(chamfered, position(chamfered, (10, 5)), position(chamfered, (5, 10)))
 
 
-@pytest.mark.parametrize("name, blocks", [("stepped_strip", 1), ("thinned_both_sides", 1), ("plateau_strip", 2), ("notched_strip", 1)])
+@pytest.mark.parametrize("name, blocks", [("stepped_strip", 1), ("thinned_both_sides", 1), ("plateau_strip", 2), ("notched_strip", 1),
+                                          ("grooved_ring", 1)])
 def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, blocks):
     """A strip stepping from one thickness to another (a plateau, a notch: two steps) was refused for its corners; the
     thin side is cut square from each step's corner, a block of it is a junction of two cuts, and the thick arm's end,

@@ -67,7 +67,7 @@ def find_steps(wires: Wires) -> list[Step]:
             for face_after in (True, False):
                 face, corner = (i, (i + 1) % m) if face_after else ((i - 1) % m, (i - 1) % m)
                 thin, thick = ((i - 1) % m, (i + 1) % m) if face_after else (i, (i - 2) % m)
-                if turns[corner] < STEP_CORNER_DEGREES or m < 6 or not _straight(ends[face]):
+                if turns[corner] < STEP_CORNER_DEGREES or not _straight(ends[face]):
                     continue
                 if chain.curves[thick].length < RUN_ON * chain.curves[face].length:  # (a bend's leg, a strip's end)
                     continue
