@@ -254,13 +254,21 @@ def _add_nub_junctions(wires: Wires, vertices: np.ndarray, triangles: np.ndarray
         junctions.append(Junction(corners[group].reshape(-1, 2).mean(axis=0), (len(cuts) - 2, len(cuts) - 1), crotches))
 
 
+AT_A_CUT = 0.25
+"""A step whose corner lies within this many thicknesses of a cut's end is that junction's (a T whose bar is thicker on
+one side of its stem, a thick foot's shoulder under two lips): no block of its own."""
+
+
 def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]) -> None:
     """The blocks beside the steps in a strip's thickness (:mod:`~quadlayer_cad.core.steps`) as junctions of two cuts,
-    added to ``cuts`` and ``junctions``; a step within its thickness of a cut already made (a step at a branch point
-    is that junction's) and blocks whose cuts would cross another's are left out."""
+    added to ``cuts`` and ``junctions``; a step at a cut already made (within AT_A_CUT of its thickness: a step at a
+    branch point is that junction's) or in a junction's boundary between its cuts (a rib that is a nub), and blocks
+    whose cuts would cross another's, are left out."""
     made = np.array([wires.point(np.array([c.start, c.end])) for c in cuts]).reshape(-1, 2)
+    runs = [(cuts[k].end, cuts[nxt].start) for j in junctions for k, nxt in zip(j.cuts, j.cuts[1:] + j.cuts[:1])]
     steps = [step for step in find_steps(wires)
-             if not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > step.thickness]
+             if (not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > AT_A_CUT * step.thickness)
+             and not any(distance_on(a, step.reflex) < distance_on(a, b) for a, b in runs)]  # (nor in a junction's boundary)
     for a, b in step_blocks(wires, steps):
         block = [Cut(*a, len(junctions), 0), Cut(*b, len(junctions), 1)]
         try:
