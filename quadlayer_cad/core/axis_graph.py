@@ -25,7 +25,7 @@ from .cdt import check_no_steiner_points
 from .planar import cross, norms
 
 __all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph", "loops_triangulation",
-           "branch_triangles", "nub_triangles"]
+           "branch_triangles", "counter_clockwise"]
 
 _NEXT = np.array([1, 2, 0])
 
@@ -184,41 +184,42 @@ class AxisGraph:
             slot = int(np.argmax(neighbours[t] >= 0))
             if not seen[t, slot]:
                 walk(int(t), slot, -1, np.zeros(2))
-        corners = _counter_clockwise(vertices[triangles[junctions]].reshape(len(junctions), 3, 2))
+        corners = counter_clockwise(vertices[triangles[junctions]].reshape(len(junctions), 3, 2))
         return cls(centres, np.array(tips).reshape(len(tips), 2), tuple(arms), np.array(arm_nodes, np.int64).reshape(len(arms), 2), corners)
 
 
 def _junction_triangles(vertices: np.ndarray, triangles: np.ndarray, neighbours: np.ndarray) -> list[int]:
     """The triangles with three interior edges whose arms are all long (not a fan into a sharp corner)."""
-    interior = (neighbours >= 0).sum(axis=1)
-    return [int(j) for j in np.flatnonzero(interior == 3)
-            if all(_arm_is_long(vertices, triangles, neighbours, int(j), slot, to_junction=True) for slot in range(3))]
+    found, long = _long_arms(vertices, triangles, neighbours)
+    return found[long.all(axis=1)].tolist()
 
 
-def _counter_clockwise(corners: np.ndarray) -> np.ndarray:
+def _long_arms(vertices: np.ndarray, triangles: np.ndarray, neighbours: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The triangles with three interior edges (k,) and which of their arms are long (k, 3) bool (reaching another
+    such triangle counts as long, :func:`_arm_is_long`)."""
+    found = np.flatnonzero((neighbours >= 0).all(axis=1))
+    long = np.array([[_arm_is_long(vertices, triangles, neighbours, int(j), slot, to_junction=True) for slot in range(3)]
+                     for j in found], bool).reshape(len(found), 3)
+    return found, long
+
+
+def counter_clockwise(corners: np.ndarray) -> np.ndarray:
     """Triangles' corners (k, 3, 2), each triangle's turned counter-clockwise."""
     clockwise = cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]) < 0
     corners[clockwise] = corners[clockwise][:, ::-1]
     return corners
 
 
-def branch_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def branch_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The branch points of a triangulation (:meth:`AxisGraph.of_triangulation`'s, without walking its arms): their
-    centres (b, 2), their junction triangles' corners (b, 3, 2), counter-clockwise, and those triangles (b,)."""
-    junctions = _junction_triangles(vertices, triangles, triangle_neighbours(triangles))
+    centres (b, 2), their junction triangles' corners (b, 3, 2), counter-clockwise, and those triangles (b,); and the
+    triangles (k,) with three interior edges of which exactly one arm is short: where a bar meets a stub shorter than
+    it is wide (a nub, a low rib, a flange standing a little past a web), or a fan into a sharp corner (a bend's);
+    which of the two it is, the caller tells from the face's corners."""
+    found, long = _long_arms(vertices, triangles, triangle_neighbours(triangles))
+    junctions = found[long.all(axis=1)]
     corners = vertices[triangles[junctions]].reshape(len(junctions), 3, 2)
-    return corners.mean(axis=1), _counter_clockwise(corners), np.array(junctions, np.int64)
-
-
-def nub_triangles(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The triangles with three interior edges of which exactly one arm is short: where a bar meets a stub shorter
-    than it is wide (a nub, a low rib, a flange standing a little past a web), or a fan into a sharp corner (a
-    bend's); which of the two it is, the caller tells from the face's corners. Returns them (k,) and their corners
-    (k, 3, 2), counter-clockwise."""
-    neighbours = triangle_neighbours(triangles)
-    found = [int(j) for j in np.flatnonzero((neighbours >= 0).all(axis=1))
-             if sum(_arm_is_long(vertices, triangles, neighbours, int(j), slot, to_junction=True) for slot in range(3)) == 2]
-    return np.array(found, np.int64), _counter_clockwise(vertices[triangles[found]].reshape(len(found), 3, 2))
+    return corners.mean(axis=1), counter_clockwise(corners), junctions, found[long.sum(axis=1) == 2]
 
 
 def _straightest(vertices, triangles, here: int, back: int, onward: list[int]) -> int:

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import NotNarrowError
-from .axis_graph import branch_triangles, nub_triangles, triangle_neighbours
+from .axis_graph import branch_triangles, counter_clockwise, triangle_neighbours
 from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
 from .planar import cross, next_rows, norms
 from .steps import find_steps, step_blocks
@@ -106,7 +106,7 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
     cut off where narrow arms leave them; their branch points are not junctions. NotNarrowError where the cuts
     cross or a walk finds no arm (branch points too close)."""
     cuts, patches = [], []
-    branch_points, junction_corners, junction_triangles = branch_triangles(vertices, triangles)
+    branch_points, junction_corners, junction_triangles, nub_triangles = branch_triangles(vertices, triangles)
     radii = _circumradii(vertices[triangles])
     wide = radii > 0.5 * hub_ratio * width
     region, _ = _wide_regions(triangles, wide)
@@ -145,7 +145,7 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
         cuts += [Cut(start, end, len(junctions), i) for i, (start, end) in enumerate(kept)]
         centre = branch_points[list(group)].mean(axis=0)
         junctions.append(Junction(centre, tuple(range(first, first + len(kept))), crotches))
-    _add_nub_junctions(wires, vertices, triangles, wide, junction_corners[narrow], corner_crotches, cuts, junctions)
+    _add_nub_junctions(wires, vertices, triangles, nub_triangles[~wide[nub_triangles]], junction_corners[narrow], corner_crotches, cuts, junctions)
     _add_step_junctions(wires, cuts, junctions)
     _check_cuts(wires, cuts)
     return Decomposition(wires, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
@@ -227,16 +227,16 @@ NUB_TURN_DEGREES = 100.0
 fan into one sharp corner (a bend's outer corner, 90°) or a chamfered one (two of 45°)."""
 
 
-def _add_nub_junctions(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, wide: np.ndarray, taken: np.ndarray,
+def _add_nub_junctions(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, found: np.ndarray, taken: np.ndarray,
                        corner_crotches: _CornerCrotches, cuts: list[Cut], junctions: list[Junction]) -> None:
-    """Junctions of two arms and a nub whose triangles have a short arm (:func:`~quadlayer_cad.core.axis_graph.nub_triangles`:
-    a nub too low to be an arm of the axis, a trapezoid's or chamfered rib's halves), added to ``cuts`` and
-    ``junctions``: the triangles side by side are grouped, and a group is a junction where its cuts keep two arms and
-    the run between them is a nub's (:func:`_junction_cuts`). Left out: triangles in a wide patch or touching a
-    junction already found (``taken`` (b, 3, 2): their triangles' corners), and groups whose cuts would cross or
-    repeat another's."""
-    found, corners = nub_triangles(vertices, triangles)
-    keep = ~wide[found] if len(found) else np.zeros(0, bool)
+    """Junctions of two arms and a nub from the triangles ``found`` (k,) with one short arm (from
+    :func:`~quadlayer_cad.core.axis_graph.branch_triangles`, outside wide patches: a nub too low to be an arm of the
+    axis, a trapezoid's or chamfered rib's halves), added to ``cuts`` and ``junctions``: the triangles side by side
+    are grouped, and a group is a junction where its cuts keep two arms and the run between them is a nub's
+    (:func:`_junction_cuts`). Left out: triangles touching a junction already found (``taken`` (b, 3, 2): their
+    triangles' corners), and groups whose cuts would cross or repeat another's."""
+    corners = counter_clockwise(vertices[triangles[found]].reshape(len(found), 3, 2))
+    keep = np.ones(len(found), bool)
     scale = 1e-9 * (1.0 + float(np.abs(vertices).max()))
     if len(taken) and keep.any():
         keep &= ~(norms(corners[:, :, None, :] - taken.reshape(1, 1, -1, 2)) < scale).any(axis=(1, 2))
