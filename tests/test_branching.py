@@ -508,6 +508,11 @@ def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_
     assert find_steps(wires([(0, 0), (20, 0), (20, 1.5), (10, 1.5), (9, 2.5), (0, 2.5)])) == []  # the face leans: no step
     l_bend = wires([(0, 0), (20, 0), (20, 10), (18, 10), (18, 2), (0, 2)])  # a sharp L: its corners turn, but not at once
     assert find_steps(l_bend) == []
+    lipped = wires([(0, 0), (20, 0), (20, 2), (18.5, 2), (18.5, 1.5), (0, 1.5)])  # a lip at the end: the block itself
+    (lip,) = find_steps(lipped)
+    assert lip.end_block and not step.end_block
+    ((cut,),) = step_blocks(lipped, [lip])  # one cut, the lip on its left
+    np.testing.assert_allclose(lipped.point(np.array(cut)), [[18.5, 1.5], [18.5, 0]], atol=1e-9)
 
 
 def test_a_stub_beyond_a_step_to_the_strips_end_keeps_the_layers_of_its_cut():
@@ -521,3 +526,14 @@ def test_a_stub_beyond_a_step_to_the_strips_end_keeps_the_layers_of_its_cut():
     from quadlayer_cad.core.quality import scaled_jacobian
 
     assert stub.sum() == 2 and (scaled_jacobian(mesh.nodes, mesh.quads[stub]) > 0.95).all()
+
+
+@pytest.mark.parametrize("name", ["lip_at_the_end", "taller_lip_at_the_end"])
+def test_a_lip_at_a_strips_end_lower_than_it_is_long_is_a_block_of_one_cut(name):
+    """The thick part past the step runs on to the strip's end, too short for an arm: it is the block itself, a
+    junction of the one cut (a mapped patch: the lip's corners and the end's are its corners); refused before."""
+    face = BRANCHES[name]()
+    for size, layers in ((1.5, 1), (0.75, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.95
+        assert sorted(mesh.element_sets) == ["FACE", "FACE_ARM_0", "FACE_JUNCTION_0"]

@@ -269,14 +269,15 @@ def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]
     steps = [step for step in find_steps(wires)
              if (not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > AT_A_CUT * step.thickness)
              and not any(distance_on(a, step.reflex) < distance_on(a, b) for a, b in runs)]  # (nor in a junction's boundary)
-    for a, b in step_blocks(wires, steps):
-        block = [Cut(*a, len(junctions), 0), Cut(*b, len(junctions), 1)]
+    for ends in step_blocks(wires, steps):
+        block = [Cut(*c, len(junctions), k) for k, c in enumerate(ends)]
         try:
             _check_cuts(wires, cuts + block)
         except NotNarrowError:
             continue
         cuts += block
-        junctions.append(Junction(wires.point(np.array([*a, *b])).mean(axis=0), (len(cuts) - 2, len(cuts) - 1), (None, None)))
+        junctions.append(Junction(wires.point(np.ravel(ends)).mean(axis=0), tuple(range(len(cuts) - len(block), len(cuts))),
+                                  (None,) * len(block)))
 
 
 def _is_nub(wires: Wires, a: float, b: float) -> bool:

@@ -35,6 +35,8 @@ SQUARE_DEGREES = 30.0
 RUN_ON = 2.0
 """The thick side runs on past the step at least this many times as far as the step is high (else the corners are a
 bend's or an end's)."""
+END_BLOCK = 2.0
+"""A thick part running on less than this many times its thickness to the strip's end is its block (no arm)."""
 MIN_BLOCK = 0.25
 """A block shorter than this many thicknesses (another corner close beyond the step) is none: the step is left alone."""
 CORNER_DEGREES = 30.0
@@ -55,6 +57,9 @@ class Step:
     face_after: bool
     thickness: float
     thin_side: int
+    end_block: bool = False
+    """Whether the thick side runs on only a little way to the strip's end (a lip at its end): the thick part is the
+    block, a junction of the one cut."""
 
 
 def find_steps(wires: Wires) -> list[Step]:
@@ -68,8 +73,6 @@ def find_steps(wires: Wires) -> list[Step]:
                 face, corner = (i, (i + 1) % m) if face_after else ((i - 1) % m, (i - 1) % m)
                 thin, thick = ((i - 1) % m, (i + 1) % m) if face_after else (i, (i - 2) % m)
                 if turns[corner] < STEP_CORNER_DEGREES or not _straight(ends[face]):
-                    continue
-                if chain.curves[thick].length < RUN_ON * chain.curves[face].length:  # (a bend's leg, a strip's end)
                     continue
                 along = ends[thin, 1] if face_after else ends[thin, 0]  # the thin side's direction at R
                 beyond = ends[thick, 0] if face_after else ends[thick, 1]  # the thick side's, at C
@@ -86,7 +89,10 @@ def find_steps(wires: Wires) -> list[Step]:
                 far = (i - 1) % m if face_after else (i + 1) % m  # the thin side's other end: a notch's other corner?
                 if thickness is None or (chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES):
                     continue  # (no strip's side, a short end; a notch's floor may be short)
-                steps.append(Step(w, reflex, foot, face_after, thickness, int(thin)))
+                end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness)
+                if not end_block and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
+                    continue  # (a bend's leg, a strip's end)
+                steps.append(Step(w, reflex, foot, face_after, thickness, int(thin), end_block))
     return steps
 
 
@@ -101,6 +107,9 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             continue  # (a step either side at one place, a strip thinning on both sides: one cut, both beside it)
         chain = wires.chains[step.wire]
         first = _cut(step.reflex, step.foot, step.face_after)
+        if step.end_block:  # the thick part to the strip's end is the block: the cut the other way round (it on the left)
+            blocks.append((first[::-1],))
+            continue
         side = chain.curves[step.thin_side].length
         facing = next((j for j, other in enumerate(steps) if j != k and other.wire == step.wire and other.thin_side == step.thin_side
                        and other.face_after != step.face_after), None)
@@ -121,6 +130,21 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             continue
         blocks.append((first, _cut(r, foot, not step.face_after)))
     return blocks
+
+
+def _ends_soon(chain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float) -> bool:
+    """Whether past the step at vertex i the thick side runs into the strip's end within END_BLOCK times the thick
+    part's thickness: a corner at its far end, the end, a corner, and then the side across that holds the cut's foot
+    (parameter ``foot`` on the chain); and the step no higher than END_BLOCK times the thickness (a block, not a
+    bend's other leg)."""
+    m = len(chain.curves)
+    face, thick = ((i, i + 1) if face_after else (i - 1, i - 2))
+    far, corner = ((i + 2, i + 3) if face_after else (i - 2, i - 3))  # the vertices round the end
+    across = (i + 3) % m if face_after else (i - 4) % m
+    member = int(chain.member(np.array([foot % 1.0]))[0][0])
+    height = chain.curves[face % m].length
+    return bool(m >= 6 and member == across and min(turns[far % m], turns[corner % m]) >= STEP_CORNER_DEGREES
+                and chain.curves[thick % m].length < END_BLOCK * (thickness + height) and height <= END_BLOCK * thickness)
 
 
 def _free_room(wires: Wires, step: Step, away: float) -> float:
