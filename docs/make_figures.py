@@ -63,6 +63,7 @@ def main(folder: Path) -> list[Path]:
     paths.append(axis_graph_figure(folder / "axis_graph.png"))
     paths.append(branching_figure(folder / "branching.png", models))
     paths.append(corners_figure(folder / "junction_corners.png"))
+    paths.append(steps_figure(folder / "steps_and_nubs.png"))
     paths.append(sweep_figure(folder / "sweep_bracket.png", models))
     paths.append(surfaces_figure(folder / "fe_surfaces.png", models))
     paths.append(solid_figure(folder / "tire_3d.png", models))
@@ -227,6 +228,25 @@ def corners_figure(path: Path) -> Path:
         ("a thin arm off two wide ones:\nthe next plan, the first inverted", rectangles((0.98, 2.68, 2.69), (0.0, 161.0, 269.0)), dict(size=0.98)),
         ("an uneven cross: corners by its angles\n(its mapped patch left 0.08)", rectangles((2.58, 1.14, 2.37, 2.66), (0.0, 93.0, 179.0, 293.0)),
          dict(size=1.14)),
+    ]
+    return _piece_panels(path, panels)
+
+
+def steps_figure(path: Path) -> Path:
+    """Stubs lower than they are wide, and steps in a strip's thickness (docs/pipeline.md), coloured by piece."""
+    import build123d as bd
+
+    strip = bd.Rectangle(12, 1.5)
+    web, h = 1.97, 19.4
+    i_beam = (bd.Pos(0, h / 2 - 0.71) * bd.Rectangle(8.9, 1.42) + bd.Pos(0, -h / 2 + 0.59) * bd.Rectangle(10.2, 1.18)
+              + bd.Pos(-2.4, 0) * bd.Rectangle(web, h - 1.3))
+    panels = [
+        ("a rib lower than it is wide:\npart of its junction", strip + bd.Pos(0, 0.99) * bd.Rectangle(1.0, 0.52), dict(size=0.5, layers=3)),
+        ("a flange 1.07 past its web,\n1.42 thick", i_beam, dict(size=1.0)),
+        ("a step in the thickness:\na block, one layer more", bd.Pos(-3, 0.25) * bd.Rectangle(6, 2) + bd.Pos(3, 0) * bd.Rectangle(6, 1.5),
+         dict(size=0.5, layers=3)),
+        ("a notch: two steps, one block", strip - bd.Pos(0, 0.5) * bd.Rectangle(2, 0.52), dict(size=0.5, layers=3)),
+        ("a lip at the end:\na block of one cut", bd.Rectangle(8, 1.5) + bd.Pos(3.25, 0.99) * bd.Rectangle(1.5, 0.52), dict(size=0.5, layers=3)),
     ]
     return _piece_panels(path, panels)
 
