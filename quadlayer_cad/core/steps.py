@@ -107,9 +107,6 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             continue  # (a step either side at one place, a strip thinning on both sides: one cut, both beside it)
         chain = wires.chains[step.wire]
         first = _cut(step.reflex, step.foot, step.face_after)
-        if step.end_block:  # the thick part to the strip's end is the block: the cut the other way round (it on the left)
-            blocks.append((first[::-1],))
-            continue
         side = chain.curves[step.thin_side].length
         facing = next((j for j, other in enumerate(steps) if j != k and other.wire == step.wire and other.thin_side == step.thin_side
                        and other.face_after != step.face_after), None)
@@ -117,6 +114,9 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             paired.add(facing)
             other = steps[facing]
             blocks.append((first, _cut(other.reflex, other.foot, other.face_after)))
+            continue
+        if step.end_block:  # the thick part to the strip's end is the block: the cut the other way round (it on the left)
+            blocks.append((first[::-1],))
             continue
         away = -1.0 if step.face_after else 1.0  # along the thin side away from the step, in the wire's parameter
         length = min(step.thickness, 0.5 * min(side, _free_room(wires, step, away)))
