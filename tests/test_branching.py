@@ -440,7 +440,7 @@ def test_a_ys_junction_counts_are_even_and_no_side_takes_half():
 
 
 @pytest.mark.parametrize("name, junctions, floor", [("rib_on_a_strip", 1, 0.99), ("trapezoid_rib", 1, 0.8), ("t_stem_at_the_end", 1, 0.99),
-                                                    ("i_beam_offset_web", 2, 0.95), ("ribs_off_both_sides", 1, 0.6)])
+                                                    ("i_beam_offset_web", 2, 0.95), ("ribs_off_both_sides", 1, 0.7)])
 def test_a_stub_lower_than_it_is_wide_is_part_of_its_junction(name, junctions, floor):
     """A rib on a strip, a bar's end just past a stem, a flange standing a little past a web: the stub is too short for
     an arm of its own (refused before), so its junction has two cuts and takes the stub's corners among its own."""
