@@ -19,7 +19,7 @@ from .planar import cross, norms, turn_degrees, units
 from .wires import Wires, distance_on
 
 __all__ = ["crotch", "crotch_point", "cut_from", "Chamfer", "arm_cut", "CHAMFER_REACH", "CROTCH_DEGREES", "FILLET_TURN_DEGREES",
-           "FILLET_REACH", "REACH", "SNAP", "STEP"]
+           "FILLET_REACH", "REACH", "SNAP", "STEP", "ray_hit"]
 
 
 CROTCH_DEGREES = 5.0
@@ -180,7 +180,7 @@ def _chamfer(wires: Wires, w: int, first: int, after: int, reach: float) -> Cham
     return Chamfer((wires.wrapped(w, float(loop.bounds[start % m])), wires.wrapped(w, float(loop.bounds[end % m]))))
 
 
-def _ray_hit(wires: Wires, origin: np.ndarray, direction: np.ndarray) -> float | None:
+def ray_hit(wires: Wires, origin: np.ndarray, direction: np.ndarray) -> float | None:
     """Position where the ray origin + λ direction (λ > 0) first leaves the face, or None."""
     best, nearest = None, np.inf
     for polyline, _ in wires.polylines():
@@ -221,14 +221,14 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
     if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
         start = cut_from(crotches[here], after=True)
         normal = _side_tangent(wires, crotches[here][1], True, STEP * side) @ turn
-        foot = _ray_hit(wires, wires.point(np.array([start]))[0], normal)
+        foot = ray_hit(wires, wires.point(np.array([start]))[0], normal)
         far = t[there] if crotches[there] is None else crotches[there][1]
         if foot is not None and _on_the_way(start, foot, far):
             options.append((start, foot, there))
     if crotches[there] is not None:  # or from the crotch on the end side
         end = cut_from(crotches[there], after=False)
         normal = _side_tangent(wires, crotches[there][0], False, STEP * side) @ turn
-        foot = _ray_hit(wires, wires.point(np.array([end]))[0], normal)
+        foot = ray_hit(wires, wires.point(np.array([end]))[0], normal)
         far = t[here] if crotches[here] is None else crotches[here][0]
         if foot is not None and _on_the_way(foot, end, far, backwards=True):
             options.append((foot, end, here))

@@ -10,8 +10,10 @@ the step parallel::
     ─────────────────F────────F'   runs on from the second cut.
 
 Two steps facing each other along one thin side closer than three times the thickness (a notch) share one block
-between their cuts; two at one place, either side of the strip, one cut. Steps are looked for only where no branch
-point's cut is near: a step at a junction (a T whose bar is thicker on one side of its stem) is that junction's.
+between their cuts; two at one place, either side of the strip, one cut. Where the thick part runs on to the strip's
+end within twice its thickness (a lip at the end), it is the block, a junction of the step's cut alone. Steps are
+looked for only where no branch point's cut is near: a step at a junction (a T whose bar is thicker on one side of
+its stem) is that junction's.
 """
 
 from __future__ import annotations
@@ -20,7 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .cuts import _ray_hit
+from .curve import CurveChain
+from .cuts import ray_hit
 from .planar import norms, turn_degrees, units
 from .wires import Wires
 
@@ -84,7 +87,7 @@ def find_steps(wires: Wires) -> list[Step]:
                     continue
                 reflex = w + float(chain.bounds[i])
                 r = wires.point(np.array([reflex]))[0]
-                foot = _ray_hit(wires, r, inward)
+                foot = ray_hit(wires, r, inward)
                 thickness = None if foot is None else float(norms(wires.point(np.array([foot]))[0] - r))
                 far = (i - 1) % m if face_after else (i + 1) % m  # the thin side's other end: a notch's other corner?
                 if thickness is None or (chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES):
@@ -96,11 +99,12 @@ def find_steps(wires: Wires) -> list[Step]:
     return steps
 
 
-def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, float], tuple[float, float]]]:
-    """For each block, its two cuts (start, end) as a junction's: the first the step's (the thick arm on the left of
-    the loop from its start on to its end), the second across the thin side one thickness further along (the thin
-    arm's), or less where another corner of the face is near (half the way to it: a rib's, a groove's, the strip's
-    end), or the step's facing it across a notch. Steps with no room for a block are left out."""
+def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, float], ...]]:
+    """For each block, its cuts (start, end) as a junction's: the first the step's (the thick arm on the left of the
+    loop from its start on to its end), the second across the thin side one thickness further along (the thin arm's),
+    or less where another corner of the face is near (half the way to it: a rib's, a groove's, the strip's end), or the
+    step's facing it across a notch; or, for a lip at the strip's end (:attr:`Step.end_block`), the step's cut alone,
+    the other way round (the lip is the block). Steps with no room for a block are left out."""
     blocks, paired = [], set()
     for k, step in enumerate(steps):
         if k in paired or any(_same_cut(wires, step, other) for other in steps[:k]):
@@ -125,14 +129,14 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
         r = wires.wrapped(step.wire, step.reflex - step.wire + away * length / chain.length)
         p = wires.point(np.array([r]))[0]
         along = units(wires.tangent(np.array([r]))[0])
-        foot = _ray_hit(wires, p, np.array([-along[1], along[0]]))
+        foot = ray_hit(wires, p, np.array([-along[1], along[0]]))
         if foot is None:
             continue
         blocks.append((first, _cut(r, foot, not step.face_after)))
     return blocks
 
 
-def _ends_soon(chain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float) -> bool:
+def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float) -> bool:
     """Whether past the step at vertex i the thick side runs into the strip's end within END_BLOCK times the thick
     part's thickness: a corner at its far end, the end, a corner, and then the side across that holds the cut's foot
     (parameter ``foot`` on the chain); and the step no higher than END_BLOCK times the thickness (a block, not a
