@@ -8,7 +8,10 @@ one wire, its boundary is that wire from P_k on to P_{k+1}.
 
 Each arm is cut straight across from the crotch where it meets its neighbour (:mod:`quadlayer_cad.core.cuts`).
 Junction triangles side by side are one junction (a cross); triangles much wider than the arms make a wide
-patch (a hub), cut off where the arms leave it.
+patch (a hub), cut off where the arms leave it. A stub lower than it is wide (a nub: a rib, a flange a little past
+its web) is part of a junction of the two arms either side of it; a step in a strip's thickness (a notch, a
+plateau, a lip at the end: :mod:`~quadlayer_cad.core.steps`) makes a block of the strip a junction of one or two
+cuts.
 
 Cut k runs from ``start`` (on the side its arm's loop run starts from, near P_k) to ``end`` (near P_{k+1});
 the arm lies on the left of the loop from start on to end, the junction on the left of the cut from start
@@ -236,11 +239,9 @@ def _add_nub_junctions(wires: Wires, vertices: np.ndarray, triangles: np.ndarray
     (:func:`_junction_cuts`). Left out: triangles touching a junction already found (``taken`` (b, 3, 2): their
     triangles' corners), and groups whose cuts would cross or repeat another's."""
     corners = counter_clockwise(vertices[triangles[found]].reshape(len(found), 3, 2))
-    keep = np.ones(len(found), bool)
     scale = 1e-9 * (1.0 + float(np.abs(vertices).max()))
-    if len(taken) and keep.any():
-        keep &= ~(norms(corners[:, :, None, :] - taken.reshape(1, 1, -1, 2)) < scale).any(axis=(1, 2))
-    corners = corners[keep]
+    if len(taken):
+        corners = corners[~(norms(corners[:, :, None, :] - taken.reshape(1, 1, -1, 2)) < scale).any(axis=(1, 2))]
     for group in _touching(corners, [set() for _ in corners]):
         kept, crotches = _junction_cuts(corner_crotches, corners[group].reshape(-1, 2))
         if len(kept) != 2 or any(_share_a_cut(kept, [(c.start, c.end)]) for c in cuts):
@@ -260,8 +261,8 @@ one side of its stem, a thick foot's shoulder under two lips): no block of its o
 
 
 def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]) -> None:
-    """The blocks beside the steps in a strip's thickness (:mod:`~quadlayer_cad.core.steps`) as junctions of two cuts,
-    added to ``cuts`` and ``junctions``; a step at a cut already made (within AT_A_CUT of its thickness: a step at a
+    """The blocks beside the steps in a strip's thickness (:mod:`~quadlayer_cad.core.steps`) as junctions of two cuts
+    (one for a lip at a strip's end), added to ``cuts`` and ``junctions``; a step at a cut already made (within AT_A_CUT of its thickness: a step at a
     branch point is that junction's) or in a junction's boundary between its cuts (a rib that is a nub), and blocks
     whose cuts would cross another's, are left out."""
     made = np.array([wires.point(np.array([c.start, c.end])) for c in cuts]).reshape(-1, 2)
