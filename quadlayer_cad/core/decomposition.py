@@ -265,9 +265,12 @@ def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]
     (one for a lip at a strip's end), added to ``cuts`` and ``junctions``; a step at a cut already made (within AT_A_CUT of its thickness: a step at a
     branch point is that junction's) or in a junction's boundary between its cuts (a rib that is a nub), and blocks
     whose cuts would cross another's, are left out."""
-    made = np.array([wires.point(np.array([c.start, c.end])) for c in cuts]).reshape(-1, 2)
+    steps = find_steps(wires)
+    if not steps:
+        return
+    made = wires.point(np.array([p for c in cuts for p in (c.start, c.end)])) if cuts else np.zeros((0, 2))
     runs = [(cuts[k].end, cuts[nxt].start) for j in junctions for k, nxt in zip(j.cuts, j.cuts[1:] + j.cuts[:1])]
-    steps = [step for step in find_steps(wires)
+    steps = [step for step in steps
              if (not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > AT_A_CUT * step.thickness)
              and not any(distance_on(a, step.reflex) < distance_on(a, b) for a, b in runs)]  # (nor in a junction's boundary)
     for ends in step_blocks(wires, steps):
