@@ -475,9 +475,9 @@ def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more():
     assert not _is_nub(chamfered, position(chamfered, (10, 5)), position(chamfered, (5, 10)))
 
 
-@pytest.mark.parametrize("name, blocks", [("stepped_strip", 1), ("thinned_both_sides", 1), ("plateau_strip", 2), ("notched_strip", 1),
-                                          ("grooved_ring", 1)])
-def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, blocks):
+@pytest.mark.parametrize("name, blocks, floor", [("stepped_strip", 1, 0.8), ("thinned_both_sides", 1, 0.8), ("plateau_strip", 2, 0.8),
+                                                 ("notched_strip", 1, 0.8), ("grooved_ring", 1, 0.8), ("chamfered_step", 1, 0.7)])
+def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, blocks, floor):
     """A strip stepping from one thickness to another (a plateau, a notch: two steps) was refused for its corners; the
     thin side is cut square from each step's corner, a block of it is a junction of two cuts, and the thick arm's end,
     the cut with the step beside it, takes one layer more (a transition, at best sin 120°)."""
@@ -485,7 +485,7 @@ def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, 
     for size, layers in ((1.0, 1), (0.5, 3)):
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face) == []
-        assert mesh.quality()["min_scaled_jacobian"] > 0.7
+        assert mesh.quality()["min_scaled_jacobian"] > floor  # (a chamfered step's 135° corner: at best sin 135° = 0.707)
         assert sum("_JUNCTION_" in n for n in mesh.element_sets) == blocks
 
 
@@ -505,7 +505,8 @@ def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_
     (first, second), = step_blocks(stepped, [step])
     np.testing.assert_allclose(stepped.point(np.array(first)), [[10, 1.5], [10, 0]], atol=1e-9)  # the thick arm beyond
     np.testing.assert_allclose(stepped.point(np.array(second)), [[11.5, 0], [11.5, 1.5]], atol=1e-9)  # one thickness on
-    assert find_steps(wires([(0, 0), (20, 0), (20, 1.5), (10, 1.5), (9, 2.5), (0, 2.5)])) == []  # the face leans: no step
+    assert len(find_steps(wires([(0, 0), (20, 0), (20, 1.5), (10, 1.5), (9, 2.5), (0, 2.5)]))) == 1  # its face leans 45°: a step
+    assert find_steps(wires([(0, 0), (20, 0), (20, 1.5), (10, 1.5), (8.27, 2.5), (0, 2.5)])) == []  # 60°: a taper, no step
     l_bend = wires([(0, 0), (20, 0), (20, 10), (18, 10), (18, 2), (0, 2)])  # a sharp L: its corners turn, but not at once
     assert find_steps(l_bend) == []
     lipped = wires([(0, 0), (20, 0), (20, 2), (18.5, 2), (18.5, 1.5), (0, 1.5)])  # a lip at the end: the block itself

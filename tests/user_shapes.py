@@ -451,6 +451,11 @@ def lip_at_the_end(height: float = 0.5):
     return (bd.Rectangle(20, 1.5) + bd.Pos(9.25, 0.74 + height / 2) * bd.Rectangle(1.5, height + 0.02)).face()
 
 
+def chamfered_step():
+    """A strip stepping from 2 to 1.5 thick with its step's face leaning 45° (a chamfered step)."""
+    return bd.Polygon((-10, -0.75), (10, -0.75), (10, 0.75), (0.5, 0.75), (0, 1.25), (-10, 1.25), align=None).face()
+
+
 def plateau_strip():
     """A 20 x 1.5 strip 0.5 thicker over 4 of its length: a step up and a step down."""
     return (bd.Rectangle(20, 1.5) + bd.Pos(0, 1.0) * bd.Rectangle(4.0, 0.5)).face()
@@ -501,7 +506,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
             "stepped_strip": stepped_strip, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,
-            "taller_lip_at_the_end": lambda: lip_at_the_end(1.0)}
+            "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "chamfered_step": chamfered_step}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: corners that are no bend's nor a step's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

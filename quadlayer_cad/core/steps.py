@@ -29,11 +29,12 @@ from .wires import Wires
 
 __all__ = ["Step", "find_steps", "step_blocks"]
 
-STEP_CORNER_DEGREES = 60.0
-"""A step's two corners turn by at least this much each (in, at R, and out again, at C)."""
+STEP_CORNER_DEGREES = 40.0
+"""A step's two corners turn by at least this much each (in, at R, and out again, at C): a step whose face leans by
+45° (a chamfered step) is one, meshed at 0.71 (sin 135°, its corner's element), a taper of 30° is not."""
 PARALLEL_DEGREES = 15.0
 """The sides before and after a step run parallel to one another within this ..."""
-SQUARE_DEGREES = 30.0
+SQUARE_DEGREES = 50.0
 """... and its face runs square to them within this."""
 RUN_ON = 2.0
 """The thick side runs on past the step at least this many times as far as the step is high (else the corners are a
