@@ -124,7 +124,8 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     moves = moves | moves[:, _PREV] | moves[:, _NEXT]  # (E, 4): the corners with a moving node (a corner's terms: its own and its two neighbours)
     aim = np.full(len(local), -np.inf)
     aim[floored] = floor + _MARGIN  # aimed a little inside the floor: SLSQP ends near it
-    cap = corner_terms(*edge_terms(nodes, local)[1:])[:, :4][raised][~moves[raised]]
+    at_start = edge_terms(nodes, local)
+    cap = corner_terms(*at_start[1:])[:, :4][raised][~moves[raised]]
     cap = float(cap.min()) if len(cap) else None  # a corner none of whose nodes moves bounds the worst
     rows = _constrained_terms(moves, raised, aim, column, n)
     last = {}  # the terms at the last point asked for: SLSQP asks for the constraints' gradient where it asked for them
@@ -145,7 +146,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         return np.concatenate([out, thin.values(terms(z)[1])])
 
     fixed_terms = TermGradients(rows["e"], rows["t"]) if (rows["t"] >= 0).all() else None  # (a small search's)
-    thin = _Thinness(column, n, edge_terms(nodes, local)[1])
+    thin = _Thinness(column, n, at_start[1])
 
     def direction_of(z: np.ndarray) -> np.ndarray:  # (k, 2): each sliding node's d P / d (distance along), on its circle
         return tangents + z[n:-1, None] * bends
@@ -233,7 +234,7 @@ class _Thinness:
     def jacobian(self, e: np.ndarray, length: np.ndarray, direction: np.ndarray, variables: int) -> np.ndarray:
         """(E, variables): the rows' derivatives, through edges ``e`` (E, 4, 2) of the shortest edge's and the
         longest's end nodes; ``direction`` (k, 2): each sliding node's d P / d (its distance along)."""
-        ratio, short, long = self._ratio(length)
+        _, short, long = self._ratio(length)
         rows = np.arange(len(e))
         ls, lg = length[rows, short], np.maximum(length[rows, long], 1e-300)
         gradient = np.zeros((len(e), 4, 2))  # d ratio / d P_k; edge k runs from P_k to P_(k+1)

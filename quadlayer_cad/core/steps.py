@@ -74,17 +74,17 @@ def find_steps(wires: Wires) -> list[Step]:
         reflex_vertices = np.flatnonzero(turns <= -STEP_CORNER_DEGREES)
         if not len(reflex_vertices):
             continue
-        ends = _EndTangents(chain)
+        ends = wires.end_tangents(w)  # (m, 2, 2)
         for i in reflex_vertices:
             for face_after in (True, False):
                 face, corner = (i, (i + 1) % m) if face_after else ((i - 1) % m, (i - 1) % m)
                 thin, thick = ((i - 1) % m, (i + 1) % m) if face_after else (i, (i - 2) % m)
                 if turns[corner] < STEP_CORNER_DEGREES or not _straight(ends[face]):
                     continue
-                along = ends[thin][1] if face_after else ends[thin][0]  # the thin side's direction at R
-                beyond = ends[thick][0] if face_after else ends[thick][1]  # the thick side's, at C
+                along = ends[thin, 1] if face_after else ends[thin, 0]  # the thin side's direction at R
+                beyond = ends[thick, 0] if face_after else ends[thick, 1]  # the thick side's, at C
                 inward = np.array([-along[1], along[0]])  # (the face lies on the left of its wire)
-                outward = ends[face][0] if face_after else -ends[face][0]  # from R to C
+                outward = ends[face, 0] if face_after else -ends[face, 0]  # from R to C
                 if abs(float(turn_degrees(along[None], beyond[None])[0])) > PARALLEL_DEGREES:
                     continue
                 if abs(float(turn_degrees(outward[None], -inward[None])[0])) > SQUARE_DEGREES:
@@ -138,19 +138,6 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             continue
         blocks.append((first, _cut(r, foot, not step.face_after)))
     return blocks
-
-
-class _EndTangents:
-    """A chain's edges' unit tangents at their two ends, ``self[k]`` (2, 2), each worked out when first asked for."""
-
-    def __init__(self, chain: CurveChain):
-        self.curves, self.known = chain.curves, {}
-
-    def __getitem__(self, k) -> np.ndarray:
-        k = int(k)
-        if k not in self.known:
-            self.known[k] = units(self.curves[k].tangent(np.array([0.0, 1.0])))
-        return self.known[k]
 
 
 def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float) -> bool:

@@ -31,6 +31,7 @@ class Wires:
         self.length = self.chains[0].length  #: the outer wire's length: the scale of tolerances
         self._turns: dict[int, np.ndarray] = {}
         self._vertex_turns: dict[int, np.ndarray] = {}
+        self._end_tangents: dict[int, np.ndarray] = {}
 
     def edge_turns(self, w: int) -> np.ndarray:
         """Signed turn in degrees (m,) along each of wire w's m edges (> 0 turning left), worked out once per wire."""
@@ -40,11 +41,17 @@ class Wires:
             self._turns[w] = np.array([turn_degrees(t[:-1], t[1:]).sum() for t in tangents])
         return self._turns[w]
 
+    def end_tangents(self, w: int) -> np.ndarray:
+        """Unit tangents (m, 2, 2) of wire w's m edges at their start and end, worked out once per wire."""
+        if w not in self._end_tangents:
+            self._end_tangents[w] = np.array([units(curve.tangent(np.array([0.0, 1.0]))) for curve in self.chains[w].curves])
+        return self._end_tangents[w]
+
     def vertex_turns(self, w: int) -> np.ndarray:
         """Signed turn in degrees (m,) at each of wire w's m vertices (vertex k: where edge k - 1 runs into edge k; > 0
-        turning left), from the edges' unit tangents at their ends, worked out once per wire."""
+        turning left), from the edges' unit tangents at their ends (:meth:`end_tangents`), worked out once per wire."""
         if w not in self._vertex_turns:
-            ends = np.array([units(curve.tangent(np.array([0.0, 1.0]))) for curve in self.chains[w].curves])  # (m, 2, 2)
+            ends = self.end_tangents(w)
             self._vertex_turns[w] = turn_degrees(previous_rows(ends[:, 1]), ends[:, 0])
         return self._vertex_turns[w]
 
