@@ -7,7 +7,7 @@ from user_shapes import BRANCHES
 
 import quadlayer_cad as ql
 from quadlayer_cad import BSplineCurve
-from quadlayer_cad.core.node_search import corner_terms, quality_gradient, raise_worst, term_gradients
+from quadlayer_cad.core.node_search import corner_terms, independent_groups, neighbourhood, quality_gradient, raise_worst, term_gradients
 from quadlayer_cad.core.planar import norms
 from quadlayer_cad.core.quality import aspect_ratio, edge_terms, scaled_jacobian
 from quadlayer_cad.core.smoothing import smoothing_quality
@@ -136,3 +136,56 @@ def test_no_search_leaves_a_sliver_where_arms_step_up_beside_a_step():
         mesh = ql.mesh_face(BRANCHES[name](), size=0.75)
         assert aspect_ratio(mesh.nodes, mesh.quads).max() < 10.0
         assert mesh.quality()["min_scaled_jacobian"] > 0.65
+
+
+def _grid(nx: int, ny: int) -> tuple[np.ndarray, np.ndarray]:
+    """A grid of unit squares, nx by ny: nodes ((nx + 1) (ny + 1), 2), node i * (ny + 1) + j at (i, j), quads (nx ny, 4)."""
+    x, y = np.meshgrid(np.arange(nx + 1.0), np.arange(ny + 1.0), indexing="ij")
+    at = (lambda i, j: i * (ny + 1) + j)
+    quads = np.array([[at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)] for i in range(nx) for j in range(ny)])
+    return np.column_stack([x.ravel(), y.ravel()]), quads
+
+
+def _search_runs(monkeypatch) -> list:
+    """The iterations of each SLSQP run the searches make from here on (a list that fills as they run)."""
+    import scipy.optimize
+
+    runs, minimize = [], scipy.optimize.minimize
+
+    def counted(*args, **kwargs):
+        result = minimize(*args, **kwargs)
+        runs.append(int(result.nit))
+        return result
+
+    monkeypatch.setattr(scipy.optimize, "minimize", counted)
+    return runs
+
+
+def test_a_search_stops_once_its_worst_element_reaches_what_a_fixed_corner_allows(monkeypatch):
+    nodes, quads = _grid(6, 3)
+    nodes[1] = [0.75, 1.0]  # the first element's corner at (0, 0) is 53°, and none of its nodes moves: 0.8 at most
+    nodes[9] += [0.45, 0.4]  # (2, 1)
+    inner = np.array([i * 4 + j for i in range(1, 6) for j in (1, 2) if (i, j) != (1, 1)])
+    runs = _search_runs(monkeypatch)
+    moved, _ = raise_worst(nodes, quads, inner, [None] * len(inner))
+    assert smoothing_quality(nodes, quads).min() < 0.3
+    assert 0.8 - 5e-4 <= smoothing_quality(moved, quads).min() <= 0.8 + 1e-12
+    assert len(runs) == 1  # at the bound it stops: no run again from its best
+
+
+def test_nodes_that_share_no_element_are_searched_as_independent_groups():
+    nodes, quads = _grid(16, 6)
+    nodes[24] += [0.4, 0.3]  # (3, 3)
+    nodes[94] += [-0.35, 0.3]  # (13, 3)
+    spots = [neighbourhood(quads, np.flatnonzero((quads == k).any(axis=1))) for k in (24, 94)]
+    spots = [s[(nodes[s] > 0).all(axis=1) & (nodes[s] < [16, 6]).all(axis=1)] for s in spots]  # the inner nodes round each
+    ids = np.concatenate(spots)
+    groups = independent_groups(quads, ids)
+    assert [sorted(ids[g]) for g in groups] == [sorted(s) for s in spots]
+    assert len(ids) > 40  # (fewer are searched as one)
+    together, _ = raise_worst(nodes, quads, ids, [None] * len(ids))
+    one_by_one = nodes
+    for spot in spots:
+        one_by_one, _ = raise_worst(one_by_one, quads, spot, [None] * len(spot))
+    np.testing.assert_array_equal(together, one_by_one)
+    assert smoothing_quality(together, quads).min() > 0.99
