@@ -6,7 +6,19 @@ import build123d as bd
 import numpy as np
 import pytest
 from helpers import assert_conforming, assert_counter_clockwise, coverage_problems, load_model
-from user_shapes import BRANCHES, cross, cross_welded, disc_with_arms, i_beam, stiffened_panel, t_joint, t_joint_welded, y_joint, y_joint_filleted
+from user_shapes import (
+    BRANCHES,
+    cross,
+    cross_welded,
+    disc_with_arms,
+    i_beam,
+    stiffened_panel,
+    t_joint,
+    t_joint_welded,
+    v_grooved_strip,
+    y_joint,
+    y_joint_filleted,
+)
 
 import quadlayer_cad as ql
 
@@ -538,3 +550,17 @@ def test_a_lip_at_a_strips_end_lower_than_it_is_long_is_a_block_of_one_cut(name)
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.95
         assert sorted(mesh.element_sets) == ["FACE", "FACE_ARM_0", "FACE_JUNCTION_0"]
+
+
+def test_where_a_face_that_branches_at_a_sharp_corner_cannot_be_cut_the_error_says_it_branches_and_why(monkeypatch):
+    import quadlayer_cad.cad.face as face_module
+
+    def refused(loops, hub_ratio):
+        raise ql.NotNarrowError("the cuts cross (as told)")
+
+    monkeypatch.setattr(face_module, "face_decomposition", refused)
+    with pytest.raises(ql.BranchingError, match=r"^the cuts cross \(as told\)$"):
+        ql.mesh_face(t_joint(), size=1.0)  # the strip attempt stops at a sharp corner; whether it branches is asked then
+    with pytest.raises(ql.NotNarrowError, match="a long side has a sharp corner") as caught:
+        ql.mesh_face(v_grooved_strip(), size=1.0)  # a corner that is no bend's, and no branch: the strip's own error
+    assert not isinstance(caught.value, ql.BranchingError)

@@ -10,8 +10,9 @@ returns them.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import replace
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -181,17 +182,21 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
         return mesh
     local, frame = face_in_plane(topods)
     curves = edge_loop(outer_edges(local))  # converted once, for the strip and, if it branches, the pieces
+    sides = None
     try:
         sides, _ = _sides(face, ends, name, frame, curves)
-        mesh = mesh_sides(sides, size, checked, advise=ends is not None)  # the advice's larger sizes only if no branching
+        looked = ends is not None  # (the advice's larger sizes, and whether it branches at a sharp corner, only if no branching)
+        mesh = mesh_sides(sides, size, checked, advise=looked, look_for_branches=looked)
     except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
         if ends is not None:
             raise
-        branching = _mesh_if_branching(topods, size, checked, name, exc, [curves], frame)  # a face that branches is no one strip
+        strip_error = functools.partial(_looked_for_branches, exc, sides, size, checked)
+        branching = _mesh_if_branching(topods, size, checked, name, strip_error, [curves], frame)  # a face that branches is no one strip
         if branching is not None:
             return branching
-        if isinstance(exc, BranchingError) or "sides" not in locals():
-            raise
+        exc = strip_error()
+        if isinstance(exc, BranchingError) or sides is None:
+            raise exc from None
         if isinstance(exc, InvertedElementError):  # one strip after all: say which larger size meshes, if one does
             try:
                 mesh_sides(sides, size, checked)
@@ -203,12 +208,25 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
     return mesh if frame is None else replace(mesh, frame=frame)
 
 
-def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, refused: Exception,
+def _looked_for_branches(exc: Exception, sides: StripSides | None, size: SizeLike, options: MeshOptions) -> Exception:
+    """The strip pipeline's error ``exc`` as it is where it looks whether the face branches at a sharp corner (a
+    BranchingError then): mesh_sides asked again, where it said only that a long side has a corner no bend's."""
+    if sides is None or not isinstance(exc, NotNarrowError) or isinstance(exc, BranchingError):
+        return exc
+    try:
+        mesh_sides(sides, size, options, advise=False)
+    except NotNarrowError as looked:
+        return looked
+    return exc
+
+
+def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, refused: Exception | Callable[[], Exception],
                        loops: list | None = None, frame=None) -> QuadMesh | None:
     """The mesh of a face that branches (:mod:`quadlayer_cad.core.branching`), or None if it does not branch.
     Where it branches but cannot be cut into arms, BranchingError saying why if ``refused`` (the strip
-    pipeline's error) said it branches; else None (that error says more). ``loops``: its wires' curves in its
-    plane (the outer one's, then the hole's) and ``frame`` that plane's, if already made."""
+    pipeline's error, or a function that gives it: asked only then) said it branches; else None (that error says
+    more). ``loops``: its wires' curves in its plane (the outer one's, then the hole's) and ``frame`` that plane's,
+    if already made."""
     if loops is None:
         local, frame = face_in_plane(topods)
         loops = [edge_loop(edges) for edges in wire_edges_of(local)]
@@ -220,7 +238,7 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
             return None
         mesh = mesh_branching(loops, [range(a, b) for a, b in zip(starts[:-1], starts[1:])], names, size, options, name, decomposition)
     except NotNarrowError as exc:
-        if isinstance(refused, BranchingError):
+        if isinstance(refused() if callable(refused) else refused, BranchingError):
             raise BranchingError(str(exc)) from None
         return None
     return mesh if frame is None else replace(mesh, frame=frame)

@@ -63,17 +63,21 @@ def edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.n
     return np.full(len(s), edges[0]), gamma.native_parameter(s), [np.ones(len(s), bool)]
 
 
-def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOptions(), advise: bool = True) -> QuadMesh:
+def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOptions(), advise: bool = True,
+               look_for_branches: bool = True) -> QuadMesh:
     """Quad-Layer mesh of the strip described by ``sides``, checked against its face (the guard).
 
     ``size``: element length d(x) along the axis (number, SizeField, callable);
     ``options``: see :class:`~quadlayer_cad.core.options.MeshOptions`. Where the columns cannot
     be untangled, the error names a larger size that meshes (2 or 4 times a number size, tried;
-    not with ``advise=False``). A strip that bends (:mod:`quadlayer_cad.core.bend_sense`) also has
+    not with ``advise=False``). Where a long side has a sharp corner no bend's, the NotNarrowError is a
+    BranchingError if the face branches there (not looked for with ``look_for_branches=False``: for a caller
+    that tries the face as a branching one next, and asks again only if that does not mesh it).
+    A strip that bends (:mod:`quadlayer_cad.core.bend_sense`) also has
     node sets INNER and OUTER, its long sides on the inside and the outside of its bends.
     """
     options = options.but(toward=resolved_toward(sides, options.toward))
-    mesh = _mesh_sides(sides, size, options, advise=advise)
+    mesh = _mesh_sides(sides, size, options, advise=advise, look_for_branches=look_for_branches)
     inner = inner_side(sides)
     if inner is None:
         return mesh
@@ -82,7 +86,7 @@ def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOpt
     return replace(mesh, node_sets=sets)
 
 
-def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool) -> QuadMesh:
+def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool, look_for_branches: bool = True) -> QuadMesh:
     field = as_size_field(size)
     check_ends(sides)
     boundary = sides.boundary()
@@ -91,9 +95,10 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
     try:
         bends = find_bends(sides, lengths_at(sides, field))
     except NotNarrowError:  # a corner that is no bend's: say so, unless the face branches there
-        unsettled = replace(options.settings, max_iterations=0)  # (the bubbles as first spaced: only the topology counts)
-        triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, unsettled)
-        check_not_branching(triangulation.vertices, triangulation.triangles)
+        if look_for_branches:
+            unsettled = replace(options.settings, max_iterations=0)  # (the bubbles as first spaced: only the topology counts)
+            triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, unsettled)
+            check_not_branching(triangulation.vertices, triangulation.triangles)
         raise
     if options.columns is not None and (bends or needs_pieces(sides, bends, options)):
         raise OptionError(f"columns={options.columns} counts the columns along one strip's axis; this one is meshed piece by piece "
