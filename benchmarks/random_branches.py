@@ -1,6 +1,6 @@
 """Faces that branch as users draw them, at random: how many mesh, how many are refused, how good the worst element is.
 
-    python benchmarks/random_branches.py [--seed 1] [--count 12] [--families y cross comb ibeam hub ring_fins ribbed]
+    python benchmarks/random_branches.py [--seed 1] [--count 12] [--families y cross comb ibeam hub ring_fins ribbed beaded]
 
 Each family draws faces the everyday build123d way (rectangles unioned, fillets on the corners near a web), with
 random widths, angles and places; each face is meshed at element length = its narrowest arm's width (one layer), half
@@ -122,7 +122,21 @@ def ribbed(rng) -> tuple[str, float, Callable]:
     return label, t, make
 
 
-FAMILIES = {"y": y_of_rectangles, "cross": cross, "comb": comb, "ibeam": ibeam, "hub": hub, "ring_fins": ring_fins, "ribbed": ribbed}
+def beaded(rng) -> tuple[str, float, Callable]:
+    """A strip with round beads on its sides (circles centred on a side, unioned), 1 to 3 of them."""
+    t = float(np.round(rng.uniform(1.0, 2.5), 2))
+    beads = [(float(x), float(rng.choice([-1.0, 1.0])), float(np.round(rng.uniform(0.25, 0.6) * t, 2)))
+             for x in np.sort(rng.choice(np.arange(-12.0, 13.0, 3.0), int(rng.integers(1, 4)), replace=False))]
+
+    def make() -> bd.Face:
+        return _union([bd.Rectangle(30, t)] + [bd.Pos(x, side * t / 2) * bd.Circle(r) for x, side, r in beads])
+
+    label = f"beaded strip {t:g} thick: " + ", ".join(f"bead r {r:g} at {x:g} {'up' if side > 0 else 'down'}" for x, side, r in beads)
+    return label, t, make
+
+
+FAMILIES = {"y": y_of_rectangles, "cross": cross, "comb": comb, "ibeam": ibeam, "hub": hub, "ring_fins": ring_fins, "ribbed": ribbed,
+            "beaded": beaded}
 
 
 def survey(families: list[str], count: int, seed: int) -> dict[str, list]:

@@ -8,6 +8,7 @@ import pytest
 from helpers import assert_conforming, assert_counter_clockwise, coverage_problems, load_model
 from user_shapes import (
     BRANCHES,
+    bead_on_strip,
     cross,
     cross_welded,
     disc_with_arms,
@@ -463,10 +464,11 @@ def test_a_stub_lower_than_it_is_wide_is_part_of_its_junction(name, junctions, f
     assert sum("_JUNCTION_" in n for n in mesh.element_sets) == junctions
 
 
-def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more():
+def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more_or_round_a_round_top():
     """The run between a junction's two arms is a nub's where two or more of its vertices turn by 45° or more, 100° or
     more together: a bar's end (two of 90°) and a trapezoid rib (two of 56°) are, one bend's outer corner (90°) or a
-    chamfered one (two of 45°) are not."""
+    chamfered one (two of 45°) are not; or where it turns by 100° or more, and by as much with the run across it: a
+    bead's half circle is, half of it is not."""
     from quadlayer_cad.core.curve import CurveChain, PolylineCurve
     from quadlayer_cad.core.decomposition import _is_nub
     from quadlayer_cad.core.wires import Wires
@@ -478,13 +480,24 @@ def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more():
     def position(w, point):
         return float(w.located(np.array([point], float))[0])
 
+    def nub(w, a, b, across_a, across_b):  # the run from a to b, the run across from across_a to across_b
+        return _is_nub(w, position(w, a), position(w, b), (position(w, across_a), position(w, across_b)))
+
     bar = wires([(0, 0), (10, 0), (10, 1), (0, 1)])  # counter-clockwise: its right end turns twice by 90°
-    assert _is_nub(bar, position(bar, (9, 0)), position(bar, (9, 1)))
-    assert not _is_nub(bar, position(bar, (9, 0)), position(bar, (10, 0.5)))  # one corner only
+    assert nub(bar, (9, 0), (9, 1), (8, 1), (8, 0))
+    assert not nub(bar, (9, 0), (10, 0.5), (9, 1), (8, 0))  # one corner only
     trapezoid = wires([(0, 0), (10, 0), (10, 1), (6, 1), (5.6, 1.6), (4.4, 1.6), (4, 1), (0, 1)])
-    assert _is_nub(trapezoid, position(trapezoid, (7, 1)), position(trapezoid, (3, 1)))
+    assert nub(trapezoid, (7, 1), (3, 1), (3, 0), (7, 0))
     chamfered = wires([(0, 0), (10, 0), (10, 9.5), (9.5, 10), (0, 10)])  # an outer corner chamfered: two of 45°
-    assert not _is_nub(chamfered, position(chamfered, (10, 5)), position(chamfered, (5, 10)))
+    assert not nub(chamfered, (10, 5), (5, 10), (5, 9), (9, 5))
+    from quadlayer_cad import BSplineCurve
+
+    angles = np.linspace(0.0, np.pi, 201)  # a bead: a half circle of radius 1 on a strip's top side
+    arc = BSplineCurve.interpolate(np.column_stack([1.0 + np.cos(angles), 1.0 + np.sin(angles)]))
+    lines = [PolylineCurve(np.array(p, float)) for p in ([(0, 1), (-5, 1)], [(-5, 1), (-5, 0)], [(-5, 0), (7, 0)], [(7, 0), (7, 1)], [(7, 1), (2, 1)])]
+    bead = Wires([CurveChain([lines[4], arc, *lines[:4]])])
+    assert nub(bead, (2, 1), (0, 1), (0, 0), (2, 0))  # its arc turns by 180°, the side across it not at all
+    assert not nub(bead, (2, 1), (1, 2), (0, 0), (2, 0))  # half of it: 90°
 
 
 @pytest.mark.parametrize("name, blocks, floor", [("stepped_strip", 1, 0.8), ("thinned_both_sides", 1, 0.8), ("plateau_strip", 2, 0.8),
@@ -564,3 +577,17 @@ def test_where_a_face_that_branches_at_a_sharp_corner_cannot_be_cut_the_error_sa
     with pytest.raises(ql.NotNarrowError, match="a long side has a sharp corner") as caught:
         ql.mesh_face(v_grooved_strip(), size=1.0)  # a corner that is no bend's, and no branch: the strip's own error
     assert not isinstance(caught.value, ql.BranchingError)
+
+
+@pytest.mark.parametrize("radius, size, layers", [(1.2, 1.5, 1), (0.75, 1.5, 1), (0.75, 0.75, 1), (0.5, 0.75, 1), (0.75, 0.5, 3),
+                                                 (1.2, 0.3, 5), (0.75, 0.1, 1), (0.5, 0.25, 6)])
+def test_a_round_bead_is_a_nub_whose_top_is_kept_no_element_edge_spanning_more_than_a_quarter_of_its_circle(radius, size, layers):
+    """Coarse, a trapezoid on two points of its arc; fine, a cap on the chord across its foot: 0.866 or better either way."""
+    mesh = ql.mesh_face(bead_on_strip(radius), size=size, layers=layers)
+    centre = np.array([0.0, 0.75])
+    on_bead = (np.abs(np.hypot(*(mesh.nodes - centre).T) - radius) < 1e-6) & (mesh.nodes[:, 1] >= 0.75 - 1e-9)
+    angles = np.sort(np.degrees(np.arctan2(*(mesh.nodes[on_bead] - centre).T[::-1])))
+    assert angles[0] == pytest.approx(0.0, abs=1e-6) and angles[-1] == pytest.approx(180.0, abs=1e-6)  # its feet
+    assert np.diff(angles).max() <= 90.01  # (one chord across the half circle would leave the bead out)
+    assert any(name.startswith("FACE_JUNCTION") for name in mesh.element_sets)
+    assert mesh.quality()["min_scaled_jacobian"] >= 0.865

@@ -489,6 +489,34 @@ def i_beam_offset_web():
             + bd.Pos(off, 0) * bd.Rectangle(web, h - 1.3)).face()
 
 
+def bead_on_strip(radius: float = 1.2):
+    """A 30 x 1.5 strip with a round bead on its top side: a circle of ``radius`` centred on the side, unioned (a
+    half-round rib with ``radius`` 0.75)."""
+    return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius)).face()
+
+
+def arc_bead():
+    """A 30 x 1.5 strip whose top side is drawn as a line, a three-point arc 2 wide rising 0.85, and a line."""
+    with bd.BuildSketch() as sketch:
+        with bd.BuildLine():
+            bd.Polyline((15, 0.75), (15, -0.75), (-15, -0.75), (-15, 0.75), (-1, 0.75))
+            bd.ThreePointArc((-1, 0.75), (0, 1.6), (1, 0.75))
+            bd.Line((1, 0.75), (15, 0.75))
+        bd.make_face()
+    return sketch.sketch.face()
+
+
+def bead_on_a_tube():
+    """A tube (radius 12, wall 1.5) with a round bead (radius 0.75) on its outside."""
+    return (bd.Circle(12) - bd.Circle(10.5) + bd.Pos(0, 12) * bd.Circle(0.75)).face()
+
+
+def filleted_bead():
+    """A round bead (radius 1) on a 30 x 1.5 strip, the corners at its foot filleted (r = 0.3)."""
+    face = (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(1.0)).face()
+    return face.fillet_2d(0.3, [v for v in face.vertices() if abs(v.Y - 0.75) < 1e-6 and abs(v.X) < 2])
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -506,7 +534,9 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
             "stepped_strip": stepped_strip, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,
-            "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "chamfered_step": chamfered_step}
+            "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "chamfered_step": chamfered_step,
+            "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
+            "bead_on_a_tube": bead_on_a_tube}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: corners that are no bend's nor a step's."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)
@@ -515,7 +545,7 @@ def v_grooved_strip():
 SHARP = {"v_grooved_strip": v_grooved_strip, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
-          "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end}
+          "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end, "filleted_bead": filleted_bead}
 
 
 def bent_polygon(turn: float, thickness: float = 2.0, legs: float = 20.0):

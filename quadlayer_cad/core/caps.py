@@ -32,7 +32,7 @@ from .planar import norms, turn_degrees, units
 from .quality import signed_area
 from .sides import StripSides
 
-__all__ = ["CAP_DEGREES", "is_cap", "cap_block"]
+__all__ = ["CAP_DEGREES", "is_cap", "cap_block", "chord_cap"]
 
 CAP_DEGREES = 30.0
 """An end that leaves its corners at this angle or more to its chord, smoothly, is a round cap."""
@@ -61,24 +61,33 @@ def is_cap(sides: StripSides, end: int) -> bool:
 
 def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarray, gap: int) -> None:
     """Mesh the cap of Π1 (end 1) or Π2 (end 2) beyond the straight column (k + 1,) of node indices from
-    its Γ1 corner A to its Γ2 corner B, k >= 2, into ``assembly``; its quads lie in the column gap ``gap``.
-    An odd k also tries the polar caps (:func:`_polar_cap`; three or five rim segments, where they are at most
-    :data:`_POLAR_STRETCH` layers thick) and keeps whichever cap has the best worst element."""
+    its Γ1 corner A to its Γ2 corner B, k >= 2, into ``assembly`` (:func:`chord_cap`); its quads lie in the column gap
+    ``gap``."""
     curve, edges = _end_curve(sides, end)
     rim = Rim(curve, edges, sides.edge_names, "PI1" if end == 1 else "PI2")
     k = len(column) - 1
     assembly.add_to_set(sides.edge_names[edges[0]], column[:1])
     assembly.add_to_set(sides.edge_names[edges[-1]], column[-1:])
     assembly.add_to_set(rim.side_set, column[[0, -1]])
+    quads = chord_cap(assembly, rim, column)
+    a, b = assembly.nodes[column[[0, -1]]]
+    along = (assembly.nodes[quads].mean(axis=1) - a) @ (b - a) / ((b - a) @ (b - a))
+    assembly.add_quads(quads, gap, np.clip((k * along).astype(np.int64), 0, k - 1))  # the layer across the strip it faces
+
+
+def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
+    """Quads of the round piece between the straight ``column`` (k + 1,) of node indices (its chord, k >= 2) and the
+    rim from the column's first node (parameter 0) to its last (1): two quarter blocks, and for an odd k the polar
+    caps as well (:func:`_polar_cap`; three or five rim segments, where they are at most :data:`_POLAR_STRETCH`
+    segments of the chord long), whichever has the best worst element. A strip's round end beyond its last column,
+    a round bead beyond the chord across its foot."""
+    k = len(column) - 1
     makers = [lambda made: _quarter_cap(made, rim, column)]
     if k % 2:
         thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
         makers += [lambda made, n=n: _polar_cap(made, rim, column, n) for n in _POLAR_RAYS
-                   if curve.length / n <= _POLAR_STRETCH * thickness]
-    quads = best_block(assembly, makers)
-    a, b = assembly.nodes[column[[0, -1]]]
-    along = (assembly.nodes[quads].mean(axis=1) - a) @ (b - a) / ((b - a) @ (b - a))
-    assembly.add_quads(quads, gap, np.clip((k * along).astype(np.int64), 0, k - 1))  # the layer across the strip it faces
+                   if rim.curve.length / n <= _POLAR_STRETCH * thickness]
+    return best_block(assembly, makers)
 
 
 def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:

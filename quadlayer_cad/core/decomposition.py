@@ -9,7 +9,7 @@ one wire, its boundary is that wire from P_k on to P_{k+1}.
 Each arm is cut straight across from the crotch where it meets its neighbour (:mod:`quadlayer_cad.core.cuts`).
 Junction triangles side by side are one junction (a cross); triangles much wider than the arms make a wide
 patch (a hub), cut off where the arms leave it. A stub lower than it is wide (a nub: a rib, a flange a little past
-its web) is part of a junction of the two arms either side of it; a step in a strip's thickness (a notch, a
+its web, a round bead) is part of a junction of the two arms either side of it; a step in a strip's thickness (a notch, a
 plateau, a lip at the end: :mod:`~quadlayer_cad.core.steps`) makes a block of the strip a junction of one or two
 cuts.
 
@@ -28,7 +28,7 @@ import numpy as np
 from ..errors import NotNarrowError
 from .axis_graph import branch_triangles, counter_clockwise, triangle_neighbours
 from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
-from .planar import cross, next_rows, norms
+from .planar import cross, next_rows, norms, turn_degrees
 from .steps import find_steps, step_blocks
 from .wires import Wires, distance_on
 
@@ -284,9 +284,12 @@ def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]
                                   (None,) * len(block)))
 
 
-def _is_nub(wires: Wires, a: float, b: float) -> bool:
+def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bool:
     """Whether the wire from position a on to b (on one wire) turns round a nub: at least two vertices inside it turn
-    convexly by NUB_CORNER_DEGREES or more, by NUB_TURN_DEGREES or more together."""
+    convexly by NUB_CORNER_DEGREES or more, by NUB_TURN_DEGREES or more together; or, round a round top (a bead, a
+    half-round rib), it turns convexly by NUB_TURN_DEGREES or more, and so does it with the run ``across`` (from
+    position across[0] on to across[1]) together: a bead's arc turns by 180° and the strip's side across it not at all,
+    while a bend's two sides turn by as much as each other, the opposite ways round the loop."""
     w = int(np.floor(a))
     if int(np.floor(b)) != w:
         return False
@@ -294,7 +297,25 @@ def _is_nub(wires: Wires, a: float, b: float) -> bool:
     along = (wires.chains[w].bounds[:-1] - (a - w)) % 1.0
     turns = wires.vertex_turns(w)[(along > 1e-9) & (along < span - 1e-9)]
     sharp = turns[turns >= NUB_CORNER_DEGREES]
-    return len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES
+    if len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES:
+        return True
+    turning = _turning(wires, a, b)
+    return turning >= NUB_TURN_DEGREES and turning + _turning(wires, *across) >= NUB_TURN_DEGREES
+
+
+_TURN_SAMPLES = 65  #: tangents along a run, for how far it turns
+
+
+def _turning(wires: Wires, a: float, b: float) -> float:
+    """How far in degrees the wire turns from position a on to b (> 0 turning left: convex), its own curves and the vertices
+    inside; 0 where a and b are on different wires."""
+    w = int(np.floor(a))
+    span = distance_on(a, b) - 2e-9
+    if int(np.floor(b)) != w or span <= 0.0:
+        return 0.0
+    p = a + 1e-9 + span * np.linspace(0.0, 1.0, _TURN_SAMPLES)
+    tangents = wires.tangent((p - w) % 1.0 + w)
+    return float(turn_degrees(tangents[:-1], tangents[1:]).sum())
 
 
 def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
@@ -312,7 +333,8 @@ def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tup
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
-    if len(kept) == 2 and not any(_is_nub(wires, float(t[(a + 1) % n]), float(t[b])) for a, b in (kept, kept[::-1])):
+    if len(kept) == 2 and not any(_is_nub(wires, float(t[(a + 1) % n]), float(t[b]), (float(t[(b + 1) % n]), float(t[a])))
+                                  for a, b in (kept, kept[::-1])):
         kept = kept[:1]  # (two arms and fans: an arm running on round a corner, no junction)
     return [made[k] for k in kept], tuple(crotches[k] for k in kept)
 

@@ -86,12 +86,14 @@ def _fits(sides: np.ndarray, corners: int) -> np.ndarray:
 
 
 def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray, is_cut: np.ndarray,
-                   free: np.ndarray, points: np.ndarray | None = None, rank: int = 0) -> tuple[tuple[int, ...], np.ndarray, float]:
+                   free: np.ndarray, points: np.ndarray | None = None, rank: int = 0,
+                   along: list | None = None) -> tuple[tuple[int, ...], np.ndarray, float]:
     """The best corners and counts of a junction whose loop has p pieces: ``vertex_of`` (p,) the vertex each piece
     starts at (an empty run starts where the next piece does), ``angles`` (n,) the interior angles of the
     vertices, ``counts`` (p,) the pieces' natural counts (0 for an empty run), ``is_cut`` (p,) and ``free`` (p,)
     (a run of some length) say which may change and how; ``points`` (p, 2): where each piece starts, if the
-    templates' shapes are to be rated as well as their angles (:func:`template_quality`). Returns the corners (the
+    templates' shapes are to be rated as well as their angles (:func:`template_quality`; ``along``: its pieces' curves
+    where they are not their chords). Returns the corners (the
     pieces that start at them, in loop order), the counts (p,) and the estimated worst scaled Jacobian of the best
     set, or with ``rank`` k of the k-th after it (a template that did not fit after all: the next); ValueError if no
     set fits, IndexError if fewer than k + 1 do."""
@@ -100,7 +102,7 @@ def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray
     most = max(_FEWEST_OPTIONS, _WORK // max(len(candidates), 1))
     found = []
     for _ in range(2):  # again with wider ranges where the narrowed ones fit no corners (or too few)
-        found = _ranked_corners(candidates, vertex_of, len(angles), *_count_options(counts, is_cut, free, most), points, rank)
+        found = _ranked_corners(candidates, vertex_of, len(angles), *_count_options(counts, is_cut, free, most), points, rank, along)
         if len(found) > rank:
             return found[rank]
         most *= 16
@@ -109,10 +111,11 @@ def choose_corners(angles: np.ndarray, vertex_of: np.ndarray, counts: np.ndarray
     raise ValueError("no corners of the junction fit its counts")
 
 
-def template_quality(points: np.ndarray, counts: np.ndarray, first: list[int]) -> float:
+def template_quality(points: np.ndarray, counts: np.ndarray, first: list[int], along: list | None = None) -> float:
     """The worst scaled Jacobian of a junction's template as its shape allows, with its boundary nodes spread evenly
     along each piece's chord: ``points`` (p, 2) where the loop's pieces start, ``counts`` (p,) their segments,
-    ``first`` the pieces at its corners. On four corners, the mapped patch's elements (transfinite interpolation
+    ``first`` the pieces at its corners; ``along[i]``, where given and not None: piece i's points (n, 2) at fractions
+    (n,) of the way along it (a round top's part: its nodes on the arc, not the chord). On four corners, the mapped patch's elements (transfinite interpolation
     of its sides, as the patch is made); on three or five, the polygon primitive's patches as whole quads (V_k, M_k, C, M_(k-1)), the
     centre C where it is best (of a grid over the piece). The angles alone do not see a template whose sides are
     very unequal in length (a wide arm's cut beside a narrow one's): its elements may not fit in between."""
@@ -122,8 +125,10 @@ def template_quality(points: np.ndarray, counts: np.ndarray, first: list[int]) -
     for k, a in enumerate(first):  # side k's nodes, from corner k to corner k + 1
         b = first[(k + 1) % len(first)]
         pieces = [(a + i) % p for i in range((b - a) % p or p)]
-        nodes = [points[a]] + [points[i] + (j / counts[i]) * chords[i] for i in pieces for j in range(1, int(counts[i]) + 1)]
-        sides.append(np.array(nodes))
+        nodes = [points[a][None]] + [points[i] + (np.arange(1, int(counts[i]) + 1) / counts[i])[:, None] * chords[i]
+                                     if along is None or along[i] is None else along[i](np.arange(1, int(counts[i]) + 1) / counts[i])
+                                     for i in pieces]
+        sides.append(np.concatenate(nodes))
     if len(first) == 4:
         return _mapped_quality(sides)
     n = np.array([len(side) - 1 for side in sides])
@@ -158,7 +163,7 @@ _CENTRES = 9
 
 
 def _ranked_corners(candidates: list, vertex_of: np.ndarray, vertices: int, options: np.ndarray, cost: np.ndarray,
-                    points: np.ndarray | None = None, rank: int = 0) -> list:
+                    points: np.ndarray | None = None, rank: int = 0, along: list | None = None) -> list:
     """:func:`choose_corners` over the count sets ``options`` (k, p) costing ``cost`` (k,), the corner sets
     ``candidates`` ((estimate, corners), best first), a template rated by its shape too where the pieces' start
     ``points`` (p, 2) are given: the best ``rank`` + 1 (corners, counts, estimate) that fit, best first (fewer if
@@ -179,7 +184,7 @@ def _ranked_corners(candidates: list, vertex_of: np.ndarray, vertices: int, opti
             continue
         pick = int(np.flatnonzero(fits)[np.argmin(cost[fits])])
         if points is not None:  # (never above the angles' estimate: the break above still holds)
-            estimate = min(estimate, template_quality(points, options[pick], first))
+            estimate = min(estimate, template_quality(points, options[pick], first, along))
         key = (-round(estimate / _LEVEL), int(cost[pick]), size == 3)
         at = next((i for i, (other, _) in enumerate(found) if key < other), len(found))  # after the equal ones: the first found stays first
         found.insert(at, (key, (tuple(first), options[pick], estimate)))

@@ -15,13 +15,15 @@ import numpy as np
 from ..errors import NotNarrowError
 from .assembly import Assembly, Rim
 from .bends import side_corners, side_piece
+from .caps import chord_cap
 from .curve import Curve, CurveChain
 from .cuts import crotch_point
 from .decomposition import Decomposition, Run
 from .junction_corners import choose_corners, vertex_angles
 from .junctions import T_DEGREES, arm_direction, y_block, y_counts
 from .patch import quad_patch
-from .planar import units
+from .planar import turn_degrees, units
+from .quality import signed_area
 from .sizing import SizeField, Stations
 from .wires import distance_on
 
@@ -101,6 +103,12 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     if m > 5:
         x, y = junction.centre
         raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three to five arms are meshed")
+    if m == 2 and (bead := _bead_run(decomposition, edges, runs)) is not None:
+        chord = run_count(decomposition, edges, runs[1 - bead], field)  # segments across the bead's foot
+        if chord >= _CAP_CHORD:
+            if rank:  # the bead's block and cap did not fit: corners chosen by the angles
+                return _corner_plan(decomposition, junction, runs, edges, count, field, rank - 1)
+            return _bead_plan(cuts, runs, bead, chord, count)
     if m != 3:  # four arms that are no cross (a K), five (a star)
         return _corner_plan(decomposition, junction, runs, edges, count, field, rank)
     if None in junction.crotches or any(_has_corners(decomposition, edges, r) for r in runs):
@@ -140,13 +148,39 @@ def _loop_pieces(decomposition: Decomposition, cuts: list[int], runs: list[Run],
         curve = made[0]
         bounds = np.concatenate([[0.0], side_corners(curve)[0], [1.0]])
         for lo, hi in zip(bounds[:-1], bounds[1:]):
-            middle = curve.point(np.array([0.5 * (lo + hi)]))
-            length = float(field.checked_lengths(Stations(middle, np.array([curve.length]), np.zeros(1)))[0])
-            step = 1e-9 * (hi - lo)
-            pieces.append({"cut": None, "run": k, "lo": float(lo), "hi": float(hi),
-                           "count": max(1, int(round((hi - lo) * curve.length / length))),
-                           "tangents": units(curve.tangent(np.array([lo + step, hi - step]))), "start": curve.point(np.array([lo]))[0]})
+            for a, b, round_top in _round_parts(curve, float(lo), float(hi)):
+                middle = curve.point(np.array([0.5 * (a + b)]))
+                length = float(field.checked_lengths(Stations(middle, np.array([curve.length]), np.zeros(1)))[0])
+                step = 1e-9 * (b - a)
+                ends = curve.point(np.array([a, b]))
+                tangents = np.array([units(ends[1] - ends[0])] * 2) if round_top else units(curve.tangent(np.array([a + step, b - step])))
+                pieces.append({"cut": None, "run": k, "lo": a, "hi": b, "count": max(1, int(round((b - a) * curve.length / length))),
+                               "tangents": tangents, "start": ends[0],
+                               "along": (lambda f, c=curve, a=a, b=b: c.point(a + f * (b - a))) if round_top else None})
     return pieces
+
+
+ROUND_TOP_DEGREES = 90.0
+"""A piece of a junction's run (between its sharp corners) that turns by more than this (a bead's half circle, a nub with a
+round top) is split into parts turning by about ROUND_PART_DEGREES each: their ends are vertices the corners may take, and
+the vertex angles there and at its ends are its parts' chords' (the element there has them, not the tangents' 180°). One
+chord across a bead would leave it out."""
+ROUND_PART_DEGREES = 60.0
+_TURN_SAMPLES = 33  #: tangents along a run's piece, for how far it turns
+
+
+def _round_parts(curve: Curve, lo: float, hi: float) -> list[tuple[float, float, bool]]:
+    """The piece of ``curve`` from parameter ``lo`` to ``hi`` as parts (start, end, whether it is a round top's): itself,
+    or, where it turns by more than ROUND_TOP_DEGREES, parts turning by equal amounts of about ROUND_PART_DEGREES."""
+    step = 1e-9 * (hi - lo)
+    u = np.linspace(lo + step, hi - step, _TURN_SAMPLES)
+    along = units(curve.tangent(u))
+    turned = np.concatenate([[0.0], np.cumsum(np.abs(turn_degrees(along[:-1], along[1:])))])
+    if turned[-1] <= ROUND_TOP_DEGREES:
+        return [(lo, hi, False)]
+    parts = int(np.ceil(turned[-1] / ROUND_PART_DEGREES - 1e-6))
+    at = np.concatenate([[lo], np.interp(turned[-1] * np.arange(1, parts) / parts, turned, u), [hi]])
+    return [(float(a), float(b), True) for a, b in zip(at[:-1], at[1:])]
 
 
 def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges, count: dict, field: SizeField, rank: int = 0) -> dict:
@@ -170,7 +204,7 @@ def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges,
     try:
         corners, chosen, _ = choose_corners(vertex_angles(arriving, leaving), vertex_of,
                                             np.array([piece["count"] for piece in pieces]), is_cut, free,
-                                            np.array([piece["start"] for piece in pieces]), rank)
+                                            np.array([piece["start"] for piece in pieces]), rank, [piece.get("along") for piece in pieces])
     except ValueError:
         x, y = junction.centre
         raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has no corners whose sides its counts fit; use another "
@@ -180,6 +214,47 @@ def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges,
         if piece["cut"] is not None:
             count[piece["cut"]] = int(value)
     return {"kind": "C", "runs": runs, "corners": corners, "pieces": pieces}
+
+
+def _bead_run(decomposition: Decomposition, edges, runs: list[Run]) -> int | None:
+    """Which of a two-arm junction's runs is a round bead's (one smooth piece turning by more than
+    ROUND_TOP_DEGREES, no sharp corner inside), or None."""
+    for r, run in enumerate(runs):
+        made = run_curve(decomposition, edges, run)
+        if made is not None and not len(side_corners(made[0])[0]) and _round_parts(made[0], 0.0, 1.0)[0][2]:
+            return r
+    return None
+
+
+_CAP_CHORD = 3
+"""A round bead whose foot takes this many segments or more is a cap on the chord across its foot (:func:`_bead_plan`:
+0.866 at any finer size); across fewer, the corners of its junction are chosen (a trapezoid on two points of its
+arc, 0.924; a cap on a chord of two segments is two quarters at 0.707)."""
+
+
+def _bead_plan(cuts: list[int], runs: list[Run], bead: int, chord: int, count: dict) -> dict:
+    """A round bead's plan: the block of the strip between the junction's two cuts a mapped patch (both cuts raised to
+    the larger count; the run across and the chord across the bead's foot ``chord`` segments), and the bead beyond
+    the chord a cap on it (:func:`~quadlayer_cad.core.caps.chord_cap`: its corners at the foot are the chord's 90°,
+    not the 180° the arc leaves the cuts at)."""
+    top = max(count[k] for k in cuts)
+    for k in cuts:
+        count[k] = top
+    return {"kind": "B", "runs": runs, "bead": bead, "chord": chord}
+
+
+def _bead_block(assembly: Assembly, decomposition: Decomposition, plan: dict, along: list, edges, names) -> np.ndarray:
+    """Quads of a junction planned by :func:`_bead_plan`: the block's mapped patch, then the cap on its chord."""
+    runs, r, n = plan["runs"], plan["bead"], plan["chord"]
+    chord = assembly.spoke(int(along[r][-1]), int(along[1 - r][0]), n)  # across the bead's foot, as the loop runs
+    across = _run_nodes(assembly, decomposition, runs[1 - r], n, along[1 - r][-1], along[r][0], edges, names)
+    sides = [along[0], chord, along[1], across] if r == 0 else [along[0], across, along[1], chord]
+    sides = [assembly.alias[side] for side in sides]
+    block = assembly.patch(sides[0], sides[1], sides[2][::-1], sides[3][::-1])
+    curve, ids = run_curve(decomposition, edges, runs[r])
+    cap = chord_cap(assembly, Rim(curve, ids, names, "JUNCTION_RIM"), assembly.alias[chord])
+    cap = np.where((signed_area(assembly.nodes, cap) < 0)[:, None], cap[:, ::-1], cap)
+    return np.concatenate([block, cap])
 
 
 def _corner_on(run: Run, corner: float | None) -> str | float | None:
@@ -244,6 +319,8 @@ def mesh_junction(assembly: Assembly, decomposition: Decomposition, j: int, plan
     along = [cut_nodes[k] for k in cuts]  # each from the cut's start to its end
     if plan["kind"] == "C":
         return _corner_block(assembly, decomposition, plan, along, edges, names)
+    if plan["kind"] == "B":
+        return _bead_block(assembly, decomposition, plan, along, edges, names)
     if plan["kind"] == "X":
         sides = []
         for k in range(4):

@@ -12,8 +12,9 @@ two opposite-edge ratios), and min is not smooth where two tie: in a small searc
 of its own (SLSQP then converges in about half the steps: the Y seal's junction 16 against 34), in a large one
 (over _CORNERWISE elements) each element's worst term is, which is cheaper per step. A boundary node's variable is its distance along its curve;
 during the search it moves on the curve's osculating circle there, at most three quarters of the way
-to its neighbours on the boundary and short of the curve's ends, and at the end it is put on the
-curve exactly. SLSQP's last point is not always its best (it may end just outside the constraints):
+to its neighbours on the boundary, short of the curve's ends, and never so far that the curve between it and a
+neighbour turns by more than SPAN_DEGREES (an element edge across a bead's top would leave the bead out), and at the
+end it is put on the curve exactly. SLSQP's last point is not always its best (it may end just outside the constraints):
 the best point it visited is taken; it is started again from there where it stopped at a kink of the
 min while still rising, and stopped at the bound the inner nodes' valences set (or a corner none of whose nodes moves
 sets: a face's corner) or once the worst element has stopped rising (_PATIENCE). Nodes in groups that share no element
@@ -50,6 +51,7 @@ _CORNERWISE = 40  #: a search round up to this many elements constrains each cor
 _GROUPED = 40  #: a search round more nodes than this is split into independent groups (round fewer, finding them costs more than it saves)
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 SLIVER_ASPECT = 10.0  #: no element is left thinner than this (longest edge over shortest) by a search, or than it was
+SPAN_DEGREES = 90.0  #: no sliding node leaves the curve between it and a neighbour on the boundary turning by more than this (or than it did)
 
 
 def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np.ndarray:
@@ -209,7 +211,7 @@ def _raised(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: list[
             raise StopIteration
 
     lengths = np.array([c.length for c in slide_curves])
-    back, ahead = _room(nodes, local, slide, tangents)
+    back, ahead = _room(nodes, local, slide, tangents, curvatures)
     ends = np.minimum((s[sliding] - _END) * lengths, back), np.minimum((1.0 - _END - s[sliding]) * lengths, ahead)
     bounds = [(None, None)] * n + list(zip(-ends[0], ends[1])) + [(None, cap)]
     spent = 0
@@ -384,12 +386,16 @@ def _by_curve(curves: list[Curve | None]):
         yield curve, np.array([c is curve for c in curves])
 
 
-def _room(nodes: np.ndarray, local: np.ndarray, slide: np.ndarray, tangents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _room(nodes: np.ndarray, local: np.ndarray, slide: np.ndarray, tangents: np.ndarray,
+          curvatures: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """How far (k,), (k,) each sliding node ``slide`` (k,) may move back and ahead along its tangent (k, 2): _ROOM of
     the way to its neighbours along the boundary (the nodes it shares a boundary edge with): a node never squeezes
-    an element flat against a node it cannot pass (a sliver in a sharp crotch). ``local`` (E, 4): the elements round
-    the moving nodes (both elements on an edge of a sliding node are among them, so an edge used once there is a
-    boundary edge of the whole mesh)."""
+    an element flat against a node it cannot pass (a sliver in a sharp crotch); and, where its curve bends
+    (``curvatures`` (k,)), no further from a neighbour than what is left of SPAN_DEGREES for the curve between them to
+    turn by (half of it where the neighbour slides too; none where it turns by more already): an element edge that
+    spans a bead's arc would leave the bead out. ``local`` (E, 4):
+    the elements round the moving nodes (both elements on an edge of a sliding node are among them, so an edge used
+    once there is a boundary edge of the whole mesh)."""
     a, b = local.ravel(), local[:, _NEXT].ravel()
     key = np.minimum(a, b) * len(nodes) + np.maximum(a, b)
     _, first, count = np.unique(key, return_index=True, return_counts=True)
@@ -399,11 +405,18 @@ def _room(nodes: np.ndarray, local: np.ndarray, slide: np.ndarray, tangents: np.
     position[slide] = np.arange(len(slide))
     k = position[node]
     node, neighbour, k = node[k >= 0], neighbour[k >= 0], k[k >= 0]
-    along = np.einsum("ij,ij->i", nodes[neighbour] - nodes[node], tangents[k])
+    chord = nodes[neighbour] - nodes[node]
+    along = np.einsum("ij,ij->i", chord, tangents[k])
+    spanned = 2.0 * np.arctan2(np.abs(cross(tangents[k], chord)), np.abs(along))  # the arc's turn to the neighbour (a circle's: twice the chord's)
+    bend = np.abs(curvatures[k])
+    share = np.where(position[neighbour] >= 0, 0.5, 1.0)  # (half where the neighbour slides too: it may move away as well)
+    away = np.where(bend > 0.0, share * np.maximum(np.radians(SPAN_DEGREES) - spanned, 0.0) / np.maximum(bend, 1e-300), np.inf)
     back, ahead = np.full(len(slide), np.inf), np.full(len(slide), np.inf)
-    np.minimum.at(back, k[along < 0], -along[along < 0])
-    np.minimum.at(ahead, k[along > 0], along[along > 0])
-    return _ROOM * back, _ROOM * ahead
+    np.minimum.at(back, k[along < 0], -_ROOM * along[along < 0])
+    np.minimum.at(ahead, k[along > 0], _ROOM * along[along > 0])
+    np.minimum.at(ahead, k[along < 0], away[along < 0])  # (moving ahead is moving away from the neighbour behind)
+    np.minimum.at(back, k[along > 0], away[along > 0])
+    return back, ahead
 
 
 def _attainable(quads: np.ndarray, inner: np.ndarray) -> float:
