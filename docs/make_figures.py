@@ -233,7 +233,7 @@ def corners_figure(path: Path) -> Path:
 
 
 def steps_figure(path: Path) -> Path:
-    """Stubs lower than they are wide, and steps in a strip's thickness (docs/pipeline.md), coloured by piece."""
+    """Stubs lower than they are wide (a round bead too), and steps in a strip's thickness (docs/pipeline.md), coloured by piece."""
     import build123d as bd
 
     strip = bd.Rectangle(12, 1.5)
@@ -247,6 +247,7 @@ def steps_figure(path: Path) -> Path:
          dict(size=0.5, layers=3)),
         ("a notch: two steps, one block", strip - bd.Pos(0, 0.5) * bd.Rectangle(2, 0.52), dict(size=0.5, layers=3)),
         ("a lip at the end:\na block of one cut", bd.Rectangle(8, 1.5) + bd.Pos(3.25, 0.99) * bd.Rectangle(1.5, 0.52), dict(size=0.5, layers=3)),
+        ("a round bead: a block and\na cap on the chord across it", strip + bd.Pos(0, 0.75) * bd.Circle(0.9), dict(size=0.3, layers=3)),
     ]
     return _piece_panels(path, panels)
 
