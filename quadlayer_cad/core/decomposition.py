@@ -288,8 +288,9 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
     """Whether the wire from position a on to b (on one wire) turns round a nub: at least two vertices inside it turn
     convexly by NUB_CORNER_DEGREES or more, by NUB_TURN_DEGREES or more together; or, round a round top (a bead, a
     half-round rib), it turns convexly by NUB_TURN_DEGREES or more, and so does it with the run ``across`` (from
-    position across[0] on to across[1]) together: a bead's arc turns by 180° and the strip's side across it not at all,
-    while a bend's two sides turn by as much as each other, the opposite ways round the loop."""
+    position across[0] on to across[1]) together, the run across convexly by less than ACROSS_A_BEAD_DEGREES: a bead's
+    arc turns by 180° and the strip's side across it not at all, while a bend's two sides turn by as much as each other,
+    the opposite ways round the loop, and a disc between two arms turns convexly on both sides (a hub, not a bead)."""
     w = int(np.floor(a))
     if int(np.floor(b)) != w:
         return False
@@ -299,10 +300,11 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
     sharp = turns[turns >= NUB_CORNER_DEGREES]
     if len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES:
         return True
-    turning = _turning(wires, a, b)
-    return turning >= NUB_TURN_DEGREES and turning + _turning(wires, *across) >= NUB_TURN_DEGREES
+    turning, turning_across = _turning(wires, a, b), _turning(wires, *across)
+    return turning >= NUB_TURN_DEGREES and turning + turning_across >= NUB_TURN_DEGREES and turning_across < ACROSS_A_BEAD_DEGREES
 
 
+ACROSS_A_BEAD_DEGREES = 45.0  #: the side across a round nub turns convexly by less than this (a bead on a strip or a tube)
 _TURN_SAMPLES = 65  #: tangents along a run, for how far it turns
 
 

@@ -218,12 +218,13 @@ def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges,
 
 def _bead_run(decomposition: Decomposition, edges, runs: list[Run]) -> int | None:
     """Which of a two-arm junction's runs is a round bead's (one smooth piece turning by more than
-    ROUND_TOP_DEGREES, no sharp corner inside), or None."""
-    for r, run in enumerate(runs):
+    ROUND_TOP_DEGREES, no sharp corner inside) with the other no round top, or None."""
+    def round_top(run: Run) -> bool:
         made = run_curve(decomposition, edges, run)
-        if made is not None and not len(side_corners(made[0])[0]) and _round_parts(made[0], 0.0, 1.0)[0][2]:
-            return r
-    return None
+        return made is not None and not len(side_corners(made[0])[0]) and _round_parts(made[0], 0.0, 1.0)[0][2]
+
+    tops = [r for r, run in enumerate(runs) if round_top(run)]
+    return tops[0] if len(tops) == 1 else None
 
 
 _CAP_CHORD = 3
