@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from helpers import coverage_problems
-from user_shapes import BENDS, bent_polygon, l_bracket, stepped_bracket, z_arc
+from user_shapes import BENDS, MESHES, bent_polygon, l_bracket, stepped_bracket, z_arc
 
 import quadlayer_cad as ql
 from quadlayer_cad.core.bends import MITRE_DEGREES, find_bends, side_corners
@@ -212,3 +212,26 @@ def test_a_stack_with_a_round_outer_corner_at_a_sharp_bend_is_refused_saying_wha
                  bd.CenterArc((20, 0), 0.5, 0, -90), bd.Line((20, -0.5), (0, -0.5)), bd.Line((0, -0.5), (0, 0))]))
     with pytest.raises(ql.NotNarrowError, match="is not meshed yet; draw the bend sharp on both sides"):
         ql.mesh_faces([inner, coat], size=1.0)
+
+
+@pytest.mark.parametrize("name, floor", [("ramp", 0.95), ("steep_ramp", 0.88), ("taper_both_sides", 0.95), ("shallow_v_groove", 0.92),
+                                         ("trapezoid_groove", 0.92), ("chamfered_step", 0.92)])
+def test_a_kink_facing_no_corner_across_is_a_mitre_along_its_bisector(name, floor):
+    """A corner of a long side turning by less than MITRE_DEGREES with no corner turning with it across (a ramp from
+    one thickness to another, a taper, a shallow groove) was refused as no bend's; it is cut along its bisector to
+    the side across, or to a corner there (two kinks facing each other: one cut). The elements there have 90° ± φ / 2."""
+    face = MESHES[name]()
+    for size, layers in ((2.0, 1), (1.0, 1), (0.5, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+        assert mesh.quality()["min_scaled_jacobian"] >= floor
+        assert set(mesh.element_sets) == {"FACE"}  # one strip: no junction
+
+
+def test_two_kinks_facing_each_other_are_one_cut():
+    from quadlayer_cad.cad.face import face_sides
+
+    bends = find_bends(face_sides(MESHES["taper_both_sides"]()))
+    assert len(bends) == 2 and all(b.mitred for b in bends)
+    for b in bends:
+        assert b.before == b.after

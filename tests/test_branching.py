@@ -501,7 +501,7 @@ def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more_or_round_a_
 
 
 @pytest.mark.parametrize("name, blocks, floor", [("stepped_strip", 1, 0.8), ("thinned_both_sides", 1, 0.8), ("plateau_strip", 2, 0.8),
-                                                 ("notched_strip", 1, 0.8), ("grooved_ring", 1, 0.8), ("chamfered_step", 1, 0.7)])
+                                                 ("notched_strip", 1, 0.8), ("grooved_ring", 1, 0.8), ("leaning_step", 1, 0.7)])
 def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, blocks, floor):
     """A strip stepping from one thickness to another (a plateau, a notch: two steps) was refused for its corners; the
     thin side is cut square from each step's corner, a block of it is a junction of two cuts, and the thick arm's end,
@@ -510,7 +510,7 @@ def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, 
     for size, layers in ((1.0, 1), (0.5, 3)):
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face) == []
-        assert mesh.quality()["min_scaled_jacobian"] > floor  # (a chamfered step's 135° corner: at best sin 135° = 0.707)
+        assert mesh.quality()["min_scaled_jacobian"] > floor  # (a leaning step's 115° corner: at best sin 115° = 0.906)
         assert sum("_JUNCTION_" in n for n in mesh.element_sets) == blocks
 
 

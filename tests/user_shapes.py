@@ -456,6 +456,34 @@ def chamfered_step():
     return bd.Polygon((-10, -0.75), (10, -0.75), (10, 0.75), (0.5, 0.75), (0, 1.25), (-10, 1.25), align=None).face()
 
 
+def leaning_step():
+    """A strip stepping from 2 to 1.5 thick with its step's face leaning 25° from square (its corners turn by 65°:
+    no kink, a step)."""
+    lean = 0.5 * np.tan(np.radians(25.0))
+    return bd.Polygon((-10, -0.75), (10, -0.75), (10, 0.75), (lean, 0.75), (0, 1.25), (-10, 1.25), align=None).face()
+
+
+def ramp(degrees: float = 30.0):
+    """A 30-long strip thinning from 2 to 1.2 on one side by a ramp ``degrees`` steep: two kinks, no step."""
+    run = 0.8 / np.tan(np.radians(degrees))
+    return bd.Polygon((-15, -1), (15, -1), (15, 0.2), (run, 0.2), (0, 1), (-15, 1), align=None).face()
+
+
+def taper_both_sides():
+    """A strip thinning from 2 to 1.2 over 1.4, on both sides: two kinks facing each other on each side."""
+    return bd.Polygon((-15, -1), (0, -1), (1.4, -0.6), (15, -0.6), (15, 0.6), (1.4, 0.6), (0, 1), (-15, 1), align=None).face()
+
+
+def shallow_v_groove():
+    """A 30 x 2 strip with a V groove 0.4 deep and 2 wide in its top: three kinks."""
+    return bd.Polygon((-15, -1), (15, -1), (15, 1), (1, 1), (0, 0.6), (-1, 1), (-15, 1), align=None).face()
+
+
+def trapezoid_groove():
+    """A 30 x 2 strip with a groove 0.6 deep, 2.4 wide at the top and 1.2 at the bottom, its walls at 45°."""
+    return bd.Polygon((-15, -1), (15, -1), (15, 1), (1.2, 1), (0.6, 0.4), (-0.6, 0.4), (-1.2, 1), (-15, 1), align=None).face()
+
+
 def plateau_strip():
     """A 20 x 1.5 strip 0.5 thicker over 4 of its length: a step up and a step down."""
     return (bd.Rectangle(20, 1.5) + bd.Pos(0, 1.0) * bd.Rectangle(4.0, 0.5)).face()
@@ -534,7 +562,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
             "stepped_strip": stepped_strip, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,
-            "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "chamfered_step": chamfered_step,
+            "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "leaning_step": leaning_step,
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
             "bead_on_a_tube": bead_on_a_tube}
 def v_grooved_strip():
@@ -545,7 +573,9 @@ def v_grooved_strip():
 SHARP = {"v_grooved_strip": v_grooved_strip, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
-          "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end, "filleted_bead": filleted_bead}
+          "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end, "filleted_bead": filleted_bead,
+          "chamfered_step": chamfered_step, "ramp": ramp, "steep_ramp": lambda: ramp(55.0), "taper_both_sides": taper_both_sides,
+          "shallow_v_groove": shallow_v_groove, "trapezoid_groove": trapezoid_groove}
 
 
 def bent_polygon(turn: float, thickness: float = 2.0, legs: float = 20.0):
