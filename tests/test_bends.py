@@ -215,11 +215,12 @@ def test_a_stack_with_a_round_outer_corner_at_a_sharp_bend_is_refused_saying_wha
 
 
 @pytest.mark.parametrize("name, floor", [("ramp", 0.95), ("steep_ramp", 0.88), ("taper_both_sides", 0.95), ("shallow_v_groove", 0.92),
-                                         ("trapezoid_groove", 0.92), ("chamfered_step", 0.92)])
-def test_a_kink_facing_no_corner_across_is_a_mitre_along_its_bisector(name, floor):
-    """A corner of a long side turning by less than MITRE_DEGREES with no corner turning with it across (a ramp from
+                                         ("trapezoid_groove", 0.92), ("chamfered_step", 0.92), ("v_grooved_strip", 0.707)])
+def test_a_lone_corner_facing_no_corner_across_is_a_mitre_along_its_bisector(name, floor):
+    """A corner of a long side turning by 90° or less with no corner turning with it across (a ramp from
     one thickness to another, a taper, a shallow groove) was refused as no bend's; it is cut along its bisector to
-    the side across, or to a corner there (two kinks facing each other: one cut). The elements there have 90° ± φ / 2."""
+    the side across, or to a corner there (two lone corners facing each other: one cut). The elements there have 90° ± φ / 2
+    (a 90° V groove's root: 0.707)."""
     face = MESHES[name]()
     for size, layers in ((2.0, 1), (1.0, 1), (0.5, 3)):
         mesh = ql.mesh_face(face, size=size, layers=layers)
@@ -228,7 +229,7 @@ def test_a_kink_facing_no_corner_across_is_a_mitre_along_its_bisector(name, floo
         assert set(mesh.element_sets) == {"FACE"}  # one strip: no junction
 
 
-def test_two_kinks_facing_each_other_are_one_cut():
+def test_two_lone_corners_facing_each_other_are_one_cut():
     from quadlayer_cad.cad.face import face_sides
 
     bends = find_bends(face_sides(MESHES["taper_both_sides"]()))

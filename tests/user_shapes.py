@@ -457,25 +457,25 @@ def chamfered_step():
 
 
 def leaning_step():
-    """A strip stepping from 2 to 1.5 thick with its step's face leaning 25° from square (its corners turn by 65°:
-    no kink, a step)."""
+    """A strip stepping from 2 to 1.5 thick with its step's face leaning 25° from square (its corners turn by 65°,
+    a side along the side across: a step, no lone corner)."""
     lean = 0.5 * np.tan(np.radians(25.0))
     return bd.Polygon((-10, -0.75), (10, -0.75), (10, 0.75), (lean, 0.75), (0, 1.25), (-10, 1.25), align=None).face()
 
 
 def ramp(degrees: float = 30.0):
-    """A 30-long strip thinning from 2 to 1.2 on one side by a ramp ``degrees`` steep: two kinks, no step."""
+    """A 30-long strip thinning from 2 to 1.2 on one side by a ramp ``degrees`` steep: two lone corners, no step."""
     run = 0.8 / np.tan(np.radians(degrees))
     return bd.Polygon((-15, -1), (15, -1), (15, 0.2), (run, 0.2), (0, 1), (-15, 1), align=None).face()
 
 
 def taper_both_sides():
-    """A strip thinning from 2 to 1.2 over 1.4, on both sides: two kinks facing each other on each side."""
+    """A strip thinning from 2 to 1.2 over 1.4, on both sides: two lone corners facing each other."""
     return bd.Polygon((-15, -1), (0, -1), (1.4, -0.6), (15, -0.6), (15, 0.6), (1.4, 0.6), (0, 1), (-15, 1), align=None).face()
 
 
 def shallow_v_groove():
-    """A 30 x 2 strip with a V groove 0.4 deep and 2 wide in its top: three kinks."""
+    """A 30 x 2 strip with a V groove 0.4 deep and 2 wide in its top: three lone corners."""
     return bd.Polygon((-15, -1), (15, -1), (15, 1), (1, 1), (0, 0.6), (-1, 1), (-15, 1), align=None).face()
 
 
@@ -566,16 +566,22 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
             "bead_on_a_tube": bead_on_a_tube}
 def v_grooved_strip():
-    """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: corners that are no bend's nor a step's."""
+    """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)
 
 
-SHARP = {"v_grooved_strip": v_grooved_strip, "polyline_sine": polyline_sine}
+def round_grooved_strip():
+    """A 30 x 2 strip with a round groove (a circle of radius 0.6 centred on its top side, cut out): its lips are
+    90° corners that are no bend's, step's nor lone corner's."""
+    return (bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Circle(0.6)).face()
+
+
+SHARP = {"round_grooved_strip": round_grooved_strip, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
           "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end, "filleted_bead": filleted_bead,
           "chamfered_step": chamfered_step, "ramp": ramp, "steep_ramp": lambda: ramp(55.0), "taper_both_sides": taper_both_sides,
-          "shallow_v_groove": shallow_v_groove, "trapezoid_groove": trapezoid_groove}
+          "shallow_v_groove": shallow_v_groove, "trapezoid_groove": trapezoid_groove, "v_grooved_strip": v_grooved_strip}
 
 
 def bent_polygon(turn: float, thickness: float = 2.0, legs: float = 20.0):

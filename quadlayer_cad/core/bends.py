@@ -38,7 +38,7 @@ from .sides import StripSides
 Lengths = Callable[[np.ndarray], np.ndarray]
 """The element lengths (n,) a size field asks for at points (n, 2) (see :func:`~quadlayer_cad.core.strip.lengths_at`)."""
 
-__all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "side_fillets", "find_bends", "kink", "arm_sides", "side_piece"]
+__all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "side_fillets", "find_bends", "lone_corner", "arm_sides", "side_piece"]
 
 MITRE_DEGREES = 60.0
 """A bend turning by less than this gets one cut along its bisector; one turning by more, a corner block."""
@@ -149,8 +149,8 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
     if feet[0] is None or feet[1] is None or feet[0] >= feet[1] or (np.abs(turn_degrees(units(g_out.tangent(np.array(feet))), e)) > PARALLEL_DEGREES).any():
         if soft:
             return None  # a curve the columns follow
-        if abs(turn) < MITRE_DEGREES:
-            return kink(sides, inner, s, turn)
+        if abs(turn) <= LONE_CORNER_DEGREES:
+            return lone_corner(sides, inner, s, turn)
         _refuse(sides, inner, s, turn, where)
     u_out, turn_out = outer_corners
     width = norms(g_out.point(np.array(feet)) - reflex)
@@ -180,15 +180,19 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
     return Bend(inner, s, abs(turn), tuple(map(float, before)), tuple(map(float, after)), corner, sharp, s_end)
 
 
-KINK_SNAP = 0.3
-"""A kink's cut ends at a corner across from it if it lands within this many widths of it (a taper on both sides)."""
+LONE_CORNER_DEGREES = 90.0 + 1e-6
+"""A corner facing no corner across (a lone corner) is a mitre where it turns by this much or less: 90° ± φ / 2 at its
+cut, at worst 0.707 (the root of a 90° V groove); a sharper one is refused, and so is one turning by MITRE_DEGREES
+or more with a side running along the side across (a step's corner, whose block takes it at 0.866)."""
+LONE_SNAP = 0.3
+"""A lone corner's cut ends at a corner across from it if it lands within this many widths of it (a taper on both sides)."""
 
 
-def kink(sides: StripSides, side: int, s: float, turn: float) -> Bend:
-    """The cut at a *kink*: a corner of long side ``side`` (at parameter s, turning by ``turn`` degrees, less than
-    MITRE_DEGREES either way) facing no corner turning with it across (a ramp from one thickness to another, a
-    taper): a mitre along the corner's bisector to the other side (or to a corner there within KINK_SNAP widths: two
-    kinks facing each other are one cut). Its elements have 90° ± φ / 2 at both ends."""
+def lone_corner(sides: StripSides, side: int, s: float, turn: float) -> Bend:
+    """The cut at a *lone corner*: a corner of long side ``side`` (at parameter s, turning by ``turn`` degrees, LONE_CORNER_DEGREES
+    or less either way) facing no corner turning with it across (a ramp from one thickness to another, a
+    taper): a mitre along the corner's bisector to the other side (or to a corner there within LONE_SNAP widths: two
+    lone corners facing each other are one cut). Its elements have 90° ± φ / 2 at both ends."""
     g_in, g_out = (sides.gamma1, sides.gamma2) if side == 1 else (sides.gamma2, sides.gamma1)
     corner = g_in.point(np.array([s]))[0]
     e = units(g_in.tangent(np.array([max(s - _STEP, 0.0), min(s + _STEP, 1.0)])))
@@ -198,10 +202,13 @@ def kink(sides: StripSides, side: int, s: float, turn: float) -> Bend:
     foot = _hit(g_out, corner, units(normal.sum(axis=0)), reach)
     if foot is None:
         _refuse(sides, side, s, turn, "where no bend is: no line from it reaches the side across")
+    along = (np.abs(turn_degrees(np.repeat(units(g_out.tangent(np.array([foot]))), 2, axis=0), e)) + 90.0) % 180.0 - 90.0
+    if abs(turn) >= MITRE_DEGREES and (np.abs(along) < PARALLEL_DEGREES).any():  # (a step's corner: its block is better)
+        _refuse(sides, side, s, turn, "where no bend is: the side across is not parallel to it there")
     across = side_corners(g_out)[0]
     if len(across):
         near = int(np.argmin(norms(g_out.point(across) - g_out.point(np.array([foot]))[0])))
-        if norms(g_out.point(across[near:near + 1])[0] - g_out.point(np.array([foot]))[0]) < KINK_SNAP * reach:
+        if norms(g_out.point(across[near:near + 1])[0] - g_out.point(np.array([foot]))[0]) < LONE_SNAP * reach:
             foot = float(across[near])
     cut = (s, foot) if side == 1 else (foot, s)
     return Bend(side, s, abs(turn), cut, cut, None, False)
@@ -275,15 +282,15 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None) -> list[Bend]:
             if facing or (lengths is not None and gamma.length * (end - start) < float(lengths(gamma.point(np.array([0.5 * (start + end)])))[0])):
                 bends.append(_bend(sides, k, start, turn, reflex_sign[k] > 0, convex[3 - k], end, lengths))
     bends = sorted((b for b in bends if b is not None), key=lambda b: b.before[0])
-    for k in (1, 2):  # every convex corner must be the outer corner of a bend, or a kink
+    for k in (1, 2):  # every convex corner must be the outer corner of a bend, or a lone corner
         for s_k, t_k in zip(*convex[k]):
             taken = np.array([b.outer if b.outer is not None else b.before[k - 1] for b in bends if b.inner != k]
                              + [b.before[k - 1] for b in bends if b.mitred])
             if not len(taken) or np.abs(taken - s_k).min() > 1e-6:
-                if abs(t_k) >= MITRE_DEGREES:
+                if abs(t_k) > LONE_CORNER_DEGREES:
                     _refuse(sides, k, float(s_k), float(t_k), "where the other side has no sharp re-entrant corner facing it")
-                bends.append(kink(sides, k, float(s_k), float(t_k)))
-    bends = sorted({b.before: b for b in bends}.values(), key=lambda b: b.before[0])  # (two kinks facing each other: one cut)
+                bends.append(lone_corner(sides, k, float(s_k), float(t_k)))
+    bends = sorted({b.before: b for b in bends}.values(), key=lambda b: b.before[0])  # (two lone corners facing each other: one cut)
     while True:
         starts = np.array([(0.0, 0.0)] + [b.after for b in bends])  # (b + 1, 2): where each arm starts, on Γ1 and Γ2
         ends = np.array([b.before for b in bends] + [(1.0, 1.0)])
