@@ -215,7 +215,8 @@ def test_a_stack_with_a_round_outer_corner_at_a_sharp_bend_is_refused_saying_wha
 
 
 @pytest.mark.parametrize("name, floor", [("ramp", 0.95), ("steep_ramp", 0.88), ("taper_both_sides", 0.95), ("shallow_v_groove", 0.92),
-                                         ("trapezoid_groove", 0.92), ("chamfered_step", 0.92), ("v_grooved_strip", 0.707)])
+                                         ("trapezoid_groove", 0.92), ("chamfered_step", 0.92), ("v_grooved_strip", 0.707),
+                                         ("round_grooved_strip", 0.707)])
 def test_a_lone_corner_facing_no_corner_across_is_a_mitre_along_its_bisector(name, floor):
     """A corner of a long side turning by 90° or less with no corner turning with it across (a ramp from
     one thickness to another, a taper, a shallow groove) was refused as no bend's; it is cut along its bisector to
@@ -236,3 +237,16 @@ def test_two_lone_corners_facing_each_other_are_one_cut():
     assert len(bends) == 2 and all(b.mitred for b in bends)
     for b in bends:
         assert b.before == b.after
+
+
+def test_a_step_no_block_takes_has_its_corners_as_lone_corners():
+    """A step whose face leans 20° from square, 1 from the strip's end: too near the end for a step's block (the
+    thin side runs on less than it is thick), it was refused; its corners (70°) are lone corners instead: cos 35°."""
+    lean = 0.5 * np.tan(np.radians(20.0))
+    import build123d as bd
+
+    face = bd.Polygon((-15, -0.75), (15, -0.75), (15, 0.75), (14 + lean, 0.75), (14, 1.25), (-15, 1.25), align=None).face()
+    for size, layers in ((1.0, 1), (0.5, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+        assert mesh.quality()["min_scaled_jacobian"] >= np.cos(np.radians(35.0)) - 1e-3

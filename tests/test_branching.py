@@ -13,7 +13,7 @@ from user_shapes import (
     cross_welded,
     disc_with_arms,
     i_beam,
-    round_grooved_strip,
+    sharp_v_grooved_strip,
     stiffened_panel,
     t_joint,
     t_joint_welded,
@@ -575,7 +575,7 @@ def test_where_a_face_that_branches_at_a_sharp_corner_cannot_be_cut_the_error_sa
     with pytest.raises(ql.BranchingError, match=r"^the cuts cross \(as told\)$"):
         ql.mesh_face(t_joint(), size=1.0)  # the strip attempt stops at a sharp corner; whether it branches is asked then
     with pytest.raises(ql.NotNarrowError, match="a long side has a sharp corner") as caught:
-        ql.mesh_face(round_grooved_strip(), size=1.0)  # a corner that is no bend's, and no branch: the strip's own error
+        ql.mesh_face(sharp_v_grooved_strip(), size=1.0)  # a corner that is no bend's, and no branch: the strip's own error
     assert not isinstance(caught.value, ql.BranchingError)
 
 

@@ -11,7 +11,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from helpers import MODEL_NAMES, coverage_problems, exact_face_area, load_model
-from user_shapes import MESHES, SHARP, cross, hat_sharp, i_beam, round_cap, round_grooved_strip, t_joint, z_purlin, z_sharp
+from user_shapes import MESHES, SHARP, cross, hat_sharp, i_beam, round_cap, sharp_v_grooved_strip, t_joint, z_purlin, z_sharp
 
 import quadlayer_cad as ql
 from quadlayer_cad.cad.face import face_sides
@@ -35,9 +35,9 @@ def test_sharp_bends_inside_a_long_side_are_refused_saying_where_and_what_works(
 
 def test_a_corner_that_is_no_bend_is_refused_saying_where_and_which_ends_were_taken():
     with pytest.raises(ql.NotNarrowError) as caught:
-        ql.mesh_face(round_grooved_strip(), size=1.0)
+        ql.mesh_face(sharp_v_grooved_strip(), size=1.0)
     place = _place(str(caught.value))
-    assert abs(abs(place[0]) - 0.6) < 1e-9 and abs(place[1] - 1.0) < 1e-9  # a lip of the groove
+    assert abs(place[0]) < 1e-9 and abs(place[1] - 0.2) < 1e-9  # the groove's root
     assert "The short ends were taken to be EDGE_" in str(caught.value) and "ends=(i, j)" in str(caught.value)
 
 
@@ -104,13 +104,13 @@ def test_polyline_kinks_are_turns_of_their_own():
     np.testing.assert_allclose(turn, [-90.0])
 
 
-def test_the_cli_refuses_a_round_grooved_strip_step_file_and_writes_nothing(tmp_path, capsys):
+def test_the_cli_refuses_a_sharp_v_grooved_strip_step_file_and_writes_nothing(tmp_path, capsys):
     import build123d as bd
 
     from quadlayer_cad.cli.main import EXIT_USER_ERROR, main
 
     step, out = tmp_path / "grooved.step", tmp_path / "grooved.inp"
-    bd.export_step(round_grooved_strip(), str(step))
+    bd.export_step(sharp_v_grooved_strip(), str(step))
     assert main(["mesh", str(step), "--size", "0.5", "-o", str(out)]) == EXIT_USER_ERROR
     assert "a long side has a sharp corner" in capsys.readouterr().err
     assert not out.exists()

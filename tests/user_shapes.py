@@ -572,16 +572,24 @@ def v_grooved_strip():
 
 def round_grooved_strip():
     """A 30 x 2 strip with a round groove (a circle of radius 0.6 centred on its top side, cut out): its lips are
-    90° corners that are no bend's, step's nor lone corner's."""
+    90° corners with a side along the side across, taken as lone corners where no step's block takes them."""
     return (bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Circle(0.6)).face()
 
 
-SHARP = {"round_grooved_strip": round_grooved_strip, "polyline_sine": polyline_sine}
+def sharp_v_grooved_strip():
+    """A 30 x 2 strip with a 60° V groove 0.8 deep in its top side: its root turns by 120°, no bend's, step's nor
+    lone corner's."""
+    half = 0.8 * np.tan(np.radians(30.0))
+    return bd.Polygon((-15, -1), (15, -1), (15, 1), (half, 1), (0, 0.2), (-half, 1), (-15, 1), align=None).face()
+
+
+SHARP = {"sharp_v_grooved_strip": sharp_v_grooved_strip, "polyline_sine": polyline_sine}
 MESHES = {"l_bracket_filleted": l_bracket_filleted, "disc_with_arms_filleted": disc_with_arms_filleted,
           "z_purlin": z_purlin, "round_cap": round_cap, "slot": slot, "quarter_caps": quarter_caps,
           "mitred": mitred, "small_fillets": small_fillets, "split_end": split_end, "filleted_bead": filleted_bead,
           "chamfered_step": chamfered_step, "ramp": ramp, "steep_ramp": lambda: ramp(55.0), "taper_both_sides": taper_both_sides,
-          "shallow_v_groove": shallow_v_groove, "trapezoid_groove": trapezoid_groove, "v_grooved_strip": v_grooved_strip}
+          "shallow_v_groove": shallow_v_groove, "trapezoid_groove": trapezoid_groove, "v_grooved_strip": v_grooved_strip,
+          "round_grooved_strip": round_grooved_strip}
 
 
 def bent_polygon(turn: float, thickness: float = 2.0, legs: float = 20.0):

@@ -197,6 +197,12 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
         exc = strip_error()
         if isinstance(exc, BranchingError) or sides is None:
             raise exc from None
+        if type(exc) is NotNarrowError:  # a step no block of the branching face took: its corners as lone corners
+            try:
+                mesh = mesh_sides(sides, size, checked, advise=False, steps_too=True)
+                return mesh if frame is None else replace(mesh, frame=frame)
+            except NotNarrowError:
+                pass
         if isinstance(exc, InvertedElementError):  # one strip after all: say which larger size meshes, if one does
             try:
                 mesh_sides(sides, size, checked)

@@ -132,7 +132,7 @@ def _hit(curve: Curve, origin: np.ndarray, direction: np.ndarray, reach: float) 
 
 
 def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: bool, outer_corners,
-          s_end: float | None = None, lengths: Lengths | None = None) -> Bend | None:
+          s_end: float | None = None, lengths: Lengths | None = None, steps_too: bool = False) -> Bend | None:
     """The bend at the re-entrant corner at parameter s of side ``inner``, or (with ``s_end``) at its inner
     fillet from s to s_end: None if that fillet is longer than the elements ``lengths(points)`` asks for
     there and faces no sharp corner (the strip's columns mesh it). ``outer_corners``: the (parameters,
@@ -150,7 +150,7 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
         if soft:
             return None  # a curve the columns follow
         if abs(turn) <= LONE_CORNER_DEGREES:
-            return lone_corner(sides, inner, s, turn)
+            return lone_corner(sides, inner, s, turn, steps_too)
         _refuse(sides, inner, s, turn, where)
     u_out, turn_out = outer_corners
     width = norms(g_out.point(np.array(feet)) - reflex)
@@ -188,11 +188,12 @@ LONE_SNAP = 0.3
 """A lone corner's cut ends at a corner across from it if it lands within this many widths of it (a taper on both sides)."""
 
 
-def lone_corner(sides: StripSides, side: int, s: float, turn: float) -> Bend:
+def lone_corner(sides: StripSides, side: int, s: float, turn: float, steps_too: bool = False) -> Bend:
     """The cut at a *lone corner*: a corner of long side ``side`` (at parameter s, turning by ``turn`` degrees, LONE_CORNER_DEGREES
     or less either way) facing no corner turning with it across (a ramp from one thickness to another, a
     taper): a mitre along the corner's bisector to the other side (or to a corner there within LONE_SNAP widths: two
-    lone corners facing each other are one cut). Its elements have 90° ± φ / 2 at both ends."""
+    lone corners facing each other are one cut). Its elements have 90° ± φ / 2 at both ends. A corner of MITRE_DEGREES or
+    more with a side running along the side across is a step's (refused: its block is better) unless ``steps_too``."""
     g_in, g_out = (sides.gamma1, sides.gamma2) if side == 1 else (sides.gamma2, sides.gamma1)
     corner = g_in.point(np.array([s]))[0]
     e = units(g_in.tangent(np.array([max(s - _STEP, 0.0), min(s + _STEP, 1.0)])))
@@ -203,7 +204,7 @@ def lone_corner(sides: StripSides, side: int, s: float, turn: float) -> Bend:
     if foot is None:
         _refuse(sides, side, s, turn, "where no bend is: no line from it reaches the side across")
     along = (np.abs(turn_degrees(np.repeat(units(g_out.tangent(np.array([foot]))), 2, axis=0), e)) + 90.0) % 180.0 - 90.0
-    if abs(turn) >= MITRE_DEGREES and (np.abs(along) < PARALLEL_DEGREES).any():  # (a step's corner: its block is better)
+    if abs(turn) >= MITRE_DEGREES and not steps_too and (np.abs(along) < PARALLEL_DEGREES).any():  # (a step's corner)
         _refuse(sides, side, s, turn, "where no bend is: the side across is not parallel to it there")
     across = side_corners(g_out)[0]
     if len(across):
@@ -259,11 +260,12 @@ def _leaned_feet(g_out: Curve, reflex: np.ndarray, feet: list[float], corner: fl
     return leaned if quality(leaned, float(np.cos(lean))) > quality(feet, 1.0) else feet
 
 
-def find_bends(sides: StripSides, lengths: Lengths | None = None) -> list[Bend]:
+def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: bool = False) -> list[Bend]:
     """The sharp bends of the strip, in order from Π1 to Π2 ([] for a strip whose long sides do not
     turn at once anywhere, nor have inner fillets shorter than the element lengths ``lengths(points)``
     asks for), or NotNarrowError naming a corner that is not a bend's, or bends too close together for
-    an arm between them. An inner fillet facing a sharp outer corner is a (soft) bend whatever its length."""
+    an arm between them. An inner fillet facing a sharp outer corner is a (soft) bend whatever its length. A corner
+    facing none across is a lone corner (:func:`lone_corner`; a step's corner too with ``steps_too``)."""
     corners = {1: side_corners(sides.gamma1), 2: side_corners(sides.gamma2)}
     left = gamma1_is_left(sides.gamma1, sides.gamma2)
     reflex_sign = {1: 1.0 if left else -1.0, 2: -1.0 if left else 1.0}  # the sign a re-entrant corner turns by
@@ -275,7 +277,7 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None) -> list[Bend]:
     for k in (1, 2):
         s, t = corners[k]
         for s_k, t_k in zip(s[np.sign(t) == reflex_sign[k]], t[np.sign(t) == reflex_sign[k]]):
-            bends.append(_bend(sides, k, float(s_k), float(t_k), reflex_sign[k] > 0, convex[3 - k]))
+            bends.append(_bend(sides, k, float(s_k), float(t_k), reflex_sign[k] > 0, convex[3 - k], steps_too=steps_too))
         gamma = sides.gamma1 if k == 1 else sides.gamma2
         for start, end, turn in fillets[k]:
             facing = len(convex[3 - k][0]) > 0  # a sharp corner across may make any fillet a bend's
@@ -289,7 +291,7 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None) -> list[Bend]:
             if not len(taken) or np.abs(taken - s_k).min() > 1e-6:
                 if abs(t_k) > LONE_CORNER_DEGREES:
                     _refuse(sides, k, float(s_k), float(t_k), "where the other side has no sharp re-entrant corner facing it")
-                bends.append(lone_corner(sides, k, float(s_k), float(t_k)))
+                bends.append(lone_corner(sides, k, float(s_k), float(t_k), steps_too))
     bends = sorted({b.before: b for b in bends}.values(), key=lambda b: b.before[0])  # (two lone corners facing each other: one cut)
     while True:
         starts = np.array([(0.0, 0.0)] + [b.after for b in bends])  # (b + 1, 2): where each arm starts, on Γ1 and Γ2

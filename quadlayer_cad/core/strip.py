@@ -64,7 +64,7 @@ def edge_tags(gamma: Curve, edges: tuple[int, ...], s: np.ndarray) -> tuple[np.n
 
 
 def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOptions(), advise: bool = True,
-               look_for_branches: bool = True) -> QuadMesh:
+               look_for_branches: bool = True, steps_too: bool = False) -> QuadMesh:
     """Quad-Layer mesh of the strip described by ``sides``, checked against its face (the guard).
 
     ``size``: element length d(x) along the axis (number, SizeField, callable);
@@ -72,12 +72,14 @@ def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOpt
     be untangled, the error names a larger size that meshes (2 or 4 times a number size, tried;
     not with ``advise=False``). Where a long side has a sharp corner no bend's, the NotNarrowError is a
     BranchingError if the face branches there (not looked for with ``look_for_branches=False``: for a caller
-    that tries the face as a branching one next, and asks again only if that does not mesh it).
+    that tries the face as a branching one next, and asks again only if that does not mesh it). ``steps_too``: a
+    step's corners are lone corners too (:func:`~quadlayer_cad.core.bends.lone_corner`: for a step its block could
+    not take).
     A strip that bends (:mod:`quadlayer_cad.core.bend_sense`) also has
     node sets INNER and OUTER, its long sides on the inside and the outside of its bends.
     """
     options = options.but(toward=resolved_toward(sides, options.toward))
-    mesh = _mesh_sides(sides, size, options, advise=advise, look_for_branches=look_for_branches)
+    mesh = _mesh_sides(sides, size, options, advise=advise, look_for_branches=look_for_branches, steps_too=steps_too)
     inner = inner_side(sides)
     if inner is None:
         return mesh
@@ -86,14 +88,15 @@ def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOpt
     return replace(mesh, node_sets=sets)
 
 
-def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool, look_for_branches: bool = True) -> QuadMesh:
+def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool, look_for_branches: bool = True,
+                steps_too: bool = False) -> QuadMesh:
     field = as_size_field(size)
     check_ends(sides)
     boundary = sides.boundary()
     from .pieces import mesh_pieces, needs_pieces  # (they mesh each arm with the stages here)
 
     try:
-        bends = find_bends(sides, lengths_at(sides, field))
+        bends = find_bends(sides, lengths_at(sides, field), steps_too)
     except NotNarrowError:  # a corner that is no bend's: say so, unless the face branches there
         if look_for_branches:
             unsettled = replace(options.settings, max_iterations=0)  # (the bubbles as first spaced: only the topology counts)
