@@ -2,7 +2,7 @@
 
 A plan (:func:`junction_plan`) picks a junction's template (a T, upright or oblique: corners chosen by its angles,
 :mod:`quadlayer_cad.core.junction_corners`; a Y: the triangle primitive of :mod:`quadlayer_cad.core.junctions`; a cross:
-a mapped patch) and settles the counts on its cuts (raising them in
+a mapped patch; a round bead: a block of the strip and a cap on the chord across its foot) and settles the counts on its cuts (raising them in
 place where the template needs it; the arms then step to them) and on its crotch runs, the stretches of the
 face's boundary between its cuts. :func:`mesh_junction` and :func:`mesh_patch` put the quads in an
 :class:`~quadlayer_cad.core.assembly.Assembly` that already holds the arms, whose cut nodes they share.
