@@ -77,3 +77,15 @@ def test_laminate_on_the_command_line(tmp_path, capsys):
     out = tmp_path / "lam.inp"
     assert main(["mesh", str(ROOT / "models" / "laminate.py"), "--size", "2", "--layers", "2", "-o", str(out)]) == EXIT_OK
     assert len(meshio.read(out).cell_sets) == 3
+
+
+def test_a_stack_with_a_lone_corner_is_refused_saying_where():
+    """A ramp's corners are lone corners in one strip (a mitre along the bisector); in a coated ramp that cut would miss
+    the interface's own corners, so the stack is refused as before, saying where, not left to the guard."""
+    import build123d as bd
+
+    substrate = bd.Polygon((-15, -1), (15, -1), (15, 0.2), (1.4, 0.2), (0, 1), (-15, 1), align=None).face()
+    coating = bd.Polygon((-15, 1), (0, 1), (1.4, 0.2), (15, 0.2), (15, 0.5), (1.5, 0.5), (0.1, 1.3), (-15, 1.3), align=None).face()
+    assert ql.mesh_face(substrate, size=0.5).quality()["min_scaled_jacobian"] > 0.95
+    with pytest.raises(ql.NotNarrowError, match=r"a long side has a sharp corner: it turns by .*° at once at \("):
+        ql.mesh_faces([substrate, coating], size=0.5)

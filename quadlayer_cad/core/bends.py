@@ -132,7 +132,8 @@ def _hit(curve: Curve, origin: np.ndarray, direction: np.ndarray, reach: float) 
 
 
 def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: bool, outer_corners,
-          s_end: float | None = None, lengths: Lengths | None = None, steps_too: bool = False) -> Bend | None:
+          s_end: float | None = None, lengths: Lengths | None = None, steps_too: bool = False,
+          lone_corners: bool = True) -> Bend | None:
     """The bend at the re-entrant corner at parameter s of side ``inner``, or (with ``s_end``) at its inner
     fillet from s to s_end: None if that fillet is longer than the elements ``lengths(points)`` asks for
     there and faces no sharp corner (the strip's columns mesh it). ``outer_corners``: the (parameters,
@@ -149,7 +150,7 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
     if feet[0] is None or feet[1] is None or feet[0] >= feet[1] or (np.abs(turn_degrees(units(g_out.tangent(np.array(feet))), e)) > PARALLEL_DEGREES).any():
         if soft:
             return None  # a curve the columns follow
-        if abs(turn) <= LONE_CORNER_DEGREES:
+        if lone_corners and abs(turn) <= LONE_CORNER_DEGREES:
             return lone_corner(sides, inner, s, turn, steps_too)
         _refuse(sides, inner, s, turn, where)
     u_out, turn_out = outer_corners
@@ -260,12 +261,13 @@ def _leaned_feet(g_out: Curve, reflex: np.ndarray, feet: list[float], corner: fl
     return leaned if quality(leaned, float(np.cos(lean))) > quality(feet, 1.0) else feet
 
 
-def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: bool = False) -> list[Bend]:
+def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: bool = False, lone_corners: bool = True) -> list[Bend]:
     """The sharp bends of the strip, in order from Π1 to Π2 ([] for a strip whose long sides do not
     turn at once anywhere, nor have inner fillets shorter than the element lengths ``lengths(points)``
     asks for), or NotNarrowError naming a corner that is not a bend's, or bends too close together for
     an arm between them. An inner fillet facing a sharp outer corner is a (soft) bend whatever its length. A corner
-    facing none across is a lone corner (:func:`lone_corner`; a step's corner too with ``steps_too``)."""
+    facing none across is a lone corner (:func:`lone_corner`; a step's corner too with ``steps_too``; refused with
+    ``lone_corners=False``: a stack of plies, whose interfaces' corners its cut would miss)."""
     corners = {1: side_corners(sides.gamma1), 2: side_corners(sides.gamma2)}
     left = gamma1_is_left(sides.gamma1, sides.gamma2)
     reflex_sign = {1: 1.0 if left else -1.0, 2: -1.0 if left else 1.0}  # the sign a re-entrant corner turns by
@@ -277,7 +279,8 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: boo
     for k in (1, 2):
         s, t = corners[k]
         for s_k, t_k in zip(s[np.sign(t) == reflex_sign[k]], t[np.sign(t) == reflex_sign[k]]):
-            bends.append(_bend(sides, k, float(s_k), float(t_k), reflex_sign[k] > 0, convex[3 - k], steps_too=steps_too))
+            bends.append(_bend(sides, k, float(s_k), float(t_k), reflex_sign[k] > 0, convex[3 - k], steps_too=steps_too,
+                               lone_corners=lone_corners))
         gamma = sides.gamma1 if k == 1 else sides.gamma2
         for start, end, turn in fillets[k]:
             facing = len(convex[3 - k][0]) > 0  # a sharp corner across may make any fillet a bend's
@@ -289,7 +292,7 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: boo
             taken = np.array([b.outer if b.outer is not None else b.before[k - 1] for b in bends if b.inner != k]
                              + [b.before[k - 1] for b in bends if b.mitred])
             if not len(taken) or np.abs(taken - s_k).min() > 1e-6:
-                if abs(t_k) > LONE_CORNER_DEGREES:
+                if not lone_corners or abs(t_k) > LONE_CORNER_DEGREES:
                     _refuse(sides, k, float(s_k), float(t_k), "where the other side has no sharp re-entrant corner facing it")
                 bends.append(lone_corner(sides, k, float(s_k), float(t_k), steps_too))
     bends = sorted({b.before: b for b in bends}.values(), key=lambda b: b.before[0])  # (two lone corners facing each other: one cut)

@@ -102,7 +102,7 @@ def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = M
     check_ends(outer)
     boundaries = [ply.boundary() for ply in plies]
     try:
-        bends = find_bends(outer)
+        bends = find_bends(outer, lone_corners=False)  # (a lone corner's cut would miss the interfaces' corners)
     except NotNarrowError:  # say so, unless the stack branches there
         bends = None
     if bends:
@@ -117,7 +117,7 @@ def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = M
     triangulation = triangulate_boundary(outer.gamma1, outer.gamma2, options.fraction, options.settings)
     check_not_branching(triangulation.vertices, triangulation.triangles)
     if bends is None:
-        find_bends(outer)
+        find_bends(outer, lone_corners=False)
     for ply, boundary in zip(plies, boundaries):
         check_no_kinks(ply, boundary)
     mesh, tags = stacked_mesh(plies, outer, axis_of(triangulation), field, options)
