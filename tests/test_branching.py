@@ -9,6 +9,7 @@ from helpers import assert_conforming, assert_counter_clockwise, coverage_proble
 from user_shapes import (
     BRANCHES,
     bead_on_strip,
+    beads_facing_each_other,
     cross,
     cross_welded,
     disc_with_arms,
@@ -591,3 +592,16 @@ def test_a_round_bead_is_a_nub_whose_top_is_kept_no_element_edge_spanning_more_t
     assert np.diff(angles).max() <= 90.01  # (one chord across the half circle would leave the bead out)
     assert any(name.startswith("FACE_JUNCTION") for name in mesh.element_sets)
     assert mesh.quality()["min_scaled_jacobian"] >= 0.865
+
+
+@pytest.mark.parametrize("radius, offset", [(0.6, 0.0), (1.2, 0.0), (0.6, 0.3)])
+def test_beads_facing_each_other_are_one_junction_with_a_cap_on_each_chord(radius, offset):
+    """Two beads across the strip from each other were refused (the run across a round top must be nearly straight,
+    or a disc between two arms would be one); where neither stands off its chord by more than the strip is thick,
+    they are one junction: coarse, trapezoids; finer, a block with a cap on each side."""
+    face = beads_facing_each_other(radius, offset)
+    for size, layers in ((1.5, 1), (0.75, 1), (0.5, 3), (0.25, 1)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in name for name in mesh.element_sets) == 1
+        assert mesh.quality()["min_scaled_jacobian"] >= 0.865

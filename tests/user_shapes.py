@@ -523,6 +523,11 @@ def bead_on_strip(radius: float = 1.2):
     return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius)).face()
 
 
+def beads_facing_each_other(radius: float = 0.6, offset: float = 0.0):
+    """A 30 x 1.5 strip with a round bead of ``radius`` on each side, the lower one ``offset`` along from the upper."""
+    return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius) + bd.Pos(offset, -0.75) * bd.Circle(radius)).face()
+
+
 def arc_bead():
     """A 30 x 1.5 strip whose top side is drawn as a line, a three-point arc 2 wide rising 0.85, and a line."""
     with bd.BuildSketch() as sketch:
@@ -564,7 +569,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,
             "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "leaning_step": leaning_step,
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
-            "bead_on_a_tube": bead_on_a_tube}
+            "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

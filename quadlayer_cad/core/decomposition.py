@@ -290,7 +290,8 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
     half-round rib), it turns convexly by NUB_TURN_DEGREES or more, and so does it with the run ``across`` (from
     position across[0] on to across[1]) together, the run across convexly by less than ACROSS_A_BEAD_DEGREES: a bead's
     arc turns by 180° and the strip's side across it not at all, while a bend's two sides turn by as much as each other,
-    the opposite ways round the loop, and a disc between two arms turns convexly on both sides (a hub, not a bead)."""
+    the opposite ways round the loop. Round on both sides, it is two beads facing each other where neither stands off
+    its chord by more than the arms' cuts are long; a disc between two arms is a hub."""
     w = int(np.floor(a))
     if int(np.floor(b)) != w:
         return False
@@ -301,7 +302,21 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
     if len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES:
         return True
     turning, turning_across = _turning(wires, a, b), _turning(wires, *across)
-    return turning >= NUB_TURN_DEGREES and turning + turning_across >= NUB_TURN_DEGREES and turning_across < ACROSS_A_BEAD_DEGREES
+    if turning < NUB_TURN_DEGREES:
+        return False
+    if turning_across >= NUB_TURN_DEGREES:  # round on both sides: two beads facing each other, if both are low
+        ends = wires.point(np.array([a, b, across[0], across[1]]))
+        width = float(min(norms(ends[1] - ends[2]), norms(ends[3] - ends[0])))  # the cuts' lengths
+        return max(_height(wires, a, b), _height(wires, *across)) <= width
+    return turning + turning_across >= NUB_TURN_DEGREES and turning_across < ACROSS_A_BEAD_DEGREES
+
+
+def _height(wires: Wires, a: float, b: float) -> float:
+    """How far the wire from position a on to b (on one wire) stands off the chord between its ends, at most."""
+    w = int(np.floor(a))
+    p = wires.point((a + distance_on(a, b) * np.linspace(0.0, 1.0, _TURN_SAMPLES) - w) % 1.0 + w)
+    chord = p[-1] - p[0]
+    return float(np.abs(cross(chord, p - p[0])).max() / max(float(norms(chord)), 1e-300))
 
 
 ACROSS_A_BEAD_DEGREES = 45.0  #: the side across a round nub turns convexly by less than this (a bead on a strip or a tube)

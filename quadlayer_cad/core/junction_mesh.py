@@ -22,7 +22,7 @@ from .decomposition import Decomposition, Run
 from .junction_corners import choose_corners, vertex_angles
 from .junctions import T_DEGREES, arm_direction, y_block, y_counts
 from .patch import quad_patch
-from .planar import turn_degrees, units
+from .planar import norms, turn_degrees, units
 from .quality import signed_area
 from .sizing import SizeField, Stations
 from .wires import distance_on
@@ -103,12 +103,15 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
     if m > 5:
         x, y = junction.centre
         raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three to five arms are meshed")
-    if m == 2 and (bead := _bead_run(decomposition, edges, runs)) is not None:
-        chord = run_count(decomposition, edges, runs[1 - bead], field)  # segments across the bead's foot
+    if m == 2 and (beads := _bead_runs(decomposition, edges, runs)):
+        other = [r for r in range(2) if r not in beads]
+        chord = (run_count(decomposition, edges, runs[other[0]], field) if other  # segments across the bead's foot
+                 else max(1, int(round(float(norms(decomposition.cut_points(cuts[0])[1] - decomposition.cut_points(cuts[1])[0]))
+                                       / _length_at(decomposition, cuts, field)))))
         if chord >= _CAP_CHORD:
             if rank:  # the bead's block and cap did not fit: corners chosen by the angles
                 return _corner_plan(decomposition, junction, runs, edges, count, field, rank - 1)
-            return _bead_plan(cuts, runs, bead, chord, count)
+            return _bead_plan(cuts, runs, beads, chord, count)
     if m != 3:  # four arms that are no cross (a K), five (a star)
         return _corner_plan(decomposition, junction, runs, edges, count, field, rank)
     if None in junction.crotches or any(_has_corners(decomposition, edges, r) for r in runs):
@@ -216,15 +219,20 @@ def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges,
     return {"kind": "C", "runs": runs, "corners": corners, "pieces": pieces}
 
 
-def _bead_run(decomposition: Decomposition, edges, runs: list[Run]) -> int | None:
-    """Which of a two-arm junction's runs is a round bead's (one smooth piece turning by more than
-    ROUND_TOP_DEGREES, no sharp corner inside) with the other no round top, or None."""
+def _bead_runs(decomposition: Decomposition, edges, runs: list[Run]) -> list[int]:
+    """Which of a two-arm junction's runs are round beads' (one smooth piece turning by more than ROUND_TOP_DEGREES,
+    no sharp corner inside): none, one, or both (two beads facing each other)."""
     def round_top(run: Run) -> bool:
         made = run_curve(decomposition, edges, run)
         return made is not None and not len(side_corners(made[0])[0]) and _round_parts(made[0], 0.0, 1.0)[0][2]
 
-    tops = [r for r, run in enumerate(runs) if round_top(run)]
-    return tops[0] if len(tops) == 1 else None
+    return [r for r, run in enumerate(runs) if round_top(run)]
+
+
+def _length_at(decomposition: Decomposition, cuts: list[int], field: SizeField) -> float:
+    """The element length asked for at the middle of the junction between ``cuts``."""
+    middle = np.mean([decomposition.cut_points(k).mean(axis=0) for k in cuts], axis=0)[None]
+    return float(field.checked_lengths(Stations(middle, np.array([1.0]), np.zeros(1)))[0])
 
 
 _CAP_CHORD = 3
@@ -233,29 +241,36 @@ _CAP_CHORD = 3
 arc, 0.924; a cap on a chord of two segments is two quarters at 0.707)."""
 
 
-def _bead_plan(cuts: list[int], runs: list[Run], bead: int, chord: int, count: dict) -> dict:
-    """A round bead's plan: the block of the strip between the junction's two cuts a mapped patch (both cuts raised to
-    the larger count; the run across and the chord across the bead's foot ``chord`` segments), and the bead beyond
-    the chord a cap on it (:func:`~quadlayer_cad.core.caps.chord_cap`: its corners at the foot are the chord's 90°,
-    not the 180° the arc leaves the cuts at)."""
+def _bead_plan(cuts: list[int], runs: list[Run], beads: list[int], chord: int, count: dict) -> dict:
+    """A round bead's plan (or two facing each other, ``beads``): the block of the strip between the junction's two cuts a
+    mapped patch (both cuts raised to the larger count; the run across and the chord across each bead's foot ``chord``
+    segments), and each bead beyond its chord a cap on it (:func:`~quadlayer_cad.core.caps.chord_cap`: its corners at
+    the foot are the chord's 90°, not the 180° the arc leaves the cuts at)."""
     top = max(count[k] for k in cuts)
     for k in cuts:
         count[k] = top
-    return {"kind": "B", "runs": runs, "bead": bead, "chord": chord}
+    return {"kind": "B", "runs": runs, "beads": beads, "chord": chord}
 
 
 def _bead_block(assembly: Assembly, decomposition: Decomposition, plan: dict, along: list, edges, names) -> np.ndarray:
-    """Quads of a junction planned by :func:`_bead_plan`: the block's mapped patch, then the cap on its chord."""
-    runs, r, n = plan["runs"], plan["bead"], plan["chord"]
-    chord = assembly.spoke(int(along[r][-1]), int(along[1 - r][0]), n)  # across the bead's foot, as the loop runs
-    across = _run_nodes(assembly, decomposition, runs[1 - r], n, along[1 - r][-1], along[r][0], edges, names)
-    sides = [along[0], chord, along[1], across] if r == 0 else [along[0], across, along[1], chord]
+    """Quads of a junction planned by :func:`_bead_plan`: the block's mapped patch, then the cap on each chord."""
+    runs, n = plan["runs"], plan["chord"]
+    sides, caps = [along[0], None, along[1], None], []
+    for r in range(2):  # run r runs from cut r's end to the next cut's start
+        first, last = int(along[r][-1]), int(along[1 - r][0])
+        if r in plan["beads"]:
+            chord = assembly.spoke(first, last, n)  # across the bead's foot, as the loop runs
+            caps.append((r, chord))
+        else:
+            chord = _run_nodes(assembly, decomposition, runs[r], n, first, last, edges, names)
+        sides[1 + 2 * r] = chord
     sides = [assembly.alias[side] for side in sides]
-    block = assembly.patch(sides[0], sides[1], sides[2][::-1], sides[3][::-1])
-    curve, ids = run_curve(decomposition, edges, runs[r])
-    cap = chord_cap(assembly, Rim(curve, ids, names, "JUNCTION_RIM"), assembly.alias[chord])
-    cap = np.where((signed_area(assembly.nodes, cap) < 0)[:, None], cap[:, ::-1], cap)
-    return np.concatenate([block, cap])
+    quads = [assembly.patch(sides[0], sides[1], sides[2][::-1], sides[3][::-1])]
+    for r, chord in caps:
+        curve, ids = run_curve(decomposition, edges, runs[r])
+        cap = chord_cap(assembly, Rim(curve, ids, names, "JUNCTION_RIM"), assembly.alias[chord])
+        quads.append(np.where((signed_area(assembly.nodes, cap) < 0)[:, None], cap[:, ::-1], cap))
+    return np.concatenate(quads)
 
 
 def _corner_on(run: Run, corner: float | None) -> str | float | None:
