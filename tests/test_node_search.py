@@ -7,7 +7,7 @@ from user_shapes import BRANCHES
 
 import quadlayer_cad as ql
 from quadlayer_cad import BSplineCurve
-from quadlayer_cad.core.node_search import corner_terms, independent_groups, neighbourhood, quality_gradient, raise_worst, term_gradients
+from quadlayer_cad.core.node_search import corner_terms, quality_gradient, raise_worst, term_gradients
 from quadlayer_cad.core.planar import norms
 from quadlayer_cad.core.quality import aspect_ratio, edge_terms, scaled_jacobian
 from quadlayer_cad.core.smoothing import smoothing_quality
@@ -172,20 +172,3 @@ def test_a_search_stops_once_its_worst_element_reaches_what_a_fixed_corner_allow
     assert 0.8 - 5e-4 <= smoothing_quality(moved, quads).min() <= 0.8 + 1e-12
     assert len(runs) == 1  # at the bound it stops: no run again from its best
 
-
-def test_nodes_that_share_no_element_are_searched_as_independent_groups():
-    nodes, quads = _grid(16, 6)
-    nodes[24] += [0.4, 0.3]  # (3, 3)
-    nodes[94] += [-0.35, 0.3]  # (13, 3)
-    spots = [neighbourhood(quads, np.flatnonzero((quads == k).any(axis=1))) for k in (24, 94)]
-    spots = [s[(nodes[s] > 0).all(axis=1) & (nodes[s] < [16, 6]).all(axis=1)] for s in spots]  # the inner nodes round each
-    ids = np.concatenate(spots)
-    groups = independent_groups(quads, ids)
-    assert [sorted(ids[g]) for g in groups] == [sorted(s) for s in spots]
-    assert len(ids) > 40  # (fewer are searched as one)
-    together, _ = raise_worst(nodes, quads, ids, [None] * len(ids))
-    one_by_one = nodes
-    for spot in spots:
-        one_by_one, _ = raise_worst(one_by_one, quads, spot, [None] * len(spot))
-    np.testing.assert_array_equal(together, one_by_one)
-    assert smoothing_quality(together, quads).min() > 0.99

@@ -17,8 +17,7 @@ neighbour turns by more than SPAN_DEGREES (an element edge across a bead's top w
 end it is put on the curve exactly. SLSQP's last point is not always its best (it may end just outside the constraints):
 the best point it visited is taken; it is started again from there where it stopped at a kink of the
 min while still rising, and stopped at the bound the inner nodes' valences set (or a corner none of whose nodes moves
-sets: a face's corner) or once the worst element has stopped rising (_PATIENCE). Nodes in groups that share no element
-are searched group by group. Elements may be left out of the max-min and given floors instead
+sets: a face's corner) or once the worst element has stopped rising (_PATIENCE). Elements may be left out of the max-min and given floors instead
 (a junction held while the arm elements beside it rise), or given floors as well. Every element is also held at
 least a tenth as wide as long (its shortest edge over its longest), or as wide as it was (:class:`_Thinness`): the
 scaled Jacobian is blind to a thin rectangle, and searches along an arm's layer steps beside a thick foot left
@@ -48,7 +47,6 @@ _PREV = np.array([3, 0, 1, 2])  #: corner i - 1
 _LEFT = np.array([1.0, -1.0])  #: (y, x) * _LEFT = (y, -x)
 _RIGHT = np.array([-1.0, 1.0])  #: (y, x) * _RIGHT = (-y, x)
 _CORNERWISE = 40  #: a search round up to this many elements constrains each corner; a larger one each element's worst
-_GROUPED = 40  #: a search round more nodes than this is split into independent groups (round fewer, finding them costs more than it saves)
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 SLIVER_ASPECT = 10.0  #: no element is left thinner than this (longest edge over shortest) by a search, or than it was
 SPAN_DEGREES = 90.0  #: no sliding node leaves the curve between it and a neighbour on the boundary turning by more than this (or than it did)
@@ -73,38 +71,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     own): a junction already searched while the arm elements beside it rise, good arm elements beside a
     junction while it rises. ``parameters`` (k,): the nodes' parameters on their curves where the caller knows them
     (the nodes are at those points; NaN inside), else each is located on its curve (and where nothing needs to move,
-    not even that: its parameter is returned NaN, the node unmoved). Groups of ``ids`` that share no element are searched
-    one after the other (:func:`independent_groups`; round more than _GROUPED nodes): each group's worst then rises as far as
-    it goes, and a search's steps cost more than in proportion to its variables (a hub's eight worst elements at four layers:
-    387 variables, 14 ms a step)."""
-    groups = independent_groups(quads, ids) if len(ids) > _GROUPED else [np.arange(len(ids))]
-    if len(groups) == 1:
-        return _raised(nodes, quads, ids, curves, raised, floor, parameters)
-    s = np.full(len(ids), np.nan)
-    for group in groups:
-        nodes, s[group] = _raised(nodes, quads, ids[group], [curves[i] for i in group], raised, floor,
-                                  None if parameters is None else parameters[group])
-    return nodes, s
-
-
-def independent_groups(quads: np.ndarray, ids: np.ndarray) -> list[np.ndarray]:
-    """The positions in ``ids`` (k,) split into groups (a list of index arrays into ids) such that no element of ``quads``
-    (M, 4) touches nodes of two groups: moving one group's nodes changes no element round another's."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    position = np.full(int(quads.max()) + 1, -1)
-    position[ids] = np.arange(len(ids))
-    local = position[quads[np.isin(quads, ids).any(axis=1)]]  # (E, 4): the elements round ids, their corners' positions (-1: not in ids)
-    element, corner = np.nonzero(local >= 0)
-    graph = coo_matrix((np.ones(len(element)), (local[element, corner], len(ids) + element)), shape=(len(ids) + len(local),) * 2)
-    label = connected_components(graph.tocsr(), directed=False)[1][:len(ids)]
-    return [np.flatnonzero(label == g) for g in np.unique(label)]
-
-
-def _raised(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: list[Curve | None], raised: np.ndarray | None,
-            floor: np.ndarray | None, parameters: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`raise_worst` round one group of nodes."""
+    not even that: its parameter is returned NaN, the node unmoved)."""
     from scipy.optimize import minimize
 
     nodes = np.array(nodes, dtype=float)
