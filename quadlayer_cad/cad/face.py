@@ -190,7 +190,7 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
     except (NotNarrowError, InvertedElementError, MeshCheckError) as exc:
         if ends is not None:
             raise
-        strip_error = functools.partial(_looked_for_branches, exc, sides, size, checked)
+        strip_error = functools.cache(functools.partial(_looked_for_branches, exc, sides, size, checked))  # (asked at most once)
         branching = _mesh_if_branching(topods, size, checked, name, strip_error, [curves], frame)  # a face that branches is no one strip
         if branching is not None:
             return branching

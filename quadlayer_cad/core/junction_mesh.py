@@ -72,7 +72,7 @@ def mesh_patch(assembly: Assembly, decomposition: Decomposition, patch, cut_node
         loop += [assembly.alias[cut_nodes[k][:-1]], assembly.alias[nodes[:-1]]]
     loop = np.concatenate(loop)
     middle = assembly.nodes[loop].mean(axis=0)[None]
-    length = float(field.checked_lengths(Stations(middle, np.array([1.0]), np.zeros(1)))[0])
+    length = _asked_length(field, middle, 1.0)
     return quad_patch(assembly, loop, length)
 
 
@@ -83,7 +83,7 @@ def run_count(decomposition: Decomposition, edges, run: Run, field: SizeField) -
         return 0
     curve = made[0]
     middle = curve.point(np.array([0.5]))
-    length = float(field.checked_lengths(Stations(middle, np.array([curve.length]), np.zeros(1)))[0])
+    length = _asked_length(field, middle, curve.length)
     return max(1, int(round(curve.length / length)))
 
 
@@ -104,10 +104,12 @@ def junction_plan(decomposition: Decomposition, j: int, edges, count: dict, fiel
         x, y = junction.centre
         raise NotNarrowError(f"{m} arms meet near ({x:.6g}, {y:.6g}); junctions of three to five arms are meshed")
     if m == 2 and (beads := _bead_runs(decomposition, edges, runs)):
-        other = [r for r in range(2) if r not in beads]
-        chord = (run_count(decomposition, edges, runs[other[0]], field) if other  # segments across the bead's foot
-                 else max(1, int(round(float(norms(decomposition.cut_points(cuts[0])[1] - decomposition.cut_points(cuts[1])[0]))
-                                       / _length_at(decomposition, cuts, field)))))
+        if len(beads) == 1:  # segments across the bead's foot: the run across's
+            chord = run_count(decomposition, edges, runs[1 - beads[0]], field)
+        else:  # two facing each other: the chord across the first's foot at the element length there
+            foot = decomposition.cut_points(cuts[1])[0] - decomposition.cut_points(cuts[0])[1]
+            middle = np.mean([decomposition.cut_points(k).mean(axis=0) for k in cuts], axis=0)[None]
+            chord = max(1, int(round(float(norms(foot)) / _asked_length(field, middle, 1.0))))
         if chord >= _CAP_CHORD:
             if rank:  # the bead's block and cap did not fit: corners chosen by the angles
                 return _corner_plan(decomposition, junction, runs, edges, count, field, rank - 1)
@@ -153,7 +155,7 @@ def _loop_pieces(decomposition: Decomposition, cuts: list[int], runs: list[Run],
         for lo, hi in zip(bounds[:-1], bounds[1:]):
             for a, b, round_top in _round_parts(curve, float(lo), float(hi)):
                 middle = curve.point(np.array([0.5 * (a + b)]))
-                length = float(field.checked_lengths(Stations(middle, np.array([curve.length]), np.zeros(1)))[0])
+                length = _asked_length(field, middle, curve.length)
                 step = 1e-9 * (b - a)
                 ends = curve.point(np.array([a, b]))
                 tangents = np.array([units(ends[1] - ends[0])] * 2) if round_top else units(curve.tangent(np.array([a + step, b - step])))
@@ -229,10 +231,9 @@ def _bead_runs(decomposition: Decomposition, edges, runs: list[Run]) -> list[int
     return [r for r, run in enumerate(runs) if round_top(run)]
 
 
-def _length_at(decomposition: Decomposition, cuts: list[int], field: SizeField) -> float:
-    """The element length asked for at the middle of the junction between ``cuts``."""
-    middle = np.mean([decomposition.cut_points(k).mean(axis=0) for k in cuts], axis=0)[None]
-    return float(field.checked_lengths(Stations(middle, np.array([1.0]), np.zeros(1)))[0])
+def _asked_length(field: SizeField, point: np.ndarray, width: float) -> float:
+    """The element length ``field`` asks for at ``point`` (1, 2), told the width there."""
+    return float(field.checked_lengths(Stations(point, np.array([width]), np.zeros(1)))[0])
 
 
 _CAP_CHORD = 3
