@@ -250,3 +250,33 @@ def test_a_step_no_block_takes_has_its_corners_as_lone_corners():
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face, corner_degrees=0.5) == []
         assert mesh.quality()["min_scaled_jacobian"] >= np.cos(np.radians(35.0)) - 1e-3
+
+
+def _parabola_strip(half: float) -> tuple[np.ndarray, np.ndarray]:
+    """Γ1, Γ2 (301, 2): the offsets by ±``half`` of y = x²/2 sampled on [-3, 3]; its radius at the apex is 1, so Γ1
+    (the inner side) has a cusp there at half = 1 and a small loop past it."""
+    x = np.linspace(-3.0, 3.0, 301)
+    tangent = np.column_stack([np.ones_like(x), x]) / np.hypot(1.0, x)[:, None]
+    normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])
+    centre = np.column_stack([x, x**2 / 2])
+    return centre + half * normal, centre - half * normal
+
+
+def test_a_sampled_offset_meshes_up_to_its_cusp_and_past_it_is_refused_as_crossing_itself():
+    for half in (0.99, 1.0):
+        assert ql.mesh_strip(*_parabola_strip(half), size=0.2).quality()["min_scaled_jacobian"] > 0.85
+    with pytest.raises(ql.GeometryError, match="intersects itself") as refused:
+        ql.mesh_strip(*_parabola_strip(1.001), size=0.2)  # its loop is 3e-5 across: finer than the sampled crossing test
+    assert not isinstance(refused.value, ql.NotNarrowError)
+
+
+@pytest.mark.parametrize("chamfer", [1e-4, 0.02])
+def test_two_corners_closer_than_a_twentieth_of_an_element_are_refused_saying_how_close(chamfer):
+    """A step down by ``chamfer`` in a long side, at 45°: its two corners are 1.4 ``chamfer`` apart."""
+    top = np.array([[0.0, 1.0], [5.0, 1.0], [5.0 + chamfer, 1.0 - chamfer], [10.0, 1.0 - chamfer]])
+    bottom = np.array([[0.0, 0.0], [10.0, 0.0]])
+    with pytest.raises(ql.NotNarrowError, match=f"{np.sqrt(2) * chamfer:.3g} from a corner turning by 45°, under 0.05 of "
+                                                 "the element length 1"):
+        ql.mesh_strip(top, bottom, size=1.0)
+    mesh = ql.mesh_strip(top, bottom, size=10 * chamfer)  # elements short enough for the step
+    assert mesh.quality()["min_scaled_jacobian"] > 0.5

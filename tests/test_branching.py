@@ -13,6 +13,7 @@ from user_shapes import (
     cross,
     cross_welded,
     disc_with_arms,
+    disc_with_arms_filleted,
     i_beam,
     sharp_v_grooved_strip,
     stiffened_panel,
@@ -125,6 +126,18 @@ def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     hook = load_model("hook")
     layered = ql.mesh_face(hook["face"], size=hook["SIZE"] / 4, layers=4)  # a patch of hundreds of quads: searched round by round
     assert scaled_jacobian(layered.nodes, layered.quads[layered.element_sets["FACE_PATCH_0"]]).min() >= 0.69
+
+
+def test_a_strip_mesh_with_elements_tapered_into_triangles_is_not_returned_the_face_is_meshed_as_branching():
+    """Fine and in 4 layers, the filleted disc between two arms meshed as one strip had quads whose edges were 1e-6
+    of the edge opposite (all their corner Jacobians fine: the guard let it through); now its hub is a patch."""
+    from quadlayer_cad.core.quality import aspect_ratio, opposite_edge_ratio
+
+    mesh = ql.mesh_face(disc_with_arms_filleted(), size=0.3, layers=4)
+    assert "FACE_PATCH_0" in mesh.element_sets
+    assert opposite_edge_ratio(mesh.nodes, mesh.quads).min() > 0.2
+    assert aspect_ratio(mesh.nodes, mesh.quads).max() < 5
+    assert mesh.quality()["min_scaled_jacobian"] > 0.55
 
 
 @pytest.mark.parametrize("name", ["hook", "spiral_wheel"])

@@ -245,6 +245,20 @@ def test_the_guard_trips_on_a_nearly_degenerate_element():
         _check(mesh, boundary, nodes=nodes)
 
 
+def test_the_guard_trips_on_an_element_tapered_into_a_triangle_whose_corners_look_fine():
+    from quadlayer_cad.core.quality import opposite_edge_ratio, scaled_jacobian
+
+    mesh, boundary = _straight_two_layers()
+    inside = np.flatnonzero(mesh.node_edge < 0)  # the middle row, along the strip
+    middle = inside[np.argsort(mesh.nodes[inside, 0])]
+    nodes = mesh.nodes.copy()
+    nodes[middle[4]] = nodes[middle[5]] - [1e-4, 0.0]  # an edge 1e-4 long, the edge opposite about 1
+    assert scaled_jacobian(nodes, mesh.quads).min() > 0.05  # what the corner Jacobians see
+    assert opposite_edge_ratio(nodes, mesh.quads).min() < 1e-3
+    with pytest.raises(ql.InvertedElementError, match="tapered into triangles"):
+        _check(mesh, boundary, nodes=nodes)
+
+
 def test_the_guard_trips_when_the_area_is_not_the_faces():
     mesh, boundary = _meshed()
     with pytest.raises(ql.MeshCheckError, match="area"):

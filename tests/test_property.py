@@ -3,8 +3,10 @@
 
 import os
 from contextlib import contextmanager
+from pathlib import Path
 
 import numpy as np
+import pytest
 from helpers import assert_conforming
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -36,7 +38,25 @@ def _guard_watched():
         yield tripped
     finally:
         strip_module.check_mesh = check
+
+
 OUTCOMES = {"meshed": 0, "refused": 0}
+FOUND = np.load(Path(__file__).parent / "data" / "property_failures.npz")
+"""Strips these tests once drew (in CI, or with other seeds) that the pipeline meshed wrongly: Γ1, Γ2 and the size of each."""
+
+
+@pytest.mark.parametrize(("name", "error", "says"), [
+    ("zigzag_cusp", ql.NotNarrowError, "from a corner turning by"),  # a sampled offset at R = h: corners 1e-4 apart
+    ("tapered_at_a_cusp", ql.NotNarrowError, "from a corner turning by"),
+    ("corners_a_hair_apart", ql.NotNarrowError, "under 0.05 of the element length"),
+    ("folded_wide", ql.GeometryError, "intersects itself"),  # a loop finer than the sampled crossing test
+    ("folded_v", ql.InvertedElementError, "do not fit round a bend"),  # one layer: the bend's own check, not the guard's
+])
+def test_a_strip_the_random_search_found_meshed_wrongly_is_refused_before_the_guard(name, error, says):
+    gamma1, gamma2, size = FOUND[f"{name}_gamma1"], FOUND[f"{name}_gamma2"], float(FOUND[f"{name}_size"])
+    with _guard_watched() as tripped, pytest.raises(error, match=says):
+        ql.mesh_strip(gamma1, gamma2, size=size)
+    assert not tripped
 
 
 @settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)

@@ -148,11 +148,10 @@ class Assembly:
         node_edge[cut], node_parameter[cut] = -1, np.nan
         quads = new[np.concatenate(self.quads)]
         layers = max(m.layers for m in meshes)
-        if layers > 1:
-            if smooth:
-                nodes = smooth_interior(nodes, quads, node_edge < 0)
-            if advice is not None:
-                check_not_inverted(nodes, quads, advice)
+        if layers > 1 and smooth:
+            nodes = smooth_interior(nodes, quads, node_edge < 0)
+        if advice is not None:
+            check_not_inverted(nodes, quads, advice)
         first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
 
         def joined(name: str):

@@ -28,6 +28,7 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .boundary import CORNER_DEGREES, KINK_DEGREES
+from .chordal import check_polylines_simple
 from .curve import Curve, CurveChain, TrimmedCurve, merged_parameters
 from .intersect import intersect_lines
 from .planar import norms, turn_degrees, units
@@ -38,7 +39,7 @@ from .sides import StripSides
 Lengths = Callable[[np.ndarray], np.ndarray]
 """The element lengths (n,) a size field asks for at points (n, 2) (see :func:`~quadlayer_cad.core.strip.lengths_at`)."""
 
-__all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "side_corners", "side_fillets", "find_bends", "lone_corner", "arm_sides", "side_piece"]
+__all__ = ["Bend", "MITRE_DEGREES", "ROUND_MITRE_DEGREES", "SLIVER_ARM", "side_corners", "side_fillets", "find_bends", "lone_corner", "arm_sides", "side_piece"]
 
 MITRE_DEGREES = 60.0
 """A bend turning by less than this gets one cut along its bisector; one turning by more, a corner block."""
@@ -51,6 +52,9 @@ PARALLEL_DEGREES = 15.0
 """At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
 LEAN_DEGREES = 120.0
 """The angle at R a round outer corner's block is widened to, where that is better (:func:`_leaned_feet`)."""
+SLIVER_ARM = 0.05
+"""The strip between two bends (or a bend and an end) must run at least this many element lengths along each side: a
+shorter one is a sliver (corners a hair apart, as where a sampled side zig-zags at a cusp), refused."""
 _EVEN = np.linspace(0.0, 1.0, 129)  #: where a side is sampled for first guesses, besides its own sample points
 _STEP = 1e-7  #: how far before and after a corner its tangents are taken (a fraction of the side)
 
@@ -103,6 +107,7 @@ def side_corners(gamma: Curve) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _refuse(sides: StripSides, side: int, s: float, turn: float, why: str):
+    check_polylines_simple(sides.gamma1, sides.gamma2)  # (a sampled side's loop past a cusp turns sharply twice: say what it is)
     gamma = sides.gamma1 if side == 1 else sides.gamma2
     x, y = gamma.point(np.array([s]))[0]
     raise NotNarrowError(
@@ -269,6 +274,9 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: boo
     facing none across is a lone corner (:func:`lone_corner`; a step's corner too with ``steps_too``; refused with
     ``lone_corners=False``: a stack of plies, whose interfaces' corners its cut would miss)."""
     corners = {1: side_corners(sides.gamma1), 2: side_corners(sides.gamma2)}
+    if lengths is not None:
+        for k in (1, 2):
+            _check_corners_apart(sides, k, *corners[k], lengths)
     left = gamma1_is_left(sides.gamma1, sides.gamma2)
     reflex_sign = {1: 1.0 if left else -1.0, 2: -1.0 if left else 1.0}  # the sign a re-entrant corner turns by
     convex = {k: (s[np.sign(t) != reflex_sign[k]], t[np.sign(t) != reflex_sign[k]]) for k, (s, t) in corners.items()}
@@ -299,15 +307,50 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: boo
     while True:
         starts = np.array([(0.0, 0.0)] + [b.after for b in bends])  # (b + 1, 2): where each arm starts, on Γ1 and Γ2
         ends = np.array([b.before for b in bends] + [(1.0, 1.0)])
-        short = (ends <= starts).any(axis=1)
+        run, least = _arm_runs(sides, starts, ends, lengths)
+        short = (ends <= starts).any(axis=1) | (run < SLIVER_ARM * least)
         if not short.any():
             return bends
         j = int(np.argmax(short))  # the arm between bends j - 1 and j is too short: drop a short fillet's bend there
         optional = [i for i in (j - 1, j) if 0 <= i < len(bends) and bends[i].soft and not bends[i].outer_sharp]
         if not optional:
             b = bends[min(j, len(bends) - 1)]
-            _refuse(sides, b.inner, b.reflex, b.turn, "too close to the next bend or end for the strip between them")
+            why = "too close to the next bend or end for the strip between them"
+            if run[j] > 0 and least[j] > 0:
+                why += (f" (it runs {run[j]:.3g} along a side, under {SLIVER_ARM:g} of the element length {least[j]:.3g}: "
+                        f"{_TOO_SMALL})")
+            _refuse(sides, b.inner, b.reflex, b.turn, why)
         del bends[optional[0]]
+
+
+def _check_corners_apart(sides: StripSides, side: int, s: np.ndarray, turn: np.ndarray, lengths: Lengths) -> None:
+    """Refuse two corners (at the ascending parameters s (k,) of long side ``side``, turning by ``turn`` (k,)) that are
+    closer along it than SLIVER_ARM element lengths: no element fits between them."""
+    if len(s) < 2:
+        return
+    gamma = sides.gamma1 if side == 1 else sides.gamma2
+    gap = gamma.length * np.diff(s)
+    least = lengths(gamma.point(s[1:]))
+    close = gap < SLIVER_ARM * least
+    if close.any():
+        j = int(np.argmax(close))
+        _refuse(sides, side, float(s[j + 1]), float(turn[j + 1]),
+                f"{gap[j]:.3g} from a corner turning by {abs(turn[j]):.3g}°, under {SLIVER_ARM:g} of the element length "
+                f"{least[j]:.3g}: {_TOO_SMALL}")
+
+
+_TOO_SMALL = ("leave a detail that small out, or draw it as one corner; a sampled side zig-zags like this where its offset "
+              "folds at a cusp")
+
+
+def _arm_runs(sides: StripSides, starts: np.ndarray, ends: np.ndarray, lengths: Lengths | None) -> tuple[np.ndarray, np.ndarray]:
+    """How far (a,) each arm between the parameters ``starts`` and ``ends`` (a, 2) on Γ1 and Γ2 runs along its shorter
+    side, and the least element length (a,) ``lengths`` asks for at its ends on Γ1 (0: none asked)."""
+    run = np.minimum(sides.gamma1.length * (ends[:, 0] - starts[:, 0]), sides.gamma2.length * (ends[:, 1] - starts[:, 1]))
+    if lengths is None:
+        return run, np.zeros(len(run))
+    at = lengths(sides.gamma1.point(np.concatenate([starts[:, 0], ends[:, 0]])))
+    return run, np.minimum(at[: len(run)], at[len(run):])
 
 
 def side_piece(gamma: Curve, edges: tuple[int, ...], start: float, end: float) -> tuple[Curve, tuple[int, ...]]:

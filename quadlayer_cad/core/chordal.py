@@ -28,7 +28,7 @@ from .grid import even_grid
 from .planar import norms
 from .width import local_widths
 
-__all__ = ["ChordalAxis", "BoundaryTriangulation", "check_simple", "triangulate_boundary", "axis_of", "chordal_axis", "straight_axis",
+__all__ = ["ChordalAxis", "BoundaryTriangulation", "check_simple", "check_polylines_simple", "triangulate_boundary", "axis_of", "chordal_axis", "straight_axis",
            "is_straight", "arm_axis", "MIN_SLENDERNESS"]
 
 MIN_SLENDERNESS = 2.0
@@ -92,7 +92,18 @@ def check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     for a, b in ((p1[-1], p2[-1]), (p2[0], p1[0])):
         pieces = int(min(max(float(norms(b - a)) / spacing, 1), most))
         ends.append(a + even_grid(0.0, 1.0, pieces + 1)[1:-1, None] * (b - a))
-    ring = np.concatenate([p1, ends[0], p2[::-1], ends[1]])
+    _refuse_crossing(np.concatenate([p1, ends[0], p2[::-1], ends[1]]))
+
+
+def check_polylines_simple(gamma1: Curve, gamma2: Curve) -> None:
+    """:func:`check_simple` exactly, on the vertices, where both sides are polylines (a loop finer than the samples
+    that test takes, as a sampled offset makes past a cusp, is found too); nothing otherwise."""
+    if isinstance(gamma1, PolylineCurve) and isinstance(gamma2, PolylineCurve):
+        _refuse_crossing(np.concatenate([gamma1.points, gamma2.points[::-1]]))
+
+
+def _refuse_crossing(ring: np.ndarray) -> None:
+    """GeometryError where the closed polygon ``ring`` (m, 2) crosses itself."""
     crossing = first_crossing(ring)
     if crossing is not None:
         raise GeometryError(

@@ -37,10 +37,10 @@ import numpy as np
 from ..errors import InvertedElementError, MeshCheckError
 from .boundary import FaceBoundary
 from .planar import cross, norms
-from .quality import corner_jacobians_and_areas
+from .quality import corner_jacobians_and_areas, opposite_edge_ratio
 from .tolerance import MODEL_TOLERANCE
 
-__all__ = ["check_mesh", "free_edges", "ON_EDGE", "AREA_TOLERANCE", "DEGENERATE"]
+__all__ = ["check_mesh", "free_edges", "ON_EDGE", "AREA_TOLERANCE", "DEGENERATE", "TAPERED"]
 
 ON_EDGE = MODEL_TOLERANCE
 """A boundary node lies on its edge: within this fraction of the model size of its tagged point."""
@@ -49,6 +49,9 @@ AREA_TOLERANCE = 1e-6
 DEGENERATE = 0.05
 """An element whose scaled Jacobian is below this is refused like an inverted one (unless the face
 itself has a corner that sharp there)."""
+TAPERED = 1e-3
+"""An element with an edge shorter than this many times the edge opposite is a triangle in effect, refused (its corner
+Jacobians may all look fine: they measure angles, not lengths)."""
 _ON_VERTEX = 1e-9  #: loop-coordinate distance within which a node is at a corner
 _NEXT = np.array([1, 2, 3, 0])
 
@@ -262,19 +265,32 @@ def _at_sharp_corners(n: int, boundary_nodes: np.ndarray, c: np.ndarray, boundar
 
 def _check_elements(nodes, quads, corners, boundary_nodes, c, boundary: FaceBoundary) -> None:
     """No inverted element; none below DEGENERATE unless its worst corner (of the corner Jacobians
-    (M, 4)) is a face corner that sharp."""
-    worst = corners.argmin(axis=1)
-    if corners[np.arange(len(quads)), worst].min() >= DEGENERATE:
+    (M, 4)) is a face corner that sharp; none TAPERED."""
+    if corners.min() >= DEGENERATE:
+        _check_not_tapered(nodes, quads)
         return
     _check_element_quality(nodes, quads, corners, _at_sharp_corners(len(nodes), boundary_nodes, c, boundary))
 
 
+def _check_not_tapered(nodes, quads) -> None:
+    """No element with an edge under TAPERED times the edge opposite."""
+    ratio = opposite_edge_ratio(nodes, quads)
+    if ratio.min() < TAPERED:
+        m = int(np.argmin(ratio))
+        raise InvertedElementError(
+            f"{int((ratio < TAPERED).sum())} element(s) have tapered into triangles, the worst near "
+            f"{_xy(nodes[quads[m]].mean(axis=0))} with an edge {ratio[m]:.3g} times as long as the edge opposite "
+            f"(at least {TAPERED:g} is needed)"
+        )
+
+
 def _check_element_quality(nodes, quads, corners, allowed: np.ndarray) -> None:
-    """No inverted element; none below DEGENERATE unless its worst corner is a node ``allowed`` (N,)."""
+    """No inverted element; none below DEGENERATE unless its worst corner is a node ``allowed`` (N,); none TAPERED."""
     worst = corners.argmin(axis=1)
     sj = corners[np.arange(len(quads)), worst].clip(-1.0, 1.0)
     bad = sj < DEGENERATE
     if not bad.any():
+        _check_not_tapered(nodes, quads)
         return
     inverted = sj <= 0
     if inverted.any():
@@ -290,3 +306,4 @@ def _check_element_quality(nodes, quads, corners, allowed: np.ndarray) -> None:
             f"{int(bad.sum())} element(s) are nearly degenerate, the first near {_xy(nodes[quads[m]].mean(axis=0))} "
             f"with scaled Jacobian {sj[m]:.3g} (at least {DEGENERATE:g} is needed where the face has no corner that sharp)"
         )
+    _check_not_tapered(nodes, quads)

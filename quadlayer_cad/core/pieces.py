@@ -204,5 +204,7 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
     if capped[1]:
         cap_block(assembly, sides, 2, meshes[-1].node_sets["PI2"] + assembly.offsets[last], int(shift[-1] - 2))
     joined = bool(bends) or any(capped)  # one arm alone (of a face that branches) is smoothed as layered_mesh decides
+    layered = max(int(c.max()) for c in counts) > 1
     return assembly.mesh(meshes, sides.edge_names, (sides.face_name,), options.bias == 1.0 and joined,
-                         "the layers do not fit round a bend or cap there: use fewer layers or a larger size")
+                         "the layers do not fit round a bend or cap there: use fewer layers or a larger size" if layered
+                         else "the elements do not fit round a bend there")

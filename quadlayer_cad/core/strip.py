@@ -22,6 +22,7 @@ A piece-by-piece mesher (or ``benchmarks/stage_times.py``) calls the same stages
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import Callable, TypeVar
 
 import numpy as np
 
@@ -49,6 +50,7 @@ from .transitions import raised_transitions
 __all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "lengths_at", "axis_stations", "single_layer", "layers_per_column", "layered_mesh",
            "edge_tags", "place_end_nodes", "check_not_inverted"]
 
+T = TypeVar("T")
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
 
 
@@ -108,7 +110,7 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
                           "(it has sharp bends, or round caps with layers), each piece as the size asks: give size= alone")
     if bends:  # each arm is triangulated where it needs it; the guard checks how they fit together
         check_simple(sides.gamma1, sides.gamma2)
-        mesh = mesh_pieces(sides, bends, field, options)
+        mesh = _advised(lambda: mesh_pieces(sides, bends, field, options), sides, size, options, advise)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
         return mesh
     closed = closed_form_columns(sides, field.length, options.columns) if isinstance(field, Uniform) else None
@@ -126,13 +128,7 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
         return mesh
     chordal = axis_of(triangulation)
     stations = axis_stations(sides, chordal, field, options)
-    try:
-        single = single_layer(sides, chordal, stations.s, options.smooth)
-    except InvertedElementError as exc:
-        if not advise:
-            raise
-        advice = _larger_size_advice(size, lambda larger: _mesh_sides(sides, larger, options, advise=False))
-        raise InvertedElementError(f"{exc}; {advice}") from None
+    single = _advised(lambda: single_layer(sides, chordal, stations.s, options.smooth), sides, size, options, advise)
     mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, stations.points, options)
     check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
     return mesh
@@ -250,6 +246,17 @@ def single_layer(sides: StripSides, chordal: ChordalAxis, stations: np.ndarray, 
 _LARGER = (2.0, 4.0)  #: the multiples of a failing element length tried before a larger one is advised
 
 
+def _advised(make: Callable[[], T], sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool) -> T:
+    """What ``make()`` makes, or its InvertedElementError with the larger size that meshes the strip added (with ``advise``)."""
+    try:
+        return make()
+    except InvertedElementError as exc:
+        if not advise:
+            raise
+        advice = _larger_size_advice(size, lambda larger: _mesh_sides(sides, larger, options, advise=False))
+        raise InvertedElementError(f"{exc}; {advice}") from None
+
+
 def _larger_size_advice(size, retry) -> str:
     """Advice that works when followed: the first of 2 and 4 times ``size`` with which ``retry(size)``
     meshes (only a plain number is tried), or that a larger size does not help."""
@@ -271,7 +278,7 @@ def check_not_inverted(nodes: np.ndarray, quads: np.ndarray, advice: str) -> Non
         m = int(np.argmin(sj))
         centre = nodes[quads[m]].mean(axis=0)
         raise InvertedElementError(
-            f"{int((sj <= 0).sum())} element(s) stay inverted after smoothing, the worst near "
+            f"{int((sj <= 0).sum())} element(s) are inverted, the worst near "
             f"({centre[0]:.6g}, {centre[1]:.6g}) with scaled Jacobian {sj[m]:.3g}; {advice}"
         )
 
