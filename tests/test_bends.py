@@ -90,7 +90,10 @@ def test_legs_of_different_thickness_get_their_own_layer_counts_and_a_block_betw
 def test_a_round_outer_corner_gets_a_block_whose_corner_is_on_the_arc():
     mesh = ql.mesh_face(z_arc(), size=1.0)
     assert coverage_problems(mesh, z_arc(), corner_degrees=0.5) == []
-    assert mesh.quality()["min_scaled_jacobian"] > 0.94  # measured 0.943: the block's corner on the arc bisector
+    sj = scaled_jacobian(mesh.nodes, mesh.quads)
+    caps = np.isin(mesh.quads, np.concatenate([mesh.node_sets["PI1"], mesh.node_sets["PI2"]])).any(axis=1)
+    assert sj[~caps].min() > 0.94  # measured 0.943: the block's corner on the arc bisector
+    assert sj[caps].min() > 0.92  # the round ends' trapezoids (0.924)
 
 
 def test_bent_meshes_are_biased_and_graded_across_their_bends():

@@ -404,3 +404,20 @@ def test_the_axis_graph_of_a_ring_is_one_loop():
     assert len(graph.branch_points) == 0 and len(graph.arms) == 1 and tuple(graph.arm_nodes[0]) == (-1, -1)
     np.testing.assert_allclose(graph.arms[0][0], graph.arms[0][-1])
     np.testing.assert_allclose(np.linalg.norm(graph.arms[0], axis=1), 10.75, atol=0.05)
+
+
+@pytest.mark.parametrize("name", ["round_cap", "slot", "quarter_caps"])
+def test_a_round_end_at_one_layer_is_meshed_not_left_to_its_chord(name, monkeypatch):
+    """One layer: the cap beyond the end column is a trapezoid on two points of its rim (it was left out, one chord
+    across a half circle, and the area with the chord correction let it through); the guard refuses the old mesh."""
+    import quadlayer_cad.core.pieces as pieces
+    from quadlayer_cad.core.quality import signed_area
+
+    face = MESHES[name]()
+    mesh = ql.mesh_face(face, size=0.5, layers=1)
+    assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+    assert mesh.quality()["min_scaled_jacobian"] > 0.92
+    assert signed_area(mesh.nodes, mesh.quads).sum() > 0.985 * exact_face_area(face)  # 0.988: the trapezoids' chords; 0.950 left to one chord
+    monkeypatch.setattr(pieces, "is_cap", lambda sides, end: False)  # the end column as the end, as before
+    with pytest.raises(ql.MeshCheckError, match="leaves out part of the face"):
+        ql.mesh_face(face, size=0.5, layers=1)

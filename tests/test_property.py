@@ -45,6 +45,16 @@ FOUND = np.load(Path(__file__).parent / "data" / "property_failures.npz")
 """Strips these tests once drew (in CI, or with other seeds) that the pipeline meshed wrongly: Γ1, Γ2 and the size of each."""
 
 
+def test_a_strip_bent_round_its_own_thickness_gets_columns_short_enough_for_the_bend():
+    """A U whose bottom one column cut across (leaving out most of it: the guard refuses that now) has columns no
+    longer than the axis turns 60° in."""
+    gamma1, gamma2 = FOUND["u_bend_cut_across_gamma1"], FOUND["u_bend_cut_across_gamma2"]
+    with _guard_watched() as tripped:
+        mesh = ql.mesh_strip(gamma1, gamma2, size=float(FOUND["u_bend_cut_across_size"]))
+    assert not tripped and len(mesh.quads) >= 13  # (it was 9, one across the bottom)
+    assert mesh.quality()["min_scaled_jacobian"] > 0.7
+
+
 @pytest.mark.parametrize(("name", "error", "says"), [
     ("zigzag_cusp", ql.NotNarrowError, "from a corner turning by"),  # a sampled offset at R = h: corners 1e-4 apart
     ("tapered_at_a_cusp", ql.NotNarrowError, "from a corner turning by"),

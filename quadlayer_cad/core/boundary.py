@@ -110,6 +110,12 @@ class FaceBoundary:
             cached = self.__dict__["_enclosed"] = float(sum(c.swept_area() for c in self.curves))
         return cached
 
+    @property
+    def straight(self) -> np.ndarray:
+        """Which of the curves (m,) are straight lines (by their native form)."""
+        closed, _, _, c, d = self.forms
+        return closed & ~(np.abs(c).any(axis=1) | np.abs(d).any(axis=1))
+
     def point(self, coordinates: np.ndarray) -> np.ndarray:
         """Points (n, 2) of the boundary at loop coordinates (n,)."""
         c = np.mod(np.atleast_1d(np.asarray(coordinates, dtype=float)), len(self.curves))

@@ -1,11 +1,11 @@
-"""Round end caps with layers: the cap cut off at its chord and meshed as two quarter blocks.
+"""Round end caps: the cap cut off at its chord and meshed on its own, as a trapezoid or two quarter blocks.
 
 A strip's end Π is a *cap* when it is smooth and leaves its corners at :data:`CAP_DEGREES` or
-more to its chord (a semicircle leaves them at 90°; a straight cut at 0°). With one layer the
-end column is the chord and the cap is left to the chord correction, as for any curved end.
-With k >= 2 layers the strip's last column is the chord, straight, and the cap beyond it is
-split by the line from the chord's middle node c, normal to the chord, to the point T where it
-meets the cap; each half is a corner block (:func:`~quadlayer_cad.core.corner_blocks.round_block`)
+more to its chord (a semicircle leaves them at 90°; a straight cut at 0°). The strip's last column
+is the chord, straight. With one layer the chord is one element edge (which would leave the cap out)
+and the cap beyond it is a trapezoid on two points of its rim (0.924 on a half circle).
+With k >= 2 layers the cap is split by the line from the chord's middle node c, normal to the chord,
+to the point T where it meets the cap; each half is a corner block (:func:`~quadlayer_cad.core.corner_blocks.round_block`)
 with its corner R at c::
 
           T
@@ -61,7 +61,7 @@ def is_cap(sides: StripSides, end: int) -> bool:
 
 def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarray, gap: int) -> None:
     """Mesh the cap of Π1 (end 1) or Π2 (end 2) beyond the straight column (k + 1,) of node indices from
-    its Γ1 corner A to its Γ2 corner B, k >= 2, into ``assembly`` (:func:`chord_cap`); its quads lie in the column gap
+    its Γ1 corner A to its Γ2 corner B into ``assembly`` (:func:`chord_cap`); its quads lie in the column gap
     ``gap``."""
     curve, edges = _end_curve(sides, end)
     rim = Rim(curve, edges, sides.edge_names, "PI1" if end == 1 else "PI2")
@@ -76,13 +76,13 @@ def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarra
 
 
 def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
-    """Quads of the round piece between the straight ``column`` (k + 1,) of node indices (its chord, k >= 2) and the
-    rim from the column's first node (parameter 0) to its last (1): two quarter blocks, and for an odd k the polar
-    caps as well (:func:`_polar_cap`; three or five rim segments, where they are at most :data:`_POLAR_STRETCH`
-    segments of the chord long), whichever has the best worst element. A strip's round end beyond its last column,
+    """Quads of the round piece between the straight ``column`` (k + 1,) of node indices (its chord) and the
+    rim from the column's first node (parameter 0) to its last (1): two quarter blocks (k >= 2) or a trapezoid (k = 1,
+    :func:`_trapezoid_cap`), and for an odd k the polar caps as well (:func:`_polar_cap`; three or five rim segments,
+    where they are at most :data:`_POLAR_STRETCH` segments of the chord long), whichever has the best worst element. A strip's round end beyond its last column,
     a round bead beyond the chord across its foot."""
     k = len(column) - 1
-    makers = [lambda made: _quarter_cap(made, rim, column)]
+    makers = [lambda made: (_quarter_cap if k > 1 else _trapezoid_cap)(made, rim, column)]
     if k % 2:
         thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
         makers += [lambda made, n=n: _polar_cap(made, rim, column, n) for n in _POLAR_RAYS
@@ -109,6 +109,24 @@ def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray
         round_block(assembly, rim, column[half::-1], rise, 0.0, u_t, 0.5 * u_t),
         round_block(assembly, rim, rise, column[half:], u_t, 1.0, 0.5 * (u_t + 1.0)),
     ])
+
+
+_TRAPEZOID = np.array([0.25, 0.75])
+"""Where a one-layer cap's trapezoid meets its rim: where the rim has turned by these parts of its whole turn. On a half
+circle its sides span 45° and its top 90°, as no element edge on a curve spans more
+(:data:`~quadlayer_cad.core.node_search.SPAN_DEGREES`), and its angles are 67.5° and 112.5° (0.924; three even parts
+give 60° and 0.866); a flat end with two fillets the same."""
+_TURN_SAMPLES = np.linspace(0.0, 1.0, 257)
+
+
+def _trapezoid_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
+    """The quad (1, 4) of a cap beyond a column of one segment: its two ends and two points of the rim."""
+    tangent = rim.curve.tangent(_TURN_SAMPLES)
+    turned = np.maximum.accumulate(np.abs(np.unwrap(np.arctan2(tangent[:, 1], tangent[:, 0])) - np.arctan2(tangent[0, 1], tangent[0, 0])))
+    at = np.interp(_TRAPEZOID * turned[-1], turned, _TURN_SAMPLES) if turned[-1] > 0 else _TRAPEZOID
+    tips = assembly.rim_nodes(rim, at)
+    quad = np.array([[column[0], tips[0], tips[1], column[1]]])
+    return quad[:, ::-1] if signed_area(assembly.nodes, quad)[0] < 0 else quad
 
 
 def _polar_cap(assembly: Assembly, rim: Rim, column: np.ndarray, n: int) -> np.ndarray:

@@ -40,7 +40,7 @@ from .planar import cross, norms
 from .quality import corner_jacobians_and_areas, opposite_edge_ratio
 from .tolerance import MODEL_TOLERANCE
 
-__all__ = ["check_mesh", "free_edges", "ON_EDGE", "AREA_TOLERANCE", "DEGENERATE", "TAPERED"]
+__all__ = ["check_mesh", "free_edges", "ON_EDGE", "AREA_TOLERANCE", "DEGENERATE", "TAPERED", "LEFT_OUT", "BULGE"]
 
 ON_EDGE = MODEL_TOLERANCE
 """A boundary node lies on its edge: within this fraction of the model size of its tagged point."""
@@ -52,6 +52,15 @@ itself has a corner that sharp there)."""
 TAPERED = 1e-3
 """An element with an edge shorter than this many times the edge opposite is a triangle in effect, refused (its corner
 Jacobians may all look fine: they measure angles, not lengths)."""
+LEFT_OUT = 0.25
+"""A boundary element edge is a chord of its piece of the boundary; where the piece between them is larger than this
+part of the element's own area, and stands off the chord by more than BULGE chord lengths, the element leaves out part of
+the face (a round cap beyond one chord), refused, whatever the area with the chord correction says. (The piece's area is
+taken as 2/3 chord x its standing-off at its middle: exact on a parabola, 0.85 of a half circle's.) A coarse element of
+a thin bent strip leaves out as much of its own small area, on a shallow arc; the tight inner turn of a strip bent
+round nearly its own thickness stands off a short chord as far, in a sliver of the element: neither is refused."""
+BULGE = 0.3
+"""(A half circle stands off its chord by 0.5 chord lengths at its middle; a circle's arc of 90°, 0.21; of 120°, 0.29.)"""
 _ON_VERTEX = 1e-9  #: loop-coordinate distance within which a node is at a corner
 _NEXT = np.array([1, 2, 3, 0])
 
@@ -80,7 +89,7 @@ def check_mesh(
     nodes, quads = np.asarray(nodes, dtype=float), np.asarray(quads, dtype=np.int64)
     node_edge, node_parameter = np.asarray(node_edge), np.asarray(node_parameter, dtype=float)
     name = (lambda e: edge_names[e] if 0 <= e < len(edge_names) else f"edge {e}")
-    start, end = free_edges(nodes, quads)
+    start, end, owner = free_edges(nodes, quads)
     tied = (node_edge[start] >= 0) & (node_edge[end] >= 0)
     if not tied.all():
         i = int(np.argmin(tied))
@@ -93,6 +102,7 @@ def check_mesh(
     if not holes:
         c = _loop_coordinates(nodes, start, node_edge, node_parameter, boundary, name)
         _check_coverage(nodes, start, end, c, boundary, name)
+        _check_chords(nodes, start, end, c, areas[owner], boundary, name)
         _check_area(nodes, areas, start, end, boundary)
         _check_elements(nodes, quads, corners, start, c, boundary)
         return
@@ -110,6 +120,7 @@ def check_mesh(
                                  f"(near {_xy(loop.point([0.0])[0])})")
         c = _loop_coordinates(nodes, start[mine], node_edge, node_parameter, loop, name)
         _check_coverage(nodes, start[mine], end[mine], c, loop, name)
+        _check_chords(nodes, start[mine], end[mine], c, areas[owner[mine]], loop, name)
         allowed |= _at_sharp_corners(len(nodes), start[mine], c, loop)
         outline += loop.enclosed_area - 0.5 * float(cross(nodes[start[mine]], nodes[end[mine]]).sum())
     _check_total_area(float(areas.sum()) + outline, sum(loop.area for loop in loops))
@@ -124,9 +135,9 @@ def _loop_of_edges(loops: list[FaceBoundary], size: int) -> np.ndarray:
     return out
 
 
-def free_edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def free_edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Start and end nodes (b,), (b,) of the element edges used once, as the elements run them
-    (counter-clockwise). Raises where an edge is used three times or twice the same way round,
+    (counter-clockwise), and the element (b,) each is an edge of. Raises where an edge is used three times or twice the same way round,
     or where a node belongs to no element."""
     n = len(nodes)
     used = np.bincount(quads.ravel(), minlength=n)
@@ -151,7 +162,7 @@ def free_edges(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.nda
     paired[:-1] |= twice
     paired[1:] |= twice
     free = order[~paired]
-    return a[free], b[free]
+    return a[free], b[free], free // 4
 
 
 def _loop_coordinates(nodes, ids, node_edge, node_parameter, boundary: FaceBoundary, name) -> np.ndarray:
@@ -234,6 +245,33 @@ def _check_coverage(nodes, start, end, c, boundary: FaceBoundary, name) -> None:
                 f"the mesh cuts off the corner of the face at {_xy(boundary.corner_points[q])} ({where}, the boundary "
                 f"turns by {abs(boundary.turns[q]):.3g}°): no node sits there"
             )
+
+
+def _check_chords(nodes, start, end, c, areas, boundary: FaceBoundary, name) -> None:
+    """No free edge (start -> end (b,), covering the boundary from loop coordinate c (b,) to the next node's, an edge of
+    an element of area ``areas`` (b,)) that leaves out more than LEFT_OUT of that area between it and a piece of the
+    boundary standing off it by more than BULGE of its length."""
+    m = len(boundary.curves)
+    start_of = np.full(len(nodes), -1, np.int64)
+    start_of[start] = np.arange(len(start))
+    span = np.mod(c[start_of[end]] - c, m)
+    curved = ~boundary.straight[np.minimum(c.astype(np.int64), m - 1)] | (span > 1.0)
+    if not curved.any():
+        return
+    i = np.flatnonzero(curved)
+    a, b = nodes[start[i]], nodes[end[i]]
+    middle = boundary.point(c[i] + 0.5 * span[i])
+    stand = np.abs(cross(b - a, middle - a))  # chord x the height of middle above it
+    left_out = 2.0 / 3.0 * stand
+    part = np.where(stand > BULGE * ((b - a) ** 2).sum(axis=1), left_out / np.maximum(np.abs(areas[i]), 1e-300), 0.0)
+    if part.max() > LEFT_OUT:
+        j = int(np.argmax(part))
+        k = int(np.mod(c[i[j]], m))
+        raise MeshCheckError(
+            f"the mesh leaves out part of the face near {_xy(middle[j])}: the element edge from {_xy(a[j])} to {_xy(b[j])} "
+            f"cuts across a piece of {name(int(boundary.edges[k]))} about {part[j]:.3g} times the element's own area "
+            f"(at most {LEFT_OUT:g} is allowed)"
+        )
 
 
 def _check_area(nodes, areas, start, end, boundary: FaceBoundary) -> None:

@@ -40,11 +40,10 @@ its elements' angles are then within 90° ± 15° (min scaled Jacobian cos 15° 
 
 
 def needs_pieces(sides: StripSides, bends: list[Bend], options: MeshOptions) -> bool:
-    """Whether the strip is meshed piece by piece: it has sharp bends, or a round end cap and layers
-    (a cap is cut off where its end column has two or more layers; with ``width_threshold`` that is
-    known only once the columns are made, so any threshold counts)."""
-    layered = options.layers > 1 or options.width_threshold is not None
-    return bool(bends) or (layered and (is_cap(sides, 1) or is_cap(sides, 2)))
+    """Whether the strip is meshed piece by piece: it has sharp bends, or a round end cap (cut off at its chord, the
+    strip's end column, and meshed on its own: with one layer the column is one element edge, and the cap its chord
+    would leave out is a trapezoid or two)."""
+    return bool(bends) or is_cap(sides, 1) or is_cap(sides, 2)
 
 
 def _arm_cuts(bends: list[Bend]) -> list[tuple[tuple[float, float], tuple[float, float]]]:
@@ -181,7 +180,7 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         raised = max(c for c in end_counts if c is not None)  # a stub to a free end keeps its cut's count: no layer step in it
         counts[0][:] = np.maximum(counts[0], raised)
     _matched_counts(counts, bends)
-    capped = (is_cap(sides, 1) and counts[0][0] > 1, is_cap(sides, 2) and counts[-1][-1] > 1)
+    capped = (is_cap(sides, 1), is_cap(sides, 2))
     if capped[0]:  # the cap is cut off at its chord: the arm ends there
         arms[0] = replace(arms[0], pi1=None, pi1_edges=(real + 2 * len(bends),))
     if capped[1]:

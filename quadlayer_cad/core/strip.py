@@ -51,6 +51,9 @@ __all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "lengths_at", "axis_statio
            "edge_tags", "place_end_nodes", "check_not_inverted"]
 
 T = TypeVar("T")
+AXIS_TURN = np.radians(60.0)
+"""No column is longer along the axis than the axis turns by this much in: where a strip bends round about its own
+thickness, longer columns cut across the outside of the bend (one across a U's bottom left out most of it)."""
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
 
 
@@ -188,6 +191,8 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
         extra = 0.5 * (grid[1:] + grid[:-1])[coarse]
         grid = merged_parameters(grid, extra)
         lengths = ask(grid)
+    if options.columns is None:  # (a column count given is the user's)
+        lengths = np.minimum(lengths, AXIS_TURN / np.maximum(np.abs(axis.curvature(grid)), 1e-300))
     lengths = graded(grid * axis.length, lengths, options.grading)
     if options.columns is not None:
         return _counted_stations(axis, grid, lengths, options.columns)
