@@ -227,3 +227,19 @@ def test_a_tube_wall_of_concentric_circles_gets_radial_columns_at_even_angles_in
     np.testing.assert_allclose(step, 2 * np.pi / len(outer), rtol=1e-9)
     with pytest.raises(ql.NotNarrowError, match="not a narrow ring"):  # concentric but wide: refused, not meshed in closed form
         ql.mesh_face(model(inner_radius=1.0, wall=9.0), size=1.0)
+
+
+@pytest.mark.parametrize(("name", "most"), [("tube", 60.0), ("half_ring", 60.0), ("ellipse_ring", 62.0)])
+def test_a_ring_or_sector_far_shorter_than_the_element_length_gets_a_column_every_60_degrees(name, most):
+    """Asked for elements longer than the ring: no column turns by more than 60° (a tube took 3 columns of 120°, 0.5; an
+    elliptical ring was refused, its columns crossing; a half ring's one column was degenerate, refused)."""
+    ring = bd.Circle(5) - bd.Circle(4)
+    face = {"tube": ring.face(), "ellipse_ring": (bd.Ellipse(6, 4) - bd.Ellipse(5, 3)).face(),
+            "half_ring": (ring - bd.Pos(0, -5) * bd.Rectangle(12, 10)).face()}[name]
+    mesh = ql.mesh_face(face, size=40.0)
+    assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+    assert mesh.quality()["min_scaled_jacobian"] > 0.85
+    centre = np.zeros(2)
+    angles = np.degrees(np.arctan2(*(mesh.nodes[mesh.quads] - centre).transpose(2, 0, 1)[::-1]))  # (M, 4)
+    spread = np.ptp(np.unwrap(np.radians(angles), axis=1), axis=1)
+    assert np.degrees(spread).max() <= most + 1e-6  # (round a circle the angle at its centre is how far its axis turns)

@@ -19,6 +19,7 @@ from .curve import Curve, CurveChain, PolylineCurve
 from .planar import cross, norms
 from .quads import SingleLayer, station_directions
 from .sides import StripSides
+from .sizing import AXIS_TURN
 
 __all__ = ["closed_form_columns", "straight_columns", "sector_columns", "is_sector", "concentric_ring_columns"]
 
@@ -91,7 +92,8 @@ def is_sector(sides: StripSides) -> bool:
 
 
 def sector_columns(sides: StripSides, length: float, count: int | None = None) -> tuple[SingleLayer, ChordalAxis, np.ndarray]:
-    """The columns of an annular sector (:func:`is_sector`) at elements ``length`` long (or ``count`` of them): the
+    """The columns of an annular sector (:func:`is_sector`) at elements ``length`` long (or ``count`` of them; none turning
+    by more than :data:`~quadlayer_cad.core.sizing.AXIS_TURN`): the
     axis is the arc of the mean radius, the stations evenly spaced on it and the columns radial, so both sides are
     divided alike, in equal arcs (the points at even angles, located on the arcs). Returns the columns, the axis
     (the arc as a polyline through the stations, the columns its chords) and the stations (n, 2)."""
@@ -99,7 +101,10 @@ def sector_columns(sides: StripSides, length: float, count: int | None = None) -
     centre, radius = _circle(g1)
     start = g1.ends()[0][0] - centre
     sweep = g1.length / radius * np.sign(cross(start, g1.ends()[1][0]))  # signed: counter-clockwise > 0
-    fraction = np.linspace(0.0, 1.0, _count(0.5 * (g1.length + g2.length), length, count) + 1)
+    gaps = _count(0.5 * (g1.length + g2.length), length, count)
+    if count is None:  # (at most AXIS_TURN a column)
+        gaps = max(gaps, int(np.ceil(abs(sweep) / AXIS_TURN - 1e-9)))
+    fraction = np.linspace(0.0, 1.0, gaps + 1)
     angle = np.arctan2(start[1], start[0]) + sweep * fraction
     u = _at_angles((g1, g2), centre, angle)
     for at in u:
@@ -128,7 +133,7 @@ def concentric_ring_columns(outer: Curve, inner: Curve, length: float, most: int
     whole = all(norms(c.ends()[0][0] - c.ends()[0][1]) <= _CONCENTRIC * r1 for c in (outer, inner))
     if not whole or norms(centre - c2) > _CONCENTRIC * r1:
         return None
-    n = max(3, int(round(0.5 * (outer.length + inner.length) / length)))
+    n = max(int(np.ceil(2 * np.pi / AXIS_TURN - 1e-9)), int(round(0.5 * (outer.length + inner.length) / length)))
     if n > most:
         return None
     start = outer.ends()[0][0] - centre

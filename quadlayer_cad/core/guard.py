@@ -23,7 +23,11 @@ names the first place where one fails):
    itself takes 0.4 to 6 ms a face, as long as a whole mesh, so it is a test, not a
    step of every mesh).
 7. No element is inverted, and none is nearly degenerate (scaled Jacobian below
-   :data:`DEGENERATE`) unless its worst corner sits on a corner of the face that sharp.
+   :data:`DEGENERATE`) unless its worst corner sits on a corner of the face that sharp;
+   none has tapered into a triangle (an edge under :data:`TAPERED` of the edge opposite).
+8. No free edge cuts across a piece of the boundary that stands off it by more than
+   :data:`BULGE` of its length and is larger than :data:`LEFT_OUT` of its element's area
+   (a round cap left to one chord: the chord correction of 6 would let it through).
 
 Every step is a few vectorised passes over the elements and the boundary nodes.
 """
@@ -102,9 +106,9 @@ def check_mesh(
     if not holes:
         c = _loop_coordinates(nodes, start, node_edge, node_parameter, boundary, name)
         _check_coverage(nodes, start, end, c, boundary, name)
-        _check_chords(nodes, start, end, c, areas[owner], boundary, name)
         _check_area(nodes, areas, start, end, boundary)
         _check_elements(nodes, quads, corners, start, c, boundary)
+        _check_chords(nodes, start, end, c, areas[owner], boundary, name)
         return
     loops = [boundary, *holes]
     loop_of = _loop_of_edges(loops, int(node_edge.max()) + 1)[node_edge[start]]
@@ -113,6 +117,7 @@ def check_mesh(
         raise MeshCheckError(f"the boundary node at {_xy(nodes[start[i]])} is tied to {name(int(node_edge[start[i]]))}, which is not an edge of this face")
     allowed = np.zeros(len(nodes), bool)
     outline = 0.0
+    chords = []
     for k, loop in enumerate(loops):
         mine = loop_of == k
         if not mine.any():
@@ -120,11 +125,13 @@ def check_mesh(
                                  f"(near {_xy(loop.point([0.0])[0])})")
         c = _loop_coordinates(nodes, start[mine], node_edge, node_parameter, loop, name)
         _check_coverage(nodes, start[mine], end[mine], c, loop, name)
-        _check_chords(nodes, start[mine], end[mine], c, areas[owner[mine]], loop, name)
+        chords.append((nodes, start[mine], end[mine], c, areas[owner[mine]], loop, name))
         allowed |= _at_sharp_corners(len(nodes), start[mine], c, loop)
         outline += loop.enclosed_area - 0.5 * float(cross(nodes[start[mine]], nodes[end[mine]]).sum())
     _check_total_area(float(areas.sum()) + outline, sum(loop.area for loop in loops))
     _check_element_quality(nodes, quads, corners, allowed)
+    for each in chords:
+        _check_chords(*each)
 
 
 def _loop_of_edges(loops: list[FaceBoundary], size: int) -> np.ndarray:

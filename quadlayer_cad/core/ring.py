@@ -28,7 +28,7 @@ from .layers import build_layers, layer_counts, stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
 from .planar import cross, next_rows, norms, previous_rows, units
-from .sizing import SizeLike, Stations, Uniform, as_size_field, graded
+from .sizing import AXIS_TURN, SizeLike, Stations, Uniform, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior
 from .strip import check_not_inverted, edge_tags
 from .transitions import raised_transitions
@@ -198,7 +198,9 @@ def ring_columns(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOpt
     chord_s = axis.sample_parameters()[:-1]  # (c,): each chord's place on the axis
     s1, s2 = packings[0].s[chords[:, 0]], packings[1].s[chords[:, 1] - n1]
     bend = np.maximum(np.abs(outer.curvature(s1)), np.abs(inner.curvature(s2))) if field.uses_geometry else np.zeros(len(middle))
-    lengths = _periodic_graded(chord_s * axis.length, field.checked_lengths(Stations(middle, width, bend)), axis.length, options.grading)
+    asked = np.minimum(field.checked_lengths(Stations(middle, width, bend)),
+                       AXIS_TURN / np.maximum(np.abs(axis.curvature(chord_s)), 1e-300))  # (no column turning by more)
+    lengths = _periodic_graded(chord_s * axis.length, asked, axis.length, options.grading)
 
     def diameter(s: np.ndarray) -> np.ndarray:
         return np.interp(s, np.concatenate([chord_s, [1.0]]), np.concatenate([lengths, lengths[:1]]))

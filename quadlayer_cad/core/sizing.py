@@ -47,10 +47,15 @@ __all__ = [
     "check_grading",
     "SizeLike",
     "DEFAULT_GRADING",
+    "AXIS_TURN",
 ]
 
 DEFAULT_GRADING = 1.3
 """Neighbouring elements differ in length by at most this ratio unless told otherwise."""
+AXIS_TURN = math.radians(60.0)
+"""No column of a strip is longer along its axis than the axis turns by this much (radians) in, whatever length is asked
+for (unless a column count is given): where a strip bends round about its own thickness, longer columns cut across the
+outside of the bend (one across a U's bottom left out most of it), and one column across a half ring is degenerate."""
 
 
 @dataclass(frozen=True)

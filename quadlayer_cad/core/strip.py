@@ -43,7 +43,7 @@ from .planar import norms, turn_degrees
 from .quads import SingleLayer, column_widths, gamma1_is_left, station_columns
 from .quality import scaled_jacobian
 from .sides import StripSides, check_ends
-from .sizing import SizeField, SizeLike, Stations, Uniform, as_size_field, graded
+from .sizing import AXIS_TURN, SizeField, SizeLike, Stations, Uniform, as_size_field, graded
 from .smoothing import slide_boundary_nodes, smooth_interior, untangle
 from .transitions import raised_transitions
 
@@ -51,9 +51,6 @@ __all__ = ["mesh_strip", "mesh_sides", "SingleLayer", "lengths_at", "axis_statio
            "edge_tags", "place_end_nodes", "check_not_inverted"]
 
 T = TypeVar("T")
-AXIS_TURN = np.radians(60.0)
-"""No column is longer along the axis than the axis turns by this much in: where a strip bends round about its own
-thickness, longer columns cut across the outside of the bend (one across a U's bottom left out most of it)."""
 _EVEN_513 = np.linspace(0.0, 1.0, 513)  #: the even part of the grid the size field is first asked on
 
 
