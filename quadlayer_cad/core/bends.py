@@ -53,8 +53,8 @@ PARALLEL_DEGREES = 15.0
 LEAN_DEGREES = 120.0
 """The angle at R a round outer corner's block is widened to, where that is better (:func:`_leaned_feet`)."""
 SLIVER_ARM = 0.05
-"""The strip between two bends (or a bend and an end) must run at least this many element lengths along each side: a
-shorter one is a sliver (corners a hair apart, as where a sampled side zig-zags at a cusp), refused."""
+"""Two corners of a long side must be at least this many element lengths apart: closer, no element fits between them
+(corners a hair apart, as where a sampled side zig-zags at a cusp), refused."""
 _EVEN = np.linspace(0.0, 1.0, 129)  #: where a side is sampled for first guesses, besides its own sample points
 _STEP = 1e-7  #: how far before and after a corner its tangents are taken (a fraction of the side)
 
@@ -307,19 +307,14 @@ def find_bends(sides: StripSides, lengths: Lengths | None = None, steps_too: boo
     while True:
         starts = np.array([(0.0, 0.0)] + [b.after for b in bends])  # (b + 1, 2): where each arm starts, on Γ1 and Γ2
         ends = np.array([b.before for b in bends] + [(1.0, 1.0)])
-        run, least = _arm_runs(sides, starts, ends, lengths)
-        short = (ends <= starts).any(axis=1) | (run < SLIVER_ARM * least)
+        short = (ends <= starts).any(axis=1)
         if not short.any():
             return bends
         j = int(np.argmax(short))  # the arm between bends j - 1 and j is too short: drop a short fillet's bend there
         optional = [i for i in (j - 1, j) if 0 <= i < len(bends) and bends[i].soft and not bends[i].outer_sharp]
         if not optional:
             b = bends[min(j, len(bends) - 1)]
-            why = "too close to the next bend or end for the strip between them"
-            if run[j] > 0 and least[j] > 0:
-                why += (f" (it runs {run[j]:.3g} along a side, under {SLIVER_ARM:g} of the element length {least[j]:.3g}: "
-                        f"{_TOO_SMALL})")
-            _refuse(sides, b.inner, b.reflex, b.turn, why)
+            _refuse(sides, b.inner, b.reflex, b.turn, "too close to the next bend or end for the strip between them")
         del bends[optional[0]]
 
 
@@ -336,21 +331,8 @@ def _check_corners_apart(sides: StripSides, side: int, s: np.ndarray, turn: np.n
         j = int(np.argmax(close))
         _refuse(sides, side, float(s[j + 1]), float(turn[j + 1]),
                 f"{gap[j]:.3g} from a corner turning by {abs(turn[j]):.3g}°, under {SLIVER_ARM:g} of the element length "
-                f"{least[j]:.3g}: {_TOO_SMALL}")
-
-
-_TOO_SMALL = ("leave a detail that small out, or draw it as one corner; a sampled side zig-zags like this where its offset "
-              "folds at a cusp")
-
-
-def _arm_runs(sides: StripSides, starts: np.ndarray, ends: np.ndarray, lengths: Lengths | None) -> tuple[np.ndarray, np.ndarray]:
-    """How far (a,) each arm between the parameters ``starts`` and ``ends`` (a, 2) on Γ1 and Γ2 runs along its shorter
-    side, and the least element length (a,) ``lengths`` asks for at its ends on Γ1 (0: none asked)."""
-    run = np.minimum(sides.gamma1.length * (ends[:, 0] - starts[:, 0]), sides.gamma2.length * (ends[:, 1] - starts[:, 1]))
-    if lengths is None:
-        return run, np.zeros(len(run))
-    at = lengths(sides.gamma1.point(np.concatenate([starts[:, 0], ends[:, 0]])))
-    return run, np.minimum(at[: len(run)], at[len(run):])
+                f"{least[j]:.3g}: leave a detail that small out, or draw it as one corner; a sampled side zig-zags like this "
+                "where its offset folds at a cusp")
 
 
 def side_piece(gamma: Curve, edges: tuple[int, ...], start: float, end: float) -> tuple[Curve, tuple[int, ...]]:

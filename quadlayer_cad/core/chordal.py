@@ -76,8 +76,10 @@ def check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     apart (finer than the stage-1 bubbles), or, on a long strip, ``most`` points a side
     where that is fine enough: where the samples' chords stray from the sides by over a
     sixteenth of the end (they would cross where the sides do not), finer, down to the
-    eighth. The ends are cut to the same spacing, so the crossing test is O(n).
+    eighth. The ends are cut to the same spacing, so the crossing test is O(n). Polyline sides are tested on their own
+    vertices as well (:func:`check_polylines_simple`).
     """
+    check_polylines_simple(gamma1, gamma2)
     shortest_end = float(norms(gamma1.ends()[0] - gamma2.ends()[0]).min())
     finest = shortest_end / 8
     spacing = max((gamma1.length + gamma2.length) / (2 * most), finest)
