@@ -16,6 +16,17 @@ def test_a_strip_gets_exactly_the_columns_asked_for(columns):
     assert mesh.quality()["inverted"] == 0
 
 
+@pytest.mark.parametrize("layers", [1, 3])
+def test_a_strip_with_round_ends_gets_the_columns_asked_for_between_its_caps(layers):
+    """The caps are meshed on their own beyond the end columns (a trapezoid at one layer, blocks with more)."""
+    import build123d as bd
+
+    slot = bd.SlotCenterToCenter(30, 2).face()
+    mesh = ql.mesh_face(slot, size=1.0, columns=20, layers=layers)
+    assert len(mesh.quads) == 20 * layers + 2 * {1: 1, 3: 4}[layers]  # the columns, and each cap's quads
+    assert mesh.quality()["min_scaled_jacobian"] > 0.85
+
+
 def test_the_columns_are_spread_as_the_size_field_asks():
     wavy = load_model("wavy")
     field = ql.CurvatureBased(0.3, 2.0)

@@ -262,7 +262,8 @@ def _check_chords(nodes, start, end, c, areas, boundary: FaceBoundary, name) -> 
     start_of = np.full(len(nodes), -1, np.int64)
     start_of[start] = np.arange(len(start))
     span = np.mod(c[start_of[end]] - c, m)
-    curved = ~boundary.straight[np.minimum(c.astype(np.int64), m - 1)] | (span > 1.0)
+    on = np.minimum(np.stack([c, np.mod(c + 0.5 * span, m)]).astype(np.int64), m - 1)  # (2, b): the curves of its start and middle
+    curved = ~boundary.straight[on].all(axis=0) | (span > 1.0)
     if not curved.any():
         return
     i = np.flatnonzero(curved)

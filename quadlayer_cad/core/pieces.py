@@ -75,7 +75,7 @@ def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
         return _short_arm(arm, field)
     straight = is_straight(arm.gamma1) and is_straight(arm.gamma2)
     if straight and isinstance(field, Uniform):
-        return straight_columns(arm, field.length)
+        return straight_columns(arm, field.length, options.columns)
     chordal = arm_axis(arm.gamma1, arm.gamma2, options.fraction, options.settings)
     stations = axis_stations(arm, chordal, field, options)
     return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points

@@ -8,7 +8,7 @@ from a face so that every node is tied back to its CAD edge. It runs, in turn:
 1. :func:`~quadlayer_cad.core.sides.check_ends`, :meth:`StripSides.boundary` (the face for the checks);
 2. :func:`~quadlayer_cad.core.chordal.triangulate_boundary`: bubbles on Γ1, Γ2, triangulated;
 3. :func:`~quadlayer_cad.core.axis_graph.check_not_branching`, :func:`~quadlayer_cad.core.bends.find_bends` (a strip with
-   sharp bends or round caps with layers goes to :func:`~quadlayer_cad.core.pieces.mesh_pieces`, which meshes
+   sharp bends or round caps goes to :func:`~quadlayer_cad.core.pieces.mesh_pieces`, which meshes
    its arms with these stages);
 4. :func:`~quadlayer_cad.core.chordal.axis_of`: the chordal axis;
 5. :func:`axis_stations`: bubbles on the axis with d(x);
@@ -105,9 +105,9 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
             triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, unsettled)
             check_not_branching(triangulation.vertices, triangulation.triangles)
         raise
-    if options.columns is not None and (bends or needs_pieces(sides, bends, options)):
+    if options.columns is not None and bends:  # (round caps alone: the columns between them are counted)
         raise OptionError(f"columns={options.columns} counts the columns along one strip's axis; this one is meshed piece by piece "
-                          "(it has sharp bends, or round caps with layers), each piece as the size asks: give size= alone")
+                          "(it has sharp bends), each piece as the size asks: give size= alone")
     if bends:  # each arm is triangulated where it needs it; the guard checks how they fit together
         check_simple(sides.gamma1, sides.gamma2)
         mesh = _advised(lambda: mesh_pieces(sides, bends, field, options), sides, size, options, advise)
