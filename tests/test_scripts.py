@@ -49,6 +49,13 @@ def test_scaling_benchmark_runs_small(capsys):
     assert all(r["gmsh_geo_seconds"] > 0 and r["gmsh_occ_min_sj"] > 0 for r in rows)
 
 
+def test_the_property_search_runs_the_property_tests_body_over_seeded_strips(capsys):
+    found = _benchmark("property_search")["main"](["--seeds", "1", "--count", "40"])
+    assert found == []  # no strip meshed wrongly
+    out = capsys.readouterr().out
+    assert "seed 1: 40 strips, 0 failed" in out and "'meshed':" in out
+
+
 def test_stage_times_add_up_to_less_than_the_total():
     rows = _benchmark("stage_times")["main"](["--repeat", "2", "--models", "hem"])
     hem = rows["hem"]
