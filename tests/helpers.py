@@ -289,6 +289,38 @@ def _coverage_problems(mesh, face, corner_degrees: float, samples: int) -> list[
     return problems
 
 
+def boundary_turns(mesh, face, samples: int = 4_000) -> np.ndarray:
+    """How far the face's boundary turns, in degrees (M,), between the two nodes of each element's free edge (the most
+    of its free edges; 0 for an element with none): the boundary sampled by OCC, its headings summed between the nodes'
+    places on it, not at them (signed: a wiggle that ends as it began counts as none)."""
+    edges, counts = edge_use(mesh.quads)
+    n = len(mesh.nodes)
+    free_key = edges[counts == 1] @ np.array([n, 1])
+    turns = np.zeros(len(mesh.quads))
+    for loop, _, _ in _dense_wires(face, samples):
+        step = np.roll(loop, -1, axis=0) - loop
+        heading = np.arctan2(step[:, 1], step[:, 0])
+        turn_at = np.angle(np.exp(1j * (heading - np.roll(heading, 1))))  # the turn at each sample, into its segment
+        arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(step, axis=1))])
+        total = np.concatenate([[0.0], np.cumsum(turn_at)])  # turned before sample m: total[m]
+        for i in range(4):
+            a, b = mesh.quads[:, i], mesh.quads[:, (i + 1) % 4]
+            free = np.isin(np.sort(np.stack([a, b], 1), axis=1) @ np.array([n, 1]), free_key)
+            gap_a, s_a = _on_wire(mesh.nodes[a[free]], loop)
+            gap_b, s_b = _on_wire(mesh.nodes[b[free]], loop)
+            on = (gap_a < 1e-6 * arc[-1]) & (gap_b < 1e-6 * arc[-1])
+            lo, hi = np.minimum(s_a, s_b), np.maximum(s_a, s_b)
+            lo, hi = np.where(hi - lo > 0.5 * arc[-1], hi, lo), np.where(hi - lo > 0.5 * arc[-1], lo + arc[-1], hi)
+            lo, hi = lo + 1e-9 * arc[-1], hi - 1e-9 * arc[-1]  # (the turns at the nodes themselves, a face corner, not)
+            k_lo = np.searchsorted(arc, lo, side="right")
+            k_hi = np.searchsorted(np.concatenate([arc, arc[1:] + arc[-1]]), hi, side="left")
+            wrapped = np.concatenate([total, total[-1] + total[1:]])
+            turned = np.abs(wrapped[np.minimum(k_hi, len(wrapped) - 1)] - wrapped[k_lo])
+            ids = np.flatnonzero(free)[on]
+            turns[ids] = np.maximum(turns[ids], np.degrees(turned[on]))
+    return turns
+
+
 def _on_wire(nodes: np.ndarray, loop: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Distance (n,) from each of nodes (n, 2) to the closed polygon loop (K, 2), and its arc-length position
     there (the closest point on the two segments at the nearest vertex)."""

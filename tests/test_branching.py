@@ -140,6 +140,22 @@ def test_a_strip_mesh_with_elements_tapered_into_triangles_is_not_returned_the_f
     assert mesh.quality()["min_scaled_jacobian"] > 0.55
 
 
+@pytest.mark.parametrize(("size", "layers"), [(1.0, 1), (0.5, 3), (1.5, 1)])
+def test_a_strip_whose_columns_pinch_to_slivers_across_a_disc_is_meshed_as_branching(size, layers):
+    """Coarse, the filleted disc between two arms meshed as one strip had columns fanning across the disc that met at
+    both ends: a sliver 1e-4 wide and 8.6 long (scaled Jacobian 1: only its shape, not its size, is measured); the strip
+    path refuses pinched columns now, and the disc is a patch."""
+    from quadlayer_cad.core.strip import mesh_sides
+
+    with pytest.raises(ql.NotNarrowError, match="come within .* of each other at both ends"):
+        mesh_sides(ql.face_sides(disc_with_arms_filleted()), size, ql.MeshOptions(layers=layers))
+    mesh = ql.mesh_face(disc_with_arms_filleted(), size=size, layers=layers)
+    edges = np.linalg.norm(mesh.nodes[np.roll(mesh.quads, -1, axis=1)] - mesh.nodes[mesh.quads], axis=2)
+    assert "FACE_PATCH_0" in mesh.element_sets
+    assert (edges.min(axis=1) / edges.max(axis=1)).min() > 0.05
+    assert mesh.quality()["min_scaled_jacobian"] > 0.65
+
+
 @pytest.mark.parametrize("name", ["hook", "spiral_wheel"])
 def test_a_models_hub_is_at_least_0_6_and_its_arms_at_least_0_9(name):
     from quadlayer_cad.core.quality import scaled_jacobian

@@ -6,6 +6,7 @@ from helpers import (
     MODEL_NAMES,
     assert_conforming,
     assert_counter_clockwise,
+    boundary_turns,
     cad_edge_distances,
     edge_use,
     element_lengths,
@@ -18,6 +19,7 @@ from helpers import (
 import quadlayer_cad as ql
 from quadlayer_cad.core.conventional import uniform_node_mesh
 from quadlayer_cad.core.quality import quality_summary
+from quadlayer_cad.core.sizing import AXIS_TURN
 
 
 @pytest.fixture(scope="module", params=MODEL_NAMES)
@@ -50,7 +52,9 @@ def test_mesh_conforms_and_is_counter_clockwise(meshed):
 
 
 def test_element_lengths_follow_d(meshed):
-    name, _, d, mesh = meshed
+    """Within 10 % of d, but where a side turns fast: no column turns by more than AXIS_TURN, so an element whose
+    boundary turns by half that or more may be shorter (never longer)."""
+    name, face, d, mesh = meshed
     in_columns = (mesh.node_column[mesh.quads] >= 0).all(axis=1)  # not a corner block's, whose size the bend sets
     in_columns[mesh.transition_elements] = True
     junctions = [ids for set_name, ids in mesh.element_sets.items() if "_JUNCTION_" in set_name]
@@ -58,9 +62,22 @@ def test_element_lengths_follow_d(meshed):
         from quadlayer_cad.core.node_search import neighbourhood
 
         in_columns &= ~np.isin(mesh.quads, neighbourhood(mesh.quads, np.concatenate(junctions))).any(axis=1)
-    lengths = element_lengths(mesh)[in_columns]
-    share = np.mean(np.abs(lengths / d - 1) <= 0.10)
+    turning = boundary_turns(mesh, face) >= 0.5 * np.degrees(AXIS_TURN)
+    lengths = element_lengths(mesh)
+    assert np.all(lengths[in_columns & turning] <= 1.1 * d), name
+    ratio = lengths[in_columns & ~turning] / d
+    share = np.mean(np.abs(ratio - 1) <= 0.10)
     assert share >= 0.95, f"{name}: only {share:.0%} of elements within ±10 % of d"
+
+
+def test_no_column_of_a_strip_turns_by_more_than_the_axis_turn(meshed):
+    """Round a bend whose inner side is tighter than its axis, the columns follow the side: no element of a strip has
+    a boundary edge across more than AXIS_TURN of its side (the hem's fold had 63°). Faces that branch are left out (and
+    no model here has a round end cap, whose rim edge at one layer spans 90°)."""
+    name, face, _, mesh = meshed
+    if any("_ARM_" in s for s in mesh.element_sets):
+        return
+    assert boundary_turns(mesh, face).max() <= np.degrees(AXIS_TURN) + 2.0, name
 
 
 def test_mesh_area_matches_the_face(meshed):

@@ -55,12 +55,25 @@ def test_a_strip_bent_round_its_own_thickness_gets_columns_short_enough_for_the_
     assert mesh.quality()["min_scaled_jacobian"] > 0.7
 
 
+def test_a_strip_whose_inner_side_turns_much_tighter_than_its_axis_gets_columns_short_enough_for_the_side():
+    """A sampled offset bent to R/h 0.6 with layers where it is wide: its columns followed the axis alone, and the first
+    layer's top edge cut across a dip of Γ1 deeper than the layer (the guard refused it); the columns follow the side now."""
+    key = "inner_side_tighter_than_the_axis"
+    gamma1, gamma2 = FOUND[f"{key}_gamma1"], FOUND[f"{key}_gamma2"]
+    with _guard_watched() as tripped:
+        mesh = ql.mesh_strip(gamma1, gamma2, size=float(FOUND[f"{key}_size"]), width_threshold=float(FOUND[f"{key}_width_threshold"]),
+                             max_layers=int(FOUND[f"{key}_max_layers"]))
+    assert not tripped
+    assert mesh.quality()["min_scaled_jacobian"] > 0.75
+
+
 @pytest.mark.parametrize(("name", "error", "says"), [
     ("zigzag_cusp", ql.NotNarrowError, "from a corner turning by"),  # a sampled offset at R = h: corners 1e-4 apart
     ("tapered_at_a_cusp", ql.NotNarrowError, "from a corner turning by"),
     ("corners_a_hair_apart", ql.NotNarrowError, "under 0.05 of the element length"),
     ("folded_wide", ql.GeometryError, "intersects itself"),  # a loop finer than the sampled crossing test
     ("folded_v", ql.InvertedElementError, "do not fit round a bend"),  # one layer: the bend's own check, not the guard's
+    ("end_running_on_from_a_side", ql.NotNarrowError, "without a corner: they meet at 179.9°"),  # Γ1's end bent into Π2's line
 ])
 def test_a_strip_the_random_search_found_meshed_wrongly_is_refused_before_the_guard(name, error, says):
     gamma1, gamma2, size = FOUND[f"{name}_gamma1"], FOUND[f"{name}_gamma2"], float(FOUND[f"{name}_size"])

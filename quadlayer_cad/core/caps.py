@@ -23,16 +23,18 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import NotNarrowError
 from .assembly import Assembly, Rim
 from .bends import side_corners
 from .corner_blocks import best_block, round_block
 from .curve import Curve, CurveChain
+from .guard import DEGENERATE
 from .intersect import intersect_lines
 from .planar import norms, turn_degrees, units
 from .quality import signed_area
 from .sides import StripSides
 
-__all__ = ["CAP_DEGREES", "is_cap", "cap_block", "chord_cap"]
+__all__ = ["CAP_DEGREES", "is_cap", "check_end_corners", "cap_block", "chord_cap"]
 
 CAP_DEGREES = 30.0
 """An end that leaves its corners at this angle or more to its chord, smoothly, is a round cap."""
@@ -57,6 +59,28 @@ def is_cap(sides: StripSides, end: int) -> bool:
     points, tangent = curve.ends()
     chord = np.tile(points[1] - points[0], (2, 1))
     return bool((np.abs(turn_degrees(chord, tangent)) >= CAP_DEGREES).all())
+
+
+def check_end_corners(sides: StripSides) -> None:
+    """NotNarrowError where an end that is no round cap runs on from a long side without a corner (so nearly straight
+    that the element there would have an angle under DEGENERATE's: it would be a triangle)."""
+    flattest = 180.0 - np.degrees(np.arcsin(DEGENERATE))
+    for end in (1, 2):
+        if is_cap(sides, end):
+            continue
+        k = end - 1
+        (a, b), (leave_a, arrive_b) = sides.end_curve(end).ends()
+        for name, gamma, corner, along_end in (("Γ1", sides.gamma1, a, leave_a), ("Γ2", sides.gamma2, b, -arrive_b)):
+            tangent = gamma.ends()[1][k]
+            into_side = tangent if end == 1 else -tangent
+            angle = abs(float(turn_degrees(into_side[None], along_end[None])[0]))
+            if angle > flattest:
+                raise NotNarrowError(
+                    f"the end Π{end} runs on from {name} at ({corner[0]:.6g}, {corner[1]:.6g}) without a corner: they meet "
+                    f"at {angle:.4g}°, so the element there would be a triangle in effect (at most {flattest:.4g}° is "
+                    "meshed); expected ends that meet the long sides at a corner, or round caps (an end leaving both its "
+                    f"corners at {CAP_DEGREES:g}° or more to its chord)"
+                )
 
 
 def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarray, gap: int) -> None:

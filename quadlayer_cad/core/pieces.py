@@ -69,15 +69,16 @@ def _short_arm(arm: StripSides, field: SizeField) -> tuple[SingleLayer, None, np
     return SingleLayer(u, u.copy(), row1, row2), None, 0.5 * (row1 + row2)
 
 
-def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions):
-    """The single-layer columns of an arm, its chordal axis (None for a short arm) and stations (n, 2)."""
+def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions, follow_sides: bool):
+    """The single-layer columns of an arm, its chordal axis (None for a short arm) and stations (n, 2); ``follow_sides``
+    as :func:`~quadlayer_cad.core.strip.axis_stations` takes it."""
     if _is_short(arm):
         return _short_arm(arm, field)
     straight = is_straight(arm.gamma1) and is_straight(arm.gamma2)
     if straight and isinstance(field, Uniform):
         return straight_columns(arm, field.length, options.columns)
     chordal = arm_axis(arm.gamma1, arm.gamma2, options.fraction, options.settings)
-    stations = axis_stations(arm, chordal, field, options)
+    stations = axis_stations(arm, chordal, field, options, follow_sides)
     return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points
 
 
@@ -161,8 +162,9 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
     caps: its arms by the strip stages, its corners by blocks or shared mitre cuts, its caps by
     :func:`~quadlayer_cad.core.caps.cap_block` where their columns have layers. ``end_counts``: the layers
     its end columns at Π1 and Π2 must have (None: as the options ask), for a strip cut out of a branching
-    face whose junctions take a given count; the columns step to them. Not yet checked against the face
-    (the caller runs the guard)."""
+    face whose junctions take a given count; the columns step to them (and follow their axis's turn alone, not their
+    sides': the fillets at the junctions would crowd them there). Not yet checked against the face (the caller runs
+    the guard)."""
     real = len(sides.edge_names)
     names = sides.edge_names + tuple(f"CUT_{k}" for k in range(2 * len(bends) + 2))
     arms = [arm_sides(sides, start, end, (None if k == 0 else real + 2 * k - 1, None if k == len(bends) else real + 2 * k), names)
@@ -170,7 +172,7 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
     for k, bend in enumerate(bends):  # a mitre's two arms end on one cut: one name for it
         if bend.mitred:
             arms[k + 1] = replace(arms[k + 1], pi1_edges=arms[k].pi2_edges)
-    columns = [_arm_columns(arm, field, options) for arm in arms]
+    columns = [_arm_columns(arm, field, options, end_counts == (None, None)) for arm in arms]
     counts = [layers_per_column(single, options) for single, _, _ in columns]
     for arm_counts, end, count in ((counts[0], 0, end_counts[0]), (counts[-1], -1, end_counts[1])):
         if count is not None:

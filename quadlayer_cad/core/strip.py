@@ -92,10 +92,13 @@ def mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions = MeshOpt
 
 def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise: bool, look_for_branches: bool = True,
                 steps_too: bool = False) -> QuadMesh:
+    from .caps import check_end_corners
+    from .pieces import mesh_pieces, needs_pieces  # (they mesh each arm with the stages here)
+
     field = as_size_field(size)
     check_ends(sides)
+    check_end_corners(sides)
     boundary = sides.boundary()
-    from .pieces import mesh_pieces, needs_pieces  # (they mesh each arm with the stages here)
 
     try:
         bends = find_bends(sides, lengths_at(sides, field), steps_too)
@@ -156,13 +159,16 @@ def layers_per_column(single: SingleLayer, options: MeshOptions) -> np.ndarray:
     return layer_counts(width, options.width_threshold, options.layers, max(options.max_layers, options.layers))
 
 
-def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, options: MeshOptions = MeshOptions()) -> BubblePacking:
+def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, options: MeshOptions = MeshOptions(),
+                  follow_sides: bool = True) -> BubblePacking:
     """The stations: bubble packing on the axis with diameters d(x), graded (paper §7, step 1).
 
     The size field is evaluated on a grid along the axis (refined until the grid
     is finer than half the lengths it asks for), told the local width and the
     sides' curvature there (measured only if the field uses them), limited by
-    :func:`graded`, and interpolated for the bubbles.
+    :func:`graded`, and interpolated for the bubbles. No column turns by more than
+    :data:`~quadlayer_cad.core.sizing.AXIS_TURN`: the axis, nor, with ``follow_sides``, either side (an
+    inner side bent much tighter than the axis).
     """
     axis, g1, g2 = chordal.curve, sides.gamma1, sides.gamma2
     geometry = merged_parameters(chordal.chord_s[::12], _EVEN_513)
@@ -190,6 +196,8 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
         lengths = ask(grid)
     if options.columns is None:  # (a column count given is the user's)
         lengths = np.minimum(lengths, AXIS_TURN / np.maximum(np.abs(axis.curvature(grid)), 1e-300))
+        for _ in range(3 if follow_sides else 0):  # (a side's turn over shorter columns: it may be all in them)
+            lengths = np.minimum(lengths, AXIS_TURN / np.maximum(_side_turn_rates(sides, chordal, grid, lengths), 1e-300))
     lengths = graded(grid * axis.length, lengths, options.grading)
     if options.columns is not None:
         return _counted_stations(axis, grid, lengths, options.columns)
@@ -202,6 +210,29 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
     except TooManyElementsError:
         _too_many(options.max_elements, axis.length)
     return pack_bubbles(axis, diameter, options.settings, periodic=False, initial=start)
+
+
+def _side_turn_rates(sides: StripSides, chordal: ChordalAxis, s: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """How fast (radians per unit axis length) the faster-turning side turns across the columns asked for at axis
+    parameters s (n,), ascending, their lengths (n,) along the axis: its turn between the parameters facing either end of
+    the column (from the chords) over that length, where the axis turns at least half as far with it there (round a
+    bend; not at a fillet where the side turns and the axis hardly does, a bead's foot or an arm's root)."""
+    axis = chordal.curve
+    lo, hi = np.clip(s - 0.5 * lengths / axis.length, 0.0, 1.0), np.clip(s + 0.5 * lengths / axis.length, 0.0, 1.0)
+
+    def across(values: np.ndarray) -> np.ndarray:
+        return np.abs(np.interp(hi, s, values) - np.interp(lo, s, values))
+
+    axis_turn = across(_heading(axis, s))
+    side_turn = np.max([across(_heading(gamma, u)) for gamma, u in zip((sides.gamma1, sides.gamma2), chordal.side_guess(s))], axis=0)
+    along = np.maximum(hi - lo, 1e-300) * axis.length
+    return np.where(axis_turn >= 0.5 * side_turn, side_turn / along, 0.0)
+
+
+def _heading(curve: Curve, s: np.ndarray) -> np.ndarray:
+    """The direction (n,) of ``curve`` at parameters s (n,), ascending, in radians, unwrapped."""
+    t = curve.tangent(s)
+    return np.unwrap(np.arctan2(t[:, 1], t[:, 0]))
 
 
 def _counted_stations(axis: Curve, grid: np.ndarray, lengths: np.ndarray, columns: int) -> BubblePacking:
@@ -242,7 +273,29 @@ def single_layer(sides: StripSides, chordal: ChordalAxis, stations: np.ndarray, 
         nodes, u, quality = slide_boundary_nodes(nodes, quads, [g1, g2], node_curve, u, movable, colours)
     if not smooth or quality.min() <= 0:  # smoothing's quality is at most the scaled Jacobian: > 0 means none inverted
         check_not_inverted(nodes, quads, "the elements asked for there are too short for how tightly the strip bends")
+    _check_columns_apart(nodes[0::2], nodes[1::2], chordal.curve.point(stations))
     return SingleLayer(u[0::2], u[1::2], nodes[0::2], nodes[1::2])  # the nodes are the curves' points at u, exactly
+
+
+PINCHED = 0.01
+"""Two neighbouring columns closer than this many times their stations' distance on the axis at both their ends pinch
+an element to a sliver: the columns fan across a part of the face too wide for one strip (a disc between two arms)."""
+
+
+def _check_columns_apart(row1: np.ndarray, row2: np.ndarray, stations: np.ndarray) -> None:
+    """NotNarrowError where two neighbouring columns (their ends row1, row2 (n, 2) on Γ1 and Γ2, their stations (n, 2)
+    on the axis) come closer than PINCHED times their stations' distance at both ends."""
+    apart = np.maximum(norms(np.diff(row1, axis=0)), norms(np.diff(row2, axis=0)))
+    ratio = apart / np.maximum(norms(np.diff(stations, axis=0)), 1e-300)
+    if ratio.min() < PINCHED:
+        j = int(np.argmin(ratio))
+        x, y = stations[j:j + 2].mean(axis=0)
+        raise NotNarrowError(
+            f"two columns near ({x:.6g}, {y:.6g}) come within {apart[j]:.3g} of each other at both "
+            f"ends, {ratio[j]:.3g} times their distance on the axis (at least {PINCHED:g} is needed): the face is too wide "
+            f"there ({norms(row1[j:j + 1] - row2[j:j + 1])[0]:.3g} across) for one strip's columns (mesh_face without "
+            "ends= meshes such a part as a patch of its own)"
+        )
 
 
 _LARGER = (2.0, 4.0)  #: the multiples of a failing element length tried before a larger one is advised
