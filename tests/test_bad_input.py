@@ -25,6 +25,25 @@ def test_self_intersecting_strip():
         ql.mesh_strip(g1, g2, size=1.0)
 
 
+def test_a_straight_end_in_line_with_a_long_side_is_refused_saying_where():
+    """Γ1 turns down at its end into the line of the straight end Π2: the end element would have an angle of 180°
+    there (the guard refused its 0.039 element; now the ends are checked before meshing)."""
+    g1 = np.array([[0.0, 1.0], [10.0, 1.0], [11.0, 0.0]])
+    g2 = np.array([[0.0, 0.0], [10.0, 0.0], [11.5, -0.5]])
+    with pytest.raises(NotNarrowError, match=r"the end Π2 runs on from Γ1 at \(11, 0\) without a corner"):
+        ql.mesh_strip(g1, g2, size=1.0)
+
+
+@pytest.mark.parametrize("layers", [1, 3])
+def test_an_end_with_one_corner_rounded_into_its_side_is_meshed_not_taken_for_one_without_a_corner(layers):
+    """The end runs on from the side without a corner there (its fillet leaves tangent), but its chord, the end
+    element's edge, is steep: it meshes as before the flat-end refusal (0.981 at one layer)."""
+    face = bd.Rectangle(30, 1.5).face()
+    face = face.fillet_2d(0.3, [v for v in face.vertices() if v.X > 14 and v.Y > 0])
+    mesh = ql.mesh_face(face, size=0.75, layers=layers)
+    assert mesh.quality()["min_scaled_jacobian"] > 0.75
+
+
 def test_a_face_whose_wire_is_not_one_closed_loop_is_refused_saying_where():
     """A face built on a wire whose edges do not join (OCC builds it without a check): it crashed deep in the
     triangulation (KeyError); now GeometryError says where the wire is open."""

@@ -62,18 +62,19 @@ def is_cap(sides: StripSides, end: int) -> bool:
 
 
 def check_end_corners(sides: StripSides) -> None:
-    """NotNarrowError where an end that is no round cap runs on from a long side without a corner (so nearly straight
-    that the element there would have an angle under DEGENERATE's: it would be a triangle)."""
+    """NotNarrowError where an end that is no round cap runs on from a long side without a corner: its chord (the edge
+    of the element there at one layer; the end itself, if straight) so nearly in line with the side that the element
+    would have an angle over what DEGENERATE allows (a triangle in effect)."""
     flattest = 180.0 - np.degrees(np.arcsin(DEGENERATE))
     for end in (1, 2):
         if is_cap(sides, end):
             continue
         k = end - 1
-        (a, b), (leave_a, arrive_b) = sides.end_curve(end).ends()
-        for name, gamma, corner, along_end in (("Γ1", sides.gamma1, a, leave_a), ("Γ2", sides.gamma2, b, -arrive_b)):
+        a, b = sides.end_curve(end).ends()[0]
+        for name, gamma, corner, chord in (("Γ1", sides.gamma1, a, b - a), ("Γ2", sides.gamma2, b, a - b)):
             tangent = gamma.ends()[1][k]
             into_side = tangent if end == 1 else -tangent
-            angle = abs(float(turn_degrees(into_side[None], along_end[None])[0]))
+            angle = abs(float(turn_degrees(into_side[None], chord[None])[0]))
             if angle > flattest:
                 raise NotNarrowError(
                     f"the end Π{end} runs on from {name} at ({corner[0]:.6g}, {corner[1]:.6g}) without a corner: they meet "
