@@ -629,6 +629,20 @@ def test_a_round_bead_is_a_nub_whose_top_is_kept_no_element_edge_spanning_more_t
     assert mesh.quality()["min_scaled_jacobian"] >= 0.865
 
 
+@pytest.mark.parametrize("offset", [0.9, 1.2, 1.8])
+def test_beads_on_either_side_a_bead_apart_are_one_junction(offset):
+    """Beads of radius 0.6 on either side offset by 1.5 to 3 radii were refused ("a sharp corner where no bend is"):
+    each run round a bead from one cut to the other has one of the bead's concave feet in it, so it turned by less
+    than a nub's 100° net; counted convexly (the feet left out) both turn by 180°: one block for both beads (0.68 at
+    worst, 0.92 where the columns fit)."""
+    face = beads_facing_each_other(0.6, offset)
+    for size, layers in ((0.75, 1), (0.375, 1), (0.375, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in name for name in mesh.element_sets) == 1
+        assert mesh.quality()["min_scaled_jacobian"] >= 0.65
+
+
 @pytest.mark.parametrize("radius, offset", [(0.6, 0.0), (1.2, 0.0), (0.6, 0.3)])
 def test_beads_facing_each_other_are_one_junction_with_a_cap_on_each_chord(radius, offset):
     """Two beads across the strip from each other were refused (the run across a round top must be nearly straight,

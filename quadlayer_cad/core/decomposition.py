@@ -302,6 +302,9 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
     if len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES:
         return True
     turning, turning_across = _turning(wires, a, b), _turning(wires, *across)
+    if (min(turning, turning_across) >= 0.5 * NUB_TURN_DEGREES
+            and min(_turning(wires, a, b, convex=True), _turning(wires, *across, convex=True)) >= NUB_TURN_DEGREES):
+        turning = turning_across = NUB_TURN_DEGREES  # (round on both sides with a bead's concave foot in a run: beads offset)
     if turning < NUB_TURN_DEGREES:
         return False
     if turning_across >= NUB_TURN_DEGREES:  # round on both sides: two beads facing each other, if both are low
@@ -323,16 +326,17 @@ ACROSS_A_BEAD_DEGREES = 45.0  #: the side across a round nub turns convexly by l
 _TURN_SAMPLES = 65  #: tangents along a run, for how far it turns
 
 
-def _turning(wires: Wires, a: float, b: float) -> float:
+def _turning(wires: Wires, a: float, b: float, convex: bool = False) -> float:
     """How far in degrees the wire turns from position a on to b (> 0 turning left: convex), its own curves and the vertices
-    inside; 0 where a and b are on different wires."""
+    inside (with ``convex``, its convex turns alone); 0 where a and b are on different wires."""
     w = int(np.floor(a))
     span = distance_on(a, b) - 2e-9
     if int(np.floor(b)) != w or span <= 0.0:
         return 0.0
     p = a + 1e-9 + span * np.linspace(0.0, 1.0, _TURN_SAMPLES)
     tangents = wires.tangent((p - w) % 1.0 + w)
-    return float(turn_degrees(tangents[:-1], tangents[1:]).sum())
+    turns = turn_degrees(tangents[:-1], tangents[1:])
+    return float((np.maximum(turns, 0.0) if convex else turns).sum())
 
 
 def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
