@@ -195,9 +195,10 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
         grid = merged_parameters(grid, extra)
         lengths = ask(grid)
     if options.columns is None:  # (a column count given is the user's)
-        lengths = np.minimum(lengths, AXIS_TURN / np.maximum(np.abs(axis.curvature(grid)), 1e-300))
-        for _ in range(3 if follow_sides else 0):  # (a side's turn over shorter columns: it may be all in them)
-            lengths = np.minimum(lengths, AXIS_TURN / np.maximum(_side_turn_rates(sides, chordal, grid, lengths), 1e-300))
+        axis_bend = axis.curvature(grid)
+        lengths = np.minimum(lengths, AXIS_TURN / np.maximum(np.abs(axis_bend), 1e-300))
+        if follow_sides:
+            lengths = _side_turn_limited(sides, chordal, grid, lengths, axis_bend)
     lengths = graded(grid * axis.length, lengths, options.grading)
     if options.columns is not None:
         return _counted_stations(axis, grid, lengths, options.columns)
@@ -212,21 +213,24 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
     return pack_bubbles(axis, diameter, options.settings, periodic=False, initial=start)
 
 
-def _side_turn_rates(sides: StripSides, chordal: ChordalAxis, s: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    """How fast (radians per unit axis length) the faster-turning side turns across the columns asked for at axis
-    parameters s (n,), ascending, their lengths (n,) along the axis: its turn between the parameters facing either end of
-    the column (from the chords) over that length, where the axis turns at least half as far with it there (round a
-    bend; not at a fillet where the side turns and the axis hardly does, a bead's foot or an arm's root)."""
+def _side_turn_limited(sides: StripSides, chordal: ChordalAxis, s: np.ndarray, lengths: np.ndarray, bend: np.ndarray) -> np.ndarray:
+    """The element lengths (n,) asked for at axis parameters s (n,), ascending, where the axis's curvature is ``bend``
+    (n,), shortened where a side turns by more than
+    AXIS_TURN across a column that long: between the side's parameters facing either end of the column (from the
+    chords), where the axis turns at least half as far with it there (round a bend; not at a fillet where the side turns
+    and the axis hardly does, a bead's foot or an arm's root). Three passes: a side's turn may all be in the shorter
+    columns too."""
     axis = chordal.curve
-    lo, hi = np.clip(s - 0.5 * lengths / axis.length, 0.0, 1.0), np.clip(s + 0.5 * lengths / axis.length, 0.0, 1.0)
-
-    def across(values: np.ndarray) -> np.ndarray:
-        return np.abs(np.interp(hi, s, values) - np.interp(lo, s, values))
-
-    axis_turn = across(_heading(axis, s))
-    side_turn = np.max([across(_heading(gamma, u)) for gamma, u in zip((sides.gamma1, sides.gamma2), chordal.side_guess(s))], axis=0)
-    along = np.maximum(hi - lo, 1e-300) * axis.length
-    return np.where(axis_turn >= 0.5 * side_turn, side_turn / along, 0.0)
+    turned = np.concatenate([[0.0], np.cumsum(0.5 * (bend[1:] + bend[:-1]) * np.diff(s))]) * axis.length  # the axis's heading
+    headings = [turned] + [_heading(gamma, u) for gamma, u in zip((sides.gamma1, sides.gamma2), chordal.side_guess(s))]
+    for _ in range(3):
+        lo = np.clip(s - 0.5 * lengths / axis.length, 0.0, 1.0)
+        hi = np.clip(s + 0.5 * lengths / axis.length, 0.0, 1.0)
+        axis_turn, *side_turns = (np.abs(np.interp(hi, s, h) - np.interp(lo, s, h)) for h in headings)
+        side_turn = np.maximum(*side_turns)
+        rate = np.where(axis_turn >= 0.5 * side_turn, side_turn / (np.maximum(hi - lo, 1e-300) * axis.length), 0.0)
+        lengths = np.minimum(lengths, AXIS_TURN / np.maximum(rate, 1e-300))
+    return lengths
 
 
 def _heading(curve: Curve, s: np.ndarray) -> np.ndarray:
