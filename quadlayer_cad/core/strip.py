@@ -215,11 +215,10 @@ def axis_stations(sides: StripSides, chordal: ChordalAxis, field: SizeField, opt
 
 def _side_turn_limited(sides: StripSides, chordal: ChordalAxis, s: np.ndarray, lengths: np.ndarray, bend: np.ndarray) -> np.ndarray:
     """The element lengths (n,) asked for at axis parameters s (n,), ascending, where the axis's curvature is ``bend``
-    (n,), shortened where a side turns by more than
-    AXIS_TURN across a column that long: between the side's parameters facing either end of the column (from the
-    chords), where the axis turns at least half as far with it there (round a bend; not at a fillet where the side turns
-    and the axis hardly does, a bead's foot or an arm's root). Three passes: a side's turn may all be in the shorter
-    columns too."""
+    (n,), shortened where a side turns by more than AXIS_TURN across a column that long (between the side's parameters
+    facing either end of the column, from the chords) and the axis turns at least half as far with it there: round a
+    bend, not at a fillet where the side turns and the axis hardly does (a bead's foot, an arm's root). Three passes: a
+    side's turn may all be in the shorter columns too."""
     axis = chordal.curve
     turned = np.concatenate([[0.0], np.cumsum(0.5 * (bend[1:] + bend[:-1]) * np.diff(s))]) * axis.length  # the axis's heading
     headings = [turned] + [_heading(gamma, u) for gamma, u in zip((sides.gamma1, sides.gamma2), chordal.side_guess(s))]
