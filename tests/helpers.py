@@ -303,6 +303,7 @@ def boundary_turns(mesh, face, samples: int = 4_000) -> np.ndarray:
         turn_at = np.angle(np.exp(1j * (heading - np.roll(heading, 1))))  # the turn at each sample, into its segment
         arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(step, axis=1))])
         total = np.concatenate([[0.0], np.cumsum(turn_at)])  # turned before sample m: total[m]
+        twice_arc, twice_total = np.concatenate([arc, arc[1:] + arc[-1]]), np.concatenate([total, total[-1] + total[1:]])  # (round it twice)
         for i in range(4):
             a, b = mesh.quads[:, i], mesh.quads[:, (i + 1) % 4]
             free = np.isin(np.sort(np.stack([a, b], 1), axis=1) @ np.array([n, 1]), free_key)
@@ -313,9 +314,8 @@ def boundary_turns(mesh, face, samples: int = 4_000) -> np.ndarray:
             lo, hi = np.where(hi - lo > 0.5 * arc[-1], hi, lo), np.where(hi - lo > 0.5 * arc[-1], lo + arc[-1], hi)
             lo, hi = lo + 1e-9 * arc[-1], hi - 1e-9 * arc[-1]  # (the turns at the nodes themselves, a face corner, not)
             k_lo = np.searchsorted(arc, lo, side="right")
-            k_hi = np.searchsorted(np.concatenate([arc, arc[1:] + arc[-1]]), hi, side="left")
-            wrapped = np.concatenate([total, total[-1] + total[1:]])
-            turned = np.abs(wrapped[np.minimum(k_hi, len(wrapped) - 1)] - wrapped[k_lo])
+            k_hi = np.searchsorted(twice_arc, hi, side="left")
+            turned = np.abs(twice_total[np.minimum(k_hi, len(twice_total) - 1)] - twice_total[k_lo])
             ids = np.flatnonzero(free)[on]
             turns[ids] = np.maximum(turns[ids], np.degrees(turned[on]))
     return turns
