@@ -8,6 +8,7 @@ import pytest
 from helpers import assert_conforming, assert_counter_clockwise, coverage_problems, load_model
 from user_shapes import (
     BRANCHES,
+    bead_near_the_end,
     bead_on_strip,
     beads_facing_each_other,
     cross,
@@ -16,6 +17,7 @@ from user_shapes import (
     disc_with_arms_filleted,
     i_beam,
     sharp_v_grooved_strip,
+    stems_crossing_below_a_bar,
     stiffened_panel,
     t_joint,
     t_joint_welded,
@@ -641,6 +643,39 @@ def test_beads_on_either_side_a_bead_apart_are_one_junction(offset):
         assert coverage_problems(mesh, face) == []
         assert sum("_JUNCTION_" in name for name in mesh.element_sets) == 1
         assert mesh.quality()["min_scaled_jacobian"] >= 0.65
+
+
+@pytest.mark.parametrize("radius, gap, end", [(1.0, 1.0, "square"), (1.0, 0.5, "square"), (1.0, 0.25, "square"), (0.6, 0.75, "square"),
+                                              (0.8, 0.5, "round")])
+def test_a_bead_near_the_strip_end_is_a_junction_with_the_stub_beyond_it_an_arm(radius, gap, end):
+    """A bead whose foot is less than 0.75 strip widths from the strip's end was refused ("a sharp corner where no bend
+    is"): the cut across the stub beyond it was dropped as one along the boundary (its boundary is short against it),
+    leaving the bead's junction one cut. A cut parallel to the other, beyond which the boundary turns the strip round,
+    is kept; the stub is an arm of one column."""
+    face = bead_near_the_end(radius, gap, end)
+    for size, layers in ((0.75, 1), (0.375, 2), (0.25, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sorted(mesh.element_sets) == ["FACE", "FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
+        assert mesh.quality()["min_scaled_jacobian"] >= (0.7 if end == "round" else 0.865)
+        arms = [mesh.nodes[mesh.quads[mesh.element_sets[f"FACE_ARM_{k}"]]] for k in (0, 1)]
+        stub = min(arms, key=len)  # the short arm: the stub beyond the bead, all of it
+        assert stub[..., 0].min() == pytest.approx(15.0 - gap, abs=1e-9)
+
+
+@pytest.mark.parametrize("width", [1.05, 1.5])
+def test_stems_crossing_beside_a_hole_are_cut_where_the_hole_s_corner_stands_out(width):
+    """Two stems crossing at 67° below a bar, closing a triangular hole with it, were refused ("not a narrow ring"):
+    the X's crotch at the hole's corner stands an arm's width along the stems from its crotches outside, and the cut
+    square across an upper stem from the outer crotch ran past that corner, across the other stem, to the far side;
+    the cuts crossed. A cut whose foot is back on its crotch's own wire, where the arm's other side is another wire, is
+    not taken: the upper stems are cut from the hole's corner."""
+    face = stems_crossing_below_a_bar((51.0, 118.0), width)
+    for size, layers in ((width, 1), (width / 2, 1), (width / 2, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in name for name in mesh.element_sets) == 3  # the X and the two stems' roots at the bar
+        assert mesh.quality()["min_scaled_jacobian"] >= 0.865
 
 
 @pytest.mark.parametrize("radius, offset", [(0.6, 0.0), (1.2, 0.0), (0.6, 0.3)])

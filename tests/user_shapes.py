@@ -366,6 +366,15 @@ def cross_of_rectangles(widths=(2.58, 1.14, 2.37, 2.66), angles=(0.0, 93.0, 179.
     return (arms[0] + arms[1] + arms[2] + arms[3]).face()
 
 
+def stems_crossing_below_a_bar(angles=(51.0, 118.0), width: float = 1.05):
+    """A 40 x 1.37 bar with two stems ``width`` wide, 12 long, leaving its middle line at x = -5 and 0 at ``angles``
+    (degrees) below it: they cross about 3.6 below the bar, an X beside the triangular hole they close with it, whose
+    corner stands 1 along the stems from the X's crotches outside (the cut from those was taken straight past it)."""
+    stems = [bd.Pos(x, 0) * bd.Rot(0, 0, -a) * bd.Rectangle(12, width, align=(bd.Align.MIN, bd.Align.CENTER))
+             for x, a in zip((-5.0, 0.0), angles)]
+    return (bd.Rectangle(40, 1.37) + stems[0] + stems[1]).face()
+
+
 def y_thin_arm_off_a_wide_corner():
     """A thin arm (0.98) leaving where two wide ones (2.68, 2.69) meet at 108°: the wide arm's end corner stands past
     the thin one's side, and the junction's best plan by its angles alone left inverted elements (refused)."""
@@ -528,6 +537,14 @@ def beads_facing_each_other(radius: float = 0.6, offset: float = 0.0):
     return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius) + bd.Pos(offset, -0.75) * bd.Circle(radius)).face()
 
 
+def bead_near_the_end(radius: float = 1.0, gap: float = 0.5, end: str = "square"):
+    """A 30 x 1.5 strip with a round bead of ``radius`` centred on its top side, its foot ``gap`` from the strip's right
+    end (the end ``square``, or ``round``: a slot's half circle, its foot then ``gap`` from where the cap starts)."""
+    if end == "round":
+        return (bd.SlotOverall(31.5, 1.5) + bd.Pos(15 - gap - radius, 0.75) * bd.Circle(radius)).face()
+    return (bd.Rectangle(30, 1.5) + bd.Pos(15 - gap - radius, 0.75) * bd.Circle(radius)).face()
+
+
 def arc_bead():
     """A 30 x 1.5 strip whose top side is drawn as a line, a three-point arc 2 wide rising 0.85, and a line."""
     with bd.BuildSketch() as sketch:
@@ -569,7 +586,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,
             "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "leaning_step": leaning_step,
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
-            "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other}
+            "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other,
+            "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

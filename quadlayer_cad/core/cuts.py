@@ -251,11 +251,12 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
 def _on_the_way(a: float, b: float, far: float, backwards: bool = False) -> bool:
     """Whether a foot lies within its arm, along one wire: from the crotch a on to the foot b no further than to
     ``far`` (backwards: the foot a no further back from the crotch b than ``far``); a foot on another wire (across
-    a ring's wall) is taken."""
+    a ring's wall) is taken, and one on the crotch's own wire is not where ``far`` is on another (the ray passed the
+    arm's other side by: across a crossing whose crotch beside a hole stands out along the arm)."""
     if backwards:  # the foot is a, the crotch b: from far on to b, a must come no earlier than far
         d_far, d_foot = distance_on(far, b), distance_on(a, b)
     else:
         d_far, d_foot = distance_on(a, far), distance_on(a, b)
     if np.isinf(d_foot):
         return True
-    return d_foot <= d_far + 1e-12
+    return d_foot <= d_far + 1e-12 and not np.isinf(d_far)

@@ -354,6 +354,8 @@ def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tup
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
+    if len(kept) == 1:  # a stub past a nub near the strip's end: its cut across the strip, parallel to the other
+        kept = sorted(kept + [k for k in range(n) if k != kept[0] and not same[k] and _stub_cut(wires, made[kept[0]], made[k])][:1])
     if len(kept) == 2 and not any(_is_nub(wires, float(t[(a + 1) % n]), float(t[b]), (float(t[(b + 1) % n]), float(t[a])))
                                   for a, b in (kept, kept[::-1])):
         kept = kept[:1]  # (two arms and fans: an arm running on round a corner, no junction)
@@ -456,6 +458,26 @@ def _along_boundary(wires: Wires, start: float, end: float) -> bool:
     chord = float(norms(np.subtract(*wires.point(np.array([start, end])))))
     chain, _, _ = wires.chain(start)
     return min(distance_on(start, end), distance_on(end, start)) * chain.length <= STUB * chord + 1e-12 * wires.length
+
+
+STUB_END_DEGREES = 150.0
+"""A stub's end: its boundary beyond its cut turns by at least this much (two square corners, a round cap)."""
+PARALLEL_DEGREES = 20.0
+"""A stub's cut runs across the strip: within this of parallel to the junction's other cut, and about as long."""
+
+
+def _stub_cut(wires: Wires, kept: tuple[float, float], cut: tuple[float, float]) -> bool:
+    """Whether ``cut`` (start, end), dropped as along the boundary, is the cut across a stub of the strip past a nub
+    near its end: about parallel to the junction's ``kept`` cut and as long (the opposite way round the loop), the
+    boundary beyond it (from its start on to its end) turning the strip round."""
+    a, b = (wires.point(np.array(c)) for c in (kept, cut))
+    da, db = a[1] - a[0], b[1] - b[0]
+    la, lb = float(norms(da)), float(norms(db))
+    if not 0.5 * la <= lb <= 2.0 * la or float(da @ db) >= 0.0:
+        return False
+    if abs(float(cross(da, db))) > np.sin(np.radians(PARALLEL_DEGREES)) * la * lb:
+        return False
+    return _turning(wires, *cut) >= STUB_END_DEGREES
 
 
 def _check_cuts(wires: Wires, cuts: list[Cut]) -> None:

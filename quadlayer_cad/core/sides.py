@@ -23,9 +23,10 @@ from .planar import norms, turn_degrees
 from .tolerance import MODEL_TOLERANCE
 
 _BATCH = 16  #: candidate pairs of ends whose chains are measured at once
-STUB_SLENDERNESS = 0.75
+STUB_SLENDERNESS = 0.1
 """An arm beyond a cut (one end known) whose other end turns it round may be as short as this many times its ends (a
-bar's stub past a stem near its end), where no end makes it MIN_SLENDERNESS times as long."""
+bar's stub past a stem near its end, the strip past a bead near its end: one column), where no end makes it
+MIN_SLENDERNESS times as long."""
 _LONGEST_END = 3  #: edges an end may be made of
 _ROUND_DEGREES = 15.0  #: two ends with their corners that turn by 360° within this turn the strip round ...
 _ROUGHLY_ROUND_DEGREES = 60.0  #: ... and within this, roughly (sides whose end directions differ)
