@@ -153,3 +153,40 @@ def test_a_rings_transitions_are_placed_as_a_strips():
     q = mesh.element_quality()["scaled_jacobian"]
     assert len(mesh.transition_elements) and q[mesh.transition_elements].min() >= 0.85
     assert cad_edge_distances(mesh, face)[mesh.node_edge >= 0].max() <= 1e-9 * model_size(face)
+
+
+@pytest.mark.parametrize("mirrored", [False, True])
+def test_a_one_to_two_template_on_a_straight_strip_is_placed_at_its_bound_with_no_search(monkeypatch, mirrored):
+    """The node search started from the template as built (0.68 to 0.70) and took 4 to 13 SLSQP steps to its bound
+    (sin 120° = 0.866); placed at the straight strip's optimum first (every angle 60° or 120°, the small column tilted
+    30°), it has nothing left to do. Γ1 above or below (the quads mirrored), the side nodes on their sides."""
+    from scipy import optimize
+
+    from quadlayer_cad.core.curve import PolylineCurve
+    from quadlayer_cad.core.layers import build_layers
+    from quadlayer_cad.core.quality import scaled_jacobian
+    from quadlayer_cad.core.transitions import raised_transitions
+
+    x = np.arange(7.0)
+    row1, row2 = np.column_stack([x, np.zeros(7)]), np.column_stack([x, np.full(7, 1.2)])
+    if mirrored:
+        row1, row2 = row2, row1
+    counts = np.array([1, 1, 1, 2, 2, 2, 2])
+    built = build_layers(row1, row2, counts, 0.5 * (row2[:-1] + row2[1:]), gamma1_left=mirrored)  # (Γ1 below: on the right)
+    nodes, quads = built.nodes, built.quads
+    node_edge = np.full(len(nodes), -1)
+    gamma1 = np.flatnonzero(built.layer == 0)
+    gamma2 = np.concatenate([np.flatnonzero((built.layer == counts[built.column]) & (built.layer > 0)), built.e_nodes])
+    node_edge[gamma1], node_edge[gamma2] = 0, 1
+    node_edge[(built.column == 0) | (built.column == 6)] = 2  # the end columns stay
+    lines = [PolylineCurve(np.array([row[0] - [1.0, 0.0], row[-1] + [1.0, 0.0]])) for row in (row1, row2)]
+    sides = [(line, ids, line.locate(nodes[ids])) for line, ids in zip(lines, (gamma1, gamma2))]
+    searched = []
+    monkeypatch.setattr(optimize, "minimize", lambda *a, **k: searched.append(1) or optimize.OptimizeResult(x=a[1], nit=0, success=False))
+    placed = raised_transitions(nodes, quads, built.templates, node_edge, np.zeros(len(nodes)), sides)
+    q = scaled_jacobian(placed, quads)
+    assert not searched
+    assert q[built.templates].min() >= np.sin(np.radians(120.0)) - 1e-9
+    assert q.min() >= np.sin(np.radians(120.0)) - 1e-9  # the column before the template too
+    on_sides = np.concatenate([gamma1, gamma2])
+    assert np.allclose(placed[on_sides, 1], nodes[on_sides, 1], atol=1e-12)  # (they slid along them)

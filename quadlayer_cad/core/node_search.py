@@ -17,7 +17,8 @@ neighbour turns by more than SPAN_DEGREES (an element edge across a bead's top w
 end it is put on the curve exactly. SLSQP's last point is not always its best (it may end just outside the constraints):
 the best point it visited is taken; it is started again from there where it stopped at a kink of the
 min while still rising, and stopped at the bound the inner nodes' valences set (or a corner none of whose nodes moves
-sets: a face's corner) or once the worst element has stopped rising (_PATIENCE). Elements may be left out of the max-min and given floors instead
+sets: a face's corner) or once the worst element has stopped rising (_PATIENCE); a neighbourhood already at that bound is
+not searched. Elements may be left out of the max-min and given floors instead
 (a junction held while the arm elements beside it rise), or given floors as well. Every element is also held at
 least a tenth as wide as long (its shortest edge over its longest), or as wide as it was (:class:`_Thinness`): the
 scaled Jacobian is blind to a thin rectangle, and searches along an arm's layer steps beside a thick foot left
@@ -39,6 +40,7 @@ _ITERATIONS = 60
 _PATIENCE = 10  #: the search stops after this many iterations in which its worst element rose by less than _RISE
 _RISE = 1e-4
 _NEAR = 5e-4  #: ... or once it is this close to the bound the inner nodes' valences set (:func:`_attainable`), or a fixed corner does
+_AT_BOUND = 1e-9  #: a neighbourhood whose worst element is this close to that bound already is left alone
 _MARGIN = 0.005  #: how far above their floors the floored elements are aimed
 _END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come to its curve's end ...
 _ROOM = 0.75  #: ... and what part of the way to its neighbours on the boundary it may move
@@ -79,8 +81,9 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     near = np.isin(quads, ids).any(axis=1)  # the elements round all of ids: those round the moving ones among them
     if raised is not None:
         near &= raised
-    if not near.any() or smoothing_quality(nodes, quads[near]).min() >= _GOOD:
-        return nodes, s  # (good already: so is every part of it, whichever nodes can move)
+    inner_ids = ids[np.array([c is None for c in curves], bool)]
+    if not near.any() or smoothing_quality(nodes, quads[near]).min() >= min(_GOOD, _attainable(quads, inner_ids) - _AT_BOUND):
+        return nodes, s  # (good already, or at the bound its inner nodes' valences set: so is every part of it)
     for curve, on in _by_curve(curves) if parameters is None else ():
         s[on] = curve.locate(nodes[ids[on]])
     free = np.array([c is None for c in curves], bool)

@@ -5,7 +5,9 @@ first placed (its inner node at the mean of its neighbours, then Laplacian smoot
 0.45 to 0.65 scaled Jacobian on a straight strip. Here the nodes round each template are placed by
 :func:`~quadlayer_cad.core.node_search.raise_worst`, those on the long sides sliding along their own edge: the
 template's worst element then reaches the bound its valence-3 node sets (sin 120° = 0.866), on straight strips
-and in bends alike. It costs a small search per template (about 10 ms each).
+and in bends alike. A 1 -> 2 template is first placed where the search ends on a straight strip
+(:func:`_sixty_degree_start`: every angle 60° or 120°), if that is better: on a straight arm the search then has
+nothing to do, in a bend it starts near the bound (a small search is 4 to 13 SLSQP steps, about 0.6 ms each).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import numpy as np
 
 from .curve import CurveChain
 from .node_search import neighbourhood, raise_worst
+from .smoothing import smoothing_quality
 
 __all__ = ["raised_transitions"]
 
@@ -34,12 +37,78 @@ def raised_transitions(nodes: np.ndarray, quads: np.ndarray, templates: np.ndarr
         edge_curves += members
     count = len(templates) // 3
     for t in range(count):
-        ids = neighbourhood(quads, templates[[t, count + t, 2 * count + t]])
+        three = templates[[t, count + t, 2 * count + t]]
+        ids = neighbourhood(quads, three)
         ids = ids[(node_edge[ids] < 0) | (curve_of[ids] >= 0)]  # not the end columns' (on PI1 or PI2)
         curves = [None if node_edge[i] < 0 else edge_curves[curve_of[i]] for i in ids]
+        nodes = _sixty_degree_start(nodes, quads, three, dict(zip(ids.tolist(), curves)), on_curve)
         nodes, s = raise_worst(nodes, quads, ids, curves, parameters=np.where(node_edge[ids] < 0, np.nan, on_curve[ids]))
         on_curve[ids] = np.where(np.isnan(s), on_curve[ids], s)
         for i, curve, v in zip(ids, curves, s):
             if curve is not None:
                 node_parameter[i] = float(curve.native_parameter(np.array([v]))[0])
     return nodes
+
+
+_TAN30 = np.tan(np.radians(30.0))
+_FIXED = object()  #: a template node the search does not move (an end column's)
+
+
+def _template_nodes(quads: np.ndarray, three: np.ndarray) -> dict[str, int]:
+    """The nodes of a 1 -> 2 template by name (:mod:`~quadlayer_cad.core.layers`: A, Bp on the small column, D, M, C on
+    the big one, E on Γ2 between, P inside) from its three quads ``three`` (3,): (A, Bp, E, P), (P, E, C, M),
+    (A, P, M, D), each possibly mirrored."""
+    q0, q1, q2 = (set(quads[e].tolist()) for e in three)
+    (p,) = q0 & q1 & q2
+    (a,) = (q0 & q2) - {p}
+    (e,) = (q0 & q1) - {p}
+    (m,) = (q1 & q2) - {p}
+    (bp,) = q0 - {a, e, p}
+    (c,) = q1 - {p, e, m}
+    (d,) = q2 - {a, p, m}
+    return {"A": a, "Bp": bp, "E": e, "P": p, "M": m, "C": c, "D": d}
+
+
+def _sixty_degree_start(nodes: np.ndarray, quads: np.ndarray, three: np.ndarray, curve_of: dict, on_curve: np.ndarray) -> np.ndarray:
+    """Nodes (N, 2) with a 1 -> 2 template (quads ``three`` (3,)) placed at the search's optimum on a straight strip,
+    where that raises its worst element: every angle of its three quads 60° or 120° (sin 120° = 0.866, the bound its
+    valence-3 node sets), the small column tilted 30° (its Γ1 node A toward the big column, its Γ2 node Bp away), E
+    level with A, P between A and the big column's middle node M; A, Bp and E put on their curves (``curve_of``: node
+    -> the curve it slides on, None inside; ``on_curve`` (N,): their parameters there, updated in place). The search
+    then starts at the bound where the strip is straight and near it in a bend, and stops within a step or two: from
+    the template as built (0.45 to 0.7) it took 4 to 13. Left as they are where A or Bp is no side node (a k -> k + 1
+    template, k > 1) or a node would reach its curve's end."""
+    n = _template_nodes(quads, three)
+    sliding = [curve_of.get(n[k], _FIXED) for k in ("A", "Bp", "E")]  # (A inside for a k -> k + 1 template, k > 1: it moves freely)
+    if any(c is None or c is _FIXED for c in sliding[1:]) or sliding[0] is _FIXED or curve_of.get(n["P"], _FIXED) is not None:
+        return nodes
+    d, c, m = nodes[n["D"]], nodes[n["C"]], nodes[n["M"]]
+    across = c - d
+    width = float(np.hypot(*across))
+    across = across / width
+    along = np.array([-across[1], across[0]])  # square to the big column, toward it from the small one
+    if float(along @ (0.5 * (d + c) - 0.5 * (nodes[n["A"]] + nodes[n["Bp"]]))) < 0.0:
+        along = -along
+    gap = float(along @ (0.5 * (d + c) - 0.5 * (nodes[n["A"]] + nodes[n["Bp"]])))  # between the columns
+    back = 0.5 * (gap - 0.5 * _TAN30 * width)  # P this far from M: A as far from the small column's place
+    if back <= 0.0:
+        return nodes
+    p = m - back * along
+    a = p - 0.5 * width * across - 0.5 * _TAN30 * width * along
+    targets = {"A": a, "Bp": a + width * across - _TAN30 * width * along, "E": p + 0.5 * width * across - 0.5 * _TAN30 * width * along}
+    moved, parameters = nodes.copy(), {}
+    moved[n["P"]] = p
+    for key, curve in zip(("A", "Bp", "E"), sliding):
+        if curve is None:
+            moved[n[key]] = targets[key]
+            continue
+        u = float(curve.locate(targets[key][None])[0])
+        if not 1e-6 < u < 1.0 - 1e-6:
+            return nodes
+        moved[n[key]], parameters[n[key]] = curve.point(np.array([u]))[0], u
+    touched = np.isin(quads, [n[k] for k in ("A", "Bp", "E", "P")]).any(axis=1)
+    if smoothing_quality(moved, quads[touched]).min() <= smoothing_quality(nodes, quads[touched]).min():
+        return nodes
+    for i, u in parameters.items():
+        on_curve[i] = u
+    return moved
