@@ -678,6 +678,18 @@ def test_stems_crossing_beside_a_hole_are_cut_where_the_hole_s_corner_stands_out
         assert mesh.quality()["min_scaled_jacobian"] >= 0.865
 
 
+def test_a_face_with_a_hole_that_branches_but_does_not_mesh_says_why_not_that_it_is_no_ring():
+    """Two stems crossing below a bar (a hole between), one stem's end corner standing 0.04 past the other's side: the
+    refusal said "the face has 1 hole but is not a narrow ring", true and no help; it now says the face branches and
+    what stopped its pieces (the tiny detail, where)."""
+    stems = [bd.Pos(x, 0) * bd.Rot(0, 0, -a) * bd.Rectangle(12, w, align=(bd.Align.MIN, bd.Align.CENTER))
+             for x, w, a in ((-15.0, 2.5, 66.0), (-10.0, 1.65, 92.0), (15.0, 2.0, 85.0))]
+    face = (bd.Rectangle(40, 1.69) + stems[0] + stems[1] + stems[2]).face()
+    assert len(face.inner_wires()) == 1
+    with pytest.raises(ql.BranchingError, match=r"1 hole and branches.*; here a long side has a sharp corner.*0\.0389 from a corner"):
+        ql.mesh_face(face, size=1.65)
+
+
 @pytest.mark.parametrize("radius, offset", [(0.6, 0.0), (1.2, 0.0), (0.6, 0.3)])
 def test_beads_facing_each_other_are_one_junction_with_a_cap_on_each_chord(radius, offset):
     """Two beads across the strip from each other were refused (the run across a round top must be nearly straight,

@@ -172,8 +172,13 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
             return branching
         try:
             mesh = _mesh_ring(topods, size, checked, name)
-        except NotNarrowError as exc:  # a ring with branches (a seal's bulb with fins)?
-            branching = _mesh_if_branching(topods, size, checked, name, exc)
+        except NotNarrowError:  # a ring with branches (a seal's bulb with fins)?
+            refused = ("the face has 1 hole and branches (a ring with fins, arms crossing round a hole); it is meshed where its "
+                       "pieces are narrow arms between branch points")
+            try:  # (where it branches, why its pieces did not mesh says more than that it is no ring)
+                branching = _mesh_if_branching(topods, size, checked, name, BranchingError(refused))
+            except BranchingError as branched:
+                raise BranchingError(f"{refused}; here {branched}") from None
             if branching is None:
                 raise
             return branching
