@@ -6,8 +6,8 @@ first placed (its inner node at the mean of its neighbours, then Laplacian smoot
 :func:`~quadlayer_cad.core.node_search.raise_worst`, those on the long sides sliding along their own edge: the
 template's worst element then reaches the bound its valence-3 node sets (sin 120° = 0.866), on straight strips
 and in bends alike. A 1 -> 2 template is first placed where the search ends on a straight strip
-(:func:`_sixty_degree_start`: every angle 60° or 120°), if that is better: on a straight arm the search then has
-nothing to do, in a bend it starts near the bound (a small search is 4 to 13 SLSQP steps, about 0.6 ms each).
+(:func:`_sixty_degree_start`: every angle 60° or 120°), where that puts every element round it at the bound: on a
+straight arm the search then has nothing to do (a small search is 4 to 13 SLSQP steps, about 0.6 ms each).
 """
 
 from __future__ import annotations
@@ -51,6 +51,10 @@ def raised_transitions(nodes: np.ndarray, quads: np.ndarray, templates: np.ndarr
 
 
 _TAN30 = np.tan(np.radians(30.0))
+AT_BOUND = np.sin(np.radians(120.0)) - 1e-9
+"""A template placed at the straight strip's optimum is kept only where every element round it is then at the bound its
+valence-3 node sets: where it is not (a bend, a step beside it), the search from it ended lower than from the template
+as built (0.839 against 0.866 on a grooved strip), so the search starts from that."""
 _FIXED = object()  #: a template node the search does not move (an end column's)
 
 
@@ -71,13 +75,13 @@ def _template_nodes(quads: np.ndarray, three: np.ndarray) -> dict[str, int]:
 
 def _sixty_degree_start(nodes: np.ndarray, quads: np.ndarray, three: np.ndarray, curve_of: dict, on_curve: np.ndarray) -> np.ndarray:
     """Nodes (N, 2) with a 1 -> 2 template (quads ``three`` (3,)) placed at the search's optimum on a straight strip,
-    where that raises its worst element: every angle of its three quads 60° or 120° (sin 120° = 0.866, the bound its
-    valence-3 node sets), the small column tilted 30° (its Γ1 node A toward the big column, its Γ2 node Bp away), E
-    level with A, P between A and the big column's middle node M; A, Bp and E put on their curves (``curve_of``: node
-    -> the curve it slides on, None inside; ``on_curve`` (N,): their parameters there, updated in place). The search
-    then starts at the bound where the strip is straight and near it in a bend, and stops within a step or two: from
-    the template as built (0.45 to 0.7) it took 4 to 13. Left as they are where A or Bp is no side node (a k -> k + 1
-    template, k > 1) or a node would reach its curve's end."""
+    where that puts every element round it (those touching the search's nodes, the keys of ``curve_of``) at the bound
+    (:data:`AT_BOUND`): every angle of its three quads 60° or 120° (sin 120° = 0.866, the bound its valence-3 node
+    sets), the small column tilted 30° (its Γ1 node A toward the big column, its Γ2 node Bp away), E level with A, P
+    between A and the big column's middle node M; A, Bp and E put on their curves (``curve_of``: node -> the curve it
+    slides on, None inside; ``on_curve`` (N,): their parameters there, updated in place). The search then has nothing
+    to do (from the template as built, 0.45 to 0.7, it took 4 to 13 steps). Left as they are where A or Bp is no side
+    node (a k -> k + 1 template, k > 1) or a node would reach its curve's end."""
     n = _template_nodes(quads, three)
     sliding = [curve_of.get(n[k], _FIXED) for k in ("A", "Bp", "E")]  # (A inside for a k -> k + 1 template, k > 1: it moves freely)
     if any(c is None or c is _FIXED for c in sliding[1:]) or sliding[0] is _FIXED or curve_of.get(n["P"], _FIXED) is not None:
@@ -106,8 +110,8 @@ def _sixty_degree_start(nodes: np.ndarray, quads: np.ndarray, three: np.ndarray,
         if not 1e-6 < u < 1.0 - 1e-6:
             return nodes
         moved[n[key]], parameters[n[key]] = curve.point(np.array([u]))[0], u
-    touched = np.isin(quads, [n[k] for k in ("A", "Bp", "E", "P")]).any(axis=1)
-    if smoothing_quality(moved, quads[touched]).min() <= smoothing_quality(nodes, quads[touched]).min():
+    near = np.isin(quads, list(curve_of)).any(axis=1)  # (all the search would raise: at the bound, it has nothing to do)
+    if smoothing_quality(moved, quads[near]).min() < AT_BOUND:
         return nodes
     for i, u in parameters.items():
         on_curve[i] = u
