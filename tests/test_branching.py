@@ -538,18 +538,37 @@ def test_a_nub_turns_the_boundary_round_at_two_sharp_corners_or_more_or_round_a_
     assert not nub(bead, (2, 1), (1, 2), (0, 0), (2, 0))  # half of it: 90°
 
 
-@pytest.mark.parametrize("name, blocks, floor", [("stepped_strip", 1, 0.8), ("thinned_both_sides", 1, 0.8), ("plateau_strip", 2, 0.8),
+@pytest.mark.parametrize("name, blocks, floor", [("stepped_strip", 1, 0.8), ("thinned_both_sides", 1, 0.8), ("plateau_strip", 1, 0.99),
                                                  ("notched_strip", 1, 0.8), ("grooved_ring", 1, 0.8), ("leaning_step", 1, 0.7)])
 def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, blocks, floor):
     """A strip stepping from one thickness to another (a plateau, a notch: two steps) was refused for its corners; the
     thin side is cut square from each step's corner, a block of it is a junction of two cuts, and the thick arm's end,
-    the cut with the step beside it, takes one layer more (a transition, at best sin 120°)."""
+    the cut with the step beside it, takes one layer more (a transition, at best sin 120°). A plateau shorter than
+    three thicknesses (4 on a 1.5 strip) is one block with the strip under it, mapped: no transition (0.80 to 0.87
+    with them)."""
     face = BRANCHES[name]()
     for size, layers in ((1.0, 1), (0.5, 3)):
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face) == []
         assert mesh.quality()["min_scaled_jacobian"] > floor  # (a leaning step's 115° corner: at best sin 115° = 0.906)
         assert sum("_JUNCTION_" in n for n in mesh.element_sets) == blocks
+
+
+@pytest.mark.parametrize("width, height", [(4.4, 0.5), (4.0, 1.5), (3.0, 1.2), (2.5, 0.3), (1.83, 0.35)])
+def test_a_low_rib_is_one_block_with_the_strip_under_it(width, height):
+    """A rib lower than it is wide whose top is shorter than three strip thicknesses: its two steps are back to back, and
+    stepping the layers up into it and down again squeezed the templates (0.69 to 0.87 on a 1.5 strip); the rib and
+    the strip under it are one block, mapped on its corners (1.0); two such ribs off either side meshed too (refused
+    before)."""
+    face = (bd.Rectangle(20, 1.5) + bd.Pos(0, 0.75 + height / 2 - 0.01) * bd.Rectangle(width, height + 0.02)).face()
+    for size, layers in ((1.5, 1), (0.75, 1), (0.5, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in n for n in mesh.element_sets) == 1
+        assert mesh.quality()["min_scaled_jacobian"] > 0.99
+    both = (face + bd.Pos(5.0, -0.75 - height / 2 + 0.01) * bd.Rectangle(width, height + 0.02)).face()
+    mesh = ql.mesh_face(both, size=0.75)
+    assert coverage_problems(mesh, both) == [] and mesh.quality()["min_scaled_jacobian"] > 0.99
 
 
 def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_sides():

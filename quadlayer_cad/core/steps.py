@@ -47,6 +47,9 @@ CORNER_DEGREES = 30.0
 """A vertex turning by this much is a corner the block and the arm beyond must leave room for."""
 SHARED = 3.0
 """Two steps facing each other along a thin side shorter than this many times its thickness share one block."""
+LOW_RIB = 3.0
+"""Two steps back to back, their thick side (a rib's top) shorter than this many times the strip's thickness: the rib
+and the strip under it are one block (stepping the layers up into it and down again would squeeze the templates)."""
 
 
 @dataclass(frozen=True)
@@ -64,6 +67,8 @@ class Step:
     end_block: bool = False
     """Whether the thick side runs on only a little way to the strip's end (a lip at its end): the thick part is the
     block, a junction of the one cut."""
+    thick_side: int = -1
+    """The thick side's edge index (a low rib's top, where two steps share it)."""
 
 
 def find_steps(wires: Wires) -> list[Step]:
@@ -99,7 +104,7 @@ def find_steps(wires: Wires) -> list[Step]:
                 end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness)
                 if not end_block and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
                     continue  # (a bend's leg, a strip's end)
-                steps.append(Step(w, reflex, foot, face_after, thickness, int(thin), end_block))
+                steps.append(Step(w, reflex, foot, face_after, thickness, int(thin), end_block, int(thick)))
     return steps
 
 
@@ -110,18 +115,23 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
     step's facing it across a notch; or, for a lip at the strip's end (:attr:`Step.end_block`), the step's cut alone,
     the other way round (the lip is the block). Steps with no room for a block are left out."""
     blocks, paired = [], set()
+    notched = [_partner(wires, steps, k, "thin_side", SHARED) for k in range(len(steps))]
+    ribs = [None if notched[k] is not None else _partner(wires, steps, k, "thick_side", LOW_RIB) for k in range(len(steps))]
     for k, step in enumerate(steps):
         if k in paired or any(_same_cut(wires, step, other) for other in steps[:k]):
             continue  # (a step either side at one place, a strip thinning on both sides: one cut, both beside it)
         chain = wires.chains[step.wire]
         first = _cut(step.reflex, step.foot, step.face_after)
         side = chain.curves[step.thin_side].length
-        facing = next((j for j, other in enumerate(steps) if j != k and other.wire == step.wire and other.thin_side == step.thin_side
-                       and other.face_after != step.face_after), None)
-        if facing is not None and side < SHARED * step.thickness:
-            paired.add(facing)
-            other = steps[facing]
+        if notched[k] is not None:
+            paired.add(notched[k])
+            other = steps[notched[k]]
             blocks.append((first, _cut(other.reflex, other.foot, other.face_after)))
+            continue
+        if ribs[k] is not None and ribs[ribs[k]] == k and ribs[k] not in paired:
+            paired.add(ribs[k])  # (a low rib: its two steps back to back, the rib and the strip under it one block)
+            other = steps[ribs[k]]
+            blocks.append((first[::-1], _cut(other.reflex, other.foot, other.face_after)[::-1]))
             continue
         if step.end_block:  # the thick part to the strip's end is the block: the cut the other way round (it on the left)
             blocks.append((first[::-1],))
@@ -138,6 +148,18 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             continue
         blocks.append((first, _cut(r, foot, not step.face_after)))
     return blocks
+
+
+def _partner(wires: Wires, steps: list[Step], k: int, shared: str, within: float) -> int | None:
+    """The step that shares step k's thin side (``shared`` "thin_side": facing it across a notch) or its thick side
+    ("thick_side": back to back with it, a low rib's other foot), the other way round the loop, where that side is
+    shorter than ``within`` times step k's thickness; None if there is none."""
+    step = steps[k]
+    edge = getattr(step, shared)
+    if wires.chains[step.wire].curves[edge].length >= within * step.thickness:
+        return None
+    return next((j for j, other in enumerate(steps) if j != k and other.wire == step.wire and getattr(other, shared) == edge
+                 and other.face_after != step.face_after), None)
 
 
 def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float) -> bool:
