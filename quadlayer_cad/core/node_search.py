@@ -78,11 +78,10 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
 
     nodes = np.array(nodes, dtype=float)
     s = np.full(len(ids), np.nan) if parameters is None else np.array(parameters, dtype=float)
-    near = np.isin(quads, ids).any(axis=1)  # the elements round all of ids: those round the moving ones among them
-    if raised is not None:
-        near &= raised
-    inner_ids = ids[np.array([c is None for c in curves], bool)]
-    if not near.any() or smoothing_quality(nodes, quads[near]).min() >= min(_GOOD, _attainable(quads, inner_ids) - _AT_BOUND):
+    touching = np.isin(quads, ids).any(axis=1)  # the elements round all of ids: those round the moving ones among them
+    near = touching & raised if raised is not None else touching
+    bound = _attainable(quads[touching], ids[np.array([c is None for c in curves], bool)])  # (every element of an inner node touches it)
+    if not near.any() or smoothing_quality(nodes, quads[near]).min() >= min(_GOOD, bound - _AT_BOUND):
         return nodes, s  # (good already, or at the bound its inner nodes' valences set: so is every part of it)
     for curve, on in _by_curve(curves) if parameters is None else ():
         s[on] = curve.locate(nodes[ids[on]])
@@ -171,7 +170,7 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         out[:rows["raised"], -1] = -1.0
         return np.concatenate([out, thin.jacobian(e, length, direction_of(z), len(z))])
 
-    bound = _attainable(quads, inner) if cap is None else min(_attainable(quads, inner), cap)  # no element can pass it
+    bound = bound if cap is None else min(bound, cap)  # no element can pass it
 
     def stalled(_) -> None:  # stop at the bound (or the cap), or once the worst element has not risen by _RISE for _PATIENCE iterations
         best["since"] += 1
@@ -393,7 +392,10 @@ def _attainable(quads: np.ndarray, inner: np.ndarray) -> float:
     """An upper bound on the worst scaled Jacobian round inner nodes ``inner`` (k,): the angles at a node of v quads
     sum to 360°, so one is at least 360° / v and one at most that, and that quad's scaled Jacobian is at most
     sin(360° / v) (0.866 round a valence-3 node, 0.951 round a valence-5 one)."""
-    valence = np.bincount(quads.ravel(), minlength=int(quads.max()) + 1)[inner]
+    nodes, counts = np.unique(quads, return_counts=True)  # (``quads``: at least every element of the inner nodes)
+    if not len(inner) or not len(nodes):
+        return 1.0
+    valence = counts[np.searchsorted(nodes, inner).clip(0, len(nodes) - 1)]
     valence = valence[valence >= 3]
     return float(np.sin(2.0 * np.pi / valence).min(initial=1.0))
 

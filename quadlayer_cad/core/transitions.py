@@ -90,29 +90,32 @@ def _sixty_degree_start(nodes: np.ndarray, quads: np.ndarray, three: np.ndarray,
     across = c - d
     width = float(np.hypot(*across))
     across = across / width
-    along = np.array([-across[1], across[0]])  # square to the big column, toward it from the small one
-    if float(along @ (0.5 * (d + c) - 0.5 * (nodes[n["A"]] + nodes[n["Bp"]]))) < 0.0:
-        along = -along
-    gap = float(along @ (0.5 * (d + c) - 0.5 * (nodes[n["A"]] + nodes[n["Bp"]])))  # between the columns
+    along = np.array([-across[1], across[0]])  # square to the big column ...
+    gap = float(along @ (0.5 * (d + c) - 0.5 * (nodes[n["A"]] + nodes[n["Bp"]])))  # ... the columns this far apart
+    along, gap = (along, gap) if gap >= 0.0 else (-along, -gap)  # (toward the big column from the small one)
     back = 0.5 * (gap - 0.5 * _TAN30 * width)  # P this far from M: A as far from the small column's place
     if back <= 0.0:
         return nodes
     p = m - back * along
     a = p - 0.5 * width * across - 0.5 * _TAN30 * width * along
     targets = {"A": a, "Bp": a + width * across - _TAN30 * width * along, "E": p + 0.5 * width * across - 0.5 * _TAN30 * width * along}
-    moved, parameters = nodes.copy(), {}
-    moved[n["P"]] = p
+    placed, parameters = {n["P"]: p}, {}
     for key, curve in zip(("A", "Bp", "E"), sliding):
         if curve is None:
-            moved[n[key]] = targets[key]
+            placed[n[key]] = targets[key]
             continue
         u = float(curve.locate(targets[key][None])[0])
         if not 1e-6 < u < 1.0 - 1e-6:
             return nodes
-        moved[n[key]], parameters[n[key]] = curve.point(np.array([u]))[0], u
-    near = np.isin(quads, list(curve_of)).any(axis=1)  # (all the search would raise: at the bound, it has nothing to do)
-    if smoothing_quality(moved, quads[near]).min() < AT_BOUND:
+        placed[n[key]], parameters[n[key]] = curve.point(np.array([u]))[0], u
+    near = quads[np.isin(quads, list(curve_of)).any(axis=1)]  # (all the search would raise: at the bound, it has nothing to do)
+    used, local = np.unique(near, return_inverse=True)
+    trial = nodes[used]
+    trial[np.searchsorted(used, list(placed))] = list(placed.values())
+    if smoothing_quality(trial, local.reshape(near.shape)).min() < AT_BOUND:
         return nodes
+    moved = nodes.copy()
+    moved[list(placed)] = list(placed.values())
     for i, u in parameters.items():
         on_curve[i] = u
     return moved
