@@ -571,6 +571,21 @@ def test_a_low_rib_is_one_block_with_the_strip_under_it(width, height):
     assert coverage_problems(mesh, both) == [] and mesh.quality()["min_scaled_jacobian"] > 0.99
 
 
+@pytest.mark.parametrize("gap, side, left", [(1.0, 1, True), (0.25, 1, False), (0.5, -1, True), (1.0, -1, False)])
+def test_a_low_rib_near_the_strip_end_is_one_block_and_the_stub_beyond_it_an_arm(gap, side, left):
+    """A low rib (1.83 x 0.35 on a 1.5 strip) whose foot is ``gap`` from the strip's end was refused: the step at that
+    foot was not looked for, its thin side being shorter than the strip is thick (a short end, it was taken to be).
+    Where the step's thick side is a low rib's top and its thin side runs to a convex corner, it is a step: the rib is
+    one block, the stub beyond it an arm."""
+    x = (-10.0 + gap + 0.915) if left else (10.0 - gap - 0.915)
+    face = (bd.Rectangle(20, 1.5) + bd.Pos(x, side * (0.75 + 0.175 - 0.01)) * bd.Rectangle(1.83, 0.37)).face()
+    for size, layers in ((1.5, 1), (0.75, 1), (0.5, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sorted(mesh.element_sets) == ["FACE", "FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
+        assert mesh.quality()["min_scaled_jacobian"] > 0.99
+
+
 def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_sides():
     from quadlayer_cad.core.curve import CurveChain, PolylineCurve
     from quadlayer_cad.core.steps import find_steps, step_blocks

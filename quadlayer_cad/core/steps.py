@@ -99,8 +99,9 @@ def find_steps(wires: Wires) -> list[Step]:
                 foot = ray_hit(wires, r, inward)
                 thickness = None if foot is None else float(norms(wires.point(np.array([foot]))[0] - r))
                 far = (i - 1) % m if face_after else (i + 1) % m  # the thin side's other end: a notch's other corner?
-                if thickness is None or (chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES):
-                    continue  # (no strip's side, a short end; a notch's floor may be short)
+                short = chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES
+                if thickness is None or (short and not _low_rib_near_the_end(chain, ends, turns, i, face_after, thickness)):
+                    continue  # (no strip's side, a short end; a notch's floor may be short, and a low rib's stub to the end)
                 end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness)
                 if not end_block and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
                     continue  # (a bend's leg, a strip's end)
@@ -148,6 +149,17 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             continue
         blocks.append((first, _cut(r, foot, not step.face_after)))
     return blocks
+
+
+def _low_rib_near_the_end(chain: CurveChain, ends: np.ndarray, turns: np.ndarray, i: int, face_after: bool, thickness: float) -> bool:
+    """Whether the step at vertex i (``ends`` (m, 2, 2): the edges' end tangents, ``turns`` (m,): the vertices' turns)
+    is a low rib's foot near the strip's end: its thick side (the rib's top) shorter than LOW_RIB thicknesses, then the
+    rib's other corner, its straight other face and its other foot; its short thin side running to a convex corner
+    (the strip's end: the stub beyond the rib is then an arm, however short)."""
+    m = len(chain.curves)
+    top, corner, face, foot, far = (i + 1, i + 2, i + 2, i + 3, i - 1) if face_after else (i - 2, i - 2, i - 3, i - 3, i + 1)
+    return bool(chain.curves[top % m].length < LOW_RIB * thickness and turns[corner % m] >= STEP_CORNER_DEGREES
+                and _straight(ends[face % m]) and turns[foot % m] <= -STEP_CORNER_DEGREES and turns[far % m] >= STEP_CORNER_DEGREES)
 
 
 def _partner(wires: Wires, steps: list[Step], k: int, shared: str, within: float) -> int | None:
