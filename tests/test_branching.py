@@ -130,6 +130,36 @@ def test_a_hub_is_a_wide_patch_of_quads_with_its_arms_strips_beside_it():
     assert scaled_jacobian(layered.nodes, layered.quads[layered.element_sets["FACE_PATCH_0"]]).min() >= 0.69
 
 
+@pytest.mark.parametrize(("radius", "widths", "angles"), [(4.5, (1.52, 1.3), (45.0, 225.0)), (4.6, (1.36, 1.41), (0.0, 180.0)),
+                                                        (4.1, (1.37, 1.13), (135.0, 270.0))])
+def test_a_hub_a_few_arm_widths_across_has_no_node_of_ten_quads(radius, widths, angles):
+    """At one layer of the arms' width, the hub's coarsest triangulation was one point joined to every corner: ten or
+    eleven quads round one node, 0.588 or 0.541 at best. A finer one is taken where the valences do not let 0.6."""
+    from user_shapes import hub_with_arms
+
+    from quadlayer_cad.core.quality import scaled_jacobian
+
+    face = hub_with_arms(radius, widths, angles)
+    mesh = ql.mesh_face(face, size=min(widths))
+    sj = scaled_jacobian(mesh.nodes, mesh.quads)
+    assert sj[mesh.element_sets["FACE_PATCH_0"]].min() >= 0.75
+    assert min(sj[ids].min() for name, ids in mesh.element_sets.items() if "_ARM_" in name) >= 0.9
+    valence = np.bincount(mesh.quads.ravel())
+    assert valence.max() <= 7 and coverage_problems(mesh, face) == []
+
+
+def test_a_patchs_valence_and_corner_bounds():
+    from quadlayer_cad.core.patch import corner_bound, valence_bound
+
+    fan = np.array([[10, k, (k + 1) % 10] for k in range(10)])  # the loop 0..9, vertex 10 inside: ten triangles round it
+    assert valence_bound(fan, 10) == pytest.approx(np.sin(np.radians(36.0)))
+    assert valence_bound(fan, 11) == pytest.approx(np.sin(np.radians(120.0)))  # none inside: a centre's three quads bound it
+    four = np.array([[4, k, (k + 1) % 4] for k in range(4)])  # four round the one inside: 90°, but still a centre's 120°
+    assert valence_bound(four, 4) == pytest.approx(np.sin(np.radians(120.0)))
+    assert corner_bound(np.array([180.0, 90.0, 270.0])) == pytest.approx(1.0)  # two quads, one, three: 90° each
+    assert corner_bound(np.array([180.0, 40.0])) == pytest.approx(np.sin(np.radians(40.0)))
+
+
 def test_a_strip_mesh_with_elements_tapered_into_triangles_is_not_returned_the_face_is_meshed_as_branching():
     """Fine and in 4 layers, the filleted disc between two arms meshed as one strip had quads whose edges were 1e-6
     of the edge opposite (all their corner Jacobians fine: the guard let it through); now its hub is a patch."""

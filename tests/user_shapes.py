@@ -375,6 +375,18 @@ def stems_crossing_below_a_bar(angles=(51.0, 118.0), width: float = 1.05):
     return (bd.Rectangle(40, 1.37) + stems[0] + stems[1]).face()
 
 
+def hub_with_arms(radius: float = 4.5, widths=(1.52, 1.3), angles=(45.0, 225.0)):
+    """A disc hub of ``radius`` with arms ``widths`` wide and 9 long at ``angles`` (degrees), each starting 0.5 inside
+    the rim. Meshed at one layer of the narrowest arm's width, the hub's coarsest triangulation had one point inside
+    joined to every corner (ten or eleven quads round one node: 0.588, 0.541)."""
+    arms = [bd.Rot(0, 0, a) * bd.Pos(radius - 0.5, 0) * bd.Rectangle(9, w, align=(bd.Align.MIN, bd.Align.CENTER))
+            for w, a in zip(widths, angles)]
+    face = bd.Circle(radius)
+    for arm in arms:
+        face = face + arm
+    return face.face()
+
+
 def y_thin_arm_off_a_wide_corner():
     """A thin arm (0.98) leaving where two wide ones (2.68, 2.69) meet at 108°: the wide arm's end corner stands past
     the thin one's side, and the junction's best plan by its angles alone left inverted elements (refused)."""
@@ -569,7 +581,7 @@ def filleted_bead():
 
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
-            "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
+            "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "hub_with_arms": hub_with_arms, "i_beam_rolled": i_beam_rolled,
             "y_thick_arm": y_thick_arm, "bracket_with_stiffener": bracket_with_stiffener, "stepped_t": stepped_t,
             "staggered_stems": staggered_stems, "y_arc_lips": y_arc_lips, "window_frame": window_frame, "ladder": ladder,
             "spoked_wheel": spoked_wheel, "ring_with_bar": ring_with_bar, "star_of_five": star_of_five, "k_joint": k_joint,
