@@ -616,6 +616,23 @@ def test_a_low_rib_near_the_strip_end_is_one_block_and_the_stub_beyond_it_an_arm
         assert mesh.quality()["min_scaled_jacobian"] > 0.99
 
 
+@pytest.mark.parametrize("gap, depth", [(1.39, 0.73), (1.0, 0.6), (1.39, 0.45)])
+def test_a_groove_beside_a_low_rib_is_a_notch_and_the_strip_between_them_an_arm(gap, depth):
+    """A rib and a groove in the same side ``gap`` apart: the groove's near wall was no step (its thick side, the strip
+    between them, shorter than twice the wall: taken for a bend's leg), and where it was, the short arm between them did
+    not take the wall into its end (a step over half as long as the cut beside it, whose arm's side beyond was short
+    too): refused with a sharp corner where no bend is. A thick side that ends at a rib's foot is no bend's leg, and a
+    step shorter than its cut is an end's."""
+    from user_shapes import rib_beside_a_deep_groove
+
+    face = rib_beside_a_deep_groove(gap, depth)
+    for size, layers in ((1.84, 1), (0.92, 1), (0.6, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in n for n in mesh.element_sets) == 2  # the rib's block, the groove's
+        assert mesh.quality()["min_scaled_jacobian"] > 0.8
+
+
 def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_sides():
     from quadlayer_cad.core.curve import CurveChain, PolylineCurve
     from quadlayer_cad.core.steps import find_steps, step_blocks

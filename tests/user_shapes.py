@@ -515,6 +515,14 @@ def rib_on_a_strip():
     return (bd.Rectangle(20, 1.5) + bd.Pos(0, 0.99) * bd.Rectangle(1.0, 0.52)).face()
 
 
+def rib_beside_a_deep_groove(gap: float = 1.39, depth: float = 0.73):
+    """A 30 x 1.84 strip with a 1.9 x 0.53 rib on its top side and, ``gap`` along, a 1.32-wide groove ``depth`` deep in
+    the same side: the strip between them is shorter than twice the groove is deep (a groove's wall was taken for a
+    bend's leg there), and the groove's wall is over half as long as the groove's floor is thick."""
+    face = bd.Rectangle(30, 1.84) + bd.Pos(-9.0, 0.92 + 0.265 - 0.01) * bd.Rectangle(1.9, 0.55)
+    return (face - bd.Pos(-8.05 + gap + 0.66, 0.92 - depth / 2 + 0.01) * bd.Rectangle(1.32, depth + 0.02)).face()
+
+
 def trapezoid_rib():
     """A strip with a trapezoid rib (a seal's sealing bead drawn as a polygon): its corners turn 56° each."""
     return (bd.Rectangle(20, 1.5) + bd.Polygon((-1, 0.7), (1, 0.7), (0.6, 1.3), (-0.6, 1.3), align=None)).face()
@@ -592,7 +600,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
             "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
             "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted,
-            "rib_on_a_strip": rib_on_a_strip, "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,
+            "rib_on_a_strip": rib_on_a_strip, "rib_beside_a_deep_groove": rib_beside_a_deep_groove, "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,
             "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
             "stepped_strip": stepped_strip, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,

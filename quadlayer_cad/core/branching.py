@@ -184,8 +184,9 @@ def _with_steps(curves: list[Curve], k: int, cut: np.ndarray) -> tuple[int, ...]
     def turn(a: int, b: int) -> float:  # at the vertex where the curve at loop position a runs into the next, b
         return abs(float(turn_degrees(curves[a % m].ends()[1][1][None], curves[b % m].ends()[1][0][None])[0]))
 
-    def short(pieces: list[int], beyond: int) -> bool:  # (beside the cut, or the side beyond the corner)
-        return sum(curves[i % m].length for i in pieces) < STEP * max(length, curves[beyond % m].length)
+    def short(pieces: list[int], beyond: int) -> bool:  # (beside the whole end, or the side beyond the corner)
+        step_length = sum(curves[i % m].length for i in pieces)
+        return step_length < STEP * max(length + step_length, curves[beyond % m].length)
 
     def step(side: int) -> list[int]:  # the curves of the step before the cut (side -1) or after it (+1), nearest first
         first, second = k + side, k + 2 * side

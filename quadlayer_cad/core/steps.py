@@ -103,7 +103,8 @@ def find_steps(wires: Wires) -> list[Step]:
                 if thickness is None or (short and not _low_rib_near_the_end(chain, ends, turns, i, face_after, thickness)):
                     continue  # (no strip's side, a short end; a notch's floor may be short, and a low rib's stub to the end)
                 end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness)
-                if not end_block and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
+                beside = turns[(i + 2) % m if face_after else (i - 2) % m] <= -STEP_CORNER_DEGREES  # the thick side ends at a rib's foot
+                if not end_block and not beside and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
                     continue  # (a bend's leg, a strip's end)
                 steps.append(Step(w, reflex, foot, face_after, thickness, int(thin), end_block, int(thick)))
     return steps
