@@ -419,6 +419,24 @@ def test_a_junction_whose_best_plan_does_not_fit_is_meshed_by_the_next(name, siz
     assert mesh.quality()["min_scaled_jacobian"] > floor
 
 
+@pytest.mark.parametrize("name, floor, before", [("cross_with_a_nub", 0.7, 0.3), ("y_thin_arm_off_a_wide_corner", 0.72, 0.6)])
+def test_a_junction_no_plan_fits_well_is_meshed_as_a_patch(name, floor, before, monkeypatch):
+    """Fine and in three layers, every plan of these junctions left a poor element (0.233 on the cross's nub, 0.581 where
+    the thin arm leaves the wide corner): the junction at the worst element is then meshed as a patch (triangles split
+    in three, the search round its worst), and that mesh kept where it is better and passes the guard."""
+    import quadlayer_cad.core.branching as branching
+
+    face = BRANCHES[name]()
+    mesh = ql.mesh_face(face, size=0.5, layers=3)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > floor
+
+    def no_patch(*args):
+        raise ql.NotNarrowError("no patch")
+
+    monkeypatch.setattr(branching, "junction_as_patch", no_patch)  # the plans' mesh alone: as it was
+    assert ql.mesh_face(face, size=0.5, layers=3).quality()["min_scaled_jacobian"] < before
+
+
 def test_a_short_flanges_stub_past_a_filleted_web_is_no_step():
     """Beyond the fillet, the stub's underside runs to its end's corner: a step's shape, but beyond that corner is the
     stub's short end, not a wider arm's side; its cut is square to the underside, not leaning across the web's."""

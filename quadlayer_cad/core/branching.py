@@ -26,7 +26,7 @@ from .curve import Curve, CurveChain, PolylineCurve
 from .cuts import STEP
 from .decomposition import WIDE_RATIO, Crossing, Decomposition, Run, decompose, with_cuts
 from .guard import check_mesh
-from .junction_mesh import junction_plan, mesh_junction, mesh_patch, run_members
+from .junction_mesh import junction_as_patch, junction_plan, mesh_junction, mesh_patch, run_members
 from .layers import Toward, layer_counts
 from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst
@@ -283,6 +283,17 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         if not junctions:
             break
         ranks = [r + (j in junctions) for j, r in enumerate(ranks)]
+    if best is not None and best_worst < _FAIR:  # the junctions at the best mesh's worst elements, if poor ...
+        junctions = _junctions_at(best, decomposition, face_name, scaled_jacobian(best.nodes, best.quads) <= best_worst)
+    if junctions and (best is None or best_worst < _FAIR):  # ... or last unfit, each as a patch, where no plan fits them
+        try:
+            mesh = _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves, made,
+                              frozenset(junctions))
+            if best is None or scaled_jacobian(mesh.nodes, mesh.quads).min() > best_worst:
+                check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
+                best = mesh
+        except (_Unfit, QuadLayerError):
+            pass  # (the plans' mesh stands, or their error)
     if best is None:
         raise first
     check_mesh(best.nodes, best.quads, best.node_edge, best.node_parameter, boundary, edge_names, holes)
@@ -322,15 +333,17 @@ class _Unfit(Exception):
 
 def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field, options: MeshOptions, face_name: str,
                edge_names: tuple[str, ...], names: tuple[str, ...], edges, edge_ids: list[int], curves: list[Curve],
-               made: dict) -> QuadMesh:
+               made: dict, as_patches: frozenset = frozenset()) -> QuadMesh:
     """The arms meshed with the counts the junctions' plans (the ``ranks[j]``-th best of junction j) ask for at their
     cuts (or taken from ``made``, by arm and end counts, and kept there), the junctions and patches meshed between
-    them, assembled and smoothed: the face's mesh before the guard. _Unfit, naming the junctions at them, where
-    elements are inverted."""
+    them (the junctions in ``as_patches`` as patches, :func:`~quadlayer_cad.core.junction_mesh.junction_as_patch`),
+    assembled and smoothed: the face's mesh before the guard. _Unfit, naming the junctions at them, where elements
+    are inverted."""
     cuts = decomposition.cuts
     patches = decomposition.patches
     count = {k: _natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options) for k in range(len(cuts))}
-    plans = {j: junction_plan(decomposition, j, edges, count, field, ranks[j]) for j in range(len(decomposition.junctions))}
+    plans = {j: junction_plan(decomposition, j, edges, count, field, ranks[j]) for j in range(len(decomposition.junctions))
+             if j not in as_patches}
     meshes, narrow = [], list(range(len(arms)))
     for a in narrow:
         sides, cuts_at = arms[a]
@@ -354,9 +367,10 @@ def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field
                                  f"{count[k]} layers its junction needs there (it has {len(ids) - 1}); use fewer layers or a smaller size")
     first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
     pieces = {f"{face_name}_ARM_{a}": np.arange(first_quad[k], first_quad[k + 1]) for k, a in enumerate(narrow)}
-    for j, plan in plans.items():
+    for j in range(len(decomposition.junctions)):
         before = sum(len(q) for q in assembly.quads)
-        quads = mesh_junction(assembly, decomposition, j, plan, cut_nodes, edges, names)
+        quads = (junction_as_patch(assembly, decomposition, j, cut_nodes, edges, names, field) if j in as_patches
+                 else mesh_junction(assembly, decomposition, j, plans[j], cut_nodes, edges, names))
         assembly.add_quads(quads, 0, np.zeros(len(quads), np.int64))
         pieces[f"{face_name}_JUNCTION_{j}"] = before + np.arange(len(quads))
     for p, patch in enumerate(patches):
@@ -368,7 +382,8 @@ def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field
     nodes, parameters = mesh.nodes, mesh.node_parameter
     if options.smooth:
         junctions = [ids for name, ids in pieces.items() if "_JUNCTION_" in name or "_PATCH_" in name]
-        hubs = ["_PATCH_" in name for name in pieces if "_JUNCTION_" in name or "_PATCH_" in name]
+        patch_like = {f"{face_name}_JUNCTION_{j}" for j in as_patches}  # (searched as hubs are)
+        hubs = ["_PATCH_" in name or name in patch_like for name in pieces if "_JUNCTION_" in name or "_PATCH_" in name]
         nodes, parameters = _smoothed(mesh, junctions, hubs, dict(zip(edge_ids, curves)))
     mesh = replace(mesh, nodes=nodes, node_parameter=parameters, node_sets=_edge_sets(nodes, mesh.node_edge, edge_ids, curves, edge_names),
                    piece_sets=pieces, axis=None, stations=None)

@@ -21,13 +21,13 @@ from .cuts import crotch_point
 from .decomposition import Decomposition, Run
 from .junction_corners import choose_corners, vertex_angles
 from .junctions import T_DEGREES, arm_direction, y_block, y_counts
-from .patch import quad_patch
+from .patch import interior_angles, quad_patch
 from .planar import norms, turn_degrees, units
 from .quality import signed_area
 from .sizing import SizeField, Stations
 from .wires import distance_on
 
-__all__ = ["run_members", "run_curve", "run_count", "junction_plan", "mesh_junction", "mesh_patch"]
+__all__ = ["run_members", "run_curve", "run_count", "junction_plan", "mesh_junction", "mesh_patch", "junction_as_patch"]
 
 
 def run_members(decomposition: Decomposition, edges, run: Run) -> tuple[list[Curve], list[int]]:
@@ -74,6 +74,46 @@ def mesh_patch(assembly: Assembly, decomposition: Decomposition, patch, cut_node
     middle = assembly.nodes[loop].mean(axis=0)[None]
     length = _asked_length(field, middle, 1.0)
     return quad_patch(assembly, loop, length)
+
+
+REFLEX_DEGREES = 200.0
+"""A node of a junction's loop whose interior angle is over this (a re-entrant corner of its run: a bar stepping in
+thickness across from a stem) is a corner of the polygon a patch triangulates, never a side's middle (the chord past it
+would run outside the face)."""
+
+
+def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, cut_nodes: dict, edges, names,
+                      field: SizeField) -> np.ndarray:
+    """Quads of junction j as a patch (:func:`~quadlayer_cad.core.patch.quad_patch`), for a junction none of whose
+    templates fit (a re-entrant corner in its run, which a mapped patch cannot take): its boundary the arms' cut nodes
+    and its runs split at their sharp corners, each part at the element length (one segment more on the one of most
+    where the count is odd), the loop started at a re-entrant corner. NotNarrowError where two re-entrant corners lie
+    an odd number of nodes apart, or the count cannot be made even."""
+    cuts = list(decomposition.junctions[j].cuts)
+    m = len(cuts)
+    runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
+    pieces = _loop_pieces(decomposition, cuts, runs, edges, {k: len(cut_nodes[k]) - 1 for k in cuts}, field)
+    free = [i for i, piece in enumerate(pieces) if piece["cut"] is None and piece["count"]]
+    x, y = decomposition.junctions[j].centre
+    if sum(piece["count"] for piece in pieces) % 2:
+        if not free:
+            raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has an odd number of nodes round it and no free side to even it")
+        pieces[max(free, key=lambda i: pieces[i]["count"])]["count"] += 1
+    loop = []
+    for k in range(m):
+        mine = [i for i, piece in enumerate(pieces) if piece["cut"] is None and piece["run"] == k and piece["count"]]
+        u = np.concatenate([[0.0]] + [np.linspace(pieces[i]["lo"], pieces[i]["hi"], pieces[i]["count"] + 1)[1:] for i in mine])
+        nodes = _run_nodes(assembly, decomposition, runs[k], len(u) - 1, cut_nodes[cuts[k]][-1], cut_nodes[cuts[(k + 1) % m]][0],
+                           edges, names, u if mine else None)
+        loop += [assembly.alias[cut_nodes[cuts[k]][:-1]], assembly.alias[nodes[:-1]]]
+    loop = np.concatenate(loop)
+    points = assembly.nodes[loop]
+    reflex = np.flatnonzero(interior_angles(points) > REFLEX_DEGREES)
+    if len(reflex):
+        if ((reflex - reflex[0]) % 2).any():
+            raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has re-entrant corners an odd number of nodes apart")
+        loop = np.roll(loop, -int(reflex[0]))
+    return quad_patch(assembly, loop, _asked_length(field, points.mean(axis=0)[None], 1.0))
 
 
 def run_count(decomposition: Decomposition, edges, run: Run, field: SizeField) -> int:

@@ -32,7 +32,7 @@ from .planar import cross, turn_degrees
 from .quality import scaled_jacobian
 from .smoothing import smooth_interior
 
-__all__ = ["quad_patch", "split_in_three", "valence_bound", "corner_bound"]
+__all__ = ["quad_patch", "split_in_three", "valence_bound", "corner_bound", "interior_angles"]
 
 _AREAS = (2.2, 1.5, 1.0, 0.7)
 """Triangles up to these many times the area of an equilateral one of side twice the element length, tried in turn:
@@ -61,7 +61,7 @@ def corner_bound(angles: np.ndarray) -> float:
     return float(np.sin(np.radians(shares)).max(axis=1).min())
 
 
-def _interior_angles(points: np.ndarray) -> np.ndarray:
+def interior_angles(points: np.ndarray) -> np.ndarray:
     """The interior angles (n,) in degrees of the counter-clockwise polygon ``points`` (n, 2)."""
     return 180.0 - turn_degrees(points - np.roll(points, 1, axis=0), np.roll(points, -1, axis=0) - points)
 
@@ -110,7 +110,7 @@ def quad_patch(assembly: Assembly, loop: np.ndarray, length: float) -> np.ndarra
     points = assembly.nodes[loop]
     m = len(loop) // 2
     segments = np.column_stack([np.arange(m), np.roll(np.arange(m), -1)])
-    target = min(_ENOUGH, corner_bound(_interior_angles(points)))
+    target = min(_ENOUGH, corner_bound(interior_angles(points)))
     best, best_quality = None, -np.inf
     for factor in _AREAS:
         area = factor * np.sqrt(3.0) / 4.0 * (2.0 * length) ** 2
