@@ -27,9 +27,9 @@ import numpy as np
 
 from ..errors import NotNarrowError
 from .axis_graph import branch_triangles, counter_clockwise, triangle_neighbours
-from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point
-from .planar import cross, next_rows, norms, turn_degrees
-from .steps import find_steps, step_blocks
+from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point, ray_hit
+from .planar import cross, next_rows, norms, turn_degrees, units
+from .steps import CORNER_DEGREES, find_steps, step_blocks
 from .wires import Wires, distance_on
 
 __all__ = ["Cut", "Junction", "Run", "Crossing", "Decomposition", "Patch", "decompose", "with_cuts"]
@@ -295,9 +295,7 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
     w = int(np.floor(a))
     if int(np.floor(b)) != w:
         return False
-    span = distance_on(a, b)
-    along = (wires.chains[w].bounds[:-1] - (a - w)) % 1.0
-    turns = wires.vertex_turns(w)[(along > 1e-9) & (along < span - 1e-9)]
+    turns = _vertex_turns(wires, a, b)
     sharp = turns[turns >= NUB_CORNER_DEGREES]
     if len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES:
         return True
@@ -324,6 +322,13 @@ def _height(wires: Wires, a: float, b: float) -> float:
 
 ACROSS_A_BEAD_DEGREES = 45.0  #: the side across a round nub turns convexly by less than this (a bead on a strip or a tube)
 _TURN_SAMPLES = 65  #: tangents along a run, for how far it turns
+
+
+def _vertex_turns(wires: Wires, a: float, b: float) -> np.ndarray:
+    """The turns in degrees (k,) of the wire's vertices strictly inside the run from position a on to b (one wire)."""
+    w = int(np.floor(a))
+    along = (wires.chains[w].bounds[:-1] - (a - w)) % 1.0
+    return wires.vertex_turns(w)[(along > 1e-9) & (along < distance_on(a, b) - 1e-9)]
 
 
 def _turning(wires: Wires, a: float, b: float, convex: bool = False) -> float:
@@ -354,8 +359,10 @@ def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tup
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
-    if len(kept) == 1:  # a stub past a nub near the strip's end: its cut across the strip, parallel to the other
-        kept = sorted(kept + [k for k in range(n) if k != kept[0] and not same[k] and _stub_cut(wires, made[kept[0]], made[k])][:1])
+    if len(kept) == 1 and (stub := _stub_across(wires, made[kept[0]], crotches)) is not None:  # a nub near the strip's end
+        (a, b), (c, d) = made[kept[0]], stub
+        if _is_nub(wires, b, c, (d, a)) or _is_nub(wires, d, a, (b, c)):
+            return [made[kept[0]], stub], (crotches[kept[0]], None)
     if len(kept) == 2 and not any(_is_nub(wires, float(t[(a + 1) % n]), float(t[b]), (float(t[(b + 1) % n]), float(t[a])))
                                   for a, b in (kept, kept[::-1])):
         kept = kept[:1]  # (two arms and fans: an arm running on round a corner, no junction)
@@ -466,8 +473,28 @@ PARALLEL_DEGREES = 20.0
 """A stub's cut runs across the strip: within this of parallel to the junction's other cut, and about as long."""
 
 
+def _stub_across(wires: Wires, kept: tuple[float, float], crotches: tuple) -> tuple[float, float] | None:
+    """The cut (start, end) across the stub of the strip past a nub near its end, if there is one: from a crotch of the
+    junction (the nub's far foot; not one of the ``kept`` cut's ends) straight across the strip, parallel to that cut
+    (:func:`_stub_cut`). The triangulation's corners there may lie anywhere on the stub (on a round end too), so the
+    cut is made, not picked among the corners' cuts."""
+    ends = wires.point(np.array(kept))
+    direction = units(ends[1] - ends[0])
+    for one in dict.fromkeys(c for c in crotches if c is not None):
+        at = crotch_point(one)
+        p = wires.point(np.array([at]))[0]
+        if norms(ends - p).min() <= 1e-9 * wires.length:
+            continue
+        foot = ray_hit(wires, p, direction)
+        if foot is None or int(np.floor(foot)) != int(np.floor(at)):
+            continue
+        if _stub_cut(wires, kept, (foot, at)) and (_vertex_turns(wires, foot, at) > -CORNER_DEGREES).all():
+            return float(foot), float(at)  # (the strip's end beyond it, no rib's or groove's foot: no stretch between two ribs)
+    return None
+
+
 def _stub_cut(wires: Wires, kept: tuple[float, float], cut: tuple[float, float]) -> bool:
-    """Whether ``cut`` (start, end), dropped as along the boundary, is the cut across a stub of the strip past a nub
+    """Whether ``cut`` (start, end) is the cut across a stub of the strip past a nub
     near its end: about parallel to the junction's ``kept`` cut and as long (the opposite way round the loop), the
     boundary beyond it (from its start on to its end) turning the strip round."""
     a, b = (wires.point(np.array(c)) for c in (kept, cut))
