@@ -283,8 +283,10 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         if not junctions:
             break
         ranks = [r + (j in junctions) for j, r in enumerate(ranks)]
-    if best is not None and best_worst < _FAIR:  # the junctions at the best mesh's worst elements, if poor ...
-        junctions = _junctions_at(best, decomposition, face_name, scaled_jacobian(best.nodes, best.quads) <= best_worst)
+    if best is not None and best_worst < _FAIR:  # the junctions at the best mesh's worst elements, if poor (not by a sharp corner) ...
+        worst_ones = scaled_jacobian(best.nodes, best.quads) <= best_worst
+        cornered = _corner_bound(best, worst_ones, [boundary] + holes) <= best_worst + _CORNER_SLACK
+        junctions = [] if cornered else _junctions_at(best, decomposition, face_name, worst_ones)
     if junctions and (best is None or best_worst < _FAIR):  # ... or last unfit, each as a patch, where no plan fits them
         try:
             mesh = _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves, made,
