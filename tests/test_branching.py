@@ -790,6 +790,17 @@ def test_a_face_with_a_hole_that_branches_but_does_not_mesh_says_why_not_that_it
         ql.mesh_face(face, size=1.65)
 
 
+def test_an_arm_that_does_not_end_at_its_cut_is_not_called_too_short():
+    """Three stems below a bar, two crossing (a hole between): an arm's end there held 94 elements along its cut, and
+    the refusal said the arm was "too short to step to the 1 layers its junction needs (it has 94)"; it says the arm
+    does not end at its cut, the cuts do not split the face into strips."""
+    stems = [bd.Pos(x, 0) * bd.Rot(0, 0, -a) * bd.Rectangle(12, w, align=(bd.Align.MIN, bd.Align.CENTER))
+             for x, w, a in ((-10.0, 1.91, 55.0), (0.0, 1.06, 101.0), (10.0, 1.74, 53.0))]
+    face = (bd.Rectangle(40, 1.65) + stems[0] + stems[1] + stems[2]).face()
+    with pytest.raises(ql.BranchingError, match=r"does not end at the cut: \d+ of its elements lie along it where its junction needs 1 across"):
+        ql.mesh_face(face, size=1.06)
+
+
 @pytest.mark.parametrize("radius, offset", [(0.6, 0.0), (1.2, 0.0), (0.6, 0.3)])
 def test_beads_facing_each_other_are_one_junction_with_a_cap_on_each_chord(radius, offset):
     """Two beads across the strip from each other were refused (the run across a round top must be nearly straight,

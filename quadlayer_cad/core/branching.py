@@ -365,8 +365,13 @@ def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field
     for k, ids in cut_nodes.items():  # an arm too short to step to what its junctions need
         if len(ids) != count[k] + 1:
             (x0, y0), (x1, y1) = decomposition.cut_points(k)
-            raise NotNarrowError(f"the arm beyond the cut from ({x0:.6g}, {y0:.6g}) to ({x1:.6g}, {y1:.6g}) is too short to step to the "
-                                 f"{count[k]} layers its junction needs there (it has {len(ids) - 1}); use fewer layers or a smaller size")
+            where = f"the arm beyond the cut from ({x0:.6g}, {y0:.6g}) to ({x1:.6g}, {y1:.6g})"
+            if len(ids) - 1 > 2 * count[k] + 2:  # (far more: the arm's end there is not the cut, but a side along it)
+                raise NotNarrowError(f"{where} does not end at the cut: {len(ids) - 1} of its elements lie along it where its junction "
+                                     f"needs {count[k]} across; the cuts there do not split the face into strips (branches crossing, "
+                                     "or a branch ending inside another?)")
+            raise NotNarrowError(f"{where} is too short to step to the {count[k]} layers its junction needs there (it has "
+                                 f"{len(ids) - 1}); use fewer layers or a smaller size")
     first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
     pieces = {f"{face_name}_ARM_{a}": np.arange(first_quad[k], first_quad[k + 1]) for k, a in enumerate(narrow)}
     for j in range(len(decomposition.junctions)):
