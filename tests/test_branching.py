@@ -651,6 +651,21 @@ def test_a_groove_beside_a_low_rib_is_a_notch_and_the_strip_between_them_an_arm(
         assert mesh.quality()["min_scaled_jacobian"] > 0.8
 
 
+@pytest.mark.parametrize("width, depth, offset", [(1.1, 0.36, 0.0), (1.82, 0.47, 0.0), (1.1, 0.36, 0.3)])
+def test_a_step_above_a_grooves_floor_is_that_notchs(width, depth, offset):
+    """A strip stepping in thickness on one side right over a groove in the other: the step's cut lands on the groove's
+    floor, and its block lay inside the notch's (cuts nested: "the cuts do not split it into arms"). A block inside
+    another is left out: the step's corners are in the notch block's run."""
+    from user_shapes import groove_under_a_step
+
+    face = groove_under_a_step(width, depth, offset)
+    for size, layers in ((1.45, 1), (0.725, 1), (0.5, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in n for n in mesh.element_sets) == 1
+        assert mesh.quality()["min_scaled_jacobian"] > 0.65
+
+
 def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_sides():
     from quadlayer_cad.core.curve import CurveChain, PolylineCurve
     from quadlayer_cad.core.steps import find_steps, step_blocks

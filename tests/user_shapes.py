@@ -523,6 +523,14 @@ def rib_beside_a_deep_groove(gap: float = 1.39, depth: float = 0.73):
     return (face - bd.Pos(-8.05 + gap + 0.66, 0.92 - depth / 2 + 0.01) * bd.Rectangle(1.32, depth + 0.02)).face()
 
 
+def groove_under_a_step(width: float = 1.1, depth: float = 0.36, offset: float = 0.0):
+    """A 30 x 1.45 strip stepping up by 0.51 on its top side at x = 0, with a groove ``width`` wide and ``depth`` deep
+    in its bottom side centred ``offset`` from the step: the step's cut from its corner lands on the groove's floor,
+    inside the notch's block (the two blocks' cuts nested: refused)."""
+    face = bd.Rectangle(30, 1.45) + bd.Pos(7.5, 0.725 + 0.255 - 0.01) * bd.Rectangle(15, 0.53)
+    return (face - bd.Pos(offset, -0.725 + depth / 2 - 0.01) * bd.Rectangle(width, depth + 0.02)).face()
+
+
 def trapezoid_rib():
     """A strip with a trapezoid rib (a seal's sealing bead drawn as a polygon): its corners turn 56° each."""
     return (bd.Rectangle(20, 1.5) + bd.Polygon((-1, 0.7), (1, 0.7), (0.6, 1.3), (-0.6, 1.3), align=None)).face()
@@ -605,7 +613,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
             "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
             "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted,
-            "rib_on_a_strip": rib_on_a_strip, "rib_beside_a_deep_groove": rib_beside_a_deep_groove,
+            "rib_on_a_strip": rib_on_a_strip, "rib_beside_a_deep_groove": rib_beside_a_deep_groove, "groove_under_a_step": groove_under_a_step,
             "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,
             "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
             "stepped_strip": stepped_strip, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,

@@ -273,7 +273,11 @@ def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]
     steps = [step for step in steps
              if (not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > AT_A_CUT * step.thickness)
              and not any(distance_on(a, step.reflex) < distance_on(a, b) for a, b in runs)]  # (nor in a junction's boundary)
-    for ends in step_blocks(wires, steps):
+    blocks = step_blocks(wires, steps)
+    bounds = [[(ends[k][1], ends[(k + 1) % len(ends)][0]) for k in range(len(ends))] for ends in blocks]  # each block's runs
+    for i, ends in enumerate(blocks):
+        if any(_within([p for c in ends for p in c], bounds[j]) for j in range(len(blocks)) if j != i):
+            continue  # (inside another block: a step above a groove's floor is that notch's, its corners in the notch's run)
         block = [Cut(*c, len(junctions), k) for k, c in enumerate(ends)]
         try:
             _check_cuts(wires, cuts + block)
@@ -282,6 +286,11 @@ def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]
         cuts += block
         junctions.append(Junction(wires.point(np.ravel(ends)).mean(axis=0), tuple(range(len(cuts) - len(block), len(cuts))),
                                   (None,) * len(block)))
+
+
+def _within(positions: list[float], runs: list[tuple[float, float]]) -> bool:
+    """Whether any of the loop ``positions`` lies strictly inside any of the ``runs`` (start, end)."""
+    return any(1e-9 < distance_on(a, p) < distance_on(a, b) - 1e-9 for a, b in runs for p in positions)
 
 
 def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bool:
