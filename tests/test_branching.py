@@ -666,6 +666,22 @@ def test_a_step_above_a_grooves_floor_is_that_notchs(width, depth, offset):
         assert mesh.quality()["min_scaled_jacobian"] > 0.65
 
 
+def test_a_short_arm_between_blocks_that_cannot_step_raises_the_count_at_its_cut(monkeypatch):
+    """A 2.41 strip with a groove 1.81 x 0.81 in one side and, 1.5 along, a low rib 1.22 x 0.74 on the other: in three
+    layers the short arm between their blocks ends at the groove's with its cut's three segments and two on the groove's
+    wall beside it, and had to step to the rib block's three within 1.5 (refused: too short to step). The count at the
+    rib block's cut is raised to what the arm has there, and the plans made again."""
+    import quadlayer_cad.core.branching as branching
+
+    face = (bd.Rectangle(30, 2.41) + bd.Pos(-3, 1.205 + 0.485 - 0.01) * bd.Rectangle(1.06, 0.99)
+            + bd.Pos(12, 1.205 + 0.37 - 0.01) * bd.Rectangle(1.22, 0.76) - bd.Pos(9, -1.205 + 0.405 - 0.01) * bd.Rectangle(1.81, 0.83)).face()
+    mesh = ql.mesh_face(face, size=1.205, layers=3)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.85
+    monkeypatch.setattr(branching, "_RAISED_CUTS", 0)
+    with pytest.raises(ql.NotNarrowError):
+        ql.mesh_face(face, size=1.205, layers=3)
+
+
 def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_sides():
     from quadlayer_cad.core.curve import CurveChain, PolylineCurve
     from quadlayer_cad.core.steps import find_steps, step_blocks

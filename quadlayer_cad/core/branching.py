@@ -54,6 +54,7 @@ _PLANS = 8
 is meshed again by its next best plan (and the best mesh kept), up to this many plans in all."""
 _FAIR = 0.6
 _SAME = 1e-3  #: a next plan whose worst element is the last one's to this: the worst is not the plans' to change, stop
+_RAISED_CUTS = 4  #: at most this many cuts raised to the counts of the short arms beside them
 _CORNER_SLACK = 0.02  #: ... or one this close to what a sharp corner of the face lets its element be
 STEP_DEGREES = 45.0
 """An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
@@ -258,9 +259,21 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     best, best_worst, first = None, -np.inf, None  # the best mesh made, its worst element; the best plans' error
     made = {}  # each arm's mesh by its end counts, for the next plans
     junctions: list[int] = []  # the junctions whose next plans are tried
+    floors: dict[int, int] = {}  # counts cuts were raised to, where a short arm could not step to its junction's
+
+    def assembled(as_patches: frozenset = frozenset()) -> QuadMesh:
+        while True:
+            try:
+                return _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves,
+                                  made, as_patches, floors)
+            except _Short as short:  # the arm's count at the cut taken for the junction's, and the plans made again
+                if floors.get(short.cut, 0) >= short.count or len(floors) >= _RAISED_CUTS:
+                    raise
+                floors[short.cut] = short.count
+
     for _ in range(_PLANS):
         try:
-            mesh = _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves, made)
+            mesh = assembled()
         except _Unfit as unfit:
             first, junctions = first or unfit.error, unfit.junctions
         except IndexError:  # (a junction with no next plan: what was made stands)
@@ -289,8 +302,7 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         junctions = [] if cornered else _junctions_at(best, decomposition, face_name, worst_ones)
     if junctions and (best is None or best_worst < _FAIR):  # ... or last unfit, each as a patch, where no plan fits them
         try:
-            mesh = _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves, made,
-                              frozenset(junctions))
+            mesh = assembled(frozenset(junctions))
             if best is None or scaled_jacobian(mesh.nodes, mesh.quads).min() > best_worst:
                 check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
                 best = mesh
@@ -325,6 +337,14 @@ def _junctions_at(mesh: QuadMesh, decomposition: Decomposition, face_name: str, 
     return [int(np.argmin(norms(centres - mesh.nodes[touching].mean(axis=0))))]
 
 
+class _Short(NotNarrowError):
+    """An arm too short to step from the count at cut ``cut`` it has (``count``) to the one its junction asks for."""
+
+    def __init__(self, message: str, cut: int, count: int):
+        super().__init__(message)
+        self.cut, self.count = cut, count
+
+
 class _Unfit(Exception):
     """The plans of ``junctions`` (indices) left inverted elements round them; ``error`` says where."""
 
@@ -335,15 +355,18 @@ class _Unfit(Exception):
 
 def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field, options: MeshOptions, face_name: str,
                edge_names: tuple[str, ...], names: tuple[str, ...], edges, edge_ids: list[int], curves: list[Curve],
-               made: dict, as_patches: frozenset = frozenset()) -> QuadMesh:
+               made: dict, as_patches: frozenset = frozenset(), floors: dict | None = None) -> QuadMesh:
     """The arms meshed with the counts the junctions' plans (the ``ranks[j]``-th best of junction j) ask for at their
     cuts (or taken from ``made``, by arm and end counts, and kept there), the junctions and patches meshed between
     them (the junctions in ``as_patches`` as patches, :func:`~quadlayer_cad.core.junction_mesh.junction_as_patch`),
-    assembled and smoothed: the face's mesh before the guard. _Unfit, naming the junctions at them, where elements
-    are inverted."""
+    assembled and smoothed: the face's mesh before the guard. Each cut's count is at least ``floors[k]`` where given.
+    _Unfit, naming the junctions at them, where elements are inverted; _Short where an arm ends at a cut with more
+    segments than its junction asks for (too short to step down to them)."""
     cuts = decomposition.cuts
     patches = decomposition.patches
-    count = {k: _natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options) for k in range(len(cuts))}
+    floors = floors or {}
+    count = {k: max(_natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options), floors.get(k, 0))
+             for k in range(len(cuts))}
     plans = {j: junction_plan(decomposition, j, edges, count, field, ranks[j]) for j in range(len(decomposition.junctions))
              if j not in as_patches}
     meshes, narrow = [], list(range(len(arms)))
@@ -370,8 +393,11 @@ def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field
                 raise NotNarrowError(f"{where} does not end at the cut: {len(ids) - 1} of its elements lie along it where its junction "
                                      f"needs {count[k]} across; the cuts there do not split the face into strips (branches crossing, "
                                      "or a branch ending inside another?)")
-            raise NotNarrowError(f"{where} is too short to step to the {count[k]} layers its junction needs there (it has "
-                                 f"{len(ids) - 1}); use fewer layers or a smaller size")
+            message = (f"{where} is too short to step to the {count[k]} layers its junction needs there (it has {len(ids) - 1}); "
+                       "use fewer layers or a smaller size")
+            if len(ids) - 1 > count[k]:
+                raise _Short(message, k, len(ids) - 1)
+            raise NotNarrowError(message)
     first_quad = np.concatenate([[0], np.cumsum([len(m.quads) for m in meshes])])
     pieces = {f"{face_name}_ARM_{a}": np.arange(first_quad[k], first_quad[k + 1]) for k, a in enumerate(narrow)}
     for j in range(len(decomposition.junctions)):
