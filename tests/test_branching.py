@@ -437,6 +437,17 @@ def test_a_junction_no_plan_fits_well_is_meshed_as_a_patch(name, floor, before, 
     assert ql.mesh_face(face, size=0.5, layers=3).quality()["min_scaled_jacobian"] < before
 
 
+def test_a_junction_too_small_for_a_patch_keeps_the_plans_mesh():
+    """A Y whose worst element (0.511) is a junction's, where the junction's loop at the element length has too few nodes
+    for a patch: triangle's ValueError (fewer than three vertices) escaped mesh_face. The plans' mesh stands."""
+    from user_shapes import y_of_rectangles
+
+    face = y_of_rectangles((2.5, 2.57, 0.85), (0.0, 137.0, 242.0))
+    for size, layers in ((0.85, 1), (0.425, 1), (0.425, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.5
+
+
 def test_a_short_flanges_stub_past_a_filleted_web_is_no_step():
     """Beyond the fillet, the stub's underside runs to its end's corner: a step's shape, but beyond that corner is the
     stub's short end, not a wider arm's side; its cut is square to the underside, not leaning across the web's."""

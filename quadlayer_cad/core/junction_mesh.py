@@ -107,6 +107,8 @@ def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, 
                            edges, names, u if mine else None)
         loop += [assembly.alias[cut_nodes[cuts[k]][:-1]], assembly.alias[nodes[:-1]]]
     loop = np.concatenate(loop)
+    if len(loop) < 6:  # (three corners at least, a side's middle between each two)
+        raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has {len(loop)} nodes round it, too few for a patch")
     points = assembly.nodes[loop]
     reflex = np.flatnonzero(interior_angles(points) > REFLEX_DEGREES)
     if len(reflex):

@@ -105,8 +105,8 @@ def quad_patch(assembly: Assembly, loop: np.ndarray, length: float) -> np.ndarra
     assembly (counter-clockwise, first node not repeated), its inner nodes added: elements about ``length`` long."""
     import triangle
 
-    if len(loop) % 2 or len(loop) < 4:
-        raise ValueError(f"a quad patch needs an even number of boundary nodes, at least 4; got {len(loop)}")
+    if len(loop) % 2 or len(loop) < 6:
+        raise ValueError(f"a quad patch needs an even number of boundary nodes, at least 6; got {len(loop)}")
     points = assembly.nodes[loop]
     m = len(loop) // 2
     segments = np.column_stack([np.arange(m), np.roll(np.arange(m), -1)])
