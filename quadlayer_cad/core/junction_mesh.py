@@ -88,7 +88,7 @@ def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, 
     templates fit (a re-entrant corner in its run, which a mapped patch cannot take): its boundary the arms' cut nodes
     and its runs split at their sharp corners, each part at the element length (one segment more on the one of most
     where the count is odd), the loop started at a re-entrant corner. NotNarrowError where two re-entrant corners lie
-    an odd number of nodes apart, or the count cannot be made even."""
+    an odd number of nodes apart, the count cannot be made even, or the loop has under six nodes (three corners)."""
     cuts = list(decomposition.junctions[j].cuts)
     m = len(cuts)
     runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
