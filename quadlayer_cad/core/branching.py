@@ -305,7 +305,7 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
             mesh = assembled(frozenset(junctions))
             if best is None or scaled_jacobian(mesh.nodes, mesh.quads).min() > best_worst:
                 check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
-                best = mesh
+                return mesh  # (checked: kept only where it passes)
         except (_Unfit, QuadLayerError, ValueError):
             pass  # (the plans' mesh stands, or their error; ValueError: a loop triangle cannot take as a polygon)
     if best is None:

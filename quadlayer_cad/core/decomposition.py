@@ -272,7 +272,7 @@ def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]
     runs = [(cuts[k].end, cuts[nxt].start) for j in junctions for k, nxt in zip(j.cuts, j.cuts[1:] + j.cuts[:1])]
     steps = [step for step in steps
              if (not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > AT_A_CUT * step.thickness)
-             and not any(distance_on(a, step.reflex) < distance_on(a, b) for a, b in runs)]  # (nor in a junction's boundary)
+             and not _within([step.reflex], runs)]  # (nor in a junction's boundary)
     blocks = step_blocks(wires, steps)
     bounds = [[(ends[k][1], ends[(k + 1) % len(ends)][0]) for k in range(len(ends))] for ends in blocks]  # each block's runs
     for i, ends in enumerate(blocks):

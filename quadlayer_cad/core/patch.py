@@ -28,7 +28,8 @@ from __future__ import annotations
 import numpy as np
 
 from .assembly import Assembly
-from .planar import cross, turn_degrees
+from .junction_corners import vertex_angles
+from .planar import cross
 from .quality import scaled_jacobian
 from .smoothing import smooth_interior
 
@@ -63,7 +64,7 @@ def corner_bound(angles: np.ndarray) -> float:
 
 def interior_angles(points: np.ndarray) -> np.ndarray:
     """The interior angles (n,) in degrees of the counter-clockwise polygon ``points`` (n, 2)."""
-    return 180.0 - turn_degrees(points - np.roll(points, 1, axis=0), np.roll(points, -1, axis=0) - points)
+    return vertex_angles(points - np.roll(points, 1, axis=0), np.roll(points, -1, axis=0) - points)
 
 
 def split_in_three(points: np.ndarray, vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
