@@ -27,7 +27,7 @@ from .planar import norms, turn_degrees
 from .spline_path import SplinePath
 from .tolerance import MODEL_TOLERANCE
 
-__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "TrimmedCurve", "as_curve", "merged_parameters", "project_on_polyline"]
+__all__ = ["Curve", "PolylineCurve", "CurveChain", "ReversedCurve", "TrimmedCurve", "as_curve", "merged_parameters", "project_on_polyline", "newton_located"]
 
 _LOCATE_NEWTON_STEPS = 4
 SHARP_DEGREES = 30.0  #: a polyline vertex turning by this much is a kink, whatever its neighbours do
@@ -163,12 +163,21 @@ class Curve(ABC):
         points = np.atleast_2d(np.asarray(points, dtype=float))
         grid = self.sample_parameters()
         polyline = self.polyline()
-        s = self._polyline_index().closest(points) if refine else project_on_polyline(polyline, grid, points, 1)
-        for _ in range(_LOCATE_NEWTON_STEPS if refine else 0):
-            d = self.tangent(s)
-            r = points - self.point(s)
-            s = np.clip(s + np.einsum("ij,ij->i", r, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
-        return s
+        if not refine:
+            return project_on_polyline(polyline, grid, points, 1)
+        return newton_located(self, points, self._polyline_index().closest(points))
+
+
+def newton_located(curve: Curve, points: np.ndarray, s: np.ndarray, steps: int = _LOCATE_NEWTON_STEPS) -> np.ndarray:
+    """Parameters s (n,) on ``curve`` of points (n, 2) moved by up to ``steps`` Gauss-Newton steps toward their closest
+    curve points (held to [0, 1]); the steps stop where one changes nothing (so would the next: the same numbers)."""
+    for _ in range(steps):
+        at, d = curve.point_and_tangent(s)
+        stepped = np.clip(s + np.einsum("ij,ij->i", points - at, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
+        if np.array_equal(stepped, s):
+            break
+        s = stepped
+    return s
 
 
 def _evenly_split(vertices: np.ndarray, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -493,8 +502,15 @@ class CurveChain(Curve):
         # flipped (no reversed path is made for it), and its tie-back reads that curve's parameter
         self._own = [(c.curve, True) if isinstance(c, ReversedCurve) else (c, False) for c in self.curves]
         self._flipped = np.array([flipped for _, flipped in self._own])  # (m,) bool
-        if all(c.path is not None for c, _ in self._own):
-            self.path = SplinePath.join([c.path for c, _ in self._own], list(self._flipped))
+        self._path: SplinePath | None = None
+
+    @property
+    def path(self) -> SplinePath | None:
+        """The members' paths joined into one (made when first asked for: a chain made only to be cut, or whose
+        ends alone are read, never joins them); None where a member has none."""
+        if self._path is None and all(c.path is not None for c, _ in self._own):
+            self._path = SplinePath.join([c.path for c, _ in self._own], list(self._flipped))
+        return self._path
 
     def member(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Member index (n,) int64 and member parameter (n,) for chain parameters s (n,)."""

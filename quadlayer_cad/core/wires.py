@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .curve import CurveChain, closest_on_segments
+from .curve import CurveChain, closest_on_segments, newton_located
 from .planar import norms, previous_rows, turn_degrees, units
 
 __all__ = ["Wires", "distance_on"]
@@ -96,10 +96,7 @@ class Wires:
         points = np.atleast_2d(np.asarray(points, dtype=float))
         best, distance = np.zeros(len(points)), np.full(len(points), np.inf)
         for w, chain in enumerate(self.chains):
-            t = closest_on_segments(chain.polyline(), chain.sample_parameters(), points)
-            for _ in range(4):
-                p, d = chain.point_and_tangent(t)
-                t = np.clip(t + np.einsum("ij,ij->i", points - p, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
+            t = newton_located(chain, points, closest_on_segments(chain.polyline(), chain.sample_parameters(), points), 4)
             gap = norms(chain.point(t) - points)
             closer = gap < distance
             best[closer], distance[closer] = w + (t[closer] % 1.0), gap[closer]
