@@ -98,6 +98,29 @@ def test_square_is_not_narrow():
         ql.mesh_face(bd.Face(bd.Wire.make_polygon([(0, 0), (5, 0), (5, 5), (0, 5)])), size=1.0)
 
 
+@pytest.mark.parametrize("corners, tip", [
+    ([(0, 0), (20, 0), (0, 2)], r"\(20, 0\), where its sides meet at 5.71°"),  # a wedge: three edges
+    ([(0, 0), (10, 0.3), (20, 0), (0, 2)], r"\(20, 0\), where its sides meet at 3.99°"),  # its lower side in two
+])
+def test_a_wedge_is_refused_saying_where_it_tapers_to_a_point_and_how_to_give_it_an_end(corners, tip):
+    """A strip whose long sides meet at a point (a knife-edge lip) has no end there. It was refused with "not a narrow
+    strip: its long sides are only 1 times as long as its ends", which it is not; the message now names the tip and
+    says to cut it off or round it."""
+    with pytest.raises(NotNarrowError, match=tip + r".*cut the tip off with a short edge or round it"):
+        ql.mesh_face(bd.Face(bd.Wire.make_polygon(corners)), size=0.8)
+
+
+def test_a_wedge_with_its_tip_cut_off_meshes_as_that_advice_says():
+    mesh = ql.mesh_face(bd.Face(bd.Wire.make_polygon([(0, 0), (20, 0), (20, 0.2), (0, 2)])), size=0.8, layers=2)
+    assert mesh.quality()["min_scaled_jacobian"] > 0.99
+
+
+def test_a_square_is_told_nothing_of_tips():
+    with pytest.raises(NotNarrowError) as refused:
+        ql.mesh_face(bd.Rectangle(5, 5), size=1.0)
+    assert "tapers to a point" not in str(refused.value)
+
+
 def test_disc_is_not_narrow():
     with pytest.raises(NotNarrowError, match="has 1 edge"):
         ql.mesh_face(bd.Face(bd.Wire([bd.CenterArc((0, 0), 5, 0, 360)])), size=1.0)

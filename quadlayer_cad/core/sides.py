@@ -30,6 +30,10 @@ MIN_SLENDERNESS times as long."""
 _LONGEST_END = 3  #: edges an end may be made of
 _ROUND_DEGREES = 15.0  #: two ends with their corners that turn by 360° within this turn the strip round ...
 _ROUGHLY_ROUND_DEGREES = 60.0  #: ... and within this, roughly (sides whose end directions differ)
+TIP_DEGREES = 120.0
+"""A vertex where the loop turns by this much or more toward the face (its sides meeting at 60° or less) between two
+edges each over twice as long as the loop's shortest is a tip: the face tapers to a point there, and no end lies
+there for a strip to end on."""
 
 __all__ = ["StripSides", "check_ends", "check_no_kinks", "find_ends", "sides_from_loop", "loop_is_counter_clockwise"]
 
@@ -216,7 +220,7 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     if m < 4:
         raise NotNarrowError(
             f"the outer boundary has {m} edge(s); a narrow strip needs at least 4: "
-            "two long sides and two short ends"
+            "two long sides and two short ends" + _tip_advice(curves)
         )
     length = np.array([c.length for c in curves])
     at_vertex, along = _turns(curves)
@@ -246,6 +250,7 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
             f"the face is not a narrow strip: with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and "
             f"{_edges_of(s2[k], c2[k], m)}) its long sides are only {bound[k]:.3g} times as long as its ends; "
             f"expected at least {MIN_SLENDERNESS:g}" + ("" if fixed is None else f" ({STUB_SLENDERNESS:g} beyond a cut, its other end turning it round)")
+            + _tip_advice(curves)
         )
     candidates = wanted.nonzero()[0]
     chords = np.array([c.ends()[0] for c in curves])  # (m, 2, 2)
@@ -253,6 +258,24 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     first = _most_slender(candidates[np.argsort(-bound[candidates], kind="stable")], bound, chain1, chain2,
                           cumulative[(s1 + c1) % m], cumulative[(s2 + c2) % m], chords, cumulative)
     return (int(s1[first]), int(c1[first])), (int(s2[first]), int(c2[first]))
+
+
+def _tip_advice(curves: list[Curve]) -> str:
+    """What to tell a user whose face tapers to a point (a wedge, a knife-edge lip): where its sharpest tip is (a
+    vertex turning by :data:`TIP_DEGREES` or more toward the face between two long edges) and how to give it an end;
+    '' where it has none."""
+    m = len(curves)
+    length = np.array([c.length for c in curves])
+    turn = _turns(curves)[0] * (1.0 if loop_is_counter_clockwise(curves) else -1.0)  # (m,): > 0 where convex, at curve k's start
+    long_edge = length > 2.0 * length.min()
+    tips = np.flatnonzero((turn >= TIP_DEGREES) & long_edge & long_edge[np.arange(-1, m - 1)])
+    if not len(tips):
+        return ""
+    k = int(tips[np.argmax(turn[tips])])
+    x, y = curves[k].ends()[0][0]
+    return (f"; it tapers to a point at ({x:.6g}, {y:.6g}), where its sides meet at {180.0 - float(turn[k]):.3g}°, and a strip needs "
+            "a short end there: cut the tip off with a short edge or round it with a fillet (a pointed end of two short "
+            "edges meets at a node between two layers: it meshes at layers=2 or more)")
 
 
 def _scored(pairs, sums, perimeter: float, orientation: float, m: int, fixed: int | None = None) -> tuple[np.ndarray, ...]:
