@@ -23,20 +23,22 @@ from quadlayer_cad.core.axis_graph import check_not_branching
 from quadlayer_cad.core.bubbles import pack_bubbles
 from quadlayer_cad.core.cdt import triangulate_strip
 from quadlayer_cad.core.chordal import axis_of, check_simple, triangulate_boundary
+from quadlayer_cad.core.closed_form import closed_form_columns
 from quadlayer_cad.core.guard import check_mesh
 from quadlayer_cad.core.options import MeshOptions
 from quadlayer_cad.core.sides import check_ends, check_no_kinks
-from quadlayer_cad.core.sizing import as_size_field
+from quadlayer_cad.core.sizing import Uniform, as_size_field
 from quadlayer_cad.core.strip import axis_stations, layered_mesh, layers_per_column, single_layer
 from quadlayer_cad.core.width import local_widths
 
 ROOT = Path(__file__).resolve().parents[1]
-MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "purlin")
-"""The models meshed in one piece (those with sharp bends are meshed piece by piece, not by these stages)."""
+MODELS = ("tire", "hat", "wavy", "hem", "letter_m", "widening", "purlin", "taper", "sector")
+"""The models meshed in one piece (those with sharp bends are meshed piece by piece, not by these stages); the taper's
+and the sector's columns are in closed form (four straight edges, an annular sector), with no stage 1 or axis."""
 COLUMNS = (
     "CAD face -> sides", "boundary check", "local width", "stage-1 bubbles", "triangulation", "stage 1 (all)",
-    "branch + kink checks", "chordal axis", "axis sizing + bubbles", "columns + smoothing", "layers + tie-back",
-    "face boundary", "guard", "total",
+    "branch + kink checks", "chordal axis", "axis sizing + bubbles", "columns + smoothing", "closed-form columns",
+    "layers + tie-back", "face boundary", "guard", "total",
 )
 
 
@@ -74,6 +76,19 @@ def staged_mesh(face, size, options: MeshOptions = MeshOptions()) -> tuple[ql.Qu
     check_ends(sides)
     boundary = sides.boundary()
     lap("face boundary")
+    field = as_size_field(size)
+    closed = closed_form_columns(sides, field.length, options.columns) if isinstance(field, Uniform) else None
+    lap("closed-form columns")
+    if closed is not None:  # (as mesh_sides: four straight edges or an annular sector, no axis)
+        check_simple(sides.gamma1, sides.gamma2)
+        lap("boundary check")
+        single, chordal, points = closed
+        mesh = layered_mesh(sides, single, layers_per_column(single, options), chordal, points, options, smooth=False)
+        lap("layers + tie-back")
+        check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
+        lap("guard")
+        times["total"] = sum(times.values())
+        return mesh, times
     triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
     lap("stage 1 (all)")
     check_not_branching(triangulation.vertices, triangulation.triangles)
@@ -81,7 +96,7 @@ def staged_mesh(face, size, options: MeshOptions = MeshOptions()) -> tuple[ql.Qu
     lap("branch + kink checks")
     chordal = axis_of(triangulation)
     lap("chordal axis")
-    stations = axis_stations(sides, chordal, as_size_field(size), options)
+    stations = axis_stations(sides, chordal, field, options)
     lap("axis sizing + bubbles")
     single = single_layer(sides, chordal, stations.s, options.smooth)
     lap("columns + smoothing")

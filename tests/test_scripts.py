@@ -57,14 +57,17 @@ def test_the_property_search_runs_the_property_tests_body_over_seeded_strips(cap
 
 
 def test_stage_times_add_up_to_less_than_the_total():
-    rows = _benchmark("stage_times")["main"](["--repeat", "2", "--models", "hem"])
-    hem = rows["hem"]
-    stages = ("CAD face -> sides", "face boundary", "stage 1 (all)", "branch + kink checks", "chordal axis",
+    rows = _benchmark("stage_times")["main"](["--repeat", "2", "--models", "hem", "taper"])
+    hem, taper = rows["hem"], rows["taper"]
+    stages = ("CAD face -> sides", "face boundary", "closed-form columns", "stage 1 (all)", "branch + kink checks", "chordal axis",
               "axis sizing + bubbles", "columns + smoothing", "layers + tie-back", "guard")
     assert all(hem[stage] > 0 for stage in stages)
     assert sum(hem[stage] for stage in stages) == pytest.approx(hem["total"])
     assert hem["stage-1 bubbles"] < hem["stage 1 (all)"]
     assert hem["guard"] < 0.1 * hem["total"]
+    closed = ("CAD face -> sides", "face boundary", "closed-form columns", "boundary check", "layers + tie-back", "guard")
+    assert all(taper[stage] > 0 for stage in closed) and "stage 1 (all)" not in taper  # (its columns in closed form: no axis)
+    assert sum(taper[stage] for stage in closed) == pytest.approx(taper["total"])
 
 
 def test_ab_alternates_two_copies_of_a_checkout_in_one_process(tmp_path):
