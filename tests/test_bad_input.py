@@ -121,6 +121,14 @@ def test_a_square_is_told_nothing_of_tips():
     assert "tapers to a point" not in str(refused.value)
 
 
+def test_a_strip_just_short_of_slender_is_told_a_number_below_the_bound():
+    """An L whose inner sides are 5.9994 long and its legs 3 wide: 1.9998 times, and it said "only 2 times as long as its
+    ends; expected at least 2"."""
+    thick_l = bd.Face(bd.Wire.make_polygon([(0, 0), (6, 0), (6, 3), (3.0006, 3), (3.0006, 6), (0, 6)]))
+    with pytest.raises(NotNarrowError, match=r"only 1\.999 times as long as its ends; expected at least 2"):
+        ql.mesh_face(thick_l, size=1.0)
+
+
 def test_disc_is_not_narrow():
     with pytest.raises(NotNarrowError, match="has 1 edge"):
         ql.mesh_face(bd.Face(bd.Wire([bd.CenterArc((0, 0), 5, 0, 360)])), size=1.0)
