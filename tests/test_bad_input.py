@@ -115,6 +115,15 @@ def test_a_wedge_with_its_tip_cut_off_meshes_as_that_advice_says():
     assert mesh.quality()["min_scaled_jacobian"] > 0.99
 
 
+def test_a_lip_that_tapers_to_a_point_is_refused_saying_where_its_tip_is_and_meshes_with_the_tip_cut_off():
+    """A strip with a wedge lip off one side (a knife-edge seal lip): the lip is an arm with no end at its tip."""
+    lip = [(0, -1), (20, -1), (20, 1), (11, 1), (20, 8), (8, 1), (0, 1)]
+    with pytest.raises(ql.BranchingError, match=r"its boundary has 3 edge\(s\).*tapers to a point at \(20, 8\)"):
+        ql.mesh_face(bd.Face(bd.Wire.make_polygon(lip)), size=0.8)
+    cut = lip[:4] + [(20, 7.7), (19.7, 8)] + lip[5:]
+    assert ql.mesh_face(bd.Face(bd.Wire.make_polygon(cut)), size=0.8).quality()["min_scaled_jacobian"] > 0.85
+
+
 def test_a_square_is_told_nothing_of_tips():
     with pytest.raises(NotNarrowError) as refused:
         ql.mesh_face(bd.Rectangle(5, 5), size=1.0)

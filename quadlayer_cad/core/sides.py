@@ -219,7 +219,7 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     m = len(curves)
     if m < 4:
         raise NotNarrowError(
-            f"the outer boundary has {m} edge(s); a narrow strip needs at least 4: "
+            f"{'the outer boundary' if fixed is None else 'its boundary'} has {m} edge(s); a narrow strip needs at least 4: "
             "two long sides and two short ends" + _tip_advice(curves)
         )
     length = np.array([c.length for c in curves])
