@@ -161,10 +161,8 @@ class Curve(ABC):
         refined by Gauss-Newton steps on the exact curve unless ``refine`` is False.
         """
         points = np.atleast_2d(np.asarray(points, dtype=float))
-        grid = self.sample_parameters()
-        polyline = self.polyline()
         if not refine:
-            return project_on_polyline(polyline, grid, points, 1)
+            return project_on_polyline(self.polyline(), self.sample_parameters(), points, 1)
         return newton_located(self, points, self._polyline_index().closest(points))
 
 

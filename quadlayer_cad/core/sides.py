@@ -245,7 +245,7 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     if wanted is None and not len(bound):
         raise NotNarrowError(f"the piece's boundary has {m} edges; too few for a strip with edge {fixed} as one end")
     if wanted is None:
-        k = int(bound.argmax())  # the sides far apart too (a face that branches, or bulges) is told later; (rounded down: 1.9999 is not 2)
+        k = int(bound.argmax())  # the sides far apart too (a face that branches, or bulges) is told later (its ratio rounded down: 1.9999 is not 2)
         raise NotNarrowError(
             f"the face is not a narrow strip: with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and "
             f"{_edges_of(s2[k], c2[k], m)}) its long sides are only {np.floor(1e3 * bound[k]) / 1e3:.4g} times as long as its ends; "

@@ -96,7 +96,7 @@ class Wires:
         points = np.atleast_2d(np.asarray(points, dtype=float))
         best, distance = np.zeros(len(points)), np.full(len(points), np.inf)
         for w, chain in enumerate(self.chains):
-            t = newton_located(chain, points, closest_on_segments(chain.polyline(), chain.sample_parameters(), points), 4)
+            t = newton_located(chain, points, closest_on_segments(chain.polyline(), chain.sample_parameters(), points))
             gap = norms(chain.point(t) - points)
             closer = gap < distance
             best[closer], distance[closer] = w + (t[closer] % 1.0), gap[closer]
