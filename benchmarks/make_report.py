@@ -191,7 +191,9 @@ def main(argv=None) -> Path:
         "Wall time in ms of each stage of our single-layer mesh (the fastest of "
         f"{args.repeat * 2} runs). \"stage 1 (all)\" is the bubbles on the sides and their triangulation, timed "
         "again in its four parts in the columns before it; the total is the sum of the other stages. \"face boundary\" "
-        "and \"guard\" are the check of every mesh against its face.",
+        "and \"guard\" are the check of every mesh against its face. The taper's and the sector's columns are in closed "
+        "form (four straight edges, an annular sector: \"closed-form columns\"), with no stage 1 and no axis; there the "
+        "boundary check is a stage of its own, in the total.",
         "",
         stage_times.table(stages),
         "",
