@@ -72,7 +72,32 @@ def test_a_round_cap_with_layers_has_its_nodes_spread_along_the_arc_and_good_ele
         angle = np.sort(np.abs(np.arctan2(d0[0] * d[:, 1] - d0[1] * d[:, 0], d @ d0)))  # from one corner, 0 to π
         gaps = np.diff(angle)
         assert angle[-1] == pytest.approx(np.pi) and gaps.max() < 2.5 * gaps.min()  # not piled on the corners
-    assert mesh.quality()["min_scaled_jacobian"] > (0.7 if layers == 2 else 0.86 if layers == 3 else 0.8)  # 3: the polar cap
+    assert mesh.quality()["min_scaled_jacobian"] > (0.86 if layers in (2, 3) else 0.8)  # 2 and 3: the polar cap
+
+
+@pytest.mark.parametrize("fillet, layers_at_the_end, worst", [(None, 3, 0.86), (0.9, 3, 0.84), (0.6, 2, 0.79)])
+def test_a_deep_cap_at_two_layers_is_meshed_at_three_and_a_shallow_one_at_two(fillet, layers_at_the_end, worst):
+    """Two quarter blocks of a half circle can be no better than 0.707 (a rim node between two 45° spans has 135°): at two
+    layers a half-round end (fillet None) or one nearly so steps to three layers before it, and the polar cap takes it
+    (0.866); a flatter end with fillets (depth 0.6) keeps its two quarters, the better there (0.796 against 0.735)."""
+    import build123d as bd
+
+    from quadlayer_cad.core.caps import cap_depth
+
+    if fillet is None:
+        face = round_cap()
+    else:
+        with bd.BuildSketch() as sketch:
+            bd.Rectangle(30, 2)
+            bd.fillet(sketch.vertices(), fillet)
+        face = sketch.sketch.faces()[0]
+    depth = cap_depth(face_sides(face), 2)
+    assert depth == pytest.approx(1.0 if fillet is None else fillet, abs=1e-6)
+    mesh = ql.mesh_face(face, size=1.0, layers=2)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > worst
+    for end in ("PI1", "PI2"):  # the cap's own nodes, and the column before it: one more layer
+        column = np.flatnonzero((mesh.node_column == (0 if end == "PI1" else mesh.node_column.max())))
+        assert len(column) == layers_at_the_end + 1
 
 
 @pytest.mark.parametrize("make, ends", [(z_sharp, (0, 4)), (z_purlin, (0, 6)), (hat_sharp, (0, 6))])

@@ -17,6 +17,12 @@ With an odd k there is no middle node c, and the quarters are uneven; a *polar* 
 strip's outer layers wrap round the middle of the chord's middle segment as rings, crossed by three (or
 five) rays to the rim, and the middle layer ends in a half-disc of trapezoids. Three rays give elements
 of 60° sectors (sin 60° = 0.866; a 3-layer slot's cap was 0.445 as two quarters); the better cap is kept.
+
+Two quarters of a half circle can be no better than 0.707: each has three rim nodes spanning 90°, and the middle one's
+angle is 135° wherever it sits. So a *deep* cap (:func:`cap_depth` at least :data:`DEEP_CAP`) beyond a column of two
+layers is meshed at three: the strip steps to three layers just before it (a layer transition, 0.866) and the polar
+cap takes it (0.866 on a half circle). A shallower cap, a flat end with fillets, keeps its two quarters, which are
+the better there (:data:`DEEP_CAP`).
 """
 
 from __future__ import annotations
@@ -30,14 +36,18 @@ from .corner_blocks import best_block, round_block
 from .curve import Curve, CurveChain
 from .guard import DEGENERATE
 from .intersect import intersect_lines
-from .planar import norms, turn_degrees, units
+from .planar import cross, norms, turn_degrees, units
 from .quality import signed_area
 from .sides import StripSides
 
-__all__ = ["CAP_DEGREES", "is_cap", "check_end_corners", "cap_block", "chord_cap"]
+__all__ = ["CAP_DEGREES", "DEEP_CAP", "is_cap", "cap_depth", "check_end_corners", "cap_block", "chord_cap"]
 
 CAP_DEGREES = 30.0
 """An end that leaves its corners at this angle or more to its chord, smoothly, is a round cap."""
+DEEP_CAP = 0.75
+"""A cap at least this deep (:func:`cap_depth`) beyond two layers is meshed at three. Measured on a 2-wide strip
+whose ends are rounded by fillets (2 layers, worst element as two quarters / at three layers): depth 0.6 0.796 /
+0.735, 0.7 0.789 / 0.786, 0.8 0.769 / 0.821, 0.9 0.741 / 0.847, a half circle 0.707 / 0.866."""
 
 
 _POLAR_RAYS = (3, 5)  #: rim segments a polar cap may take (more leave thin trapezoids at its core)
@@ -59,6 +69,17 @@ def is_cap(sides: StripSides, end: int) -> bool:
     points, tangent = curve.ends()
     chord = np.tile(points[1] - points[0], (2, 1))
     return bool((np.abs(turn_degrees(chord, tangent)) >= CAP_DEGREES).all())
+
+
+def cap_depth(sides: StripSides, end: int) -> float:
+    """How deep the cap Π1 (end 1) or Π2 (end 2) is: the farthest it reaches from its chord over half the chord's
+    length (1 for a half circle; twice the fillets' radius over the width for a flat end with fillets)."""
+    curve, _ = _end_curve(sides, end)
+    (a, b), _ = curve.ends()
+    chord = b - a
+    half = 0.5 * float(np.hypot(*chord))
+    reach = np.abs(cross(chord, curve.point(_TURN_SAMPLES) - a)) / (2.0 * half)
+    return float(reach.max()) / half
 
 
 def check_end_corners(sides: StripSides) -> None:

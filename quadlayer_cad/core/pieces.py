@@ -19,7 +19,7 @@ import numpy as np
 
 from .assembly import Assembly, Rim
 from .bends import Bend, arm_sides
-from .caps import cap_block, is_cap
+from .caps import DEEP_CAP, cap_block, cap_depth, is_cap
 from .chordal import MIN_SLENDERNESS, arm_axis, is_straight
 from .closed_form import straight_columns
 from .corner_blocks import fillet_corner_block, grid_block, round_block
@@ -80,6 +80,17 @@ def _arm_columns(arm: StripSides, field: SizeField, options: MeshOptions, follow
     chordal = arm_axis(arm.gamma1, arm.gamma2, options.fraction, options.settings)
     stations = axis_stations(arm, chordal, field, options, follow_sides)
     return single_layer(arm, chordal, stations.s, options.smooth), chordal, stations.points
+
+
+def _stepped_to_three(counts: np.ndarray, end: int) -> None:
+    """The counts (n,) of an arm whose end column (``end``: 0 or -1) of two layers ends at a deep cap, raised in place to
+    three there (the cap then meshes at 0.866, not 0.707: :mod:`~quadlayer_cad.core.caps`), stepping up to it; left as
+    they are where the step would change the count at the arm's other end (a short arm: a cut or a bend's count there)."""
+    raised = counts.copy()
+    raised[end] = 3
+    raised = stepped_counts(raised)
+    if raised[-1 - end] == counts[-1 - end]:
+        counts[:] = raised
 
 
 def _length_at(field: SizeField, column: np.ndarray) -> float:
@@ -183,6 +194,9 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         counts[0][:] = np.maximum(counts[0], raised)
     _matched_counts(counts, bends)
     capped = (is_cap(sides, 1), is_cap(sides, 2))
+    for arm_counts, end, cap in ((counts[0], 0, capped[0]), (counts[-1], -1, capped[1])):
+        if cap and arm_counts[end] == 2 and cap_depth(sides, 1 if end == 0 else 2) >= DEEP_CAP:
+            _stepped_to_three(arm_counts, end)
     if capped[0]:  # the cap is cut off at its chord: the arm ends there
         arms[0] = replace(arms[0], pi1=None, pi1_edges=(real + 2 * len(bends),))
     if capped[1]:
