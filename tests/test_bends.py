@@ -21,10 +21,15 @@ def _bend_quality(turn: float, layers: int) -> float:
 @pytest.mark.parametrize("name", sorted(BENDS))
 @pytest.mark.parametrize("layers", [1, 2, 4])
 def test_profiles_with_sharp_bends_mesh_covering_the_face_and_keeping_every_vertex(name, layers):
+    from quadlayer_cad.cad.face import face_sides
+    from quadlayer_cad.core.caps import DEEP_CAP, cap_depth, is_cap
+
     face = BENDS[name]()
     mesh = ql.mesh_face(face, size=1.0, layers=layers)
     assert coverage_problems(mesh, face, corner_degrees=0.5) == []
-    assert mesh.layers == layers
+    sides = face_sides(face)
+    deep_cap = any(is_cap(sides, end) and cap_depth(sides, end) >= DEEP_CAP for end in (1, 2))
+    assert mesh.layers == (3 if layers == 2 and deep_cap else layers)  # (two layers step to three before a deep round cap)
 
 
 @pytest.mark.parametrize("turn", [10, 30, 45, 59, 61, 75, 90, 105, 120, 150])
