@@ -75,11 +75,13 @@ def test_a_round_cap_with_layers_has_its_nodes_spread_along_the_arc_and_good_ele
     assert mesh.quality()["min_scaled_jacobian"] > (0.86 if layers in (2, 3) else 0.8)  # 2 and 3: the polar cap
 
 
-@pytest.mark.parametrize("fillet, layers_at_the_end, worst", [(None, 3, 0.86), (0.9, 3, 0.84), (0.6, 2, 0.79)])
+@pytest.mark.parametrize("fillet, layers_at_the_end, worst", [(None, 3, 0.86), (0.9, 3, 0.84), (0.6, 2, 0.82), (0.2, 2, 0.89)])
 def test_a_deep_cap_at_two_layers_is_meshed_at_three_and_a_shallow_one_at_two(fillet, layers_at_the_end, worst):
     """Two quarter blocks of a half circle can be no better than 0.707 (a rim node between two 45° spans has 135°): at two
     layers a half-round end (fillet None) or one nearly so steps to three layers before it, and the polar cap takes it
-    (0.866); a flatter end with fillets (depth 0.6) keeps its two quarters, the better there (0.796 against 0.735)."""
+    (0.866). A flatter end with fillets keeps its two quarters, the better there (depth 0.6: 0.824 against 0.735), each
+    quarter's rim node in its fillet's middle: with small fillets (depth 0.2) it was in the flat's, and the quarters
+    were slivers (0.412, now 0.898)."""
     import build123d as bd
 
     from quadlayer_cad.core.caps import cap_depth

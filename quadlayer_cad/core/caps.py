@@ -46,8 +46,8 @@ CAP_DEGREES = 30.0
 """An end that leaves its corners at this angle or more to its chord, smoothly, is a round cap."""
 DEEP_CAP = 0.75
 """A cap at least this deep (:func:`cap_depth`) beyond two layers is meshed at three. Measured on a 2-wide strip
-whose ends are rounded by fillets (2 layers, worst element as two quarters / at three layers): depth 0.6 0.796 /
-0.735, 0.7 0.789 / 0.786, 0.8 0.769 / 0.821, 0.9 0.741 / 0.847, a half circle 0.707 / 0.866."""
+whose ends are rounded by fillets (2 layers, worst element as two quarters / at three layers): depth 0.6 0.824 /
+0.735, 0.7 0.799 / 0.786, 0.8 0.771 / 0.821, 0.9 0.741 / 0.847, a half circle 0.707 / 0.866."""
 
 
 _POLAR_RAYS = (3, 5)  #: rim segments a polar cap may take (more leave thin trapezoids at its core)
@@ -129,6 +129,8 @@ def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
     a round bead beyond the chord across its foot."""
     k = len(column) - 1
     makers = [lambda made: (_quarter_cap if k > 1 else _trapezoid_cap)(made, rim, column)]
+    if k == 2:  # (each quarter's rim node where the rim has turned half of its turn: a flat end's fillet, not its flat)
+        makers.append(lambda made: _quarter_cap(made, rim, column, by_turn=True))
     if k % 2:
         thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
         makers += [lambda made, n=n: _polar_cap(made, rim, column, n) for n in _POLAR_RAYS
@@ -136,8 +138,11 @@ def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
     return best_block(assembly, makers)
 
 
-def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
-    """Quads of a cap as two quarter blocks either side of the line from the column's middle node normal to it."""
+def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray, by_turn: bool = False) -> np.ndarray:
+    """Quads of a cap as two quarter blocks either side of the line from the column's middle node normal to it; each
+    quarter's outer corner on the rim halfway along it, or (``by_turn``) where the rim has turned half of what it turns
+    in that quarter (:func:`_turned_at`): on a flat end with small fillets that is the fillet's middle, not the flat's,
+    and the quarters are not slivers (0.21 -> 0.91 on a 2-wide strip with fillets of 0.1 at two layers)."""
     curve = rim.curve
     k = len(column) - 1
     half = k // 2
@@ -151,9 +156,12 @@ def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray
     top = assembly.rim_nodes(rim, u_t)[0]
     rise = assembly.spoke(column[half], top, max(half, k - half))
     u_t = float(u_t[0])
+    corners = (0.5 * u_t, 0.5 * (u_t + 1.0))
+    if by_turn:
+        corners = (float(_turned_at(curve, _HALF, 0.0, u_t)[0]), float(_turned_at(curve, _HALF, u_t, 1.0)[0]))
     return np.concatenate([
-        round_block(assembly, rim, column[half::-1], rise, 0.0, u_t, 0.5 * u_t),
-        round_block(assembly, rim, rise, column[half:], u_t, 1.0, 0.5 * (u_t + 1.0)),
+        round_block(assembly, rim, column[half::-1], rise, 0.0, u_t, corners[0]),
+        round_block(assembly, rim, rise, column[half:], u_t, 1.0, corners[1]),
     ])
 
 
@@ -163,13 +171,24 @@ circle its sides span 45° and its top 90°, as no element edge on a curve spans
 (:data:`~quadlayer_cad.core.node_search.SPAN_DEGREES`), and its angles are 67.5° and 112.5° (0.924; three even parts
 give 60° and 0.866); a flat end with two fillets the same."""
 _TURN_SAMPLES = np.linspace(0.0, 1.0, 257)
+_HALF = np.array([0.5])
+
+
+def _turned_at(curve: Curve, fractions: np.ndarray, start: float = 0.0, end: float = 1.0) -> np.ndarray:
+    """Parameters (f,) on ``curve`` where, from ``start`` on to ``end``, it has turned by ``fractions`` (f,) of what it
+    turns between them (by its tangent at _TURN_SAMPLES); those fractions of the way by parameter where it does not
+    turn there."""
+    tangent = curve.tangent(_TURN_SAMPLES)
+    turned = np.maximum.accumulate(np.abs(np.unwrap(np.arctan2(tangent[:, 1], tangent[:, 0])) - np.arctan2(tangent[0, 1], tangent[0, 0])))
+    lo, hi = np.interp([start, end], _TURN_SAMPLES, turned)
+    if not hi > lo:
+        return start + fractions * (end - start)
+    return np.interp(lo + fractions * (hi - lo), turned, _TURN_SAMPLES)
 
 
 def _trapezoid_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
     """The quad (1, 4) of a cap beyond a column of one segment: its two ends and two points of the rim."""
-    tangent = rim.curve.tangent(_TURN_SAMPLES)
-    turned = np.maximum.accumulate(np.abs(np.unwrap(np.arctan2(tangent[:, 1], tangent[:, 0])) - np.arctan2(tangent[0, 1], tangent[0, 0])))
-    at = np.interp(_TRAPEZOID * turned[-1], turned, _TURN_SAMPLES) if turned[-1] > 0 else _TRAPEZOID
+    at = _turned_at(rim.curve, _TRAPEZOID)
     tips = assembly.rim_nodes(rim, at)
     quad = np.array([[column[0], tips[0], tips[1], column[1]]])
     return quad[:, ::-1] if signed_area(assembly.nodes, quad)[0] < 0 else quad
