@@ -123,9 +123,10 @@ def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarra
 
 def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
     """Quads of the round piece between the straight ``column`` (k + 1,) of node indices (its chord) and the
-    rim from the column's first node (parameter 0) to its last (1): two quarter blocks (k >= 2) or a trapezoid (k = 1,
-    :func:`_trapezoid_cap`), and for an odd k the polar caps as well (:func:`_polar_cap`; three or five rim segments,
-    where they are at most :data:`_POLAR_STRETCH` segments of the chord long), whichever has the best worst element. A strip's round end beyond its last column,
+    rim from the column's first node (parameter 0) to its last (1): two quarter blocks (k >= 2; at k = 2 also with their
+    rim nodes placed by turn, :func:`_quarter_cap`) or a trapezoid (k = 1, :func:`_trapezoid_cap`), and for an odd k the
+    polar caps as well (:func:`_polar_cap`; three or five rim segments, where they are at most :data:`_POLAR_STRETCH`
+    segments of the chord long), whichever has the best worst element. A strip's round end beyond its last column,
     a round bead beyond the chord across its foot."""
     k = len(column) - 1
     makers = [lambda made: (_quarter_cap if k > 1 else _trapezoid_cap)(made, rim, column)]
