@@ -102,6 +102,21 @@ def test_a_deep_cap_at_two_layers_is_meshed_at_three_and_a_shallow_one_at_two(fi
         assert len(column) == layers_at_the_end + 1
 
 
+@pytest.mark.parametrize("layers", [3, 4])
+def test_small_fillets_at_a_strips_end_leave_no_sliver_at_three_or_four_layers(layers):
+    """Ends rounded by fillets of 0.1 on a 2-wide strip (depth 0.1, under SHALLOW_CAP): the quarters' rim nodes by
+    turn sit in the fillets' middles (0.60 and 0.75 at size 1 before, 0.39 and 0.52 at size 0.5)."""
+    import build123d as bd
+
+    with bd.BuildSketch() as sketch:
+        bd.Rectangle(30, 2)
+        bd.fillet(sketch.vertices(), 0.1)
+    face = sketch.sketch.faces()[0]
+    for size in (1.0, 0.5):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.78
+
+
 @pytest.mark.parametrize("make, ends", [(z_sharp, (0, 4)), (z_purlin, (0, 6)), (hat_sharp, (0, 6))])
 def test_round_caps_are_found_as_the_ends_not_bends(make, ends):
     assert find_ends(edge_loop(ql.face_edges(make()))) == ((ends[0], 1), (ends[1], 1))

@@ -40,7 +40,7 @@ from .planar import cross, norms, turn_degrees, units
 from .quality import signed_area
 from .sides import StripSides
 
-__all__ = ["CAP_DEGREES", "DEEP_CAP", "is_cap", "cap_depth", "check_end_corners", "cap_block", "chord_cap"]
+__all__ = ["CAP_DEGREES", "DEEP_CAP", "SHALLOW_CAP", "is_cap", "cap_depth", "check_end_corners", "cap_block", "chord_cap"]
 
 CAP_DEGREES = 30.0
 """An end that leaves its corners at this angle or more to its chord, smoothly, is a round cap."""
@@ -49,6 +49,12 @@ DEEP_CAP = 0.75
 whose ends are rounded by fillets (2 layers, worst element as two quarters / at three layers): depth 0.6 0.824 /
 0.735, 0.7 0.799 / 0.786, 0.8 0.771 / 0.821, 0.9 0.741 / 0.847, a half circle 0.707 / 0.866."""
 
+SHALLOW_CAP = 0.175
+"""Beyond three layers or more, the quarters of a cap shallower than this (a flat end with small fillets) are tried
+with their rim nodes placed by turn as well (at two layers always). Deeper, that block can be the better and its mesh,
+once smoothed, the worse (depth 0.4, 3 layers: 0.815 -> 0.697). Measured on 25 random rectangles with filleted ends
+(depth 0.02 to 0.35, 3 and 4 layers, two sizes): the 44 meshes shallower than this rose (0.51-0.76 -> 0.77-0.83), none
+fell."""
 
 _POLAR_RAYS = (3, 5)  #: rim segments a polar cap may take (more leave thin trapezoids at its core)
 _POLAR_STRETCH = 2.0  #: a polar cap's rim segments are at most this many layers thick long
@@ -74,7 +80,11 @@ def is_cap(sides: StripSides, end: int) -> bool:
 def cap_depth(sides: StripSides, end: int) -> float:
     """How deep the cap Π1 (end 1) or Π2 (end 2) is: the farthest it reaches from its chord over half the chord's
     length (1 for a half circle; twice the fillets' radius over the width for a flat end with fillets)."""
-    curve, _ = _end_curve(sides, end)
+    return _depth(_end_curve(sides, end)[0])
+
+
+def _depth(curve: Curve) -> float:
+    """:func:`cap_depth` of a cap's curve."""
     (a, b), _ = curve.ends()
     chord = b - a
     half = 0.5 * float(np.hypot(*chord))
@@ -123,14 +133,14 @@ def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarra
 
 def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
     """Quads of the round piece between the straight ``column`` (k + 1,) of node indices (its chord) and the
-    rim from the column's first node (parameter 0) to its last (1): two quarter blocks (k >= 2; at k = 2 also with their
-    rim nodes placed by turn, :func:`_quarter_cap`) or a trapezoid (k = 1, :func:`_trapezoid_cap`), and for an odd k the
-    polar caps as well (:func:`_polar_cap`; three or five rim segments, where they are at most :data:`_POLAR_STRETCH`
-    segments of the chord long), whichever has the best worst element. A strip's round end beyond its last column,
-    a round bead beyond the chord across its foot."""
+    rim from the column's first node (parameter 0) to its last (1): two quarter blocks (k >= 2; at k = 2, or where the
+    cap is shallower than :data:`SHALLOW_CAP`, also with their rim nodes placed by turn, :func:`_quarter_cap`) or a
+    trapezoid (k = 1, :func:`_trapezoid_cap`), and for an odd k the polar caps as well (:func:`_polar_cap`; three or
+    five rim segments, where they are at most :data:`_POLAR_STRETCH` segments of the chord long), whichever has the best
+    worst element. A strip's round end beyond its last column, a round bead beyond the chord across its foot."""
     k = len(column) - 1
     makers = [lambda made: (_quarter_cap if k > 1 else _trapezoid_cap)(made, rim, column)]
-    if k == 2:  # (each quarter's rim node where the rim has turned half of its turn: a flat end's fillet, not its flat)
+    if k == 2 or (k > 2 and _depth(rim.curve) < SHALLOW_CAP):  # (each quarter's rim node in a fillet's middle, not the flat's)
         makers.append(lambda made: _quarter_cap(made, rim, column, by_turn=True))
     if k % 2:
         thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
