@@ -50,7 +50,7 @@ whose ends are rounded by fillets (2 layers, worst element as two quarters / at 
 0.735, 0.7 0.799 / 0.786, 0.8 0.771 / 0.821, 0.9 0.741 / 0.847, a half circle 0.707 / 0.866."""
 
 SHALLOW_CAP = 0.175
-"""Beyond three layers or more, the quarters of a cap shallower than this (a flat end with small fillets) are tried
+"""At three layers or more, the quarters of a cap shallower than this (a flat end with small fillets) are tried
 with their rim nodes placed by turn as well (at two layers always). Deeper, that block can be the better and its mesh,
 once smoothed, the worse (depth 0.4, 3 layers: 0.815 -> 0.697). Measured on 25 random rectangles with filleted ends
 (depth 0.02 to 0.35, 3 and 4 layers, two sizes): the 44 meshes shallower than this rose (0.51-0.76 -> 0.77-0.83), none
@@ -169,7 +169,7 @@ def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray, by_turn: bool
     u_t = float(u_t[0])
     corners = (0.5 * u_t, 0.5 * (u_t + 1.0))
     if by_turn:
-        corners = (float(_turned_at(curve, _HALF, 0.0, u_t)[0]), float(_turned_at(curve, _HALF, u_t, 1.0)[0]))
+        corners = tuple(_turned_at(curve, _HALF, np.array([0.0, u_t]), np.array([u_t, 1.0]))[:, 0].tolist())
     return np.concatenate([
         round_block(assembly, rim, column[half::-1], rise, 0.0, u_t, corners[0]),
         round_block(assembly, rim, rise, column[half:], u_t, 1.0, corners[1]),
@@ -185,21 +185,20 @@ _TURN_SAMPLES = np.linspace(0.0, 1.0, 257)
 _HALF = np.array([0.5])
 
 
-def _turned_at(curve: Curve, fractions: np.ndarray, start: float = 0.0, end: float = 1.0) -> np.ndarray:
-    """Parameters (f,) on ``curve`` where, from ``start`` on to ``end``, it has turned by ``fractions`` (f,) of what it
-    turns between them (by its tangent at _TURN_SAMPLES); those fractions of the way by parameter where it does not
-    turn there."""
+def _turned_at(curve: Curve, fractions: np.ndarray, starts: np.ndarray = np.zeros(1), ends: np.ndarray = np.ones(1)) -> np.ndarray:
+    """Parameters (s, f) on ``curve`` where, from ``starts[i]`` on to ``ends[i]`` (s,), it has turned by ``fractions``
+    (f,) of what it turns between them (by its tangent at _TURN_SAMPLES, sampled once for all); those fractions of the
+    way by parameter where it does not turn there."""
     tangent = curve.tangent(_TURN_SAMPLES)
     turned = np.maximum.accumulate(np.abs(np.unwrap(np.arctan2(tangent[:, 1], tangent[:, 0])) - np.arctan2(tangent[0, 1], tangent[0, 0])))
-    lo, hi = np.interp([start, end], _TURN_SAMPLES, turned)
-    if not hi > lo:
-        return start + fractions * (end - start)
-    return np.interp(lo + fractions * (hi - lo), turned, _TURN_SAMPLES)
+    lo, hi = np.interp(starts, _TURN_SAMPLES, turned)[:, None], np.interp(ends, _TURN_SAMPLES, turned)[:, None]
+    by_parameter = starts[:, None] + fractions * (ends - starts)[:, None]
+    return np.where(hi > lo, np.interp(lo + fractions * (hi - lo), turned, _TURN_SAMPLES), by_parameter)
 
 
 def _trapezoid_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
     """The quad (1, 4) of a cap beyond a column of one segment: its two ends and two points of the rim."""
-    at = _turned_at(rim.curve, _TRAPEZOID)
+    at = _turned_at(rim.curve, _TRAPEZOID)[0]
     tips = assembly.rim_nodes(rim, at)
     quad = np.array([[column[0], tips[0], tips[1], column[1]]])
     return quad[:, ::-1] if signed_area(assembly.nodes, quad)[0] < 0 else quad
