@@ -117,6 +117,23 @@ def test_small_fillets_at_a_strips_end_leave_no_sliver_at_three_or_four_layers(l
         assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.78
 
 
+@pytest.mark.parametrize("radius, layers, size, before, bound", [(0.3, 3, 1.0, 0.49, 0.78), (0.3, 3, 0.5, 0.49, 0.73),
+                                                                  (0.35, 3, 1.0, 0.56, 0.80), (0.2, 4, 0.5, 0.64, 0.75),
+                                                                  (0.75, 5, 0.4, 0.78, 0.82)])
+def test_a_cap_is_chosen_by_how_its_elements_fare_once_smoothed(radius, layers, size, before, bound):
+    """A 2-wide strip whose ends are rounded by fillets: of a cap's quarters (halfway, by turn) and polar caps, the
+    one whose elements are the best once the mesh is smoothed is kept, not the best as first placed (the worst
+    element was ``before``, and the polar caps at five layers were passed over)."""
+    import build123d as bd
+
+    with bd.BuildSketch() as sketch:
+        bd.Rectangle(20, 2)
+        bd.fillet(sketch.vertices(), radius)
+    face = sketch.sketch.faces()[0]
+    mesh = ql.mesh_face(face, size=size, layers=layers)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > bound > before
+
+
 @pytest.mark.parametrize("make, ends", [(z_sharp, (0, 4)), (z_purlin, (0, 6)), (hat_sharp, (0, 6))])
 def test_round_caps_are_found_as_the_ends_not_bends(make, ends):
     assert find_ends(edge_loop(ql.face_edges(make()))) == ((ends[0], 1), (ends[1], 1))

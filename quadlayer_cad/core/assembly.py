@@ -17,11 +17,17 @@ import numpy as np
 from .coons import coons_grid, grid_quads
 from .curve import Curve
 from .mesh import QuadMesh
+from .node_search import neighbourhood
 from .planar import cross
+from .quality import scaled_jacobian
 from .smoothing import smooth_interior
 from .strip import check_not_inverted, edge_tags
+from .surfaces import boundary_sides
 
-__all__ = ["Rim", "Assembly", "dropped_aliases"]
+__all__ = ["Rim", "Assembly", "dropped_aliases", "SMOOTHED_RINGS"]
+
+SMOOTHED_RINGS = 3
+"""How many rings of elements round a template :meth:`Assembly.smoothed_worst` smooths to rate it."""
 
 
 def dropped_aliases(alias: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -136,6 +142,33 @@ class Assembly:
         corners = self.nodes[[bottom[0], bottom[-1], top[-1], top[0]]]
         return (quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads), ids
 
+    def _kept(self, real_edges: int, extra: np.ndarray = np.zeros((0, 4), np.int64)):
+        """The nodes (n, 2) kept (aliased ones dropped), their node_edge (n,) and node_parameter (n,) with the cuts'
+        tags (edges ``real_edges`` and on) cleared, and the quads (m, 4) so far and ``extra`` (e, 4) in that numbering."""
+        keep, new = dropped_aliases(self.alias)
+        node_edge, node_parameter = self.node_edge[keep], self.node_parameter[keep]
+        cut = node_edge >= real_edges
+        node_edge[cut], node_parameter[cut] = -1, np.nan
+        return self.nodes[keep], node_edge, node_parameter, new[np.concatenate(self.quads + [extra])]
+
+    def smoothed_worst(self, extra: np.ndarray, real_edges: int) -> float:
+        """The worst scaled Jacobian of the quads ``extra`` (e, 4) and those touching them, once the interior of
+        the quads so far and them is smoothed as :meth:`mesh` smooths it (the cuts' nodes, edges ``real_edges`` and
+        on, are interior): how a template about to be added will fare in the mesh, where its rating alone does not
+        foresee the smoothing. The nodes on the boundary of the quads so far stay (a cut whose other side is not
+        meshed yet), and so do those over :data:`SMOOTHED_RINGS` rings of elements from them (the smoothing's effect
+        fades within a few elements, and the whole of it would cost several times the template)."""
+        nodes, node_edge, _, quads = self._kept(real_edges, extra)
+        added = np.arange(len(quads) - len(extra), len(quads))
+        region = np.zeros(len(nodes), bool)
+        region[neighbourhood(quads, added, SMOOTHED_RINGS)] = True
+        local = quads[region[quads].any(axis=1)]
+        movable = (node_edge < 0) & region
+        elements, sides = boundary_sides(quads)
+        movable[quads[elements, sides]] = False
+        near = np.isin(local, quads[added]).any(axis=1)
+        return float(scaled_jacobian(smooth_interior(nodes, local, movable), local[near]).min())
+
     def mesh(self, meshes: list[QuadMesh], edge_names: tuple[str, ...], face_names: tuple[str, ...], smooth: bool,
              advice: str | None) -> QuadMesh:
         """The QuadMesh of the assembly of the arms' ``meshes``: aliased nodes dropped, the tags of the cuts'
@@ -143,10 +176,7 @@ class Assembly:
         layer), and InvertedElementError with ``advice`` if an element is inverted (no check with None: the
         caller smooths and checks)."""
         keep, new = dropped_aliases(self.alias)
-        nodes, node_edge, node_parameter = self.nodes[keep], self.node_edge[keep], self.node_parameter[keep]
-        cut = node_edge >= len(edge_names)
-        node_edge[cut], node_parameter[cut] = -1, np.nan
-        quads = new[np.concatenate(self.quads)]
+        nodes, node_edge, node_parameter, quads = self._kept(len(edge_names))
         layers = max(m.layers for m in meshes)
         if layers > 1 and smooth:
             nodes = smooth_interior(nodes, quads, node_edge < 0)

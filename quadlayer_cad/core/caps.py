@@ -22,7 +22,9 @@ Two quarters of a half circle can be no better than 0.707: each has three rim no
 angle is 135° wherever it sits. So a *deep* cap (:func:`cap_depth` at least :data:`DEEP_CAP`) beyond a column of two
 layers is meshed at three: the strip steps to three layers just before it (a layer transition, 0.866) and the polar
 cap takes it (0.866 on a half circle). A shallower cap, a flat end with fillets, keeps its two quarters, which are
-the better there (:data:`DEEP_CAP`).
+the better there (:data:`DEEP_CAP`). Beyond three layers or more, where the mesh is smoothed, the candidates are rated
+by their elements once smoothed (:meth:`~quadlayer_cad.core.assembly.Assembly.smoothed_worst`): as first placed, their
+elements do not foresee it.
 """
 
 from __future__ import annotations
@@ -49,12 +51,11 @@ DEEP_CAP = 0.75
 whose ends are rounded by fillets (2 layers, worst element as two quarters / at three layers): depth 0.6 0.824 /
 0.735, 0.7 0.799 / 0.786, 0.8 0.771 / 0.821, 0.9 0.741 / 0.847, a half circle 0.707 / 0.866."""
 
-SHALLOW_CAP = 0.175
-"""At three layers or more, the quarters of a cap shallower than this (a flat end with small fillets) are tried
-with their rim nodes placed by turn as well (at two layers always). Deeper, that block can be the better and its mesh,
-once smoothed, the worse (depth 0.4, 3 layers: 0.815 -> 0.697). Measured on 25 random rectangles with filleted ends
-(depth 0.02 to 0.35, 3 and 4 layers, two sizes): the 44 meshes shallower than this rose (0.51-0.76 -> 0.77-0.83), none
-fell."""
+SHALLOW_CAP = 0.5
+"""At three layers or more, the quarters of a cap shallower than this (a flat end with fillets) are tried with their
+rim nodes placed by turn as well (at two layers always). Rated on the smoothed mesh (:func:`chord_cap`), they were the
+better in 60 random rectangles with filleted ends at 3 to 5 layers, and in a 2-wide strip's at depth 0.3 (3 layers,
+size 0.5: 0.607 -> 0.739), never deeper than 0.45 (where trying them would only cost time)."""
 
 _POLAR_RAYS = (3, 5)  #: rim segments a polar cap may take (more leave thin trapezoids at its core)
 _POLAR_STRETCH = 2.0  #: a polar cap's rim segments are at most this many layers thick long
@@ -115,29 +116,32 @@ def check_end_corners(sides: StripSides) -> None:
                 )
 
 
-def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarray, gap: int) -> None:
+def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarray, gap: int, smoothed: bool = False) -> None:
     """Mesh the cap of Π1 (end 1) or Π2 (end 2) beyond the straight column (k + 1,) of node indices from
     its Γ1 corner A to its Γ2 corner B into ``assembly`` (:func:`chord_cap`); its quads lie in the column gap
-    ``gap``."""
+    ``gap``. ``smoothed``: the assembly's interior is smoothed once whole, and a cap beyond three layers or more is
+    rated so (at two, its rating alone picks the same: 208 meshes of models and user shapes)."""
     curve, edges = _end_curve(sides, end)
     rim = Rim(curve, edges, sides.edge_names, "PI1" if end == 1 else "PI2")
     k = len(column) - 1
     assembly.add_to_set(sides.edge_names[edges[0]], column[:1])
     assembly.add_to_set(sides.edge_names[edges[-1]], column[-1:])
     assembly.add_to_set(rim.side_set, column[[0, -1]])
-    quads = chord_cap(assembly, rim, column)
+    quads = chord_cap(assembly, rim, column, len(sides.edge_names) if smoothed and k > 2 else None)
     a, b = assembly.nodes[column[[0, -1]]]
     along = (assembly.nodes[quads].mean(axis=1) - a) @ (b - a) / ((b - a) @ (b - a))
     assembly.add_quads(quads, gap, np.clip((k * along).astype(np.int64), 0, k - 1))  # the layer across the strip it faces
 
 
-def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
+def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray, real_edges: int | None = None) -> np.ndarray:
     """Quads of the round piece between the straight ``column`` (k + 1,) of node indices (its chord) and the
     rim from the column's first node (parameter 0) to its last (1): two quarter blocks (k >= 2; at k = 2, or where the
     cap is shallower than :data:`SHALLOW_CAP`, also with their rim nodes placed by turn, :func:`_quarter_cap`) or a
-    trapezoid (k = 1, :func:`_trapezoid_cap`), and for an odd k the polar caps as well (:func:`_polar_cap`; three or
-    five rim segments, where they are at most :data:`_POLAR_STRETCH` segments of the chord long), whichever has the best
-    worst element. A strip's round end beyond its last column, a round bead beyond the chord across its foot."""
+    trapezoid (k = 1, :func:`_trapezoid_cap`), and for an odd k the polar caps as well
+    (:func:`_polar_cap`; three or five rim segments, where they are at most :data:`_POLAR_STRETCH` segments of the chord
+    long), whichever has the best worst element: of its own, or, with ``real_edges`` (the face's edge count), of the
+    elements round it once the assembly is smoothed (:func:`~quadlayer_cad.core.corner_blocks.best_block`). A strip's
+    round end beyond its last column, a round bead beyond the chord across its foot."""
     k = len(column) - 1
     makers = [lambda made: (_quarter_cap if k > 1 else _trapezoid_cap)(made, rim, column)]
     if k == 2 or (k > 2 and _depth(rim.curve) < SHALLOW_CAP):  # (each quarter's rim node in a fillet's middle, not the flat's)
@@ -146,14 +150,15 @@ def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray) -> np.ndarray:
         thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
         makers += [lambda made, n=n: _polar_cap(made, rim, column, n) for n in _POLAR_RAYS
                    if rim.curve.length / n <= _POLAR_STRETCH * thickness]
-    return best_block(assembly, makers)
+    return best_block(assembly, makers, real_edges)
 
 
-def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray, by_turn: bool = False) -> np.ndarray:
+def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray, by_turn: bool = False) -> np.ndarray | None:
     """Quads of a cap as two quarter blocks either side of the line from the column's middle node normal to it; each
     quarter's outer corner on the rim halfway along it, or (``by_turn``) where the rim has turned half of what it turns
     in that quarter (:func:`_turned_at`): on a flat end with small fillets that is the fillet's middle, not the flat's,
-    and the quarters are not slivers (0.21 -> 0.91 on a 2-wide strip with fillets of 0.1 at two layers)."""
+    and the quarters are not slivers (0.21 -> 0.91 on a 2-wide strip with fillets of 0.1 at two layers). None with
+    ``by_turn`` where that is where the corners are anyway (a rim turning evenly: an arc), within :data:`_SAME_CORNER`."""
     curve = rim.curve
     k = len(column) - 1
     half = k // 2
@@ -164,17 +169,23 @@ def _quarter_cap(assembly: Assembly, rim: Rim, column: np.ndarray, by_turn: bool
     guess = curve.locate((middle + norms(outward) * normal)[None])
     u_t, ok = intersect_lines(curve, middle[None], normal[None], guess)
     u_t = u_t if ok[0] else np.array([0.5])
+    corners = (0.5 * u_t[0], 0.5 * (u_t[0] + 1.0))
+    if by_turn:
+        turned = _turned_at(curve, _HALF, np.array([0.0, u_t[0]]), np.array([u_t[0], 1.0]))[:, 0]
+        if np.abs(turned - corners).max() <= _SAME_CORNER:
+            return None
+        corners = tuple(turned.tolist())
     top = assembly.rim_nodes(rim, u_t)[0]
     rise = assembly.spoke(column[half], top, max(half, k - half))
     u_t = float(u_t[0])
-    corners = (0.5 * u_t, 0.5 * (u_t + 1.0))
-    if by_turn:
-        corners = tuple(_turned_at(curve, _HALF, np.array([0.0, u_t]), np.array([u_t, 1.0]))[:, 0].tolist())
     return np.concatenate([
         round_block(assembly, rim, column[half::-1], rise, 0.0, u_t, corners[0]),
         round_block(assembly, rim, rise, column[half:], u_t, 1.0, corners[1]),
     ])
 
+
+_SAME_CORNER = 1e-3
+"""Quarters by turn whose corners are within this (a fraction of the rim) of the quarters' halfway ones are not made."""
 
 _TRAPEZOID = np.array([0.25, 0.75])
 """Where a one-layer cap's trapezoid meets its rim: where the rim has turned by these parts of its whole turn. On a half

@@ -82,12 +82,22 @@ def round_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a:
                                  lambda twin: three_sided_block(twin, rim, a, b, u_a, u_b)])
 
 
-def best_block(assembly: Assembly, makers: list) -> np.ndarray:
+def best_block(assembly: Assembly, makers: list, real_edges: int | None = None) -> np.ndarray:
     """The quads of whichever template (each a function of an assembly, returning its quads) has the best worst
-    element, each tried on a copy of ``assembly``; ``assembly`` takes the nodes and sets of the one chosen."""
+    element, each tried on a copy of ``assembly`` (a maker may return None: it has nothing other than the others to
+    offer); ``assembly`` takes the nodes and sets of the one chosen. With ``real_edges`` (the face's edge count: those
+    after it are cuts), each is rated by the worst element round it once smoothed
+    (:meth:`~quadlayer_cad.core.assembly.Assembly.smoothed_worst`), the first kept on a tie."""
     tries = [assembly.copy() for _ in makers]
     made = [make(twin) for make, twin in zip(makers, tries)]
-    best = int(np.argmax([scaled_jacobian(twin.nodes, quads).min() for twin, quads in zip(tries, made)]))
+    tries, made = [t for t, m in zip(tries, made) if m is not None], [m for m in made if m is not None]
+    if len(made) == 1:
+        rating = [0.0]
+    elif real_edges is None:
+        rating = [scaled_jacobian(twin.nodes, quads).min() for twin, quads in zip(tries, made)]
+    else:
+        rating = [twin.smoothed_worst(quads, real_edges) for twin, quads in zip(tries, made)]
+    best = int(np.argmax(np.round(rating, 9)))
     assembly.__dict__.update(tries[best].__dict__)
     return made[best]
 

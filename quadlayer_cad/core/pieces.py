@@ -214,12 +214,13 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
             _fillet_block(assembly, sides, bend, cut_a, cut_b, int(shift[k + 1] - 1), _length_at(field, assembly.nodes[cut_a]))
         else:
             _corner_block(assembly, sides, bend, cut_a, cut_b, int(shift[k + 1] - 1))
-    if capped[0]:
-        cap_block(assembly, sides, 1, meshes[0].node_sets["PI1"], 0)
-    if capped[1]:
-        cap_block(assembly, sides, 2, meshes[-1].node_sets["PI2"] + assembly.offsets[last], int(shift[-1] - 2))
     joined = bool(bends) or any(capped)  # one arm alone (of a face that branches) is smoothed as layered_mesh decides
     layered = max(int(c.max()) for c in counts) > 1
+    smoothed = options.bias == 1.0 and joined and layered  # (as the assembly's mesh is: its caps beyond 3 layers or more are rated so)
+    if capped[0]:
+        cap_block(assembly, sides, 1, meshes[0].node_sets["PI1"], 0, smoothed)
+    if capped[1]:
+        cap_block(assembly, sides, 2, meshes[-1].node_sets["PI2"] + assembly.offsets[last], int(shift[-1] - 2), smoothed)
     return assembly.mesh(meshes, sides.edge_names, (sides.face_name,), options.bias == 1.0 and joined,
                          "the layers do not fit round a bend or cap there: use fewer layers or a larger size" if layered
                          else "the elements do not fit round a bend there")
