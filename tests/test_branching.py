@@ -16,6 +16,7 @@ from user_shapes import (
     disc_with_arms,
     disc_with_arms_filleted,
     i_beam,
+    i_beam_stubby_head,
     sharp_v_grooved_strip,
     stems_crossing_below_a_bar,
     stiffened_panel,
@@ -455,6 +456,17 @@ def test_a_short_flanges_stub_past_a_filleted_web_is_no_step():
     mesh = ql.mesh_face(face, size=1.0)
     assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.95
     assert sum("_ARM_" in n for n in mesh.element_sets) == 5 and sum("_JUNCTION_" in n for n in mesh.element_sets) == 2
+
+
+@pytest.mark.parametrize("root", [0.6, 1.0, 1.4])
+def test_a_stubby_flange_past_big_root_fillets_keeps_its_stubs_as_arms(root):
+    """A rail-like head: the flange's stubs past the root fillets are no longer than they are thick, but each ends in
+    two corners, so it is an arm of the T, not a fan along its side (fillets of 1.0 and 1.4 were refused)."""
+    face = i_beam_stubby_head(root)
+    for size, layers in ((1.34, 1), (0.67, 1), (0.67, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.95
+        assert sum("_ARM_" in n for n in mesh.element_sets) == 5 and sum("_JUNCTION_" in n for n in mesh.element_sets) == 2
 
 
 @pytest.mark.parametrize("name", ["t_stem_near_the_end", "comb_stem_near_the_end"])

@@ -554,6 +554,19 @@ def i_beam_offset_web():
             + bd.Pos(off, 0) * bd.Rectangle(web, h - 1.3)).face()
 
 
+def i_beam_stubby_head(root: float = 1.4):
+    """An I-beam (h 8.2) with a stubby top flange, a rail's head (5.2 wide, 1.99 thick, standing 1.93 past the 1.34 web),
+    and root fillets of ``root`` where the web meets the flanges: past a fillet of 1.0 or more, the head's stubs are no
+    longer than they are thick, and their cuts were taken for fans along a side (refused: "a long side has a sharp
+    corner")."""
+    h, width, thickness, web = 8.2, (5.2, 10.7), (1.99, 1.43), 1.34
+    face = (bd.Pos(0, h / 2 - thickness[0] / 2) * bd.Rectangle(width[0], thickness[0])
+            + bd.Pos(0, -h / 2 + thickness[1] / 2) * bd.Rectangle(width[1], thickness[1])
+            + bd.Rectangle(web, h - 0.5 * sum(thickness))).face()
+    roots = [v for v in face.vertices() if abs(v.X) < web and abs(abs(v.Y) - (h / 2 - max(thickness))) < 2.1]
+    return face.fillet_2d(root, roots)
+
+
 def bead_on_strip(radius: float = 1.2):
     """A 30 x 1.5 strip with a round bead on its top side: a circle of ``radius`` centred on the side, unioned (a
     half-round rib with ``radius`` 0.75)."""
@@ -621,7 +634,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "leaning_step": leaning_step,
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
             "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other,
-            "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar}
+            "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar,
+            "i_beam_stubby_head": i_beam_stubby_head}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

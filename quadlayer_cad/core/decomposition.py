@@ -301,12 +301,9 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
     arc turns by 180° and the strip's side across it not at all, while a bend's two sides turn by as much as each other,
     the opposite ways round the loop. Round on both sides, it is two beads facing each other where neither stands off
     its chord by more than the arms' cuts are long; a disc between two arms is a hub."""
-    w = int(np.floor(a))
-    if int(np.floor(b)) != w:
+    if int(np.floor(b)) != int(np.floor(a)):
         return False
-    turns = _vertex_turns(wires, a, b)
-    sharp = turns[turns >= NUB_CORNER_DEGREES]
-    if len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES:
+    if _ends_in_corners(wires, a, b):
         return True
     turning, turning_across = _turning(wires, a, b), _turning(wires, *across)
     if (min(turning, turning_across) >= 0.5 * NUB_TURN_DEGREES
@@ -319,6 +316,15 @@ def _is_nub(wires: Wires, a: float, b: float, across: tuple[float, float]) -> bo
         width = float(min(norms(ends[1] - ends[2]), norms(ends[3] - ends[0])))  # the cuts' lengths
         return max(_height(wires, a, b), _height(wires, *across)) <= width
     return turning + turning_across >= NUB_TURN_DEGREES and turning_across < ACROSS_A_BEAD_DEGREES
+
+
+def _ends_in_corners(wires: Wires, a: float, b: float) -> bool:
+    """Whether the wire from position a on to b (on one wire) turns round an end with corners: at least two vertices
+    inside it turn convexly by NUB_CORNER_DEGREES or more, by NUB_TURN_DEGREES or more together (a nub's, a rib's, a
+    flange's end a little past its web)."""
+    turns = _vertex_turns(wires, a, b)
+    sharp = turns[turns >= NUB_CORNER_DEGREES]
+    return len(sharp) >= 2 and float(sharp.sum()) >= NUB_TURN_DEGREES
 
 
 def _height(wires: Wires, a: float, b: float) -> float:
@@ -368,6 +374,9 @@ def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tup
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
+    stubs = [k for k, (start, end) in enumerate(made) if not same[k] and k not in kept and _stub_end(wires, start, end)]
+    if len(kept) == 1 and len(stubs) == 2:  # a head: the arm ends in a bar whose two stubs are no longer than thick
+        kept = sorted(kept + stubs)
     if len(kept) == 1 and (stub := _stub_across(wires, made[kept[0]], crotches)) is not None:  # a nub near the strip's end
         (a, b), (c, d) = made[kept[0]], stub
         if _is_nub(wires, b, c, (d, a)) or _is_nub(wires, d, a, (b, c)):
@@ -474,6 +483,15 @@ def _along_boundary(wires: Wires, start: float, end: float) -> bool:
     chord = float(norms(np.subtract(*wires.point(np.array([start, end])))))
     chain, _, _ = wires.chain(start)
     return min(distance_on(start, end), distance_on(end, start)) * chain.length <= STUB * chord + 1e-12 * wires.length
+
+
+def _stub_end(wires: Wires, start: float, end: float) -> bool:
+    """Whether the wire the short way between a cut's ends (as :func:`_along_boundary` measures it) is a stub's end with
+    corners (:func:`_ends_in_corners`), not a fan into a corner (which turns round one): at the head of an arm (a
+    rail's, a stubby flange standing no further past its web's root fillets than it is thick), the two stubs are arms,
+    however short."""
+    run = (start, end) if distance_on(start, end) <= distance_on(end, start) else (end, start)
+    return int(np.floor(run[0])) == int(np.floor(run[1])) and _ends_in_corners(wires, *run)
 
 
 STUB_END_DEGREES = 150.0
