@@ -12,6 +12,7 @@ from user_shapes import (
     bead_on_strip,
     beads_facing_each_other,
     cross,
+    cross_of_rectangles,
     cross_welded,
     disc_with_arms,
     disc_with_arms_filleted,
@@ -436,6 +437,26 @@ def test_a_junction_no_plan_fits_well_is_meshed_as_a_patch(name, floor, before, 
 
     monkeypatch.setattr(branching, "junction_as_patch", no_patch)  # the plans' mesh alone: as it was
     assert ql.mesh_face(face, size=0.5, layers=3).quality()["min_scaled_jacobian"] < before
+
+
+@pytest.mark.parametrize("widths, angles, size, floor, before", [
+    ((2.85, 0.99, 2.66, 1.61), (0.0, 85.0, 202.0, 273.0), 0.99, 0.5, 0.24),  # cross_with_a_nub
+    ((2.85, 0.99, 2.66, 1.61), (0.0, 85.0, 202.0, 273.0), 0.5, 0.43, 0.24),
+    ((2.63, 2.58, 0.9, 2.76), (0.0, 67.0, 186.0, 273.0), 0.9, 0.68, 0.26),  # random_branches seed 41
+    ((2.05, 2.21, 1.13, 1.75), (0.0, 78.0, 204.0, 255.0), 1.13, 0.65, 0.32),  # seed 34
+])
+def test_a_poor_junction_at_one_layer_is_a_patch_with_its_arms_stepping_to_two(widths, angles, size, floor, before, monkeypatch):
+    """At one layer a junction's loop may be too coarse for any plan or patch (an arm's end corner standing out
+    beside a crotch, in a V of 30°: its node had two elements, at 165° each). Where the mesh is still poor, the
+    junction is meshed as a patch once more with its arms stepping to two layers before it."""
+    import quadlayer_cad.core.branching as branching
+
+    face = cross_of_rectangles(widths, angles)
+    mesh = ql.mesh_face(face, size=size, layers=1)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > floor
+    assert mesh.layers == 2  # (the arms step to two before the junction)
+    monkeypatch.setattr(branching, "_STEPPED", 1)  # no step: as it was
+    assert ql.mesh_face(face, size=size, layers=1).quality()["min_scaled_jacobian"] < before
 
 
 def test_a_junction_too_small_for_a_patch_keeps_the_plans_mesh():

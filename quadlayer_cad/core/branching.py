@@ -56,6 +56,9 @@ _FAIR = 0.6
 _SAME = 1e-3  #: a next plan whose worst element is the last one's to this: the worst is not the plans' to change, stop
 _RAISED_CUTS = 4  #: at most this many cuts raised to the counts of the short arms beside them
 _CORNER_SLACK = 0.02  #: ... or one this close to what a sharp corner of the face lets its element be
+_STEPPED = 2
+"""At one layer, a junction still poor as a patch is meshed as one once more with its cuts at this many segments (its
+arms stepping to two layers before it): the loop round it is finer (an uneven cross at one layer, 0.25 -> 0.685)."""
 STEP_DEGREES = 45.0
 """An edge beside a cut, in line with it to this many degrees and shorter than :data:`~quadlayer_cad.core.cuts.STEP`
 times the cut or times the arm's side beyond it, that runs to a corner of the arm is a step (the end of a wider arm
@@ -300,17 +303,29 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         worst_ones = scaled_jacobian(best.nodes, best.quads) <= best_worst
         cornered = _corner_bound(best, worst_ones, [boundary] + holes) <= best_worst + _CORNER_SLACK
         junctions = [] if cornered else _junctions_at(best, decomposition, face_name, worst_ones)
+    checked = False
     if junctions and (best is None or best_worst < _FAIR):  # ... or last unfit, each as a patch, where no plan fits them
-        try:
-            mesh = assembled(frozenset(junctions))
-            if best is None or scaled_jacobian(mesh.nodes, mesh.quads).min() > best_worst:
-                check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
-                return mesh  # (checked: kept only where it passes)
-        except (_Unfit, QuadLayerError, ValueError):
-            pass  # (the plans' mesh stands, or their error; ValueError: a loop triangle cannot take as a polygon)
+        stepped = {k: _STEPPED for j in junctions for k in decomposition.junctions[j].cuts} if options.layers == 1 else None
+        for raised in ({}, stepped):  # (then, at one layer and still poor, with the arms stepping to two before them: a finer loop)
+            if raised is None or (raised and best is not None and best_worst >= _FAIR):
+                continue
+            saved = dict(floors)
+            floors.update({k: max(v, floors.get(k, 0)) for k, v in raised.items()})
+            try:
+                mesh = assembled(frozenset(junctions))
+                worst = float(scaled_jacobian(mesh.nodes, mesh.quads).min())
+                if best is None or worst > best_worst:
+                    check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
+                    best, best_worst, checked = mesh, worst, True  # (checked: kept only where it passes)
+            except (_Unfit, QuadLayerError, ValueError):
+                pass  # (the plans' mesh stands, or their error; ValueError: a loop triangle cannot take as a polygon)
+            finally:
+                floors.clear()
+                floors.update(saved)
     if best is None:
         raise first
-    check_mesh(best.nodes, best.quads, best.node_edge, best.node_parameter, boundary, edge_names, holes)
+    if not checked:
+        check_mesh(best.nodes, best.quads, best.node_edge, best.node_parameter, boundary, edge_names, holes)
     return best
 
 
