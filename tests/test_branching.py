@@ -513,6 +513,7 @@ def test_a_next_plan_that_does_not_mesh_leaves_the_mesh_already_made(monkeypatch
         return planned(decomposition, j, edges, count, field, rank)
 
     monkeypatch.setattr(branching, "junction_plan", failing_next)
+    monkeypatch.setattr(branching, "_STEPPED", 1)  # (nor the patch with the arms stepping to two: it does better)
     face = BRANCHES["cross_of_rectangles"]()
     mesh = ql.mesh_face(face, size=1.0)
     assert coverage_problems(mesh, face) == [] and 0.05 < mesh.quality()["min_scaled_jacobian"] < 0.1
