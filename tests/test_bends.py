@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import build123d as bd
 import numpy as np
 import pytest
 from helpers import coverage_problems
@@ -99,6 +100,21 @@ def test_a_round_outer_corner_gets_a_block_whose_corner_is_on_the_arc():
     caps = np.isin(mesh.quads, np.concatenate([mesh.node_sets["PI1"], mesh.node_sets["PI2"]])).any(axis=1)
     assert sj[~caps].min() > 0.94  # measured 0.943: the block's corner on the arc bisector
     assert sj[caps].min() > 0.92  # the round ends' trapezoids (0.924)
+
+
+@pytest.mark.parametrize("layers", [2, 4])
+def test_a_round_outer_corners_block_in_layers_is_searched_where_poor(layers, monkeypatch):
+    """At two and four layers, the block of a bend whose inner corner is sharp and outer one round left elements at
+    0.779 (the Z of build123d's default offset; a lipped channel's): the nodes round the elements under POOR_PIECE are
+    placed by the node search, those on the long sides sliding along them."""
+    import quadlayer_cad.core.pieces as pieces
+
+    lipped = bd.make_face(bd.offset(bd.Polyline((3, 8), (0, 8), (0, 0), (10, 0), (10, 8), (7, 8)), 0.5, kind=bd.Kind.ARC))
+    for face in (z_arc(), lipped):
+        mesh = ql.mesh_face(face, size=1.0, layers=layers)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == [] and mesh.quality()["min_scaled_jacobian"] > {2: 0.86, 4: 0.8}[layers]
+    monkeypatch.setattr(pieces, "POOR_PIECE", 0.0)  # no search: as it was
+    assert ql.mesh_face(lipped, size=1.0, layers=layers).quality()["min_scaled_jacobian"] < 0.78
 
 
 def test_bent_meshes_are_biased_and_graded_across_their_bends():

@@ -25,9 +25,11 @@ from .closed_form import straight_columns
 from .corner_blocks import fillet_corner_block, grid_block, round_block
 from .layers import stepped_counts
 from .mesh import QuadMesh
+from .node_search import neighbourhood, raise_worst
 from .options import MeshOptions
 from .planar import norms
 from .quads import SingleLayer
+from .quality import scaled_jacobian
 from .sides import StripSides
 from .sizing import SizeField, Stations, Uniform
 from .strip import axis_stations, layered_mesh, layers_per_column, single_layer
@@ -221,6 +223,34 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
         cap_block(assembly, sides, 1, meshes[0].node_sets["PI1"], 0, smoothed)
     if capped[1]:
         cap_block(assembly, sides, 2, meshes[-1].node_sets["PI2"] + assembly.offsets[last], int(shift[-1] - 2), smoothed)
-    return assembly.mesh(meshes, sides.edge_names, (sides.face_name,), options.bias == 1.0 and joined,
+    mesh = assembly.mesh(meshes, sides.edge_names, (sides.face_name,), options.bias == 1.0 and joined,
                          "the layers do not fit round a bend or cap there: use fewer layers or a larger size" if layered
                          else "the elements do not fit round a bend there")
+    if smoothed and options.smooth and end_counts == (None, None):  # (an arm of a face that branches: the face's search)
+        mesh = _poor_raised(mesh, sides)
+    return mesh
+
+
+POOR_PIECE = 0.8
+"""A strip meshed piece by piece in layers whose worst element is under this (a bend's block whose inner corner is sharp
+and outer one round, 0.78 at two and four layers) has the nodes round its elements under it placed by a search that
+raises the worst (:func:`~quadlayer_cad.core.node_search.raise_worst`), those on its long sides sliding along their
+edges (but where a side has an edge twice: a ring's, opened by a cut through it), its ends' staying."""
+
+
+def _poor_raised(mesh: QuadMesh, sides: StripSides) -> QuadMesh:
+    """``mesh`` with the nodes round its elements under POOR_PIECE searched (as it is where none is, or none rises)."""
+    poor = np.flatnonzero(scaled_jacobian(mesh.nodes, mesh.quads) < POOR_PIECE)
+    if not len(poor):
+        return mesh
+    edges = list(sides.gamma1_edges) + list(sides.gamma2_edges)
+    along = {e: c for e, c in zip(edges, sides.members(1) + sides.members(2)) if edges.count(e) == 1}  # (a ring opened at a cut has an edge twice)
+    ids = neighbourhood(mesh.quads, poor, rings=1)
+    ids = ids[(mesh.node_edge[ids] < 0) | np.isin(mesh.node_edge[ids], list(along))]
+    curves = [None if mesh.node_edge[i] < 0 else along[int(mesh.node_edge[i])] for i in ids]
+    nodes, s = raise_worst(mesh.nodes, mesh.quads, ids, curves)
+    parameters = mesh.node_parameter.copy()
+    for i, curve, u in zip(ids, curves, s):
+        if curve is not None and not np.isnan(u):  # (NaN: not moved)
+            parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+    return replace(mesh, nodes=nodes, node_parameter=parameters)
