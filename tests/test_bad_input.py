@@ -138,6 +138,16 @@ def test_a_strip_just_short_of_slender_is_told_a_number_below_the_bound():
         ql.mesh_face(thick_l, size=1.0)
 
 
+@pytest.mark.parametrize("length", [1.4, 3.6])
+def test_a_slot_shorter_than_wide_is_told_its_sides_are_short_not_that_an_end_meets_a_side_at_180(length):
+    """offset_2d of a short line with round caps: its straight sides are shorter than its arcs, and with the sides as
+    the ends the arcs were slender enough (2.06 times), so it was told that "the end runs on from Γ1 without a corner"
+    (true of that choice, and no help). Ends must turn the strip round: the arcs are the ends, and the sides too short."""
+    face = bd.make_face(bd.offset(bd.Polyline((0, 0), (length, 0)), 0.9, kind=bd.Kind.ARC)).faces()[0]
+    with pytest.raises(NotNarrowError, match=r"ends \(edges 0 and 3\) its long sides are only [01]\.\d+ times as long as its ends"):
+        ql.mesh_face(face, size=0.9)
+
+
 def test_disc_is_not_narrow():
     with pytest.raises(NotNarrowError, match="has 1 edge"):
         ql.mesh_face(bd.Face(bd.Wire([bd.CenterArc((0, 0), 5, 0, 360)])), size=1.0)

@@ -184,7 +184,14 @@ def test_the_area_the_guard_compares_with_is_the_cad_kernels(name):
     if hole_count(to_topods_face(face)):  # a ring: the outer wire's area and the hole's (< 0)
         area = sum(b.area for b in ring_sides(face).boundaries())
     else:
-        area = face_sides(face).boundary().area
+        try:
+            area = face_sides(face).boundary().area
+        except ql.NotNarrowError:  # a face that branches (the spiral wheel): no strip's sides, the loop the guard has
+            from quadlayer_cad.cad.face import edge_loop, face_in_plane, wire_edges_of
+            from quadlayer_cad.core.boundary import FaceBoundary
+
+            curves = edge_loop(wire_edges_of(face_in_plane(to_topods_face(face))[0])[0])
+            area = FaceBoundary.from_loop(curves, list(range(len(curves)))).area
     assert area == pytest.approx(exact_face_area(face), rel=1e-9)
 
 

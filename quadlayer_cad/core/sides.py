@@ -30,6 +30,9 @@ MIN_SLENDERNESS times as long."""
 _LONGEST_END = 3  #: edges an end may be made of
 _ROUND_DEGREES = 15.0  #: two ends with their corners that turn by 360° within this turn the strip round ...
 _ROUGHLY_ROUND_DEGREES = 60.0  #: ... and within this, roughly (sides whose end directions differ)
+_FLAT_CORNER_DEGREES = 2.9
+"""An end whose corner turns by less than this runs on from its side (the guard's DEGENERATE, sin 2.9°: the element there
+a triangle in effect): no pair of ends with such a corner is taken for being slender alone."""
 TIP_DEGREES = 120.0
 """A vertex where the loop turns by this much or more toward the face (its sides meeting at 60° or less) between two
 edges each over twice as long as the loop's shortest is a tip: the face tapers to a point there, and no end lies
@@ -233,7 +236,11 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
             kept = ((s1 == fixed) & (c1 == 1)) | ((s2 == fixed) & (c2 == 1))
             pairs = tuple(a[kept] for a in pairs)
         scored = _scored(pairs, sums, length.sum(), orientation, m, fixed)
-        tiers = [scored[3] & (scored[4] <= _ROUND_DEGREES), scored[3] & (scored[4] <= _ROUGHLY_ROUND_DEGREES), scored[3]]
+        c1, c2, s1, s2 = pairs
+        corners = np.abs(at_vertex[np.stack([s1, (s1 + c1) % m, s2, (s2 + c2) % m])]).min(axis=0)
+        # (last, any slender pair, but not one whose ends run on from its sides: a slot shorter than wide, its sides as ends)
+        tiers = [scored[3] & (scored[4] <= _ROUND_DEGREES), scored[3] & (scored[4] <= _ROUGHLY_ROUND_DEGREES),
+                 scored[3] & (corners > _FLAT_CORNER_DEGREES)]
         if tiers[0].any() or longest == _LONGEST_END:
             break
     c1, c2, s1, s2 = pairs
@@ -245,7 +252,9 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     if wanted is None and not len(bound):
         raise NotNarrowError(f"the piece's boundary has {m} edges; too few for a strip with edge {fixed} as one end")
     if wanted is None:
-        k = int(bound.argmax())  # the sides far apart too (a face that branches, or bulges) is told later (its ratio rounded down: 1.9999 is not 2)
+        turning = (off <= _ROUGHLY_ROUND_DEGREES) | (corners > _FLAT_CORNER_DEGREES)  # (the best pair that could be ends)
+        k = int(np.where(turning, bound, -np.inf).argmax() if turning.any() else bound.argmax())
+        # the sides far apart too (a face that branches, or bulges) is told later (its ratio rounded down: 1.9999 is not 2)
         raise NotNarrowError(
             f"the face is not a narrow strip: with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and "
             f"{_edges_of(s2[k], c2[k], m)}) its long sides are only {np.floor(1e3 * bound[k]) / 1e3:.4g} times as long as its ends; "
