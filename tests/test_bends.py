@@ -117,6 +117,19 @@ def test_a_round_outer_corners_block_in_layers_is_searched_where_poor(layers, mo
     assert ql.mesh_face(lipped, size=1.0, layers=layers).quality()["min_scaled_jacobian"] < 0.78
 
 
+@pytest.mark.parametrize("layers", [2, 3, 4])
+def test_a_bend_whose_outer_corner_has_a_small_fillet_of_its_own_keeps_it(layers):
+    """A hat drawn sharp (offset_2d, Kind.INTERSECTION) with every corner filleted at one radius (0.4 on a 1.2 sheet):
+    each bend's outer side is a small fillet between straight runs. Its block's outer nodes were spread evenly by
+    parameter, so that no node fell in the fillet and the chord across it left part of the face out (the guard refused
+    it); they are spread by length and turn together now."""
+    hat = bd.Polyline((-12, 0), (-6, 0), (-6, 6), (6, 6), (6, 0), (12, 0))
+    face = bd.make_face(bd.offset(hat, 0.6, kind=bd.Kind.INTERSECTION)).faces()[0]
+    face = face.fillet_2d(0.4, [v for v in face.vertices() if 1 < abs(v.X) < 11.9])
+    mesh = ql.mesh_face(face, size=1.0, layers=layers)
+    assert coverage_problems(mesh, face, corner_degrees=0.5) == [] and mesh.quality()["min_scaled_jacobian"] > 0.85
+
+
 def test_bent_meshes_are_biased_and_graded_across_their_bends():
     face = l_bracket()
     biased = ql.mesh_face(face, size=1.0, layers=4, bias=1.5, toward="gamma1")

@@ -21,10 +21,10 @@ import numpy as np
 
 from .assembly import Assembly, Rim
 from .intersect import intersect_lines
-from .planar import norms
+from .planar import norms, turn_degrees
 from .quality import scaled_jacobian
 
-__all__ = ["grid_block", "grid_block_ids", "three_sided_block", "round_block", "best_block", "fillet_corner_block"]
+__all__ = ["grid_block", "grid_block_ids", "three_sided_block", "spread_on_rim", "round_block", "best_block", "fillet_corner_block"]
 
 
 def _fractions(points: np.ndarray) -> np.ndarray:
@@ -70,6 +70,26 @@ def three_sided_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray
         assembly.patch(a[p_a:], arc[: p_b + 1], spoke_c[::-1], spoke_a),  # at F_a
         assembly.patch(spoke_b, spoke_c[::-1], arc[p_b:][::-1], b[p_b:]),  # at F_b
     ])
+
+
+_RIM_SAMPLES = 65  #: tangents along a block's rim, for how it turns
+
+
+def spread_on_rim(curve, u_a: float, u_b: float, segments: int) -> np.ndarray:
+    """Parameters (segments + 1,) from u_a to u_b on ``curve`` at even parts of its length and of its turn there, half
+    each: a rim that turns evenly (an arc) is cut evenly, and one that turns at a small fillet between straight runs
+    (a bend whose outer corner is rounded by less than the sheet is thick) gets nodes in the fillet, whose chord would
+    otherwise leave it out."""
+    u = np.linspace(u_a, u_b, _RIM_SAMPLES)
+    points, tangents = curve.point_and_tangent(u)
+    length = np.concatenate([[0.0], norms(np.diff(points, axis=0)).cumsum()])
+    turned = np.concatenate([[0.0], np.abs(turn_degrees(tangents[:-1], tangents[1:])).cumsum()])
+    measure = length / length[-1]
+    if turned[-1] > 1e-9:
+        measure = 0.5 * (measure + turned / turned[-1])
+    at = np.interp(np.linspace(0.0, 1.0, segments + 1), measure, u)
+    at[0], at[-1] = u_a, u_b
+    return at
 
 
 def round_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray, u_a: float, u_b: float, u_x: float) -> np.ndarray:

@@ -22,7 +22,7 @@ from .bends import Bend, arm_sides
 from .caps import DEEP_CAP, cap_block, cap_depth, is_cap
 from .chordal import MIN_SLENDERNESS, arm_axis, is_straight
 from .closed_form import straight_columns
-from .corner_blocks import fillet_corner_block, grid_block, round_block
+from .corner_blocks import fillet_corner_block, grid_block, round_block, spread_on_rim
 from .layers import stepped_counts
 from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst
@@ -139,8 +139,8 @@ def _fillet_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.n
     if bend.outer_sharp:  # O a node: as many segments on either side of it
         half = (count + 1) // 2
         u = np.concatenate([np.linspace(u_a, bend.outer, half + 1), np.linspace(bend.outer, u_b, half + 1)[1:]])
-    else:
-        u = np.linspace(u_a, u_b, count + 1)
+    else:  # (even parts of its length and turn: a small fillet on the outer side gets nodes of its own)
+        u = spread_on_rim(rims[outer].curve, u_a, u_b, count)
     v = np.linspace(v[0], v[1], len(u))
     rim_out = np.concatenate([[a[-1]], assembly.rim_nodes(rims[outer], u[1:-1]), [b[-1]]])
     rim_in = np.concatenate([[a[0]], assembly.rim_nodes(rims[inner], v[1:-1]), [b[0]]])
