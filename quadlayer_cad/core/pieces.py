@@ -139,8 +139,10 @@ def _fillet_block(assembly: Assembly, sides: StripSides, bend: Bend, cut_a: np.n
     if bend.outer_sharp:  # O a node: as many segments on either side of it
         half = (count + 1) // 2
         u = np.concatenate([np.linspace(u_a, bend.outer, half + 1), np.linspace(bend.outer, u_b, half + 1)[1:]])
-    else:  # (even parts of its length and turn: a small fillet on the outer side gets nodes of its own)
+    elif len(a) > 2:  # (even parts of its length and turn: a small fillet on the outer side gets nodes of its own)
         u = spread_on_rim(rims[outer].curve, u_a, u_b, count)
+    else:  # (one layer: its elements are as thick as the sheet, the chord leaves out little of them, and the angles
+        u = np.linspace(u_a, u_b, count + 1)  # are the better spread by length alone: 0.84 against 0.74)
     v = np.linspace(v[0], v[1], len(u))
     rim_out = np.concatenate([[a[-1]], assembly.rim_nodes(rims[outer], u[1:-1]), [b[-1]]])
     rim_in = np.concatenate([[a[0]], assembly.rim_nodes(rims[inner], v[1:-1]), [b[0]]])
