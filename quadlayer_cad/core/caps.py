@@ -42,7 +42,7 @@ from .planar import cross, norms, turn_degrees, units
 from .quality import signed_area
 from .sides import StripSides
 
-__all__ = ["CAP_DEGREES", "DEEP_CAP", "SHALLOW_CAP", "is_cap", "cap_depth", "check_end_corners", "cap_block", "chord_cap"]
+__all__ = ["CAP_DEGREES", "DEEP_CAP", "SHALLOW_CAP", "SHALLOW_CAP_AS_PLACED", "is_cap", "cap_depth", "check_end_corners", "cap_block", "chord_cap"]
 
 CAP_DEGREES = 30.0
 """An end that leaves its corners at this angle or more to its chord, smoothly, is a round cap."""
@@ -56,6 +56,10 @@ SHALLOW_CAP = 0.5
 rim nodes placed by turn as well (at two layers always). Rated on the smoothed mesh (:func:`chord_cap`), they were the
 better in 60 random rectangles with filleted ends at 3 to 5 layers, and in a 2-wide strip's at depth 0.3 (3 layers,
 size 0.5: 0.607 -> 0.739), never deeper than 0.45 (where trying them would only cost time)."""
+SHALLOW_CAP_AS_PLACED = 0.175
+"""Where the caps are rated as placed (a bead's cap in a face that branches, a biased strip's), the quarters by turn are
+tried only where the cap is shallower than this: deeper, they can rate the better and be the worse once smoothed
+(depth 0.4, 3 layers: 0.815 -> 0.697)."""
 
 _POLAR_RAYS = (3, 5)  #: rim segments a polar cap may take (more leave thin trapezoids at its core)
 _POLAR_STRETCH = 2.0  #: a polar cap's rim segments are at most this many layers thick long
@@ -136,7 +140,8 @@ def cap_block(assembly: Assembly, sides: StripSides, end: int, column: np.ndarra
 def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray, real_edges: int | None = None) -> np.ndarray:
     """Quads of the round piece between the straight ``column`` (k + 1,) of node indices (its chord) and the
     rim from the column's first node (parameter 0) to its last (1): two quarter blocks (k >= 2; at k = 2, or where the
-    cap is shallower than :data:`SHALLOW_CAP`, also with their rim nodes placed by turn, :func:`_quarter_cap`) or a
+    cap is shallower than :data:`SHALLOW_CAP` (:data:`SHALLOW_CAP_AS_PLACED` without ``real_edges``), also with their
+    rim nodes placed by turn, :func:`_quarter_cap`) or a
     trapezoid (k = 1, :func:`_trapezoid_cap`), and for an odd k the polar caps as well
     (:func:`_polar_cap`; three or five rim segments, where they are at most :data:`_POLAR_STRETCH` segments of the chord
     long), whichever has the best worst element: of its own, or, with ``real_edges`` (the face's edge count), of the
@@ -144,7 +149,8 @@ def chord_cap(assembly: Assembly, rim: Rim, column: np.ndarray, real_edges: int 
     round end beyond its last column, a round bead beyond the chord across its foot."""
     k = len(column) - 1
     makers = [lambda made: (_quarter_cap if k > 1 else _trapezoid_cap)(made, rim, column)]
-    if k == 2 or (k > 2 and _depth(rim.curve) < SHALLOW_CAP):  # (each quarter's rim node in a fillet's middle, not the flat's)
+    shallow = SHALLOW_CAP if real_edges is not None else SHALLOW_CAP_AS_PLACED
+    if k == 2 or (k > 2 and _depth(rim.curve) < shallow):  # (each quarter's rim node in a fillet's middle, not the flat's)
         makers.append(lambda made: _quarter_cap(made, rim, column, by_turn=True))
     if k % 2:
         thickness = float(norms(np.subtract(*assembly.nodes[column[[0, -1]]]))) / k
