@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .assembly import Assembly, Rim
+from .curve import Curve
 from .intersect import intersect_lines
 from .planar import norms, turn_degrees
 from .quality import scaled_jacobian
@@ -75,7 +76,7 @@ def three_sided_block(assembly: Assembly, rim: Rim, a: np.ndarray, b: np.ndarray
 _RIM_SAMPLES = 65  #: tangents along a block's rim, for how it turns
 
 
-def spread_on_rim(curve, u_a: float, u_b: float, segments: int) -> np.ndarray:
+def spread_on_rim(curve: Curve, u_a: float, u_b: float, segments: int) -> np.ndarray:
     """Parameters (segments + 1,) from u_a to u_b on ``curve`` at even parts of its length and of its turn there, half
     each: a rim that turns evenly (an arc) is cut evenly, and one that turns at a small fillet between straight runs
     (a bend whose outer corner is rounded by less than the sheet is thick) gets nodes in the fillet, whose chord would
