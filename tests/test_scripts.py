@@ -191,3 +191,11 @@ def test_the_random_branching_faces_survey_meshes_every_uneven_cross():
         cells = [c for _, row in results["cross"] for c in row]
         assert len(cells) == 12 and all(isinstance(c, float) for c in cells) and min(cells) > least
     assert "| cross | 12 | 0 |" in survey["summary"](results)
+
+
+def test_drawn_sheet_profiles_with_every_corner_filleted_all_mesh():
+    """A hat whose every corner is filleted at one radius (each bend's outer side a small fillet between straight
+    runs) was refused by the guard in layers (2026-12-24, before the soft bend's outer nodes were spread by turn)."""
+    rows = _benchmark("drawn_profiles")["main"](["--quick"])
+    cells = [c for *_, row in rows for c in row]
+    assert len(cells) == 12 and all(isinstance(c, float) for c in cells) and min(cells) > 0.7
