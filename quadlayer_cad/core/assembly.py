@@ -143,13 +143,14 @@ class Assembly:
         return (quads[:, ::-1] if cross(corners, np.roll(corners, -1, axis=0)).sum() < 0 else quads), ids
 
     def _kept(self, real_edges: int, extra: np.ndarray = np.zeros((0, 4), np.int64)):
-        """The nodes (n, 2) kept (aliased ones dropped), their node_edge (n,) and node_parameter (n,) with the cuts'
-        tags (edges ``real_edges`` and on) cleared, and the quads (m, 4) so far and ``extra`` (e, 4) in that numbering."""
+        """:func:`dropped_aliases` of the assembly (keep (N,), new (N,)), the nodes (n, 2) kept, their node_edge (n,) and
+        node_parameter (n,) with the cuts' tags (edges ``real_edges`` and on) cleared, and the quads (m, 4) so far and
+        ``extra`` (e, 4) in that numbering."""
         keep, new = dropped_aliases(self.alias)
         node_edge, node_parameter = self.node_edge[keep], self.node_parameter[keep]
         cut = node_edge >= real_edges
         node_edge[cut], node_parameter[cut] = -1, np.nan
-        return self.nodes[keep], node_edge, node_parameter, new[np.concatenate(self.quads + [extra])]
+        return keep, new, self.nodes[keep], node_edge, node_parameter, new[np.concatenate(self.quads + [extra])]
 
     def smoothed_worst(self, extra: np.ndarray, real_edges: int) -> float:
         """The worst scaled Jacobian of the quads ``extra`` (e, 4) and those touching them, once the interior of
@@ -158,7 +159,7 @@ class Assembly:
         foresee the smoothing. The nodes on the boundary of the quads so far stay (a cut whose other side is not
         meshed yet), and so do those over :data:`SMOOTHED_RINGS` rings of elements from them (the smoothing's effect
         fades within a few elements, and the whole of it would cost several times the template)."""
-        nodes, node_edge, _, quads = self._kept(real_edges, extra)
+        *_, nodes, node_edge, _, quads = self._kept(real_edges, extra)
         added = np.arange(len(quads) - len(extra), len(quads))
         region = np.zeros(len(nodes), bool)
         region[neighbourhood(quads, added, SMOOTHED_RINGS)] = True
@@ -175,8 +176,7 @@ class Assembly:
         edges (those past ``edge_names``) cleared, the interior smoothed (with ``smooth`` and more than one
         layer), and InvertedElementError with ``advice`` if an element is inverted (no check with None: the
         caller smooths and checks)."""
-        keep, new = dropped_aliases(self.alias)
-        nodes, node_edge, node_parameter, quads = self._kept(len(edge_names))
+        keep, new, nodes, node_edge, node_parameter, quads = self._kept(len(edge_names))
         layers = max(m.layers for m in meshes)
         if layers > 1 and smooth:
             nodes = smooth_interior(nodes, quads, node_edge < 0)

@@ -29,7 +29,7 @@ from .guard import check_mesh
 from .junction_mesh import junction_as_patch, junction_plan, mesh_junction, mesh_patch, run_members
 from .layers import Toward, layer_counts
 from .mesh import QuadMesh
-from .node_search import neighbourhood, raise_worst
+from .node_search import neighbourhood, raise_worst_on_edges
 from .options import MeshOptions
 from .pieces import mesh_pieces
 from .planar import norms, turn_degrees
@@ -305,9 +305,9 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         junctions = [] if cornered else _junctions_at(best, decomposition, face_name, worst_ones)
     checked = False
     if junctions and (best is None or best_worst < _FAIR):  # ... or last unfit, each as a patch, where no plan fits them
-        stepped = {k: _STEPPED for j in junctions for k in decomposition.junctions[j].cuts} if options.layers == 1 else None
-        for raised in ({}, stepped):  # (then, at one layer and still poor, with the arms stepping to two before them: a finer loop)
-            if raised is None or (raised and best is not None and best_worst >= _FAIR):
+        tries = [{}] + ([{k: _STEPPED for j in junctions for k in decomposition.junctions[j].cuts}] if options.layers == 1 else [])
+        for raised in tries:  # (then, at one layer and still poor, with the arms stepping to two before them: a finer loop)
+            if raised and best is not None and best_worst >= _FAIR:
                 continue
             saved = dict(floors)
             floors.update({k: max(v, floors.get(k, 0)) for k, v in raised.items()})
@@ -465,12 +465,8 @@ def _smoothed(mesh: QuadMesh, junctions: list[np.ndarray], hubs: list[bool], edg
     parameters = mesh.node_parameter.copy()
 
     def search(ids: np.ndarray, raised: np.ndarray | None = None, floor: np.ndarray | None = None) -> None:
-        nonlocal nodes
-        curves = [None if mesh.node_edge[i] < 0 else edge_curve[int(mesh.node_edge[i])] for i in ids]
-        nodes, s = raise_worst(nodes, mesh.quads, ids, curves, raised, floor)
-        for i, curve, u in zip(ids, curves, s):
-            if curve is not None and not np.isnan(u):  # (NaN: not located, not moved)
-                parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+        nonlocal nodes, parameters
+        nodes, parameters = raise_worst_on_edges(nodes, mesh.quads, ids, mesh.node_edge, parameters, edge_curve, raised, floor)
 
     def raise_piece(piece: np.ndarray, hub: bool) -> None:
         rounds = 1 if len(piece) <= _SEARCHED else _ROUNDS

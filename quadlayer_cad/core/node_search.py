@@ -34,7 +34,7 @@ from .planar import cross, row_min, units
 from .quality import edge_terms
 from .smoothing import TAPER, smoothing_quality
 
-__all__ = ["raise_worst", "neighbourhood", "quality_gradient", "corner_terms", "term_gradients"]
+__all__ = ["raise_worst", "raise_worst_on_edges", "neighbourhood", "quality_gradient", "corner_terms", "term_gradients"]
 
 _ITERATIONS = 60
 _PATIENCE = 10  #: the search stops after this many iterations in which its worst element rose by less than _RISE
@@ -61,6 +61,23 @@ def neighbourhood(quads: np.ndarray, elements: np.ndarray, rings: int = 2) -> np
         touching = np.isin(quads, nodes).any(axis=1)
         nodes = np.unique(quads[touching])
     return nodes
+
+
+def raise_worst_on_edges(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, node_edge: np.ndarray, parameters: np.ndarray,
+                         edge_curve: dict, raised: np.ndarray | None = None, floor: np.ndarray | None = None
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`raise_worst` round ``ids`` (k,) of a mesh whose nodes (N, 2) are tied back to edges ``node_edge`` (N,) at
+    ``parameters`` (N,) (each edge's own): the inner nodes (edge -1) move freely, each boundary node slides on
+    ``edge_curve[its edge]``, and one whose edge has no curve there stays. Returns the nodes (N, 2) and the parameters
+    (N,), those of the nodes moved along their edges updated."""
+    ids = ids[(node_edge[ids] < 0) | np.isin(node_edge[ids], list(edge_curve))]
+    curves = [None if node_edge[i] < 0 else edge_curve[int(node_edge[i])] for i in ids]
+    nodes, s = raise_worst(nodes, quads, ids, curves, raised, floor)
+    parameters = parameters.copy()
+    for i, curve, u in zip(ids, curves, s):
+        if curve is not None and not np.isnan(u):  # (NaN: not located, not moved)
+            parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+    return nodes, parameters
 
 
 def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: list[Curve | None],

@@ -25,7 +25,7 @@ from .closed_form import straight_columns
 from .corner_blocks import fillet_corner_block, grid_block, round_block, spread_on_rim
 from .layers import stepped_counts
 from .mesh import QuadMesh
-from .node_search import neighbourhood, raise_worst
+from .node_search import neighbourhood, raise_worst_on_edges
 from .options import MeshOptions
 from .planar import norms
 from .quads import SingleLayer
@@ -247,12 +247,6 @@ def _poor_raised(mesh: QuadMesh, sides: StripSides) -> QuadMesh:
         return mesh
     edges = list(sides.gamma1_edges) + list(sides.gamma2_edges)
     along = {e: c for e, c in zip(edges, sides.members(1) + sides.members(2)) if edges.count(e) == 1}  # (a ring opened at a cut has an edge twice)
-    ids = neighbourhood(mesh.quads, poor, rings=1)
-    ids = ids[(mesh.node_edge[ids] < 0) | np.isin(mesh.node_edge[ids], list(along))]
-    curves = [None if mesh.node_edge[i] < 0 else along[int(mesh.node_edge[i])] for i in ids]
-    nodes, s = raise_worst(mesh.nodes, mesh.quads, ids, curves)
-    parameters = mesh.node_parameter.copy()
-    for i, curve, u in zip(ids, curves, s):
-        if curve is not None and not np.isnan(u):  # (NaN: not moved)
-            parameters[i] = float(curve.native_parameter(np.array([u]))[0])
+    nodes, parameters = raise_worst_on_edges(mesh.nodes, mesh.quads, neighbourhood(mesh.quads, poor, rings=1), mesh.node_edge,
+                                             mesh.node_parameter, along)
     return replace(mesh, nodes=nodes, node_parameter=parameters)
