@@ -1,4 +1,4 @@
-"""The max-min node search's derivatives (quadlayer_cad.core.node_search)."""
+"""The max-min node search (quadlayer_cad.core.node_search) and its constraints' derivatives (quadlayer_cad.core.search_constraints)."""
 
 from __future__ import annotations
 
@@ -7,9 +7,10 @@ from user_shapes import BRANCHES
 
 import quadlayer_cad as ql
 from quadlayer_cad import BSplineCurve
-from quadlayer_cad.core.node_search import corner_terms, quality_gradient, raise_worst, term_gradients
+from quadlayer_cad.core.node_search import raise_worst
 from quadlayer_cad.core.planar import norms
 from quadlayer_cad.core.quality import aspect_ratio, edge_terms, scaled_jacobian
+from quadlayer_cad.core.search_constraints import SearchConstraints, corner_terms, quality_gradient, term_gradients
 from quadlayer_cad.core.smoothing import smoothing_quality
 
 
@@ -96,35 +97,36 @@ def test_a_floor_above_an_elements_quality_holds_it_at_its_own():
     assert (smoothing_quality(moved, quads) >= own - 1e-12).all()
 
 
-def test_the_thinness_rows_derivatives_are_their_finite_differences():
-    """The search's floor on each element's shortest over longest edge: its rows' derivatives with respect to the inner
-    nodes' coordinates and a sliding node's distance along its tangent."""
-    from quadlayer_cad.core.node_search import _Thinness
-
+def test_the_search_constraints_jacobian_is_their_finite_difference():
+    """Every row of the search's constraints (each term held to t or to a floor, then each element's thinness held to
+    its floor): its derivatives with respect to the inner nodes' coordinates, a sliding node's distance along its
+    osculating circle and t, against finite differences of the rows themselves; with each row's term fixed (a small
+    search) and chosen as its element's worst where it is evaluated (a large one)."""
     rng = np.random.default_rng(3)
     nodes = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [0.0, 0.3], [1.0, 0.3], [2.0, 0.3]]) + 0.03 * rng.standard_normal((6, 2))
     local = np.array([[0, 1, 4, 3], [1, 2, 5, 4]])
     column = np.full((2, 4), -1)
     column[0, 2] = column[1, 3] = 0  # node 4 moves freely: variables 0, 1
-    column[0, 1] = column[1, 0] = 2  # node 1 slides along its tangent: variable 2 (n = 2)
-    tangent = np.array([[1.0, 0.0]])
-
-    def placed(z):
-        p = nodes.copy()
-        p[4] += z[:2]
-        p[1] += z[2] * tangent[0]
-        return p
-
-    thin = _Thinness(column, 2, edge_terms(nodes, local)[1])
-    z = np.array([0.05, -0.03, 0.02])
-    e, length, _ = edge_terms(placed(z), local)
-    analytic = thin.jacobian(e, length, tangent, 3)
-    numeric = np.zeros((2, 3))
-    for k in range(3):
-        step = np.zeros(3)
-        step[k] = 1e-7
-        numeric[:, k] = (thin.values(edge_terms(placed(z + step), local)[1]) - thin.values(length)) / 1e-7
-    np.testing.assert_allclose(analytic, numeric, atol=1e-5)
+    column[0, 1] = column[1, 0] = 2  # node 1 slides along a circle: variable 2 (n = 2)
+    tangent, bend = np.array([[0.8, 0.6]]), np.array([[-0.3, 0.4]])  # its tangent, and κ times its left normal
+    fixed = (np.array([0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1]), np.tile(np.arange(6), 2))
+    worst = (np.array([0, 1]), np.array([-1, -1]))
+    for element, term in (fixed, worst):
+        aim = np.where(np.arange(len(term)) < len(term) // 2, 0.0, 0.3)  # the first half held to t, the rest to 0.3
+        constraints = SearchConstraints(nodes, local, column, 2, tangent, bend, element, term, aim, len(term) // 2, 10.0)
+        z = np.array([nodes[4, 0] + 0.05, nodes[4, 1] - 0.03, 0.02, 0.4])
+        analytic = constraints.jacobian(z)
+        numeric = np.zeros_like(analytic)
+        for k in range(len(z)):
+            step = np.zeros(len(z))
+            step[k] = 1e-7
+            numeric[:, k] = (constraints.values(z + step) - constraints.values(z)) / 1e-7
+        assert analytic.shape == (len(term) + 2, 4)
+        np.testing.assert_allclose(analytic, numeric, atol=1e-5)
+        moved = nodes.copy()
+        moved[4] = z[:2]
+        moved[1] = nodes[1] + z[2] * tangent[0] + 0.5 * z[2] ** 2 * bend[0]
+        assert np.array_equal(constraints.quality(z), smoothing_quality(moved, local))  # the same numbers, to the bit
 
 
 def test_no_search_leaves_a_sliver_where_arms_step_up_beside_a_step():

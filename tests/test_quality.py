@@ -73,8 +73,8 @@ def test_corner_rows_are_the_corner_jacobians_worked_out_row_by_row():
 
 
 def test_smoothing_quality_is_the_least_of_the_corners_and_the_taper_terms():
-    from quadlayer_cad.core.node_search import corner_terms
     from quadlayer_cad.core.quality import edge_terms
+    from quadlayer_cad.core.search_constraints import corner_terms
     from quadlayer_cad.core.smoothing import smoothing_quality
 
     nodes, quads = _random_quads(seed=4)

@@ -6,8 +6,8 @@ centre, a layer transition) the best shape is not the mean of the neighbours, an
 at a time stalls where several elements tie for the worst. Here the nodes move together: maximise
 t subject to q_e(x) >= t for every element e touching them (q: :func:`~quadlayer_cad.core.smoothing.smoothing_quality`,
 the scaled Jacobian guarded against tapering), by SLSQP (scipy), from where the nodes are, with the
-constraints' derivatives in closed form (:func:`term_gradients`, by the chain rule through the nodes each
-variable moves). q_e is the least of six smooth terms (:func:`corner_terms`: four corners' scaled Jacobians,
+constraints' derivatives in closed form (:mod:`~quadlayer_cad.core.search_constraints`, by the chain rule through the
+nodes each variable moves). q_e is the least of six smooth terms (four corners' scaled Jacobians,
 two opposite-edge ratios), and min is not smooth where two tie: in a small search every term is a constraint
 of its own (SLSQP then converges in about half the steps: the Y seal's junction 16 against 34), in a large one
 (over _CORNERWISE elements) each element's worst term is, which is cheaper per step. A boundary node's variable is its distance along its curve;
@@ -20,7 +20,7 @@ min while still rising, and stopped at the bound the inner nodes' valences set (
 sets: a face's corner) or once the worst element has stopped rising (_PATIENCE); a neighbourhood already at that bound is
 not searched. Elements may be left out of the max-min and given floors instead
 (a junction held while the arm elements beside it rise), or given floors as well. Every element is also held at
-least a tenth as wide as long (its shortest edge over its longest), or as wide as it was (:class:`_Thinness`): the
+least a tenth as wide as long (its shortest edge over its longest), or as wide as it was (SLIVER_ASPECT): the
 scaled Jacobian is blind to a thin rectangle, and searches along an arm's layer steps beside a thick foot left
 elements 48 to 202 times as long as wide. The result is kept only if its worst element is better: quality never drops.
 """
@@ -30,11 +30,11 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .planar import cross, row_min, units
-from .quality import edge_terms
-from .smoothing import TAPER, smoothing_quality
+from .planar import cross, units
+from .search_constraints import SearchConstraints
+from .smoothing import smoothing_quality
 
-__all__ = ["raise_worst", "raise_worst_on_edges", "neighbourhood", "quality_gradient", "corner_terms", "term_gradients"]
+__all__ = ["raise_worst", "raise_worst_on_edges", "neighbourhood"]
 
 _ITERATIONS = 60
 _PATIENCE = 10  #: the search stops after this many iterations in which its worst element rose by less than _RISE
@@ -46,8 +46,6 @@ _END = 1e-6  #: how close (as a fraction of its curve) a sliding node may come t
 _ROOM = 0.75  #: ... and what part of the way to its neighbours on the boundary it may move
 _NEXT = np.array([1, 2, 3, 0])  #: corner i + 1
 _PREV = np.array([3, 0, 1, 2])  #: corner i - 1
-_LEFT = np.array([1.0, -1.0])  #: (y, x) * _LEFT = (y, -x)
-_RIGHT = np.array([-1.0, 1.0])  #: (y, x) * _RIGHT = (-y, x)
 _CORNERWISE = 40  #: a search round up to this many elements constrains each corner; a larger one each element's worst
 _GOOD = 0.95  #: a neighbourhood whose worst element is this good already is left alone
 SLIVER_ASPECT = 10.0  #: no element is left thinner than this (longest edge over shortest) by a search, or than it was
@@ -119,73 +117,30 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     bends = curvatures[:, None] * tangents @ np.array([[0.0, 1.0], [-1.0, 0.0]])  # (k, 2): κ times the left normal
     n = 2 * len(inner)
 
-    def placed(x: np.ndarray) -> np.ndarray:  # boundary nodes along their osculating circles: numpy only, for the search
-        p = nodes.copy()
-        p[inner] = x[:n].reshape(-1, 2)
-        along = x[n:, None]
-        p[slide] = nodes[slide] + along * tangents + 0.5 * along**2 * bends
-        return p
-
     start = smoothing_quality(nodes, local[raised]).min()
     if start >= _GOOD:
         return nodes, s
     x0 = np.concatenate([nodes[inner].ravel(), np.zeros(len(slide)), [start]])
     position = np.full(len(nodes), -1)  # each moving node's place among the inner or the sliding ones
     position[inner], position[slide] = np.arange(len(inner)), np.arange(len(slide))
-    is_inner = np.isin(local, inner)
-    inner_e, inner_k = np.nonzero(is_inner)  # the corners (element, corner) that are inner nodes ...
-    inner_column = 2 * position[local[inner_e, inner_k]]  # ... and their x variable (y: the next)
-    slide_e, slide_k = np.nonzero(np.isin(local, slide) & ~is_inner)  # the corners that slide ...
-    slide_at = position[local[slide_e, slide_k]]  # ... and which sliding node each is
+    column = np.where(np.isin(local, inner), 2 * position[local], -1)  # each corner's first variable: x of an inner node ...
+    column = np.where(np.isin(local, slide) & (column < 0), n + position[local], column)  # ... or a sliding node's distance
     best = {"x": x0, "worst": start, "rose": start, "since": 0}
-    column = np.full((len(local), 4), -1)  # each corner's first variable: x of an inner node, or a sliding node's distance
-    column[inner_e, inner_k] = inner_column
-    column[slide_e, slide_k] = n + slide_at
     moves = column >= 0
     moves = moves | moves[:, _PREV] | moves[:, _NEXT]  # (E, 4): the corners with a moving node (a corner's terms: its own and its two neighbours)
     aim = np.full(len(local), -np.inf)
     aim[floored] = floor + _MARGIN  # aimed a little inside the floor: SLSQP ends near it
-    at_start = edge_terms(nodes, local)
-    cap = corner_terms(*at_start[1:])[:, :4][raised][~moves[raised]]
-    cap = float(cap.min()) if len(cap) else None  # a corner none of whose nodes moves bounds the worst
-    rows = _constrained_terms(moves, raised, aim, column, n)
-    last = {}  # the terms at the last point asked for: SLSQP asks for the constraints' gradient where it asked for them
-
-    def terms(z: np.ndarray) -> tuple:
-        if last.get("z") is None or not np.array_equal(last["z"], z):
-            last.update(z=z.copy(), terms=edge_terms(placed(z[:-1]), local))
-        return last["terms"]
+    element, term, aimed, held = _constrained_terms(moves, raised, aim)
+    constraints = SearchConstraints(nodes, local, column, n, tangents, bends, element, term, aimed, held, SLIVER_ASPECT)
+    cap = constraints.start[3].T[raised][~moves[raised]]
+    cap = float(np.clip(cap, -1.0, 1.0).min()) if len(cap) else None  # a corner none of whose nodes moves bounds the worst
 
     def quality(z: np.ndarray) -> np.ndarray:  # each constrained term - t for the raised elements, - floor for the floored ones
-        values = corner_terms(*terms(z)[1:])  # (E, 6)
-        q = row_min(values)
+        q = constraints.quality(z)
         worst = float(q[raised].min())
         if worst > best["worst"] and (q[floored] >= floor).all():  # SLSQP's last point need not be its best
             best.update(x=z.copy(), worst=worst)
-        out = values[rows["e"], _chosen(values, rows)] - rows["aim"]
-        out[:rows["raised"]] -= z[-1]
-        return np.concatenate([out, thin.values(terms(z)[1])])
-
-    fixed_terms = TermGradients(rows["e"], rows["t"]) if (rows["t"] >= 0).all() else None  # (a small search's)
-    thin = _Thinness(column, n, at_start[1])
-
-    def direction_of(z: np.ndarray) -> np.ndarray:  # (k, 2): each sliding node's d P / d (distance along), on its circle
-        return tangents + z[n:-1, None] * bends
-
-    def jacobian(z: np.ndarray) -> np.ndarray:  # (constraints, variables): the chain rule through each element's corners
-        x_row, x_at, x_slot, along_row, along_slot, sliding = (rows[k] for k in _ROW_KEYS)
-        e, length, corners = terms(z)
-        if fixed_terms is not None:
-            gradient = fixed_terms(e, length)  # (R, 4, 2)
-        else:
-            gradient = term_gradients(e, length, rows["e"], _chosen(corner_terms(length, corners), rows))
-        out = np.zeros((len(rows["e"]), len(z)))  # a node is one corner of an element at most: no (row, variable) twice
-        out[x_row, x_at] = gradient[x_row, x_slot, 0]
-        out[x_row, x_at + 1] = gradient[x_row, x_slot, 1]
-        direction = direction_of(z)[sliding]  # d P / d (distance along), on the circle
-        out[along_row, n + sliding] = np.einsum("ij,ij->i", gradient[along_row, along_slot], direction)
-        out[:rows["raised"], -1] = -1.0
-        return np.concatenate([out, thin.jacobian(e, length, direction_of(z), len(z))])
+        return constraints.values(z)
 
     bound = bound if cap is None else min(bound, cap)  # no element can pass it
 
@@ -206,14 +161,15 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
         z0 = best["x"].copy()
         z0[-1] = before
         result = minimize(lambda z: -z[-1], z0, jac=lambda z: np.concatenate([np.zeros(len(z) - 1), [-1.0]]), method="SLSQP",
-                          bounds=bounds, constraints=[{"type": "ineq", "fun": quality, "jac": jacobian}],
+                          bounds=bounds, constraints=[{"type": "ineq", "fun": quality, "jac": constraints.jacobian}],
                           options={"maxiter": _ITERATIONS - spent}, callback=stalled)
         spent += max(int(result.nit), 1)
         if not result.success or best["worst"] <= before + _RISE:
             break
         best["since"] = 0
     x = best["x"]
-    moved = placed(x[:-1])
+    moved = nodes.copy()
+    moved[inner] = x[:n].reshape(-1, 2)  # (the sliding nodes: onto their curves, below)
     along = s[sliding] + x[n:-1] / lengths
     if ((along <= 0.0) | (along >= 1.0)).any():
         return nodes, s
@@ -226,125 +182,17 @@ def raise_worst(nodes: np.ndarray, quads: np.ndarray, ids: np.ndarray, curves: l
     return moved, s
 
 
-class _Thinness:
-    """The search's floor on each element's thinness, its shortest edge over its longest (the scaled Jacobian it
-    raises is blind to a thin rectangle: a search along a layer step could leave one 200 times as long as wide):
-    at least as thick as it was or 1 / SLIVER_ASPECT, whichever is less (a row per element). ``column`` (E, 4): each
-    corner's first variable (-1: fixed; from ``n`` on, a sliding node's distance), ``length`` (E, 4): the edges'
-    lengths at the start."""
-
-    def __init__(self, column: np.ndarray, n: int, length: np.ndarray):
-        self.n = n
-        self.floor = np.minimum(self._ratio(length)[0], 1.0 / SLIVER_ASPECT)
-        row, corner = np.nonzero(column >= 0)  # the moving corners: their row, corner, first variable
-        at = column[row, corner]
-        inner = at < n
-        self.inner = row[inner], corner[inner], at[inner]
-        self.along = row[~inner], corner[~inner], at[~inner]
-
-    @staticmethod
-    def _ratio(length: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        short, long = np.argmin(length, axis=1), np.argmax(length, axis=1)
-        rows = np.arange(len(length))
-        return length[rows, short] / np.maximum(length[rows, long], 1e-300), short, long
-
-    def values(self, length: np.ndarray) -> np.ndarray:
-        """Each element's thinness over its floor (E,): >= 0 where the constraint holds."""
-        return self._ratio(length)[0] - self.floor
-
-    def jacobian(self, e: np.ndarray, length: np.ndarray, direction: np.ndarray, variables: int) -> np.ndarray:
-        """(E, variables): the rows' derivatives, through edges ``e`` (E, 4, 2) of the shortest edge's and the
-        longest's end nodes; ``direction`` (k, 2): each sliding node's d P / d (its distance along)."""
-        _, short, long = self._ratio(length)
-        rows = np.arange(len(e))
-        ls, lg = length[rows, short], np.maximum(length[rows, long], 1e-300)
-        gradient = np.zeros((len(e), 4, 2))  # d ratio / d P_k; edge k runs from P_k to P_(k+1)
-        for edge, weight in ((short, 1.0 / lg), (long, -ls / lg**2)):  # (each row once per statement: += adds)
-            g = (weight / np.maximum(length[rows, edge], 1e-300))[:, None] * e[rows, edge]
-            gradient[rows, _NEXT[edge]] += g
-            gradient[rows, edge] -= g
-        out = np.zeros((len(e), variables))
-        row, corner, at = self.inner
-        out[row, at] = gradient[row, corner, 0]
-        out[row, at + 1] = gradient[row, corner, 1]
-        row, corner, at = self.along
-        out[row, at] = np.einsum("ij,ij->i", gradient[row, corner], direction[at - self.n])
-        return out
-
-
-def corner_terms(length: np.ndarray, corners: np.ndarray) -> np.ndarray:
-    """The terms (M, 6) whose least is :func:`~quadlayer_cad.core.smoothing.smoothing_quality`: the four scaled corner
-    Jacobians, then the two opposite-edge ratios (edges 0 and 2, 1 and 3) over TAPER; each is smooth where the
-    quality's min over them is not."""
-    near, far = length[:, :2], length[:, 2:]
-    ratio = np.minimum(near, far) / np.maximum(np.maximum(near, far), 1e-300)
-    return np.concatenate([np.clip(corners, -1.0, 1.0), ratio / TAPER], axis=1)
-
-
-def term_gradients(e: np.ndarray, length: np.ndarray, element: np.ndarray, term: np.ndarray) -> np.ndarray:
-    """The gradient (R, 4, 2) of term ``term[r]`` (of :func:`corner_terms`) of quad ``element[r]`` with respect to its four
-    corner nodes, for quads with edges ``e`` (M, 4, 2) ``length`` (M, 4) long."""
-    return TermGradients(element, term)(e, length)
-
-
-class TermGradients:
-    """:func:`term_gradients` of fixed terms ``term`` (R,) of quads ``element`` (R,), for edges given at each call: which
-    rows are corners and which edge ratios, and where in the edges (M * 4 of them) and in the gradient (R * 4 corners)
-    each reads and writes, worked out once (a search asks at every step; all its rows' slots are distinct, so each is
-    set, not added to)."""
-
-    def __init__(self, element: np.ndarray, term: np.ndarray):
-        self.rows = len(term)
-        corner = np.flatnonzero(term < 4)  # a corner c, between edges a = e_(c-1) and b = e_c
-        m, c = element[corner], term[corner]
-        self.a, self.b = 4 * m + _PREV[c], 4 * m + c  # the edges a and b among all (M * 4)
-        self.at_before, self.at_c, self.at_after = 4 * corner + _PREV[c], 4 * corner + c, 4 * corner + _NEXT[c]
-        ratio = np.flatnonzero(term >= 4)  # an opposite-edge ratio: the shorter edge of the pair over the longer
-        self.ratio_i = 4 * element[ratio] + term[ratio] - 4  # edge i (of the pair i, i + 2) among all
-        self.ratio_row, self.ratio_edge = 4 * ratio, term[ratio] - 4
-
-    def __call__(self, e: np.ndarray, length: np.ndarray) -> np.ndarray:
-        edges, length = e.reshape(-1, 2), np.maximum(length, 1e-300).ravel()
-        out = np.zeros((4 * self.rows, 2))
-        a, b, la, lb = edges[self.a], edges[self.b], length[self.a], length[self.b]
-        lab = la * lb
-        f = cross(a, b) / lab
-        da = (b[:, ::-1] * _LEFT) / lab[:, None] - (f / la**2)[:, None] * a  # d f / d a
-        db = (a[:, ::-1] * _RIGHT) / lab[:, None] - (f / lb**2)[:, None] * b
-        # a = P_c - P_(c-1), b = P_(c+1) - P_c; "0.0 -" and "0.0 +": what adding to the zeros gave, to the bit (a zero's sign)
-        out[self.at_before] = 0.0 - da
-        out[self.at_c] = 0.0 + (da - db)
-        out[self.at_after] = 0.0 + db
-        if len(self.ratio_i):
-            i, j = self.ratio_i, self.ratio_i + 2
-            shorter = length[i] <= length[j]
-            small, big = np.where(shorter, i, j), np.where(shorter, j, i)
-            small_k, big_k = np.where(shorter, self.ratio_edge, self.ratio_edge + 2), np.where(shorter, self.ratio_edge + 2, self.ratio_edge)
-            ls, lg = length[small], length[big]
-            for edge, k, weight in ((small, small_k, 1.0 / lg), (big, big_k, -ls / lg**2)):  # d |e_k| / d P_(k+1) = e_k / |e_k|, / d P_k its negative
-                g = (weight / (TAPER * length[edge]))[:, None] * edges[edge]
-                out[self.ratio_row + _NEXT[k]] = 0.0 + g
-                out[self.ratio_row + k] = 0.0 - g
-        return out.reshape(self.rows, 4, 2)
-
-
-_ROW_KEYS = ("x_row", "x_at", "x_slot", "along_row", "along_slot", "sliding")
-"""Where each row's gradient goes: (row, variable, corner) of the corners that are inner nodes (x; y the next variable), and
-(row, corner, which sliding node) of those that slide."""
-
-
-def _constrained_terms(moves: np.ndarray, raised: np.ndarray, aim: np.ndarray, column: np.ndarray, n: int) -> dict:
-    """Which terms of :func:`corner_terms` the search constrains, and how their gradients map onto the variables.
+def _constrained_terms(moves: np.ndarray, raised: np.ndarray, aim: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """Which terms of :func:`~quadlayer_cad.core.search_constraints.term_rows` the search constrains.
 
     In a small search (up to _CORNERWISE elements) every term that moves (``moves`` (E, 4): a corner whose own
     node or a neighbour moves; an opposite-edge ratio always: left out where it is far from binding, the search
     does worse) is a constraint of its own: each is smooth, and
     the search sees where the worst corner of an element changes. In a larger one (a hub with several layers)
-    each element has one, on its worst term (t = -1: chosen where it is evaluated), which is cheaper per step.
+    each element has one, on its worst term (-1: chosen where it is evaluated), which is cheaper per step.
     Rows of the ``raised`` (E,) elements (held to the worst) come first, then those of the floored ones (held to
-    ``aim`` (E,); -inf: none). ``column`` (E, 4): each corner's first variable (-1: fixed), the sliding nodes' from
-    ``n`` on. Returns the rows (element "e", term "t", held to "aim"), how many are the raised elements' ("raised"),
-    and the (row, corner) pairs of :data:`_ROW_KEYS`."""
+    ``aim`` (E,); -inf: none). Returns the rows' elements (R,), terms (R,) and aims (R,), and how many are the raised
+    elements'."""
     held = [raised, aim > -np.inf]
     if len(moves) <= _CORNERWISE:
         terms = np.concatenate([moves, np.ones((len(moves), 2), bool)], axis=1)
@@ -352,18 +200,7 @@ def _constrained_terms(moves: np.ndarray, raised: np.ndarray, aim: np.ndarray, c
     else:
         pairs = [(np.flatnonzero(h), np.full(int(h.sum()), -1)) for h in held]
     (e_r, t_r), (e_f, t_f) = pairs
-    e, t = np.concatenate([e_r, e_f]), np.concatenate([t_r, t_f])
-    row, slot = np.nonzero(column[e] >= 0)
-    at = column[e][row, slot]
-    x, along = at < n, at >= n
-    return {"e": e, "t": t, "aim": np.concatenate([np.zeros(len(e_r)), aim[e_f]]), "raised": len(e_r),
-            "x_row": row[x], "x_at": at[x], "x_slot": slot[x], "along_row": row[along], "along_slot": slot[along], "sliding": at[along] - n}
-
-
-def _chosen(values: np.ndarray, rows: dict) -> np.ndarray:
-    """The term (R,) of each row: its own, or its element's worst where it has none (t = -1)."""
-    t = rows["t"]
-    return np.where(t < 0, np.argmin(values[rows["e"]], axis=1), t)
+    return np.concatenate([e_r, e_f]), np.concatenate([t_r, t_f]), np.concatenate([np.zeros(len(e_r)), aim[e_f]]), len(e_r)
 
 
 def _by_curve(curves: list[Curve | None]):
@@ -415,11 +252,3 @@ def _attainable(quads: np.ndarray, inner: np.ndarray) -> float:
     valence = counts[np.searchsorted(nodes, inner).clip(0, len(nodes) - 1)]
     valence = valence[valence >= 3]
     return float(np.sin(2.0 * np.pi / valence).min(initial=1.0))
-
-
-def quality_gradient(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
-    """The gradient (M, 4, 2) of :func:`~quadlayer_cad.core.smoothing.smoothing_quality` of each quad with respect
-    to its four corner nodes: that of its worst term (:func:`corner_terms`: a corner's scaled Jacobian
-    (e_(i-1) x e_i) / (|e_(i-1)| |e_i|), or, where the quad tapers, an opposite-edge ratio / TAPER)."""
-    e, length, corners = edge_terms(nodes, quads)
-    return term_gradients(e, length, np.arange(len(quads)), np.argmin(corner_terms(length, corners), axis=1))

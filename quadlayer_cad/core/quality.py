@@ -36,6 +36,7 @@ __all__ = [
     "opposite_edge_ratio_of_lengths",
     "opposite_edge_ratio_of_rows",
     "edge_terms",
+    "corner_jacobian_rows",
 ]
 
 _COLLAPSED = 1e-9  #: an edge this much shorter than its quad's longest has collapsed
@@ -69,10 +70,10 @@ def corner_jacobians_of_edges(e: np.ndarray, length: np.ndarray | None = None) -
     """Scaled corner Jacobians (M, 4) of quads with edges e (M, 4, 2) (see :func:`corner_jacobians`); ``length``:
     the edges' lengths (M, 4), if already known."""
     length = norms(e) if length is None else length
-    return _corner_jacobian_rows(e[:, :, 0].T, e[:, :, 1].T, length.T).T
+    return corner_jacobian_rows(e[:, :, 0].T, e[:, :, 1].T, length.T).T
 
 
-def _corner_jacobian_rows(ex: np.ndarray, ey: np.ndarray, length: np.ndarray) -> np.ndarray:
+def corner_jacobian_rows(ex: np.ndarray, ey: np.ndarray, length: np.ndarray) -> np.ndarray:
     """Scaled corner Jacobians (4, M), row i at corner P_i, of edges e_i = (ex[i], ey[i]) (4, M) of lengths (4, M)."""
     before = length[_PREV]
     denominator = before * length
@@ -97,7 +98,7 @@ def corner_rows(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.nd
     x, y = nodes[:, 0][corners], nodes[:, 1][corners]
     ex, ey = x[_NEXT] - x, y[_NEXT] - y
     length = np.sqrt(ex * ex + ey * ey)
-    return length, _corner_jacobian_rows(ex, ey, length)
+    return length, corner_jacobian_rows(ex, ey, length)
 
 
 def scaled_jacobian(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
