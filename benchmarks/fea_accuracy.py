@@ -15,7 +15,8 @@ RMS or nodal peak changes between the two; a bilinear reference is no reference:
 it is still 10 % too stiff). Errors are relative to the reference; the verdicts say on which measures our error is the
 smaller. The peak stress is judged as the nodal value: the largest element mean is not a value the mesh converges to
 but the mean over an element beside the surface, lower the thicker that element (the reference's own moves by
-*ref change (element peak) %* between its two refinements). Our meshes come four times: even layers (the default),
+*ref change (element peak) %* between its two refinements); it has even layers. Our meshes come five times: as
+``mesh_face`` makes them by default (layers thinning toward the inside of each bend), with even layers (``bias=1``),
 layers biased towards both surfaces (bias 2, toward both), columns closer where the sides curve (a CurvatureBased size
 field, lengths 1/2 to 1, the same number of columns), and 8-node quads (``order=2``: the same elements, midside nodes
 on the exact edges; more nodes).
@@ -176,15 +177,16 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS, toward:
     length = ql.face_sides(face).gamma1.length
     base = int(round(length))  # about one element per unit of length (the thickness) along
     started = time.perf_counter()
-    reference = solve(*ours(face, 8 * base, 8, order=2), move=move, supports=supports)
-    coarser = solve(*ours(face, 4 * base, 6, order=2), move=move, supports=supports)
+    reference = solve(*ours(face, 8 * base, 8, order=2, bias=1.0), move=move, supports=supports)  # (even layers: a reference of its own)
+    coarser = solve(*ours(face, 4 * base, 6, order=2, bias=1.0), move=move, supports=supports)
     rows = [{"shape": name, "mesh": "reference (8-node, 8x columns, 8 layers)", **reference,
              "ref change %": 100.0 * max(abs(coarser[k] / reference[k] - 1.0) for k in CONVERGED),
              "ref change (element peak) %": 100.0 * abs(coarser["peak (elements)"] / reference["peak (elements)"] - 1.0)}]
     for layers in layer_counts:
         for factor in column_counts:
             columns = max(4, int(round(factor * base)))
-            makers = (("quad-layer", ours), ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward=toward)),
+            makers = (("quad-layer", ours), ("quad-layer even", lambda f, c, k: ours(f, c, k, bias=1.0)),
+                      ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward=toward)),
                       ("quad-layer bend-dense", lambda f, c, k: ours(f, c, k, size=BEND_DENSE)),
                       ("quad-layer 8-node", lambda f, c, k: ours(f, c, k, order=2)), ("conventional", conventional))
             for label, maker in makers:
@@ -198,7 +200,7 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS, toward:
 MEASURES = ("force", "energy", "rms", "peak", "peak (elements)")
 CONVERGED = ("force", "energy", "rms", "peak")
 """The measures a refined mesh converges to (the largest element mean does not: see the module's docstring)."""
-VARIANTS = ("quad-layer", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node")
+VARIANTS = ("quad-layer", "quad-layer even", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node")
 COLUMNS = ("shape", "mesh", "force", "energy", "rms", "peak", "peak (elements)", "det", "converged", *(f"{k} err %" for k in MEASURES),
            "ref change %", "ref change (element peak) %")
 
@@ -291,21 +293,21 @@ def main(argv=None) -> list[dict]:
 VERDICT = (
     "Both 4-node meshes are far too stiff in bending (full-integration bilinear quads lock: the force "
     "errors of tens of per cent), ours less so in every case. The peak stress they show is part locking artefact: "
-    "refining the columns at fixed layers moves it *away* from the reference for both. On the peak our even layers "
-    "lose to the conventional mesh, whose larger parasitic stresses lift its peak nearer the true one. Layers "
-    "biased to both surfaces (thinnest where bending stress peaks) win back many of those at 3 and more at 4 layers "
-    "(at 2 layers a symmetric bias changes nothing); a stronger bias (`--bias 3`) wins 13 of 24 on the peak with a "
-    "median peak error of 4.5 % against the conventional 5.9 % and at most 6.8 % at 4 layers, but then loses 3 of 24 on "
-    "force. Layers thinning toward the inner side of the bends do better: on the three shapes that bend one way "
-    "(`--toward inner --bias 1.5 --shapes \"arch squeezed\" \"hem opened\" \"tire footprint\"`) they win 12 of 18 on the "
-    "peak (2 of 6 at 2 layers, 4 at 3, 6 at 4), at most 5.0 % off at 4 layers, and keep every force and energy win; the "
-    "hat's bends turn both ways, so it has no one inner side (that needs the side chosen bend by bend, which the "
-    "library does not do yet). Columns closer where the sides curve do not help. What does help most is the element: 8-node quads with their "
-    "midside nodes on the exact edges (`order=2`: the same elements, more nodes) are within 7 % on force and energy "
-    "in every case and on the peak within 4 % at 4 layers (up to 12 % at 2), closer than the conventional mesh on the "
-    "peak in 18 of 24. That is "
-    "the recommendation for stress at bends; the default stays 4-node (what explicit solvers and many users "
-    "want), with even layers (measured 2026-12-18)."
+    "refining the columns at fixed layers moves it *away* from the reference for both. With even layers (*quad-layer "
+    "even*) ours loses on the peak to the conventional mesh, whose larger parasitic stresses lift its peak nearer the "
+    "true one: closer in 5 of 24, up to 18 % off at 4 layers. The default (*quad-layer*) thins the layers toward the "
+    "inside of each bend (`toward=\"bends\"`, each layer 1.75 times as thick as its neighbour nearer that side, the "
+    "thickest of a column at most 3.4 times its thinnest: 1.5 a layer at 4 layers): closer than the conventional mesh on "
+    "the peak in 16 of 24 (4 of 8 at 2 layers, 5 at 3, 7 at 4), at most 5.1 % off at 4 layers, and on force and energy in "
+    "every case. Where the hat's bends turn opposite ways the thin side moves from one to the other along the wall "
+    "between. Layers thin at both surfaces (*biased*, bias 2) do less (11 of 24: at 2 layers a symmetric bias changes "
+    "nothing); a per-layer ratio of 2 toward each bend wins 16 too but loses 3 of 24 on force at 3 and 4 layers, 1.5 keeps "
+    "every force win but wins 13, which is why the default spreads a column's layers by at most 3.4. Columns closer where "
+    "the sides curve do not help. The element helps most: 8-node quads with their midside nodes on the exact edges "
+    "(`order=2`: the same elements, more nodes) are within 6 % on force and energy in every case and closer than the "
+    "conventional mesh on the peak in 20 of 24, within 5 % at 4 layers: the recommendation for stress at bends where a "
+    "solver takes them (measured 2026-12-25). Strips meshed in pieces (sharp bends, round caps), rings and faces that "
+    "branch keep even layers by default; none of the four shapes here is one."
 )
 """The plain verdict of the last run (docs/fe_accuracy.md and docs/benchmarks.md say it)."""
 

@@ -174,7 +174,8 @@ def test_the_docs_load_case_runs_and_balances(tmp_path, capsys):
 def test_fea_accuracy_benchmark_runs_small():
     rows = _benchmark("fea_accuracy")["main"](["--quick"])
     by = {r["mesh"].split(",")[0]: r for r in rows}
-    assert set(by) == {"reference (8-node", "quad-layer", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node", "conventional"}
+    assert set(by) == {"reference (8-node", "quad-layer", "quad-layer even", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node",
+                       "conventional"}
     assert all(r["converged"] and r["det"] > 0 for r in rows)
     assert abs(by["quad-layer"]["force err %"]) < abs(by["conventional"]["force err %"])  # the conventional mesh is stiffer
     assert abs(by["quad-layer 8-node"]["force err %"]) < 0.2 * abs(by["quad-layer"]["force err %"])  # 8 nodes: far less locking

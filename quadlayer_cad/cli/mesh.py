@@ -97,8 +97,10 @@ def add_mesh_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--width-threshold", type=float,
                    help="columns wider than this get more layers, with transition templates (paper §7)")
     p.add_argument("--max-layers", type=int, help=f"most layers a column gets with --width-threshold (default {_default('max_layers')})")
-    p.add_argument("--bias", metavar="RATIO[:gamma1|gamma2|both|inner|outer]",
-                   help="grow layer thickness by RATIO away from the named side (inner, outer: a bent strip's; default: even layers)")
+    p.add_argument("--bias", metavar="RATIO[:bends|gamma1|gamma2|both|inner|outer]",
+                   help="grow layer thickness by RATIO away from the named side (inner, outer: a bent strip's; bends, the default: "
+                        "the inside of each bend); by default layers thin toward each bend's inside, 1.75 a layer, "
+                        "even where a strip has no bends; 1: even layers")
     p.add_argument("--ends", type=int, nargs=2, metavar=("I", "J"),
                    help="the two short ends, as edge indices (EDGE_I, EDGE_J: the numbering of the mesh's node sets), "
                         "when the ones found are not the strip's")

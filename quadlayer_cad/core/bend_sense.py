@@ -15,7 +15,7 @@ from .layers import Toward
 from .quads import gamma1_is_left
 from .sides import StripSides
 
-__all__ = ["BENT_DEGREES", "net_turn_degrees", "inner_side", "resolved_toward"]
+__all__ = ["BENT_DEGREES", "net_turn_degrees", "inner_side", "resolved_toward", "bend_sides"]
 
 BENT_DEGREES = 30.0
 """A strip whose direction turns by at least this much from end to end has an inner and an outer side."""
@@ -54,3 +54,34 @@ def resolved_toward(sides: StripSides, toward: Toward) -> Toward:
                           "use toward='gamma1' or 'gamma2'")
     side = inner if toward is Toward.INNER else 3 - inner
     return Toward.GAMMA1 if side == 1 else Toward.GAMMA2
+
+
+BEND_WINDOW = 1.5
+"""A column is at a bend where the strip's middle line turns by BEND_TURN degrees or more within this many of its widths
+either side of it."""
+BEND_TURN = 20.0
+
+
+def bend_sides(row1: np.ndarray, row2: np.ndarray, gamma1_left: bool) -> np.ndarray:
+    """Which side each column's layers thin toward for ``toward="bends"`` (n,): -1 toward Γ1, 1 toward Γ2, 0 even. Columns
+    run from ``row1`` (n, 2) on Γ1 to ``row2`` (n, 2) on Γ2. At a bend (the middle line turns by BEND_TURN or more within
+    BEND_WINDOW widths of the column) the side on its inside; between two bends turning the same way that side still,
+    between two turning opposite ways from one to the other along the strip (a hat's walls), past the last bend its
+    side; a strip with no bend has even layers. A strip that turns one way is biased as ``toward="inner"`` biases it."""
+    middle = 0.5 * (row1 + row2)
+    width = np.hypot(*(row2 - row1).T)
+    step = np.diff(middle, axis=0)
+    gap = np.hypot(*step.T)
+    along = np.concatenate([[0.0], np.cumsum(gap)])
+    kept = gap > 0.0  # (a gap of no length has no direction)
+    if not kept.any():
+        return np.zeros(len(row1))
+    angle = np.unwrap(np.arctan2(step[kept, 1], step[kept, 0]))  # each gap's direction, at its middle
+    at = 0.5 * (along[:-1] + along[1:])[kept]
+    reach = BEND_WINDOW * width
+    turn = np.degrees(np.interp(along + reach, at, angle) - np.interp(along - reach, at, angle))  # > 0: turning left
+    bent = np.abs(turn) >= BEND_TURN
+    if not bent.any():
+        return np.zeros(len(row1))
+    side = np.where((turn > 0) == gamma1_left, -1.0, 1.0)
+    return np.interp(along, along[bent], side[bent])

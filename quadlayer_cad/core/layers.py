@@ -35,19 +35,22 @@ import numpy as np
 from ..errors import OptionError
 from .checks import positive_number, whole_number
 
-__all__ = ["Toward", "check_layers", "check_width_threshold", "check_bias", "layer_counts", "stepped_counts", "layer_fractions",
+__all__ = ["Toward", "check_layers", "check_width_threshold", "check_bias", "layer_ratio", "DEFAULT_BIAS", "MOST_SPREAD", "layer_counts",
+           "stepped_counts", "layer_fractions",
            "LayeredColumns", "build_layers"]
 
 
 class Toward(Enum):
-    """Which side gets the thinnest layers when layers are biased: Γ1, Γ2, both, or a bent strip's inner side (on
-    the inside of its bends, taken together) or outer side (a ring's: its hole's wire and its outer wire)."""
+    """Which side gets the thinnest layers when layers are biased: Γ1, Γ2, both, a bent strip's inner side (on
+    the inside of its bends, taken together) or outer side (a ring's: its hole's wire and its outer wire), or the inside of
+    each bend, column by column (BENDS, the default: a strip without bends keeps even layers)."""
 
     GAMMA1 = "gamma1"
     GAMMA2 = "gamma2"
     BOTH = "both"
     INNER = "inner"
     OUTER = "outer"
+    BENDS = "bends"
 
 
 def check_layers(layers) -> int:
@@ -62,19 +65,40 @@ def check_width_threshold(width_threshold) -> float | None:
     return positive_number(width_threshold, "width_threshold must be a positive length; got {value!r}")
 
 
-def check_bias(bias, toward) -> tuple[float, Toward]:
-    """``bias`` (growth ratio of neighbouring layer thicknesses, >= 1) and ``toward`` checked."""
+DEFAULT_BIAS = 1.75
+"""``bias=None`` (the default): each layer this many times as thick as its neighbour nearer the thin side ..."""
+MOST_SPREAD = 3.4
+"""... at most: so that the thickest layer of a column is at most this many times its thinnest (at four layers or more a
+ratio of 1.75 would spread them further: 1.5 at four, 1.28 at six)."""
+
+
+def layer_ratio(bias: float | None, layers: int) -> float:
+    """The growth ratio of a column of ``layers`` layers: ``bias`` itself, or for None (the default)
+    :data:`DEFAULT_BIAS` held to a spread of :data:`MOST_SPREAD` from its thinnest layer to its thickest."""
+    if bias is not None:
+        return bias
+    return 1.0 if layers < 2 else min(DEFAULT_BIAS, MOST_SPREAD ** (1.0 / (layers - 1)))
+
+
+def check_bias(bias, toward) -> tuple[float | None, Toward]:
+    """``bias`` (growth ratio of neighbouring layer thicknesses, >= 1, or None: :func:`layer_ratio`'s default) and ``toward``
+    checked."""
+    if bias is None:
+        return None, _side(toward)
     try:
         ratio = float(bias)
     except (TypeError, ValueError):
         raise OptionError(f"bias must be a growth ratio >= 1; got {bias!r}") from None
     if not math.isfinite(ratio) or ratio < 1.0:
         raise OptionError(f"bias must be a growth ratio >= 1 (1: even layers); got {bias!r}")
+    return ratio, _side(toward)
+
+
+def _side(toward) -> Toward:
     try:
-        side = toward if isinstance(toward, Toward) else Toward(str(toward).lower())
+        return toward if isinstance(toward, Toward) else Toward(str(toward).lower())
     except ValueError:
         raise OptionError(f"toward must be one of {', '.join(t.value for t in Toward)}; got {toward!r}") from None
-    return ratio, side
 
 
 def layer_fractions(layers: int, ratio: float = 1.0, toward: Toward = Toward.GAMMA1) -> np.ndarray:
@@ -136,7 +160,7 @@ class LayeredColumns:
 
 
 def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray | None, gamma1_left: bool,
-                 ratio: float = 1.0, toward: Toward = Toward.GAMMA1) -> LayeredColumns:
+                 ratio: float | None = 1.0, toward: Toward | np.ndarray = Toward.GAMMA1) -> LayeredColumns:
     """Nodes and quads of columns row1[j] (Γ1) -> row2[j] (Γ2) split into counts[j] layers.
 
     row1, row2 (n, 2); counts (n,) with |counts[j+1] - counts[j]| <= 1;
@@ -145,8 +169,9 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     change); gamma1_left:
     whether Γ1 lies left of the direction of increasing j. The orientation
     comes from that, never from each quad's own area, so a quad that the
-    geometry turns inside out stays visibly inverted. ``ratio`` and ``toward``
-    grade the layer thicknesses (:func:`layer_fractions`).
+    geometry turns inside out stays visibly inverted. ``ratio`` (None: :func:`layer_ratio`'s default for each
+    count) and ``toward`` grade the layer thicknesses (:func:`layer_fractions`); ``toward`` (n,) instead of a side: each
+    column's own, -1 thinnest at Γ1, 0 even, 1 at Γ2, in between a blend (:func:`~quadlayer_cad.core.bend_sense.bend_sides`).
     """
     n = len(counts)
     per_column = counts + 1
@@ -155,10 +180,19 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     column = np.arange(n).repeat(per_column)
     layer = np.arange(total) - offset[column]
     top = int(counts.max())
-    table = np.zeros((top + 1, top + 1))
-    for c in np.bincount(counts).nonzero()[0]:  # the counts present: a handful
-        table[c, : c + 1] = layer_fractions(int(c), ratio, toward)
-    t = table[counts[column], layer]
+    if isinstance(toward, np.ndarray):  # a side for each column: -1 thinnest at Γ1 ... 0 even ... 1 at Γ2
+        tables = [np.zeros((top + 1, top + 1)) for _ in range(3)]
+        for c in np.bincount(counts).nonzero()[0]:
+            for table, side, r in zip(tables, (Toward.GAMMA1, Toward.GAMMA1, Toward.GAMMA2), (1.0, ratio, ratio)):
+                table[c, : c + 1] = layer_fractions(int(c), layer_ratio(r, int(c)), side)
+        even, to1, to2 = (table[counts[column], layer] for table in tables)
+        w = toward[column]
+        t = even + np.maximum(-w, 0.0) * (to1 - even) + np.maximum(w, 0.0) * (to2 - even)
+    else:
+        table = np.zeros((top + 1, top + 1))
+        for c in np.bincount(counts).nonzero()[0]:  # the counts present: a handful
+            table[c, : c + 1] = layer_fractions(int(c), layer_ratio(ratio, int(c)), toward)
+        t = table[counts[column], layer]
     nodes = (1.0 - t)[:, None] * row1[column] + t[:, None] * row2[column]  # exact at both ends
 
     left, right = counts[:-1], counts[1:]

@@ -41,8 +41,11 @@ class MeshOptions:
         None, "a column wider than this gets ceil(width / width_threshold) layers, with transition templates where the count changes (paper §7)"
     )
     max_layers: int = _option(2, "the most layers a column gets with width_threshold")
-    bias: float = _option(1.0, "each layer is this many times as thick as its neighbour nearer `toward` (1: even layers)")
-    toward: Toward = _option(Toward.GAMMA1, "the side the thinnest layers are at: Toward.GAMMA1, GAMMA2, BOTH, INNER or OUTER (or 'inner', ...)")
+    bias: float | None = _option(None, "each layer is this many times as thick as its neighbour nearer `toward` (1: even layers; None: 1.75, "
+                                       "less where a column has over three layers, its thickest at most 3.4 times its thinnest)")
+    toward: Toward = _option(Toward.BENDS, "the side the thinnest layers are at: Toward.BENDS (the inside of each bend of a strip with smooth "
+                                           "bends; even layers where it has none, and in rings, sharp bends and faces that branch), "
+                                           "GAMMA1, GAMMA2, BOTH, INNER or OUTER (or 'inner', ...)")
     grading: float = _option(DEFAULT_GRADING, "neighbouring elements differ in length by at most this ratio")
     fraction: float = _option(1 / 3, "stage-1 bubble diameter over the local width, 1/10 to 1/3 (paper §6)")
     max_elements: int = _option(DEFAULT_MAX_ELEMENTS, "a size field asking for more elements than this is refused")

@@ -23,7 +23,7 @@ from .caps import DEEP_CAP, cap_block, cap_depth, is_cap
 from .chordal import MIN_SLENDERNESS, arm_axis, is_straight
 from .closed_form import straight_columns
 from .corner_blocks import fillet_corner_block, grid_block, round_block, spread_on_rim
-from .layers import stepped_counts
+from .layers import Toward, stepped_counts
 from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst_on_edges
 from .options import MeshOptions
@@ -180,6 +180,8 @@ def mesh_pieces(sides: StripSides, bends: list[Bend], field: SizeField, options:
     face whose junctions take a given count; the columns step to them (and follow their axis's turn alone, not their
     sides': the fillets at the junctions would crowd them there). Not yet checked against the face (the caller runs
     the guard)."""
+    if options.toward is Toward.BENDS:  # (the arms between sharp bends, and a face's arms between its junctions: even layers)
+        options = options.but(bias=1.0)
     real = len(sides.edge_names)
     names = sides.edge_names + tuple(f"CUT_{k}" for k in range(2 * len(bends) + 2))
     arms = [arm_sides(sides, start, end, (None if k == 0 else real + 2 * k - 1, None if k == len(bends) else real + 2 * k), names)

@@ -24,7 +24,7 @@ from .closed_form import concentric_ring_columns
 from .curve import Curve, CurveChain, PolylineCurve
 from .guard import check_mesh
 from .intersect import intersect_lines
-from .layers import build_layers, layer_counts, stepped_counts
+from .layers import Toward, build_layers, layer_counts, stepped_counts
 from .mesh import QuadMesh
 from .options import MeshOptions
 from .planar import cross, next_rows, norms, previous_rows, units
@@ -135,6 +135,8 @@ def mesh_ring(ring: RingSides, size: SizeLike, options: MeshOptions = MeshOption
     """
     from .ring_bends import loop_corners, mesh_bent_ring  # (it meshes the opened ring with the strip's pieces)
 
+    if options.toward is Toward.BENDS:  # (a ring's layers stay even with it)
+        options = options.but(bias=1.0)
     if options.columns is not None:
         raise OptionError(f"columns={options.columns} counts the columns along a strip with two ends; a ring's are as the size asks: "
                           "give size= alone")

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..errors import InvertedElementError, NotNarrowError, OptionError, QuadLayerError, TooManyElementsError
 from .axis_graph import check_not_branching
-from .bend_sense import inner_side, resolved_toward
+from .bend_sense import bend_sides, inner_side, resolved_toward
 from .bends import find_bends
 from .boundary import CORNER_DEGREES
 from .bubbles import BubblePacking, initial_guess, pack_bubbles
@@ -36,7 +36,7 @@ from .chordal import ChordalAxis, axis_of, check_simple, triangulate_boundary
 from .closed_form import closed_form_columns
 from .curve import Curve, CurveChain, merged_parameters
 from .guard import check_mesh
-from .layers import build_layers, layer_counts
+from .layers import Toward, build_layers, layer_counts
 from .mesh import QuadMesh
 from .options import MeshOptions, with_options
 from .planar import norms, turn_degrees
@@ -354,7 +354,9 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
     g1, g2 = sides.gamma1, sides.gamma2
     u_mid = 0.5 * (u2[:-1] + u2[1:])
     gamma2_mid = g2.point(u_mid) if (counts[1:] != counts[:-1]).any() else None  # only transitions need it
-    built = build_layers(row1, row2, counts, gamma2_mid, gamma1_is_left(g1, g2), ratio, options.toward)
+    toward = bend_sides(row1, row2, gamma1_is_left(g1, g2)) if options.toward is Toward.BENDS else options.toward
+    built = build_layers(row1, row2, counts, gamma2_mid, gamma1_is_left(g1, g2), ratio, toward)
+    even = ratio == 1.0 or (isinstance(toward, np.ndarray) and not toward.any())
     nodes = built.nodes
     node_edge = np.full(len(nodes), -1, np.int64)
     node_parameter = np.full(len(nodes), np.nan)
@@ -379,7 +381,7 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
             node_sets[sides.edge_names[edge]] = members
         node_sets[name] = ids
     if counts.max() > 1:  # one layer: these are the quads single_layer smoothed and checked
-        if ratio == 1.0 and smooth and len(built.templates):  # the templates' nodes (smoothing would undo a bias)
+        if even and smooth and len(built.templates):  # the templates' nodes (smoothing would undo a bias)
             nodes = smooth_interior(nodes, built.quads, node_edge < 0)
         if len(built.templates):
             nodes = raised_transitions(nodes, built.quads, built.templates, node_edge, node_parameter, [(g1, ids1, u1), (g2, ids2, params2)])
