@@ -85,7 +85,36 @@ def _footprint(nodes: np.ndarray, pi1: np.ndarray, pi2: np.ndarray, outer: np.nd
     return np.concatenate([pi1, pi2]), crown
 
 
+def ell():
+    """An L of thickness 1, legs 8 long, one bend (inner radius 1): its end is pulled up and back by (-3, 3)."""
+    return bent_strip(np.array([[0.0, 8.0], [0.0, 0.0], [8.0, 0.0]]), 1.5, 1.0), np.array([-3.0, 3.0])
+
+
+def zed():
+    """A Z of thickness 1 (two bends of inner radius 1 turning opposite ways, runs 7 long): its end is pulled by (3, 2)."""
+    return bent_strip(np.array([[0.0, 0.0], [7.0, 0.0], [7.0, 7.0], [14.0, 7.0]]), 1.5, 1.0), np.array([3.0, 2.0])
+
+
+def cee():
+    """A C of thickness 1 (two bends of inner radius 1 the same way, flanges 8 long): its flanges are squeezed together by 3.5."""
+    return bent_strip(np.array([[8.0, 0.0], [0.0, 0.0], [0.0, 8.0], [8.0, 8.0]]), 1.5, 1.0), np.array([0.0, -3.5])
+
+
+def ess():
+    """An S-step of thickness 1 (two soft bends of inner radius 2.5 turning opposite ways): its end is pushed by (2, -2)."""
+    return bent_strip(np.array([[0.0, 0.0], [5.0, 0.0], [8.0, 4.0], [13.0, 4.0]]), 3.0, 1.0), np.array([2.0, -2.0])
+
+
+def omega():
+    """A wide omega of thickness 1.5 (four bends of inner radius 1.25, a crown 6 wide): its flange's end is pulled by (3, 1)."""
+    points = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 6.0], [10.0, 6.0], [10.0, 0.0], [14.0, 0.0]])
+    return bent_strip(points, 2.0, 1.5), np.array([3.0, 1.0])
+
+
 SHAPES = {"arch squeezed": arch, "hem opened": hem, "hat pulled": hat, "tire footprint": tire}
+HELD_OUT = {"L pulled": ell, "Z pulled": zed, "C squeezed": cee, "S pushed": ess, "omega pulled": omega}
+"""Shapes the default's layer grading was not chosen on (``--held-out``): run with the default and the conventional mesh
+only, reported apart."""
 SUPPORTS = {"tire footprint": _footprint}
 """A shape's supports other than PI1 held and PI2 moved: (nodes, PI1, PI2, outer side's nodes) -> (held, moved)."""
 
@@ -94,7 +123,7 @@ def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray
           move: np.ndarray, supports=None) -> dict:
     """Plane-strain Neo-Hooke by felupe: PI1 held, PI2 moved by ``move`` (2,) in STEPS steps (or the nodes ``supports(nodes,
     pi1, pi2, outer)`` gives). ``middle`` (M,) bool: the elements away from the ends (for the peak stress). The reaction
-    (2,), the energy, RMS and peak von Mises, least det F."""
+    (2,), the energy, RMS and peak von Mises (and where the nodal peak is), least det F."""
     import felupe as fem
 
     if supports is not None:
@@ -132,7 +161,8 @@ def solve(nodes: np.ndarray, quads: np.ndarray, pi1: np.ndarray, pi2: np.ndarray
     F = field[0].extract(grad=True, add_identity=True)  # (2, 2, q, cells)
     det = F[0, 0] * F[1, 1] - F[0, 1] * F[1, 0]
     return {"force": float(np.linalg.norm(forces[-1])), "energy": work, "rms": float(np.sqrt((mises**2 * area).sum() / area.sum())),
-            "peak": float(nodal[inside].max()), "peak (elements)": float(mises[middle].max()), "det": float(det.min()),
+            "peak": float(nodal[inside].max()), "peak at": nodes[inside[np.argmax(nodal[inside])]],
+            "peak (elements)": float(mises[middle].max()), "det": float(det.min()),
             "converged": all(converged)}
 
 
@@ -171,8 +201,15 @@ def conventional(face, columns: int, layers: int) -> tuple:
     return nodes, quads, np.arange(k), np.arange(columns * k, (columns + 1) * k), outer, middle
 
 
-def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS, toward: str = "both") -> list[dict]:
-    face, move = SHAPES[name]()
+MEASURES = ("force", "energy", "rms", "peak", "peak (elements)")
+CONVERGED = ("force", "energy", "rms", "peak")
+"""The measures a refined mesh converges to (the largest element mean does not: see the module's docstring)."""
+VARIANTS = ("quad-layer", "quad-layer even", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node")
+
+
+def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS, toward: str = "both", variants=VARIANTS) -> list[dict]:
+    """The reference's row and, for each layer count and column count, a row for each of ``variants`` and the conventional mesh."""
+    face, move = {**SHAPES, **HELD_OUT}[name]()
     supports = SUPPORTS.get(name)
     length = ql.face_sides(face).gamma1.length
     base = int(round(length))  # about one element per unit of length (the thickness) along
@@ -189,7 +226,7 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS, toward:
                       ("quad-layer biased", lambda f, c, k: ours(f, c, k, bias=bias, toward=toward)),
                       ("quad-layer bend-dense", lambda f, c, k: ours(f, c, k, size=BEND_DENSE)),
                       ("quad-layer 8-node", lambda f, c, k: ours(f, c, k, order=2)), ("conventional", conventional))
-            for label, maker in makers:
+            for label, maker in (m for m in makers if m[0] in (*variants, "conventional")):
                 result = solve(*maker(face, columns, layers), move=move, supports=supports)
                 errors = {f"{k} err %": 100.0 * (result[k] / reference[k] - 1.0) for k in MEASURES}
                 rows.append({"shape": name, "mesh": f"{label}, {columns} x {layers}", **result, **errors})
@@ -197,10 +234,6 @@ def rows_for(name: str, layer_counts, column_counts, bias: float = BIAS, toward:
     return rows
 
 
-MEASURES = ("force", "energy", "rms", "peak", "peak (elements)")
-CONVERGED = ("force", "energy", "rms", "peak")
-"""The measures a refined mesh converges to (the largest element mean does not: see the module's docstring)."""
-VARIANTS = ("quad-layer", "quad-layer even", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node")
 COLUMNS = ("shape", "mesh", "force", "energy", "rms", "peak", "peak (elements)", "det", "converged", *(f"{k} err %" for k in MEASURES),
            "ref change %", "ref change (element peak) %")
 
@@ -233,8 +266,8 @@ def summary_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def verdicts(rows: list[dict]) -> list[str]:
-    """Per shape and mesh size, on which measures ours has the smaller error; then the counts over all cases."""
+def case_verdicts(rows: list[dict]) -> list[str]:
+    """Per shape and mesh size, on which measures ours has the smaller error."""
     lines = []
     for r in (r for r in rows if r["mesh"].startswith("quad-layer")):
         label, size = r["mesh"].split(", ")
@@ -243,6 +276,11 @@ def verdicts(rows: list[dict]) -> list[str]:
         lines.append(f"- {r['shape']}, {size}, {label}: closer than the conventional mesh on {len(better)} of {len(MEASURES)} "
                      f"({', '.join(better) or 'none'}); peak error {r['peak err %']:+.1f} % against {other['peak err %']:+.1f} % "
                      f"(element means: {r['peak (elements) err %']:+.1f} % against {other['peak (elements) err %']:+.1f} %)")
+    return lines
+
+
+def summaries(rows: list[dict]) -> list[str]:
+    """Per variant, on how many cases it is closer than the conventional mesh on each measure, and its median errors."""
     summary = []
     for label in VARIANTS:
         mine = [r for r in rows if r["mesh"].split(", ")[0] == label]
@@ -266,13 +304,15 @@ def verdicts(rows: list[dict]) -> list[str]:
                        f"{counts['peak (elements)']} by element means); median |force error| {median(mine, 'force'):.1f} % "
                        f"(conventional {median(others, 'force'):.1f} %), median |peak error| {median(mine, 'peak'):.1f} % "
                        f"(conventional {median(others, 'peak'):.1f} %)" + (f", at 4 layers at most {max(at_4):.1f} %" if at_4 else ""))
-    return lines + summary
+    return summary
 
 
 def main(argv=None) -> list[dict]:
     parser = argparse.ArgumentParser(description="FE accuracy of Quad-Layer meshes against the conventional mesh")
     parser.add_argument("--quick", action="store_true", help="one shape, 2 layers, one element length (a test)")
     parser.add_argument("--shapes", nargs="*", default=list(SHAPES))
+    parser.add_argument("--held-out", action="store_true", help="also the shapes the default was not chosen on (HELD_OUT), "
+                        "with the default and the conventional mesh only")
     parser.add_argument("--markdown", help="also write the table as Markdown to this file")
     parser.add_argument("--bias", type=float, default=BIAS, help=f"the biased variant's layer growth ratio (default {BIAS:g})")
     parser.add_argument("--toward", default="both", help="the side the biased variant's layers thin toward: both (default), inner "
@@ -283,8 +323,11 @@ def main(argv=None) -> list[dict]:
     rows = []
     for name in shapes:
         rows += rows_for(name, layers, columns, args.bias, args.toward)
+    for name in (list(HELD_OUT)[:1] if args.quick else list(HELD_OUT)) if args.held_out else ():
+        rows += rows_for(name, layers, columns, variants=VARIANTS[:1])
     print(table(rows))
-    print("\n".join(verdicts(rows)))
+    tuned, held = ([r for r in rows if r["shape"] in shapes] for shapes in (SHAPES, HELD_OUT))
+    print("\n".join(case_verdicts(rows) + summaries(tuned) + ([f"held out: {line}" for line in summaries(held)] if held else [])))
     if args.markdown:
         Path(args.markdown).write_text(page(rows))
     return rows
@@ -310,20 +353,41 @@ VERDICT = (
     "branch keep even layers by default; none of the four shapes here is one."
 )
 """The plain verdict of the last run (docs/fe_accuracy.md and docs/benchmarks.md say it)."""
+HELD_OUT_VERDICT = (
+    "Force and energy carry over: ours is closer than the conventional mesh in all 30 cases. The peak does not: closer in "
+    "14 of 30 (2 of 10 at 2 layers, 5 at 3, 7 at 4), short of the two thirds reached on the four shapes above, and at 4 "
+    "layers up to 11.8 % off (the Z at its coarser columns, over the peak where the conventional mesh is 27.5 % over). "
+    "At 2 layers ours reads the peak 6 to 29 % low (on the L, at the inside of its bend). It is not the columns: on the L, ours "
+    "with even layers reads 0.64, 0.62 and 0.62 of a reference 0.94 at 32, 64 and 128 columns, columns 1.5 times "
+    "as far apart at the bend move it by 1 %, and layers thinner at the inside than the default's (a ratio of 3.4 or 5 at 2 "
+    "layers) reach only 0.82 to 0.83 while the force error grows past the conventional mesh's; 4-node meshes of both "
+    "kinds approach the reference only slowly in the layers (ours 0.62, 0.79, 0.88 at 2, 4, 8 even layers and 128 "
+    "columns; the conventional mesh's 0.85, 0.89, 0.91: its columns, skewed along the straight runs, read the bend's peak "
+    "higher at every refinement, for reasons we have not pinned down). "
+    "For stress at bends at 2 layers, use 8-node quads (`order=2`) or more layers (measured 2026-12-25)."
+)
+"""The plain verdict on the held-out shapes (docs/fe_accuracy.md and docs/benchmarks.md say it)."""
 
 
 def page(rows: list[dict]) -> str:
-    """docs/fe_accuracy.md: what was run, the table, the verdicts."""
+    """docs/fe_accuracy.md: what was run, the table, the verdicts (and those on the held-out shapes, if run)."""
     intro = __doc__.split("\n\n", 2)[2].replace("\n", " ").replace("  ", " ").strip()
+    tuned, held = ([r for r in rows if r["shape"] in shapes] for shapes in (SHAPES, HELD_OUT))
+    held_out = [] if not held else [
+        "## Shapes the default was not chosen on", "",
+        "The default's layer grading (and everything else) was tuned on the four shapes above. These five, with the default "
+        "and the conventional mesh only (`--held-out`), show how far that carries: "
+        + "; ".join(f"*{name}*: {' '.join(maker.__doc__.split())}" for name, maker in HELD_OUT.items()), "",
+        summary_table(held), "", *summaries(held), "", "Case by case:", "", *case_verdicts(held), "", "**What this says.** " + HELD_OUT_VERDICT, ""]
     return "\n".join([
         "# FE accuracy: Quad-Layer against the conventional mesh (`benchmarks/fea_accuracy.py`)", "",
         "Bent strips under large deformation, each meshed by us and by the conventional method (paper Fig. 2: nodes spread "
         "evenly along both long sides) with the same columns and layers, solved alike and compared with a reference.", "",
         intro, "", "Shapes: " + "; ".join(f"*{name}*: {' '.join(maker.__doc__.split())}" for name, maker in SHAPES.items()), "",
-        table(rows, markdown=True), "", "## Verdict", "", summary_table(rows), "", *verdicts(rows)[-len(VARIANTS):], "", "Case by case:", "",
-        *verdicts(rows)[:-len(VARIANTS)], "",
-        "**What this says.** " + VERDICT, "",
-        "Regenerate: `python benchmarks/fea_accuracy.py --markdown docs/fe_accuracy.md` (about a minute; the `fea` extra).", ""])
+        table(rows, markdown=True), "", "## Verdict", "", summary_table(tuned), "", *summaries(tuned), "", "Case by case:", "",
+        *case_verdicts(tuned), "",
+        "**What this says.** " + VERDICT, "", *held_out,
+        "Regenerate: `python benchmarks/fea_accuracy.py --held-out --markdown docs/fe_accuracy.md` (a few minutes; the `fea` extra).", ""])
 
 
 if __name__ == "__main__":

@@ -133,7 +133,9 @@ def main(argv=None) -> Path:
     scaling = bench_scaling.main(["--repeat", str(args.scaling_repeat), "--max-elements", str(args.max_elements), "--memory"])
     stages = stage_times.main(["--repeat", str(args.repeat * 2), "--models", *[m for m in args.models if m in stage_times.MODELS]])
     sweeps = sweep_bench.in_fresh_process(args.sweep_cases)
-    fea = fea_accuracy.main(["--markdown", str(out / "fe_accuracy.md")] + (["--quick"] if args.fea_quick else []))
+    fea = fea_accuracy.main(["--held-out", "--markdown", str(out / "fe_accuracy.md")] + (["--quick"] if args.fea_quick else []))
+    held = [r for r in fea if r["shape"] in fea_accuracy.HELD_OUT]
+    fea = [r for r in fea if r["shape"] in fea_accuracy.SHAPES]
     pictures = [picture(name, out / "img" / f"bench_{name.replace(':', '_')}.png") for name in args.models]
     scale_lines = ["| elements | ours s | ours min SJ | ours peak MB | uniform nodes s "
                    "| gmsh geo s | gmsh geo min SJ | gmsh geo peak MB | gmsh occ s | gmsh occ min SJ | gmsh occ peak MB |",
@@ -182,9 +184,16 @@ def main(argv=None) -> Path:
         "",
         fea_accuracy.summary_table(fea),
         "",
-        *fea_accuracy.verdicts(fea)[-len(fea_accuracy.VARIANTS):],
+        *fea_accuracy.summaries(fea),
         "",
         "**Where we lose, and what to use.** " + fea_accuracy.VERDICT,
+        "",
+        f"On {len(fea_accuracy.HELD_OUT)} shapes the default was not chosen on (an L, a Z, a C, an S-step, a wide omega; "
+        "docs/fe_accuracy.md):",
+        "",
+        *fea_accuracy.summaries(held),
+        "",
+        fea_accuracy.HELD_OUT_VERDICT,
         "",
         "## Where our time goes (`benchmarks/stage_times.py`)",
         "",

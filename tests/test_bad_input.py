@@ -3,7 +3,7 @@
 import build123d as bd
 import numpy as np
 import pytest
-from helpers import straight_strip
+from helpers import load_model, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import GeometryError, ModelError, NotNarrowError, OptionError, SizeFieldError
@@ -122,6 +122,17 @@ def test_a_lip_that_tapers_to_a_point_is_refused_saying_where_its_tip_is_and_mes
         ql.mesh_face(bd.Face(bd.Wire.make_polygon(lip)), size=0.8)
     cut = lip[:4] + [(20, 7.7), (19.7, 8)] + lip[5:]
     assert ql.mesh_face(bd.Face(bd.Wire.make_polygon(cut)), size=0.8).quality()["min_scaled_jacobian"] > 0.85
+
+
+def test_a_fold_shorter_than_the_elements_is_told_the_size_that_meshes_it():
+    """A hem's 180° fold of inner radius 0.5 (its inner arc 1.57 long) at elements 2 long was refused as a sharp corner
+    where no bend is, advice to round a corner that is round (2026-12-25)."""
+    hem = load_model("hem")["face"]
+    with pytest.raises(NotNarrowError, match=r"a round bend at \(29.5, 1\) turns by 180° along an inner side 1.57 long.*"
+                       r"give a size of at most 1.57 there") as refused:
+        ql.mesh_face(hem, size=2.0)
+    assert "sharp corner" not in str(refused.value)
+    assert ql.mesh_face(hem, size=1.55).quality()["min_scaled_jacobian"] > 0.8
 
 
 def test_a_square_is_told_nothing_of_tips():

@@ -110,8 +110,13 @@ def test_boundary_nodes_of_a_branching_face_are_tied_back_to_their_edges():
 
 
 def test_hub_ratio_says_how_wide_a_piece_must_be_to_be_a_patch():
-    with pytest.raises(ql.NotNarrowError, match=r"\(4.96387, -0.6\)"):  # wider than the arms, but not 20 times: no patch
-        ql.mesh_face(disc_with_arms(), size=1.2, hub_ratio=20)
+    try:  # wider than the arms, but not 20 times: no patch (meshed as a junction at 0.866 on 2026-12-25; refused at the arm's root before)
+        mesh = ql.mesh_face(disc_with_arms(), size=1.2, hub_ratio=20)
+    except ql.NotNarrowError as refused:
+        assert "(4.96387, -0.6)" in str(refused)
+    else:
+        assert set(mesh.element_sets) == {"FACE", "FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"}
+        assert mesh.quality()["min_scaled_jacobian"] > 0.8
     with pytest.raises(ql.OptionError, match="hub_ratio must be a number above 1"):
         ql.mesh_face(disc_with_arms(), size=1.2, hub_ratio=0.5)
 

@@ -172,7 +172,11 @@ def test_the_docs_load_case_runs_and_balances(tmp_path, capsys):
 
 
 def test_fea_accuracy_benchmark_runs_small():
-    rows = _benchmark("fea_accuracy")["main"](["--quick"])
+    benchmark = _benchmark("fea_accuracy")
+    rows = benchmark["main"](["--quick", "--held-out"])
+    held = [r for r in rows if r["shape"] in benchmark["HELD_OUT"]]  # a held-out shape: the default and the conventional mesh only
+    assert {r["mesh"].split(",")[0] for r in held} == {"reference (8-node", "quad-layer", "conventional"}
+    rows = [r for r in rows if r["shape"] in benchmark["SHAPES"]]
     by = {r["mesh"].split(",")[0]: r for r in rows}
     assert set(by) == {"reference (8-node", "quad-layer", "quad-layer even", "quad-layer biased", "quad-layer bend-dense", "quad-layer 8-node",
                        "conventional"}

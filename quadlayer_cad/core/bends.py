@@ -119,6 +119,18 @@ def _refuse(sides: StripSides, side: int, s: float, turn: float, why: str):
     )
 
 
+def _refuse_short_fillet(gamma: Curve, s: float, s_end: float, turn: float, length: float):
+    """Refused: a round bend (the inner fillet from s to s_end of ``gamma``) shorter than the element ``length`` asked for
+    there, which no cut across takes either (a hem's fold at elements longer than its inner arc)."""
+    arc = gamma.length * (s_end - s)
+    x, y = gamma.point(np.array([0.5 * (s + s_end)]))[0]
+    raise NotNarrowError(
+        f"a round bend at ({x:.6g}, {y:.6g}) turns by {abs(turn):.3g}° along an inner side {arc:.3g} long, shorter than the "
+        f"elements asked for there ({length:.3g}), and no cut across it fits: give a size of at most {arc:.3g} there (a "
+        "number, or a size field smaller at this bend), or draw the bend with a larger inner radius"
+    )
+
+
 def _nearest_sample(curve: Curve, point: np.ndarray) -> tuple[float, float]:
     """The parameter of the curve's sample point nearest ``point`` (2,), and its distance (a guess, no search tree)."""
     s = merged_parameters(curve.sample_parameters(), _EVEN)
@@ -175,6 +187,8 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
         bisector = units(normal.sum(axis=0))
         corner = _hit(g_out, reflex.mean(axis=0), bisector, float(width.mean()))
         if corner is None or not feet[0] < corner < feet[1]:
+            if soft:
+                _refuse_short_fillet(g_in, s, s_end, turn, float(lengths(g_in.point(np.array([0.5 * (s + s_end)])))[0]))
             _refuse(sides, inner, s, turn, where)
     if not sharp and not soft:
         feet = _leaned_feet(g_out, reflex[0], feet, corner, abs(turn))
