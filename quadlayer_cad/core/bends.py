@@ -188,7 +188,7 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
         corner = _hit(g_out, reflex.mean(axis=0), bisector, float(width.mean()))
         if corner is None or not feet[0] < corner < feet[1]:
             if soft:
-                _refuse_short_fillet(g_in, s, s_end, turn, float(lengths(g_in.point(np.array([0.5 * (s + s_end)])))[0]))
+                _refuse_short_fillet(g_in, s, s_end, turn, float(lengths(middle)[0]))  # (middle: the fillet's, above)
             _refuse(sides, inner, s, turn, where)
     if not sharp and not soft:
         feet = _leaned_feet(g_out, reflex[0], feet, corner, abs(turn))
