@@ -441,6 +441,7 @@ def test_a_junction_no_plan_fits_well_is_meshed_as_a_patch(name, floor, before, 
         raise ql.NotNarrowError("no patch")
 
     monkeypatch.setattr(branching, "junction_as_patch", no_patch)  # the plans' mesh alone: as it was
+    monkeypatch.setattr(branching, "_with_reflex_corners_split", lambda mesh, edge_curve: None)  # (a notch's tip split: since)
     assert ql.mesh_face(face, size=0.5, layers=3).quality()["min_scaled_jacobian"] < before
 
 
@@ -461,6 +462,7 @@ def test_a_poor_junction_at_one_layer_is_a_patch_with_its_arms_stepping_to_two(w
     assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > floor
     assert mesh.layers == 2  # (the arms step to two before the junction)
     monkeypatch.setattr(branching, "_STEPPED", 1)  # no step: as it was
+    monkeypatch.setattr(branching, "_with_reflex_corners_split", lambda mesh, edge_curve: None)  # (a notch's tip split: since)
     assert ql.mesh_face(face, size=size, layers=1).quality()["min_scaled_jacobian"] < before
 
 
@@ -893,3 +895,52 @@ def test_beads_facing_each_other_are_one_junction_with_a_cap_on_each_chord(radiu
         assert coverage_problems(mesh, face) == []
         assert sum("_JUNCTION_" in name for name in mesh.element_sets) == 1
         assert mesh.quality()["min_scaled_jacobian"] >= 0.865
+
+
+@pytest.mark.parametrize("widths, angles, size, layers, before", [
+    ((1.82, 0.97, 2.65), (0.0, 101.0, 173.0), 0.485, 3, 0.07),  # random_branches seed 61: a crack 7° wide at the origin
+])
+def test_a_crack_like_notchs_tip_has_three_elements_not_two_nearly_flat(widths, angles, size, layers, before, monkeypatch):
+    """Where the end of one rectangle meets the side of another at a slant, the union leaves a V notch a few degrees wide:
+    its tip, with two elements, had each at nearly 180° (0.061 at a 7° crack). Given three, each can be far better."""
+    from user_shapes import y_of_rectangles
+
+    import quadlayer_cad.core.branching as branching
+    from quadlayer_cad.core.quality import corner_angles
+    from quadlayer_cad.core.reflex_corners import REFLEX_DEGREES
+
+    face = y_of_rectangles(widths, angles)
+    mesh = ql.mesh_face(face, size=size, layers=layers)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.5
+    assert_conforming(mesh)
+    angle = corner_angles(mesh.nodes, mesh.quads)
+    material = np.bincount(mesh.quads.ravel(), weights=angle.ravel(), minlength=len(mesh.nodes))
+    deep = np.flatnonzero(material > REFLEX_DEGREES + 1.0)  # (an interior node's 360°, and the notch's tip)
+    tips = deep[np.abs(material[deep] - 360.0) > 1.0]
+    assert len(tips) and (np.bincount(mesh.quads.ravel())[tips] >= 3).all()
+    monkeypatch.setattr(branching, "_with_reflex_corners_split", lambda mesh, edge_curve: None)  # as it was
+    assert ql.mesh_face(face, size=size, layers=layers).quality()["min_scaled_jacobian"] < before
+
+
+def test_two_elements_at_a_deep_reflex_corner_are_made_five_with_the_same_outline():
+    from quadlayer_cad.core.mesh import QuadMesh
+    from quadlayer_cad.core.reflex_corners import split_reflex_corners
+    from quadlayer_cad.core.surfaces import boundary_sides
+
+    def mesh_of(nodes, quads):
+        return QuadMesh(nodes=nodes, quads=quads, node_edge=np.full(len(nodes), -1), node_parameter=np.full(len(nodes), np.nan),
+                        element_face=np.zeros(len(quads), np.int64))
+
+    # v (node 0) at the origin, a notch 10° wide below it: quad 0 (v, a, b, c) right of the line v-c, quad 1 (v, c, d, e) left
+    nodes = np.array([[0.0, 0.0], [0.0, -1.0], [1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [-np.tan(np.radians(10.0)), -1.0]])
+    split, pieces, touched = split_reflex_corners(mesh_of(nodes, np.array([[0, 1, 2, 3], [0, 3, 4, 5]])),
+                                                  {"A": np.array([0]), "B": np.array([1])})
+    assert len(split.quads) == 5 and len(split.nodes) == 9 and sorted(touched.tolist()) == [0, 1, 2, 3, 4]
+    assert np.bincount(split.quads.ravel())[0] == 3  # v has three elements
+    outline = {frozenset(split.quads[e, [k, (k + 1) % 4]].tolist()) for e, k in zip(*boundary_sides(split.quads))}
+    assert outline == {frozenset(p) for p in ((0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (5, 0))}
+    assert_counter_clockwise(split)
+    assert set(pieces["A"]) == {0, 2, 3, 4} and set(pieces["B"]) == {1}  # (the new ones in the first quad's piece)
+    wide = mesh_of(np.array([[0.0, 0.0], [0.0, -1.0], [1.0, 0.0], [0.0, 1.0], [-1.0, 1.0], [-1.0, 0.18]]),
+                   np.array([[0, 1, 2, 3], [0, 3, 4, 5]]))  # a notch 100° wide: 260° of material at v, two elements do
+    assert split_reflex_corners(wide, {})[0] is wide

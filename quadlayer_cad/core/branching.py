@@ -34,6 +34,7 @@ from .options import MeshOptions
 from .pieces import mesh_pieces
 from .planar import norms, turn_degrees
 from .quality import scaled_jacobian
+from .reflex_corners import split_reflex_corners
 from .sides import StripSides, find_ends, loop_is_counter_clockwise, sides_from_loop
 from .sizing import SizeLike, as_size_field
 from .smoothing import smooth_interior, smoothing_quality
@@ -326,7 +327,28 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
         raise first
     if not checked:
         check_mesh(best.nodes, best.quads, best.node_edge, best.node_parameter, boundary, edge_names, holes)
+    split = _with_reflex_corners_split(best, dict(zip(edge_ids, curves))) if options.smooth else None
+    if split is not None:
+        try:
+            check_mesh(split.nodes, split.quads, split.node_edge, split.node_parameter, boundary, edge_names, holes)
+            return split
+        except QuadLayerError:
+            pass  # (the mesh without the split stands)
     return best
+
+
+def _with_reflex_corners_split(mesh: QuadMesh, edge_curve: dict) -> QuadMesh | None:
+    """``mesh`` with the tips of crack-like notches given three elements (:func:`~quadlayer_cad.core.reflex_corners.split_reflex_corners`),
+    those and their neighbours searched (boundary nodes sliding on ``edge_curve[edge]``), if that raises its worst
+    element; else None. (Done once, on the best of the plans' meshes: the plans are chosen as they were.)"""
+    split, pieces, touched = split_reflex_corners(mesh, dict(mesh.piece_sets))
+    if not len(touched):
+        return None
+    nodes, parameters = raise_worst_on_edges(split.nodes, split.quads, neighbourhood(split.quads, touched), split.node_edge,
+                                             split.node_parameter, edge_curve)
+    if scaled_jacobian(nodes, split.quads).min() <= scaled_jacobian(mesh.nodes, mesh.quads).min():
+        return None
+    return replace(split, nodes=nodes, node_parameter=parameters, piece_sets=pieces)
 
 
 def _corner_bound(mesh: QuadMesh, elements: np.ndarray, boundaries: list[FaceBoundary]) -> float:

@@ -26,6 +26,7 @@ __all__ = [
     "aspect_ratio",
     "skew",
     "angles",
+    "corner_angles",
     "quality_summary",
     "signed_area",
     "corner_jacobian_ratio",
@@ -175,6 +176,14 @@ def angles(nodes: np.ndarray, quads: np.ndarray) -> tuple[np.ndarray, np.ndarray
     folded = (cross(e, nxt) < 0).any(axis=1)
     largest = np.where(folded, 360.0 - largest, largest)
     return smallest, np.where(degenerate, 0.0, largest)
+
+
+def corner_angles(nodes: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Each quad's interior angle (M, 4) at each corner, in degrees, 0 to 360: from the edge to the next corner round
+    counter-clockwise to the edge to the one before (above 180 where a quad is not convex there)."""
+    p = nodes[quads]
+    ahead, behind = p[:, _NEXT] - p, p[:, _PREV] - p
+    return np.degrees(np.arctan2(cross(ahead, behind), (ahead * behind).sum(axis=-1))) % 360.0
 
 
 def quality_summary(nodes: np.ndarray, quads: np.ndarray) -> dict[str, float]:
