@@ -135,6 +135,18 @@ def test_a_fold_shorter_than_the_elements_is_told_the_size_that_meshes_it():
     assert ql.mesh_face(hem, size=1.55).quality()["min_scaled_jacobian"] > 0.8
 
 
+def test_a_blade_of_two_splines_is_told_both_its_tips_and_meshes_with_them_cut_off():
+    """A blade drawn as two splines meeting at its two tips was told only that a strip needs four edges: with under
+    four, every sharp vertex is a tip (2026-12-25)."""
+    top, bottom = [(0, 0), (10, 1.2), (20, 1.0), (30, 0.2)], [(30, 0.2), (20, -0.3), (10, -0.2), (0, 0)]
+    blade = bd.Face(bd.Wire([bd.Spline(*top), bd.Spline(*bottom)]))
+    with pytest.raises(NotNarrowError, match=r"has 2 edge\(s\).*tapers to a point at \(30, 0.2\).*\(and at \(0, 0\)\).*short end at each"):
+        ql.mesh_face(blade, size=1.0)
+    top[0], top[-1], bottom[0], bottom[-1] = (0, 0.2), (30, 0.3), (30, 0.0), (0, -0.2)  # the tips cut off by short ends
+    cut = bd.Face(bd.Wire([bd.Spline(*top), bd.Line(top[-1], bottom[0]), bd.Spline(*bottom), bd.Line(bottom[-1], top[0])]))
+    assert ql.mesh_face(cut, size=1.0).quality()["min_scaled_jacobian"] > 0.95
+
+
 def test_a_square_is_told_nothing_of_tips():
     with pytest.raises(NotNarrowError) as refused:
         ql.mesh_face(bd.Rectangle(5, 5), size=1.0)

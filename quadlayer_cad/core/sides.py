@@ -35,8 +35,8 @@ _FLAT_CORNER_DEGREES = 2.9
 a triangle in effect): no pair of ends with such a corner is taken for being slender alone."""
 TIP_DEGREES = 120.0
 """A vertex where the loop turns by this much or more toward the face (its sides meeting at 60° or less) between two
-edges each over twice as long as the loop's shortest is a tip: the face tapers to a point there, and no end lies
-there for a strip to end on."""
+edges each over twice as long as the loop's shortest (any two, in a loop of fewer than four: a blade of two splines)
+is a tip: the face tapers to a point there, and no end lies there for a strip to end on."""
 
 __all__ = ["StripSides", "check_ends", "check_no_kinks", "find_ends", "sides_from_loop", "loop_is_counter_clockwise"]
 
@@ -276,14 +276,16 @@ def _tip_advice(curves: list[Curve]) -> str:
     m = len(curves)
     length = np.array([c.length for c in curves])
     turn = _turns(curves)[0] * (1.0 if loop_is_counter_clockwise(curves) else -1.0)  # (m,): > 0 where convex, at curve k's start
-    long_edge = length > 2.0 * length.min()
+    long_edge = (length > 2.0 * length.min()) | (m < 4)  # (with under four edges, none is short enough to be an end)
     tips = np.flatnonzero((turn >= TIP_DEGREES) & long_edge & long_edge[np.arange(-1, m - 1)])
     if not len(tips):
         return ""
     k = int(tips[np.argmax(turn[tips])])
     x, y = curves[k].ends()[0][0]
-    return (f"; it tapers to a point at ({x:.6g}, {y:.6g}), where its sides meet at {180.0 - float(turn[k]):.3g}°, and a strip needs "
-            "a short end there: cut the tip off with a short edge or round it with a fillet (a pointed end of two short "
+    others = [f"({p[0]:.6g}, {p[1]:.6g})" for p in (curves[int(j)].ends()[0][0] for j in tips if j != k)]
+    more = f" (and at {', '.join(others)})" if others else ""
+    return (f"; it tapers to a point at ({x:.6g}, {y:.6g}), where its sides meet at {180.0 - float(turn[k]):.3g}°{more}, and a strip "
+            f"needs a short end {'at each' if others else 'there'}: cut the tip off with a short edge or round it with a fillet (a pointed end of two short "
             "edges meets at a node between two layers: it meshes at layers=2 or more)")
 
 
