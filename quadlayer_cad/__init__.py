@@ -31,6 +31,7 @@ from .errors import (
     QuadLayerError,
     SizeFieldError,
     SweepError,
+    TaperedError,
     TooManyElementsError,
 )
 from .io.element_types import Analysis, ElementType, element_type
@@ -77,6 +78,7 @@ __all__ = [
     "GeometryError",
     "NotNarrowError",
     "BranchingError",
+    "TaperedError",
     "SizeFieldError",
     "SweepError",
     "TooManyElementsError",

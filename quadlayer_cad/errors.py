@@ -12,6 +12,7 @@ __all__ = [
     "GeometryError",
     "NotNarrowError",
     "BranchingError",
+    "TaperedError",
     "SizeFieldError",
     "TooManyElementsError",
     "InvertedElementError",
@@ -37,6 +38,11 @@ class NotNarrowError(GeometryError):
 
 class BranchingError(NotNarrowError):
     """The face's chordal axis branches (a T, a Y, a web between flanges): not one strip."""
+
+
+class TaperedError(NotNarrowError):
+    """The face, or a piece of it beyond a branch point, tapers to a point where a strip needs a short end (a wedge, a
+    knife-edge lip, a hook's barb): the message says where, and how to give it one."""
 
 
 class SizeFieldError(QuadLayerError):

@@ -147,6 +147,17 @@ def test_a_blade_of_two_splines_is_told_both_its_tips_and_meshes_with_them_cut_o
     assert ql.mesh_face(cut, size=1.0).quality()["min_scaled_jacobian"] > 0.95
 
 
+def test_a_snap_hook_whose_barb_tapers_to_a_point_is_told_so_and_meshes_with_the_tip_cut_off():
+    """A snap-fit hook's barb (a triangle standing below the beam's end) was refused at two layers as inverted elements,
+    advised to use fewer layers, where one layer is refused: the barb beyond the branch point tapers to a point."""
+    hook = [(0, 0), (20, 0), (20, -1.5), (22, 1.2), (20, 1.2), (0, 1.2)]
+    with pytest.raises(ql.TaperedError, match=r"beyond the cut from \(20, 0\).*tapers to a point at \(20, -1.5\).*cut the tip off"):
+        ql.mesh_face(bd.Face(bd.Wire.make_polygon(hook)), size=0.5, layers=2)
+    cut = hook[:3] + [(20.3, -1.5)] + hook[3:]
+    mesh = ql.mesh_face(bd.Face(bd.Wire.make_polygon(cut)), size=0.5, layers=2)
+    assert mesh.quality()["min_scaled_jacobian"] > 0.8
+
+
 def test_a_square_is_told_nothing_of_tips():
     with pytest.raises(NotNarrowError) as refused:
         ql.mesh_face(bd.Rectangle(5, 5), size=1.0)

@@ -27,7 +27,7 @@ from ..core.second_order import check_second_order, midside_nodes
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import mesh_sides
-from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError
+from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError, TaperedError
 from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates, wire_edges_of
 
 __all__ = ["mesh_face", "mesh_faces", "axis_graph", "face_loops", "face_sides", "ring_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
@@ -235,7 +235,8 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
                        loops: list | None = None, frame=None) -> QuadMesh | None:
     """The mesh of a face that branches (:mod:`quadlayer_cad.core.branching`), or None if it does not branch.
     Where it branches but cannot be cut into arms, BranchingError saying why if ``refused`` (the strip
-    pipeline's error, or a function that gives it: asked only then) said it branches; else None (that error says
+    pipeline's error, or a function that gives it: asked only then) said it branches, else TaperedError where a piece
+    of it tapers to a point (a hook's barb: the strip pipeline's error would not say so); else None (that error says
     more). ``loops``: its wires' curves in its plane (the outer one's, then the hole's) and ``frame`` that plane's,
     if already made."""
     if loops is None:
@@ -251,6 +252,8 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
     except NotNarrowError as exc:
         if isinstance(refused() if callable(refused) else refused, BranchingError):
             raise BranchingError(str(exc)) from None
+        if isinstance(exc, TaperedError):  # (a piece beyond a branch point tapers to a point, a hook's barb: that, not the strip's error)
+            raise TaperedError(str(exc)) from None
         return None
     return mesh if frame is None else replace(mesh, frame=frame)
 

@@ -17,7 +17,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..errors import InvertedElementError, NotNarrowError, OptionError, QuadLayerError
+from ..errors import InvertedElementError, NotNarrowError, OptionError, QuadLayerError, TaperedError
 from .assembly import Assembly
 from .axis_graph import loops_triangulation
 from .bends import find_bends
@@ -223,9 +223,10 @@ def _narrow_arm(decomposition: Decomposition, boundary, edges, names, real: int,
         cut = next(part.cut for part in boundary if isinstance(part, Crossing))
         (x0, y0), (x1, y1) = decomposition.cut_points(cut)
         why = "its two cuts touch: no strip runs between them" if isinstance(exc, OptionError) else str(exc)
-        raise NotNarrowError(f"the piece of the face beyond the cut from ({x0:.6g}, {y0:.6g}) to ({x1:.6g}, {y1:.6g}) is not a "
-                             f"narrow strip ({why}); faces whose pieces between branch points are strips, or wide pieces "
-                             "(a hub) with strips leaving them, are meshed") from None
+        kind = TaperedError if isinstance(exc, TaperedError) else NotNarrowError  # (a barb that tapers to a point: told so)
+        raise kind(f"the piece of the face beyond the cut from ({x0:.6g}, {y0:.6g}) to ({x1:.6g}, {y1:.6g}) is not a "
+                   f"narrow strip ({why}); faces whose pieces between branch points are strips, or wide pieces "
+                   "(a hub) with strips leaving them, are meshed") from None
 
 
 def _natural_count(length: float, options: MeshOptions) -> int:

@@ -15,7 +15,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..errors import GeometryError, NotNarrowError, OptionError
+from ..errors import GeometryError, NotNarrowError, OptionError, TaperedError
 from .boundary import FaceBoundary
 from .chordal import MIN_SLENDERNESS
 from .curve import Curve, CurveChain, PolylineCurve, as_curve
@@ -221,9 +221,10 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     """
     m = len(curves)
     if m < 4:
-        raise NotNarrowError(
+        tip = _tip_advice(curves, fixed)
+        raise (TaperedError if tip else NotNarrowError)(
             f"{'the outer boundary' if fixed is None else 'its boundary'} has {m} edge(s); a narrow strip needs at least 4: "
-            "two long sides and two short ends" + _tip_advice(curves)
+            "two long sides and two short ends" + tip
         )
     length = np.array([c.length for c in curves])
     at_vertex, along = _turns(curves)
@@ -255,11 +256,12 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
         turning = (off <= _ROUGHLY_ROUND_DEGREES) | (corners > _FLAT_CORNER_DEGREES)  # (the best pair that could be ends)
         k = int(np.where(turning, bound, -np.inf).argmax() if turning.any() else bound.argmax())
         # the sides far apart too (a face that branches, or bulges) is told later (its ratio rounded down: 1.9999 is not 2)
-        raise NotNarrowError(
+        tip = _tip_advice(curves, fixed)
+        raise (TaperedError if tip else NotNarrowError)(
             f"the face is not a narrow strip: with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and "
             f"{_edges_of(s2[k], c2[k], m)}) its long sides are only {np.floor(1e3 * bound[k]) / 1e3:.4g} times as long as its ends; "
             f"expected at least {MIN_SLENDERNESS:g}" + ("" if fixed is None else f" ({STUB_SLENDERNESS:g} beyond a cut, its other end turning it round)")
-            + _tip_advice(curves)
+            + tip
         )
     candidates = wanted.nonzero()[0]
     chords = np.array([c.ends()[0] for c in curves])  # (m, 2, 2)
@@ -269,15 +271,16 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     return (int(s1[first]), int(c1[first])), (int(s2[first]), int(c2[first]))
 
 
-def _tip_advice(curves: list[Curve]) -> str:
+def _tip_advice(curves: list[Curve], fixed: int | None = None) -> str:
     """What to tell a user whose face tapers to a point (a wedge, a knife-edge lip): where its sharpest tip is (a
     vertex turning by :data:`TIP_DEGREES` or more toward the face between two long edges) and how to give it an end;
-    '' where it has none."""
+    '' where it has none. ``fixed``: the loop position of an arm's cut, whose two ends are no tips of the face."""
     m = len(curves)
     length = np.array([c.length for c in curves])
     turn = _turns(curves)[0] * (1.0 if loop_is_counter_clockwise(curves) else -1.0)  # (m,): > 0 where convex, at curve k's start
     long_edge = (length > 2.0 * length.min()) | (m < 4)  # (with under four edges, none is short enough to be an end)
     tips = np.flatnonzero((turn >= TIP_DEGREES) & long_edge & long_edge[np.arange(-1, m - 1)])
+    tips = tips if fixed is None else tips[(tips != fixed) & (tips != (fixed + 1) % m)]
     if not len(tips):
         return ""
     k = int(tips[np.argmax(turn[tips])])
