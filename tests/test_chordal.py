@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from helpers import straight_strip
+from helpers import sine_strip, straight_strip
 
 import quadlayer_cad as ql
 from quadlayer_cad import GeometryError, NotNarrowError, PolylineCurve
@@ -113,3 +113,20 @@ def test_local_widths_sample_finer_than_the_narrowest_width():
     assert len(grid) > FIRST_SAMPLES
     assert np.diff(grid).max() * 40.0 <= width.min() * (1 + 1e-9)
     assert width.min() == pytest.approx(0.02, rel=0.05)
+
+
+def test_a_strips_junction_triangles_are_found_from_its_numbering_as_from_its_neighbours():
+    """check_not_branching on a strip's triangulation skips the neighbour search where no triangle lacks a boundary edge
+    (the 1e5-element strip's took 0.26 s of its 2.5)."""
+    from quadlayer_cad.core.axis_graph import strip_has_junctions, triangle_neighbours
+    from quadlayer_cad.core.chordal import triangulate_boundary
+
+    g1, g2 = sine_strip()
+    triangulation = triangulate_boundary(g1, g2)
+    triangles, n1 = triangulation.triangles, len(triangulation.boundary1.points)
+    by_neighbours = bool((triangle_neighbours(triangles) >= 0).all(axis=1).any())
+    assert strip_has_junctions(triangles, n1, len(triangulation.vertices)) == by_neighbours
+    # a hexagon Γ1 = 0, 1, 2 and Γ2 = 3, 4, 5 with three ears round the triangle (0, 2, 4), which has no boundary edge
+    hexagon = np.array([[0, 1, 2], [2, 5, 4], [4, 3, 0], [0, 2, 4]])
+    assert strip_has_junctions(hexagon, 3, 6) and (triangle_neighbours(hexagon) >= 0).all(axis=1).sum() == 1
+    assert not strip_has_junctions(hexagon[:3], 3, 6)

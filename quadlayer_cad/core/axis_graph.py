@@ -24,7 +24,7 @@ from ..errors import BranchingError
 from .cdt import check_no_steiner_points
 from .planar import cross, norms
 
-__all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "AxisGraph", "loops_graph", "loops_triangulation",
+__all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "strip_has_junctions", "AxisGraph", "loops_graph", "loops_triangulation",
            "branch_triangles", "counter_clockwise"]
 
 _NEXT = np.array([1, 2, 0])
@@ -92,8 +92,24 @@ def branch_points(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     return vertices[triangles[found]].mean(axis=1).reshape(len(found), 2)
 
 
-def check_not_branching(vertices: np.ndarray, triangles: np.ndarray) -> None:
-    """Raise BranchingError (a NotNarrowError) where the face's chordal axis branches into three arms (see :func:`branch_points`)."""
+def strip_has_junctions(triangles: np.ndarray, gamma1_count: int, count: int) -> bool:
+    """Whether any of the triangles (t, 3) of a strip's vertices [Γ1 (gamma1_count); Γ2] (``count`` in all, each side
+    from Π1 to Π2, as :func:`~quadlayer_cad.core.cdt.triangulate_strip` numbers them) is a junction: has no boundary
+    edge (consecutive nodes of a side, or an end: Π1 from 0 to gamma1_count, Π2 from gamma1_count - 1 to count - 1).
+    Found from the numbering alone, without the neighbour search (a long strip's takes a tenth of its time)."""
+    a, b = triangles, triangles[:, _NEXT]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    along = (hi - lo == 1) & ((hi < gamma1_count) | (lo >= gamma1_count))
+    ends = ((lo == 0) & (hi == gamma1_count)) | ((lo == gamma1_count - 1) & (hi == count - 1))
+    return bool((~(along | ends).any(axis=1)).any())
+
+
+def check_not_branching(vertices: np.ndarray, triangles: np.ndarray, gamma1_count: int | None = None) -> None:
+    """Raise BranchingError (a NotNarrowError) where the face's chordal axis branches into three arms (see :func:`branch_points`).
+    ``gamma1_count``: where the vertices are a strip's [Γ1; Γ2], how many are on Γ1 (a strip with no junction triangle,
+    :func:`strip_has_junctions`, is not searched)."""
+    if gamma1_count is not None and not strip_has_junctions(triangles, gamma1_count, len(vertices)):
+        return
     centres = branch_points(vertices, triangles)
     if len(centres):
         x, y = centres[0]

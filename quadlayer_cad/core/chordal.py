@@ -248,5 +248,5 @@ def chordal_axis(
     :class:`GeometryError` when its boundary crosses itself.
     """
     triangulation = triangulate_boundary(gamma1, gamma2, fraction, settings)
-    check_not_branching(triangulation.vertices, triangulation.triangles)
+    check_not_branching(triangulation.vertices, triangulation.triangles, len(triangulation.boundary1.points))
     return axis_of(triangulation)

@@ -115,7 +115,7 @@ def mesh_stack(plies: list[StripSides], size: SizeLike, options: MeshOptions = M
             check_ply(mesh, f, own_tags(mesh, f, [(ply.gamma1, ply.gamma1_edges), (ply.gamma2, ply.gamma2_edges)], own), boundary)
         return mesh
     triangulation = triangulate_boundary(outer.gamma1, outer.gamma2, options.fraction, options.settings)
-    check_not_branching(triangulation.vertices, triangulation.triangles)
+    check_not_branching(triangulation.vertices, triangulation.triangles, len(triangulation.boundary1.points))
     if bends is None:
         find_bends(outer, lone_corners=False)
     for ply, boundary in zip(plies, boundaries):

@@ -106,7 +106,7 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
         if look_for_branches:
             unsettled = replace(options.settings, max_iterations=0)  # (the bubbles as first spaced: only the topology counts)
             triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, unsettled)
-            check_not_branching(triangulation.vertices, triangulation.triangles)
+            check_not_branching(triangulation.vertices, triangulation.triangles, len(triangulation.boundary1.points))
         raise
     if options.columns is not None and bends:  # (round caps alone: the columns between them are counted)
         raise OptionError(f"columns={options.columns} counts the columns along one strip's axis; this one is meshed piece by piece "
@@ -124,7 +124,7 @@ def _mesh_sides(sides: StripSides, size: SizeLike, options: MeshOptions, advise:
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
         return mesh
     triangulation = triangulate_boundary(sides.gamma1, sides.gamma2, options.fraction, options.settings)
-    check_not_branching(triangulation.vertices, triangulation.triangles)
+    check_not_branching(triangulation.vertices, triangulation.triangles, len(triangulation.boundary1.points))
     if needs_pieces(sides, bends, options):
         mesh = mesh_pieces(sides, bends, field, options)
         check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, mesh.edge_names)
