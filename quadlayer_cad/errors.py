@@ -21,6 +21,7 @@ __all__ = [
     "OptionError",
     "MeshCheckError",
     "SweepError",
+    "QuadLayerWarning",
 ]
 
 
@@ -77,3 +78,8 @@ class MeshCheckError(QuadLayerError):
 class SweepError(QuadLayerError):
     """A parametric sweep cannot run: dask is not installed, the scheduler cannot be reached, the result
     directory cannot be used."""
+
+
+class QuadLayerWarning(UserWarning):
+    """A mesh was made, but something in the input makes part of it poor (a CAD edge far shorter than the elements):
+    the message says where and what to change."""

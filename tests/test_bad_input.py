@@ -1,5 +1,7 @@
 """The catalogue of bad input: each case gets its exact error class and a message naming the problem."""
 
+import warnings
+
 import build123d as bd
 import numpy as np
 import pytest
@@ -307,3 +309,19 @@ def test_a_long_wavy_strip_is_not_taken_for_a_self_intersecting_one_and_a_crossi
     bump = 1.5 * np.exp(-(((x - 1.5e5) / 3.0) ** 2))[:, None] * normal  # the lower side pushed through the upper, 10 long
     with pytest.raises(GeometryError, match="intersects itself"):
         check_simple(as_curve(centre + 0.5 * normal), as_curve(centre - 0.5 * normal + bump))
+
+
+def test_an_edge_far_shorter_than_the_elements_that_makes_one_poor_is_warned_of_saying_where():
+    """A comb drawn as rectangles whose slanted stem's corners land 0.0006 off the bar's sides (random_branches seed 62):
+    the mesh is right but 0.12 there, forced by edges 0.0007 long; the user is told which and what to change."""
+    bar = bd.Rectangle(40, 1.44)
+    stems = [bd.Pos(x, 0) * bd.Rot(0, 0, -a) * bd.Rectangle(12, w, align=(bd.Align.MIN, bd.Align.CENTER))
+             for x, w, a in ((0.0, 1.92, 81.0), (10.0, 2.29, 129.0))]
+    comb = (bar + stems[0] + stems[1]).face()
+    with pytest.warns(ql.QuadLayerWarning, match=r"edge from \(9.11017, 0.720572\) to \(9.1097, 0.72\) is 0.000736 long.*Line up"):
+        mesh = ql.mesh_face(comb, size=0.72)
+    assert mesh.quality()["min_scaled_jacobian"] < 0.5
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a good mesh, or a poor one with no short edge at it, warns of nothing
+        ql.mesh_face(STRIP, size=0.5)
+        ql.mesh_face(bd.Face(bd.Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 3)])), size=0.5)

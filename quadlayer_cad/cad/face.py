@@ -11,6 +11,7 @@ returns them.
 from __future__ import annotations
 
 import functools
+import warnings
 from dataclasses import replace
 from typing import Callable, Sequence
 
@@ -21,13 +22,15 @@ from ..core.laminate import mesh_stack
 from ..core.layers import Toward
 from ..core.mesh import QuadMesh
 from ..core.options import STACK_OPTIONS, MeshOptions, with_options
+from ..core.quality import scaled_jacobian
 from ..core.ring import RingSides, mesh_ring
 from ..core.ring_stack import mesh_ring_stack
 from ..core.second_order import check_second_order, midside_nodes
+from ..core.short_edges import POOR, short_edges_at_poor_elements
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import mesh_sides
-from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError, TaperedError
+from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError, QuadLayerWarning, TaperedError
 from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates, wire_edges_of
 
 __all__ = ["mesh_face", "mesh_faces", "axis_graph", "face_loops", "face_sides", "ring_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
@@ -141,7 +144,26 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
     _check_name(name, "name")
     topods = to_topods_face(face)
     mesh = _first_order(face, topods, size, ends, name, checked)
+    _warn_of_short_edges(mesh, topods)
     return mesh if checked.order == 1 else _second_order(mesh, topods)
+
+
+def _warn_of_short_edges(mesh: QuadMesh, topods) -> None:
+    """A QuadLayerWarning where a face edge far shorter than the elements forces a poor one
+    (:mod:`quadlayer_cad.core.short_edges`); the face's curves are made only where an element is poor."""
+    if scaled_jacobian(mesh.nodes, mesh.quads).min() >= POOR:
+        return
+    local, _ = face_in_plane(topods)
+    short = short_edges_at_poor_elements(mesh.nodes, mesh.quads, [c for edges in wire_edges_of(local) for c in edge_loop(edges)])
+    if short:
+        e = short[0]
+        where = "" if mesh.frame is None else " (in the face's own plane, mesh.frame)"
+        more = f" ({len(short) - 1} more such edge(s))" if len(short) > 1 else ""
+        warnings.warn(QuadLayerWarning(
+            f"the face's edge from ({e.start[0]:.6g}, {e.start[1]:.6g}) to ({e.end[0]:.6g}, {e.end[1]:.6g}){where} is {e.length:.3g} long, "
+            f"{e.element_length / e.length:.3g} times shorter than the element beside it ({e.element_length:.3g}){more}: every face "
+            f"vertex is a node, so that element is poor (scaled Jacobian {e.quality:.3g}). Line up the shapes the face was drawn "
+            "from, or take the edge out of the CAD model"), stacklevel=3)
 
 
 def _second_order(mesh: QuadMesh, topods) -> QuadMesh:
