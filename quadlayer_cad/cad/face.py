@@ -151,10 +151,12 @@ def mesh_face(face, size: SizeLike, *, ends: Sequence | None = None, name: str =
 def _warn_of_short_edges(mesh: QuadMesh, topods) -> None:
     """A QuadLayerWarning where a face edge far shorter than the elements forces a poor one
     (:mod:`quadlayer_cad.core.short_edges`); the face's curves are made only where an element is poor."""
-    if scaled_jacobian(mesh.nodes, mesh.quads).min() >= POOR:
+    quality = scaled_jacobian(mesh.nodes, mesh.quads)
+    if quality.min() >= POOR:
         return
     local, _ = face_in_plane(topods)
-    short = short_edges_at_poor_elements(mesh.nodes, mesh.quads, [c for edges in wire_edges_of(local) for c in edge_loop(edges)])
+    curves = [c for edges in wire_edges_of(local) for c in edge_loop(edges)]
+    short = short_edges_at_poor_elements(mesh.nodes, mesh.quads, curves, quality)
     if short:
         e = short[0]
         where = "" if mesh.frame is None else " (in the face's own plane, mesh.frame)"

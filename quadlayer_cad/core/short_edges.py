@@ -36,10 +36,12 @@ class ShortEdge:
     quality: float
 
 
-def short_edges_at_poor_elements(nodes: np.ndarray, quads: np.ndarray, curves: list[Curve]) -> list[ShortEdge]:
+def short_edges_at_poor_elements(nodes: np.ndarray, quads: np.ndarray, curves: list[Curve],
+                                 quality: np.ndarray | None = None) -> list[ShortEdge]:
     """The face edges (``curves``, in the mesh's coordinates) shorter than SHORT times the longest side of a poor
-    element (below POOR) that has a node at one of their ends, shortest first; [] where no element is poor."""
-    quality = scaled_jacobian(nodes, quads)
+    element (below POOR) that has a node at one of their ends, shortest first; [] where no element is poor.
+    ``quality`` (M,): the quads' scaled Jacobians, if already known."""
+    quality = scaled_jacobian(nodes, quads) if quality is None else quality
     poor = np.flatnonzero(quality < POOR)
     if not len(poor):
         return []
