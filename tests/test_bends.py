@@ -240,6 +240,46 @@ def test_the_reverse_bend_gives_its_sharp_outer_corner_one_element():
         assert mesh.quality()["min_scaled_jacobian"] > 0.92
 
 
+@pytest.mark.parametrize("tips", [((20, -1.5),), ((20, -1.5), (22, 1.2))])
+def test_a_snap_hook_whose_barb_tapers_to_a_round_tip_is_a_bend_into_a_tapered_leg(tips):
+    """A snap hook's barb with its tip filleted: the strip's ends are the beam's end and the round tip (the whole barb
+    was taken for an end, starting at the re-entrant corner, and its mesh left the barb out), and the beam bends into the
+    barb, whose front runs 36.5° off its back: the block's angle at the foot there is 90° + 36.5° and at the outer corner
+    53.5° (sharp, or the middle of its fillet): sin 53.5° = 0.804 is the face's own bound. It was refused, the barb's
+    front not parallel to its back (2026-12-25)."""
+    from user_shapes import snap_hook
+
+    from quadlayer_cad.cad.face import face_sides
+
+    face = snap_hook(tips)
+    sides = face_sides(face)
+    tip = sides.pi1 if sides.pi2.length > 1.0 else sides.pi2
+    assert tip.length == pytest.approx(0.3 * np.radians(143.5), rel=1e-3)  # the round tip, an arc of 143.5°
+    (bend,) = find_bends(sides)
+    assert bend.turn == pytest.approx(90.0) and not bend.mitred
+    for layers in (1, 3):
+        mesh = ql.mesh_face(face, size=0.5, layers=layers)
+        assert coverage_problems(mesh, face, corner_degrees=0.5) == []
+        assert mesh.quality()["min_scaled_jacobian"] >= np.sin(np.radians(53.5)) - 2e-3
+
+
+def test_an_end_is_never_a_run_of_edges_that_turns_back_into_the_face():
+    """Of a loop whose only pair of ends that turns it round to 15° starts at a re-entrant corner (a snap hook's barb with
+    its tip filleted: the barb's back, tip and front), that pair is not taken."""
+    from user_shapes import snap_hook
+
+    from quadlayer_cad.cad.face import face_in_plane, to_topods_face
+    from quadlayer_cad.cad.occ import edge_loop, outer_edges
+    from quadlayer_cad.core.sides import find_ends
+
+    curves = edge_loop(outer_edges(face_in_plane(to_topods_face(snap_hook()))[0]))
+    starts = np.array([c.ends()[0][0] for c in curves])
+    reentrant = int(np.linalg.norm(starts - (20, 0), axis=1).argmin())  # the barb's back starts at (20, 0)
+    ends = find_ends(curves)
+    assert all(start != reentrant for start, _ in ends)
+    assert sorted(count for _, count in ends) == [1, 1]
+
+
 def test_a_stack_with_a_round_outer_corner_at_a_sharp_bend_is_refused_saying_what_works():
     import build123d as bd
 

@@ -82,6 +82,10 @@ def test_crossing_check_finds_the_crossing_point():
     bowtie = np.array([[0, 0], [20, 1], [20, 0], [0, 1]], float)
     np.testing.assert_allclose(first_crossing(bowtie), [10, 0.5])
     assert first_crossing(np.array([[0, 0], [20, 0], [20, 1], [0, 1]], float)) is None
+    sampled = np.array([[0, 0], [10, 0.5], [20, 1], [20, 0], [10, 0.5], [0, 1]], float)  # both crossing edges sampled at their middles
+    np.testing.assert_allclose(first_crossing(sampled), [10, 0.5])  # (they meet at a vertex: triangle crashed on it)
+    notch = np.array([[0, 0], [20, 0], [20, 1], [10, 1], [10, 0.0], [9, 1], [0, 1]], float)  # a V notch's tip on the far side
+    np.testing.assert_allclose(first_crossing(notch), [10, 0])
 
 
 def test_local_widths_of_a_ring_sector_are_its_radial_width():

@@ -725,8 +725,18 @@ def reverse_bend(radius: float = 1.0):
     return sketch.sketch
 
 
+def snap_hook(filleted: tuple = ((20, -1.5),), radius: float = 0.3):
+    """A snap-fit hook: a 20 x 1.2 beam whose end bends down into a barb tapering to its tip at (20, -1.5), its
+    front meeting the top at 53° at (22, 1.2); the vertices in ``filleted`` rounded (the tip: a round cap)."""
+    with bd.BuildSketch() as sketch:
+        bd.Polygon((0, 0), (20, 0), (20, -1.5), (22, 1.2), (20, 1.2), (0, 1.2), align=None)
+        bd.fillet(sketch.vertices().filter_by(lambda v: any(abs(v.X - x) < 1e-9 and abs(v.Y - y) < 1e-9 for x, y in filleted)), radius)
+    return sketch.sketch.face()
+
+
 BENDS = {"l_bracket": l_bracket, "z_sharp": z_sharp, "lip_profile": lip_profile, "hat_sharp": hat_sharp, "z_arc": z_arc,
-         "stepped_bracket": stepped_bracket, "u_channel": u_channel, "din_rail": din_rail, "reverse_bend": reverse_bend}
+         "stepped_bracket": stepped_bracket, "u_channel": u_channel, "din_rail": din_rail, "reverse_bend": reverse_bend,
+         "snap_hook": snap_hook, "snap_hook_both_tips_round": lambda: snap_hook(((20, -1.5), (22, 1.2)))}
 
 
 def cross_welded():

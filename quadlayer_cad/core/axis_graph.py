@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import BranchingError
 from .cdt import check_no_steiner_points
+from .crossing import refuse_crossing
 from .planar import cross, norms
 
 __all__ = ["triangle_neighbours", "branch_points", "check_not_branching", "strip_has_junctions", "AxisGraph", "loops_graph", "loops_triangulation",
@@ -258,6 +259,8 @@ def loops_triangulation(loops: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray
     polygons ``loops`` (as :func:`loops_graph` takes them), holes left out."""
     import triangle
 
+    for loop in loops:  # (triangle may crash on a loop that crosses itself)
+        refuse_crossing(loop)
     vertices = np.concatenate(loops)
     starts = np.concatenate([[0], np.cumsum([len(p) for p in loops])])
     segments = np.concatenate([np.column_stack([np.arange(a, b), np.roll(np.arange(a, b), -1)]) for a, b in zip(starts[:-1], starts[1:])])

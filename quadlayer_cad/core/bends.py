@@ -50,11 +50,14 @@ FILLET_DEGREES = 15.0
 """An edge of a long side turning towards the material by this much or more is (part of) an inner fillet."""
 PARALLEL_DEGREES = 15.0
 """At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
+TAPERED_DEGREES = 40.0
+"""... or within this where a sharp outer corner faces the sharp inner one (a leg that tapers past the bend)."""
 LEAN_DEGREES = 120.0
 """The angle at R a round outer corner's block is widened to, where that is better (:func:`_leaned_feet`)."""
 SLIVER_ARM = 0.05
 """Two corners of a long side must be at least this many element lengths apart: closer, no element fits between them
 (corners a hair apart, as where a sampled side zig-zags at a cusp), refused."""
+_TURN_SAMPLES = 257  #: samples of the outer side between a bend's feet, for the middle of its round corner
 _EVEN = np.linspace(0.0, 1.0, 129)  #: where a side is sampled for first guesses, besides its own sample points
 _STEP = 1e-7  #: how far before and after a corner its tangents are taken (a fraction of the side)
 
@@ -164,13 +167,13 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
     feet = [_hit(g_out, r, n, reach) for r, n in zip(reflex, normal)]
     where = "where no bend is: the side across is not parallel to it there"
     soft = s_end is not None
-    if feet[0] is None or feet[1] is None or feet[0] >= feet[1] or (np.abs(turn_degrees(units(g_out.tangent(np.array(feet))), e)) > PARALLEL_DEGREES).any():
+    u_out, turn_out = outer_corners
+    if feet[0] is None or feet[1] is None or feet[0] >= feet[1] or not _runs_along(g_out, feet, e, u_out, soft, abs(turn)):
         if soft:
             return None  # a curve the columns follow
         if lone_corners and abs(turn) <= LONE_CORNER_DEGREES:
             return lone_corner(sides, inner, s, turn, steps_too)
         _refuse(sides, inner, s, turn, where)
-    u_out, turn_out = outer_corners
     width = norms(g_out.point(np.array(feet)) - reflex)
     slack = 1e-6
     inside = (u_out > feet[0] - slack) & (u_out < feet[1] + slack)
@@ -183,6 +186,8 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
             return None  # a long fillet, or one where the strip widens (a bulge): the columns follow it
     if sharp:
         corner = float(u_out[inside][0])
+    elif _tapered(g_out, feet, e):  # a round outer corner beside a tapered leg: the bisector may miss it
+        corner = _half_turn(g_out, feet)
     else:
         bisector = units(normal.sum(axis=0))
         corner = _hit(g_out, reflex.mean(axis=0), bisector, float(width.mean()))
@@ -198,6 +203,37 @@ def _bend(sides: StripSides, inner: int, s: float, turn: float, inner_is_left: b
     before = (ends[0], feet[0]) if inner == 1 else (feet[0], ends[0])
     after = (ends[1], feet[1]) if inner == 1 else (feet[1], ends[1])
     return Bend(inner, s, abs(turn), tuple(map(float, before)), tuple(map(float, after)), corner, sharp, s_end)
+
+
+def _runs_along(g_out: Curve, feet: list[float], e: np.ndarray, u_out: np.ndarray, soft: bool, turn: float) -> bool:
+    """Whether the outer side runs along the arms at the ``feet`` (its parameters there, ascending) of a bend whose inner
+    side runs along ``e`` (2, 2) before and after it: within PARALLEL_DEGREES, or, where a sharp inner corner turning by
+    ``turn`` degrees, MITRE_DEGREES or more, faces at most one outer corner (of ``u_out``, the outer side's convex
+    corners), within TAPERED_DEGREES (a leg that tapers past the bend: a snap hook's barb; the block's angle at that foot
+    is 90° and the deviation). A smaller turn facing a corner is a taper's (lone corners)."""
+    if not _tapered(g_out, feet, e):
+        return True
+    facing = ((u_out > feet[0]) & (u_out < feet[1])).sum() <= 1
+    return bool(not soft and turn >= MITRE_DEGREES and facing and (_foot_angles(g_out, feet, e) <= TAPERED_DEGREES).all())
+
+
+def _foot_angles(g_out: Curve, feet: list[float], e: np.ndarray) -> np.ndarray:
+    """How far (2,), in degrees, the outer side at each foot (its parameters) turns from the inner side's ``e`` (2, 2)."""
+    return np.abs(turn_degrees(units(g_out.tangent(np.array(feet))), e))
+
+
+def _tapered(g_out: Curve, feet: list[float], e: np.ndarray) -> bool:
+    """Whether the outer side at a foot turns from the inner side by more than PARALLEL_DEGREES (a tapered leg)."""
+    return bool((_foot_angles(g_out, feet, e) > PARALLEL_DEGREES).any())
+
+
+def _half_turn(g_out: Curve, feet: list[float]) -> float:
+    """The parameter of the outer side between the ``feet`` where its tangent has turned half the way from the one at the
+    first foot to the one at the second: the middle of a round outer corner, wherever it lies between them."""
+    u = np.linspace(feet[0], feet[1], _TURN_SAMPLES)
+    tangents = units(g_out.tangent(u))
+    turned = np.abs(np.concatenate([[0.0], np.cumsum(turn_degrees(tangents[:-1], tangents[1:]))]))
+    return float(np.interp(0.5 * turned[-1], turned, u)) if turned[-1] > 0.0 else 0.5 * (feet[0] + feet[1])
 
 
 LONE_CORNER_DEGREES = 90.0 + 1e-6

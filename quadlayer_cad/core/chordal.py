@@ -17,12 +17,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import GeometryError, NotNarrowError, OptionError
+from ..errors import NotNarrowError, OptionError
 from .axis_graph import check_not_branching
 from .bspline import BSplineCurve
 from .bubbles import BubblePacking, BubbleSettings, pack_bubbles
 from .cdt import triangulate_strip
-from .crossing import first_crossing
+from .crossing import refuse_crossing
 from .curve import Curve, CurveChain, PolylineCurve
 from .grid import even_grid
 from .planar import norms
@@ -94,24 +94,14 @@ def check_simple(gamma1: Curve, gamma2: Curve, most: int = 20_000) -> None:
     for a, b in ((p1[-1], p2[-1]), (p2[0], p1[0])):
         pieces = int(min(max(float(norms(b - a)) / spacing, 1), most))
         ends.append(a + even_grid(0.0, 1.0, pieces + 1)[1:-1, None] * (b - a))
-    _refuse_crossing(np.concatenate([p1, ends[0], p2[::-1], ends[1]]))
+    refuse_crossing(np.concatenate([p1, ends[0], p2[::-1], ends[1]]))
 
 
 def check_polylines_simple(gamma1: Curve, gamma2: Curve) -> None:
     """:func:`check_simple` exactly, on the vertices, where both sides are polylines (a loop finer than the samples
     that test takes, as a sampled offset makes past a cusp, is found too); nothing otherwise."""
     if isinstance(gamma1, PolylineCurve) and isinstance(gamma2, PolylineCurve):
-        _refuse_crossing(np.concatenate([gamma1.points, gamma2.points[::-1]]))
-
-
-def _refuse_crossing(ring: np.ndarray) -> None:
-    """GeometryError where the closed polygon ``ring`` (m, 2) crosses itself."""
-    crossing = first_crossing(ring)
-    if crossing is not None:
-        raise GeometryError(
-            f"the profile intersects itself (or its two long sides touch) near ({crossing[0]:.6g}, {crossing[1]:.6g}); "
-            "expected a simple closed boundary"
-        )
+        refuse_crossing(np.concatenate([gamma1.points, gamma2.points[::-1]]))
 
 
 def _chord_sagitta(points: np.ndarray) -> float:

@@ -16,7 +16,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..errors import GeometryError, NotNarrowError, OptionError, TaperedError
-from .boundary import FaceBoundary
+from .boundary import CORNER_DEGREES, FaceBoundary
 from .chordal import MIN_SLENDERNESS
 from .curve import Curve, CurveChain, PolylineCurve, as_curve
 from .planar import norms, turn_degrees
@@ -30,6 +30,12 @@ MIN_SLENDERNESS times as long."""
 _LONGEST_END = 3  #: edges an end may be made of
 _ROUND_DEGREES = 15.0  #: two ends with their corners that turn by 360° within this turn the strip round ...
 _ROUGHLY_ROUND_DEGREES = 60.0  #: ... and within this, roughly (sides whose end directions differ)
+_SMOOTH_DEGREES = 2.0
+_CAP_DEGREES = 90.0
+"""An edge joined to both its neighbours smoothly (to _SMOOTH_DEGREES) and turning toward the face by this much or more is a
+round cap: where no two ends turn the strip round to _ROUND_DEGREES (a tapered leg whose tip is filleted: a snap hook's
+barb), a pair of ends with a cap is taken before one without (the edge from the fillet on, running at the beam's end, made
+a more slender pair by the measure of :func:`_most_slender`)."""
 _FLAT_CORNER_DEGREES = 2.9
 """An end whose corner turns by less than this runs on from its side (the guard's DEGENERATE, sin 2.9°: the element there
 a triangle in effect): no pair of ends with such a corner is taken for being slender alone."""
@@ -230,6 +236,9 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
     at_vertex, along = _turns(curves)
     sums = [_round_cumulative(v) for v in (length, along, at_vertex)]
     orientation = 1.0 if loop_is_counter_clockwise(curves) else -1.0
+    reflex = _round_cumulative((orientation * at_vertex <= -CORNER_DEGREES).astype(float))  # (a run turning back into the face is no end)
+    cap = ((np.abs(at_vertex) < _SMOOTH_DEGREES) & (np.abs(np.roll(at_vertex, -1)) < _SMOOTH_DEGREES)
+           & (orientation * along >= _CAP_DEGREES))  # (m,): a round cap, where a tapered strip ends in a fillet
     for longest in (1, _LONGEST_END):
         pairs = _end_pairs(m, longest)
         if fixed is not None:
@@ -238,10 +247,13 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
             pairs = tuple(a[kept] for a in pairs)
         scored = _scored(pairs, sums, length.sum(), orientation, m, fixed)
         c1, c2, s1, s2 = pairs
+        whole = (_run_sums(reflex, s1, c1 + 1) == 0) & (_run_sums(reflex, s2, c2 + 1) == 0)  # (at its corners or inside)
         corners = np.abs(at_vertex[np.stack([s1, (s1 + c1) % m, s2, (s2 + c2) % m])]).min(axis=0)
         # (last, any slender pair, but not one whose ends run on from its sides: a slot shorter than wide, its sides as ends)
-        tiers = [scored[3] & (scored[4] <= _ROUND_DEGREES), scored[3] & (scored[4] <= _ROUGHLY_ROUND_DEGREES),
-                 scored[3] & (corners > _FLAT_CORNER_DEGREES)]
+        roughly = whole & scored[3] & (scored[4] <= _ROUGHLY_ROUND_DEGREES)
+        capped = roughly & (((c1 == 1) & cap[s1]) | ((c2 == 1) & cap[s2]))
+        capped &= scored[4] <= scored[4][capped].min(initial=np.inf) + _ROUND_DEGREES  # (the cap, not a bend's outer fillet)
+        tiers = [whole & scored[3] & (scored[4] <= _ROUND_DEGREES), capped, roughly, whole & scored[3] & (corners > _FLAT_CORNER_DEGREES)]
         if tiers[0].any() or longest == _LONGEST_END:
             break
     c1, c2, s1, s2 = pairs
@@ -254,6 +266,7 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
         raise NotNarrowError(f"the piece's boundary has {m} edges; too few for a strip with edge {fixed} as one end")
     if wanted is None:
         turning = (off <= _ROUGHLY_ROUND_DEGREES) | (corners > _FLAT_CORNER_DEGREES)  # (the best pair that could be ends)
+        turning &= whole if (turning & whole).any() else True
         k = int(np.where(turning, bound, -np.inf).argmax() if turning.any() else bound.argmax())
         # the sides far apart too (a face that branches, or bulges) is told later (its ratio rounded down: 1.9999 is not 2)
         tip = _tip_advice(curves, fixed)
