@@ -654,6 +654,21 @@ def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, 
         assert sum("_JUNCTION_" in n for n in mesh.element_sets) == blocks
 
 
+@pytest.mark.parametrize("name, floor", [("snap_fit", 0.85), ("snap_fit_tapered", 0.85), ("snap_fit_rounded", 0.86)])
+def test_a_snap_fits_head_is_a_block_at_the_beams_end(name, floor):
+    """A cantilever snap-fit's head, standing below the beam at its end, is a step whose thick part ends within twice its
+    thickness (a lip at the end: the head a junction of the step's cut alone). It was found only where the cut's foot fell
+    inside the head's top: on the vertex where a polygon splits the top there it was not (the strip meshed the head
+    skewed, 0.707); on the beam's top past a slight turn, a tapered beam's, neither (refused: a corner of 91.4°); nor where
+    the head's corners are rounded (its end three curves: refused) (2026-12-25)."""
+    face = BRANCHES[name]()
+    for size, layers, least in ((0.5, 2, floor), (0.25, 3, 0.7), (0.5, 1, 0.7)):  # (0.707: a 90° corner of the head in two)
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in n for n in mesh.element_sets) == 1
+        assert mesh.quality()["min_scaled_jacobian"] >= least
+
+
 @pytest.mark.parametrize("width, height", [(4.4, 0.5), (4.0, 1.5), (3.0, 1.2), (2.5, 0.3), (1.83, 0.35)])
 def test_a_low_rib_is_one_block_with_the_strip_under_it(width, height):
     """A rib lower than it is wide whose top is shorter than three strip thicknesses: its two steps are back to back, and

@@ -612,6 +612,20 @@ def filleted_bead():
     return face.fillet_2d(0.3, [v for v in face.vertices() if abs(v.Y - 0.75) < 1e-6 and abs(v.X) < 2])
 
 
+def snap_fit(taper: float = 0.0, rounded: float = 0.0):
+    """A cantilever snap-fit: a 20-long beam 1.5 thick at its end (``taper`` thicker at its root, both sides sloping
+    alike) whose head stands 1 below it, with a 1.5-long retention face and a ramp up to its tip at (23, 1.5), drawn as a
+    polygon (the beam's top and the head's meet at (20, 1.5): an edge split there); its two corners past the retention
+    face rounded by ``rounded``."""
+    half = taper / 2
+    with bd.BuildSketch() as sketch:
+        bd.Polygon((0, -half), (20, 0), (20, -1), (21.5, -1), (23, 1.5), (20, 1.5), (0, 1.5 + half), align=None)
+        if rounded:
+            bd.fillet(sketch.vertices().filter_by(lambda v: (abs(v.X - 21.5) < 1e-9 and abs(v.Y + 1) < 1e-9)
+                                                  or (abs(v.X - 23) < 1e-9 and abs(v.Y - 1.5) < 1e-9)), rounded)
+    return sketch.sketch.face()
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -624,7 +638,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "y_stepped_foot": y_stepped_foot, "y_thick_foot": y_thick_foot, "y_thick_foot_filleted": y_thick_foot_filleted, "t_chamfered": t_chamfered,
             "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz,
             "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
-            "cross_of_rectangles": cross_of_rectangles, "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
+            "cross_of_rectangles": cross_of_rectangles, "snap_fit": snap_fit, "snap_fit_tapered": lambda: snap_fit(1.0),
+            "snap_fit_rounded": lambda: snap_fit(rounded=0.3), "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
             "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted,
             "rib_on_a_strip": rib_on_a_strip, "rib_beside_a_deep_groove": rib_beside_a_deep_groove, "groove_under_a_step": groove_under_a_step,
             "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,

@@ -43,6 +43,9 @@ END_BLOCK = 2.0
 """A thick part running on less than this many times its thickness to the strip's end is its block (no arm)."""
 MIN_BLOCK = 0.25
 """A block shorter than this many thicknesses (another corner close beyond the step) is none: the step is left alone."""
+END_CURVES = 3  #: a lip's end of this many curves at most (a face with a fillet at each corner) ...
+END_TURN_DEGREES = 30.0  #: ... turning the strip round, by 180° to this, with its corners
+_AT_VERTEX = 1e-9  #: a cut's foot this close (a fraction of the wire) to a vertex lies on both its curves (a split edge's)
 CORNER_DEGREES = 30.0
 """A vertex turning by this much is a corner the block and the arm beyond must leave room for."""
 SHARED = 3.0
@@ -102,7 +105,7 @@ def find_steps(wires: Wires) -> list[Step]:
                 short = chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES
                 if thickness is None or (short and not _low_rib_near_the_end(chain, ends, turns, i, face_after, thickness)):
                     continue  # (no strip's side, a short end; a notch's floor may be short, and a low rib's stub to the end)
-                end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness)
+                end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness, ends)
                 beside = turns[(i + 2) % m if face_after else (i - 2) % m] <= -STEP_CORNER_DEGREES  # the thick side ends at a rib's foot
                 if not end_block and not beside and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
                     continue  # (a bend's leg, a strip's end)
@@ -175,19 +178,42 @@ def _partner(wires: Wires, steps: list[Step], k: int, shared: str, within: float
                  and other.face_after != step.face_after), None)
 
 
-def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float) -> bool:
+def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float,
+               ends: np.ndarray) -> bool:
     """Whether past the step at vertex i the thick side runs into the strip's end within END_BLOCK times the thick
     part's thickness: a corner at its far end, the end, a corner, and then the side across that holds the cut's foot
-    (parameter ``foot`` on the chain); and the step no higher than END_BLOCK times the thickness (a block, not a
-    bend's other leg)."""
+    (parameter ``foot`` on the chain; or the curve on past it where they meet at less than CORNER_DEGREES: a snap hook's
+    tapered beam, the foot just short of the head's top); or, for the corners, an end of up to END_CURVES curves (a
+    head's rounded corners: fillet, face, fillet) turning by 180° to END_TURN_DEGREES with its corners; and the step
+    no higher than END_BLOCK times the thickness (a block, not a bend's other leg). ``ends``: the curves' end
+    tangents (m, 2, 2)."""
     m = len(chain.curves)
     face, thick = ((i, i + 1) if face_after else (i - 1, i - 2))
-    far, corner = ((i + 2, i + 3) if face_after else (i - 2, i - 3))  # the vertices round the end
-    across = (i + 3) % m if face_after else (i - 4) % m
-    member = int(chain.member(np.array([foot % 1.0]))[0][0])
     height = chain.curves[face % m].length
-    return bool(m >= 6 and member == across and min(turns[far % m], turns[corner % m]) >= STEP_CORNER_DEGREES
-                and chain.curves[thick % m].length < END_BLOCK * (thickness + height) and height <= END_BLOCK * thickness)
+    if m < 6 or chain.curves[thick % m].length >= END_BLOCK * (thickness + height) or height > END_BLOCK * thickness:
+        return False
+    step = 1 if face_after else -1
+    far = (i + 2) % m if face_after else (i - 2) % m  # the vertex at the thick side's far end
+    curve_turns = turn_degrees(ends[:, 0], ends[:, 1])  # (m,): along each curve (a fillet's arc)
+    total, across = float(turns[far]), None
+    for count in range(1, END_CURVES + 1):
+        c = (far + step * (count - 1)) if face_after else (far - count)  # the end's curves, in the loop's order or against it
+        corner = (c + 1) % m if face_after else c % m  # the vertex past it
+        total += float(curve_turns[c % m] + turns[corner])
+        if count == 1 and min(turns[far], turns[corner]) >= STEP_CORNER_DEGREES:  # (two corners: the end one curve)
+            across = (c + step) % m
+            break
+        if min(turns[corner], turns[far], curve_turns[c % m]) <= -CORNER_DEGREES:
+            break  # (an end turns no way but round the strip: a re-entrant corner is a side's)
+        if count > 1 and abs(total - 180.0) <= END_TURN_DEGREES:
+            across = (c + step) % m
+            break
+    if across is None:
+        return False
+    members = chain.member(np.array([foot - _AT_VERTEX, foot + _AT_VERTEX]) % 1.0)[0]  # (a foot on a vertex: either curve)
+    beyond, joint = ((across + 1) % m, (across + 1) % m) if face_after else ((across - 1) % m, across)  # the curve on past it
+    sides = [across] + ([beyond] if abs(turns[joint]) < CORNER_DEGREES else [])  # (the side across, on past a slight turn)
+    return bool(np.isin(members, sides).any())
 
 
 def _free_room(wires: Wires, step: Step, away: float) -> float:
