@@ -654,15 +654,18 @@ def test_a_step_in_a_strips_thickness_is_a_block_the_thick_arm_steps_into(name, 
         assert sum("_JUNCTION_" in n for n in mesh.element_sets) == blocks
 
 
-@pytest.mark.parametrize("name, floor", [("snap_fit", 0.85), ("snap_fit_tapered", 0.85), ("snap_fit_rounded", 0.86)])
+@pytest.mark.parametrize("name, floor", [("snap_fit", 0.85), ("snap_fit_tapered", 0.85), ("snap_fit_rounded", 0.86), ("arrow_clip", 0.83),
+                                         ("arrow_clip_flat", 0.85), ("arrow_clip_rounded", 0.81)])
 def test_a_snap_fits_head_is_a_block_at_the_beams_end(name, floor):
     """A cantilever snap-fit's head, standing below the beam at its end, is a step whose thick part ends within twice its
     thickness (a lip at the end: the head a junction of the step's cut alone). It was found only where the cut's foot fell
     inside the head's top: on the vertex where a polygon splits the top there it was not (the strip meshed the head
     skewed, 0.707); on the beam's top past a slight turn, a tapered beam's, neither (refused: a corner of 91.4°); nor where
-    the head's corners are rounded (its end three curves: refused) (2026-12-25)."""
+    the head's corners are rounded (its end three curves: refused); nor an arrow's head, its sides ramping down to the
+    tip (up to 40° off the bar's: refused) and stepping out both ways (the cut's foot the other step's corner)
+    (2026-12-25)."""
     face = BRANCHES[name]()
-    for size, layers, least in ((0.5, 2, floor), (0.25, 3, 0.7), (0.5, 1, 0.7)):  # (0.707: a 90° corner of the head in two)
+    for size, layers, least in ((0.5, 2, floor), (0.25, 3, 0.7), (0.5, 1, 0.7)):  # (0.707: a head's 90° corner in two elements)
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face) == []
         assert sum("_JUNCTION_" in n for n in mesh.element_sets) == 1

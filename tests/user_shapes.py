@@ -626,6 +626,18 @@ def snap_fit(taper: float = 0.0, rounded: float = 0.0):
     return sketch.sketch.face()
 
 
+def arrow_clip(tip: float = 0.0, rounded: float = 0.0):
+    """A 20 x 1.5 bar ending in an arrow head 4 wide and 3 long (a push-in clip), its tip cut ``tip`` wide (0: pointed)
+    and its tip's corners rounded by ``rounded``."""
+    head = [(10, -2), (13, 0), (10, 2)] if not tip else [(10, -2), (13, -tip / 2), (13, tip / 2), (10, 2)]
+    with bd.BuildSketch() as sketch:
+        bd.Rectangle(20, 1.5)
+        bd.Polygon(*head, align=None)
+        if rounded:
+            bd.fillet(sketch.vertices().filter_by(lambda v: v.X > 12.9), rounded)
+    return sketch.sketch.face()
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -639,7 +651,9 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "y_chamfered": y_chamfered, "y_one_thick_lip": y_one_thick_lip, "ply_split": ply_split, "t_all_corners_filleted_xz": t_all_corners_filleted_xz,
             "y_thin_arm_off_a_wide_corner": y_thin_arm_off_a_wide_corner, "y_wide_arms_far_apart": y_wide_arms_far_apart,
             "cross_of_rectangles": cross_of_rectangles, "snap_fit": snap_fit, "snap_fit_tapered": lambda: snap_fit(1.0),
-            "snap_fit_rounded": lambda: snap_fit(rounded=0.3), "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
+            "snap_fit_rounded": lambda: snap_fit(rounded=0.3),
+            "arrow_clip": arrow_clip, "arrow_clip_flat": lambda: arrow_clip(0.8), "arrow_clip_rounded": lambda: arrow_clip(0.8, 0.2),
+            "cross_with_a_nub": cross_with_a_nub, "t_stem_near_the_end": t_stem_near_the_end,
             "comb_stem_near_the_end": comb_stem_near_the_end, "i_beam_short_flange_filleted": i_beam_short_flange_filleted,
             "rib_on_a_strip": rib_on_a_strip, "rib_beside_a_deep_groove": rib_beside_a_deep_groove, "groove_under_a_step": groove_under_a_step,
             "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,

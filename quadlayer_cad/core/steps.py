@@ -34,6 +34,9 @@ STEP_CORNER_DEGREES = 40.0
 45° (a chamfered step) is one, meshed at 0.71 (sin 135°, its corner's element), a taper of 30° is not."""
 PARALLEL_DEGREES = 15.0
 """The sides before and after a step run parallel to one another within this ..."""
+HEAD_DEGREES = 40.0
+"""... or, where the thick part is a lip at the strip's end (a head: its block), within this (an arrow-shaped snap-fit
+head, its sides ramping down to its tip)."""
 SQUARE_DEGREES = 50.0
 """... and its face runs square to them within this."""
 RUN_ON = 2.0
@@ -44,7 +47,7 @@ END_BLOCK = 2.0
 MIN_BLOCK = 0.25
 """A block shorter than this many thicknesses (another corner close beyond the step) is none: the step is left alone."""
 END_CURVES = 3  #: a lip's end of this many curves at most (a face with a fillet at each corner) ...
-END_TURN_DEGREES = 30.0  #: ... turning the strip round, by 180° to this, with its corners
+END_TURN_DEGREES = 30.0  #: ... turning by twice STEP_CORNER_DEGREES up to 180° and this, with its corners
 _AT_VERTEX = 1e-9  #: a cut's foot this close (a fraction of the wire) to a vertex lies on both its curves (a split edge's)
 CORNER_DEGREES = 30.0
 """A vertex turning by this much is a corner the block and the arm beyond must leave room for."""
@@ -93,7 +96,8 @@ def find_steps(wires: Wires) -> list[Step]:
                 beyond = ends[thick, 0] if face_after else ends[thick, 1]  # the thick side's, at C
                 inward = np.array([-along[1], along[0]])  # (the face lies on the left of its wire)
                 outward = ends[face, 0] if face_after else -ends[face, 0]  # from R to C
-                if abs(float(turn_degrees(along[None], beyond[None])[0])) > PARALLEL_DEGREES:
+                lean = abs(float(turn_degrees(along[None], beyond[None])[0]))
+                if lean > max(PARALLEL_DEGREES, HEAD_DEGREES):
                     continue
                 if abs(float(turn_degrees(outward[None], -inward[None])[0])) > SQUARE_DEGREES:
                     continue
@@ -106,6 +110,8 @@ def find_steps(wires: Wires) -> list[Step]:
                 if thickness is None or (short and not _low_rib_near_the_end(chain, ends, turns, i, face_after, thickness)):
                     continue  # (no strip's side, a short end; a notch's floor may be short, and a low rib's stub to the end)
                 end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness, ends)
+                if lean > PARALLEL_DEGREES and not end_block:
+                    continue  # (a thick side leaning off the thin one: only a head at the strip's end, an arrow's)
                 beside = turns[(i + 2) % m if face_after else (i - 2) % m] <= -STEP_CORNER_DEGREES  # the thick side ends at a rib's foot
                 if not end_block and not beside and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
                     continue  # (a bend's leg, a strip's end)
@@ -183,8 +189,9 @@ def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, f
     """Whether past the step at vertex i the thick side runs into the strip's end within END_BLOCK times the thick
     part's thickness: a corner at its far end, the end, a corner, and then the side across that holds the cut's foot
     (parameter ``foot`` on the chain; or the curve on past it where they meet at less than CORNER_DEGREES: a snap hook's
-    tapered beam, the foot just short of the head's top); or, for the corners, an end of up to END_CURVES curves (a
-    head's rounded corners: fillet, face, fillet) turning by 180° to END_TURN_DEGREES with its corners; and the step
+    tapered beam, the foot just short of the head's top; or on the R of a step across at the same place: an arrow's
+    head); or, for the corners, an end of up to END_CURVES curves (a head's rounded corners: fillet, face, fillet)
+    turning by 2 STEP_CORNER_DEGREES to 180° + END_TURN_DEGREES with its corners, none re-entrant; and the step
     no higher than END_BLOCK times the thickness (a block, not a bend's other leg). ``ends``: the curves' end
     tangents (m, 2, 2)."""
     m = len(chain.curves)
@@ -205,7 +212,7 @@ def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, f
             break
         if min(turns[corner], turns[far], curve_turns[c % m]) <= -CORNER_DEGREES:
             break  # (an end turns no way but round the strip: a re-entrant corner is a side's)
-        if count > 1 and abs(total - 180.0) <= END_TURN_DEGREES:
+        if count > 1 and 2.0 * STEP_CORNER_DEGREES <= total <= 180.0 + END_TURN_DEGREES:
             across = (c + step) % m
             break
     if across is None:
@@ -213,7 +220,11 @@ def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, f
     members = chain.member(np.array([foot - _AT_VERTEX, foot + _AT_VERTEX]) % 1.0)[0]  # (a foot on a vertex: either curve)
     beyond, joint = ((across + 1) % m, (across + 1) % m) if face_after else ((across - 1) % m, across)  # the curve on past it
     sides = [across] + ([beyond] if abs(turns[joint]) < CORNER_DEGREES else [])  # (the side across, on past a slight turn)
-    return bool(np.isin(members, sides).any())
+    if np.isin(members, sides).any():
+        return True
+    r_other = (beyond + 1) % m if face_after else beyond  # a step across at the same place: its R, past the face beyond `across`
+    gap = abs((foot - float(chain.bounds[r_other]) + 0.5) % 1.0 - 0.5)  # (the foot there: an arrow's head, stepping out both ways)
+    return bool(turns[r_other] <= -STEP_CORNER_DEGREES and gap <= _AT_VERTEX)
 
 
 def _free_room(wires: Wires, step: Step, away: float) -> float:
