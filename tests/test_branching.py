@@ -845,23 +845,26 @@ def test_beads_on_either_side_a_bead_apart_are_one_junction(offset):
         assert mesh.quality()["min_scaled_jacobian"] >= 0.65
 
 
-@pytest.mark.parametrize("radius, gap, end", [(1.0, 1.0, "square"), (1.0, 0.5, "square"), (1.0, 0.25, "square"), (0.6, 0.75, "square"),
-                                              (0.8, 0.5, "round"), (0.8, 0.7, "offset"), (0.6, 0.25, "square")])
-def test_a_bead_near_the_strip_end_is_a_junction_with_the_stub_beyond_it_an_arm(radius, gap, end):
+@pytest.mark.parametrize("radius, gap, end, side", [(1.0, 1.0, "square", 1), (1.0, 0.5, "square", 1), (1.0, 0.25, "square", 1),
+                                                    (0.6, 0.75, "square", 1), (0.8, 0.5, "round", 1), (0.8, 0.7, "offset", 1),
+                                                    (0.6, 0.25, "square", 1), (1.0, 0.5, "square", -1), (0.6, 0.75, "square", -1),
+                                                    (0.8, 0.5, "round", -1)])
+def test_a_bead_near_the_strip_end_is_a_junction_with_the_stub_beyond_it_an_arm(radius, gap, end, side):
     """A bead whose foot is less than 0.75 strip widths from the strip's end was refused ("a sharp corner where no bend
     is"): the cut across the stub beyond it was dropped as one along the boundary (its boundary is short against it),
     leaving the bead's junction one cut. A cut parallel to the other, beyond which the boundary turns the strip round,
     is made from the bead's far foot (wherever the triangulation's corners lie on the stub: on a short slot, on its
-    round end); the stub is an arm of one column."""
-    face = bead_near_the_end(radius, gap, end)
+    round end); the stub is an arm of one column. On the bottom side the kept cut runs toward the bead's foot, and the
+    stub's cut was looked for the same way, out of the face: refused still (random_branches seed 66, 2026-12-25)."""
+    face = bead_near_the_end(radius, gap, end, side)
     for size, layers in ((0.75, 1), (0.375, 2), (0.25, 3)):
         mesh = ql.mesh_face(face, size=size, layers=layers)
         assert coverage_problems(mesh, face) == []
         assert sorted(mesh.element_sets) == ["FACE", "FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
         assert mesh.quality()["min_scaled_jacobian"] >= (0.7 if end != "square" else 0.865)
         arms = [mesh.nodes[mesh.quads[mesh.element_sets[f"FACE_ARM_{k}"]]] for k in (0, 1)]
-        stub = min(arms, key=len)  # the short arm: the stub beyond the bead, all of it
-        assert stub[..., 0].min() == pytest.approx(15.0 - gap, abs=1e-9)
+        stub = min(arms, key=len)  # the short arm: the stub beyond the bead, all of it (its cut's inner nodes smoothed)
+        assert stub[..., 0].min() == pytest.approx(15.0 - gap, abs=0.05)
 
 
 @pytest.mark.parametrize("width", [1.05, 1.5])

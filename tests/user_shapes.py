@@ -578,16 +578,17 @@ def beads_facing_each_other(radius: float = 0.6, offset: float = 0.0):
     return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius) + bd.Pos(offset, -0.75) * bd.Circle(radius)).face()
 
 
-def bead_near_the_end(radius: float = 1.0, gap: float = 0.5, end: str = "square"):
-    """A 30 x 1.5 strip with a round bead of ``radius`` centred on its top side, its foot ``gap`` from the strip's right
-    end (the end ``square``, or ``round``: a slot's half circle, its foot then ``gap`` from where the cap starts; or
-    ``offset``: the same on a shorter slot drawn with offset_2d)."""
+def bead_near_the_end(radius: float = 1.0, gap: float = 0.5, end: str = "square", side: float = 1.0):
+    """A 30 x 1.5 strip with a round bead of ``radius`` centred on its top side (``side`` -1: its bottom side), its foot
+    ``gap`` from the strip's right end (the end ``square``, or ``round``: a slot's half circle, its foot then ``gap`` from
+    where the cap starts; or ``offset``: the same on a shorter slot drawn with offset_2d)."""
+    bead = bd.Pos(15 - gap - radius, 0.75 * side) * bd.Circle(radius)
     if end == "round":
-        return (bd.SlotOverall(31.5, 1.5) + bd.Pos(15 - gap - radius, 0.75) * bd.Circle(radius)).face()
+        return (bd.SlotOverall(31.5, 1.5) + bead).face()
     if end == "offset":  # a 20-long line offset by 0.75 with round ends (build123d's offset_2d), from x = -5 to 15
         slot = bd.Face(bd.Wire(bd.Edge.make_line((-5, 0), (15, 0))).offset_2d(0.75, kind=bd.Kind.ARC))
-        return (slot + bd.Pos(15 - gap - radius, 0.75) * bd.Circle(radius)).face()
-    return (bd.Rectangle(30, 1.5) + bd.Pos(15 - gap - radius, 0.75) * bd.Circle(radius)).face()
+        return (slot + bead).face()
+    return (bd.Rectangle(30, 1.5) + bead).face()
 
 
 def arc_bead():

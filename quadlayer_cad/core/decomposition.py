@@ -503,8 +503,9 @@ PARALLEL_DEGREES = 20.0
 def _stub_across(wires: Wires, kept: tuple[float, float], crotches: tuple) -> tuple[float, float] | None:
     """The cut (start, end) across the stub of the strip past a nub near its end, if there is one: from a crotch of the
     junction (the nub's far foot; not one of the ``kept`` cut's ends) straight across the strip, parallel to that cut
-    (:func:`_stub_cut`). The triangulation's corners there may lie anywhere on the stub (on a round end too), so the
-    cut is made, not picked among the corners' cuts."""
+    (:func:`_stub_cut`), the nub on the side the kept cut starts from or on the one it ends on. The triangulation's
+    corners there may lie anywhere on the stub (on a round end too), so the cut is made, not picked among the corners'
+    cuts."""
     ends = wires.point(np.array(kept))
     direction = units(ends[1] - ends[0])
     for one in dict.fromkeys(c for c in crotches if c is not None):
@@ -512,11 +513,13 @@ def _stub_across(wires: Wires, kept: tuple[float, float], crotches: tuple) -> tu
         p = wires.point(np.array([at]))[0]
         if norms(ends - p).min() <= 1e-9 * wires.length:
             continue
-        foot = ray_hit(wires, p, direction)
-        if foot is None or int(np.floor(foot)) != int(np.floor(at)):
-            continue
-        if _stub_cut(wires, kept, (foot, at)) and (_vertex_turns(wires, foot, at) > -CORNER_DEGREES).all():
-            return float(foot), float(at)  # (the strip's end beyond it, no rib's or groove's foot: no stretch between two ribs)
+        for sign in (1.0, -1.0):  # (the crotch on the side the kept cut starts from, or on the side it ends on)
+            foot = ray_hit(wires, p, sign * direction)
+            if foot is None or int(np.floor(foot)) != int(np.floor(at)):
+                continue
+            cut = (float(foot), float(at)) if sign > 0 else (float(at), float(foot))
+            if _stub_cut(wires, kept, cut) and (_vertex_turns(wires, *cut) > -CORNER_DEGREES).all():
+                return cut  # (the strip's end beyond it, no rib's or groove's foot: no stretch between two ribs)
     return None
 
 
