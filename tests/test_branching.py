@@ -867,6 +867,15 @@ def test_a_bead_near_the_strip_end_is_a_junction_with_the_stub_beyond_it_an_arm(
         assert stub[..., 0].min() == pytest.approx(15.0 - gap, abs=0.05)
 
 
+def test_beads_too_close_together_to_cut_between_are_told_so_not_that_a_corner_wants_rounding():
+    """Two beads of radius 1.41 and 1.32 on a 2.49 strip's side, 0.27 apart at their feet (random_branches seed 66): their
+    junctions' cuts do not split the face into arms. It was refused with the strip's advice for a sharp corner ("round
+    this corner on both sides"), of no use for beads (2026-12-25)."""
+    face = (bd.Rectangle(30, 2.49) + bd.Pos(-3, -1.245) * bd.Circle(1.41) + bd.Pos(0, -1.245) * bd.Circle(1.32)).face()
+    with pytest.raises(ql.BranchingError, match=r"branches at points closer together than its arms are wide.*move them apart, or join them"):
+        ql.mesh_face(face, size=2.49)
+
+
 @pytest.mark.parametrize("width", [1.05, 1.5])
 def test_stems_crossing_beside_a_hole_are_cut_where_the_hole_s_corner_stands_out(width):
     """Two stems crossing at 67° below a bar, closing a triangular hole with it, were refused ("not a narrow ring"):

@@ -278,6 +278,8 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
             raise BranchingError(str(exc)) from None
         if isinstance(exc, TaperedError):  # (a piece beyond a branch point tapers to a point, a hook's barb: that, not the strip's error)
             raise TaperedError(str(exc)) from None
+        if type(exc) is BranchingError:  # (it branches, at points too close together to cut between: that, not a corner's advice)
+            raise BranchingError(str(exc)) from None
         return None
     return mesh if frame is None else replace(mesh, frame=frame)
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import NotNarrowError
+from ..errors import BranchingError, NotNarrowError
 from .axis_graph import branch_triangles, counter_clockwise, triangle_neighbours
 from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point, ray_hit
 from .planar import cross, next_rows, norms, turn_degrees, units
@@ -550,7 +550,7 @@ def _check_cuts(wires: Wires, cuts: list[Cut]) -> None:
             sides_cd = cross(d - c, a - c) * cross(d - c, b - c)
             if sides_ab < 0 and sides_cd < 0:
                 x, y = a
-                raise NotNarrowError(
+                raise BranchingError(
                     f"the face branches twice within one arm's width near ({x:.6g}, {y:.6g}) (where four arms cross, "
                     "or two branches leave one place); the cuts at the two branch points cross. Faces whose branch points "
                     "are at least an arm's width apart are meshed"
@@ -581,7 +581,9 @@ def _arms(cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
             if k == first:
                 break
             if k in done:
-                raise NotNarrowError("the cuts at the face's branch points do not split it into arms; expected branch points "
-                                     "at least an arm's width apart")
+                raise BranchingError("the face branches at points closer together than its arms are wide: the cuts at its "
+                                     "branch points do not split it into arms; faces whose branch points are at least an "
+                                     "arm's width apart are meshed (two beads or ribs a little apart: move them apart, or "
+                                     "join them into one)")
         arms.append(tuple(boundary))
     return tuple(arms)
