@@ -867,6 +867,24 @@ def test_a_bead_near_the_strip_end_is_a_junction_with_the_stub_beyond_it_an_arm(
         assert stub[..., 0].min() == pytest.approx(15.0 - gap, abs=0.05)
 
 
+@pytest.mark.parametrize("thickness, beads", [(2.14, ((0, -1, 0.69), (9, 1, 1.26), (12, 1, 0.62))),
+                                              (2.15, ((-12, -1, 0.72), (-9, -1, 1.11), (-3, 1, 1.16)))])
+def test_two_beads_on_one_side_a_little_apart_are_two_junctions(thickness, beads):
+    """Beads (x, side, radius) on a strip (random_branches seeds 68 and 65), two of them on one side, their feet 1.12 and 0.99
+    apart: the straight edge between the feet, turning in at both ends, was taken for a chamfered crotch of the big bead's
+    junction, whose cut then ran along the small bead; the big bead was left in an arm and refused. Between curved sides
+    such an edge is two crotches (2026-12-25)."""
+    face = bd.Rectangle(30, thickness)
+    for x, side, radius in beads:
+        face = face + bd.Pos(x, side * thickness / 2) * bd.Circle(radius)
+    face = face.face()
+    for size, layers in ((thickness, 1), (thickness / 2, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert sum("_JUNCTION_" in n for n in mesh.element_sets) >= 2
+        assert mesh.quality()["min_scaled_jacobian"] > 0.92
+
+
 def test_beads_too_close_together_to_cut_between_are_told_so_not_that_a_corner_wants_rounding():
     """Two beads of radius 1.41 and 1.32 on a 2.49 strip's side, 0.27 apart at their feet (random_branches seed 66): their
     junctions' cuts do not split the face into arms. It was refused with the strip's advice for a sharp corner ("round

@@ -33,6 +33,9 @@ CHAMFER_REACH = 0.5
 """Straight edges between re-entrant vertices are a chamfered crotch if no longer in all than this many times the
 junction triangle's longest side (a weld drawn as a chamfer, a fillet drawn as a polygon; a short arm's straight side
 between two crotches, a neck, is longer)."""
+CHAMFER_TURN_DEGREES = 170.0
+"""... and, where its corners turn by this much or more in all (as two crotches do: a groove's floor, the gap between two
+ribs), with straight edges beyond both its ends: between curved ones it is the gap between two beads' feet, two crotches."""
 REACH = 2.5
 """A cut longer than this many times the junction triangle's side it replaces runs out of its arm (through a
 neck into the next piece): not taken."""
@@ -177,6 +180,8 @@ def _chamfer(wires: Wires, w: int, first: int, after: int, reach: float) -> Cham
         total, start = total + length(start - 1), start - 1
     if end == start or total > most:
         return None  # (longer, it is a short arm's side between two crotches: a neck)
+    if -sum(corners[v % m] for v in range(start, end + 1)) >= CHAMFER_TURN_DEGREES and not (straight(start - 1) and straight(end)):
+        return None  # (turning as two crotches do, between curved sides: the gap between two beads' feet)
     return Chamfer((wires.wrapped(w, float(loop.bounds[start % m])), wires.wrapped(w, float(loop.bounds[end % m]))))
 
 
