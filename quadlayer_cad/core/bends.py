@@ -51,7 +51,8 @@ FILLET_DEGREES = 15.0
 PARALLEL_DEGREES = 15.0
 """At each foot the outer side must run along the arm within this (else the corner is not a bend's)."""
 TAPERED_DEGREES = 40.0
-"""... or within this where a sharp outer corner faces the sharp inner one (a leg that tapers past the bend)."""
+"""... or within this where at most one outer corner (sharp or round) faces a sharp inner one turning by MITRE_DEGREES or
+more (a leg that tapers past the bend: a snap hook's barb)."""
 LEAN_DEGREES = 120.0
 """The angle at R a round outer corner's block is widened to, where that is better (:func:`_leaned_feet`)."""
 SLIVER_ARM = 0.05

@@ -97,7 +97,7 @@ def find_steps(wires: Wires) -> list[Step]:
                 inward = np.array([-along[1], along[0]])  # (the face lies on the left of its wire)
                 outward = ends[face, 0] if face_after else -ends[face, 0]  # from R to C
                 lean = abs(float(turn_degrees(along[None], beyond[None])[0]))
-                if lean > max(PARALLEL_DEGREES, HEAD_DEGREES):
+                if lean > HEAD_DEGREES:  # (beyond PARALLEL_DEGREES only a head's, below)
                     continue
                 if abs(float(turn_degrees(outward[None], -inward[None])[0])) > SQUARE_DEGREES:
                     continue
