@@ -109,7 +109,7 @@ def find_steps(wires: Wires) -> list[Step]:
                 short = chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES
                 if thickness is None or (short and not _low_rib_near_the_end(chain, ends, turns, i, face_after, thickness)):
                     continue  # (no strip's side, a short end; a notch's floor may be short, and a low rib's stub to the end)
-                end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness, ends)
+                end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness, wires.edge_turns(w))
                 if lean > PARALLEL_DEGREES and not end_block:
                     continue  # (a thick side leaning off the thin one: only a head at the strip's end, an arrow's)
                 beside = turns[(i + 2) % m if face_after else (i - 2) % m] <= -STEP_CORNER_DEGREES  # the thick side ends at a rib's foot
@@ -185,15 +185,15 @@ def _partner(wires: Wires, steps: list[Step], k: int, shared: str, within: float
 
 
 def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float,
-               ends: np.ndarray) -> bool:
+               curve_turns: np.ndarray) -> bool:
     """Whether past the step at vertex i the thick side runs into the strip's end within END_BLOCK times the thick
     part's thickness: a corner at its far end, the end, a corner, and then the side across that holds the cut's foot
     (parameter ``foot`` on the chain; or the curve on past it where they meet at less than CORNER_DEGREES: a snap hook's
     tapered beam, the foot just short of the head's top; or on the R of a step across at the same place: an arrow's
     head); or, for the corners, an end of up to END_CURVES curves (a head's rounded corners: fillet, face, fillet)
     turning by 2 STEP_CORNER_DEGREES to 180° + END_TURN_DEGREES with its corners, none re-entrant; and the step
-    no higher than END_BLOCK times the thickness (a block, not a bend's other leg). ``ends``: the curves' end
-    tangents (m, 2, 2)."""
+    no higher than END_BLOCK times the thickness (a block, not a bend's other leg). ``turns`` (m,): the vertices'
+    turns, ``curve_turns`` (m,): the turn along each curve (a fillet's arc; :meth:`~quadlayer_cad.core.wires.Wires.edge_turns`)."""
     m = len(chain.curves)
     face, thick = ((i, i + 1) if face_after else (i - 1, i - 2))
     height = chain.curves[face % m].length
@@ -201,10 +201,9 @@ def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, f
         return False
     step = 1 if face_after else -1
     far = (i + 2) % m if face_after else (i - 2) % m  # the vertex at the thick side's far end
-    curve_turns = turn_degrees(ends[:, 0], ends[:, 1])  # (m,): along each curve (a fillet's arc)
     total, across = float(turns[far]), None
     for count in range(1, END_CURVES + 1):
-        c = (far + step * (count - 1)) if face_after else (far - count)  # the end's curves, in the loop's order or against it
+        c = far + count - 1 if face_after else far - count  # the end's curves, in the loop's order or against it
         corner = (c + 1) % m if face_after else c % m  # the vertex past it
         total += float(curve_turns[c % m] + turns[corner])
         if count == 1 and min(turns[far], turns[corner]) >= STEP_CORNER_DEGREES:  # (two corners: the end one curve)
