@@ -77,6 +77,22 @@ def test_a_symmetric_y_has_one_valence_3_node_in_its_junction_and_good_kites():
     assert mesh.quality()["min_scaled_jacobian"] >= 0.85  # a valence-3 node bounds it by sin 120° = 0.866
 
 
+def test_the_y_seals_lips_at_one_layer_are_mirror_images_with_their_templates_at_the_bound():
+    """Each lip steps to two layers before the junction (a 1 -> 2 template). Its band at Γ2 is on the outside of one
+    lip's curl and the inside of the other's; on one of them the template placed at a straight strip's optimum was
+    short of the bound (the next column at 0.84), so that lip alone was searched and came out 0.9 off the other's
+    mirror image. Now that lip's template is in its band at Γ1."""
+    from scipy.spatial import cKDTree
+
+    mesh = ql.mesh_face(load_model("y_seal")["face"], size=1.5)
+    mirrored = mesh.nodes * [-1.0, 1.0]
+    distance, _ = cKDTree(mesh.nodes).query(mirrored)
+    lips = mesh.nodes[:, 1] > 1.5  # (above the junction: the stem's template has its E on one side)
+    assert lips.sum() > 20 and distance[lips].max() <= 1e-9
+    q = mesh.element_quality()["scaled_jacobian"]
+    assert q[mesh.transition_elements].min() >= np.sin(np.radians(120.0)) - 1e-4  # (the junction's search moves them a little)
+
+
 def test_filleted_crotches_are_cut_from_the_fillets_middles_as_sharp_ones_from_their_corners():
     from quadlayer_cad.cad.face import face_in_plane, to_topods_face
     from quadlayer_cad.cad.occ import edge_loop, outer_edges

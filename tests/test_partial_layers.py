@@ -156,10 +156,12 @@ def test_a_rings_transitions_are_placed_as_a_strips():
 
 
 @pytest.mark.parametrize("mirrored", [False, True])
-def test_a_one_to_two_template_on_a_straight_strip_is_placed_at_its_bound_with_no_search(monkeypatch, mirrored):
+@pytest.mark.parametrize("at_gamma1", [False, True])
+def test_a_one_to_two_template_on_a_straight_strip_is_placed_at_its_bound_with_no_search(monkeypatch, mirrored, at_gamma1):
     """The node search started from the template as built (0.68 to 0.70) and took 4 to 13 SLSQP steps to its bound
     (sin 120° = 0.866); placed at the straight strip's optimum first (every angle 60° or 120°, the small column tilted
-    30°), it has nothing left to do. Γ1 above or below (the quads mirrored), the side nodes on their sides."""
+    30°), it has nothing left to do. Γ1 above or below (the quads mirrored), the template in the band at Γ2 or at Γ1,
+    the side nodes on their sides."""
     from scipy import optimize
 
     from quadlayer_cad.core.curve import PolylineCurve
@@ -172,11 +174,16 @@ def test_a_one_to_two_template_on_a_straight_strip_is_placed_at_its_bound_with_n
     if mirrored:
         row1, row2 = row2, row1
     counts = np.array([1, 1, 1, 2, 2, 2, 2])
-    built = build_layers(row1, row2, counts, 0.5 * (row2[:-1] + row2[1:]), gamma1_left=mirrored)  # (Γ1 below: on the right)
+    side = row1 if at_gamma1 else row2
+    built = build_layers(row1, row2, counts, 0.5 * (side[:-1] + side[1:]), gamma1_left=mirrored, templates_at_gamma1=at_gamma1)  # (Γ1 below: on the right)
     nodes, quads = built.nodes, built.quads
     node_edge = np.full(len(nodes), -1)
     gamma1 = np.flatnonzero(built.layer == 0)
-    gamma2 = np.concatenate([np.flatnonzero((built.layer == counts[built.column]) & (built.layer > 0)), built.e_nodes])
+    gamma2 = np.flatnonzero((built.layer == counts[built.column]) & (built.layer > 0))
+    if at_gamma1:
+        gamma1 = np.concatenate([gamma1, built.e_nodes])
+    else:
+        gamma2 = np.concatenate([gamma2, built.e_nodes])
     node_edge[gamma1], node_edge[gamma2] = 0, 1
     node_edge[(built.column == 0) | (built.column == 6)] = 2  # the end columns stay
     lines = [PolylineCurve(np.array([row[0] - [1.0, 0.0], row[-1] + [1.0, 0.0]])) for row in (row1, row2)]
@@ -190,3 +197,34 @@ def test_a_one_to_two_template_on_a_straight_strip_is_placed_at_its_bound_with_n
     assert q.min() >= np.sin(np.radians(120.0)) - 1e-9  # the column before the template too
     on_sides = np.concatenate([gamma1, gamma2])
     assert np.allclose(placed[on_sides, 1], nodes[on_sides, 1], atol=1e-12)  # (they slid along them)
+
+
+@pytest.mark.parametrize("gamma1_left", [True, False])
+@pytest.mark.parametrize("counts", [[1, 1, 2, 2, 1], [2, 3, 3, 2, 2], [1, 2, 3, 3]])
+def test_templates_in_the_band_at_gamma1_keep_the_layout_of_those_at_gamma2(counts, gamma1_left):
+    """build_layers(templates_at_gamma1=True): node offset_j + l is still layer line l from Γ1, at the same place; each
+    template's E is on Γ1 and its quads fill layer 0; every quad is counter-clockwise; a gap's quads are as many."""
+    from quadlayer_cad.core.layers import build_layers
+    from quadlayer_cad.core.planar import cross
+
+    counts = np.array(counts)
+    x = np.arange(float(len(counts)))
+    row1, row2 = np.column_stack([x, np.zeros(len(x))]), np.column_stack([x + 0.1, np.full(len(x), 1.5)])
+    if gamma1_left:  # (Γ1 above: on the left of +x)
+        row1, row2 = row2, row1
+    middle = lambda row: 0.5 * (row[:-1] + row[1:])  # noqa: E731
+    at2 = build_layers(row1, row2, counts, middle(row2), gamma1_left)
+    at1 = build_layers(row1, row2, counts, middle(row1), gamma1_left, templates_at_gamma1=True)
+    columns = at2.column >= 0
+    np.testing.assert_array_equal(at1.column, at2.column)
+    np.testing.assert_array_equal(at1.layer, at2.layer)
+    np.testing.assert_allclose(at1.nodes[columns], at2.nodes[columns], atol=1e-12)
+    np.testing.assert_allclose(at1.nodes[at1.e_nodes], middle(row1)[at1.e_elements], atol=1e-12)
+    np.testing.assert_array_equal(at1.element_layer[at1.templates], 0)
+    np.testing.assert_array_equal(np.bincount(at1.element_column), np.bincount(at2.element_column))
+    for built in (at1, at2):
+        e = built.nodes[built.quads]
+        area = 0.5 * (cross(e[:, 0], e[:, 1]) + cross(e[:, 1], e[:, 2]) + cross(e[:, 2], e[:, 3]) + cross(e[:, 3], e[:, 0]))
+        assert (area > 0).all()
+    small = np.minimum(counts[:-1], counts[1:])[at1.element_column]
+    assert (at1.element_layer >= 0).all() and (at1.element_layer < small).all()

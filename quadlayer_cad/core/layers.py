@@ -7,9 +7,10 @@ column by column: node offset_j + l is layer line l of column j, l = 0 on Γ1
 Between columns with equal counts the bands pair up one to one. Neighbouring
 counts differ by at most one (:func:`layer_counts` sees to it); between k and
 k + 1 layers the k - 1 bands next to Γ1 pair up and the band at Γ2 gets the
-transition template below. Parity forbids doing it with quads alone inside the
+transition template below (or, with ``templates_at_gamma1``, the band at Γ1 gets it, mirrored, and the
+k - 1 bands next to Γ2 pair up). Parity forbids doing it with quads alone inside the
 element (its boundary has an odd number of edges: 2k + 3), so the template adds
-one node E on Γ2 itself, halfway between the columns, and one interior node P::
+one node E on Γ2 itself (Γ1), halfway between the columns, and one interior node P::
 
         small side              big side
     A = S(k-1) ------------------ D = B(k-1)
@@ -27,7 +28,7 @@ a guard (see :func:`quadlayer_cad.core.smoothing.smooth_interior`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import Enum
 
 import numpy as np
@@ -143,10 +144,10 @@ def stepped_counts(counts: np.ndarray) -> np.ndarray:
 class LayeredColumns:
     """nodes (N, 2); quads (M, 4) counter-clockwise; column (N,) column of each node, -1 for template nodes;
     layer (N,) layer line of each column node (-1 for template nodes);
-    e_nodes (T,) the template nodes on Γ2 and e_elements (T,) the element (column gap) each sits in;
-    templates (3T,) the indices of the template quads; element_column (M,): the gap j (between
+    e_nodes (T,) the template nodes on Γ2 (on Γ1 where templates_at_gamma1) and e_elements (T,) the element (column gap)
+    each sits in; templates (3T,) the indices of the template quads; element_column (M,): the gap j (between
     columns j and j + 1) each quad lies in; element_layer (M,): its layer there, 0 at Γ1 (a
-    template's three quads: the layer of the band at Γ2 of the side with fewer layers)."""
+    template's three quads: the layer of the band it fills, at Γ2 (or Γ1) of the side with fewer layers)."""
 
     nodes: np.ndarray
     quads: np.ndarray
@@ -159,20 +160,23 @@ class LayeredColumns:
     element_layer: np.ndarray
 
 
-def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_mid: np.ndarray | None, gamma1_left: bool,
-                 ratio: float | None = 1.0, toward: Toward | np.ndarray = Toward.GAMMA1) -> LayeredColumns:
+def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, side_mid: np.ndarray | None, gamma1_left: bool,
+                 ratio: float | None = 1.0, toward: Toward | np.ndarray = Toward.GAMMA1, templates_at_gamma1: bool = False
+                 ) -> LayeredColumns:
     """Nodes and quads of columns row1[j] (Γ1) -> row2[j] (Γ2) split into counts[j] layers.
 
     row1, row2 (n, 2); counts (n,) with |counts[j+1] - counts[j]| <= 1;
-    gamma2_mid (n - 1, 2): the point of Γ2 halfway between columns j and j+1
+    side_mid (n - 1, 2): the point of Γ2 (of Γ1 where ``templates_at_gamma1``) halfway between columns j and j+1
     (used only where a transition template needs its node E; None where counts never
-    change); gamma1_left:
+    change); ``templates_at_gamma1``: each transition template in the band at Γ1, not at Γ2; gamma1_left:
     whether Γ1 lies left of the direction of increasing j. The orientation
     comes from that, never from each quad's own area, so a quad that the
     geometry turns inside out stays visibly inverted. ``ratio`` (None: :func:`layer_ratio`'s default for each
     count) and ``toward`` grade the layer thicknesses (:func:`layer_fractions`); ``toward`` (n,) instead of a side: each
     column's own, -1 thinnest at Γ1, 0 even, 1 at Γ2, in between a blend (:func:`~quadlayer_cad.core.bend_sense.bend_sides`).
     """
+    if templates_at_gamma1:
+        return _templates_at_gamma1(row1, row2, counts, side_mid, gamma1_left, ratio, toward)
     n = len(counts)
     per_column = counts + 1
     offset = np.concatenate([[0], per_column.cumsum()[:-1]])
@@ -207,9 +211,9 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     T = len(transition)
     # quads are drawn for Γ1 left and the small side left; each mirror reverses the order
     if T:
-        if gamma2_mid is None:
-            raise ValueError("the layer counts change between columns, so gamma2_mid (n - 1, 2) is needed")
-        templates, e_points, p_points, small_is_left = _transition_templates(nodes, offset, left, right, transition, gamma2_mid, total)
+        if side_mid is None:
+            raise ValueError("the layer counts change between columns, so side_mid (n - 1, 2) is needed")
+        templates, e_points, p_points, small_is_left = _transition_templates(nodes, offset, left, right, transition, side_mid, total)
         nodes = np.concatenate([nodes, e_points, p_points])
         quads = np.concatenate([regular, templates])
         mirrored = np.concatenate([np.zeros(len(regular), bool), np.tile(~small_is_left, 3)]) ^ (not gamma1_left)
@@ -230,7 +234,24 @@ def build_layers(row1: np.ndarray, row2: np.ndarray, counts: np.ndarray, gamma2_
     )
 
 
-def _transition_templates(nodes, offset, left, right, transition, gamma2_mid, total):
+def _templates_at_gamma1(row1, row2, counts, gamma1_mid, gamma1_left, ratio, toward) -> LayeredColumns:
+    """:func:`build_layers` with the templates in the band at Γ1: the layers built from Γ2 to Γ1 (every template at
+    the far side, Γ1), then each column's nodes numbered back from Γ1, so that node offset_j + l is layer line l from
+    Γ1 again and every index array means what it does in build_layers' own layout."""
+    flipped = -toward if isinstance(toward, np.ndarray) else {Toward.GAMMA1: Toward.GAMMA2, Toward.GAMMA2: Toward.GAMMA1}.get(toward, toward)
+    built = build_layers(row2, row1, counts, gamma1_mid, not gamma1_left, ratio, flipped)
+    total = int((counts + 1).sum())
+    offset = np.concatenate([[0], (counts + 1).cumsum()[:-1]])
+    column = built.column[:total]
+    renumbered = np.arange(len(built.nodes))
+    renumbered[:total] = offset[column] + counts[column] - built.layer[:total]
+    nodes = np.empty_like(built.nodes)
+    nodes[renumbered] = built.nodes
+    bands = np.minimum(counts[:-1], counts[1:])[built.element_column]  # (a gap's regular bands and template count from the far side)
+    return replace(built, nodes=nodes, quads=renumbered[built.quads], element_layer=bands - 1 - built.element_layer)
+
+
+def _transition_templates(nodes, offset, left, right, transition, side_mid, total):
     """The three quads of each transition template (3T, 4) (drawn for Γ1 left and the small side
     left), its nodes E (T, 2) on Γ2 and P (T, 2) inside, numbered total + [0, T) and total + [T, 2T),
     and whether the small side is on the left (T,)."""
@@ -243,7 +264,7 @@ def _transition_templates(nodes, offset, left, right, transition, gamma2_mid, to
     T = len(transition)
     E = total + np.arange(T)
     P = total + T + np.arange(T)
-    e_points = gamma2_mid[transition]
+    e_points = side_mid[transition]
     p_points = (nodes[A] + nodes[Bp] + nodes[C] + nodes[M] + nodes[D] + e_points) / 6.0
     templates = np.concatenate(
         [np.column_stack([A, Bp, E, P]), np.column_stack([P, E, C, M]), np.column_stack([A, P, M, D])]

@@ -350,41 +350,15 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
     ``stations`` (n, 2): the axis bubble centres, and ``chordal`` the axis (None: none was made, as for
     a short arm between two bends), kept in the mesh for pictures. ``smooth=False`` leaves the inner nodes where the
     layers put them (columns in closed form: straight, split evenly, already what smoothing settles to)."""
-    u1, u2, row1, row2, ratio = single.u1, single.u2, single.row1, single.row2, options.bias
-    g1, g2 = sides.gamma1, sides.gamma2
-    u_mid = 0.5 * (u2[:-1] + u2[1:])
-    gamma2_mid = g2.point(u_mid) if (counts[1:] != counts[:-1]).any() else None  # only transitions need it
-    toward = bend_sides(row1, row2, gamma1_is_left(g1, g2)) if options.toward is Toward.BENDS else options.toward
-    built = build_layers(row1, row2, counts, gamma2_mid, gamma1_is_left(g1, g2), ratio, toward)
+    row1, row2, ratio = single.row1, single.row2, options.bias
+    toward = bend_sides(row1, row2, gamma1_is_left(sides.gamma1, sides.gamma2)) if options.toward is Toward.BENDS else options.toward
     even = ratio == 1.0 or (isinstance(toward, np.ndarray) and not toward.any())
+    built, node_edge, node_parameter, node_sets, on_sides = _tagged_layers(sides, single, counts, ratio, toward, False)
     nodes = built.nodes
-    node_edge = np.full(len(nodes), -1, np.int64)
-    node_parameter = np.full(len(nodes), np.nan)
-    node_sets: dict[str, np.ndarray] = {}
-    on_columns = built.column >= 0
-    ids1 = (on_columns & (built.layer == 0)).nonzero()[0]
-    last = (on_columns & (built.layer == counts[np.maximum(built.column, 0)])).nonzero()[0]
-    ids2 = np.concatenate([last, built.e_nodes])
-    params2 = np.concatenate([u2, u_mid[built.e_elements]])
-    order = np.argsort(params2, kind="stable")
-    ids2, params2 = ids2[order], params2[order]
-    for side, ids, u, gamma, edges in (("GAMMA1", ids1, u1, g1, sides.gamma1_edges), ("GAMMA2", ids2, params2, g2, sides.gamma2_edges)):
-        e, p, masks = edge_tags(gamma, edges, u)
-        node_edge[ids], node_parameter[ids] = e, p
-        node_sets[side] = ids
-        for edge, mask in zip(edges, masks):
-            node_sets[sides.edge_names[edge]] = ids[mask]
-    n = len(u1)
-    for name, column, end in (("PI1", 0, 1), ("PI2", n - 1, 2)):
-        ids = (built.column == column).nonzero()[0]
-        for edge, members in place_end_nodes(sides, end, ids, nodes, node_edge, node_parameter).items():
-            node_sets[sides.edge_names[edge]] = members
-        node_sets[name] = ids
     if counts.max() > 1:  # one layer: these are the quads single_layer smoothed and checked
-        if even and smooth and len(built.templates):  # the templates' nodes (smoothing would undo a bias)
-            nodes = smooth_interior(nodes, built.quads, node_edge < 0)
         if len(built.templates):
-            nodes = raised_transitions(nodes, built.quads, built.templates, node_edge, node_parameter, [(g1, ids1, u1), (g2, ids2, params2)])
+            built, nodes, node_edge, node_parameter, node_sets = _placed_transitions(
+                sides, single, counts, ratio, toward, even and smooth, (built, node_edge, node_parameter, node_sets, on_sides))
         check_not_inverted(nodes, built.quads, "the layers do not fit there: use fewer layers, a larger width_threshold or a larger size")
     return QuadMesh(
         nodes=nodes,
@@ -404,6 +378,64 @@ def layered_mesh(sides: StripSides, single: SingleLayer, counts: np.ndarray, cho
         element_column=built.element_column,
         element_layer=built.element_layer,
     )
+
+
+def _tagged_layers(sides: StripSides, single: SingleLayer, counts: np.ndarray, ratio: float | None, toward, at_gamma1: bool) -> tuple:
+    """The columns split into layers (:func:`~quadlayer_cad.core.layers.build_layers`, the transition templates at Γ1
+    where ``at_gamma1``, else at Γ2) and every boundary node tagged with its edge and parameter: (LayeredColumns,
+    node_edge (N,), node_parameter (N,), node sets, and each long side as (curve, its nodes (k,), their parameters (k,)))."""
+    u1, u2, g1, g2 = single.u1, single.u2, sides.gamma1, sides.gamma2
+    changes = (counts[1:] != counts[:-1]).any()  # (only transitions need a side's midpoints)
+    u_mid = 0.5 * (u1[:-1] + u1[1:]) if at_gamma1 else 0.5 * (u2[:-1] + u2[1:])
+    side_mid = (g1 if at_gamma1 else g2).point(u_mid) if changes else None
+    built = build_layers(single.row1, single.row2, counts, side_mid, gamma1_is_left(g1, g2), ratio, toward, at_gamma1)
+    node_edge = np.full(len(built.nodes), -1, np.int64)
+    node_parameter = np.full(len(built.nodes), np.nan)
+    node_sets: dict[str, np.ndarray] = {}
+    on_columns = built.column >= 0
+    ids = [(on_columns & (built.layer == 0)).nonzero()[0], (on_columns & (built.layer == counts[np.maximum(built.column, 0)])).nonzero()[0]]
+    params = [u1, u2]
+    with_e = 0 if at_gamma1 else 1  # (the side the templates' nodes E are on)
+    ids[with_e] = np.concatenate([ids[with_e], built.e_nodes])
+    params[with_e] = np.concatenate([params[with_e], u_mid[built.e_elements]])
+    order = np.argsort(params[with_e], kind="stable")
+    ids[with_e], params[with_e] = ids[with_e][order], params[with_e][order]
+    for side, on, u, gamma, edges in zip(("GAMMA1", "GAMMA2"), ids, params, (g1, g2), (sides.gamma1_edges, sides.gamma2_edges)):
+        e, p, masks = edge_tags(gamma, edges, u)
+        node_edge[on], node_parameter[on] = e, p
+        node_sets[side] = on
+        for edge, mask in zip(edges, masks):
+            node_sets[sides.edge_names[edge]] = on[mask]
+    n = len(u1)
+    for name, column, end in (("PI1", 0, 1), ("PI2", n - 1, 2)):
+        on = (built.column == column).nonzero()[0]
+        for edge, members in place_end_nodes(sides, end, on, built.nodes, node_edge, node_parameter).items():
+            node_sets[sides.edge_names[edge]] = members
+        node_sets[name] = on
+    return built, node_edge, node_parameter, node_sets, [(g1, ids[0], params[0]), (g2, ids[1], params[1])]
+
+
+def _placed_transitions(sides: StripSides, single: SingleLayer, counts: np.ndarray, ratio: float | None, toward, smooth: bool,
+                        tagged: tuple) -> tuple:
+    """The layers' nodes with each transition template's worst element raised (:func:`~quadlayer_cad.core.transitions.raised_transitions`;
+    ``smooth``: the inner nodes smoothed first): (LayeredColumns, nodes (N, 2), node_edge (N,), node_parameter (N,), node sets).
+    ``tagged``: :func:`_tagged_layers`' layers with the templates at Γ2. Where every template is a 1 -> 2 one and placing each
+    at the straight strip's optimum leaves one short of the bound (the next column, in a bend, at 0.84), the templates
+    are tried at Γ1: mirrored, on a lip bent the other way, the optimum reaches it, and no search is needed (about 6 ms
+    saved on the Y seal, whose lips are then meshed as mirror images). Else the search from the templates at Γ2."""
+    one_to_two = (np.minimum(counts[:-1], counts[1:])[counts[1:] != counts[:-1]] == 1).all()
+    tried = []
+    for at_gamma1 in (False, True) if one_to_two else (False,):
+        built, node_edge, node_parameter, node_sets, on_sides = tagged if not at_gamma1 else _tagged_layers(sides, single, counts, ratio, toward, True)
+        nodes = smooth_interior(built.nodes, built.quads, node_edge < 0) if smooth else built.nodes
+        parameters = node_parameter.copy()
+        placed = raised_transitions(nodes, built.quads, built.templates, node_edge, parameters, on_sides, search=False)
+        if placed is not None:
+            return built, placed, node_edge, parameters, node_sets
+        tried.append((built, nodes, node_edge, node_parameter, node_sets, on_sides))
+    built, nodes, node_edge, node_parameter, node_sets, on_sides = tried[0]
+    nodes = raised_transitions(nodes, built.quads, built.templates, node_edge, node_parameter, on_sides)
+    return built, nodes, node_edge, node_parameter, node_sets
 
 
 def place_end_nodes(sides: StripSides, end: int, ids: np.ndarray, nodes: np.ndarray, node_edge: np.ndarray,

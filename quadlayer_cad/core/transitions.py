@@ -22,12 +22,15 @@ __all__ = ["raised_transitions"]
 
 
 def raised_transitions(nodes: np.ndarray, quads: np.ndarray, templates: np.ndarray, node_edge: np.ndarray,
-                       node_parameter: np.ndarray, sides: list[tuple]) -> np.ndarray:
+                       node_parameter: np.ndarray, sides: list[tuple], search: bool = True) -> np.ndarray | None:
     """Nodes (N, 2) with the worst element round each layer transition template raised by the max-min node search:
     the inner nodes within two rings of its three quads (``templates`` (3T,): all their indices, template t's at t,
     T + t and 2T + t) move freely, the nodes on the long sides slide along their own edge (a face vertex stays), the
     end columns' nodes stay. ``sides``: (side curve, its nodes' ids (k,), their parameters on it (k,)) for each long
-    side (a strip's two, a ring's two loops). ``node_parameter`` (N,) is updated in place for the nodes that slid."""
+    side (a strip's two, a ring's two loops). ``node_parameter`` (N,) is updated in place for the nodes that slid.
+    ``search=False``: each template placed at the straight strip's optimum alone (:func:`_sixty_degree_start`), or
+    None (``node_parameter`` then partly updated) where that leaves one of them short of the bound: the search would
+    then have nothing to do anywhere."""
     edge_curves, curve_of = [], np.full(len(nodes), -1)  # each long side's node: the curve of its own edge ...
     on_curve = np.full(len(nodes), np.nan)  # ... and its parameter there
     for gamma, ids, u in sides:
@@ -41,8 +44,11 @@ def raised_transitions(nodes: np.ndarray, quads: np.ndarray, templates: np.ndarr
         ids = neighbourhood(quads, three)
         ids = ids[(node_edge[ids] < 0) | (curve_of[ids] >= 0)]  # not the end columns' (on PI1 or PI2)
         curves = [None if node_edge[i] < 0 else edge_curves[curve_of[i]] for i in ids]
-        nodes = _sixty_degree_start(nodes, quads, three, dict(zip(ids.tolist(), curves)), on_curve)
-        nodes, s = raise_worst(nodes, quads, ids, curves, parameters=np.where(node_edge[ids] < 0, np.nan, on_curve[ids]))
+        started = _sixty_degree_start(nodes, quads, three, dict(zip(ids.tolist(), curves)), on_curve)
+        if not search and started is nodes:
+            return None
+        s = np.where(node_edge[ids] < 0, np.nan, on_curve[ids])
+        nodes, s = raise_worst(started, quads, ids, curves, parameters=s) if search else (started, s)
         on_curve[ids] = np.where(np.isnan(s), on_curve[ids], s)
         for i, curve, v in zip(ids, curves, s):
             if curve is not None:
