@@ -312,6 +312,22 @@ def test_an_oblique_stem_takes_the_corners_its_angles_suit(angle):
         assert mesh.quality()["min_scaled_jacobian"] >= (0.86 if angle <= 65 else np.sin(np.radians(angle)) - 1e-9)
 
 
+@pytest.mark.parametrize("angle", [60, 75, 105, 120])
+def test_a_fin_standing_on_a_bars_side_has_its_poking_corner_in_its_end(angle):
+    """A fin drawn as a rectangle standing on the bar's side: its base corner pokes out, a V notch 60° to 15° wide
+    beside it. The fin is cut from crotch to crotch, along the bar's side (leaning 15° to 30° from square across the
+    fin, but shorter than that cut: the fin's side steps out past the notch's tip), so the poking edge is a step in the
+    fin's end, not a spike of the junction (0.51 to 0.83 at one layer); the cut takes as many segments fewer as the
+    step has, so the fin's layers run on to its end with no transition (0.94 and 0.80 at four layers)."""
+    from user_shapes import fin_standing_on_a_bar
+
+    face = fin_standing_on_a_bar(angle)
+    for size, layers, at_least in ((0.5, 1, 0.86), (0.5, 2, 0.86), (0.25, 4, 0.95)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert mesh.quality()["min_scaled_jacobian"] >= at_least
+
+
 def test_a_narrow_v_between_two_lips_takes_three_layers():
     face = BRANCHES["y_arc_lips"]()
     mesh = ql.mesh_face(face, size=0.5, layers=3)
@@ -448,8 +464,10 @@ def test_a_junction_no_plan_fits_well_is_meshed_as_a_patch(name, floor, before, 
     the thin arm leaves the wide corner): the junction at the worst element is then meshed as a patch (triangles split
     in three, the search round its worst), and that mesh kept where it is better and passes the guard."""
     import quadlayer_cad.core.branching as branching
+    import quadlayer_cad.core.cuts as cuts
 
     face = BRANCHES[name]()
+    monkeypatch.setattr(cuts, "STEPPED_SKEW_DEGREES", 0.0)  # (the thin arm's cut square across it, as then: see below)
     mesh = ql.mesh_face(face, size=0.5, layers=3)
     assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > floor
 
@@ -459,6 +477,17 @@ def test_a_junction_no_plan_fits_well_is_meshed_as_a_patch(name, floor, before, 
     monkeypatch.setattr(branching, "junction_as_patch", no_patch)  # the plans' mesh alone: as it was
     monkeypatch.setattr(branching, "_with_reflex_corners_split", lambda mesh, edge_curve: None)  # (a notch's tip split: since)
     assert ql.mesh_face(face, size=0.5, layers=3).quality()["min_scaled_jacobian"] < before
+
+
+def test_a_thin_arm_off_a_wide_corner_is_cut_from_crotch_to_crotch_and_its_plans_fit():
+    """The thin arm's cut square across it ends 0.48 of its length from the other crotch: leaning 28° from it, but
+    shorter (the wide arm's side steps out past that crotch). Cut to the crotch, the junction's plans fit (0.842 at three
+    layers; cut square across, every plan left 0.581 and the patch 0.725)."""
+    face = BRANCHES["y_thin_arm_off_a_wide_corner"]()
+    for size, layers, at_least in ((0.5, 3, 0.84), (0.5, 2, 0.84), (0.25, 4, 0.79)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] >= at_least
+        assert not any("_PATCH_" in name for name in mesh.element_sets)
 
 
 @pytest.mark.parametrize("widths, angles, size, floor, before", [
@@ -761,11 +790,24 @@ def test_a_short_arm_between_blocks_that_cannot_step_raises_the_count_at_its_cut
 
     face = (bd.Rectangle(30, 2.41) + bd.Pos(-3, 1.205 + 0.485 - 0.01) * bd.Rectangle(1.06, 0.99)
             + bd.Pos(12, 1.205 + 0.37 - 0.01) * bd.Rectangle(1.22, 0.76) - bd.Pos(9, -1.205 + 0.405 - 0.01) * bd.Rectangle(1.81, 0.83)).face()
+    monkeypatch.setattr(branching, "_beside_steps", lambda sides, end, natural: natural)  # (the groove's cut at three, as then)
     mesh = ql.mesh_face(face, size=1.205, layers=3)
     assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.85
     monkeypatch.setattr(branching, "_RAISED_CUTS", 0)
     with pytest.raises(ql.NotNarrowError):
         ql.mesh_face(face, size=1.205, layers=3)
+
+
+def test_a_cut_with_a_step_beside_it_takes_as_many_segments_fewer():
+    """The groove's wall beside the short arm's cut is a step in the arm's end (two segments at three layers): the cut
+    takes one, so that the arm's end column has the three its layers have, and the arm needs no layer step at all
+    (before: a transition in the arm and the rib block's cut raised, 0.866; now 1.0)."""
+    face = (bd.Rectangle(30, 2.41) + bd.Pos(-3, 1.205 + 0.485 - 0.01) * bd.Rectangle(1.06, 0.99)
+            + bd.Pos(12, 1.205 + 0.37 - 0.01) * bd.Rectangle(1.22, 0.76) - bd.Pos(9, -1.205 + 0.405 - 0.01) * bd.Rectangle(1.81, 0.83)).face()
+    for layers, at_least in ((3, 0.99), (2, 0.95)):
+        mesh = ql.mesh_face(face, size=1.205, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] >= at_least
+        assert len(mesh.transition_elements) == 0
 
 
 def test_steps_are_found_where_a_side_turns_in_and_out_at_once_between_parallel_sides():
@@ -970,10 +1012,12 @@ def test_a_crack_like_notchs_tip_has_three_elements_not_two_nearly_flat(widths, 
     from user_shapes import y_of_rectangles
 
     import quadlayer_cad.core.branching as branching
+    import quadlayer_cad.core.cuts as cuts
     from quadlayer_cad.core.quality import corner_angles
     from quadlayer_cad.core.reflex_corners import REFLEX_DEGREES
 
     face = y_of_rectangles(widths, angles)
+    monkeypatch.setattr(cuts, "STEPPED_SKEW_DEGREES", 0.0)  # (the cuts of the time: the crack's tip in a junction's corner)
     mesh = ql.mesh_face(face, size=size, layers=layers)
     assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.5
     assert_conforming(mesh)

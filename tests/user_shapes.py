@@ -250,6 +250,12 @@ def oblique_t():
     return bd.Rectangle(40, 2) + bd.Rot(0, 0, 45) * bd.Pos(8, 0) * bd.Rectangle(16, 2)
 
 
+def fin_standing_on_a_bar(angle: float = 60.0):
+    """A fin 6 x 1 drawn as a rectangle standing on the top side of a 20 x 1.5 bar at ``angle`` degrees, its base's
+    middle on the side: one base corner pokes out above the side, leaving a V notch 180° - ``angle`` wide."""
+    return (bd.Rectangle(20, 1.5) + bd.Pos(0, 0.75) * bd.Rot(0, 0, angle) * bd.Pos(3, 0) * bd.Rectangle(6, 1)).face()
+
+
 def t_thick_stem():
     """A 1-thick bar on a 4-wide stem 16 long: the stem is wide against the bar, but an arm, not a hub."""
     return bd.Rectangle(40, 1) + bd.Pos(0, -8.5) * bd.Rectangle(4, 16)
@@ -665,7 +671,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
             "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other,
             "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar,
-            "i_beam_stubby_head": i_beam_stubby_head}
+            "i_beam_stubby_head": i_beam_stubby_head, "fin_standing_at_60": fin_standing_on_a_bar,
+            "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0)}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

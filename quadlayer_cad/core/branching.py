@@ -171,6 +171,19 @@ def _end_count(sides: StripSides, end: int, cut_count: int) -> int:
     return cut_count + int(np.maximum(np.round(steps / spacing), 1).sum())
 
 
+def _beside_steps(sides: StripSides, end: int, natural: int) -> int:
+    """The count of an arm's cut at its end (1 or 2) that gives the end column, with the steps beside the cut
+    (:func:`_end_count`), just the ``natural`` count the layers ask for: where the end has a step, the arm's layers then
+    run on to it with no transition (a fin drawn as a rectangle standing on a bar's side, its base corner poking out:
+    0.964 at four layers, 0.866 with the template the cut's natural count needed). ``natural`` where the end has no
+    step, or where no count gives the end column just that many (a long step: a crack 7° wide beside a Y's thin arm,
+    whose cut at one segment left its end column two for three layers, 0.865 -> 0.805)."""
+    for count in range(natural, 0, -1):
+        if _end_count(sides, end, count) == natural:
+            return count
+    return natural
+
+
 def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Which of ``points`` (n, 2) lie on the segment from a to b (to 1e-9 of its length): (n,) bool."""
     d = b - a
@@ -403,8 +416,12 @@ def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field
     cuts = decomposition.cuts
     patches = decomposition.patches
     floors = floors or {}
-    count = {k: max(_natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options), floors.get(k, 0))
-             for k in range(len(cuts))}
+    count = {k: _natural_count(float(norms(np.subtract(*decomposition.cut_points(k)))), options) for k in range(len(cuts))}
+    for sides, cuts_at in arms:  # (a cut with a step beside it: the arm's end column as many as the cut alone would have)
+        for end, cut in zip((1, 2), cuts_at):
+            if cut is not None:
+                count[cut] = _beside_steps(sides, end, count[cut])
+    count = {k: max(c, floors.get(k, 0)) for k, c in count.items()}
     plans = {j: junction_plan(decomposition, j, edges, count, field, ranks[j]) for j in range(len(decomposition.junctions))
              if j not in as_patches}
     meshes, narrow = [], list(range(len(arms)))

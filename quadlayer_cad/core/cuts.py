@@ -43,7 +43,15 @@ SNAP = 0.3
 """A cut's foot within this fraction of the cut's length from the other crotch's end is moved onto it."""
 SKEW_DEGREES = 25.0
 """A cut from crotch to crotch leaning this far from square across its arm is taken rather than leave the
-other crotch inside a junction's side (a thick arm beside a thin one puts its two crotches out of line)."""
+other crotch inside a junction's side (a thick arm beside a thin one puts its two crotches out of line) ..."""
+STEPPED = 0.85
+STEPPED_SKEW_DEGREES = 35.0
+"""... and one to a crotch at most STEPPED times as far as the square cut's foot, leaning up to this far (the angle
+between the two at the cut's crotch): the arm's far side steps out past that crotch (a fin drawn as a rectangle
+standing on a bar's side, its base corner poking out past the bar's side, 0.52 to 0.58 times; a Y of rectangles whose
+thin arm's end leaves a crack beside the thick one's), and the step belongs to the arm's end (0.866 at 60° to 120°,
+where the junction took the step: 0.51 to 0.83). (Between 0.85 and 1, thick arms beside thin ones, as many of a
+random set of Y's got worse as got better.)"""
 STEP = 0.5
 """An edge beyond a crotch shorter than this many times the junction triangle's side (or, beside a cut, than the
 cut), ending in a convex corner, is a step (a wider arm's end standing out past the ones it meets): the arm's side
@@ -247,8 +255,11 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
     if crotches[other] is not None:  # the foot near the other crotch: onto it, if the cut leans no more than SKEW
         snap = cut_from(crotches[other], after=other == here)
         foot = end if other == there else start
-        miss = float(norms(np.subtract(*wires.point(np.array([foot, snap])))))
-        if miss <= SNAP * length or miss <= np.tan(np.radians(SKEW_DEGREES)) * length:
+        fixed, at_foot, at_snap = wires.point(np.array([start if other == there else end, foot, snap]))
+        miss = float(norms(at_foot - at_snap))
+        lean = abs(float(turn_degrees((at_foot - fixed)[None], (at_snap - fixed)[None])[0]))
+        stepped = float(norms(at_snap - fixed)) <= STEPPED * length and lean <= STEPPED_SKEW_DEGREES
+        if miss <= SNAP * length or miss <= np.tan(np.radians(SKEW_DEGREES)) * length or stepped:
             start, end = (start, snap) if other == there else (snap, end)
     return float(start), float(end)
 
