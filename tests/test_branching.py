@@ -328,6 +328,48 @@ def test_a_fin_standing_on_a_bars_side_has_its_poking_corner_in_its_end(angle):
         assert mesh.quality()["min_scaled_jacobian"] >= at_least
 
 
+@pytest.mark.parametrize("radii, apart, thickness", [((1.07, 1.39), 3.0, 2.44), ((1.41, 1.32), 3.0, 2.49)])
+def test_two_beads_whose_feet_are_close_are_one_junction(radii, apart, thickness):
+    """Two beads on one side whose feet are 0.54 (0.27) apart: each bead's junction of two cuts; the two cuts between
+    them are closer than the strip is thick, so the two are one junction. Its corners' cuts to the outer feet were
+    each made twice (two corners in the crotch of each), and the walk round the arms found a cut with no arm
+    (BranchingError, 'move them apart'). Once each, the junction is the strip under both beads."""
+    from user_shapes import beads_close_together
+
+    face = beads_close_together(radii, apart, thickness)
+    for size, layers, at_least in ((thickness, 1, 0.6), (thickness / 2, 1, 0.8), (thickness / 2, 3, 0.65)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert mesh.quality()["min_scaled_jacobian"] >= at_least
+        assert sum("_JUNCTION_" in name for name in mesh.element_sets) == 1
+
+
+@pytest.mark.parametrize("radius, apart, thickness", [(0.6, 1.5, 1.5), (0.7, 1.6, 1.5), (0.8, 2.0, 2.0)])
+def test_three_beads_in_a_row_are_one_junction_meshed_as_a_patch(radius, apart, thickness):
+    """Three beads whose feet are closer than the strip is thick are one junction under all three. No choice of its
+    corners fits its counts at half the thickness (refused, with the strip's error about a sharp corner), so it is a
+    patch; the two valleys between the beads were an odd number of nodes apart, which a patch cannot pair into quads,
+    so the middle bead takes one more segment (and a piece outside them another)."""
+    from user_shapes import beads_in_a_row
+
+    face = beads_in_a_row(radius, apart, thickness)
+    for size, layers, at_least in ((thickness, 1, 0.6), (thickness / 2, 1, 0.55), (thickness / 2, 3, 0.7), (thickness / 4, 2, 0.7)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == []
+        assert_conforming(mesh)
+        assert mesh.quality()["min_scaled_jacobian"] >= at_least
+
+
+def test_a_patchs_reentrant_corners_are_evened_by_a_free_piece_between_each_two_an_odd_number_apart():
+    from quadlayer_cad.core.junction_mesh import _evening_pieces
+
+    pieces = [{"count": c} for c in (1, 3, 2, 2)]
+    piece_of = np.array([-1, 0, 1, 1, 1, -1, 2, 2, 3, 3])  # (10 segments: two on cuts, four free pieces)
+    assert _evening_pieces(np.array([1, 4]), piece_of, pieces) == [1, 2]  # (gaps 3 and 7: the longest of 0 and 1; of 2 and 3, the first)
+    assert _evening_pieces(np.array([1, 5]), piece_of, pieces) == []  # (gaps 4 and 6: even already)
+    assert _evening_pieces(np.array([0, 1]), np.array([-1, 0, 0, 0]), [{"count": 3}]) is None  # (the gap 0 - 1 on a cut alone)
+
+
 def test_a_narrow_v_between_two_lips_takes_three_layers():
     face = BRANCHES["y_arc_lips"]()
     mesh = ql.mesh_face(face, size=0.5, layers=3)
@@ -943,13 +985,24 @@ def test_two_beads_on_one_side_a_little_apart_are_two_junctions(thickness, beads
         assert mesh.quality()["min_scaled_jacobian"] > 0.92
 
 
-def test_beads_too_close_together_to_cut_between_are_told_so_not_that_a_corner_wants_rounding():
-    """Two beads of radius 1.41 and 1.32 on a 2.49 strip's side, 0.27 apart at their feet (random_branches seed 66): their
-    junctions' cuts do not split the face into arms. It was refused with the strip's advice for a sharp corner ("round
-    this corner on both sides"), of no use for beads (2026-12-25)."""
-    face = (bd.Rectangle(30, 2.49) + bd.Pos(-3, -1.245) * bd.Circle(1.41) + bd.Pos(0, -1.245) * bd.Circle(1.32)).face()
+@pytest.mark.parametrize("gap", [0.02, 0.1, 0.27])
+def test_beads_nearly_touching_are_one_junction(gap):
+    """Two beads of radius 1.41 and 1.32 on a 2.49 strip's side whose feet are ``gap`` apart (0.27: random_branches seed
+    66) were refused, first with the strip's advice for a sharp corner, then with a BranchingError ("move them apart"):
+    the cut to each outer foot was made twice. They are one junction (0.67-0.77 at one layer)."""
+    face = (bd.Rectangle(30, 2.49) + bd.Pos(-3, -1.245) * bd.Circle(1.41) + bd.Pos(-3 + 1.41 + 1.32 + gap, -1.245) * bd.Circle(1.32)).face()
+    mesh = ql.mesh_face(face, size=2.49)
+    assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.6
+
+
+def test_cuts_that_do_not_split_the_face_into_arms_are_told_so():
+    """The walk round the arms finds a cut it has been round already (as two corners' cuts made twice did): the user
+    is told the branch points are too close, and what to do, not a corner's advice."""
+    from quadlayer_cad.core.decomposition import Cut, _arms
+
+    cuts = [Cut(0.19, 0.81, 0, 0), Cut(0.19, 0.81, 0, 1), Cut(0.93, 0.11, 0, 2)]
     with pytest.raises(ql.BranchingError, match=r"branches at points closer together than its arms are wide.*move them apart, or join them"):
-        ql.mesh_face(face, size=2.49)
+        _arms(cuts)
 
 
 @pytest.mark.parametrize("width", [1.05, 1.5])

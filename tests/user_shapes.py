@@ -584,6 +584,22 @@ def beads_facing_each_other(radius: float = 0.6, offset: float = 0.0):
     return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius) + bd.Pos(offset, -0.75) * bd.Circle(radius)).face()
 
 
+def beads_close_together(radii=(1.07, 1.39), apart: float = 3.0, thickness: float = 2.44):
+    """A 30 x ``thickness`` strip with two round beads of ``radii`` on its top side, their centres ``apart``: their feet
+    0.54 apart (random_branches seed 65)."""
+    return (bd.Rectangle(30, thickness) + bd.Pos(-apart / 2, thickness / 2) * bd.Circle(radii[0])
+            + bd.Pos(apart / 2, thickness / 2) * bd.Circle(radii[1])).face()
+
+
+def beads_in_a_row(radius: float = 0.6, apart: float = 1.5, thickness: float = 1.5):
+    """A 30 x ``thickness`` strip with three round beads of ``radius`` on its top side, ``apart`` from centre to centre
+    (a seal's sealing lips drawn as circles): their feet 0.3 apart, one junction under all three."""
+    face = bd.Rectangle(30, thickness)
+    for x in (-apart, 0.0, apart):
+        face = face + bd.Pos(x, thickness / 2) * bd.Circle(radius)
+    return face.face()
+
+
 def bead_near_the_end(radius: float = 1.0, gap: float = 0.5, end: str = "square", side: float = 1.0):
     """A 30 x 1.5 strip with a round bead of ``radius`` centred on its top side (``side`` -1: its bottom side), its foot
     ``gap`` from the strip's right end (the end ``square``, or ``round``: a slot's half circle, its foot then ``gap`` from
@@ -671,7 +687,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
             "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other,
             "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar,
-            "i_beam_stubby_head": i_beam_stubby_head, "fin_standing_at_60": fin_standing_on_a_bar,
+            "i_beam_stubby_head": i_beam_stubby_head, "beads_close_together": beads_close_together,
+            "beads_in_a_row": beads_in_a_row, "fin_standing_at_60": fin_standing_on_a_bar,
             "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0)}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""

@@ -26,7 +26,7 @@ from .curve import Curve, CurveChain, PolylineCurve
 from .cuts import STEP
 from .decomposition import WIDE_RATIO, Crossing, Decomposition, Run, decompose, with_cuts
 from .guard import check_mesh
-from .junction_mesh import junction_as_patch, junction_plan, mesh_junction, mesh_patch, run_members
+from .junction_mesh import CornersUnfit, junction_as_patch, junction_plan, mesh_junction, mesh_patch, run_members
 from .layers import Toward, layer_counts
 from .mesh import QuadMesh
 from .node_search import neighbourhood, raise_worst_on_edges
@@ -298,6 +298,11 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
             if best is None and first is None:
                 raise
             break
+        except CornersUnfit as unfit:  # no corners of a junction fit its counts: as a patch (below), if nothing was made
+            if best is None and first is None:
+                first = unfit
+                junctions = [j for j, junction in enumerate(decomposition.junctions) if np.array_equal(junction.centre, unfit.centre)]
+                break
         except QuadLayerError:  # a next plan that does not mesh (a corner no node of it takes): the one after it
             if best is None and first is None:
                 raise

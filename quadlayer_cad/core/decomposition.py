@@ -374,6 +374,7 @@ def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tup
     n = len(t)
     same = [crotches[k] is not None and crotches[k] == crotches[(k + 1) % n] for k in range(n)]  # two corners in one crotch
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
+    kept = [k for i, k in enumerate(kept) if all(not _share_a_cut([made[k]], [made[j]]) for j in kept[:i])]  # (two corners' cuts to one crotch: one)
     stubs = [k for k, (start, end) in enumerate(made) if not same[k] and k not in kept and _stub_end(wires, start, end)]
     if len(kept) == 1 and len(stubs) == 2:  # a head: the arm ends in a bar whose two stubs are no longer than thick
         kept = sorted(kept + stubs)

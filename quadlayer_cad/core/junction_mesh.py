@@ -82,6 +82,15 @@ thickness across from a stem) is a corner of the polygon a patch triangulates, n
 would run outside the face)."""
 
 
+class CornersUnfit(NotNarrowError):
+    """No choice of a junction's corners among its loop's vertices fits its sides' counts (a junction under three beads
+    in a row); ``centre`` (2,): where it is, so that it can be meshed as a patch instead."""
+
+    def __init__(self, message: str, centre: np.ndarray):
+        super().__init__(message)
+        self.centre = centre
+
+
 def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, cut_nodes: dict, edges, names,
                       field: SizeField) -> np.ndarray:
     """Quads of junction j as a patch (:func:`~quadlayer_cad.core.patch.quad_patch`), for a junction none of whose
@@ -99,23 +108,58 @@ def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, 
         if not free:
             raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has an odd number of nodes round it and no free side to even it")
         pieces[max(free, key=lambda i: pieces[i]["count"])]["count"] += 1
-    loop = []
-    for k in range(m):
-        mine = [i for i, piece in enumerate(pieces) if piece["cut"] is None and piece["run"] == k and piece["count"]]
-        u = np.concatenate([[0.0]] + [np.linspace(pieces[i]["lo"], pieces[i]["hi"], pieces[i]["count"] + 1)[1:] for i in mine])
-        nodes = _run_nodes(assembly, decomposition, runs[k], len(u) - 1, cut_nodes[cuts[k]][-1], cut_nodes[cuts[(k + 1) % m]][0],
-                           edges, names, u if mine else None)
-        loop += [assembly.alias[cut_nodes[cuts[k]][:-1]], assembly.alias[nodes[:-1]]]
-    loop = np.concatenate(loop)
-    if len(loop) < 6:  # (three corners at least, a side's middle between each two)
-        raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has {len(loop)} nodes round it, too few for a patch")
-    points = assembly.nodes[loop]
-    reflex = np.flatnonzero(interior_angles(points) > REFLEX_DEGREES)
-    if len(reflex):
+
+    def loop_nodes(trial: Assembly) -> tuple[np.ndarray, np.ndarray]:  # the loop (L,) and the piece each segment on from a node is in (L,)
+        loop, piece_of = [], []
+        for k in range(m):
+            mine = [i for i, piece in enumerate(pieces) if piece["cut"] is None and piece["run"] == k and piece["count"]]
+            u = np.concatenate([[0.0]] + [np.linspace(pieces[i]["lo"], pieces[i]["hi"], pieces[i]["count"] + 1)[1:] for i in mine])
+            nodes = _run_nodes(trial, decomposition, runs[k], len(u) - 1, cut_nodes[cuts[k]][-1], cut_nodes[cuts[(k + 1) % m]][0],
+                               edges, names, u if mine else None)
+            loop += [trial.alias[cut_nodes[cuts[k]][:-1]], trial.alias[nodes[:-1]]]
+            run_pieces = np.repeat(mine, [pieces[i]["count"] for i in mine]) if mine else np.full(len(nodes) - 1, -1)
+            piece_of += [np.full(len(cut_nodes[cuts[k]]) - 1, -1), run_pieces]
+        return np.concatenate(loop), np.concatenate(piece_of).astype(np.int64)
+
+    trial = assembly.copy()
+    loop, piece_of = loop_nodes(trial)
+    reflex = np.flatnonzero(interior_angles(trial.nodes[loop]) > REFLEX_DEGREES)
+    if len(reflex) and ((reflex - reflex[0]) % 2).any():  # one more segment on a free piece between each two an odd number apart
+        evened = _evening_pieces(reflex, piece_of, pieces)
+        if evened is None:
+            raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has re-entrant corners an odd number of nodes apart")
+        for i in evened:
+            pieces[i]["count"] += 1
+        trial = assembly.copy()
+        loop, piece_of = loop_nodes(trial)
+        reflex = np.flatnonzero(interior_angles(trial.nodes[loop]) > REFLEX_DEGREES)
         if ((reflex - reflex[0]) % 2).any():
             raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has re-entrant corners an odd number of nodes apart")
+    if len(loop) < 6:  # (three corners at least, a side's middle between each two)
+        raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has {len(loop)} nodes round it, too few for a patch")
+    assembly.__dict__.update(trial.__dict__)
+    points = assembly.nodes[loop]
+    if len(reflex):
         loop = np.roll(loop, -int(reflex[0]))
     return quad_patch(assembly, loop, _asked_length(field, points.mean(axis=0)[None], 1.0))
+
+
+def _evening_pieces(reflex: np.ndarray, piece_of: np.ndarray, pieces: list[dict]) -> list[int] | None:
+    """The free pieces of a junction's loop to give one more segment each so that its re-entrant corners (loop positions
+    ``reflex`` (r,), sorted) all lie an even number of nodes apart (a patch pairs its triangles into quads only then): one
+    between each two neighbouring corners an odd number apart, its longest by count (``piece_of`` (L,): the piece each
+    segment on from a node is in, -1 on a cut). The loop's count stays even: the odd gaps are an even number. None where
+    such a gap has no free piece."""
+    chosen = []
+    ends = np.concatenate([reflex[1:], [reflex[0] + len(piece_of)]])
+    for a, b in zip(reflex, ends):
+        if (b - a) % 2 == 0:
+            continue
+        inside = [int(i) for i in dict.fromkeys(piece_of[np.arange(a, b) % len(piece_of)].tolist()) if i >= 0 and i not in chosen]
+        if not inside:
+            return None
+        chosen.append(max(inside, key=lambda i: pieces[i]["count"]))
+    return chosen
 
 
 def run_count(decomposition: Decomposition, edges, run: Run, field: SizeField) -> int:
@@ -254,8 +298,8 @@ def _corner_plan(decomposition: Decomposition, junction, runs: list[Run], edges,
                                             np.array([piece["start"] for piece in pieces]), rank, [piece.get("along") for piece in pieces])
     except ValueError:
         x, y = junction.centre
-        raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has no corners whose sides its counts fit; use another "
-                             "number of layers or another size") from None
+        raise CornersUnfit(f"the junction near ({x:.6g}, {y:.6g}) has no corners whose sides its counts fit; use another "
+                           "number of layers or another size", junction.centre) from None
     for piece, value in zip(pieces, chosen):
         piece["count"] = int(value)
         if piece["cut"] is not None:
