@@ -370,6 +370,19 @@ def test_a_patchs_reentrant_corners_are_evened_by_a_free_piece_between_each_two_
     assert _evening_pieces(np.array([0, 1]), np.array([-1, 0, 0, 0]), [{"count": 3}]) is None  # (the gap 0 - 1 on a cut alone)
 
 
+def test_a_hat_whose_top_carries_a_fin_bends_at_its_walls_and_branches_at_the_fin():
+    """A hat's slanted wall from the flange up to the top looked like a step 5 high (the flange and the top are
+    parallel, the wall leans 22° from square), and the top running into the fin's crotch like a rib beside it, so the
+    wall's bend was cut off as a step block and its outer corner left in an arm's side (refused: 'a long side has a
+    sharp corner'). A step's side across runs on straight under the thick part; past a bend's inner corner it turns
+    up at the outer one at once."""
+    face = BRANCHES["hat_with_a_fin"]()
+    for size, layers, at_least in ((0.6, 1, 0.9), (0.3, 3, 0.86)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] >= at_least
+        assert sum("_JUNCTION_" in name for name in mesh.element_sets) == 1
+
+
 def test_a_narrow_v_between_two_lips_takes_three_layers():
     face = BRANCHES["y_arc_lips"]()
     mesh = ql.mesh_face(face, size=0.5, layers=3)

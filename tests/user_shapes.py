@@ -584,6 +584,13 @@ def beads_facing_each_other(radius: float = 0.6, offset: float = 0.0):
     return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius) + bd.Pos(offset, -0.75) * bd.Circle(radius)).face()
 
 
+def hat_with_a_fin():
+    """A hat channel with slanted walls (a polyline offset by 0.6 with sharp bends) and a 1 x 5 fin standing on the
+    middle of its top: a T whose bar bends down at both ends."""
+    wire = bd.Wire.make_polygon([bd.Vector(*p) for p in ((-15, 0), (-6, 0), (-4, 5), (4, 5), (6, 0), (15, 0))], close=False)
+    return (bd.Face(wire.offset_2d(0.6, kind=bd.Kind.INTERSECTION)) + bd.Pos(0, 7.5) * bd.Rectangle(1, 5)).face()
+
+
 def beads_close_together(radii=(1.07, 1.39), apart: float = 3.0, thickness: float = 2.44):
     """A 30 x ``thickness`` strip with two round beads of ``radii`` on its top side, their centres ``apart``: their feet
     0.54 apart (random_branches seed 65)."""
@@ -687,7 +694,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,
             "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other,
             "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar,
-            "i_beam_stubby_head": i_beam_stubby_head, "beads_close_together": beads_close_together,
+            "i_beam_stubby_head": i_beam_stubby_head, "beads_close_together": beads_close_together, "hat_with_a_fin": hat_with_a_fin,
             "beads_in_a_row": beads_in_a_row, "fin_standing_at_60": fin_standing_on_a_bar,
             "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0)}
 def v_grooved_strip():

@@ -115,8 +115,20 @@ def find_steps(wires: Wires) -> list[Step]:
                 beside = turns[(i + 2) % m if face_after else (i - 2) % m] <= -STEP_CORNER_DEGREES  # the thick side ends at a rib's foot
                 if not end_block and not beside and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
                     continue  # (a bend's leg, a strip's end)
+                if beside and not end_block and _straight_under(chain, turns, foot - w, face_after) < chain.curves[face].length:
+                    continue  # (a bend's leg up to a stem's foot: a hat's wall, its top a T's bar, the flange's far side turning up at once)
                 steps.append(Step(w, reflex, foot, face_after, thickness, int(thin), end_block, int(thick)))
     return steps
+
+
+def _straight_under(chain: CurveChain, turns: np.ndarray, foot: float, backwards: bool) -> float:
+    """How far the side across runs on from a step's cut foot (parameter ``foot`` on ``chain``) toward the thick part
+    (back along the chain where ``backwards``) before it turns at a vertex by CORNER_DEGREES or more (``turns`` (m,)):
+    under a step it runs straight on; past a bend's inner corner it turns up at the outer one at once."""
+    corners = chain.bounds[:-1][np.abs(turns) >= CORNER_DEGREES]
+    apart = ((foot - corners) if backwards else (corners - foot)) % 1.0
+    apart = apart[apart > 1e-12]
+    return float(apart.min()) * chain.length if len(apart) else np.inf
 
 
 def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, float], ...]]:
