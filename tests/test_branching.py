@@ -370,6 +370,19 @@ def test_a_patchs_reentrant_corners_are_evened_by_a_free_piece_between_each_two_
     assert _evening_pieces(np.array([0, 1]), np.array([-1, 0, 0, 0]), [{"count": 3}]) is None  # (the gap 0 - 1 on a cut alone)
 
 
+@pytest.mark.parametrize("angle", [20.0, 30.0, -30.0, 40.0])
+def test_a_slanted_groove_is_cut_square_to_the_strip_past_its_deep_wall(angle):
+    """A groove cut by a turned rectangle: its deep wall (0.93 at 30°, 0.53 times the junction triangle's side) was no
+    step for the cut's direction, so the arm was cut square to the wall, along the floor's line, and the wall's top
+    corner was left in the arm's side (refused at 20° to 30°: 'a long side has a sharp corner')."""
+    from user_shapes import slanted_groove
+
+    face = slanted_groove(angle)
+    for size, layers in ((1.0, 1), (0.5, 1), (0.5, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] >= 0.7
+
+
 def test_a_hat_whose_top_carries_a_fin_bends_at_its_walls_and_branches_at_the_fin():
     """A hat's slanted wall from the flange up to the top looked like a step 5 high (the flange and the top are
     parallel, the wall leans 22° from square), and the top running into the fin's crotch like a rib beside it, so the

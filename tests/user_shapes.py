@@ -584,6 +584,12 @@ def beads_facing_each_other(radius: float = 0.6, offset: float = 0.0):
     return (bd.Rectangle(30, 1.5) + bd.Pos(0, 0.75) * bd.Circle(radius) + bd.Pos(offset, -0.75) * bd.Circle(radius)).face()
 
 
+def slanted_groove(angle: float = 30.0):
+    """A 30 x 2 strip with a groove cut by a 0.8 x 1.4 rectangle turned ``angle`` degrees, centred on its top side: a
+    slanted slot, one wall deep (0.8 at 30°) and one shallow, its floor tilted."""
+    return (bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rot(0, 0, angle) * bd.Rectangle(0.8, 1.4)).face()
+
+
 def hat_with_a_fin():
     """A hat channel with slanted walls (a polyline offset by 0.6 with sharp bends) and a 1 x 5 fin standing on the
     middle of its top: a T whose bar bends down at both ends."""
@@ -695,6 +701,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other,
             "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar,
             "i_beam_stubby_head": i_beam_stubby_head, "beads_close_together": beads_close_together, "hat_with_a_fin": hat_with_a_fin,
+            "slanted_groove": slanted_groove,
             "beads_in_a_row": beads_in_a_row, "fin_standing_at_60": fin_standing_on_a_bar,
             "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0)}
 def v_grooved_strip():

@@ -19,7 +19,7 @@ from .planar import cross, norms, turn_degrees, units
 from .wires import Wires, distance_on
 
 __all__ = ["crotch", "crotch_point", "cut_from", "Chamfer", "arm_cut", "CHAMFER_REACH", "CROTCH_DEGREES", "FILLET_TURN_DEGREES",
-           "FILLET_REACH", "REACH", "SNAP", "STEP", "ray_hit"]
+           "FILLET_REACH", "REACH", "SNAP", "SQUARE_PAST", "STEP", "ray_hit"]
 
 
 CROTCH_DEGREES = 5.0
@@ -56,6 +56,10 @@ STEP = 0.5
 """An edge beyond a crotch shorter than this many times the junction triangle's side (or, beside a cut, than the
 cut), ending in a convex corner, is a step (a wider arm's end standing out past the ones it meets): the arm's side
 is the one past the step, and the step belongs to the arm's end."""
+SQUARE_PAST = 0.6
+"""An arm is cut square to its side past an edge beyond the crotch up to this many times the junction triangle's side
+(ending in a convex corner, the side running on at least twice as far): a slanted groove's deep wall, 0.53 times, left
+the cut square to the wall, along the groove's floor, and the wall's top corner in the arm's side (refused; 0.707)."""
 
 
 def _chain_tangent(chain: CurveChain, t: float, after: bool) -> np.ndarray:
@@ -233,14 +237,14 @@ def arm_cut(wires: Wires, corners: np.ndarray, t: np.ndarray, crotches, k: int) 
 
     if crotches[here] is not None:  # from the crotch on the start side, square to the arm's side beyond it
         start = cut_from(crotches[here], after=True)
-        normal = _side_tangent(wires, crotches[here][1], True, STEP * side) @ turn
+        normal = _side_tangent(wires, crotches[here][1], True, SQUARE_PAST * side) @ turn
         foot = ray_hit(wires, wires.point(np.array([start]))[0], normal)
         far = t[there] if crotches[there] is None else crotches[there][1]
         if foot is not None and _on_the_way(start, foot, far):
             options.append((start, foot, there))
     if crotches[there] is not None:  # or from the crotch on the end side
         end = cut_from(crotches[there], after=False)
-        normal = _side_tangent(wires, crotches[there][0], False, STEP * side) @ turn
+        normal = _side_tangent(wires, crotches[there][0], False, SQUARE_PAST * side) @ turn
         foot = ray_hit(wires, wires.point(np.array([end]))[0], normal)
         far = t[here] if crotches[here] is None else crotches[here][0]
         if foot is not None and _on_the_way(foot, end, far, backwards=True):
