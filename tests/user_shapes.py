@@ -674,6 +674,13 @@ def arrow_clip(tip: float = 0.0, rounded: float = 0.0):
     return sketch.sketch.face()
 
 
+def t_slot_rail(height: float = 6.0, opening: float = 2.0, lip: float = 1.5, cavity=(6.0, 2.0)):
+    """A 30 long rail with a T-slot in its top: a neck ``opening`` wide through lips ``lip`` thick over a cavity
+    (width, height): two lips overhanging the cavity, each leaving a body that forks round the cavity's wall."""
+    top = height / 2
+    return (bd.Rectangle(30, height) - bd.Pos(0, top - lip / 2) * bd.Rectangle(opening, lip)
+            - bd.Pos(0, top - lip - cavity[1] / 2) * bd.Rectangle(*cavity)).face()
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -701,7 +708,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "bead_on_a_tube": bead_on_a_tube, "beads_facing_each_other": beads_facing_each_other,
             "bead_near_the_end": bead_near_the_end, "stems_crossing_below_a_bar": stems_crossing_below_a_bar,
             "i_beam_stubby_head": i_beam_stubby_head, "beads_close_together": beads_close_together, "hat_with_a_fin": hat_with_a_fin,
-            "slanted_groove": slanted_groove,
+            "slanted_groove": slanted_groove, "t_slot_rail": t_slot_rail,
             "beads_in_a_row": beads_in_a_row, "fin_standing_at_60": fin_standing_on_a_bar,
             "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0)}
 def v_grooved_strip():
