@@ -169,10 +169,12 @@ class Curve(ABC):
 def newton_located(curve: Curve, points: np.ndarray, s: np.ndarray, steps: int = _LOCATE_NEWTON_STEPS) -> np.ndarray:
     """Parameters s (n,) on ``curve`` of points (n, 2) moved by up to ``steps`` Gauss-Newton steps toward their closest
     curve points (held to [0, 1]); the steps stop where one changes nothing (so would the next: the same numbers)."""
-    for _ in range(steps):
+    for _ in range(steps):  # (two columns written out, clipped by minimum and maximum: this runs for a few points at a time)
         at, d = curve.point_and_tangent(s)
-        stepped = np.clip(s + np.einsum("ij,ij->i", points - at, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
-        if np.array_equal(stepped, s):
+        off = points - at
+        stepped = s + (off[:, 0] * d[:, 0] + off[:, 1] * d[:, 1]) / (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1])
+        stepped = np.minimum(np.maximum(stepped, 0.0), 1.0)
+        if (stepped == s).all():
             break
         s = stepped
     return s

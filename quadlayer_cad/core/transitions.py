@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .curve import CurveChain
+from .curve import CurveChain, newton_located
 from .node_search import neighbourhood, raise_worst
 from .smoothing import smoothing_quality
 
@@ -110,7 +110,7 @@ def _sixty_degree_start(nodes: np.ndarray, quads: np.ndarray, three: np.ndarray,
         if curve is None:
             placed[n[key]] = targets[key]
             continue
-        u = float(curve.locate(targets[key][None])[0])
+        u = float(newton_located(curve, targets[key][None], on_curve[[n[key]]])[0])  # (from where the node is: it moves a little)
         if not 1e-6 < u < 1.0 - 1e-6:
             return nodes
         placed[n[key]], parameters[n[key]] = curve.point(np.array([u]))[0], u
