@@ -1023,12 +1023,26 @@ def test_beads_nearly_touching_are_one_junction(gap):
 
 def test_cuts_that_do_not_split_the_face_into_arms_are_told_so():
     """The walk round the arms finds a cut it has been round already (as two corners' cuts made twice did): the user
-    is told the branch points are too close, and what to do, not a corner's advice."""
+    is told the branch points are too close, near where, and what to do, not a corner's advice."""
+    from quadlayer_cad.core.curve import CurveChain, PolylineCurve
     from quadlayer_cad.core.decomposition import Cut, _arms
+    from quadlayer_cad.core.wires import Wires
 
-    cuts = [Cut(0.19, 0.81, 0, 0), Cut(0.19, 0.81, 0, 1), Cut(0.93, 0.11, 0, 2)]
-    with pytest.raises(ql.BranchingError, match=r"branches at points closer together than its arms are wide.*move them apart, or join them"):
-        _arms(cuts)
+    square = [(0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0), (0.0, 0.0)]
+    wires = Wires([CurveChain([PolylineCurve(np.array([a, b])) for a, b in zip(square[:-1], square[1:])])])
+    cuts = [Cut(0.125, 0.625, 0, 0), Cut(0.125, 0.625, 0, 1), Cut(0.875, 0.375, 0, 2)]  # (the first two: one cut made twice)
+    with pytest.raises(ql.BranchingError, match=r"branches at points closer together than its arms are wide near \(2, 2\).*move them "
+                                                r"apart, or join them"):
+        _arms(wires, cuts)
+
+
+def test_a_t_slot_whose_lips_stand_out_less_than_they_are_thick_is_refused_saying_where():
+    """Lips 0.4 past the cavity's walls and 0.55 thick are stubs, no arms: the cuts do not split the face. The error
+    names the place (a lip's root) and says what to change; a T-slot rail with lips longer than thick meshes (among
+    BRANCHES)."""
+    face = (bd.Rectangle(30, 3) - bd.Pos(0, 1.25) * bd.Rectangle(0.6, 0.6) - bd.Pos(0, 0.6) * bd.Rectangle(1.4, 0.7)).face()
+    with pytest.raises(ql.BranchingError, match=r"near \(-?0\.7, 1\.2\d*\).*a stub standing out less far than it is thick"):
+        ql.mesh_face(face, size=0.55)
 
 
 @pytest.mark.parametrize("width", [1.05, 1.5])

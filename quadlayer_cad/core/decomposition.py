@@ -151,7 +151,7 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
     _add_nub_junctions(wires, vertices, triangles, nub_triangles[~wide[nub_triangles]], junction_corners[narrow], corner_crotches, cuts, junctions)
     _add_step_junctions(wires, cuts, junctions)
     _check_cuts(wires, cuts)
-    return Decomposition(wires, tuple(cuts), tuple(junctions), _arms(cuts), tuple(patches))
+    return Decomposition(wires, tuple(cuts), tuple(junctions), _arms(wires, cuts), tuple(patches))
 
 
 def with_cuts(decomposition: Decomposition, given: tuple) -> Decomposition:
@@ -178,7 +178,7 @@ def with_cuts(decomposition: Decomposition, given: tuple) -> Decomposition:
         start, end = (t[0], t[1]) if straight[k] <= crossed[k] else (t[1], t[0])
         cuts[k] = Cut(float(start), float(end), cuts[k].junction, cuts[k].arm, cuts[k].patch)
     _check_cuts(wires, cuts)
-    return Decomposition(wires, tuple(cuts), decomposition.junctions, _arms(cuts), decomposition.patches)
+    return Decomposition(wires, tuple(cuts), decomposition.junctions, _arms(wires, cuts), decomposition.patches)
 
 
 def _circumradii(corners: np.ndarray) -> np.ndarray:
@@ -565,9 +565,10 @@ def _next_end(start: float, end: float) -> float:
     return d if d > 1e-12 else 1.0 + d
 
 
-def _arms(cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
+def _arms(wires: Wires, cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
     """Each arm's boundary: from a cut's start forward along the loop to the next cut end, across that cut to its
-    start, and on until back at the first start."""
+    start, and on until back at the first start. BranchingError, naming where, if a walk comes back to a cut it
+    has crossed before without closing."""
     ends = sorted(range(len(cuts)), key=lambda k: cuts[k].end)
     done, arms = set(), []
     for first in range(len(cuts)):
@@ -582,9 +583,11 @@ def _arms(cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
             if k == first:
                 break
             if k in done:
-                raise BranchingError("the face branches at points closer together than its arms are wide: the cuts at its "
-                                     "branch points do not split it into arms; faces whose branch points are at least an "
-                                     "arm's width apart are meshed (two beads or ribs a little apart: move them apart, or "
-                                     "join them into one)")
+                x, y = wires.point(np.array([cuts[k].start, cuts[k].end])).mean(axis=0)
+                raise BranchingError(f"the face branches at points closer together than its arms are wide near ({x:.6g}, {y:.6g}): "
+                                     "the cuts at its branch points do not split it into arms; faces whose branch points are "
+                                     "at least an arm's width apart are meshed (two beads or ribs a little apart: move them "
+                                     "apart, or join them into one; a stub standing out less far than it is thick: make it "
+                                     "longer, or leave it out)")
         arms.append(tuple(boundary))
     return tuple(arms)
