@@ -487,3 +487,38 @@ def test_a_round_end_at_one_layer_is_meshed_not_left_to_its_chord(name, monkeypa
     monkeypatch.setattr(pieces, "is_cap", lambda sides, end: False)  # the end column as the end, as before
     with pytest.raises(ql.MeshCheckError, match="leaves out part of the face"):
         ql.mesh_face(face, size=0.5, layers=1)
+
+
+def test_a_nearly_degenerate_element_beside_a_crack_in_the_face_is_told_of_the_crack():
+    """A crack 3.8° wide (the boundary turning back by 176.2° at its tip) within three element sizes of a nearly degenerate
+    element: the message names the crack's tip and what leaves one; an element far from it is told nothing of it."""
+    from quadlayer_cad.core.boundary import FaceBoundary
+    from quadlayer_cad.core.curve import PolylineCurve
+    from quadlayer_cad.core.guard import _check_element_quality
+    from quadlayer_cad.core.quality import corner_jacobians_and_areas
+
+    outline = [(0.0, 0.0), (10.0, 0.0), (10.0, 2.0), (5.05, 2.0), (5.0, 0.5), (4.95, 2.0), (0.0, 2.0)]
+    curves = [PolylineCurve(np.array([a, b])) for a, b in zip(outline, outline[1:] + outline[:1])]
+    boundary = FaceBoundary.from_loop(curves, np.arange(len(curves)))
+    for centre, told in (((5.0, 0.2), True), ((1.0, 0.2), False)):
+        corner = np.array([[-0.3, -0.1], [0.3, -0.1], [0.3, 0.1]])
+        nearly_on = 0.5 * (corner[0] + corner[2]) + 0.002 * np.array([-0.316, 0.949])  # just off the diagonal: nearly 180° there
+        nodes = np.array(centre) + np.vstack([corner, nearly_on])
+        quads = np.array([[0, 1, 2, 3]])
+        corners, _ = corner_jacobians_and_areas(nodes, quads)
+        assert 0 < corners.min() < 0.05
+        with pytest.raises(ql.InvertedElementError, match="nearly degenerate") as raised:
+            _check_element_quality(nodes, quads, corners, np.zeros(4, bool), [boundary])
+        assert ("crack in the face 3.8° wide whose tip is at (5, 0.5)" in str(raised.value)) == told
+
+
+def test_a_y_of_rectangles_leaving_a_crack_is_refused_naming_the_crack():
+    """Three rectangles drawn from one point (align MIN) at 0, 101 and 178°: the last one's end edge and the first one's
+    leave a crack 2° wide, its tip at the origin. At half the narrowest width the junction beside it has nearly
+    degenerate elements; the error says where the crack is and what leaves one."""
+    import build123d as bd
+
+    arms = [bd.Rot(0, 0, a) * bd.Rectangle(15, w, align=(bd.Align.MIN, bd.Align.CENTER)) for a, w in ((0, 1.49), (101, 2.38), (178, 1.17))]
+    face = (arms[0] + arms[1] + arms[2]).face()
+    with pytest.raises(ql.InvertedElementError, match=re.escape("beside a crack in the face 2° wide whose tip is at (0, 0)")):
+        ql.mesh_face(face, size=0.585)

@@ -65,6 +65,11 @@ a thin bent strip leaves out as much of its own small area, on a shallow arc; th
 round nearly its own thickness stands off a short chord as far, in a sliver of the element: neither is refused."""
 BULGE = 0.3
 """(A half circle stands off its chord by 0.5 chord lengths at its middle; a circle's arc of 90°, 0.21; of 120°, 0.29.)"""
+CRACK_DEGREES = 10.0
+"""A re-entrant corner whose sides meet at less than this (the boundary turning back by more than 180° less this) is a
+crack's tip: a nearly degenerate element within CRACK_REACH of its own size from it is told of the crack (shapes drawn
+edge to edge at a slant leave one: a Y of rectangles each starting at one point)."""
+CRACK_REACH = 3.0
 _ON_VERTEX = 1e-9  #: loop-coordinate distance within which a node is at a corner
 _NEXT = np.array([1, 2, 3, 0])
 
@@ -129,7 +134,7 @@ def check_mesh(
         allowed |= _at_sharp_corners(len(nodes), start[mine], c, loop)
         outline += loop.enclosed_area - 0.5 * float(cross(nodes[start[mine]], nodes[end[mine]]).sum())
     _check_total_area(float(areas.sum()) + outline, sum(loop.area for loop in loops))
-    _check_element_quality(nodes, quads, corners, allowed)
+    _check_element_quality(nodes, quads, corners, allowed, loops)
     for each in chords:
         _check_chords(*each)
 
@@ -315,7 +320,7 @@ def _check_elements(nodes, quads, corners, boundary_nodes, c, boundary: FaceBoun
     if corners.min() >= DEGENERATE:
         _check_not_tapered(nodes, quads)
         return
-    _check_element_quality(nodes, quads, corners, _at_sharp_corners(len(nodes), boundary_nodes, c, boundary))
+    _check_element_quality(nodes, quads, corners, _at_sharp_corners(len(nodes), boundary_nodes, c, boundary), [boundary])
 
 
 def _check_not_tapered(nodes, quads) -> None:
@@ -330,8 +335,22 @@ def _check_not_tapered(nodes, quads) -> None:
         )
 
 
-def _check_element_quality(nodes, quads, corners, allowed: np.ndarray) -> None:
-    """No inverted element; none below DEGENERATE unless its worst corner is a node ``allowed`` (N,); none TAPERED."""
+def _crack_beside(element: np.ndarray, loops: Sequence[FaceBoundary]) -> str:
+    """What to say of the crack (:data:`CRACK_DEGREES`) nearest an element (4, 2) if one is within CRACK_REACH of its size."""
+    centre = element.mean(axis=0)
+    reach = CRACK_REACH * float(norms(element - np.roll(element, 1, axis=0)).max())
+    tips = [(float(norms(p - centre)), p, 180.0 + turn) for loop in loops for p, turn in zip(loop.corner_points, loop.turns)
+            if turn <= CRACK_DEGREES - 180.0]
+    near = min((t for t in tips if t[0] <= reach), key=lambda t: t[0], default=None)
+    if near is None:
+        return ""
+    return (f"; it is beside a crack in the face {near[2]:.2g}° wide whose tip is at {_xy(near[1])} (the shapes the face was "
+            "drawn from meet edge to edge at a slant there: let them overlap, or fill the crack)")
+
+
+def _check_element_quality(nodes, quads, corners, allowed: np.ndarray, loops: Sequence[FaceBoundary] = ()) -> None:
+    """No inverted element; none below DEGENERATE unless its worst corner is a node ``allowed`` (N,); none TAPERED.
+    ``loops``: the face's boundaries, for the crack a degenerate element is beside, if one is."""
     worst = corners.argmin(axis=1)
     sj = corners[np.arange(len(quads)), worst].clip(-1.0, 1.0)
     bad = sj < DEGENERATE
@@ -343,7 +362,7 @@ def _check_element_quality(nodes, quads, corners, allowed: np.ndarray) -> None:
         m = int(np.argmin(sj))
         raise InvertedElementError(
             f"{int(inverted.sum())} element(s) are inverted, the worst near {_xy(nodes[quads[m]].mean(axis=0))} "
-            f"with scaled Jacobian {sj[m]:.3g}"
+            f"with scaled Jacobian {sj[m]:.3g}{_crack_beside(nodes[quads[m]], loops)}"
         )
     bad &= ~allowed[quads[np.arange(len(quads)), worst]]
     if bad.any():
@@ -351,5 +370,6 @@ def _check_element_quality(nodes, quads, corners, allowed: np.ndarray) -> None:
         raise InvertedElementError(
             f"{int(bad.sum())} element(s) are nearly degenerate, the first near {_xy(nodes[quads[m]].mean(axis=0))} "
             f"with scaled Jacobian {sj[m]:.3g} (at least {DEGENERATE:g} is needed where the face has no corner that sharp)"
+            f"{_crack_beside(nodes[quads[m]], loops)}"
         )
     _check_not_tapered(nodes, quads)
