@@ -1145,3 +1145,16 @@ def test_two_elements_at_a_deep_reflex_corner_are_made_five_with_the_same_outlin
     wide = mesh_of(np.array([[0.0, 0.0], [0.0, -1.0], [1.0, 0.0], [0.0, 1.0], [-1.0, 1.0], [-1.0, 0.18]]),
                    np.array([[0, 1, 2, 3], [0, 3, 4, 5]]))  # a notch 100° wide: 260° of material at v, two elements do
     assert split_reflex_corners(wide, {})[0] is wide
+
+
+def test_a_cross_refused_for_a_detail_in_one_arm_is_told_it_branches_not_which_strip_ends_were_taken():
+    """A cross of rectangles at 0, 69, 178 and 263° (random_branches seed 71) leaves an edge 0.014 long where two
+    rectangles' sides nearly meet: an arm's side has a sharp corner that small. The user was told that, and then which
+    two edges were taken for a strip's ends and how to give others (ends=): advice for a strip, which a cross is not.
+    Now the message says the face branches and the corner is in one of its arms."""
+    face = cross_of_rectangles(widths=(2.53, 0.88, 1.39, 1.72), angles=(0.0, 69.0, 178.0, 263.0))
+    with pytest.raises(ql.NotNarrowError) as refused:
+        ql.mesh_face(face, size=0.88)
+    message = str(refused.value)
+    assert "0.0143 from a corner turning by 69°" in message and "leave a detail that small out" in message
+    assert "The face branches" in message and "short ends were taken" not in message and "ends=" not in message

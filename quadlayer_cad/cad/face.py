@@ -191,7 +191,7 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
                 branching = _mesh_if_branching(topods, size, checked, name, BranchingError(refused))
             except BranchingError as exc:
                 raise BranchingError(f"{refused}; here {exc}") from None
-            if branching is None:
+            if not isinstance(branching, QuadMesh):
                 raise NotNarrowError(refused)
             return branching
         try:
@@ -203,7 +203,7 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
                 branching = _mesh_if_branching(topods, size, checked, name, BranchingError(refused))
             except BranchingError as branched:
                 raise BranchingError(f"{refused}; here {branched}") from None
-            if branching is None:
+            if not isinstance(branching, QuadMesh):
                 raise
             return branching
         if checked.cuts:
@@ -221,7 +221,7 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
             raise
         strip_error = functools.cache(functools.partial(_looked_for_branches, exc, sides, size, checked))  # (asked at most once)
         branching = _mesh_if_branching(topods, size, checked, name, strip_error, [curves], frame)  # a face that branches is no one strip
-        if branching is not None:
+        if isinstance(branching, QuadMesh):
             return branching
         exc = strip_error()
         if isinstance(exc, BranchingError) or sides is None:
@@ -237,10 +237,18 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
                 mesh_sides(sides, size, checked)
             except InvertedElementError as advised:
                 exc = advised
-        raise type(exc)(f"{exc}. {_ends_taken(sides)}") from None
+        raise type(exc)(f"{exc}. {_ends_taken(sides) if branching is None else _branches_too(exc, branching)}") from None
     if checked.cuts:
         raise OptionError("cuts= moves the cuts of a face that branches; this face is one strip and has none")
     return mesh if frame is None else replace(mesh, frame=frame)
+
+
+def _branches_too(exc: Exception, branching: NotNarrowError) -> str:
+    """What to tell a user whose face, refused as a strip (``exc``), branches, and was refused as a branching face too
+    (``branching``): not which ends were taken (a face that branches is cut into arms, each with its own)."""
+    if str(branching) == str(exc):
+        return "The face branches: cut into arms at its branch points, it was refused for the same reason, in one of its arms"
+    return f"The face branches, and cut into arms at its branch points it was refused too: {branching}"
 
 
 def _looked_for_branches(exc: Exception, sides: StripSides | None, size: SizeLike, options: MeshOptions) -> Exception:
@@ -256,13 +264,13 @@ def _looked_for_branches(exc: Exception, sides: StripSides | None, size: SizeLik
 
 
 def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, refused: Exception | Callable[[], Exception],
-                       loops: list | None = None, frame=None) -> QuadMesh | None:
+                       loops: list | None = None, frame=None) -> QuadMesh | NotNarrowError | None:
     """The mesh of a face that branches (:mod:`quadlayer_cad.core.branching`), or None if it does not branch.
     Where it branches but cannot be cut into arms, BranchingError saying why if ``refused`` (the strip
     pipeline's error, or a function that gives it: asked only then) said it branches, else TaperedError where a piece
-    of it tapers to a point (a hook's barb: the strip pipeline's error would not say so); else None (that error says
-    more). ``loops``: its wires' curves in its plane (the outer one's, then the hole's) and ``frame`` that plane's,
-    if already made."""
+    of it tapers to a point (a hook's barb: the strip pipeline's error would not say so); else the branching pipeline's
+    NotNarrowError, returned (the strip's error says more, but not that the face branches). ``loops``: its wires'
+    curves in its plane (the outer one's, then the hole's) and ``frame`` that plane's, if already made."""
     if loops is None:
         local, frame = face_in_plane(topods)
         loops = [edge_loop(edges) for edges in wire_edges_of(local)]
@@ -280,7 +288,7 @@ def _mesh_if_branching(topods, size: SizeLike, options: MeshOptions, name: str, 
             raise TaperedError(str(exc)) from None
         if type(exc) is BranchingError:  # (it branches, at points too close together to cut between: that, not a corner's advice)
             raise BranchingError(str(exc)) from None
-        return None
+        return exc
     return mesh if frame is None else replace(mesh, frame=frame)
 
 
