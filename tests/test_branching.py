@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import build123d as bd
 import numpy as np
 import pytest
@@ -1041,8 +1043,24 @@ def test_a_t_slot_whose_lips_stand_out_less_than_they_are_thick_is_refused_sayin
     names the place (a lip's root) and says what to change; a T-slot rail with lips longer than thick meshes (among
     BRANCHES)."""
     face = (bd.Rectangle(30, 3) - bd.Pos(0, 1.25) * bd.Rectangle(0.6, 0.6) - bd.Pos(0, 0.6) * bd.Rectangle(1.4, 0.7)).face()
-    with pytest.raises(ql.BranchingError, match=r"near \(-?0\.7, 1\.2\d*\).*a stub standing out less far than it is thick"):
+    with pytest.raises(ql.BranchingError, match=r"a stub standing out less far than it is thick") as refused:
         ql.mesh_face(face, size=0.55)
+    x, y = (float(v) for v in re.search(r"near \((\S+), (\S+)\)", str(refused.value)).groups())
+    assert abs(x) < 2.5 and abs(y) < 1.5  # (at the slot, a cut's width from its walls)
+
+
+def test_ribs_on_opposite_sides_closer_than_the_strip_is_thick_are_refused_saying_where():
+    """A rib 1.88 x 0.41 under a 2.07 strip at x = -12 and one 0.84 x 0.53 on top at -9 (random_branches seed 72, with a
+    groove at 0): the top rib's junction takes the bottom one's foot for a cut, and the arm between them does not close.
+    The error names the place by the cut the arm starts from (at the bottom rib), not by the groove's cut the walk came
+    back to (0.28 from the groove, 9 from the ribs)."""
+    t = 2.07
+    face = (bd.Rectangle(30, t) + bd.Pos(-12, -(t / 2 + 0.195)) * bd.Rectangle(1.88, 0.43) + bd.Pos(-9, t / 2 + 0.255) * bd.Rectangle(0.84, 0.55)
+            - bd.Pos(0, -(t / 2 - 0.23)) * bd.Rectangle(0.56, 0.46)).face()
+    with pytest.raises(ql.BranchingError, match=r"closer together than its arms are wide near") as refused:
+        ql.mesh_face(face, size=t)
+    x, _ = (float(v) for v in re.search(r"near \((\S+), (\S+)\)", str(refused.value)).groups())
+    assert -13 < x < -8
 
 
 @pytest.mark.parametrize("width", [1.05, 1.5])

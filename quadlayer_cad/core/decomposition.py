@@ -567,8 +567,8 @@ def _next_end(start: float, end: float) -> float:
 
 def _arms(wires: Wires, cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ...]:
     """Each arm's boundary: from a cut's start forward along the loop to the next cut end, across that cut to its
-    start, and on until back at the first start. BranchingError, naming where, if a walk comes back to a cut it
-    has crossed before without closing."""
+    start, and on until back at the first start. BranchingError, naming the cut the walk started from, if it comes
+    back to a cut it has crossed before without closing (its arm's side runs past where a cut is missing or astray)."""
     ends = sorted(range(len(cuts)), key=lambda k: cuts[k].end)
     done, arms = set(), []
     for first in range(len(cuts)):
@@ -583,7 +583,7 @@ def _arms(wires: Wires, cuts: list[Cut]) -> tuple[tuple[Run | Crossing, ...], ..
             if k == first:
                 break
             if k in done:
-                x, y = wires.point(np.array([cuts[k].start, cuts[k].end])).mean(axis=0)
+                x, y = wires.point(np.array([cuts[first].start, cuts[first].end])).mean(axis=0)  # (the arm that does not close)
                 raise BranchingError(f"the face branches at points closer together than its arms are wide near ({x:.6g}, {y:.6g}): "
                                      "the cuts at its branch points do not split it into arms; faces whose branch points are "
                                      "at least an arm's width apart are meshed (two beads or ribs a little apart: move them "
