@@ -27,7 +27,7 @@ import numpy as np
 
 from ..errors import BranchingError, NotNarrowError
 from .axis_graph import branch_triangles, counter_clockwise, triangle_neighbours
-from .cuts import FILLET_REACH, arm_cut, crotch, crotch_point, ray_hit
+from .cuts import CROTCH_DEGREES, FILLET_REACH, arm_cut, crotch, crotch_point, ray_hit
 from .planar import cross, next_rows, norms, turn_degrees, units
 from .steps import CORNER_DEGREES, find_steps, step_blocks
 from .wires import Wires, distance_on
@@ -359,15 +359,16 @@ def _turning(wires: Wires, a: float, b: float, convex: bool = False) -> float:
     return float((np.maximum(turns, 0.0) if convex else turns).sum())
 
 
-def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tuple[list[tuple[float, float]], tuple]:
+def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray, near: float = 1.0) -> tuple[list[tuple[float, float]], tuple]:
     """The cuts (start, end) of the arms of the junction whose triangles have ``corners`` (k, 2) (repeats allowed),
-    fans along a side left out, and the crotch where each kept arm starts. Two arms are kept only where the run
-    between them either way is a nub's (:func:`_is_nub`: the nub is then part of the junction)."""
+    fans along a side left out, and the crotch where each kept arm starts (looked for ``near`` times as far as
+    :func:`_corner_reach` says). Two arms are kept only where the run between them either way is a nub's
+    (:func:`_is_nub`: the nub is then part of the junction)."""
     wires = corner_crotches.wires
     corners = corners[np.unique(corners.round(12), axis=0, return_index=True)[1]]  # (a repeat: the same to 12 digits)
     centre = corners.mean(axis=0)
     order = np.argsort(np.arctan2(corners[:, 1] - centre[1], corners[:, 0] - centre[0]))  # counter-clockwise round it
-    t, crotches = corner_crotches(corners[order])
+    t, crotches = corner_crotches(corners[order], near)
     first = int(np.argmin(t))  # from the first along the wires (as the outer wire runs)
     corners, t, crotches = np.roll(corners[order], -first, axis=0), np.roll(t, -first), crotches[first:] + crotches[:first]
     made = [arm_cut(wires, corners, t, crotches, k) for k in range(len(t))]
@@ -376,7 +377,11 @@ def _junction_cuts(corner_crotches: _CornerCrotches, corners: np.ndarray) -> tup
     kept = [k for k, (start, end) in enumerate(made) if not same[k] and not _along_boundary(wires, start, end)]  # nor a fan along a side
     kept = [k for i, k in enumerate(kept) if all(not _share_a_cut([made[k]], [made[j]]) for j in kept[:i])]  # (two corners' cuts to one crotch: one)
     stubs = [k for k, (start, end) in enumerate(made) if not same[k] and k not in kept and _stub_end(wires, start, end)]
-    if len(kept) == 1 and len(stubs) == 2:  # a head: the arm ends in a bar whose two stubs are no longer than thick
+    if len(kept) == 1 and len(stubs) == 2:  # a head: the arm ends in a bar whose two stubs are no longer than thick ...
+        nub = None if near != 1.0 or _closes_round(wires, [made[k] for k in sorted(kept + stubs)]) else (
+            _junction_cuts(corner_crotches, corners, NEAR_CROTCH))  # ... or a nub whose far corner took a crotch across the strip
+        if nub is not None and len(nub[0]) == 2 and _convex_between(wires, nub[0]):
+            return nub
         kept = sorted(kept + stubs)
     if len(kept) == 1 and (stub := _stub_across(wires, made[kept[0]], crotches)) is not None:  # a nub near the strip's end
         (a, b), (c, d) = made[kept[0]], stub
@@ -397,15 +402,15 @@ class _CornerCrotches:
         self._position: dict[tuple[float, float], float] = {}
         self._crotch: dict[tuple[float, float], tuple | None] = {}
 
-    def __call__(self, corners: np.ndarray) -> tuple[np.ndarray, tuple]:
+    def __call__(self, corners: np.ndarray, near: float = 1.0) -> tuple[np.ndarray, tuple]:
         """The wire positions (k,) of a junction's corners (k, 2), in their order round it, and the crotch each lies in
-        ((a, b) positions, or None), looked for within the junction's size."""
+        ((a, b) positions, or None), looked for within ``near`` times the junction's size."""
         keys = [tuple(c) for c in corners.tolist()]
         missing = [k for k in dict.fromkeys(keys) if k not in self._position]
         if missing:
             self._position.update(zip(missing, self.wires.located(np.array(missing)).tolist()))
         t = np.array([self._position[k] for k in keys])
-        reach = _corner_reach(corners)
+        reach = near * _corner_reach(corners)
         for x in t.tolist():
             if (x, reach) not in self._crotch:
                 self._crotch[x, reach] = crotch(self.wires, x, reach)
@@ -471,6 +476,35 @@ def _touching(corners: np.ndarray, crotch_sets: list[set]) -> list[list[int]]:
     for i in range(len(corners)):
         groups.setdefault(root(i), []).append(i)
     return list(groups.values())
+
+
+NEAR_CROTCH = 0.5
+"""Where a head's junction would not close round (:func:`_closes_round`), its corners' crotches are looked for again this
+many times as far: a rib's triangle whose corner across the strip found the crotch of a rib on the other side."""
+def _convex_between(wires: Wires, cuts: list[tuple[float, float]]) -> bool:
+    """Whether the two runs of the wire between two cuts (start, end) each lie on one wire with no crotch inside: a rib's
+    top and the straight side across it, not a lip over a slot's cavity."""
+    (a, b), (c, d) = cuts
+    return all(int(np.floor(x)) == int(np.floor(y)) and (_vertex_turns(wires, x, y) >= -CROTCH_DEGREES).all() for x, y in ((b, c), (d, a)))
+
+
+HEAD_RUN = 3.0
+"""A head's junction (an arm ending in a bar with two stubs) has no run of its boundary between its cuts longer than this many
+times its longest cut: a longer one runs along an arm the junction would swallow."""
+
+
+def _closes_round(wires: Wires, cuts: list[tuple[float, float]]) -> bool:
+    """Whether the junction of ``cuts`` (start, end), in loop order, closes round a head: each run of its boundary from a
+    cut's end on to the next cut's start lies on one wire and is at most HEAD_RUN times as long as the longest cut (not
+    round a rib across the strip whose arm beyond it the junction would swallow)."""
+    ends = wires.point(np.array(cuts).ravel()).reshape(-1, 2, 2)
+    longest = float(norms(ends[:, 1] - ends[:, 0]).max())
+    for (_, end), (start, _) in zip(cuts, cuts[1:] + cuts[:1]):
+        if int(np.floor(end)) != int(np.floor(start)):
+            return False
+        if distance_on(end, start) * wires.chain(end)[0].length > HEAD_RUN * longest:
+            return False
+    return True
 
 
 STUB = 2.5
