@@ -1049,18 +1049,34 @@ def test_a_t_slot_whose_lips_stand_out_less_than_they_are_thick_is_refused_sayin
     assert abs(x) < 2.5 and abs(y) < 1.5  # (at the slot, a cut's width from its walls)
 
 
-def test_ribs_on_opposite_sides_closer_than_the_strip_is_thick_are_refused_saying_where():
-    """A rib 1.88 x 0.41 under a 2.07 strip at x = -12 and one 0.84 x 0.53 on top at -9 (random_branches seed 72, with a
-    groove at 0): the top rib's junction takes the bottom one's foot for a cut, and the arm between them does not close.
-    The error names the place by the cut the arm starts from (at the bottom rib), not by the groove's cut the walk came
-    back to (0.28 from the groove, 9 from the ribs)."""
+@pytest.mark.parametrize("thicknesses, overlap", [((1.0, 1.0), 0.5), ((1.0, 1.0), 2.0), ((1.0, 1.5), 1.0), ((1.0, 1.5), 3.0),
+                                                    ((2.0, 1.0), 2.0), ((2.0, 1.0), 5.0)])
+def test_a_lap_joint_s_overlap_is_one_block_between_its_steps(thicknesses, overlap):
+    """Two plates overlapping by less than twice their thicknesses together (a welded lap joint, a joggle): the overlap
+    is one mapped block between the two steps' cuts, the plates arms. As an arm shorter than it is wide, the overlap was
+    refused ("a sharp corner") up to 1.5 times its thickness, and meshed at 0.73-0.87 past that."""
+    from user_shapes import lap_joint
+
+    face = lap_joint(thicknesses, overlap)
+    size = min(thicknesses)
+    for mesh in (ql.mesh_face(face, size=size), ql.mesh_face(face, size=size / 2, layers=3)):
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.95
+        assert sorted(name for name in mesh.element_sets if name != "FACE") == ["FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
+
+
+@pytest.mark.parametrize("gap", [1.6, 2.2, 2.6, 2.8, 3.0, 3.2])
+def test_ribs_on_opposite_sides_about_a_strip_thickness_apart_mesh(gap):
+    """A rib 1.88 x 0.41 under a 2.07 strip at x = -12 and one 0.84 x 0.53 on top ``gap`` further on, and a groove at 0
+    (random_branches seed 72 at gap 3). Between gaps 2.8 and 3 the top rib's triangle reached across the strip to the
+    bottom rib's foot: its junction took that foot and the top rib's for two stubs of a head and swallowed the strip's
+    end, and the arm between did not close (refused). The head is checked to close round; the crotches looked for again
+    nearer make it the top rib's own junction."""
     t = 2.07
-    face = (bd.Rectangle(30, t) + bd.Pos(-12, -(t / 2 + 0.195)) * bd.Rectangle(1.88, 0.43) + bd.Pos(-9, t / 2 + 0.255) * bd.Rectangle(0.84, 0.55)
-            - bd.Pos(0, -(t / 2 - 0.23)) * bd.Rectangle(0.56, 0.46)).face()
-    with pytest.raises(ql.BranchingError, match=r"closer together than its arms are wide near") as refused:
-        ql.mesh_face(face, size=t)
-    x, _ = (float(v) for v in re.search(r"near \((\S+), (\S+)\)", str(refused.value)).groups())
-    assert -13 < x < -8
+    face = (bd.Rectangle(30, t) + bd.Pos(-12, -(t / 2 + 0.195)) * bd.Rectangle(1.88, 0.43)
+            + bd.Pos(-12 + gap, t / 2 + 0.255) * bd.Rectangle(0.84, 0.55) - bd.Pos(0, -(t / 2 - 0.23)) * bd.Rectangle(0.56, 0.46)).face()
+    for size, layers in ((t, 1), (t / 2, 3)):
+        mesh = ql.mesh_face(face, size=size, layers=layers)
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.85
 
 
 @pytest.mark.parametrize("width", [1.05, 1.5])

@@ -24,7 +24,7 @@ import numpy as np
 
 from .curve import CurveChain
 from .cuts import ray_hit
-from .planar import norms, turn_degrees, units
+from .planar import cross, norms, turn_degrees, units
 from .wires import Wires
 
 __all__ = ["Step", "find_steps", "step_blocks"]
@@ -56,6 +56,10 @@ SHARED = 3.0
 LOW_RIB = 3.0
 """Two steps back to back, their thick side (a rib's top) shorter than this many times the strip's thickness: the rib
 and the strip under it are one block (stepping the layers up into it and down again would squeeze the templates)."""
+JOGGLE = 2.0
+"""Two steps on opposite sides facing each other over the thick part between them (a lap joint's overlap, a joggle),
+closer together than this many times its thickness: the thick part is one block between their cuts (an arm there
+would be shorter than it is wide)."""
 
 
 @dataclass(frozen=True)
@@ -140,6 +144,7 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
     blocks, paired = [], set()
     notched = [_partner(wires, steps, k, "thin_side", SHARED) for k in range(len(steps))]
     ribs = [None if notched[k] is not None else _partner(wires, steps, k, "thick_side", LOW_RIB) for k in range(len(steps))]
+    joggles = [_joggle_partner(wires, steps, k) for k in range(len(steps))]
     for k, step in enumerate(steps):
         if k in paired or any(_same_cut(wires, step, other) for other in steps[:k]):
             continue  # (a step either side at one place, a strip thinning on both sides: one cut, both beside it)
@@ -151,9 +156,10 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             other = steps[notched[k]]
             blocks.append((first, _cut(other.reflex, other.foot, other.face_after)))
             continue
-        if ribs[k] is not None and ribs[ribs[k]] == k and ribs[k] not in paired:
-            paired.add(ribs[k])  # (a low rib: its two steps back to back, the rib and the strip under it one block)
-            other = steps[ribs[k]]
+        back_to_back = next((p[k] for p in (ribs, joggles) if p[k] is not None and p[p[k]] == k and p[k] not in paired), None)
+        if back_to_back is not None:  # (a low rib's two steps, or a joggle's: the thick part between their cuts one block)
+            paired.add(back_to_back)
+            other = steps[back_to_back]
             blocks.append((first[::-1], _cut(other.reflex, other.foot, other.face_after)[::-1]))
             continue
         if step.end_block:  # the thick part to the strip's end is the block: the cut the other way round (it on the left)
@@ -194,6 +200,27 @@ def _partner(wires: Wires, steps: list[Step], k: int, shared: str, within: float
         return None
     return next((j for j, other in enumerate(steps) if j != k and other.wire == step.wire and getattr(other, shared) == edge
                  and other.face_after != step.face_after), None)
+
+
+def _joggle_partner(wires: Wires, steps: list[Step], k: int) -> int | None:
+    """The step on the other side of the strip facing step k over the thick part between them (a lap joint's overlap,
+    a joggle): each one's cut foot on the other's thick side, their cuts less than JOGGLE times the thick part's
+    thickness (the two steps' thin thicknesses together) apart; None if there is none."""
+    step = steps[k]
+    chain = wires.chains[step.wire]
+
+    def foot_side(s: Step) -> int:
+        return int(chain.member(np.array([s.foot - s.wire]))[0][0])
+
+    r, f = wires.point(np.array([step.reflex, step.foot]))
+    across = units(f - r)
+    for j, other in enumerate(steps):
+        if j == k or other.wire != step.wire or foot_side(step) != other.thick_side or foot_side(other) != step.thick_side:
+            continue
+        apart = abs(float(cross(across, wires.point(np.array([other.reflex]))[0] - r)))
+        if apart < JOGGLE * (step.thickness + other.thickness):
+            return j
+    return None
 
 
 def _ends_soon(chain: CurveChain, turns: np.ndarray, i: int, face_after: bool, foot: float, thickness: float,
