@@ -270,9 +270,17 @@ def find_ends(curves: list[Curve], fixed: int | None = None) -> tuple[tuple[int,
         k = int(np.where(turning, bound, -np.inf).argmax() if turning.any() else bound.argmax())
         # the sides far apart too (a face that branches, or bulges) is told later (its ratio rounded down: 1.9999 is not 2)
         tip = _tip_advice(curves, fixed)
+        ends = f"with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and {_edges_of(s2[k], c2[k], m)})"
+        if bound[k] >= MIN_SLENDERNESS and fixed is None:  # (slender enough: its ends are what is wrong)
+            why = ([f"with their corners they turn the boundary {off[k]:.0f}° off the 360° a strip's two ends turn it by (square "
+                    "corners or round caps)"] if off[k] > _ROUGHLY_ROUND_DEGREES else []) + (
+                [] if whole[k] else ["they run through a corner turning back into the face"])
+            raise (TaperedError if tip else NotNarrowError)(
+                f"the face is not a narrow strip: {ends} its long sides are {np.floor(1e3 * bound[k]) / 1e3:.4g} times as long as "
+                f"its ends, but those are no strip's ends: {' and '.join(why or ['they meet its sides with no corner'])}; a strip "
+                "that widens at an end (a bulb) or whose side runs back on itself is no one strip" + tip)
         raise (TaperedError if tip else NotNarrowError)(
-            f"the face is not a narrow strip: with the best choice of ends (edges {_edges_of(s1[k], c1[k], m)} and "
-            f"{_edges_of(s2[k], c2[k], m)}) its long sides are only {np.floor(1e3 * bound[k]) / 1e3:.4g} times as long as its ends; "
+            f"the face is not a narrow strip: {ends} its long sides are only {np.floor(1e3 * bound[k]) / 1e3:.4g} times as long as its ends; "
             f"expected at least {MIN_SLENDERNESS:g}" + ("" if fixed is None else f" ({STUB_SLENDERNESS:g} beyond a cut, its other end turning it round)")
             + tip
         )
