@@ -57,7 +57,7 @@ def test_the_property_search_runs_the_property_tests_body_over_seeded_strips(cap
 
 
 def test_stage_times_add_up_to_less_than_the_total():
-    rows = _benchmark("stage_times")["main"](["--repeat", "2", "--models", "hem", "taper"])
+    rows = _benchmark("stage_times")["main"](["--repeat", "6", "--models", "hem", "taper"])  # (best of 6: a sub-stage timed apart, under load)
     hem, taper = rows["hem"], rows["taper"]
     stages = ("CAD face -> sides", "face boundary", "closed-form columns", "stage 1 (all)", "branch + kink checks", "chordal axis",
               "axis sizing + bubbles", "columns + smoothing", "layers + tie-back", "guard")
