@@ -481,6 +481,8 @@ def _touching(corners: np.ndarray, crotch_sets: list[set]) -> list[list[int]]:
 NEAR_CROTCH = 0.5
 """Where a head's junction would not close round (:func:`_closes_round`), its corners' crotches are looked for again this
 many times as far: a rib's triangle whose corner across the strip found the crotch of a rib on the other side."""
+
+
 def _convex_between(wires: Wires, cuts: list[tuple[float, float]]) -> bool:
     """Whether the two runs of the wire between two cuts (start, end) each lie on one wire with no crotch inside: a rib's
     top and the straight side across it, not a lip over a slot's cavity."""

@@ -10,7 +10,8 @@ the step parallel::
     ─────────────────F────────F'   runs on from the second cut.
 
 Two steps facing each other along one thin side closer than three times the thickness (a notch) share one block
-between their cuts; two at one place, either side of the strip, one cut. Where the thick part runs on to the strip's
+between their cuts; two at one place, either side of the strip, one cut; two on opposite sides facing each other over
+a short thick part (a lap joint's overlap, a joggle), that part as one block between their cuts. Where the thick part runs on to the strip's
 end within twice its thickness (a lip at the end), it is the block, a junction of the step's cut alone. Steps are
 looked for only where no branch point's cut is near: a step at a junction (a T whose bar is thicker on one side of
 its stem) is that junction's.
