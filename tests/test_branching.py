@@ -1050,17 +1050,30 @@ def test_a_t_slot_whose_lips_stand_out_less_than_they_are_thick_is_refused_sayin
 
 
 @pytest.mark.parametrize("thicknesses, overlap", [((1.0, 1.0), 0.5), ((1.0, 1.0), 2.0), ((1.0, 1.5), 1.0), ((1.0, 1.5), 3.0),
-                                                    ((2.0, 1.0), 2.0), ((2.0, 1.0), 5.0)])
+                                                    ((2.0, 1.0), 2.0), ((2.0, 1.0), 5.0), ((1.0, 1.0), 8.0)])
 def test_a_lap_joint_s_overlap_is_one_block_between_its_steps(thicknesses, overlap):
-    """Two plates overlapping by less than twice their thicknesses together (a welded lap joint, a joggle): the overlap
-    is one mapped block between the two steps' cuts, the plates arms. As an arm shorter than it is wide, the overlap was
-    refused ("a sharp corner") up to 1.5 times its thickness, and meshed at 0.73-0.87 past that."""
+    """Two plates overlapping (a lap joint, a joggle where the overlap is short): the overlap is one mapped block between
+    the two steps' cuts, the plates arms. As an arm (shorter than it is wide where short), the overlap was refused ("a
+    sharp corner") up to 1.5 times its thickness, and meshed at 0.73-0.87 past that."""
     from user_shapes import lap_joint
 
     face = lap_joint(thicknesses, overlap)
     size = min(thicknesses)
     for mesh in (ql.mesh_face(face, size=size), ql.mesh_face(face, size=size / 2, layers=3)):
         assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.95
+        assert sorted(name for name in mesh.element_sets if name != "FACE") == ["FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
+
+
+@pytest.mark.parametrize("overlap, leg", [(1.5, 0.5), (1.5, 0.8), (6.0, 0.5), (6.0, 0.8)])
+def test_a_welded_lap_joint_s_overlap_and_welds_are_one_block(overlap, leg):
+    """A lap joint with fillet welds drawn as triangles in its re-entrant corners: each step's corner is chamfered by the
+    weld's face (two re-entrant corners of 45°), refused ("a sharp corner") at every overlap. The weld's face and the
+    plate's end are the step's face; the overlap and both welds one block."""
+    from user_shapes import welded_lap_joint
+
+    face = welded_lap_joint(overlap, leg)
+    for mesh in (ql.mesh_face(face, size=1.0), ql.mesh_face(face, size=0.5, layers=3)):
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.84
         assert sorted(name for name in mesh.element_sets if name != "FACE") == ["FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
 
 

@@ -458,6 +458,14 @@ def lap_joint(thicknesses=(1.0, 1.5), overlap: float = 1.0):
     return (bd.Pos(-10 + overlap / 2, t1 / 2) * bd.Rectangle(20, t1) + bd.Pos(10 - overlap / 2, t1 + t2 / 2) * bd.Rectangle(20, t2)).face()
 
 
+def welded_lap_joint(overlap: float = 6.0, leg: float = 0.8, thicknesses=(1.0, 1.0)):
+    """A lap joint (two plates 20 long overlapping by ``overlap``) with a fillet weld of legs ``leg`` drawn as a triangle
+    in each re-entrant corner, the whole drawn as one polygon: each step's corner chamfered by the weld's face."""
+    (t1, t2), a, b, run = thicknesses, -overlap / 2, overlap / 2, 20.0 - overlap
+    return bd.Polygon((a - run, 0), (b, 0), (b, t1 - leg), (b + leg, t1), (b + run, t1), (b + run, t1 + t2), (a, t1 + t2),
+                      (a, t1 + leg), (a - leg, t1), (a - run, t1), align=None).face()
+
+
 def stepped_strip():
     """A strip 2 thick for 10, then 1.5 thick for 10, its bottom side straight: one step in its thickness."""
     return (bd.Pos(-5, 0) * bd.Rectangle(10, 2) + bd.Pos(5, -0.25) * bd.Rectangle(10, 1.5)).face()
@@ -708,7 +716,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "rib_on_a_strip": rib_on_a_strip, "rib_beside_a_deep_groove": rib_beside_a_deep_groove, "groove_under_a_step": groove_under_a_step,
             "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,
             "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
-            "stepped_strip": stepped_strip, "lap_joint": lap_joint, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
+            "stepped_strip": stepped_strip,
+            "lap_joint": lap_joint, "welded_lap_joint": welded_lap_joint, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,
             "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "leaning_step": leaning_step,
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,

@@ -11,7 +11,8 @@ the step parallel::
 
 Two steps facing each other along one thin side closer than three times the thickness (a notch) share one block
 between their cuts; two at one place, either side of the strip, one cut; two on opposite sides facing each other over
-a short thick part (a lap joint's overlap, a joggle), that part as one block between their cuts. Where the thick part runs on to the strip's
+a short thick part (a lap joint's overlap, a joggle), that part as one block between their cuts. R may be chamfered
+(a fillet weld drawn as a triangle in it): the chamfer and the face are then the step's face. Where the thick part runs on to the strip's
 end within twice its thickness (a lip at the end), it is the block, a junction of the step's cut alone. Steps are
 looked for only where no branch point's cut is near: a step at a junction (a T whose bar is thicker on one side of
 its stem) is that junction's.
@@ -57,10 +58,16 @@ SHARED = 3.0
 LOW_RIB = 3.0
 """Two steps back to back, their thick side (a rib's top) shorter than this many times the strip's thickness: the rib
 and the strip under it are one block (stepping the layers up into it and down again would squeeze the templates)."""
-JOGGLE = 2.0
+WELD = 1.5
+"""A step's re-entrant corner may be chamfered (a fillet weld drawn as a triangle in it: two re-entrant corners, each
+turning by at least half STEP_CORNER_DEGREES) by a face up to this many times the thin part's thickness long (a weld
+whose legs are as long as the plate is thick: 1.41)."""
+JOGGLE = 8.0
 """Two steps on opposite sides facing each other over the thick part between them (a lap joint's overlap, a joggle),
-closer together than this many times its thickness: the thick part is one block between their cuts (an arm there
-would be shorter than it is wide)."""
+closer together than this many times its thickness: the thick part is one block between their cuts. As an arm it was
+refused up to 1.5 thicknesses long (shorter than wide), and 0.73-0.87 up to 8; as a block, 1.0 (a plain lap joint;
+0.92 with its welds), the sizes asked for kept; a welded lap joint's thick arm, its end the cut and the weld's faces,
+was refused at any length."""
 
 
 @dataclass(frozen=True)
@@ -87,40 +94,54 @@ def find_steps(wires: Wires) -> list[Step]:
     steps = []
     for w, chain in enumerate(wires.chains):
         turns, m = wires.vertex_turns(w), len(chain.curves)
-        reflex_vertices = np.flatnonzero(turns <= -STEP_CORNER_DEGREES)
+        reflex_vertices = np.flatnonzero(turns <= -0.5 * STEP_CORNER_DEGREES)
         if not len(reflex_vertices):
             continue
         ends = wires.end_tangents(w)  # (m, 2, 2)
         for i in reflex_vertices:
-            for face_after in (True, False):
-                face, corner = (i, (i + 1) % m) if face_after else ((i - 1) % m, (i - 1) % m)
-                thin, thick = ((i - 1) % m, (i + 1) % m) if face_after else (i, (i - 2) % m)
-                if turns[corner] < STEP_CORNER_DEGREES or not _straight(ends[face]):
+            for face_after, faces in ((True, 1), (True, 2), (False, 1), (False, 2)):
+                if faces == 2 and any(s.wire == w and s.reflex == w + float(chain.bounds[i]) and s.face_after == face_after for s in steps):
+                    continue  # (a step of one face found: no second look)
+                sign = 1 if face_after else -1
+                face_edges = [(i + j) % m if face_after else (i - 1 - j) % m for j in range(faces)]
+                corners = [(i + sign * (j + 1)) % m for j in range(faces)]  # C (the last) and, for two faces, R's chamfer's other end
+                thin, thick = ((i - 1) % m if face_after else i), (i + sign * faces + (0 if face_after else -1)) % m
+                if turns[corners[-1]] < STEP_CORNER_DEGREES or not all(_straight(ends[f]) for f in face_edges):
                     continue
+                reflex_turn = float(turns[i] + (turns[corners[0]] if faces == 2 else 0.0))
+                if reflex_turn > -STEP_CORNER_DEGREES or (faces == 2 and max(turns[i], turns[corners[0]]) > -0.5 * STEP_CORNER_DEGREES):
+                    continue  # (R turns in by STEP_CORNER_DEGREES at once, or in two turns at the ends of a chamfer: a weld's face)
                 along = ends[thin, 1] if face_after else ends[thin, 0]  # the thin side's direction at R
                 beyond = ends[thick, 0] if face_after else ends[thick, 1]  # the thick side's, at C
                 inward = np.array([-along[1], along[0]])  # (the face lies on the left of its wire)
-                outward = ends[face, 0] if face_after else -ends[face, 0]  # from R to C
+                reflex = w + float(chain.bounds[i])
+                r, c = wires.point(np.array([reflex, w + float(chain.bounds[corners[-1]])]))
+                outward = units(c - r)  # from R to C
+                face_length = float(norms(c - r))
                 lean = abs(float(turn_degrees(along[None], beyond[None])[0]))
-                if lean > HEAD_DEGREES:  # (beyond PARALLEL_DEGREES only a head's, below)
+                if lean > (HEAD_DEGREES if faces == 1 else PARALLEL_DEGREES):  # (beyond PARALLEL_DEGREES only a head's, below)
                     continue
                 if abs(float(turn_degrees(outward[None], -inward[None])[0])) > SQUARE_DEGREES:
                     continue
-                reflex = w + float(chain.bounds[i])
-                r = wires.point(np.array([reflex]))[0]
                 foot = ray_hit(wires, r, inward)
-                thickness = None if foot is None else float(norms(wires.point(np.array([foot]))[0] - r))
+                if foot is None:
+                    continue  # (no strip's side across)
+                thickness = float(norms(wires.point(np.array([foot]))[0] - r))
                 far = (i - 1) % m if face_after else (i + 1) % m  # the thin side's other end: a notch's other corner?
                 short = chain.curves[thin].length < thickness and turns[far] > -STEP_CORNER_DEGREES
-                if thickness is None or (short and not _low_rib_near_the_end(chain, ends, turns, i, face_after, thickness)):
-                    continue  # (no strip's side, a short end; a notch's floor may be short, and a low rib's stub to the end)
-                end_block = _ends_soon(chain, turns, i, face_after, foot - w, thickness, wires.edge_turns(w))
+                if short and (faces == 2 or not _low_rib_near_the_end(chain, ends, turns, i, face_after, thickness)):
+                    continue  # (a short end; a notch's floor may be short, and a low rib's stub to the end)
+                if faces == 2 and chain.curves[face_edges[0]].length > WELD * thickness:
+                    continue  # (R's chamfer a weld's face, no longer than WELD times the thin part's thickness)
+                end_block = faces == 1 and _ends_soon(chain, turns, i, face_after, foot - w, thickness, wires.edge_turns(w))
                 if lean > PARALLEL_DEGREES and not end_block:
                     continue  # (a thick side leaning off the thin one: only a head at the strip's end, an arrow's)
-                beside = turns[(i + 2) % m if face_after else (i - 2) % m] <= -STEP_CORNER_DEGREES  # the thick side ends at a rib's foot
-                if not end_block and not beside and chain.curves[thick].length < RUN_ON * chain.curves[face].length:
+                beside = turns[(thick + 1) % m if face_after else thick] <= -STEP_CORNER_DEGREES  # the thick side ends at a rib's foot
+                if faces == 2 and beside:
+                    continue  # (two faces only for a plain step: a weld's face and the plate's end)
+                if not end_block and not beside and chain.curves[thick].length < RUN_ON * face_length:
                     continue  # (a bend's leg, a strip's end)
-                if beside and not end_block and _straight_under(chain, turns, foot - w, face_after) < chain.curves[face].length:
+                if beside and not end_block and _straight_under(chain, turns, foot - w, face_after) < face_length:
                     continue  # (a bend's leg up to a stem's foot: a hat's wall, its top a T's bar, the flange's far side turning up at once)
                 steps.append(Step(w, reflex, foot, face_after, thickness, int(thin), end_block, int(thick)))
     return steps
@@ -145,7 +166,8 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
     blocks, paired = [], set()
     notched = [_partner(wires, steps, k, "thin_side", SHARED) for k in range(len(steps))]
     ribs = [None if notched[k] is not None else _partner(wires, steps, k, "thick_side", LOW_RIB) for k in range(len(steps))]
-    joggles = [_joggle_partner(wires, steps, k) for k in range(len(steps))]
+    joggles = [None if notched[k] is not None else _joggle_partner(wires, steps, k) for k in range(len(steps))]
+    joggles = [j if j is None or notched[j] is None else None for j in joggles]  # (a notch's step is the notch's)
     for k, step in enumerate(steps):
         if k in paired or any(_same_cut(wires, step, other) for other in steps[:k]):
             continue  # (a step either side at one place, a strip thinning on both sides: one cut, both beside it)
