@@ -1064,11 +1064,12 @@ def test_a_lap_joint_s_overlap_is_one_block_between_its_steps(thicknesses, overl
         assert sorted(name for name in mesh.element_sets if name != "FACE") == ["FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
 
 
-@pytest.mark.parametrize("overlap, leg", [(1.5, 0.5), (1.5, 0.8), (6.0, 0.5), (6.0, 0.8)])
+@pytest.mark.parametrize("overlap, leg", [(1.5, 0.5), (1.5, 0.8), (4.0, 0.6), (6.0, 0.5), (6.0, 0.8)])
 def test_a_welded_lap_joint_s_overlap_and_welds_are_one_block(overlap, leg):
     """A lap joint with fillet welds drawn as triangles in its re-entrant corners: each step's corner is chamfered by the
-    weld's face (two re-entrant corners of 45°), refused ("a sharp corner") at every overlap. The weld's face and the
-    plate's end are the step's face; the overlap and both welds one block."""
+    weld's face (two re-entrant corners of 45°), refused ("a sharp corner") at every overlap but 4, where the strip
+    pipeline took the welds' corners for lone corners (0.37; 0.66 in 3 layers). The weld's face and the plate's end are
+    the step's face; the overlap and both welds one block; a strip mesh worse than the pieces' gives way to it."""
     from user_shapes import welded_lap_joint
 
     face = welded_lap_joint(overlap, leg)

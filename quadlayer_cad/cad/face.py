@@ -238,9 +238,32 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
             except InvertedElementError as advised:
                 exc = advised
         raise type(exc)(f"{exc}. {_ends_taken(sides) if branching is None else _branches_too(exc, branching)}") from None
-    if checked.cuts:
+    mesh = mesh if frame is None else replace(mesh, frame=frame)
+    if ends is None:  # (a poor strip round corners of a face that steps or branches: its pieces', if better)
+        mesh = _better_in_pieces(mesh, topods, size, checked, name, curves, frame)
+    if checked.cuts and len(mesh.element_sets) == 1:
         raise OptionError("cuts= moves the cuts of a face that branches; this face is one strip and has none")
-    return mesh if frame is None else replace(mesh, frame=frame)
+    return mesh
+
+
+PIECES_BELOW = 0.68
+"""A strip mesh whose worst element is below this (a sharp bend's 0.707) is compared with the face's mesh piece by piece."""
+
+
+def _better_in_pieces(strip: QuadMesh, topods, size: SizeLike, options: MeshOptions, name: str, curves: list, frame) -> QuadMesh:
+    """The strip mesh of a face, or, where its worst element is below PIECES_BELOW, the face's mesh piece by piece
+    (:func:`_mesh_if_branching`) if the face steps or branches and that mesh's worst element is better: a welded lap
+    joint met the strip pipeline's lone corners at its welds at one overlap (0.35 and 0.66), and meshes at 0.92 in pieces."""
+    worst = float(scaled_jacobian(strip.nodes, strip.quads).min())
+    if worst >= PIECES_BELOW:
+        return strip
+    try:
+        pieces = _mesh_if_branching(topods, size, options, name, NotNarrowError("a poor strip"), [curves], frame)
+    except NotNarrowError:
+        return strip
+    if isinstance(pieces, QuadMesh) and float(scaled_jacobian(pieces.nodes, pieces.quads).min()) > worst:
+        return pieces
+    return strip
 
 
 def _branches_too(exc: Exception, branching: NotNarrowError) -> str:
