@@ -1078,6 +1078,20 @@ def test_a_welded_lap_joint_s_overlap_and_welds_are_one_block(overlap, leg):
         assert sorted(name for name in mesh.element_sets if name != "FACE") == ["FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
 
 
+@pytest.mark.parametrize("middle, overlap", [(1.0, 3.0), (1.5, 6.0), (2.0, 4.0), (2.0, 6.0)])
+def test_a_double_lap_joint_s_overlap_is_a_patch_with_three_arms(middle, overlap):
+    """A plate ending between two plates that overlap it (a double lap joint): the overlap is wide, a patch, whose
+    mouths included the fans into its corners at the outer plates' ends, cut off as arms that were no strips (refused:
+    "a sharp corner"). A mouth whose cut runs round a corner (the wire between its ends at most STUB times as long as it)
+    is none: the patch has three arms."""
+    from user_shapes import double_lap_joint
+
+    face = double_lap_joint(1.0, middle, overlap)
+    for mesh in (ql.mesh_face(face, size=1.0), ql.mesh_face(face, size=0.5, layers=3)):
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.7
+        assert sum(name.startswith("FACE_ARM") for name in mesh.element_sets) == 3
+
+
 @pytest.mark.parametrize("gap", [1.6, 2.2, 2.6, 2.8, 3.0, 3.2])
 def test_ribs_on_opposite_sides_about_a_strip_thickness_apart_mesh(gap):
     """A rib 1.88 x 0.41 under a 2.07 strip at x = -12 and one 0.84 x 0.53 on top ``gap`` further on, and a groove at 0

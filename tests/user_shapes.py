@@ -466,6 +466,13 @@ def welded_lap_joint(overlap: float = 6.0, leg: float = 0.8, thicknesses=(1.0, 1
                       (a, t1 + leg), (a - leg, t1), (a - run, t1), align=None).face()
 
 
+def double_lap_joint(thickness: float = 1.0, middle: float = 1.5, overlap: float = 6.0):
+    """A double lap joint: a plate ``middle`` thick ending between two plates ``thickness`` thick that overlap it by
+    ``overlap`` and run on the other way, a slot between them, unioned."""
+    return (bd.Pos(-10 + overlap / 2, 0) * bd.Rectangle(20, middle) + bd.Pos(10 - overlap / 2, (middle + thickness) / 2) * bd.Rectangle(20, thickness)
+            + bd.Pos(10 - overlap / 2, -(middle + thickness) / 2) * bd.Rectangle(20, thickness)).face()
+
+
 def stepped_strip():
     """A strip 2 thick for 10, then 1.5 thick for 10, its bottom side straight: one step in its thickness."""
     return (bd.Pos(-5, 0) * bd.Rectangle(10, 2) + bd.Pos(5, -0.25) * bd.Rectangle(10, 1.5)).face()
@@ -716,8 +723,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "rib_on_a_strip": rib_on_a_strip, "rib_beside_a_deep_groove": rib_beside_a_deep_groove, "groove_under_a_step": groove_under_a_step,
             "trapezoid_rib": trapezoid_rib, "ribs_off_both_sides": ribs_off_both_sides,
             "t_stem_at_the_end": t_stem_at_the_end, "i_beam_offset_web": i_beam_offset_web, "notched_strip": notched_strip,
-            "stepped_strip": stepped_strip,
-            "lap_joint": lap_joint, "welded_lap_joint": welded_lap_joint, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
+            "stepped_strip": stepped_strip, "thinned_both_sides": thinned_both_sides, "plateau_strip": plateau_strip,
+            "lap_joint": lap_joint, "welded_lap_joint": welded_lap_joint, "double_lap_joint": double_lap_joint,
             "groove_near_the_end": groove_near_the_end, "grooved_ring": grooved_ring, "lip_at_the_end": lip_at_the_end,
             "taller_lip_at_the_end": lambda: lip_at_the_end(1.0), "leaning_step": leaning_step,
             "bead_on_strip": bead_on_strip, "half_round_rib": lambda: bead_on_strip(0.75), "arc_bead": arc_bead,

@@ -127,7 +127,10 @@ def decompose(wires: Wires, vertices: np.ndarray, triangles: np.ndarray, width: 
             t = wires.located(corners)
             reach = FILLET_REACH * float(norms(corners[1] - corners[0]))
             crotches = tuple(crotch(wires, float(x), reach) for x in t)
-            cuts.append(Cut(*arm_cut(wires, corners, t, crotches, 0), -1, len(cuts) - first, len(patches)))
+            made = arm_cut(wires, corners, t, crotches, 0)
+            if _along_boundary(wires, *made):
+                continue  # (a fan into a corner of the patch, no arm: a double lap joint's overlap, its plates' ends)
+            cuts.append(Cut(*made, -1, len(cuts) - first, len(patches)))
         patches.append(Patch(tuple(sorted(range(first, len(cuts)), key=lambda k: cuts[k].start))))
     narrow = [j for j, t in enumerate(junction_triangles) if not wide[t]]
     corner_crotches = _CornerCrotches(wires)
