@@ -1078,6 +1078,21 @@ def test_a_welded_lap_joint_s_overlap_and_welds_are_one_block(overlap, leg):
         assert sorted(name for name in mesh.element_sets if name != "FACE") == ["FACE_ARM_0", "FACE_ARM_1", "FACE_JUNCTION_0"]
 
 
+def test_a_poor_strip_mesh_stands_where_meshing_the_face_in_pieces_fails(monkeypatch):
+    """The welded lap joint at an overlap of 4 meshes as one strip at 0.37, and in pieces at 0.92; where meshing it in
+    pieces raises (an inverted element, say), the strip's mesh is returned, not the error."""
+    from user_shapes import welded_lap_joint
+
+    import quadlayer_cad.cad.face as face_module
+
+    def fails(*args, **kwargs):
+        raise ql.InvertedElementError("in pieces")
+
+    monkeypatch.setattr(face_module, "_mesh_if_branching", fails)
+    mesh = ql.mesh_face(welded_lap_joint(4.0, 0.6), size=1.0)
+    assert list(mesh.element_sets) == ["FACE"] and mesh.quality()["min_scaled_jacobian"] < face_module.PIECES_BELOW
+
+
 @pytest.mark.parametrize("middle, overlap", [(1.0, 3.0), (1.5, 6.0), (2.0, 4.0), (2.0, 6.0)])
 def test_a_double_lap_joint_s_overlap_is_a_patch_with_three_arms(middle, overlap):
     """A plate ending between two plates that overlap it (a double lap joint): the overlap is wide, a patch, whose

@@ -30,7 +30,17 @@ from ..core.short_edges import POOR, short_edges_at_poor_elements
 from ..core.sides import StripSides, sides_from_loop
 from ..core.sizing import SizeLike
 from ..core.strip import mesh_sides
-from ..errors import BranchingError, GeometryError, InvertedElementError, MeshCheckError, NotNarrowError, OptionError, QuadLayerWarning, TaperedError
+from ..errors import (
+    BranchingError,
+    GeometryError,
+    InvertedElementError,
+    MeshCheckError,
+    NotNarrowError,
+    OptionError,
+    QuadLayerError,
+    QuadLayerWarning,
+    TaperedError,
+)
 from .occ import edge_loop, face_frame, face_from_wire, hole_count, outer_edges, ring_edges, sub_shapes, to_plane_coordinates, wire_edges_of
 
 __all__ = ["mesh_face", "mesh_faces", "axis_graph", "face_loops", "face_sides", "ring_sides", "face_in_plane", "to_topods_face", "face_edges", "pick_face"]
@@ -259,7 +269,7 @@ def _better_in_pieces(strip: QuadMesh, topods, size: SizeLike, options: MeshOpti
         return strip
     try:
         pieces = _mesh_if_branching(topods, size, options, name, NotNarrowError("a poor strip"), [curves], frame)
-    except NotNarrowError:
+    except QuadLayerError:  # (in pieces it fails, an element inverted or a size field's count too: the strip stands)
         return strip
     if isinstance(pieces, QuadMesh) and float(scaled_jacobian(pieces.nodes, pieces.quads).min()) > worst:
         return pieces
