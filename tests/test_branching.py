@@ -1093,6 +1093,19 @@ def test_a_poor_strip_mesh_stands_where_meshing_the_face_in_pieces_fails(monkeyp
     assert list(mesh.element_sets) == ["FACE"] and mesh.quality()["min_scaled_jacobian"] < face_module.PIECES_BELOW
 
 
+@pytest.mark.parametrize("t, below, above, gap", [(1.65, (3.24, 1.07), (2.91, 0.65), 2.13), (1.57, (2.46, 0.79), (3.0, 1.09), 2.53),
+                                                  (1.72, (3.33, 0.62), (1.9, 0.34), 2.04)])
+def test_plateaus_on_opposite_sides_that_overlap_along_the_strip_are_one_block(t, below, above, gap):
+    """A plateau under the strip and one on top ``gap`` further on, overlapping along it: each plateau's two steps are a
+    low rib's, and the steps where they overlap a joggle's; the blocks of the two ribs overlapped, and the face was
+    refused ("a sharp corner"). Steps linked back to back in a row are one block, from the first one's cut to the last's."""
+    (w1, h1), (w2, h2) = below, above
+    face = (bd.Rectangle(30, t) + bd.Pos(-5, -(t / 2 + h1 / 2 - 0.01)) * bd.Rectangle(w1, h1 + 0.02)
+            + bd.Pos(-5 + gap, t / 2 + h2 / 2 - 0.01) * bd.Rectangle(w2, h2 + 0.02)).face()
+    for mesh in (ql.mesh_face(face, size=t), ql.mesh_face(face, size=t / 2, layers=3)):
+        assert coverage_problems(mesh, face) == [] and mesh.quality()["min_scaled_jacobian"] > 0.6
+
+
 @pytest.mark.parametrize("middle, overlap", [(1.0, 3.0), (1.5, 6.0), (2.0, 4.0), (2.0, 6.0)])
 def test_a_double_lap_joint_s_overlap_is_a_patch_with_three_arms(middle, overlap):
     """A plate ending between two plates that overlap it (a double lap joint): the overlap is wide, a patch, whose

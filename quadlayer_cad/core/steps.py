@@ -168,6 +168,11 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
     ribs = [None if notched[k] is not None else _partner(wires, steps, k, "thick_side", LOW_RIB) for k in range(len(steps))]
     joggles = [None if notched[k] is not None else _joggle_partner(wires, steps, k) for k in range(len(steps))]
     joggles = [j if j is None or notched[j] is None else None for j in joggles]  # (a notch's step is the notch's)
+    partners: dict[int, set[int]] = {}  # steps back to back (a low rib's two, a joggle's), both ways
+    for found in (ribs, joggles):
+        for k, j in enumerate(found):
+            if j is not None and found[j] == k:
+                partners.setdefault(k, set()).add(j)
     for k, step in enumerate(steps):
         if k in paired or any(_same_cut(wires, step, other) for other in steps[:k]):
             continue  # (a step either side at one place, a strip thinning on both sides: one cut, both beside it)
@@ -179,11 +184,12 @@ def step_blocks(wires: Wires, steps: list[Step]) -> list[tuple[tuple[float, floa
             other = steps[notched[k]]
             blocks.append((first, _cut(other.reflex, other.foot, other.face_after)))
             continue
-        back_to_back = next((p[k] for p in (ribs, joggles) if p[k] is not None and p[p[k]] == k and p[k] not in paired), None)
-        if back_to_back is not None:  # (a low rib's two steps, or a joggle's: the thick part between their cuts one block)
-            paired.add(back_to_back)
-            other = steps[back_to_back]
-            blocks.append((first[::-1], _cut(other.reflex, other.foot, other.face_after)[::-1]))
+        if k in partners:  # (a low rib's two steps, or a joggle's: the thick part between their cuts one block)
+            chained = _chained(partners, k)  # (plateaus on both sides overlapping: a rib's steps and a joggle's, in a row)
+            paired.update(chained)
+            ends = [j for j in chained if len(partners[j]) == 1] if len(chained) > 2 else chained
+            if len(ends) == 2:
+                blocks.append(tuple(_cut(steps[j].reflex, steps[j].foot, steps[j].face_after)[::-1] for j in sorted(ends)))
             continue
         if step.end_block:  # the thick part to the strip's end is the block: the cut the other way round (it on the left)
             blocks.append((first[::-1],))
@@ -223,6 +229,16 @@ def _partner(wires: Wires, steps: list[Step], k: int, shared: str, within: float
         return None
     return next((j for j, other in enumerate(steps) if j != k and other.wire == step.wire and getattr(other, shared) == edge
                  and other.face_after != step.face_after), None)
+
+
+def _chained(partners: dict[int, set[int]], k: int) -> list[int]:
+    """The steps linked to step k by ``partners`` (each step's, both ways), k among them, ascending."""
+    found, stack = {k}, [k]
+    while stack:
+        for j in partners[stack.pop()] - found:
+            found.add(j)
+            stack.append(j)
+    return sorted(found)
 
 
 def _joggle_partner(wires: Wires, steps: list[Step], k: int) -> int | None:
