@@ -25,6 +25,7 @@ from user_shapes import (
     stiffened_panel,
     t_joint,
     t_joint_welded,
+    v_ring_seal,
     y_joint,
     y_joint_filleted,
 )
@@ -1248,3 +1249,16 @@ def test_a_cross_refused_for_a_detail_in_one_arm_is_told_it_branches_not_which_s
     message = str(refused.value)
     assert "0.0143 from a corner turning by 69°" in message and "leave a detail that small out" in message
     assert "The face branches" in message and "short ends were taken" not in message and "ends=" not in message
+
+
+@pytest.mark.parametrize("angle, size", [(a, s) for a in (30.0, 40.0) for s in (1.0, 0.5)])
+def test_a_v_ring_seals_lip_leaving_its_wide_body_at_a_slant_is_an_arm_off_one_patch(angle, size):
+    # (its foot's crotch was taken for a step's, a block beside the patch: refused at 30°; at one element across the lip,
+    # the body's corner by the lip was in a patch triangle's side, the quad across the crotch inverted)
+    face = v_ring_seal(angle)
+    mesh = ql.mesh_face(face, size=size)
+    assert sorted(n for n in mesh.element_sets if n != "FACE") == ["FACE_ARM_0", "FACE_PATCH_0"]
+    assert coverage_problems(mesh, face) == []
+    assert_conforming(mesh)
+    assert mesh.quality()["min_scaled_jacobian"] >= 0.58
+

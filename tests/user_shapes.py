@@ -703,6 +703,15 @@ def t_slot_rail(height: float = 6.0, opening: float = 2.0, lip: float = 1.5, cav
     return (bd.Rectangle(30, height) - bd.Pos(0, top - lip / 2) * bd.Rectangle(opening, lip)
             - bd.Pos(0, top - lip - cavity[1] / 2) * bd.Rectangle(*cavity)).face()
 
+def v_ring_seal(angle: float = 40.0):
+    """A V-ring seal's section: a 5 x 6 body (too wide for a strip: a wide patch) and a lip 1.2 thick and 9 long leaving its
+    top near the corner, leaning ``angle`` degrees outward, drawn as a rotated rectangle unioned with the body (its foot
+    sunk into the body, a short flat left between the lip and the corner)."""
+    body = bd.Rectangle(5, 6, align=(bd.Align.MIN, bd.Align.MIN))
+    lip = bd.Pos(3.5, 5.5) * bd.Rot(0, 0, -angle) * bd.Rectangle(1.2, 9, align=(bd.Align.CENTER, bd.Align.MIN))
+    return (body + lip).face()
+
+
 BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_welded": t_joint_welded,
             "y_joint_filleted": y_joint_filleted, "stiffened_panel": stiffened_panel, "t_joint_xz": t_joint_xz,
             "cross": cross, "cross_welded": lambda: cross_welded(), "disc_with_arms": disc_with_arms, "i_beam_rolled": i_beam_rolled,
@@ -733,7 +742,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "i_beam_stubby_head": i_beam_stubby_head, "beads_close_together": beads_close_together, "hat_with_a_fin": hat_with_a_fin,
             "slanted_groove": slanted_groove, "t_slot_rail": t_slot_rail,
             "beads_in_a_row": beads_in_a_row, "fin_standing_at_60": fin_standing_on_a_bar,
-            "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0)}
+            "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0), "v_ring_seal": v_ring_seal,
+            "v_ring_seal_at_30": lambda: v_ring_seal(30.0)}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

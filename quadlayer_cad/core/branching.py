@@ -279,11 +279,11 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     junctions: list[int] = []  # the junctions whose next plans are tried
     floors: dict[int, int] = {}  # counts cuts were raised to, where a short arm could not step to its junction's
 
-    def assembled(as_patches: frozenset = frozenset()) -> QuadMesh:
+    def assembled(as_patches: frozenset = frozenset(), even_corners: bool = False) -> QuadMesh:
         while True:
             try:
                 return _assembled(decomposition, arms, ranks, field, options, face_name, edge_names, names, edges, edge_ids, curves,
-                                  made, as_patches, floors)
+                                  made, as_patches, floors, even_corners)
             except _Short as short:  # the arm's count at the cut taken for the junction's, and the plans made again
                 if floors.get(short.cut, 0) >= short.count or len(floors) >= _RAISED_CUTS:
                     raise
@@ -342,6 +342,15 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
             finally:
                 floors.clear()
                 floors.update(saved)
+    if decomposition.patches and not decomposition.junctions and (best is None or best_worst < _FAIR):
+        try:  # a wide patch's sharp corners in its triangles' sides' middles (a lip leaving a block at a slant past a short flat)
+            mesh = assembled(even_corners=True)
+            worst = float(scaled_jacobian(mesh.nodes, mesh.quads).min())
+            if best is None or worst > best_worst:
+                check_mesh(mesh.nodes, mesh.quads, mesh.node_edge, mesh.node_parameter, boundary, edge_names, holes)
+                best, best_worst, checked = mesh, worst, True
+        except (_Unfit, QuadLayerError, ValueError):
+            pass
     if best is None:
         raise first
     if not checked:
@@ -411,11 +420,12 @@ class _Unfit(Exception):
 
 def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field, options: MeshOptions, face_name: str,
                edge_names: tuple[str, ...], names: tuple[str, ...], edges, edge_ids: list[int], curves: list[Curve],
-               made: dict, as_patches: frozenset = frozenset(), floors: dict | None = None) -> QuadMesh:
+               made: dict, as_patches: frozenset = frozenset(), floors: dict | None = None, even_corners: bool = False) -> QuadMesh:
     """The arms meshed with the counts the junctions' plans (the ``ranks[j]``-th best of junction j) ask for at their
     cuts (or taken from ``made``, by arm and end counts, and kept there), the junctions and patches meshed between
     them (the junctions in ``as_patches`` as patches, :func:`~quadlayer_cad.core.junction_mesh.junction_as_patch`),
-    assembled and smoothed: the face's mesh before the guard. Each cut's count is at least ``floors[k]`` where given.
+    assembled and smoothed: the face's mesh before the guard. Each cut's count is at least ``floors[k]`` where given; with
+    ``even_corners`` the wide patches' sharp corners are evened (:func:`~quadlayer_cad.core.junction_mesh.patch_between`).
     _Unfit, naming the junctions at them, where elements are inverted; _Short where an arm ends at a cut with more
     segments than its junction asks for (too short to step down to them)."""
     cuts = decomposition.cuts
@@ -468,7 +478,7 @@ def _assembled(decomposition: Decomposition, arms: list, ranks: list[int], field
         pieces[f"{face_name}_JUNCTION_{j}"] = before + np.arange(len(quads))
     for p, patch in enumerate(patches):
         before = sum(len(q) for q in assembly.quads)
-        quads = mesh_patch(assembly, decomposition, patch, cut_nodes, edges, names, field)
+        quads = mesh_patch(assembly, decomposition, patch, cut_nodes, edges, names, field, even_corners)
         assembly.add_quads(quads, 0, np.zeros(len(quads), np.int64))
         pieces[f"{face_name}_PATCH_{p}"] = before + np.arange(len(quads))
     mesh = assembly.mesh(meshes, edge_names, (face_name,), False, None)

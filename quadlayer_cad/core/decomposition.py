@@ -266,13 +266,16 @@ one side of its stem, a thick foot's shoulder under two lips): no block of its o
 def _add_step_junctions(wires: Wires, cuts: list[Cut], junctions: list[Junction]) -> None:
     """The blocks beside the steps in a strip's thickness (:mod:`~quadlayer_cad.core.steps`) as junctions of two cuts
     (one for a lip at a strip's end), added to ``cuts`` and ``junctions``; a step at a cut already made (within AT_A_CUT of its thickness: a step at a
-    branch point is that junction's) or in a junction's boundary between its cuts (a rib that is a nub), and blocks
+    branch point is that junction's) or in a junction's or a wide patch's boundary between its cuts (a rib that is a nub), and blocks
     whose cuts would cross another's, are left out."""
     steps = find_steps(wires)
     if not steps:
         return
     made = wires.point(np.array([p for c in cuts for p in (c.start, c.end)])) if cuts else np.zeros((0, 2))
     runs = [(cuts[k].end, cuts[nxt].start) for j in junctions for k, nxt in zip(j.cuts, j.cuts[1:] + j.cuts[:1])]
+    for patch in {c.patch for c in cuts} - {-1}:  # (a wide patch meshes the steps in its own boundary: a V-ring's lip at its body's corner)
+        mouths = sorted((c for c in cuts if c.patch == patch), key=lambda c: c.start)
+        runs += [(a.end, b.start) for a, b in zip(mouths, mouths[1:] + mouths[:1])]
     steps = [step for step in steps
              if (not len(made) or norms(made - wires.point(np.array([step.reflex]))[0]).min() > AT_A_CUT * step.thickness)
              and not _within([step.reflex], runs)]  # (nor in a junction's boundary)

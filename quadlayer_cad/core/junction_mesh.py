@@ -55,9 +55,15 @@ def run_curve(decomposition: Decomposition, edges, run: Run) -> tuple[Curve, tup
     return (CurveChain(curves) if len(curves) > 1 else curves[0]), tuple(ids)
 
 
-def mesh_patch(assembly: Assembly, decomposition: Decomposition, patch, cut_nodes: dict, edges, names, field: SizeField) -> np.ndarray:
+def mesh_patch(assembly: Assembly, decomposition: Decomposition, patch, cut_nodes: dict, edges, names, field: SizeField,
+               corners: bool = False) -> np.ndarray:
     """Quads of a wide patch (:func:`~quadlayer_cad.core.patch.quad_patch`): its boundary the narrow arms' cuts and the
-    loop between them at the element length, one more segment on the longest run where the count is odd."""
+    loop between them at the element length, one more segment on the longest run where the count is odd; with ``corners``,
+    as :func:`patch_between` makes it, its sharp corners evened."""
+    if corners:
+        centre = np.mean([decomposition.cut_points(k).mean(axis=0) for k in patch.cuts], axis=0)
+        return patch_between(assembly, decomposition, list(patch.cuts), centre, cut_nodes, edges, names, field,
+                             "a wide piece between arms", corners=True)
     runs = [Run(decomposition.cuts[k].end, decomposition.cuts[nxt].start) for k, nxt in zip(patch.cuts, patch.cuts[1:] + patch.cuts[:1])]
     counts = [run_count(decomposition, edges, r, field) for r in runs]
     total = sum(len(cut_nodes[k]) - 1 for k in patch.cuts) + sum(counts)
@@ -80,6 +86,10 @@ REFLEX_DEGREES = 200.0
 """A node of a junction's loop whose interior angle is over this (a re-entrant corner of its run: a bar stepping in
 thickness across from a stem) is a corner of the polygon a patch triangulates, never a side's middle (the chord past it
 would run outside the face)."""
+CONVEX_DEGREES = 150.0
+"""A corner of the face inside a patch's run whose interior angle is under this is made a corner of that polygon too where
+the run's free pieces allow (a side's middle there splits it between two quads: a square corner's 45° each, and beside a
+re-entrant one the quad across it inverts, a lip leaving a block at a slant past a short flat)."""
 
 
 class CornersUnfit(NotNarrowError):
@@ -93,24 +103,34 @@ class CornersUnfit(NotNarrowError):
 
 def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, cut_nodes: dict, edges, names,
                       field: SizeField) -> np.ndarray:
-    """Quads of junction j as a patch (:func:`~quadlayer_cad.core.patch.quad_patch`), for a junction none of whose
-    templates fit (a re-entrant corner in its run, which a mapped patch cannot take): its boundary the arms' cut nodes
-    and its runs split at their sharp corners, each part at the element length (one segment more on the one of most
-    where the count is odd), the loop started at a re-entrant corner. NotNarrowError where two re-entrant corners lie
-    an odd number of nodes apart, the count cannot be made even, or the loop has under six nodes (three corners)."""
-    cuts = list(decomposition.junctions[j].cuts)
+    """Quads of junction j as a patch (:func:`patch_between`), for a junction none of whose templates fit (a re-entrant
+    corner in its run, which a mapped patch cannot take)."""
+    x, y = centre = decomposition.junctions[j].centre
+    return patch_between(assembly, decomposition, list(decomposition.junctions[j].cuts), centre, cut_nodes, edges, names, field,
+                         f"the junction near ({x:.6g}, {y:.6g})")
+
+
+def patch_between(assembly: Assembly, decomposition: Decomposition, cuts: list[int], centre: np.ndarray, cut_nodes: dict, edges,
+                  names, field: SizeField, what: str, corners: bool = False) -> np.ndarray:
+    """Quads (q, 4) of the piece bounded by ``cuts`` (loop order) and the runs between them, as a patch
+    (:func:`~quadlayer_cad.core.patch.quad_patch`): its boundary the arms' cut nodes and its runs split at their sharp
+    corners, each part at the element length (one segment more on the one of most where the count is odd), more on a
+    part between two re-entrant corners an odd number of nodes apart, and with ``corners`` between two sharp corners
+    (:func:`_corner_evening`), the loop started at a re-entrant corner (or a sharp one). NotNarrowError naming ``what`` (the piece, near
+    ``centre`` (2,)) where two re-entrant corners lie an odd number of nodes apart, the count cannot be made even, or the
+    loop has under six nodes (three corners)."""
     m = len(cuts)
     runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
     pieces = _loop_pieces(decomposition, cuts, runs, edges, {k: len(cut_nodes[k]) - 1 for k in cuts}, field)
     free = [i for i, piece in enumerate(pieces) if piece["cut"] is None and piece["count"]]
-    x, y = decomposition.junctions[j].centre
     if sum(piece["count"] for piece in pieces) % 2:
         if not free:
-            raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has an odd number of nodes round it and no free side to even it")
+            raise NotNarrowError(f"{what} has an odd number of nodes round it and no free side to even it")
         pieces[max(free, key=lambda i: pieces[i]["count"])]["count"] += 1
 
-    def loop_nodes(trial: Assembly) -> tuple[np.ndarray, np.ndarray]:  # the loop (L,) and the piece each segment on from a node is in (L,)
-        loop, piece_of = [], []
+    def loop_nodes(trial: Assembly) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The loop (L,), the piece each segment on from a node is in (L,), and whether a node is a corner inside a run (L,)."""
+        loop, piece_of, inside = [], [], []
         for k in range(m):
             mine = [i for i, piece in enumerate(pieces) if piece["cut"] is None and piece["run"] == k and piece["count"]]
             u = np.concatenate([[0.0]] + [np.linspace(pieces[i]["lo"], pieces[i]["hi"], pieces[i]["count"] + 1)[1:] for i in mine])
@@ -119,28 +139,41 @@ def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, 
             loop += [trial.alias[cut_nodes[cuts[k]][:-1]], trial.alias[nodes[:-1]]]
             run_pieces = np.repeat(mine, [pieces[i]["count"] for i in mine]) if mine else np.full(len(nodes) - 1, -1)
             piece_of += [np.full(len(cut_nodes[cuts[k]]) - 1, -1), run_pieces]
-        return np.concatenate(loop), np.concatenate(piece_of).astype(np.int64)
+            inside += [np.zeros(len(cut_nodes[cuts[k]]) - 1, bool), np.r_[False, run_pieces[1:] != run_pieces[:-1]][:len(run_pieces)]]
+        return np.concatenate(loop), np.concatenate(piece_of).astype(np.int64), np.concatenate(inside)
 
     trial = assembly.copy()
-    loop, piece_of = loop_nodes(trial)
-    reflex = np.flatnonzero(interior_angles(trial.nodes[loop]) > REFLEX_DEGREES)
+    loop, piece_of, inside = loop_nodes(trial)
+    angles = interior_angles(trial.nodes[loop])
+    reflex = np.flatnonzero(angles > REFLEX_DEGREES)
     if len(reflex) and ((reflex - reflex[0]) % 2).any():  # one more segment on a free piece between each two an odd number apart
         evened = _evening_pieces(reflex, piece_of, pieces)
         if evened is None:
-            raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has re-entrant corners an odd number of nodes apart")
+            raise NotNarrowError(f"{what} has re-entrant corners an odd number of nodes apart")
         for i in evened:
             pieces[i]["count"] += 1
         trial = assembly.copy()
-        loop, piece_of = loop_nodes(trial)
-        reflex = np.flatnonzero(interior_angles(trial.nodes[loop]) > REFLEX_DEGREES)
+        loop, piece_of, inside = loop_nodes(trial)
+        angles = interior_angles(trial.nodes[loop])
+        reflex = np.flatnonzero(angles > REFLEX_DEGREES)
         if ((reflex - reflex[0]) % 2).any():
-            raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has re-entrant corners an odd number of nodes apart")
+            raise NotNarrowError(f"{what} has re-entrant corners an odd number of nodes apart")
+    convex = np.flatnonzero(inside & (angles < CONVEX_DEGREES))
+    evened = _corner_evening(reflex, convex, piece_of, pieces) if corners else []
+    if evened:
+        for i in evened:
+            pieces[i]["count"] += 1
+        trial = assembly.copy()
+        loop, piece_of, inside = loop_nodes(trial)
+        angles = interior_angles(trial.nodes[loop])
+        reflex, convex = np.flatnonzero(angles > REFLEX_DEGREES), np.flatnonzero(inside & (angles < CONVEX_DEGREES))
     if len(loop) < 6:  # (three corners at least, a side's middle between each two)
-        raise NotNarrowError(f"the junction near ({x:.6g}, {y:.6g}) has {len(loop)} nodes round it, too few for a patch")
+        raise NotNarrowError(f"{what} has {len(loop)} nodes round it, too few for a patch")
     assembly.__dict__.update(trial.__dict__)
     points = assembly.nodes[loop]
-    if len(reflex):
-        loop = np.roll(loop, -int(reflex[0]))
+    first = reflex if len(reflex) or not corners else convex
+    if len(first):  # (the loop's corners from there: every second node)
+        loop = np.roll(loop, -int(first[0]))
     return quad_patch(assembly, loop, _asked_length(field, points.mean(axis=0)[None], 1.0))
 
 
@@ -159,6 +192,35 @@ def _evening_pieces(reflex: np.ndarray, piece_of: np.ndarray, pieces: list[dict]
         if not inside:
             return None
         chosen.append(max(inside, key=lambda i: pieces[i]["count"]))
+    return chosen
+
+
+def _corner_evening(reflex: np.ndarray, convex: np.ndarray, piece_of: np.ndarray, pieces: list[dict]) -> list[int]:
+    """The free pieces to give one more segment each so that the loop's sharp convex corners (positions ``convex`` (c,))
+    lie an even number of nodes from its re-entrant ones (``reflex`` (r,), an even number apart already) and from each
+    other, as far as pieces between them allow: in each stretch from one re-entrant corner to the next (the whole loop
+    where there is none), one on the longest free piece of each odd gap between neighbouring corners, all but one of
+    them where the stretch has an odd number of odd gaps with no free piece (so the loop's count and the re-entrant
+    corners' parity stay)."""
+    if not len(convex):
+        return []
+    size = len(piece_of)
+    anchors = reflex if len(reflex) else convex[:1]
+    chosen = []
+    for a, b in zip(anchors, np.concatenate([anchors[1:], [anchors[0] + size]])):
+        between = [int(p) for p in np.sort((convex - a) % size + a) if a < p < b]
+        fixable, stuck = [], 0
+        for lo, hi in zip([int(a)] + between, between + [int(b)]):
+            if (hi - lo) % 2 == 0:
+                continue
+            free = [int(i) for i in dict.fromkeys(piece_of[np.arange(lo, hi) % size].tolist()) if i >= 0 and i not in chosen]
+            if free:
+                fixable.append(max(free, key=lambda i: pieces[i]["count"]))
+                chosen.append(fixable[-1])
+            else:
+                stuck += 1
+        if stuck % 2 and fixable:
+            chosen.remove(min(fixable, key=lambda i: pieces[i]["count"]))
     return chosen
 
 
