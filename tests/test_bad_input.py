@@ -337,3 +337,17 @@ def test_an_edge_far_shorter_than_the_elements_that_makes_one_poor_is_warned_of_
         warnings.simplefilter("error")  # a good mesh, or a poor one with no short edge at it, warns of nothing
         ql.mesh_face(STRIP, size=0.5)
         ql.mesh_face(bd.Face(bd.Wire.make_polygon([(0, 0), (20, 0), (20, 1), (0, 3)])), size=0.5)
+
+
+def test_a_lip_whose_foot_corner_pokes_out_past_its_body_is_told_of_the_short_edge_and_meshes_sunk_in():
+    """A V-ring's lip drawn as a rotated rectangle sunk 0.3 into its body: its foot's corner pokes out past the body's top,
+    a 0.133 edge between two corners; the message said only that the corner beside it is no bend's (2026-12-25)."""
+    def v_ring(sink: float) -> bd.Face:
+        body = bd.Rectangle(5, 6, align=(bd.Align.MIN, bd.Align.MIN))
+        lip = bd.Pos(3.5, 6 - sink) * bd.Rot(0, 0, -40) * bd.Rectangle(1.2, 9, align=(bd.Align.CENTER, bd.Align.MIN))
+        return (body + lip).face()
+
+    with pytest.raises(NotNarrowError, match=r"at \(3.14247, 6\).*it is 0.133 from the next corner, at \(3.04037, 6.08567\).*"
+                       r"pokes a corner out past its side: sink it in further or trim it flush"):
+        ql.mesh_face(v_ring(0.3), size=1.0)
+    assert ql.mesh_face(v_ring(0.5), size=1.0).quality()["min_scaled_jacobian"] > 0.55

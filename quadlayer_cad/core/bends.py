@@ -110,10 +110,11 @@ def side_corners(gamma: Curve) -> tuple[np.ndarray, np.ndarray]:
     return s[order], turns[order]
 
 
-def _refuse(sides: StripSides, side: int, s: float, turn: float, why: str):
+def _refuse(sides: StripSides, side: int, s: float, turn: float, why: str, beside: bool = True):
     check_polylines_simple(sides.gamma1, sides.gamma2)  # (a sampled side's loop past a cusp turns sharply twice: say what it is)
     gamma = sides.gamma1 if side == 1 else sides.gamma2
     x, y = gamma.point(np.array([s]))[0]
+    why += _short_edge_beside(sides, side, s) if beside else ""
     raise NotNarrowError(
         f"a long side has a sharp corner: it turns by {abs(turn):.3g}° at once at ({x:.6g}, {y:.6g}), {why}. "
         "Sharp bends are meshed where the inner corner is sharp and the outer one sharp or round about it (a polygon, "
@@ -121,6 +122,30 @@ def _refuse(sides: StripSides, side: int, s: float, turn: float, why: str):
         "radius r + thickness, e.g. with fillet() on the bend's vertices, or quadlayer_cad.cad.profiles.bent_strip), or, "
         "if the side is a smooth curve drawn as a polygon, draw it as a spline"
     )
+
+
+POKING = 0.25
+"""A corner refused with another corner of its side closer along it than this many times the strip's width there is told
+of the short edge between them (a rectangle unioned onto a body at a slant, its foot's corner poking out past the body)."""
+
+
+def _short_edge_beside(sides: StripSides, side: int, s: float) -> str:
+    """What to add to a refused corner's message (at parameter s of long side ``side``) where the next corner along that
+    side is under POKING widths away: the short edge between them and what leaves one; else ''."""
+    gamma, across = (sides.gamma1, sides.gamma2) if side == 1 else (sides.gamma2, sides.gamma1)
+    at = gamma.point(np.array([s]))[0]
+    others = side_corners(gamma)[0]
+    others = others[np.abs(others - s) * gamma.length > 1e-9 * gamma.length]
+    if not len(others):
+        return ""
+    nearest = float(others[np.argmin(np.abs(others - s))])
+    gap, width = abs(nearest - s) * gamma.length, _nearest_sample(across, at)[1]
+    if gap >= POKING * width:
+        return ""
+    x, y = gamma.point(np.array([nearest]))[0]
+    return (f"; it is {gap:.3g} from the next corner, at ({x:.6g}, {y:.6g}), on a {width:.3g} wide strip: a short edge between two "
+            "corners, as where a shape unioned onto another at a slant (a lip drawn as a rotated rectangle) pokes a corner out past "
+            "its side: sink it in further or trim it flush")
 
 
 def _refuse_short_fillet(gamma: Curve, s: float, s_end: float, turn: float, length: float):
@@ -383,7 +408,7 @@ def _check_corners_apart(sides: StripSides, side: int, s: np.ndarray, turn: np.n
         _refuse(sides, side, float(s[j + 1]), float(turn[j + 1]),
                 f"{gap[j]:.3g} from a corner turning by {abs(turn[j]):.3g}°, under {SLIVER_ARM:g} of the element length "
                 f"{least[j]:.3g}: leave a detail that small out, or draw it as one corner; a sampled side zig-zags like this "
-                "where its offset folds at a cusp")
+                "where its offset folds at a cusp", beside=False)
 
 
 def side_piece(gamma: Curve, edges: tuple[int, ...], start: float, end: float) -> tuple[Curve, tuple[int, ...]]:
