@@ -357,3 +357,19 @@ def test_two_corners_closer_than_a_twentieth_of_an_element_are_refused_saying_ho
         ql.mesh_strip(top, bottom, size=1.0)
     mesh = ql.mesh_strip(top, bottom, size=10 * chamfer)  # elements short enough for the step
     assert mesh.quality()["min_scaled_jacobian"] > 0.5
+
+
+@pytest.mark.parametrize("make", ["bent_strip", "bent_polygon", "offset_strip"])
+def test_the_profiles_faces_face_up_and_fuse_with_a_sketch_into_one_face(make):
+    """bent_strip's faces faced down (a clockwise outer wire): fused with a Rectangle they stayed two faces, and
+    ``.face()`` refused them ("Expected exactly one face, found 2"), a hat stiffener on a panel (2026-12-25)."""
+    from quadlayer_cad.cad import profiles
+
+    line = np.array([[-10.0, 0.4], [0.0, 0.4], [5.0, 6.0]])
+    face = {"bent_strip": lambda: profiles.bent_strip(line, [1.5], 1.0), "bent_polygon": lambda: profiles.bent_polygon(line, 1.0),
+            "offset_strip": lambda: profiles.offset_strip(np.array([[-10.0, 0.4], [-5.0, 0.4], [0.0, 0.6], [5.0, 6.0]]),
+                                                          lambda t: np.full_like(t, 1.0))}[make]()
+    assert face.normal_at().Z > 0
+    fused = bd.Pos(0, -0.75) * bd.Rectangle(30, 1.5) + face
+    assert len(fused.faces()) == 1
+

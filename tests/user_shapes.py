@@ -703,6 +703,13 @@ def t_slot_rail(height: float = 6.0, opening: float = 2.0, lip: float = 1.5, cav
     return (bd.Rectangle(30, height) - bd.Pos(0, top - lip / 2) * bd.Rectangle(opening, lip)
             - bd.Pos(0, top - lip - cavity[1] / 2) * bd.Rectangle(*cavity)).face()
 
+def hat_on_a_panel(radius: float = 1.0):
+    """A hat stiffener (sheet 1, bends of centreline radius ``radius``, 8 high) whose flanges sink 0.1 into a 60 x 1.5
+    panel: bent_strip's face fused with a Rectangle, one face with a hole under the hat."""
+    points = np.array([[-14, 0.4], [-8, 0.4], [-5, 8], [5, 8], [8, 0.4], [14, 0.4]])
+    return (bd.Pos(0, -0.75) * bd.Rectangle(60, 1.5) + bent_strip(points, [radius] * 4, 1.0)).face()
+
+
 def v_ring_seal(angle: float = 40.0):
     """A V-ring seal's section: a 5 x 6 body (too wide for a strip: a wide patch) and a lip 1.2 thick and 9 long leaving its
     top near the corner, leaning ``angle`` degrees outward, drawn as a rotated rectangle unioned with the body (its foot
@@ -743,7 +750,7 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "slanted_groove": slanted_groove, "t_slot_rail": t_slot_rail,
             "beads_in_a_row": beads_in_a_row, "fin_standing_at_60": fin_standing_on_a_bar,
             "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0), "v_ring_seal": v_ring_seal,
-            "v_ring_seal_at_30": lambda: v_ring_seal(30.0)}
+            "v_ring_seal_at_30": lambda: v_ring_seal(30.0), "hat_on_a_panel": hat_on_a_panel}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

@@ -49,7 +49,7 @@ def offset_strip(centerline: np.ndarray, thickness: Callable[[np.ndarray], np.nd
     side2 = bd.Spline(*[tuple(p) for p in right])
     end1 = bd.Line(tuple(right[0]), tuple(left[0]))
     end2 = bd.Line(tuple(left[-1]), tuple(right[-1]))
-    return bd.Face(bd.Wire([end1, side1, end2, side2]))
+    return _facing_up(bd.Face(bd.Wire([end1, side1, end2, side2])))
 
 
 def _bent_side(points: np.ndarray, radii: np.ndarray, offset: float) -> list:
@@ -125,7 +125,7 @@ def bent_strip(points: np.ndarray, bend_radius, thickness: float):
     side2 = _bent_side(points, radii, -thickness / 2)
     end1 = bd.Line(side2[0] @ 0, side1[0] @ 0)
     end2 = bd.Line(side1[-1] @ 1, side2[-1] @ 1)
-    return bd.Face(bd.Wire([end1, *side1, end2, *reversed(side2)]))
+    return _facing_up(bd.Face(bd.Wire([end1, *side1, end2, *reversed(side2)])))
 
 
 def bent_polygon(points: np.ndarray, thickness: float):
@@ -148,4 +148,10 @@ def bent_polygon(points: np.ndarray, thickness: float):
         corners.append(points[-1] + offset * normals[-1])
         sides.append(corners)
     outline = sides[0] + sides[1][::-1]
-    return bd.Face(bd.Wire.make_polygon([tuple(p) for p in outline]))
+    return _facing_up(bd.Face(bd.Wire.make_polygon([tuple(p) for p in outline])))
+
+
+def _facing_up(face):
+    """The face with its normal +Z (its outer wire counter-clockwise), as build123d's sketches are: a face facing down
+    fuses with them into two faces, not one (``panel + bent_strip(...)``)."""
+    return face if face.normal_at().Z > 0 else -face
