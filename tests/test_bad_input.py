@@ -174,13 +174,13 @@ def test_a_strip_just_short_of_slender_is_told_a_number_below_the_bound():
         ql.mesh_face(thick_l, size=1.0)
 
 
-@pytest.mark.parametrize("centre", [(9.2, 0.5), (9.0, 0.5)])
+@pytest.mark.parametrize("centre", [(9.3, 0.3), (9.5, 0.25)])
 def test_a_strip_with_a_bulb_at_its_end_is_told_its_ends_are_no_strip_s_not_that_its_sides_are_too_short(centre):
-    """A bulb flat (a 20 x 1 bar with a disc of radius 1 at its end, sticking out on one side) is refused (it is no one
-    strip, and its bulb no hub); it was told its long sides were "only 20 times as long as its ends; expected at least 2".
-    The message says why those ends are none (a turn far from a strip's two ends', or a corner turning back into the
-    face) and names the bulb."""
-    face = (bd.Rectangle(20, 1) + bd.Pos(*centre) * bd.Circle(1.0)).face()
+    """A bar with a small bulb at its end (a 20 x 1 bar, a disc of radius 0.75 sticking out on one side: too small to be
+    a wide piece, even at BLOB_RATIOS) is refused; a bulb flat's was told its long sides were "only 20 times as long as
+    its ends; expected at least 2". The message says why those ends are none (a turn far from a strip's two ends', or a
+    corner turning back into the face) and names the bulb."""
+    face = (bd.Rectangle(20, 1) + bd.Pos(*centre) * bd.Circle(0.75)).face()
     with pytest.raises(NotNarrowError, match=r"times as long as its ends, but those are no strip's ends: .*\(a bulb\)") as refused:
         ql.mesh_face(face, size=1.0)
     assert "expected at least" not in str(refused.value)

@@ -13,6 +13,7 @@ from user_shapes import (
     bead_near_the_end,
     bead_on_strip,
     beads_facing_each_other,
+    bulb_flat,
     cross,
     cross_of_rectangles,
     cross_welded,
@@ -1261,4 +1262,18 @@ def test_a_v_ring_seals_lip_leaving_its_wide_body_at_a_slant_is_an_arm_off_one_p
     assert coverage_problems(mesh, face) == []
     assert_conforming(mesh)
     assert mesh.quality()["min_scaled_jacobian"] >= 0.58
+
+
+@pytest.mark.parametrize("radius, fillet", [(2.0, 0.0), (2.5, 0.0), (3.0, 0.0), (2.0, 0.8), (3.0, 1.0)])
+def test_a_bulb_flat_is_an_arm_and_its_bulb_a_patch(radius, fillet):
+    # (a bulb 2-3 times as wide as its bar is no hub at hub_ratio 3: refused as no narrow strip, its ends the bar's foot
+    # and the bulb's arc; mesh_face tries face.BLOB_RATIOS where hub_ratio is left at its default)
+    face = bulb_flat(radius, fillet)
+    for size in (1.0, 0.5):
+        mesh = ql.mesh_face(face, size=size)
+        assert sorted(n for n in mesh.element_sets if n != "FACE") == ["FACE_ARM_0", "FACE_PATCH_0"]
+        assert coverage_problems(mesh, face) == []
+        assert mesh.quality()["min_scaled_jacobian"] >= 0.6
+    with pytest.raises(ql.NotNarrowError):  # (a hub_ratio given is kept)
+        ql.mesh_face(face, size=1.0, hub_ratio=4.0)
 

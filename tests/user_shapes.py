@@ -710,6 +710,16 @@ def hat_on_a_panel(radius: float = 1.0):
     return (bd.Pos(0, -0.75) * bd.Rectangle(60, 1.5) + bent_strip(points, [radius] * 4, 1.0)).face()
 
 
+def bulb_flat(radius: float = 2.5, fillet: float = 0.0, thickness: float = 2.0, height: float = 20.0):
+    """A bulb flat (a ship's stiffener): a bar ``thickness`` wide whose end is a disc of ``radius`` flush with one side,
+    bulging out on the other; its crotch filleted by ``fillet`` (0: sharp)."""
+    face = (bd.Pos(0, (height - radius) / 2) * bd.Rectangle(thickness, height - radius)
+            + bd.Pos(radius - thickness / 2, height - radius) * bd.Circle(radius)).face()
+    if fillet:
+        face = face.fillet_2d(fillet, [v for v in face.vertices() if abs(v.X - thickness / 2) < 1e-6 and v.Y > 1])
+    return face
+
+
 def v_ring_seal(angle: float = 40.0):
     """A V-ring seal's section: a 5 x 6 body (too wide for a strip: a wide patch) and a lip 1.2 thick and 9 long leaving its
     top near the corner, leaning ``angle`` degrees outward, drawn as a rotated rectangle unioned with the body (its foot
@@ -750,7 +760,8 @@ BRANCHES = {"t_joint": t_joint, "y_joint": y_joint, "i_beam": i_beam, "t_joint_w
             "slanted_groove": slanted_groove, "t_slot_rail": t_slot_rail,
             "beads_in_a_row": beads_in_a_row, "fin_standing_at_60": fin_standing_on_a_bar,
             "fin_standing_at_105": lambda: fin_standing_on_a_bar(105.0), "v_ring_seal": v_ring_seal,
-            "v_ring_seal_at_30": lambda: v_ring_seal(30.0), "hat_on_a_panel": hat_on_a_panel}
+            "v_ring_seal_at_30": lambda: v_ring_seal(30.0), "hat_on_a_panel": hat_on_a_panel,
+            "bulb_flat": bulb_flat, "bulb_flat_filleted": lambda: bulb_flat(2.0, 0.8)}
 def v_grooved_strip():
     """A 30 x 2 strip with a 90° V groove 0.7 deep in its top side: three lone corners, its root's 90°."""
     return bd.Rectangle(30, 2) - bd.Pos(0, 1) * bd.Rectangle(1, 1, rotation=45)

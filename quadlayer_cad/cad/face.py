@@ -231,6 +231,8 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
             raise
         strip_error = functools.cache(functools.partial(_looked_for_branches, exc, sides, size, checked))  # (asked at most once)
         branching = _mesh_if_branching(topods, size, checked, name, strip_error, [curves], frame)  # a face that branches is no one strip
+        if branching is None:  # (no branch point, no piece wide at hub_ratio: a blob at an arm's end, a bulb flat's bulb?)
+            branching = _blob_at_an_end(topods, size, checked, name, curves, frame)
         if isinstance(branching, QuadMesh):
             return branching
         exc = strip_error()
@@ -254,6 +256,27 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
     if checked.cuts and len(mesh.element_sets) == 1:
         raise OptionError("cuts= moves the cuts of a face that branches; this face is one strip and has none")
     return mesh
+
+
+BLOB_RATIOS = (2.0, 1.5)
+"""A face that is no strip and has no branch point nor a piece wide at the default ``hub_ratio`` is tried once more with
+each of these in turn: a bulb flat's bulb, a disc 2-3 times as wide as the bar it ends, is a patch at 2 or 1.5 (at 3 it
+was refused as no narrow strip, its ends the bar's foot and the bulb's arc)."""
+
+
+def _blob_at_an_end(topods, size: SizeLike, options: MeshOptions, name: str, curves: list, frame) -> QuadMesh | None:
+    """The face meshed piece by piece with ``hub_ratio`` the first of BLOB_RATIOS that finds a wide piece and meshes, where
+    the user left it at its default (else None; a QuadLayerError there leaves the strip's error to be told)."""
+    if options.hub_ratio != MeshOptions().hub_ratio:
+        return None
+    for ratio in BLOB_RATIOS:
+        try:
+            blob = _mesh_if_branching(topods, size, replace(options, hub_ratio=ratio), name, NotNarrowError("no strip"), [curves], frame)
+        except QuadLayerError:
+            continue
+        if isinstance(blob, QuadMesh):
+            return blob
+    return None
 
 
 PIECES_BELOW = 0.68

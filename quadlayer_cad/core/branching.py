@@ -273,6 +273,9 @@ def mesh_branching(loops: list[list[Curve]], loop_edges: list, edge_names: tuple
     real = len(edge_names)
     names = edge_names + tuple(f"CUT_B{k}" for k in range(len(decomposition.cuts)))
     arms = [_narrow_arm(decomposition, b, edges, names, real, face_name) for b in decomposition.arms]
+    if not arms:
+        raise NotNarrowError("the face is wide everywhere: no narrow arm leaves its wide pieces (hub_ratio says how wide a "
+                             "piece must be to be one); expected a face whose parts are narrow")
     ranks = [0] * len(decomposition.junctions)  # which plan of each junction: the best, or the next where it did not fit
     best, best_worst, first = None, -np.inf, None  # the best mesh made, its worst element; the best plans' error
     made = {}  # each arm's mesh by its end counts, for the next plans
