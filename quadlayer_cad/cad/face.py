@@ -231,19 +231,21 @@ def _first_order(face, topods, size: SizeLike, ends, name: str, checked: MeshOpt
             raise
         strip_error = functools.cache(functools.partial(_looked_for_branches, exc, sides, size, checked))  # (asked at most once)
         branching = _mesh_if_branching(topods, size, checked, name, strip_error, [curves], frame)  # a face that branches is no one strip
-        if branching is None:  # (no branch point, no piece wide at hub_ratio: a blob at an arm's end, a bulb flat's bulb?)
-            branching = _blob_at_an_end(topods, size, checked, name, curves, frame)
         if isinstance(branching, QuadMesh):
             return branching
         exc = strip_error()
-        if isinstance(exc, BranchingError) or sides is None:
+        if isinstance(exc, BranchingError):
             raise exc from None
-        if type(exc) is NotNarrowError:  # a step no block of the branching face took: its corners as lone corners
+        if sides is not None and type(exc) is NotNarrowError:  # a step no block of the branching face took: its corners as lone corners
             try:
                 mesh = mesh_sides(sides, size, checked, advise=False, steps_too=True)
                 return mesh if frame is None else replace(mesh, frame=frame)
             except NotNarrowError:
                 pass
+        if branching is None and (blob := _blob_at_an_end(topods, size, checked, name, curves, frame)) is not None:
+            return blob  # (no branch point, no piece wide at hub_ratio: a blob at an arm's end, a bulb flat's bulb)
+        if sides is None:
+            raise exc from None
         if isinstance(exc, InvertedElementError):  # one strip after all: say which larger size meshes, if one does
             try:
                 mesh_sides(sides, size, checked)
