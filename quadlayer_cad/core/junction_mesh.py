@@ -61,9 +61,8 @@ def mesh_patch(assembly: Assembly, decomposition: Decomposition, patch, cut_node
     loop between them at the element length, one more segment on the longest run where the count is odd; with ``corners``,
     as :func:`patch_between` makes it, its sharp corners evened."""
     if corners:
-        centre = np.mean([decomposition.cut_points(k).mean(axis=0) for k in patch.cuts], axis=0)
-        return patch_between(assembly, decomposition, list(patch.cuts), centre, cut_nodes, edges, names, field,
-                             "a wide piece between arms", corners=True)
+        return patch_between(assembly, decomposition, list(patch.cuts), cut_nodes, edges, names, field, "a wide piece between arms",
+                             corners=True)
     runs = [Run(decomposition.cuts[k].end, decomposition.cuts[nxt].start) for k, nxt in zip(patch.cuts, patch.cuts[1:] + patch.cuts[:1])]
     counts = [run_count(decomposition, edges, r, field) for r in runs]
     total = sum(len(cut_nodes[k]) - 1 for k in patch.cuts) + sum(counts)
@@ -105,20 +104,20 @@ def junction_as_patch(assembly: Assembly, decomposition: Decomposition, j: int, 
                       field: SizeField) -> np.ndarray:
     """Quads of junction j as a patch (:func:`patch_between`), for a junction none of whose templates fit (a re-entrant
     corner in its run, which a mapped patch cannot take)."""
-    x, y = centre = decomposition.junctions[j].centre
-    return patch_between(assembly, decomposition, list(decomposition.junctions[j].cuts), centre, cut_nodes, edges, names, field,
+    x, y = decomposition.junctions[j].centre
+    return patch_between(assembly, decomposition, list(decomposition.junctions[j].cuts), cut_nodes, edges, names, field,
                          f"the junction near ({x:.6g}, {y:.6g})")
 
 
-def patch_between(assembly: Assembly, decomposition: Decomposition, cuts: list[int], centre: np.ndarray, cut_nodes: dict, edges,
-                  names, field: SizeField, what: str, corners: bool = False) -> np.ndarray:
+def patch_between(assembly: Assembly, decomposition: Decomposition, cuts: list[int], cut_nodes: dict, edges, names,
+                  field: SizeField, what: str, corners: bool = False) -> np.ndarray:
     """Quads (q, 4) of the piece bounded by ``cuts`` (loop order) and the runs between them, as a patch
     (:func:`~quadlayer_cad.core.patch.quad_patch`): its boundary the arms' cut nodes and its runs split at their sharp
     corners, each part at the element length (one segment more on the one of most where the count is odd), more on a
     part between two re-entrant corners an odd number of nodes apart, and with ``corners`` between two sharp corners
-    (:func:`_corner_evening`), the loop started at a re-entrant corner (or a sharp one). NotNarrowError naming ``what`` (the piece, near
-    ``centre`` (2,)) where two re-entrant corners lie an odd number of nodes apart, the count cannot be made even, or the
-    loop has under six nodes (three corners)."""
+    (:func:`_corner_evening`), the loop started at a re-entrant corner (or a sharp one). NotNarrowError naming ``what`` (the
+    piece and where it is) where two re-entrant corners lie an odd number of nodes apart, the count cannot be made even,
+    or the loop has under six nodes (three corners)."""
     m = len(cuts)
     runs = [Run(decomposition.cuts[cuts[k]].end, decomposition.cuts[cuts[(k + 1) % m]].start) for k in range(m)]
     pieces = _loop_pieces(decomposition, cuts, runs, edges, {k: len(cut_nodes[k]) - 1 for k in cuts}, field)
