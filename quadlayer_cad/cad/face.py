@@ -272,13 +272,20 @@ def _blob_at_an_end(topods, size: SizeLike, options: MeshOptions, name: str, cur
     if options.hub_ratio != MeshOptions().hub_ratio:
         return None
     for ratio in BLOB_RATIOS:
-        try:
-            blob = _mesh_if_branching(topods, size, replace(options, hub_ratio=ratio), name, NotNarrowError("no strip"), [curves], frame)
-        except QuadLayerError:
-            continue
-        if isinstance(blob, QuadMesh):
+        if (blob := _in_pieces(topods, size, replace(options, hub_ratio=ratio), name, curves, frame)) is not None:
             return blob
     return None
+
+
+def _in_pieces(topods, size: SizeLike, options: MeshOptions, name: str, curves: list, frame) -> QuadMesh | None:
+    """The face meshed piece by piece (:func:`_mesh_if_branching`, its outer wire's ``curves`` in its plane, that plane's
+    ``frame``), or None where it has no pieces or meshing them raises any QuadLayerError (an element inverted, a size
+    field's count): a second try's, where the strip's mesh or error stands."""
+    try:
+        pieces = _mesh_if_branching(topods, size, options, name, NotNarrowError("a second try"), [curves], frame)
+    except QuadLayerError:
+        return None
+    return pieces if isinstance(pieces, QuadMesh) else None
 
 
 PIECES_BELOW = 0.68
@@ -292,11 +299,8 @@ def _better_in_pieces(strip: QuadMesh, topods, size: SizeLike, options: MeshOpti
     worst = float(scaled_jacobian(strip.nodes, strip.quads).min())
     if worst >= PIECES_BELOW:
         return strip
-    try:
-        pieces = _mesh_if_branching(topods, size, options, name, NotNarrowError("a poor strip"), [curves], frame)
-    except QuadLayerError:  # (in pieces it fails, an element inverted or a size field's count too: the strip stands)
-        return strip
-    if isinstance(pieces, QuadMesh) and float(scaled_jacobian(pieces.nodes, pieces.quads).min()) > worst:
+    pieces = _in_pieces(topods, size, options, name, curves, frame)  # (where it fails, the strip stands)
+    if pieces is not None and float(scaled_jacobian(pieces.nodes, pieces.quads).min()) > worst:
         return pieces
     return strip
 
